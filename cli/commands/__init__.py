@@ -1,0 +1,1 @@
+"""One module per command; each defines ``command``, a click.Command, and is found by main."""

@@ -1,0 +1,30 @@
+"""surfmaps normal HEIGHT -o OUT: a height map to a tangent-space normal map."""
+
+import click
+
+from surfmaps import convert
+from surfmaps.cli.options import bits_option, build_normal_options, normal_map_options, parse_bits
+from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
+
+
+@click.command(help="Turn a height map into a tangent-space normal map (RGB).")
+@click.argument("height", type=click.Path(dir_okay=False))
+@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
+              help="Normal map to write (.png, .tif, .exr).")
+@normal_map_options
+@bits_option()
+@click.option("--clean-nonfinite", is_flag=True,
+              help="Replace NaN/Inf texels of float inputs instead of rejecting the file.")
+@json_option
+@quiet_option
+@reports_errors
+def command(height, output, filter_name, scale, depth, texture_size, edges, convention, bits,
+            clean_nonfinite, as_json, quiet):
+    options = build_normal_options(filter_name, scale, depth, texture_size, edges, convention)
+    result = convert.height_to_maps(height, normal_path=output, options=options,
+                                    bits=parse_bits(bits),
+                                    nonfinite="clean" if clean_nonfinite else "reject")
+    for warning in result.warnings:
+        log(f"warning: {warning}", quiet=quiet or as_json)
+    log(f"{height} → {output}", quiet=quiet or as_json)
+    emit(result, as_json=as_json)

@@ -1,0 +1,30 @@
+"""surfmaps pack HEIGHT -o OUT: normal (RGB) + height (A) in one RGBA texture."""
+
+import click
+
+from surfmaps import convert
+from surfmaps.cli.options import bits_option, build_normal_options, normal_map_options, parse_bits
+from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
+
+
+@click.command(help="Pack the normal map (RGB, computed from HEIGHT or given with --normal) and "
+                    "the height (A) into one RGBA texture.")
+@click.argument("height", type=click.Path(dir_okay=False))
+@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
+              help="Packed RGBA map to write (.png, .tif, .exr).")
+@click.option("--normal", "normal_file", type=click.Path(dir_okay=False), default=None,
+              help="Use this normal map instead of computing one from HEIGHT.")
+@normal_map_options
+@bits_option()
+@json_option
+@quiet_option
+@reports_errors
+def command(height, output, normal_file, filter_name, scale, depth, texture_size, edges,
+            convention, bits, as_json, quiet):
+    options = build_normal_options(filter_name, scale, depth, texture_size, edges, convention)
+    result = convert.height_to_maps(height, packed_path=output, options=options,
+                                    bits=parse_bits(bits), existing_normal_path=normal_file)
+    for warning in result.warnings:
+        log(f"warning: {warning}", quiet=quiet or as_json)
+    log(f"{height} → {output}", quiet=quiet or as_json)
+    emit(result, as_json=as_json)

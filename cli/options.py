@@ -1,0 +1,58 @@
+"""Options shared by several commands. Defaults come from the library, never restated here."""
+
+from __future__ import annotations
+
+import click
+
+from surfmaps import normals
+
+_DEFAULTS = normals.NormalOptions()
+
+
+def normal_map_options(function):
+    """--filter, --scale / --depth + --texture-size, --edges, --convention."""
+    decorators = [
+        click.option("--filter", "filter_name", type=click.Choice(normals.FILTERS),
+                     default=_DEFAULTS.filter, show_default=True,
+                     help="Gradient filter. central is the most accurate on fine detail; "
+                          "sobel5 smooths the banding of 8-bit sources."),
+        click.option("--scale", type=float, default=None,
+                     help=f"Relief depth in UV units (z = scale * height); the same number "
+                          f"drives parallax later. [default: {_DEFAULTS.scale}]"),
+        click.option("--depth", type=float, default=None,
+                     help="Relief depth in world units (needs --texture-size)."),
+        click.option("--texture-size", type=float, default=None,
+                     help="World width covered by the texture, in the units of --depth."),
+        click.option("--edges", type=click.Choice(normals.EDGES), default=_DEFAULTS.edges,
+                     show_default=True, help="wrap: seamless tiling; clamp: decals."),
+        click.option("--convention", type=click.Choice(normals.CONVENTIONS),
+                     default=_DEFAULTS.convention, show_default=True,
+                     help="Green channel: opengl (+Y up) or directx (-Y)."),
+    ]
+    for decorator in reversed(decorators):
+        function = decorator(function)
+    return function
+
+
+def build_normal_options(filter_name, scale, depth, texture_size, edges, convention):
+    """NormalOptions from the CLI values (raises click.UsageError on contradictions)."""
+    if depth is not None or texture_size is not None:
+        if scale is not None:
+            raise click.UsageError("give either --scale or --depth with --texture-size, not both")
+        if depth is None or texture_size is None:
+            raise click.UsageError("--depth and --texture-size go together")
+        scale = normals.scale_from_depth(depth, texture_size)
+    if scale is None:
+        scale = _DEFAULTS.scale
+    return normals.NormalOptions(scale=scale, filter=filter_name, edges=edges,
+                                 convention=convention)
+
+
+def bits_option(default=8):
+    return click.option("--bits", type=click.Choice(["8", "16", "half", "float"]),
+                        default=str(default), show_default=True,
+                        help="Output sample type: 8/16-bit integer (PNG, TIFF), half/float (EXR, TIFF).")
+
+
+def parse_bits(value: str):
+    return int(value) if value in ("8", "16") else value

@@ -1,0 +1,76 @@
+"""The surfmaps exception tree. Every error knows the CLI exit code it maps to.
+
+Messages start with the file or key they are about, so the CLI can print them as one line.
+Exit codes (architecture.md): 0 ok, 1 processing error, 2 usage, 3 missing capability,
+4 validation failed.
+"""
+
+from __future__ import annotations
+
+import os
+
+
+class SurfmapsError(Exception):
+    """Base class of every error surfmaps raises on purpose."""
+
+    exit_code = 1
+
+    def __init__(self, message: str, *, path: str | os.PathLike | None = None):
+        self.path = None if path is None else os.fspath(path)
+        self.reason = message
+        super().__init__(f"{self.path}: {message}" if self.path else message)
+
+
+class InputError(SurfmapsError):
+    """An input file or value that cannot be processed."""
+
+
+class ImageReadError(InputError):
+    """A missing, unreadable, corrupt or truncated image file."""
+
+
+class ImageFormatError(InputError):
+    """An image that decodes but has a shape or channel count surfmaps does not accept."""
+
+
+class NonFiniteError(InputError):
+    """A float image holding NaN or Inf texels."""
+
+
+class ImageWriteError(SurfmapsError):
+    """An output image that could not be written."""
+
+
+class MeshError(InputError):
+    """A mesh file that cannot be loaded or is unusable (no UVs, bad indices, NaN positions)."""
+
+
+class MaterialError(InputError):
+    """A material or scene file with a bad key, type, value or missing file."""
+
+
+class UsageError(SurfmapsError):
+    """Options that contradict each other or are out of range."""
+
+    exit_code = 2
+
+
+class RenderUnavailableError(SurfmapsError):
+    """No OpenGL 3.3 context could be created (no EGL, no driver)."""
+
+    exit_code = 3
+
+
+class ShaderCompileError(SurfmapsError):
+    """A GLSL shader failed to compile or link; carries the file, defines and driver log."""
+
+    def __init__(self, message: str, *, path=None, defines=None, log: str = ""):
+        self.defines = dict(defines or {})
+        self.log = log
+        super().__init__(message, path=path)
+
+
+class ValidationFailedError(SurfmapsError):
+    """A material's preview disagrees with the CPU reference beyond the documented tolerance."""
+
+    exit_code = 4

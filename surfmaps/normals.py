@@ -1,0 +1,190 @@
+"""Height map -> tangent-space normal map through image gradients.
+
+The surface (conventions.md, "Height, depth and scale") is ``z(u, v) = scale * h(u, v)`` over the
+unit UV square, ``scale`` being the relief depth in UV units; the same number later drives
+parallax. Its normal is ``normalize(-scale * dh/du, -scale * dh/dv, 1)`` with
+``dh/du = W * dh/dcolumn`` and ``dh/dv = -H * dh/drow`` (v points up, rows go down).
+Normals are returned in the OpenGL convention (+Y = green = toward the top row); DirectX negates
+green on output and nothing else.
+
+Each filter's kernel is normalised so a linear ramp gives its exact per-texel slope, so the
+strength does not change with the filter: central differences (the default: the most accurate on
+fine detail), Sobel 3x3, Scharr 3x3, Sobel 5x5 (wider kernels smooth the banding of 8-bit
+sources). References: Sobel & Feldman 1968; Scharr 2000 (optimal 3x3 derivative kernels);
+Jähne, Digital Image Processing, ch. 12 (normalised derivative filters).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from surfmaps.errors import UsageError
+
+FILTERS = ("central", "sobel3", "scharr", "sobel5")
+EDGES = ("wrap", "clamp")
+CONVENTIONS = ("opengl", "directx")
+
+
+@dataclass(frozen=True)
+class NormalOptions:
+    """How to turn heights into normals.
+
+    scale: relief depth in UV units (z = scale * h); must be >= 0. 0 gives a flat map.
+    filter: one of FILTERS. edges: "wrap" (tiling, the default) or "clamp" (decals).
+    convention: "opengl" (+Y up, the default) or "directx" (green negated).
+    """
+
+    scale: float = 0.05
+    filter: str = "central"
+    edges: str = "wrap"
+    convention: str = "opengl"
+
+    def __post_init__(self):
+        if not np.isfinite(self.scale) or self.scale < 0:
+            raise UsageError(f"scale must be a finite number >= 0, not {self.scale}")
+        if self.filter not in FILTERS:
+            raise UsageError(f"filter must be one of {', '.join(FILTERS)}, not {self.filter!r}")
+        if self.edges not in EDGES:
+            raise UsageError(f"edges must be one of {', '.join(EDGES)}, not {self.edges!r}")
+        if self.convention not in CONVENTIONS:
+            raise UsageError(
+                f"convention must be one of {', '.join(CONVENTIONS)}, not {self.convention!r}"
+            )
+
+
+def scale_from_depth(depth: float, texture_size: float) -> float:
+    """Relief depth in UV units from a depth and the texture's width, both in world units."""
+    if not (np.isfinite(depth) and np.isfinite(texture_size)) or texture_size <= 0 or depth < 0:
+        raise UsageError(
+            f"depth must be >= 0 and texture size > 0 (got depth={depth}, size={texture_size})"
+        )
+    return float(depth) / float(texture_size)
+
+
+def _kernels(filter_name: str) -> tuple[np.ndarray, np.ndarray]:
+    """(derivative, smoothing) 1-D kernels, normalised: derivative gives slope 1 on a unit ramp."""
+    if filter_name == "central":
+        return np.array([-0.5, 0.0, 0.5], np.float32), np.array([1.0], np.float32)
+    if filter_name == "sobel3":
+        return np.array([-0.5, 0.0, 0.5], np.float32), np.array([1, 2, 1], np.float32) / 4
+    if filter_name == "scharr":
+        return np.array([-0.5, 0.0, 0.5], np.float32), np.array([3, 10, 3], np.float32) / 16
+    # Sobel 5x5 (cv2.Sobel ksize=5): [-1,-2,0,2,1] gives 8 on a unit ramp; [1,4,6,4,1] sums to 16.
+    return (np.array([-1, -2, 0, 2, 1], np.float32) / 8,
+            np.array([1, 4, 6, 4, 1], np.float32) / 16)
+
+
+def gradients(height: np.ndarray, filter_name: str = "central", edges: str = "wrap"):
+    """Per-texel slopes (dh/dcolumn, dh/drow) of an (H, W) float32 height map.
+
+    Exact on a linear ramp for every filter (away from clamp edges). ``wrap`` treats the map as
+    periodic (cv2.Sobel refuses BORDER_WRAP, so the map is padded with wrap, filtered, cropped).
+    Returns two (H, W) float32 arrays.
+    """
+    derivative, smoothing = _kernels(filter_name)
+    radius = max(len(derivative), len(smoothing)) // 2
+    border = cv2.BORDER_WRAP if edges == "wrap" else cv2.BORDER_REPLICATE
+    padded = cv2.copyMakeBorder(height, radius, radius, radius, radius, border)
+    # cv2.sepFilter2D correlates: out[x] = sum_i k[i] src[x + i - r], so [-1/2, 0, 1/2] is the
+    # forward-minus-backward difference as written. The padding is cropped off again.
+    dh_dcol = cv2.sepFilter2D(padded, cv2.CV_32F, derivative, smoothing)
+    dh_drow = cv2.sepFilter2D(padded, cv2.CV_32F, smoothing, derivative)
+    crop = (slice(radius, radius + height.shape[0]), slice(radius, radius + height.shape[1]))
+    return dh_dcol[crop], dh_drow[crop]
+
+
+def from_height(height: np.ndarray, options: NormalOptions = NormalOptions()) -> np.ndarray:
+    """Tangent-space unit normals of a height map.
+
+    height: (H, W) float32 (other float/int dtypes are converted), values in [0, 1] by convention
+    (any finite value works). Returns (H, W, 3) float32 unit vectors, z > 0, in the convention
+    of ``options``. A constant map gives exactly (0, 0, 1); never NaN.
+    """
+    height = _as_height(height)
+    rows, cols = height.shape
+    dh_dcol, dh_drow = gradients(height, options.filter, options.edges)
+    # n = (-s dh/du, -s dh/dv, 1) with dh/du = W dh/dcol, dh/dv = -H dh/drow.
+    normal = np.empty((rows, cols, 3), np.float32)
+    np.multiply(dh_dcol, np.float32(-options.scale * cols), out=normal[:, :, 0])
+    np.multiply(dh_drow, np.float32(options.scale * rows), out=normal[:, :, 1])
+    normal[:, :, 2] = 1.0
+    normalize(normal, out=normal)
+    if options.convention == "directx":
+        normal[:, :, 1] *= -1.0
+    return normal
+
+
+def _as_height(height: np.ndarray) -> np.ndarray:
+    height = np.asarray(height)
+    if height.ndim == 3 and height.shape[2] == 1:
+        height = height[:, :, 0]
+    if height.ndim != 2:
+        raise UsageError(f"height must be a (H, W) array, got shape {height.shape}")
+    if 0 in height.shape:
+        raise UsageError("height is empty (zero rows or columns)")
+    height = np.ascontiguousarray(height, dtype=np.float32)
+    if not np.isfinite(height).all():
+        raise UsageError("height holds NaN or Inf values")
+    return height
+
+
+def normalize(vectors: np.ndarray, *, out: np.ndarray | None = None) -> np.ndarray:
+    """Unit vectors along the last axis of (..., 3) float32; zero vectors become (0, 0, 1)."""
+    vectors = np.asarray(vectors, dtype=np.float32)
+    if out is None:
+        out = np.empty_like(vectors)
+    length_sq = np.einsum("...i,...i->...", vectors, vectors)
+    degenerate = ~(length_sq > 1e-30)
+    inverse = np.empty_like(length_sq)
+    np.sqrt(length_sq, out=inverse)
+    np.divide(1.0, inverse, out=inverse, where=~degenerate)
+    inverse[degenerate] = 0.0
+    np.multiply(vectors, inverse[..., None], out=out)
+    if degenerate.any():
+        out[degenerate] = (0.0, 0.0, 1.0)
+    return out
+
+
+def flip_green(normal: np.ndarray) -> np.ndarray:
+    """Switch between OpenGL and DirectX conventions: negate Y (green), nothing else."""
+    flipped = np.array(normal, dtype=np.float32, copy=True)
+    flipped[..., 1] *= -1.0
+    return flipped
+
+
+def encode(normal: np.ndarray, bits: int = 8) -> np.ndarray:
+    """Unit normals (..., 3) float32 -> unsigned codes round((n * 0.5 + 0.5) * (2^bits - 1)).
+
+    A flat normal (0, 0, 1) encodes as (128, 128, 255) in 8 bits.
+    """
+    from surfmaps.io import quantize
+
+    return quantize(normal * np.float32(0.5) + np.float32(0.5), bits)
+
+
+def decode(codes: np.ndarray, bits: int | None = None) -> np.ndarray:
+    """Unsigned codes (..., 3) -> unit normals float32: normalize(code / (2^bits - 1) * 2 - 1).
+
+    bits defaults to the dtype's width (8 for uint8, 16 for uint16). Float input in [0, 1] (as
+    read_image returns) is taken as already divided.
+    """
+    codes = np.asarray(codes)
+    if codes.dtype.kind == "u":
+        top = (1 << (bits or codes.dtype.itemsize * 8)) - 1
+        unit = codes.astype(np.float32) / np.float32(top)
+    else:
+        unit = codes.astype(np.float32)
+    return normalize(unit[..., :3] * 2.0 - 1.0)
+
+
+def banding_warning(image_bits: int, is_float: bool, filter_name: str) -> str | None:
+    """A warning for 8-bit height sources, whose 1/255 steps show as bands in the normals."""
+    if is_float or image_bits > 8:
+        return None
+    if filter_name in ("central", "sobel3", "scharr"):
+        return ("8-bit height map: its 1/255 steps will show as bands in the normal map; "
+                "a 16-bit source, or --filter sobel5 to smooth them, is better")
+    return None

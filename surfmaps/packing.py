@@ -1,0 +1,100 @@
+"""Pack a normal map (RGB) and a height map (A) into one RGBA texture, and unpack it.
+
+Encodings follow conventions.md: normals ``round((n * 0.5 + 0.5) * (2^bits - 1))``, heights
+``round(h * (2^bits - 1))``. Packed maps are linear data with unassociated alpha.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from surfmaps import normals as normals_module
+from surfmaps.errors import UsageError
+from surfmaps.io import quantize
+
+
+@dataclass(frozen=True)
+class QuantizationReport:
+    """What encoding cost: worst angle between each normal and its decoded code (degrees), and
+    worst absolute height error (height units, the bound being 0.5 / (2^bits - 1))."""
+
+    bits: int
+    max_normal_error_deg: float
+    mean_normal_error_deg: float
+    max_height_error: float | None
+
+    def as_dict(self) -> dict:
+        return {
+            "bits": self.bits,
+            "max_normal_error_deg": self.max_normal_error_deg,
+            "mean_normal_error_deg": self.mean_normal_error_deg,
+            "max_height_error": self.max_height_error,
+        }
+
+
+def pack(normal: np.ndarray, height: np.ndarray | None = None, *, bits: int = 8) -> np.ndarray:
+    """Encode (H, W, 3) unit normals and optional (H, W) heights in [0, 1] as integer texels.
+
+    Returns (H, W, 4) RGBA, or (H, W, 3) RGB when height is None (a method that needs no height
+    gets no height channel). dtype uint8 for bits=8, uint16 for bits=16.
+    """
+    normal = np.asarray(normal, dtype=np.float32)
+    if normal.ndim != 3 or normal.shape[2] != 3:
+        raise UsageError(f"normal must be (H, W, 3), got shape {normal.shape}")
+    channels = 3 if height is None else 4
+    dtype = np.uint8 if bits == 8 else np.uint16
+    if bits not in (8, 16):
+        raise UsageError(f"bits must be 8 or 16, not {bits}")
+    packed = np.empty(normal.shape[:2] + (channels,), dtype=dtype)
+    packed[:, :, :3] = normals_module.encode(normal, bits)
+    if height is not None:
+        height = np.asarray(height, dtype=np.float32)
+        if height.shape != normal.shape[:2]:
+            raise UsageError(
+                f"height shape {height.shape} does not match normal shape {normal.shape[:2]}"
+            )
+        packed[:, :, 3] = quantize(height, bits)
+    return packed
+
+
+def unpack(packed: np.ndarray, bits: int | None = None) -> tuple[np.ndarray, np.ndarray | None]:
+    """Decode an RGB(A) texture into (unit normals (H, W, 3) float32, heights (H, W) or None).
+
+    packed: uint8/uint16 codes, or float32 in [0, 1] as read_image returns. bits defaults to
+    the dtype's width.
+    """
+    packed = np.asarray(packed)
+    if packed.ndim != 3 or packed.shape[2] not in (3, 4):
+        raise UsageError(f"packed map must be (H, W, 3) or (H, W, 4), got shape {packed.shape}")
+    normal = normals_module.decode(packed[:, :, :3], bits)
+    if packed.shape[2] == 3:
+        return normal, None
+    alpha = packed[:, :, 3]
+    if alpha.dtype.kind == "u":
+        top = (1 << (bits or alpha.dtype.itemsize * 8)) - 1
+        height = alpha.astype(np.float32) / np.float32(top)
+    else:
+        height = alpha.astype(np.float32)
+    return normal, height
+
+
+def angle_between_deg(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Angle in degrees between vectors (..., 3), float64, accurate near 0 (atan2 of |a x b|, a.b)."""
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    sine = np.linalg.norm(np.cross(a, b), axis=-1)
+    cosine = np.einsum("...i,...i->...", a, b)
+    return np.degrees(np.arctan2(sine, cosine))
+
+
+def quantization_report(normal: np.ndarray, height: np.ndarray | None, packed: np.ndarray,
+                        bits: int) -> QuantizationReport:
+    """Measure the encoding error of ``packed`` against the float maps it was made from."""
+    decoded_normal, decoded_height = unpack(packed, bits)
+    angle = angle_between_deg(normal, decoded_normal)
+    height_error = None
+    if height is not None and decoded_height is not None:
+        height_error = float(np.abs(decoded_height.astype(np.float64) - height).max())
+    return QuantizationReport(bits, float(angle.max()), float(angle.mean()), height_error)
