@@ -234,6 +234,12 @@ def _sample_type_for(path: str, bits: int | str) -> str:
     return sample_type
 
 
+def _current_umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 @contextlib.contextmanager
 def atomic_path(target: str | os.PathLike):
     """Yield a temporary path beside ``target`` (same ending); rename it over ``target`` on success.
@@ -249,6 +255,8 @@ def atomic_path(target: str | os.PathLike):
     handle, temp = tempfile.mkstemp(prefix=f".{stem}.", suffix=f".tmp{ext}", dir=folder)
     os.close(handle)
     try:
+        # mkstemp makes the file 0600; give it the mode a plain open() would (0666 & ~umask).
+        os.chmod(temp, 0o666 & ~_current_umask())
         yield temp
         os.replace(temp, target)
     except BaseException:
