@@ -17,7 +17,13 @@ Methods (methods.md section numbers):
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import difflib
+import math
+import os
+import tomllib
+from dataclasses import dataclass, field, fields
+
+from surfmaps.errors import MaterialError
 
 METHODS = ("phong", "blinn_phong", "normal", "parallax", "offset_limited", "iterative", "steep",
            "pom", "relief")
@@ -28,6 +34,14 @@ MARCHING_METHODS = ("steep", "pom", "relief")
 #: Methods that read a normal map.
 NORMAL_MAPPED_METHODS = ("normal",) + PARALLAX_METHODS
 MAX_LIGHTS = 8
+#: Upper bound of every step or iteration count (the shaders' compile-time loop bound).
+MAX_STEPS_BOUND = 256
+#: Built-in mesh sources a scene may name instead of a file.
+PRIMITIVES = ("quad", "cube", "cylinder", "sphere")
+#: Normal-map gradient filters and edge modes (kept equal to surfmaps.normals' lists by a test;
+#: not imported from there so that loading a material does not import OpenCV).
+FILTERS = ("central", "sobel3", "scharr", "sobel5")
+EDGES = ("wrap", "clamp")
 
 
 @dataclass
@@ -40,7 +54,9 @@ class Material:
     step counts (more steps at grazing views). refinement_steps: binary-search steps (relief).
     shadows: soft self-shadowing (thesis 3.1.4) with shadow_steps samples.
     silhouettes: discard fragments whose shifted UV leaves the mesh's UV bounds (thesis 3.2).
-    filter, bits: how the normal/height maps are baked. Colours are linear RGB in [0, 1].
+    filter, edges, bits: how the normal/height maps are baked (edges "wrap" for tiling
+    textures, "clamp" for decals). Colours are linear RGB in [0, 1]. Map paths are as given in
+    code, or resolved against the folder of the TOML file they were read from.
     """
 
     name: str
@@ -58,11 +74,14 @@ class Material:
     shadow_steps: int = 8
     silhouettes: bool = False
     filter: str = "central"
+    edges: str = "wrap"
     bits: int = 16
     shininess: float = 32.0
     ambient: tuple[float, float, float] = (0.1, 0.1, 0.1)
     diffuse: tuple[float, float, float] = (0.8, 0.8, 0.8)
     specular: tuple[float, float, float] = (0.3, 0.3, 0.3)
+    #: The TOML file the material came from (None when built in code).
+    path: str | None = None
 
     @property
     def effective_bias(self) -> float:
@@ -112,3 +131,327 @@ class Scene:
     lights: list[PointLight] = field(default_factory=lambda: [PointLight()])
     camera: Camera = field(default_factory=Camera)
     path: str | None = None
+
+
+# --------------------------------------------------------------------------------------------
+# TOML loading. Every error is a MaterialError "FILE: KEY.PATH: problem", raised before anything
+# is written, so a bad scene never leaves half a bake behind.
+
+_COLOR_KEYS = ("ambient", "diffuse", "specular")
+_MATERIAL_KEYS = ("name", "method", "height_map", "base_color_map", "normal_map", "scale",
+                  "depth", "texture_size", "bias", "iterations", "min_steps", "max_steps",
+                  "refinement_steps", "shadows", "shadow_steps", "silhouettes", "filter", "edges",
+                  "bits", "shininess") + _COLOR_KEYS
+_LIGHT_KEYS = ("position", "ambient", "diffuse", "specular", "constant_attenuation",
+               "linear_attenuation", "quadratic_attenuation")
+_CAMERA_KEYS = ("position", "target", "up", "fov_deg")
+_MESH_KEYS = ("source", "material", "translation", "name")
+_SCENE_KEYS = ("materials", "meshes", "lights", "camera")
+
+
+class _Table:
+    """A TOML table being read: typed getters that name the file and key path on error."""
+
+    def __init__(self, data: dict, path: str, key_path: str, known: tuple[str, ...]):
+        self.data, self.path, self.key_path = data, path, key_path
+        for key in data:
+            if key not in known:
+                close = difflib.get_close_matches(key, known, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else \
+                    f" (known keys: {', '.join(known)})"
+                raise self.error(key, f"unknown key{hint}")
+
+    def key(self, key: str) -> str:
+        return f"{self.key_path}.{key}" if self.key_path else key
+
+    def error(self, key: str | None, problem: str) -> MaterialError:
+        where = self.key(key) if key else (self.key_path or "(top level)")
+        return MaterialError(f"{where}: {problem}", path=self.path)
+
+    def has(self, key: str) -> bool:
+        return key in self.data
+
+    def string(self, key: str, default=None, choices: tuple[str, ...] | None = None):
+        if key not in self.data:
+            return default
+        value = self.data[key]
+        if not isinstance(value, str):
+            raise self.error(key, f"must be a string, not {_type_name(value)}")
+        if choices is not None and value not in choices:
+            raise self.error(key, f"must be one of {', '.join(choices)}, not {value!r}")
+        return value
+
+    def boolean(self, key: str, default: bool) -> bool:
+        value = self.data.get(key, default)
+        if not isinstance(value, bool):
+            raise self.error(key, f"must be true or false, not {_type_name(value)}")
+        return value
+
+    def integer(self, key: str, default: int, low: int, high: int) -> int:
+        value = self.data.get(key, default)
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise self.error(key, f"must be an integer, not {_type_name(value)}")
+        if not low <= value <= high:
+            raise self.error(key, f"must be in {low}..{high}, not {value}")
+        return value
+
+    def number(self, key: str, default, *, low=None, high=None, low_open=False):
+        if key not in self.data:
+            return default
+        value = _as_number(self.data[key])
+        if value is None:
+            raise self.error(key, f"must be a number, not {_type_name(self.data[key])}")
+        if not math.isfinite(value):
+            raise self.error(key, "must be finite")
+        if low is not None and (value <= low if low_open else value < low):
+            raise self.error(key, f"must be {'>' if low_open else '≥'} {low}, not {value}")
+        if high is not None and value > high:
+            raise self.error(key, f"must be ≤ {high}, not {value}")
+        return value
+
+    def vec3(self, key: str, default, *, low=None, high=None):
+        if key not in self.data:
+            return default
+        value = self.data[key]
+        numbers = [_as_number(v) for v in value] if isinstance(value, list) else None
+        if numbers is None or len(numbers) != 3 or any(n is None for n in numbers):
+            raise self.error(key, f"must be a list of 3 numbers, not {_describe(value)}")
+        if not all(math.isfinite(n) for n in numbers):
+            raise self.error(key, "must be finite")
+        for n in numbers:
+            if (low is not None and n < low) or (high is not None and n > high):
+                bounds = f"in [{low}, {high}]" if high is not None else f"≥ {low}"
+                raise self.error(key, f"components must be {bounds}, not {value}")
+        return tuple(numbers)
+
+    def file(self, key: str) -> str | None:
+        value = self.string(key)
+        if value is None:
+            return None
+        resolved = os.path.normpath(os.path.join(os.path.dirname(self.path), value))
+        if not os.path.isfile(resolved):
+            raise self.error(key, f"no such file: {value} (looked for {resolved})")
+        return resolved
+
+    def table(self, key: str, known, *, required=False) -> _Table | None:
+        if key not in self.data:
+            if required:
+                raise self.error(key, "is missing")
+            return None
+        value = self.data[key]
+        if not isinstance(value, dict):
+            raise self.error(key, f"must be a table, not {_type_name(value)}")
+        return _Table(value, self.path, self.key(key), known)
+
+    def table_list(self, key: str, known) -> list[_Table] | None:
+        if key not in self.data:
+            return None
+        value = self.data[key]
+        if not isinstance(value, list) or not all(isinstance(v, dict) for v in value):
+            raise self.error(key, f"must be an array of tables ([[{key}]]), not "
+                                  f"{_type_name(value)}")
+        return [_Table(v, self.path, f"{self.key(key)}[{i}]", known) for i, v in enumerate(value)]
+
+
+def _as_number(value):
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return None
+    return float(value)
+
+
+def _type_name(value) -> str:
+    return {bool: "a boolean", int: "an integer", float: "a number", str: "a string",
+            list: "an array", dict: "a table"}.get(type(value), type(value).__name__)
+
+
+def _describe(value) -> str:
+    if isinstance(value, list):
+        return f"an array of {len(value)}"
+    return _type_name(value)
+
+
+def _read_toml(path: str | os.PathLike) -> tuple[dict, str]:
+    path = os.fspath(path)
+    if not os.path.exists(path):
+        raise MaterialError("no such file", path=path)
+    if os.path.isdir(path):
+        raise MaterialError("is a folder, not a TOML file", path=path)
+    try:
+        with open(path, "rb") as handle:
+            return tomllib.load(handle), path
+    except tomllib.TOMLDecodeError as error:
+        raise MaterialError(f"invalid TOML: {error}", path=path) from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise MaterialError(f"cannot read: {error}", path=path) from None
+
+
+def _material_from(table: _Table, default_name: str, base: Material | None = None) -> Material:
+    """A Material from a TOML table; ``base`` supplies values the table does not set."""
+    m = base or Material(name=default_name)
+    name = table.string("name", m.name)
+    if not name:
+        raise table.error("name", "must not be empty")
+    method = table.string("method", m.method, METHODS)
+    if table.has("scale") and (table.has("depth") or table.has("texture_size")):
+        raise table.error("scale", "give either scale or depth with texture_size, not both")
+    if table.has("depth") != table.has("texture_size"):
+        raise table.error("depth" if table.has("depth") else "texture_size",
+                          "depth and texture_size go together")
+    if table.has("depth"):
+        depth = table.number("depth", None, low=0.0)
+        size = table.number("texture_size", None, low=0.0, low_open=True)
+        scale = depth / size
+    else:
+        scale = table.number("scale", m.scale, low=0.0)
+    bias = table.number("bias", m.bias)
+    iterations = table.integer("iterations", m.iterations, 1, MAX_STEPS_BOUND)
+    min_steps = table.integer("min_steps", m.min_steps, 1, MAX_STEPS_BOUND)
+    max_steps = table.integer("max_steps", m.max_steps, 1, MAX_STEPS_BOUND)
+    if max_steps < min_steps:
+        raise table.error("max_steps" if table.has("max_steps") else "min_steps",
+                          f"must be ≥ min_steps (max_steps {max_steps} < min_steps {min_steps})"
+                          if table.has("max_steps") else
+                          f"must be ≤ max_steps (min_steps {min_steps} > max_steps {max_steps})")
+    refinement_steps = table.integer("refinement_steps", m.refinement_steps, 0, 32)
+    shadows = table.boolean("shadows", m.shadows)
+    shadow_steps = table.integer("shadow_steps", m.shadow_steps, 1, MAX_STEPS_BOUND)
+    silhouettes = table.boolean("silhouettes", m.silhouettes)
+    filter_name = table.string("filter", m.filter, FILTERS)
+    edges = table.string("edges", m.edges, EDGES)
+    bits = table.integer("bits", m.bits, 8, 16)
+    if bits not in (8, 16):
+        raise table.error("bits", f"must be 8 or 16, not {bits}")
+    shininess = table.number("shininess", m.shininess, low=0.0, low_open=True, high=10000.0)
+    colors = {key: table.vec3(key, getattr(m, key), low=0.0, high=1.0) for key in _COLOR_KEYS}
+    height_map = table.file("height_map") or m.height_map
+    normal_map = table.file("normal_map") or m.normal_map
+    base_color_map = table.file("base_color_map") or m.base_color_map
+    if method in PARALLAX_METHODS and height_map is None:
+        raise table.error("height_map", f"is missing: method {method} reads a height map")
+    if method == "normal" and height_map is None and normal_map is None:
+        raise table.error("height_map", "is missing: method normal needs a height_map (or a "
+                                        "normal_map)")
+    return Material(name=name, method=method, height_map=height_map,
+                    base_color_map=base_color_map, normal_map=normal_map, scale=scale, bias=bias,
+                    iterations=iterations, min_steps=min_steps, max_steps=max_steps,
+                    refinement_steps=refinement_steps, shadows=shadows,
+                    shadow_steps=shadow_steps, silhouettes=silhouettes, filter=filter_name,
+                    edges=edges, bits=bits, shininess=shininess, path=table.path, **colors)
+
+
+def load_material(path: str | os.PathLike) -> Material:
+    """Read one material TOML file (keys: see docs/materials.md).
+
+    Map paths are resolved against the file's folder and must exist. The name defaults to the
+    file's stem. Raises MaterialError "FILE: KEY: problem" on unknown keys, wrong types,
+    out-of-range values, missing files or invalid TOML.
+    """
+    data, path = _read_toml(path)
+    stem = os.path.splitext(os.path.basename(path))[0]
+    return _material_from(_Table(data, path, "", _MATERIAL_KEYS), stem)
+
+
+def load_scene(path: str | os.PathLike) -> Scene:
+    """Read a scene TOML file: [materials.NAME] tables, [[meshes]], up to 8 [[lights]], [camera].
+
+    A material table either holds the material's keys, or ``file = "x.toml"`` naming a material
+    file (resolved against the scene's folder) whose values the table's other keys override.
+    Meshes name a built-in primitive (quad, cube, cylinder, sphere) or a mesh file, and a
+    material of the scene. Raises MaterialError naming the file and the key path, e.g.
+    ``scene.toml: materials.bricks.max_steps: must be ≥ min_steps``.
+    """
+    data, path = _read_toml(path)
+    top = _Table(data, path, "", _SCENE_KEYS)
+    materials_table = top.table("materials", (), required=False)
+    if materials_table is None or not materials_table.data:
+        raise top.error("materials", "is missing: a scene needs at least one [materials.NAME]")
+    materials: dict[str, Material] = {}
+    for name, value in data["materials"].items():
+        key_path = f"materials.{name}"
+        if not isinstance(value, dict):
+            raise MaterialError(f"{key_path}: must be a table, not {_type_name(value)}", path=path)
+        table = _Table(value, path, key_path, _MATERIAL_KEYS + ("file",))
+        base = None
+        if table.has("file"):
+            base = load_material(table.file("file"))
+            base.name = name
+            table.data = {k: v for k, v in value.items() if k != "file"}
+        material = _material_from(table, name, base)
+        if table.has("name") and material.name != name:
+            raise table.error("name", f"must equal the table's name {name!r} (or be left out)")
+        material.name = name
+        materials[name] = material
+
+    mesh_tables = top.table_list("meshes", _MESH_KEYS)
+    if not mesh_tables:
+        raise top.error("meshes", "is missing: a scene needs at least one [[meshes]]")
+    meshes = []
+    for table in mesh_tables:
+        source = table.string("source")
+        if source is None:
+            raise table.error("source", f"is missing: a mesh file or one of "
+                                        f"{', '.join(PRIMITIVES)}")
+        if source not in PRIMITIVES:
+            source = table.file("source")
+        material = table.string("material")
+        if material is None:
+            raise table.error("material", "is missing")
+        if material not in materials:
+            raise table.error("material", f"names no material of this scene: {material!r} "
+                                          f"(materials: {', '.join(materials)})")
+        meshes.append(SceneMesh(source=source, material=material,
+                                translation=table.vec3("translation", (0.0, 0.0, 0.0)),
+                                name=table.string("name")))
+
+    light_tables = top.table_list("lights", _LIGHT_KEYS)
+    if light_tables is None:
+        lights = [PointLight()]
+    else:
+        if not 1 <= len(light_tables) <= MAX_LIGHTS:
+            raise top.error("lights", f"must hold 1..{MAX_LIGHTS} lights, not {len(light_tables)}")
+        lights = [_light_from(table) for table in light_tables]
+
+    camera_table = top.table("camera", _CAMERA_KEYS)
+    camera = Camera() if camera_table is None else _camera_from(camera_table)
+    return Scene(materials=materials, meshes=meshes, lights=lights, camera=camera, path=path)
+
+
+def _light_from(table: _Table) -> PointLight:
+    d = PointLight()
+    values = {
+        "position": table.vec3("position", d.position),
+        "ambient": table.vec3("ambient", d.ambient, low=0.0),
+        "diffuse": table.vec3("diffuse", d.diffuse, low=0.0),
+        "specular": table.vec3("specular", d.specular, low=0.0),
+    }
+    for key in ("constant_attenuation", "linear_attenuation", "quadratic_attenuation"):
+        values[key] = table.number(key, getattr(d, key), low=0.0)
+    if not any(values[k] > 0 for k in ("constant_attenuation", "linear_attenuation",
+                                        "quadratic_attenuation")):
+        raise table.error("constant_attenuation", "the three attenuation factors must not all "
+                                                  "be 0 (1 / (kc + kl d + kq d²) would divide by 0)")
+    return PointLight(**values)
+
+
+def _camera_from(table: _Table) -> Camera:
+    d = Camera()
+    camera = Camera(position=table.vec3("position", d.position),
+                    target=table.vec3("target", d.target), up=table.vec3("up", d.up),
+                    fov_deg=table.number("fov_deg", d.fov_deg, low=0.0, low_open=True,
+                                         high=179.0))
+    if camera.position == camera.target:
+        raise table.error("target", "must differ from position")
+    if not any(camera.up):
+        raise table.error("up", "must not be the zero vector")
+    return camera
+
+
+def as_dict(record) -> dict:
+    """A Material/Scene/… record as plain JSON-ready data."""
+    if isinstance(record, (list, tuple)):
+        return [as_dict(r) for r in record]
+    if hasattr(record, "__dataclass_fields__"):
+        return {f.name: as_dict(getattr(record, f.name)) for f in fields(record)}
+    if isinstance(record, dict):
+        return {k: as_dict(v) for k, v in record.items()}
+    return record

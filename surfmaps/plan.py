@@ -23,14 +23,20 @@ from surfmaps.errors import UsageError
 from surfmaps.materials import (
     MARCHING_METHODS,
     MAX_LIGHTS,
+    MAX_STEPS_BOUND,  # re-exported: the compile-time bound of every sampling loop
     METHODS,
     NORMAL_MAPPED_METHODS,
     PARALLAX_METHODS,
     Material,
+    Scene,
 )
 
-#: Compile-time bound of every sampling loop; runtime step counts are clamped to it.
-MAX_STEPS_BOUND = 256
+#: Target formats of a bake. None = no file format (the preview renderer).
+TARGETS = ("gltf", "osgt")
+#: Whether a target format stores a per-vertex binormal array next to TANGENT. glTF never does
+#: (the bitangent is rebuilt from TANGENT.w, glTF 2.0 spec 3.7.2.1); an OSG asset does only when
+#: its shader reads one (osgFX::BumpMapping style, location 7): ours rebuild B = w·cross(N, T).
+TARGET_STORES_BINORMAL = {"gltf": False, "osgt": True}
 
 UNIFORMS_ALWAYS = ("u_model", "u_view", "u_projection", "u_normal_matrix", "u_camera_position",
                    "u_ambient", "u_diffuse", "u_specular", "u_shininess")
@@ -46,6 +52,25 @@ UNIFORMS_BY_METHOD = {
 }
 UNIFORMS_SHADOWS = ("u_shadow_steps",)
 UNIFORMS_SILHOUETTES = ("u_uv_bounds",)
+#: Uniforms the renderer sets every frame from the camera and the node's transform: a baked
+#: asset stores no value for them (OSG maps them to its built-ins, glTF to its node/camera).
+UNIFORMS_FRAME = ("u_model", "u_view", "u_projection", "u_normal_matrix", "u_camera_position")
+#: GLSL type of every uniform and attribute name above (arrays of LIGHT_COUNT for u_light_*).
+GLSL_TYPES = {
+    "a_position": "vec3", "a_normal": "vec3", "a_uv": "vec2", "a_tangent": "vec4",
+    "a_binormal": "vec3",
+    "u_model": "mat4", "u_view": "mat4", "u_projection": "mat4", "u_normal_matrix": "mat3",
+    "u_camera_position": "vec3", "u_ambient": "vec3", "u_diffuse": "vec3", "u_specular": "vec3",
+    "u_shininess": "float",
+    "u_light_position": "vec3[]", "u_light_ambient": "vec3[]", "u_light_diffuse": "vec3[]",
+    "u_light_specular": "vec3[]", "u_light_attenuation": "vec3[]",
+    "u_surface_map": "sampler2D", "u_base_color_map": "sampler2D",
+    "u_scale": "float", "u_bias": "float", "u_iterations": "int", "u_min_steps": "int",
+    "u_max_steps": "int", "u_refinement_steps": "int", "u_shadow_steps": "int",
+    "u_uv_bounds": "vec4",
+}
+#: Texture unit of each texture name (OSG Texture2D unit, sampler uniform value).
+TEXTURE_UNITS = {"u_surface_map": 0, "u_base_color_map": 1}
 
 
 @dataclass
@@ -55,11 +80,13 @@ class Plan:
     textures: texture name -> channel string ("RGB", "RGBA"); attributes: vertex attribute
     names; uniforms: uniform names the shader reads; defines: #define name -> value (None for a
     bare flag); needs_tangents / needs_height / needs_uv_bounds: shortcuts;
-    left_out: (what, why) pairs for the bake report.
+    left_out: (what, why) pairs for the bake report; target: the file format planned for
+    (None: the preview).
     """
 
     material: str
     method: str
+    target: str | None = None
     textures: dict[str, str] = field(default_factory=dict)
     attributes: list[str] = field(default_factory=list)
     uniforms: list[str] = field(default_factory=list)
@@ -78,27 +105,43 @@ class Plan:
     def needs_uv_bounds(self) -> bool:
         return "u_uv_bounds" in self.uniforms
 
+    @property
+    def needs_binormals(self) -> bool:
+        return "a_binormal" in self.attributes
+
+    @property
+    def baked_uniforms(self) -> list[str]:
+        """The uniforms whose values a baked asset stores (all but the per-frame ones)."""
+        return [u for u in self.uniforms if u not in UNIFORMS_FRAME]
+
     def as_dict(self) -> dict:
         return {
-            "material": self.material, "method": self.method, "textures": self.textures,
+            "material": self.material, "method": self.method, "target": self.target,
+            "textures": self.textures,
             "attributes": self.attributes, "uniforms": self.uniforms, "defines": self.defines,
             "left_out": [{"what": what, "why": why} for what, why in self.left_out],
         }
 
 
-def needs(material: Material, light_count: int = 1, *, lighting: str | None = None) -> Plan:
+def needs(material: Material, light_count: int = 1, *, lighting: str | None = None,
+          target: str | None = None, binormal: bool = False) -> Plan:
     """The Plan for ``material`` lit by ``light_count`` point lights (1..8).
 
     lighting: "phong" or "blinn_phong" specular; defaults to the method itself for the two
     lighting-only methods and to Blinn-Phong for the rest.
+    target: "gltf", "osgt" or None (the preview). binormal: the shader reads a per-vertex
+    binormal (``a_binormal``) instead of rebuilding it; honoured only where the target format
+    stores one (TARGET_STORES_BINORMAL) and the method uses tangents.
     """
+    if target is not None and target not in TARGETS:
+        raise UsageError(f"{material.name}: unknown target {target!r} (one of {', '.join(TARGETS)})")
     method = material.method
     if method not in METHODS:
         raise UsageError(f"{material.name}: unknown method {method!r}")
     if not 1 <= light_count <= MAX_LIGHTS:
         raise UsageError(f"{material.name}: light count must be 1..{MAX_LIGHTS}, not {light_count}")
     lighting = lighting or ("phong" if method == "phong" else "blinn_phong")
-    plan = Plan(material=material.name, method=method)
+    plan = Plan(material=material.name, method=method, target=target)
     plan.attributes = ["a_position", "a_normal", "a_uv"]
     plan.uniforms = list(UNIFORMS_ALWAYS) + list(UNIFORMS_LIGHTS)
     plan.defines = {"LIGHT_COUNT": light_count,
@@ -111,6 +154,14 @@ def needs(material: Material, light_count: int = 1, *, lighting: str | None = No
         plan.defines["USE_NORMAL_MAP"] = None
         if not parallax:
             plan.left_out.append(("height channel", f"method {method} does not read heights"))
+        if binormal and TARGET_STORES_BINORMAL.get(target, False):
+            plan.attributes.append("a_binormal")
+            plan.defines["USE_BINORMAL_ATTRIBUTE"] = None
+        elif target == "gltf":
+            plan.left_out.append(("binormal array", "glTF rebuilds the bitangent from "
+                                                    "TANGENT.w"))
+        else:
+            plan.left_out.append(("binormal array", "the shader rebuilds B = w·cross(N, T)"))
     else:
         plan.left_out.append(("tangents and normal/height texture",
                               f"method {method} lights with the mesh normal only"))
@@ -144,3 +195,124 @@ def needs(material: Material, light_count: int = 1, *, lighting: str | None = No
         plan.uniforms.append("u_base_color_map")
         plan.defines["USE_BASE_COLOR_MAP"] = None
     return plan
+
+
+@dataclass(frozen=True)
+class TextureSource:
+    """Everything that decides a baked texture's texels, so equal sources are written once.
+
+    kind: "surface" (normal from ``height_map`` or ``normal_map``, plus the height in A when
+    ``channels`` is "RGBA") or "base_color"; the rest as in Material.
+    """
+
+    kind: str
+    channels: str
+    height_map: str | None = None
+    normal_map: str | None = None
+    base_color_map: str | None = None
+    scale: float = 0.0
+    filter: str = "central"
+    edges: str = "wrap"
+    bits: int = 8
+
+    @property
+    def stem(self) -> str:
+        """A file-name stem that says what the texture is."""
+        import os
+
+        source = self.height_map or self.normal_map or self.base_color_map or self.kind
+        stem = os.path.splitext(os.path.basename(source))[0]
+        if stem.endswith("_height"):
+            stem = stem[: -len("_height")]
+        suffix = {"RGBA": "normal_height", "RGB": "normal"}[self.channels] \
+            if self.kind == "surface" else "base_color"
+        return f"{stem}_{suffix}"
+
+
+def texture_sources(material: Material, plan: Plan) -> dict[str, TextureSource]:
+    """The TextureSource of each texture ``plan`` bakes for ``material`` (by texture name)."""
+    sources = {}
+    for name, channels in plan.textures.items():
+        if name == "u_surface_map":
+            from_height = material.normal_map is None
+            sources[name] = TextureSource(
+                kind="surface", channels=channels,
+                height_map=material.height_map if from_height or channels == "RGBA" else None,
+                normal_map=None if from_height else material.normal_map,
+                # scale and filter decide the texels only when the normal comes from heights
+                scale=float(material.scale) if from_height else 0.0,
+                filter=material.filter if from_height else "",
+                edges=material.edges, bits=material.bits)
+        elif name == "u_base_color_map":
+            sources[name] = TextureSource(kind="base_color", channels=channels,
+                                          base_color_map=material.base_color_map, filter="",
+                                          edges=material.edges, bits=8)
+    return sources
+
+
+@dataclass
+class ScenePlan:
+    """What a bake of a whole scene writes, for one target format.
+
+    plans: material name -> Plan, for the materials some mesh uses; textures: the distinct
+    TextureSources, each written once, in first-use order; material_textures: material name ->
+    texture name -> TextureSource; mesh_tangents: per scene mesh, whether it gets tangents;
+    left_out: (what, why) pairs covering the whole scene.
+    """
+
+    target: str | None
+    light_count: int
+    plans: dict[str, Plan] = field(default_factory=dict)
+    textures: list[TextureSource] = field(default_factory=list)
+    material_textures: dict[str, dict[str, TextureSource]] = field(default_factory=dict)
+    mesh_tangents: list[bool] = field(default_factory=list)
+    left_out: list[tuple[str, str]] = field(default_factory=list)
+
+    def as_dict(self) -> dict:
+        return {
+            "target": self.target, "light_count": self.light_count,
+            "materials": {name: plan.as_dict() for name, plan in self.plans.items()},
+            "textures": [{"stem": t.stem, "kind": t.kind, "channels": t.channels,
+                          "bits": t.bits} for t in self.textures],
+            "mesh_tangents": self.mesh_tangents,
+            "left_out": [{"what": what, "why": why} for what, why in self.left_out],
+        }
+
+
+def scene_plan(scene: Scene, target: str | None = None, *, binormal: bool = False) -> ScenePlan:
+    """The ScenePlan of ``scene`` for ``target``: one Plan per used material, shared textures
+    once, tangents only on meshes whose material reads a normal map, and the report of what was
+    left out and why (unused materials, tangents, channels, uniforms, binormals, duplicates)."""
+    light_count = len(scene.lights)
+    result = ScenePlan(target=target, light_count=light_count)
+    used = []
+    for mesh in scene.meshes:
+        if mesh.material not in scene.materials:
+            raise UsageError(f"mesh {mesh.name or mesh.source}: no material {mesh.material!r}")
+        if mesh.material not in used:
+            used.append(mesh.material)
+    for name in scene.materials:
+        if name not in used:
+            result.left_out.append((f"material {name}", "no mesh uses it"))
+    seen: dict[TextureSource, str] = {}
+    for name in used:
+        material = scene.materials[name]
+        plan = needs(material, light_count, target=target, binormal=binormal)
+        result.plans[name] = plan
+        result.left_out.extend((f"{name}: {what}", why) for what, why in plan.left_out)
+        sources = texture_sources(material, plan)
+        result.material_textures[name] = sources
+        for source in sources.values():
+            if source in seen:
+                result.left_out.append((f"{name}: second copy of texture {source.stem}",
+                                        f"identical to the one baked for {seen[source]}"))
+            else:
+                seen[source] = name
+                result.textures.append(source)
+    for index, mesh in enumerate(scene.meshes):
+        wants = result.plans[mesh.material].needs_tangents
+        result.mesh_tangents.append(wants)
+        if not wants:
+            result.left_out.append((f"mesh {mesh.name or index}: tangents",
+                                    f"material {mesh.material} reads no normal map"))
+    return result
