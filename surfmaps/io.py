@@ -15,6 +15,7 @@ from __future__ import annotations
 import contextlib
 import os
 import tempfile
+import threading
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -131,7 +132,8 @@ def read_image(path: str | os.PathLike, *, nonfinite: str = "reject") -> Image:
         sample_type, bits = _BASETYPE_NAMES.get(str(spec.format.basetype).split(".")[-1], (None, 0))
         if sample_type is None:
             raise ImageFormatError(f"unsupported sample type {spec.format}", path=path)
-        native = image_input.read_image(0, 0, 0, channels, oiio.UNKNOWN)
+        with _quiet_native_stderr():
+            native = image_input.read_image(0, 0, 0, channels, oiio.UNKNOWN)
         if native is None:
             raise ImageReadError(
                 f"corrupt or truncated: {_first_line(image_input.geterror())}", path=path
@@ -145,6 +147,28 @@ def read_image(path: str | os.PathLike, *, nonfinite: str = "reject") -> Image:
     if sample_type in ("half", "float"):
         pixels = _check_finite(pixels, path, nonfinite)
     return Image(pixels=pixels, sample_type=sample_type, bits=bits, path=path)
+
+
+_STDERR_LOCK = threading.Lock()
+
+
+@contextlib.contextmanager
+def _quiet_native_stderr():
+    """Silence what C decoders print straight to fd 2 (libpng: "libpng error: ..."), so a bad
+    file gives exactly one line: ours. OIIO reports the same reason through geterror()."""
+    with _STDERR_LOCK:
+        try:
+            saved = os.dup(2)
+        except OSError:
+            yield
+            return
+        try:
+            with open(os.devnull, "wb") as devnull:
+                os.dup2(devnull.fileno(), 2)
+                yield
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
 
 
 def _first_line(message: str) -> str:

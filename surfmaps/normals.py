@@ -165,11 +165,12 @@ def encode(normal: np.ndarray, bits: int = 8) -> np.ndarray:
     return quantize(normal * np.float32(0.5) + np.float32(0.5), bits)
 
 
-def decode(codes: np.ndarray, bits: int | None = None) -> np.ndarray:
-    """Unsigned codes (..., 3) -> unit normals float32: normalize(code / (2^bits - 1) * 2 - 1).
+def decode(codes: np.ndarray, bits: int | None = None, *, renormalize: bool = True) -> np.ndarray:
+    """Unsigned codes (..., 3) -> normals float32: normalize(code / (2^bits - 1) * 2 - 1).
 
     bits defaults to the dtype's width (8 for uint8, 16 for uint16). Float input in [0, 1] (as
-    read_image returns) is taken as already divided.
+    read_image returns) is taken as already divided. renormalize=False skips the normalisation
+    (encode then gives back the same codes exactly).
     """
     codes = np.asarray(codes)
     if codes.dtype.kind == "u":
@@ -177,7 +178,8 @@ def decode(codes: np.ndarray, bits: int | None = None) -> np.ndarray:
         unit = codes.astype(np.float32) / np.float32(top)
     else:
         unit = codes.astype(np.float32)
-    return normalize(unit[..., :3] * 2.0 - 1.0)
+    signed = unit[..., :3] * np.float32(2.0) - np.float32(1.0)
+    return normalize(signed) if renormalize else signed
 
 
 def banding_warning(image_bits: int, is_float: bool, filter_name: str) -> str | None:

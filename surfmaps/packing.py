@@ -59,16 +59,19 @@ def pack(normal: np.ndarray, height: np.ndarray | None = None, *, bits: int = 8)
     return packed
 
 
-def unpack(packed: np.ndarray, bits: int | None = None) -> tuple[np.ndarray, np.ndarray | None]:
-    """Decode an RGB(A) texture into (unit normals (H, W, 3) float32, heights (H, W) or None).
+def unpack(packed: np.ndarray, bits: int | None = None, *, renormalize: bool = True
+           ) -> tuple[np.ndarray, np.ndarray | None]:
+    """Decode an RGB(A) texture into (normals (H, W, 3) float32, heights (H, W) or None).
 
     packed: uint8/uint16 codes, or float32 in [0, 1] as read_image returns. bits defaults to
-    the dtype's width.
+    the dtype's width. renormalize: make each decoded normal unit length (what a shader does);
+    False keeps ``code / (2^bits - 1) * 2 - 1`` as is, so packing the result again gives back
+    exactly the same codes.
     """
     packed = np.asarray(packed)
     if packed.ndim != 3 or packed.shape[2] not in (3, 4):
         raise UsageError(f"packed map must be (H, W, 3) or (H, W, 4), got shape {packed.shape}")
-    normal = normals_module.decode(packed[:, :, :3], bits)
+    normal = normals_module.decode(packed[:, :, :3], bits, renormalize=renormalize)
     if packed.shape[2] == 3:
         return normal, None
     alpha = packed[:, :, 3]

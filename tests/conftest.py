@@ -1,0 +1,56 @@
+"""Shared fixtures: analytic height fields (and their exact gradients) built in code."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+SAMPLES = REPO / "sample_textures"
+PEER_DATA = REPO.parent / "shared" / "peer-data"
+
+
+def texel_grid(rows: int, cols: int):
+    """Column and row coordinates of texel centres, in texels (float64)."""
+    row, col = np.mgrid[0:rows, 0:cols].astype(np.float64)
+    return col, row
+
+
+def sine_field(rows: int, cols: int, period_cols: float, period_rows: float, amplitude=0.5):
+    """h = 0.5 + a sin(2πx/Px) sin(2πy/Py) and its exact slopes per texel (dh/dcol, dh/drow)."""
+    x, y = texel_grid(rows, cols)
+    wx, wy = 2 * np.pi / period_cols, 2 * np.pi / period_rows
+    height = 0.5 + amplitude * np.sin(wx * x) * np.sin(wy * y)
+    dh_dcol = amplitude * wx * np.cos(wx * x) * np.sin(wy * y)
+    dh_drow = amplitude * wy * np.sin(wx * x) * np.cos(wy * y)
+    return height, dh_dcol, dh_drow
+
+
+def gaussian_field(size: int, sigma: float):
+    """A Gaussian bump centred in the map, with exact slopes and third derivatives per texel."""
+    x, y = texel_grid(size, size)
+    dx, dy = x - size / 2, y - size / 2
+    g = np.exp(-(dx**2 + dy**2) / (2 * sigma**2))
+    s2 = sigma**2
+    slopes = (-dx / s2 * g, -dy / s2 * g)
+    # d3/dx3 of the Gaussian, and the mixed d3/dxdy2, per axis (used for truncation bounds).
+    third = {
+        "xxx": (3 * dx / s2**2 - dx**3 / s2**3) * g,
+        "yyy": (3 * dy / s2**2 - dy**3 / s2**3) * g,
+        "xyy": (-dx / s2) * (dy**2 / s2**2 - 1 / s2) * g,
+        "yxx": (-dy / s2) * (dx**2 / s2**2 - 1 / s2) * g,
+    }
+    return g, slopes, third
+
+
+def analytic_normals(dh_dcol, dh_drow, scale, rows, cols):
+    """The conventions.md normal: normalize(-s W dh/dcol, +s H dh/drow, 1), float64."""
+    n = np.stack([-scale * cols * dh_dcol, scale * rows * dh_drow, np.ones_like(dh_dcol)], -1)
+    return n / np.linalg.norm(n, axis=-1, keepdims=True)
+
+
+@pytest.fixture
+def sample_heights():
+    return sorted(SAMPLES.glob("*_height.png"))
