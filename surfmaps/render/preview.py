@@ -1,0 +1,285 @@
+"""Headless preview render: a mesh + material + point lights + camera -> float32 RGBA image.
+
+The program comes from ``surfmaps.plan.needs(material, len(lights))`` and the bundled GLSL
+(``surfmaps.render.shaders``), so the preview runs exactly what a baked asset embeds. The image
+is read back from an RGBA32F target with row 0 = top (as image files store it). Frame time is
+the wall clock around draw + ``ctx.finish()`` (GL timer queries are unreliable on llvmpipe,
+peers.md), median over ``frames`` timed frames after one warm-up frame.
+
+``study=True`` compiles the same program with STUDY_MODE: each covered pixel holds
+(u', v', ray depth, texture fetches) instead of a colour; background pixels hold
+(0, 0, 0, -1).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from surfmaps import plan as plan_module
+from surfmaps.errors import UsageError
+from surfmaps.materials import Camera, Material, PointLight
+from surfmaps.meshes import Mesh
+from surfmaps.render import camera as camera_module
+from surfmaps.render import shaders
+
+#: Clear colour of colour renders (alpha 0 = not covered) and of study renders (fetches -1).
+BACKGROUND = (0.0, 0.0, 0.0, 0.0)
+STUDY_BACKGROUND = (0.0, 0.0, 0.0, -1.0)
+
+
+@dataclass
+class RenderResult:
+    """One rendered frame.
+
+    image: (H, W, 4) float32, row 0 = top. Colour renders: linear RGB (not clamped) and alpha
+    1 where the mesh covers the pixel, 0 elsewhere. Study renders: (u', v', depth, fetches),
+    fetches = -1 where nothing was drawn. frame_ms: median wall-clock ms of draw + finish.
+    renderer: GL_RENDERER. defines: the program's #defines. uniforms / attributes: active names
+    in the linked program. compile_ms: time to get the program (0 when cached).
+    """
+
+    image: np.ndarray
+    frame_ms: float
+    renderer: str
+    defines: dict
+    uniforms: list[str] = field(default_factory=list)
+    attributes: list[str] = field(default_factory=list)
+    compile_ms: float = 0.0
+    frame_times_ms: list[float] = field(default_factory=list)
+
+    @property
+    def coverage(self) -> np.ndarray:
+        """(H, W) bool: pixels the mesh was drawn to."""
+        return self.image[..., 3] > (-0.5 if shaders.STUDY_MODE in self.defines else 0.5)
+
+    def as_dict(self) -> dict:
+        return {"frame_ms": self.frame_ms, "renderer": self.renderer, "defines": self.defines,
+                "compile_ms": self.compile_ms, "shape": list(self.image.shape)}
+
+
+def flat_quad(half_size: float = 1.0) -> Mesh:
+    """The preview/validation quad: z = 0, x, y in [-half_size, half_size], uv in [0, 1]²
+    (u along +x, v along +y, v up), normal +z, tangent (1, 0, 0, w = +1). Two triangles."""
+    s = float(half_size)
+    positions = np.array([[-s, -s, 0], [s, -s, 0], [s, s, 0], [-s, s, 0]], dtype=np.float32)
+    uvs = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=np.float32)
+    normals = np.tile(np.float32([0, 0, 1]), (4, 1))
+    tangents = np.tile(np.float32([1, 0, 0, 1]), (4, 1))
+    faces = np.array([[0, 1, 2], [0, 2, 3]], dtype=np.int32)
+    return Mesh(positions=positions, normals=normals, uvs=uvs, faces=faces, name="flat_quad",
+                tangents=tangents)
+
+
+def surface_map_from_height(height: np.ndarray, scale: float, *, filter: str = "central",
+                            edges: str = "wrap") -> np.ndarray:
+    """The float RGBA surface map the shaders sample: RGB = n * 0.5 + 0.5, A = height.
+
+    height: (H, W) float in [0, 1], row 0 = top. The normal is ``normals.from_height`` with the
+    same ``scale`` as the parallax (conventions.md), OpenGL convention. Returns (H, W, 4) float32.
+    """
+    from surfmaps import normals
+
+    height = np.asarray(height, dtype=np.float32)
+    if height.ndim != 2:
+        raise UsageError(f"height must be (H, W), got shape {height.shape}")
+    normal = normals.from_height(height, normals.NormalOptions(scale=float(scale), filter=filter,
+                                                               edges=edges))
+    return np.concatenate([normal * 0.5 + 0.5, height[..., None]], axis=2).astype(np.float32)
+
+
+def uv_bounds(mesh: Mesh) -> tuple[float, float, float, float]:
+    """(u_min, u_max, v_min, v_max) over all of the mesh's UVs (thesis 3.2: per mesh, not per
+    polygon)."""
+    uv = np.asarray(mesh.uvs, dtype=np.float64)
+    return (float(uv[:, 0].min()), float(uv[:, 0].max()), float(uv[:, 1].min()),
+            float(uv[:, 1].max()))
+
+
+def material_uniforms(material: Material, lights, camera: Camera, mesh: Mesh,
+                      bounds=None, aspect: float = 1.0) -> dict:
+    """Every uniform value a program may read, by name (the program sets those it declares).
+
+    Counts (iterations, steps) are floats: the shader clamps them in float (conventions.md).
+    """
+    model = np.eye(4)
+    values = {
+        "u_model": model, "u_normal_matrix": np.linalg.inv(model[:3, :3]).T,
+        "u_view": camera_module.view_matrix(camera),
+        "u_projection": camera_module.projection_matrix(camera.fov_deg, aspect),
+        "u_camera_position": tuple(camera.position),
+        "u_ambient": tuple(material.ambient), "u_diffuse": tuple(material.diffuse),
+        "u_specular": tuple(material.specular), "u_shininess": float(material.shininess),
+        "u_light_position": [tuple(light.position) for light in lights],
+        "u_light_ambient": [tuple(light.ambient) for light in lights],
+        "u_light_diffuse": [tuple(light.diffuse) for light in lights],
+        "u_light_specular": [tuple(light.specular) for light in lights],
+        "u_light_attenuation": [(light.constant_attenuation, light.linear_attenuation,
+                                 light.quadratic_attenuation) for light in lights],
+        "u_scale": float(material.scale), "u_bias": float(material.effective_bias),
+        "u_iterations": float(material.iterations), "u_min_steps": float(material.min_steps),
+        "u_max_steps": float(material.max_steps),
+        "u_refinement_steps": float(material.refinement_steps),
+        "u_shadow_steps": float(material.shadow_steps),
+        "u_uv_bounds": tuple(bounds if bounds is not None else uv_bounds(mesh)),
+        "u_surface_map": 0, "u_base_color_map": 1,
+    }
+    return values
+
+
+def _set_uniform(member, value) -> None:
+    if isinstance(value, np.ndarray) and value.ndim == 2:
+        member.write(np.ascontiguousarray(value.T, dtype=np.float32).tobytes())
+    elif isinstance(value, list):
+        member.write(np.asarray(value, dtype=np.float32).tobytes())
+    else:
+        member.value = value
+
+
+def _texture(ctx, image: np.ndarray):
+    image = np.asarray(image, dtype=np.float32)
+    if image.ndim == 2:
+        image = image[..., None]
+    h, w, c = image.shape
+    # Row 0 of the image is the top (v = 1): GL's first row is t = 0, so flip.
+    data = np.ascontiguousarray(image[::-1])
+    texture = ctx.texture((w, h), c, data.tobytes(), dtype="f4")
+    texture.repeat_x = texture.repeat_y = True
+    import moderngl
+
+    texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
+    return texture
+
+
+def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = None, *,
+           surface_map: np.ndarray | None = None, base_color_map: np.ndarray | None = None,
+           bounds=None, size=(256, 256), study: bool = False, lighting: str | None = None,
+           normal_convention: str = "opengl", frames: int = 1, ctx=None) -> RenderResult:
+    """Render ``mesh`` with ``material`` headlessly (OpenGL 3.3 core through EGL).
+
+    mesh: Mesh with tangents (V, 4) when the method normal-maps. lights: up to 8 PointLight
+    (default one at (0, 0, 3)). camera: Camera (default ``camera_for_view(90)``).
+    surface_map: (H, W, 3|4) float in [0, 1], row 0 = top: RGB encoded normal, A height (see
+    ``surface_map_from_height``); required by every normal-mapped method, 4 channels for the
+    parallax ones. normal_convention: "opengl" or "directx" (green is negated on upload: the
+    shaders use OpenGL's +Y = +v). bounds: silhouette UV bounds (default: the mesh's).
+    size: (width, height) in pixels. study: STUDY_MODE output (see module doc).
+    frames: timed frames after the warm-up one (frame_ms is their median).
+    Raises RenderUnavailableError (no context), ShaderCompileError, UsageError.
+    """
+    from surfmaps.render.context import get_context, renderer_name
+
+    lights = list(lights) if lights else [PointLight()]
+    camera = camera or camera_module.camera_for_view(90.0)
+    width, height = (int(size[0]), int(size[1]))
+    if width < 1 or height < 1:
+        raise UsageError(f"size must be positive, not {size}")
+    the_plan = plan_module.needs(material, len(lights), lighting=lighting)
+    ctx = ctx or get_context()
+    started = time.perf_counter()
+    program = shaders.compile_program(ctx, the_plan.defines, study=study)
+    compile_ms = (time.perf_counter() - started) * 1000.0
+
+    resources = []
+    try:
+        if "u_surface_map" in the_plan.textures:
+            if surface_map is None:
+                raise UsageError(f"{material.name}: method {material.method} needs a surface map")
+            surface = np.asarray(surface_map, dtype=np.float32)
+            if surface.ndim != 3 or surface.shape[2] not in (3, 4):
+                raise UsageError(f"surface_map must be (H, W, 3|4), got {surface.shape}")
+            if the_plan.needs_height and surface.shape[2] != 4:
+                raise UsageError(f"{material.name}: method {material.method} needs the height "
+                                 f"channel (RGBA surface map)")
+            if normal_convention == "directx":
+                surface = surface.copy()
+                surface[..., 1] = 1.0 - surface[..., 1]
+            elif normal_convention != "opengl":
+                raise UsageError(f"normal_convention must be opengl or directx, "
+                                 f"not {normal_convention!r}")
+            texture = _texture(ctx, surface)
+            resources.append(texture)
+            texture.use(0)
+        if "u_base_color_map" in the_plan.textures and base_color_map is not None:
+            base = _texture(ctx, np.asarray(base_color_map, dtype=np.float32)[..., :3])
+            resources.append(base)
+            base.use(1)
+        if the_plan.needs_tangents and mesh.tangents is None:
+            raise UsageError(f"{mesh.name or 'mesh'}: method {material.method} needs tangents")
+
+        values = material_uniforms(material, lights, camera, mesh, bounds, width / height)
+        for name in program:
+            if name in values and hasattr(program[name], "value"):
+                _set_uniform(program[name], values[name])
+
+        arrays = {"a_position": mesh.positions, "a_normal": mesh.normals, "a_uv": mesh.uvs,
+                  "a_tangent": mesh.tangents}
+        formats = {"a_position": "3f", "a_normal": "3f", "a_uv": "2f", "a_tangent": "4f"}
+        active = [name for name in program if name in arrays]
+        content = []
+        for name in active:
+            buffer = ctx.buffer(np.ascontiguousarray(arrays[name], dtype=np.float32).tobytes())
+            resources.append(buffer)
+            content.append((buffer, formats[name], name))
+        index = ctx.buffer(np.ascontiguousarray(mesh.faces, dtype=np.int32).tobytes())
+        resources.append(index)
+        vao = ctx.vertex_array(program, content, index_buffer=index, index_element_size=4)
+        resources.append(vao)
+
+        color = ctx.texture((width, height), 4, dtype="f4")
+        depth = ctx.depth_renderbuffer((width, height))
+        fbo = ctx.framebuffer(color_attachments=[color], depth_attachment=depth)
+        resources.extend([fbo, color, depth])
+        fbo.use()
+        ctx.viewport = (0, 0, width, height)
+        import moderngl
+
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
+        clear = STUDY_BACKGROUND if study else BACKGROUND
+        times = []
+        for frame in range(max(1, int(frames)) + 1):
+            ctx.finish()
+            start = time.perf_counter()
+            fbo.clear(*clear, depth=1.0)
+            vao.render(moderngl.TRIANGLES)
+            ctx.finish()
+            if frame > 0:
+                times.append((time.perf_counter() - start) * 1000.0)
+        data = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype=np.float32)
+        image = data.reshape(height, width, 4)[::-1].copy()
+        return RenderResult(image=image, frame_ms=float(np.median(times)),
+                            renderer=renderer_name(ctx), defines=dict(program_defines(the_plan,
+                                                                                      study)),
+                            uniforms=[n for n in program if n not in arrays],
+                            attributes=active, compile_ms=compile_ms, frame_times_ms=times)
+    finally:
+        for resource in reversed(resources):
+            resource.release()
+
+
+def program_defines(the_plan, study: bool = False) -> dict:
+    """The #defines the renderer compiles for a plan (the plan's, plus STUDY_MODE)."""
+    defines = dict(the_plan.defines)
+    if study:
+        defines[shaders.STUDY_MODE] = None
+    return defines
+
+
+def contact_sheet(mesh: Mesh, material: Material, methods, lights=None, camera=None, *,
+                  surface_map=None, size=(256, 256), gap: int = 4, **options):
+    """Render ``material`` once per method, side by side (like the thesis' figures 2.12-2.29).
+
+    Returns ((H, n*W + (n-1)*gap, 4) float32 image, [RenderResult per method]).
+    """
+    from dataclasses import replace
+
+    results = [render(mesh, replace(material, method=method), lights, camera,
+                      surface_map=surface_map, size=size, **options) for method in methods]
+    w, h = int(size[0]), int(size[1])
+    sheet = np.zeros((h, len(results) * (w + gap) - gap, 4), dtype=np.float32)
+    for i, result in enumerate(results):
+        sheet[:, i * (w + gap):i * (w + gap) + w] = result.image
+    return sheet, results
