@@ -43,12 +43,14 @@ def height_to_maps(
     bits: int | str = 8,
     existing_normal_path: str | os.PathLike | None = None,
     nonfinite: str = "reject",
+    measure_error: bool = False,
 ) -> ConvertResult:
     """Read a height map, compute its normal map, write an RGB normal and/or an RGBA packed map.
 
     bits: 8 or 16 for PNG/TIFF outputs, "half"/"float" for EXR. existing_normal_path: take the
     normal map from this file instead of computing it (packing only). Nothing is written when
-    anything fails; each output is written atomically.
+    anything fails; each output is written atomically. measure_error: also decode what was
+    encoded and report the quantisation error (costs about one more pass over the map).
     """
     if normal_path is None and packed_path is None:
         raise UsageError("nothing to write: give a normal and/or a packed output path")
@@ -68,29 +70,35 @@ def height_to_maps(
     timings["decode"] = time.perf_counter() - start
 
     start = time.perf_counter()
+    integer_bits = bits if bits in (8, 16) else None
+    normal = None
     if existing is not None:
         normal = normals.decode(existing.pixels[:, :, :3])
         if options.convention == "directx":
             normal = normals.flip_green(normal)
-    else:
-        normal = normals.from_height(height, options)
-    integer_bits = bits if bits in (8, 16) else None
     arrays = {}
+    if integer_bits and normal is None:
+        # Fused path: filter, normalise and encode band by band, no float normal map in memory.
+        packed = packing.height_to_packed(height, options, bits=integer_bits,
+                                          include_height=packed_path is not None)
+        rgb = packed[:, :, :3]
+    elif integer_bits:
+        packed = packing.pack(normal, height if packed_path is not None else None,
+                              bits=integer_bits)
+        rgb = packed[:, :, :3]
+    else:
+        normal = normals.from_height(height, options) if normal is None else normal
+        rgb = normal * np.float32(0.5) + np.float32(0.5)
+        packed = np.dstack([rgb, height]) if packed_path is not None else rgb
     if normal_path is not None:
-        arrays[os.fspath(normal_path)] = (
-            packing.pack(normal, None, bits=integer_bits) if integer_bits else
-            normal * np.float32(0.5) + np.float32(0.5)
-        )
+        arrays[os.fspath(normal_path)] = rgb
     if packed_path is not None:
-        arrays[os.fspath(packed_path)] = (
-            packing.pack(normal, height, bits=integer_bits) if integer_bits else
-            np.dstack([normal * np.float32(0.5) + np.float32(0.5), height])
-        )
+        arrays[os.fspath(packed_path)] = packed
     quantization = None
-    if integer_bits:
-        sample = next(iter(arrays.values()))
+    if integer_bits and measure_error:
+        reference = normal if normal is not None else normals.from_height(height, options)
         quantization = packing.quantization_report(
-            normal, height if sample.shape[2] == 4 else None, sample, integer_bits).as_dict()
+            reference, height if packed.shape[2] == 4 else None, packed, integer_bits).as_dict()
     timings["compute"] = time.perf_counter() - start
 
     start = time.perf_counter()

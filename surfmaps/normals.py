@@ -84,16 +84,70 @@ def gradients(height: np.ndarray, filter_name: str = "central", edges: str = "wr
     periodic (cv2.Sobel refuses BORDER_WRAP, so the map is padded with wrap, filtered, cropped).
     Returns two (H, W) float32 arrays.
     """
+    height = _as_height(height)
+    return _band_slopes(height, 0, height.shape[0], filter_name, edges)
+
+
+def _band_slopes(height: np.ndarray, first_row: int, end_row: int, filter_name: str, edges: str):
+    """Slopes of rows first_row..end_row-1, reading the rows around them (wrapped or clamped)."""
     derivative, smoothing = _kernels(filter_name)
     radius = max(len(derivative), len(smoothing)) // 2
+    rows = np.arange(first_row - radius, end_row + radius)
+    rows = rows % height.shape[0] if edges == "wrap" else np.clip(rows, 0, height.shape[0] - 1)
+    band = height[rows]
     border = cv2.BORDER_WRAP if edges == "wrap" else cv2.BORDER_REPLICATE
-    padded = cv2.copyMakeBorder(height, radius, radius, radius, radius, border)
+    padded = cv2.copyMakeBorder(band, 0, 0, radius, radius, border)
     # cv2.sepFilter2D correlates: out[x] = sum_i k[i] src[x + i - r], so [-1/2, 0, 1/2] is the
     # forward-minus-backward difference as written. The padding is cropped off again.
-    dh_dcol = cv2.sepFilter2D(padded, cv2.CV_32F, derivative, smoothing)
-    dh_drow = cv2.sepFilter2D(padded, cv2.CV_32F, smoothing, derivative)
-    crop = (slice(radius, radius + height.shape[0]), slice(radius, radius + height.shape[1]))
-    return dh_dcol[crop], dh_drow[crop]
+    crop = (slice(radius, radius + end_row - first_row), slice(radius, radius + height.shape[1]))
+    dh_dcol = cv2.sepFilter2D(padded, cv2.CV_32F, derivative, smoothing)[crop]
+    dh_drow = cv2.sepFilter2D(padded, cv2.CV_32F, smoothing, derivative)[crop]
+    return dh_dcol, dh_drow
+
+
+#: Rows per band: small enough that a band's float32 temporaries stay in cache, large enough
+#: that Python's per-band overhead is negligible.
+_BAND_TEXELS = 1 << 18
+
+
+def band_normals(height: np.ndarray, first_row: int, end_row: int, options: NormalOptions):
+    """Unit normal components (nx, ny, nz), each (rows, W) float32, of rows first..end-1.
+
+    The one place the normal formula is evaluated: n = (-s W dh/dcol, s H dh/drow, 1) / |...|.
+    """
+    rows, cols = height.shape
+    dh_dcol, dh_drow = _band_slopes(height, first_row, end_row, options.filter, options.edges)
+    x = np.multiply(dh_dcol, np.float32(-options.scale * cols))
+    y = np.multiply(dh_drow, np.float32(options.scale * rows))
+    inverse = x * x
+    inverse += y * y
+    inverse += np.float32(1.0)
+    np.sqrt(inverse, out=inverse)
+    np.divide(np.float32(1.0), inverse, out=inverse)
+    x *= inverse
+    y *= inverse
+    if options.convention == "directx":
+        np.negative(y, out=y)
+    return x, y, inverse
+
+
+def for_each_band(height: np.ndarray, work, *, threads: int | None = None) -> None:
+    """Call work(first_row, end_row) over row bands of height, on all cores (cv2 and numpy
+    release the GIL)."""
+    import os
+    from concurrent.futures import ThreadPoolExecutor
+
+    rows, cols = height.shape
+    step = max(1, _BAND_TEXELS // max(cols, 1))
+    starts = range(0, rows, step)
+    threads = threads or os.cpu_count() or 1
+    if threads == 1 or len(starts) == 1:
+        for start in starts:
+            work(start, min(rows, start + step))
+        return
+    with ThreadPoolExecutor(max_workers=threads) as pool:
+        for _ in pool.map(lambda start: work(start, min(rows, start + step)), starts):
+            pass
 
 
 def from_height(height: np.ndarray, options: NormalOptions = NormalOptions()) -> np.ndarray:
@@ -101,19 +155,20 @@ def from_height(height: np.ndarray, options: NormalOptions = NormalOptions()) ->
 
     height: (H, W) float32 (other float/int dtypes are converted), values in [0, 1] by convention
     (any finite value works). Returns (H, W, 3) float32 unit vectors, z > 0, in the convention
-    of ``options``. A constant map gives exactly (0, 0, 1); never NaN.
+    of ``options``. A constant map gives exactly (0, 0, 1); never NaN. Runs in row bands on all
+    cores.
     """
     height = _as_height(height)
-    rows, cols = height.shape
-    dh_dcol, dh_drow = gradients(height, options.filter, options.edges)
-    # n = (-s dh/du, -s dh/dv, 1) with dh/du = W dh/dcol, dh/dv = -H dh/drow.
-    normal = np.empty((rows, cols, 3), np.float32)
-    np.multiply(dh_dcol, np.float32(-options.scale * cols), out=normal[:, :, 0])
-    np.multiply(dh_drow, np.float32(options.scale * rows), out=normal[:, :, 1])
-    normal[:, :, 2] = 1.0
-    normalize(normal, out=normal)
-    if options.convention == "directx":
-        normal[:, :, 1] *= -1.0
+    normal = np.empty(height.shape + (3,), np.float32)
+
+    def work(first_row, end_row):
+        nx, ny, nz = band_normals(height, first_row, end_row, options)
+        band = normal[first_row:end_row]
+        band[:, :, 0] = nx
+        band[:, :, 1] = ny
+        band[:, :, 2] = nz
+
+    for_each_band(height, work)
     return normal
 
 
@@ -160,6 +215,12 @@ def encode(normal: np.ndarray, bits: int = 8) -> np.ndarray:
 
     A flat normal (0, 0, 1) encodes as (128, 128, 255) in 8 bits.
     """
+    normal = np.asarray(normal, dtype=np.float32)
+    if bits == 8:
+        # One pass: saturate(round(|n * 127.5 + 127.5|)); n >= -1 keeps the argument >= 0.
+        flat = normal.reshape(normal.shape[0], -1) if normal.ndim > 1 else normal[:, None]
+        codes = cv2.convertScaleAbs(np.clip(flat, -1.0, 1.0), alpha=127.5, beta=127.5)
+        return codes.reshape(normal.shape)
     from surfmaps.io import quantize
 
     return quantize(normal * np.float32(0.5) + np.float32(0.5), bits)

@@ -59,6 +59,32 @@ def pack(normal: np.ndarray, height: np.ndarray | None = None, *, bits: int = 8)
     return packed
 
 
+def height_to_packed(height: np.ndarray, options: normals_module.NormalOptions =
+                     normals_module.NormalOptions(), *, bits: int = 8,
+                     include_height: bool = True) -> np.ndarray:
+    """Height map straight to packed texels: the same codes as
+    ``pack(normals.from_height(height, options), height, bits=bits)``, without the float normal
+    map in memory: each row band is filtered, normalised and encoded while it is in cache, on
+    all cores. Returns (H, W, 4) (or (H, W, 3) without height) uint8/uint16.
+    """
+    if bits not in (8, 16):
+        raise UsageError(f"bits must be 8 or 16, not {bits}")
+    height = normals_module._as_height(height)
+    channels = 4 if include_height else 3
+    packed = np.empty(height.shape + (channels,), dtype=np.uint8 if bits == 8 else np.uint16)
+
+    def work(first_row, end_row):
+        band = packed[first_row:end_row]
+        for channel, component in enumerate(
+                normals_module.band_normals(height, first_row, end_row, options)):
+            band[:, :, channel] = normals_module.encode(component, bits)
+        if include_height:
+            band[:, :, 3] = quantize(height[first_row:end_row], bits)
+
+    normals_module.for_each_band(height, work)
+    return packed
+
+
 def unpack(packed: np.ndarray, bits: int | None = None, *, renormalize: bool = True
            ) -> tuple[np.ndarray, np.ndarray | None]:
     """Decode an RGB(A) texture into (normals (H, W, 3) float32, heights (H, W) or None).

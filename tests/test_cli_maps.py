@@ -59,7 +59,7 @@ def test_directx_convention_flips_green_only(height_file, tmp_path):
 
 def test_pack_then_unpack_is_bit_exact_in_16_bits(height_file, tmp_path):
     packed = tmp_path / "packed.png"
-    assert run("pack", height_file, "-o", packed, "--bits", "16").exit_code == 0
+    assert run("pack", height_file, "-o", packed, "--bits", "16", "--report-error").exit_code == 0
     image = io.read_image(packed)
     assert image.channels == 4 and image.bits == 16
     height, _ = io.read_height(height_file)

@@ -84,3 +84,22 @@ def test_shape_errors():
         packing.pack(normal[..., :2], None)
     with pytest.raises(UsageError):
         packing.pack(normal, height, bits=12)
+
+
+@pytest.mark.parametrize("bits", [8, 16])
+@pytest.mark.parametrize("filter_name", normals.FILTERS)
+def test_fused_height_to_packed_equals_pack_of_from_height(bits, filter_name, monkeypatch):
+    monkeypatch.setattr(normals, "_BAND_TEXELS", 500)  # many bands, band edges everywhere
+    _, height = _maps(rows=50, cols=37)
+    options = normals.NormalOptions(scale=0.3, filter=filter_name, convention="directx")
+    expected = packing.pack(normals.from_height(height, options), height, bits=bits)
+    assert np.array_equal(packing.height_to_packed(height, options, bits=bits), expected)
+    rgb = packing.height_to_packed(height, options, bits=bits, include_height=False)
+    assert np.array_equal(rgb, expected[..., :3])
+
+
+def test_banding_does_not_change_normals(monkeypatch):
+    _, height = _maps(rows=40, cols=30)
+    whole = normals.from_height(height, normals.NormalOptions(edges="clamp"))
+    monkeypatch.setattr(normals, "_BAND_TEXELS", 64)
+    assert np.array_equal(normals.from_height(height, normals.NormalOptions(edges="clamp")), whole)

@@ -15,14 +15,16 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
 @bits_option()
 @click.option("--clean-nonfinite", is_flag=True,
               help="Replace NaN/Inf texels of float inputs instead of rejecting the file.")
+@click.option("--report-error", is_flag=True,
+              help="Decode what was written and report the quantisation error.")
 @json_option
 @quiet_option
 @reports_errors
 def command(height, output, filter_name, scale, depth, texture_size, edges, convention, bits,
-            clean_nonfinite, as_json, quiet):
+            clean_nonfinite, report_error, as_json, quiet):
     options = build_normal_options(filter_name, scale, depth, texture_size, edges, convention)
     result = convert.height_to_maps(height, normal_path=output, options=options,
-                                    bits=parse_bits(bits),
+                                    bits=parse_bits(bits), measure_error=report_error,
                                     nonfinite="clean" if clean_nonfinite else "reject")
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet or as_json)

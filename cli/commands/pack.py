@@ -16,14 +16,16 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
               help="Use this normal map instead of computing one from HEIGHT.")
 @normal_map_options
 @bits_option()
+@click.option("--report-error", is_flag=True,
+              help="Decode what was written and report the quantisation error.")
 @json_option
 @quiet_option
 @reports_errors
 def command(height, output, normal_file, filter_name, scale, depth, texture_size, edges,
-            convention, bits, as_json, quiet):
+            convention, bits, report_error, as_json, quiet):
     options = build_normal_options(filter_name, scale, depth, texture_size, edges, convention)
     result = convert.height_to_maps(height, packed_path=output, options=options,
-                                    bits=parse_bits(bits), existing_normal_path=normal_file)
+                                    bits=parse_bits(bits), measure_error=report_error, existing_normal_path=normal_file)
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet or as_json)
     log(f"{height} → {output}", quiet=quiet or as_json)

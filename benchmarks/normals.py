@@ -1,0 +1,144 @@
+"""Benchmark: height map -> packed RGBA normal map, in memory and file to file.
+
+Prints one table. For each size (default 2048² and 8192²):
+  * floor: one numpy pass reading the float32 height and writing the RGBA8 output (the memory-
+    bandwidth floor); every in-memory row's ratio is its time over this floor, same run;
+  * in-memory height -> packed RGBA8, per filter (MP/s);
+  * file to file (16-bit PNG height in -> 8-bit RGBA PNG out), split into decode, compute and
+    encode, as `surfmaps pack` runs it;
+  * baselines in the same run: the same RGBA arrays written with OpenImageIO's default PNG
+    settings, and NVIDIA Texture Tools' `nvcompress -tonormal` (clamp and -repeat) on the same
+    input when it is installed (Debian libnvtt-bin).
+Usage: python benchmarks/normals.py [--sizes 2048,8192] [--repeats 3] [--no-baselines]
+Scratch files go to a temporary folder (or --workdir), never into the repository.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+import cv2
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+
+from surfmaps import convert, io, normals, packing  # noqa: E402
+
+
+def realistic_height(size: int, seed: int = 0) -> np.ndarray:
+    """A non-repeating rock-like field: 1/f noise at 1024², resized, plus fine detail."""
+    rng = np.random.default_rng(seed)
+    base = 1024
+    frequency = np.fft.fftfreq(base) * base
+    radius = np.hypot(frequency[:, None], frequency[None, :])
+    amplitude = np.where(radius > 0, (radius + 1e-9) ** -1.2, 0.0)
+    field = np.real(np.fft.ifft2(np.fft.fft2(rng.standard_normal((base, base))) * amplitude))
+    field = cv2.resize(field.astype(np.float32), (size, size), interpolation=cv2.INTER_CUBIC)
+    field += 0.02 * rng.standard_normal((size, size)).astype(np.float32) * np.float32(np.ptp(field))
+    field -= field.min()
+    field /= field.max()
+    return field
+
+
+def best_of(repeats: int, function):
+    times = []
+    result = None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        result = function()
+        times.append(time.perf_counter() - start)
+    return min(times), result
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sizes", default="2048,8192")
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--no-baselines", action="store_true")
+    parser.add_argument("--workdir", default=None, help="scratch folder (default: a temp folder)")
+    args = parser.parse_args(argv)
+    sizes = [int(s) for s in args.sizes.split(",")]
+    workdir = args.workdir or tempfile.mkdtemp(prefix="surfmaps-bench-")
+    os.makedirs(workdir, exist_ok=True)
+    rows = []  # (size, case, seconds, note)
+
+    for size in sizes:
+        megapixels = size * size / 1e6
+        height = realistic_height(size)
+        output = np.empty((size, size, 4), np.uint8)
+        floor, _ = best_of(args.repeats, lambda: np.copyto(output, height[:, :, None],
+                                                           casting="unsafe"))
+        rows.append((size, "floor: one numpy pass f32 -> RGBA8", floor, "ratio base"))
+        for filter_name in normals.FILTERS:
+            options = normals.NormalOptions(filter=filter_name)
+            seconds, _ = best_of(args.repeats,
+                                 lambda: packing.height_to_packed(height, options, bits=8))
+            rows.append((size, f"in memory, {filter_name}", seconds,
+                         f"{seconds / floor:.1f}x floor"))
+
+        source = os.path.join(workdir, f"height_{size}.png")
+        io.write_image(source, height, bits=16, png_compression=6)
+        target = os.path.join(workdir, f"packed_{size}.png")
+        stage_runs = []
+        for _ in range(args.repeats):
+            start = time.perf_counter()
+            result = convert.height_to_maps(source, packed_path=target, bits=8)
+            stage_runs.append((time.perf_counter() - start, result.seconds))
+        total, stages = min(stage_runs, key=lambda run: run[0])
+        for stage in ("decode", "compute", "encode"):
+            rows.append((size, f"file to file: {stage}", stages[stage],
+                         f"{100 * stages[stage] / total:.0f}% of total"))
+        rows.append((size, "file to file: total (surfmaps pack)", total,
+                     "goal < 6 s at 8192²" if size == 8192 else ""))
+
+        if not args.no_baselines:
+            packed = packing.height_to_packed(height, normals.NormalOptions(), bits=8)
+            seconds, _ = best_of(1, lambda: _oiio_default_png(os.path.join(workdir, "oiio.png"),
+                                                              packed))
+            rows.append((size, "baseline: OIIO default PNG encode", seconds,
+                         f"{seconds / stages['encode']:.1f}x our encode"))
+            nvcompress = shutil.which("nvcompress")
+            if nvcompress:
+                for flag in ([], ["-repeat"]):
+                    seconds, ok = best_of(1, lambda: subprocess.run(
+                        [nvcompress, "-tonormal", *flag, source, os.path.join(workdir, "nv.dds")],
+                        capture_output=True).returncode == 0)
+                    name = "clamp" if not flag else "repeat"
+                    rows.append((size, f"baseline: nvcompress -tonormal ({name})", seconds,
+                                 f"{seconds / total:.1f}x our total" if ok else "failed"))
+            else:
+                rows.append((size, "baseline: nvcompress -tonormal", float("nan"),
+                             "not installed (Debian libnvtt-bin)"))
+        for path in (source, target):
+            os.remove(path)
+        del height, output
+
+    print(f"height -> packed RGBA8 normal map ({os.cpu_count()} cores, best of {args.repeats})")
+    print(f"| {'size':>5} | {'case':<40} | {'seconds':>8} | {'MP/s':>7} | note |")
+    print(f"|{'-' * 7}|{'-' * 42}|{'-' * 10}|{'-' * 9}|------|")
+    for size, case, seconds, note in rows:
+        rate = size * size / 1e6 / seconds if seconds == seconds and seconds > 0 else float("nan")
+        print(f"| {size:>5} | {case:<40} | {seconds:>8.3f} | {rate:>7.1f} | {note} |")
+    if not args.workdir:
+        shutil.rmtree(workdir, ignore_errors=True)
+
+
+def _oiio_default_png(path: str, packed: np.ndarray) -> None:
+    import OpenImageIO as oiio
+
+    spec = oiio.ImageSpec(packed.shape[1], packed.shape[0], 4, oiio.UINT8)
+    spec.attribute("oiio:UnassociatedAlpha", 1)
+    out = oiio.ImageOutput.create(path)
+    out.open(path, spec)
+    out.write_image(packed)
+    out.close()
+
+
+if __name__ == "__main__":
+    main()
