@@ -180,14 +180,22 @@ def _check_template(template: str, bits) -> None:
         ) from None
     if os.path.isabs(example) or ".." in Path(example).parts or example.endswith("/"):
         raise UsageError(f"output template {template!r} must name a file inside the output folder")
-    ext = Path(example).suffix.lower()
+    if "{ext}" not in template:  # with {ext} the ending is checked per input, at planning
+        problem = _format_problem(example, bits)
+        if problem:
+            raise UsageError(f"output template {template!r}: {problem}")
+
+
+def _format_problem(output_name: str, bits) -> str | None:
+    """Why ``bits`` cannot be written to a file of this name's ending, or None."""
+    ext = Path(output_name).suffix.lower()
     if ext not in io.WRITE_FORMATS:
-        raise UsageError(f"output template {template!r}: cannot write '{ext}' files "
-                         f"(supported: {', '.join(io.WRITE_FORMATS)})")
+        return f"cannot write '{ext}' files (supported: {', '.join(io.WRITE_FORMATS)})"
     sample = {8: "uint8", 16: "uint16", "half": "half", "float": "float"}.get(bits)
     if sample not in io.WRITE_FORMATS[ext]:
-        raise UsageError(f"output template {template!r}: '{ext}' files take sample types "
-                         f"{', '.join(io.WRITE_FORMATS[ext])}, not bits={bits!r}")
+        return (f"'{ext}' files take sample types {', '.join(io.WRITE_FORMATS[ext])}, "
+                f"not bits={bits!r}")
+    return None
 
 
 def _relative(path: str, root: str) -> str:
@@ -311,8 +319,12 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
             ignored += 1
             continue
         clash = next((path for path in job.outputs if path in claimed), None)
+        format_problem = next(filter(None, (_format_problem(path, job.bits)
+                                            for path in job.outputs)), None)
         if job.input in job.outputs:
             problems.append(Problem(job.input, "the output template would overwrite the input"))
+        elif format_problem:
+            problems.append(Problem(job.input, f"output: {format_problem}"))
         elif clash is not None:
             problems.append(Problem(job.input, f"output {clash} is already planned for "
                                                f"{claimed[clash].input}"))
