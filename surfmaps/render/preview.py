@@ -102,7 +102,8 @@ def material_uniforms(material: Material, lights, camera: Camera, mesh: Mesh,
                       bounds=None, aspect: float = 1.0) -> dict:
     """Every uniform value a program may read, by name (the program sets those it declares).
 
-    Counts (iterations, steps) are floats: the shader clamps them in float (conventions.md).
+    Counts (iterations, steps) are ints (plan.GLSL_TYPES); the shader clamps them in float to
+    [0, MAX_STEPS_BOUND] (conventions.md).
     """
     model = np.eye(4)
     values = {
@@ -119,10 +120,10 @@ def material_uniforms(material: Material, lights, camera: Camera, mesh: Mesh,
         "u_light_attenuation": [(light.constant_attenuation, light.linear_attenuation,
                                  light.quadratic_attenuation) for light in lights],
         "u_scale": float(material.scale), "u_bias": float(material.effective_bias),
-        "u_iterations": float(material.iterations), "u_min_steps": float(material.min_steps),
-        "u_max_steps": float(material.max_steps),
-        "u_refinement_steps": float(material.refinement_steps),
-        "u_shadow_steps": float(material.shadow_steps),
+        "u_iterations": int(material.iterations), "u_min_steps": int(material.min_steps),
+        "u_max_steps": int(material.max_steps),
+        "u_refinement_steps": int(material.refinement_steps),
+        "u_shadow_steps": int(material.shadow_steps),
         "u_uv_bounds": tuple(bounds if bounds is not None else uv_bounds(mesh)),
         "u_surface_map": 0, "u_base_color_map": 1,
     }
@@ -216,7 +217,11 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
 
         arrays = {"a_position": mesh.positions, "a_normal": mesh.normals, "a_uv": mesh.uvs,
                   "a_tangent": mesh.tangents}
-        formats = {"a_position": "3f", "a_normal": "3f", "a_uv": "2f", "a_tangent": "4f"}
+        if mesh.tangents is not None:
+            t = np.asarray(mesh.tangents, dtype=np.float32)
+            arrays["a_binormal"] = t[:, 3:4] * np.cross(np.asarray(mesh.normals), t[:, :3])
+        formats = {"a_position": "3f", "a_normal": "3f", "a_uv": "2f", "a_tangent": "4f",
+                   "a_binormal": "3f"}
         active = [name for name in program if name in arrays]
         content = []
         for name in active:

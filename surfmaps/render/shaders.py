@@ -98,7 +98,8 @@ def sources_for_plan(plan, *, glsl: str = "330", study: bool = False) -> ShaderS
     glsl: "330" (GLSL 3.30 core; the only flavour so far). study: add STUDY_MODE (fragment
     output = (u', v', ray depth, fetches) for an RGBA32F target; preview/study only).
     Uniform types for writers: matrices mat4/mat3, colours and light arrays vec3,
-    ``u_uv_bounds`` vec4 (u_min, u_max, v_min, v_max), every step/iteration count a float.
+    ``u_uv_bounds`` vec4 (u_min, u_max, v_min, v_max), step/iteration counts int
+    (``surfmaps.plan.GLSL_TYPES``).
     """
     if glsl not in GLSL_VERSIONS:
         raise UsageError(f"glsl must be one of {', '.join(GLSL_VERSIONS)}, not {glsl!r}")

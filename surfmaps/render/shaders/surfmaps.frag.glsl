@@ -29,9 +29,9 @@
 #endif
 // Smallest V.z (and L.z) a parallax offset divides by: 1e-3 = 0.057 degrees of elevation.
 #define SURFMAPS_MIN_VZ 1e-3
-// Compile-time bounds of the iterative-parallax and binary-refinement loops.
-#define SURFMAPS_MAX_ITERATIONS 32
-#define SURFMAPS_MAX_REFINEMENT 16
+// Iteration and binary-refinement counts share the compile-time bound of the step counts.
+#define SURFMAPS_MAX_ITERATIONS MAX_STEPS_BOUND
+#define SURFMAPS_MAX_REFINEMENT MAX_STEPS_BOUND
 // Smallest attenuation denominator kc + kl*d + kq*d^2 (all-zero coefficients stay finite).
 #define SURFMAPS_MIN_ATTENUATION 1e-4
 
@@ -57,6 +57,9 @@ uniform vec3 u_light_attenuation[LIGHT_COUNT];
 
 #ifdef USE_NORMAL_MAP
 in vec4 v_tangent;
+#ifdef USE_BINORMAL_ATTRIBUTE
+in vec3 v_binormal;
+#endif
 // RGB: normal encoded n*0.5+0.5 (OpenGL convention, +Y = +v); A: height in [0, 1] (USE_HEIGHT).
 uniform sampler2D u_surface_map;
 #endif
@@ -70,17 +73,17 @@ uniform float u_scale;
 uniform float u_bias;
 #endif
 #ifdef METHOD_ITERATIVE
-uniform float u_iterations;
+uniform int u_iterations;
 #endif
 #ifdef SURFMAPS_MARCHING
-uniform float u_min_steps;
-uniform float u_max_steps;
+uniform int u_min_steps;
+uniform int u_max_steps;
 #endif
 #ifdef METHOD_RELIEF
-uniform float u_refinement_steps;
+uniform int u_refinement_steps;
 #endif
 #ifdef SOFT_SHADOWS
-uniform float u_shadow_steps;
+uniform int u_shadow_steps;
 #endif
 #ifdef SILHOUETTES
 // (u_min, u_max, v_min, v_max) of the whole mesh (thesis 3.2).
@@ -117,7 +120,7 @@ vec3 decode_normal(vec4 texel) {
 // segment is L.xy / L.z * scale * (1 - h0) (the thesis uses the full L.xy / L.z * scale for every
 // h0); samples at the midpoints of n_s equal sub-segments.
 float soft_shadow(vec2 uv, float h0, vec3 light_t) {
-    float n_s = clamp(floor(u_shadow_steps + 0.5), 0.0, float(MAX_STEPS_BOUND));
+    float n_s = clamp(float(u_shadow_steps), 0.0, float(MAX_STEPS_BOUND));
     if (n_s < 1.0 || h0 >= 1.0) {
         return 1.0;
     }
@@ -159,7 +162,15 @@ void main() {
     bool tbn_ok = tangent_length > 1e-6 && tangent_length < 1e20;
     tangent = tbn_ok ? tangent / tangent_length : vec3(1.0, 0.0, 0.0);
     float handedness = v_tangent.w < 0.0 ? -1.0 : 1.0;
-    mat3 tbn = mat3(tangent, handedness * cross(n_interp, tangent), n_interp);
+#ifdef USE_BINORMAL_ATTRIBUTE
+    // A per-vertex binormal (OSG assets that store one), made perpendicular to N and T.
+    vec3 binormal = v_binormal - n_interp * dot(n_interp, v_binormal)
+                    - tangent * dot(tangent, v_binormal);
+    binormal = safe_normalize(binormal, handedness * cross(n_interp, tangent));
+#else
+    vec3 binormal = handedness * cross(n_interp, tangent);
+#endif
+    mat3 tbn = mat3(tangent, binormal, n_interp);
     // Tangent-space view vector (toward the eye); a degenerate frame looks straight down,
     // which makes every parallax offset zero.
     vec3 view_t = tbn_ok ? view * tbn : vec3(0.0, 0.0, 1.0);
@@ -176,7 +187,7 @@ void main() {
     uv += view_t.xy * h_limited;
 #elif defined(METHOD_ITERATIVE)
     // Premecz 2006: uv += (h * scale + bias) * V.xy * n_z, one packed fetch per iteration.
-    float iterations = clamp(floor(u_iterations + 0.5), 0.0, float(SURFMAPS_MAX_ITERATIONS));
+    float iterations = clamp(float(u_iterations), 0.0, float(SURFMAPS_MAX_ITERATIONS));
     for (int i = 0; i < SURFMAPS_MAX_ITERATIONS; ++i) {
         if (float(i) >= iterations) {
             break;
@@ -190,7 +201,7 @@ void main() {
     // PV.xy = V.xy / V.z * scale. More steps at grazing views: m = mix(max, min, N.V).
     vec2 pv = view_t.xy / max(view_t.z, SURFMAPS_MIN_VZ) * u_scale;
     float n_dot_v = clamp(view_t.z, 0.0, 1.0);
-    float m = clamp(floor(mix(u_max_steps, u_min_steps, n_dot_v) + 0.5), 1.0,
+    float m = clamp(floor(mix(float(u_max_steps), float(u_min_steps), n_dot_v) + 0.5), 1.0,
                     float(MAX_STEPS_BOUND));
     vec4 current = fetch_surface(v_uv);
     vec4 previous = current;
@@ -233,7 +244,7 @@ void main() {
     if (k > 0.0) {
         float below = ray_h;
         float above = ray_h + 1.0 / m;
-        float refinements = clamp(floor(u_refinement_steps + 0.5), 0.0,
+        float refinements = clamp(float(u_refinement_steps), 0.0,
                                   float(SURFMAPS_MAX_REFINEMENT));
         for (int i = 0; i < SURFMAPS_MAX_REFINEMENT; ++i) {
             if (float(i) >= refinements) {

@@ -14,6 +14,10 @@ in vec2 a_uv;
 #ifdef USE_NORMAL_MAP
 in vec4 a_tangent;
 out vec4 v_tangent;
+#ifdef USE_BINORMAL_ATTRIBUTE
+in vec3 a_binormal;
+out vec3 v_binormal;
+#endif
 #endif
 
 uniform mat4 u_model;
@@ -33,6 +37,9 @@ void main() {
 #ifdef USE_NORMAL_MAP
     // Tangents are directions on the surface: they transform with the model matrix.
     v_tangent = vec4(mat3(u_model) * a_tangent.xyz, a_tangent.w);
+#ifdef USE_BINORMAL_ATTRIBUTE
+    v_binormal = mat3(u_model) * a_binormal;
+#endif
 #endif
     gl_Position = u_projection * (u_view * world);
 }

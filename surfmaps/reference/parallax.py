@@ -1,0 +1,255 @@
+"""CPU (numpy, float64) versions of every parallax method, written from methods.md.
+
+All functions take n pixels at once: ``uv`` (n, 2) v-up, ``view`` (n, 3) the unit vector toward
+the eye in tangent space, a ``SurfaceSampler`` of the RGBA surface map (A = height in [0, 1]),
+and return a ``ParallaxResult``: the shifted uv, the ray depth below the polygon (height units;
+for the one-shot methods 1 − h(uv')), the surface texel at uv' and the number of texture
+fetches each pixel made (the shader's study-mode counter counts the same fetches).
+
+Geometry (conventions.md): the polygon is at h = 1 and the relief goes down to h = 0 over a
+depth of ``scale`` UV units; a view ray entering at uv is at ray height r over
+uv − PV.xy·(1 − r), PV.xy = V.xy / V.z · scale.
+
+Robust forms shared with the shaders (docs/shaders.md): V.z is clamped to ≥ MIN_VZ before any
+division; N·V = V.z is clamped to [0, 1] before the step-count mix; counts are clamped to
+[0, MAX_STEPS_BOUND] (steps to ≥ 1); the segment refinement is guarded against d1 + d2 = 0.
+
+References
+----------
+Kaneko et al. 2001, "Detailed shape representation with parallax mapping" (parallax).
+Welsh 2004, "Parallax mapping with offset limiting" (offset limiting).
+Premecz 2006, "Iterative parallax mapping with slope information" (iterative).
+McGuire & McGuire 2005, "Steep parallax mapping" (steep).
+Tatarchuk 2006, "Dynamic parallax occlusion mapping with approximate soft shadows" (POM,
+soft shadows). Policarpo, Oliveira & Comba 2005, "Real-time relief mapping on arbitrary
+polygonal surfaces" (relief, binary search).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from surfmaps.reference.sampling import SurfaceSampler
+
+#: Smallest V.z (and L.z) divided by: 1e-3, about 0.057° of elevation.
+MIN_VZ = 1e-3
+#: Compile-time bound of every loop (surfmaps.materials.MAX_STEPS_BOUND).
+MAX_STEPS_BOUND = 256
+#: Guard of the POM segment intersection: below this d1 + d2 the refinement is skipped.
+MIN_SEGMENT = 1e-12
+
+
+@dataclass
+class ParallaxResult:
+    """uv (n, 2) shifted texture coordinate; depth (n,) in height units below the polygon;
+    surface (n, 4) texel sampled at uv; fetches (n,) int texture fetches made."""
+
+    uv: np.ndarray
+    depth: np.ndarray
+    surface: np.ndarray
+    fetches: np.ndarray
+
+
+def decode_normal(texel: np.ndarray) -> np.ndarray:
+    """n = normalize(rgb · 2 − 1) for (n, ≥3) texels; (0, 0, 1) where the length is ~0."""
+    n = texel[:, :3] * 2.0 - 1.0
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    ok = length > 1e-20
+    return np.where(ok, n / np.where(ok, length, 1.0), np.array([0.0, 0.0, 1.0]))
+
+
+def _clamp_count(value, low: float = 0.0) -> float:
+    return float(np.clip(float(value), low, MAX_STEPS_BOUND))
+
+
+def _finish(uv, depth, fetches, sampler, surface=None) -> ParallaxResult:
+    if surface is None:
+        surface = sampler.sample(uv)
+        fetches = fetches + 1
+    return ParallaxResult(uv=uv, depth=depth, surface=surface, fetches=fetches)
+
+
+def no_parallax(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
+    """Normal mapping only (thesis 2.2): the normal is fetched at the unshifted uv."""
+    uv = np.asarray(uv, dtype=np.float64)
+    n = len(uv)
+    result = _finish(uv, np.zeros(n), np.zeros(n, dtype=np.int64), sampler)
+    return result
+
+
+def parallax(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
+    """Kaneko 2001 (thesis 2.3): uv' = uv + V.xy / V.z · (h·scale + bias)."""
+    uv = np.asarray(uv, dtype=np.float64)
+    h = sampler.sample(uv)[:, 3]
+    offset = h * material.scale + material.effective_bias
+    vz = np.maximum(view[:, 2], MIN_VZ)
+    shifted = uv + view[:, :2] / vz[:, None] * offset[:, None]
+    result = _finish(shifted, None, np.ones(len(uv), dtype=np.int64), sampler)
+    result.depth = 1.0 - result.surface[:, 3]
+    return result
+
+
+def offset_limited(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
+    """Welsh 2004 (thesis 2.3.4): uv' = uv + V.xy · (h·scale + bias); |offset| ≤ |h'|."""
+    uv = np.asarray(uv, dtype=np.float64)
+    h = sampler.sample(uv)[:, 3]
+    offset = h * material.scale + material.effective_bias
+    shifted = uv + view[:, :2] * offset[:, None]
+    result = _finish(shifted, None, np.ones(len(uv), dtype=np.int64), sampler)
+    result.depth = 1.0 - result.surface[:, 3]
+    return result
+
+
+def iterative(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
+    """Premecz 2006 (thesis 2.5): ``iterations`` times uv += (h·scale + bias) · V.xy · n_z,
+    with h and n read from one packed fetch at the current uv."""
+    uv = np.array(uv, dtype=np.float64)
+    count = int(_clamp_count(material.iterations))
+    for _ in range(count):
+        texel = sampler.sample(uv)
+        nz = decode_normal(texel)[:, 2]
+        uv = uv + ((texel[:, 3] * material.scale + material.effective_bias) * nz)[:, None] \
+            * view[:, :2]
+    result = _finish(uv, None, np.full(len(uv), count, dtype=np.int64), sampler)
+    result.depth = 1.0 - result.surface[:, 3]
+    return result
+
+
+@dataclass
+class LinearSearch:
+    """Result of the linear search: steps m, index k of the first sample at or under the
+    surface (0 = at the entry point), its texel and the previous one, the parallax vector."""
+
+    m: np.ndarray
+    k: np.ndarray
+    current: np.ndarray
+    previous: np.ndarray
+    pv: np.ndarray
+    fetches: np.ndarray
+
+
+def step_count(view_z: np.ndarray, min_steps, max_steps) -> np.ndarray:
+    """m = mix(max, min, clamp(N·V, 0, 1)) rounded and clamped to [1, MAX_STEPS_BOUND]
+    (thesis 3.1.4 code: more steps at grazing views)."""
+    ndv = np.clip(view_z, 0.0, 1.0)
+    m = float(max_steps) + (float(min_steps) - float(max_steps)) * ndv
+    return np.clip(np.floor(m + 0.5), 1.0, MAX_STEPS_BOUND)
+
+
+def linear_search(uv, view, sampler: SurfaceSampler, material) -> LinearSearch:
+    """March the view ray from height 1 (at uv) down to 0 in m equal steps; stop at the first
+    sample whose height is ≥ the ray's (thesis 3.1.4; ray height r_k = (m − k)/m)."""
+    uv = np.asarray(uv, dtype=np.float64)
+    n = len(uv)
+    m = step_count(view[:, 2], material.min_steps, material.max_steps)
+    vz = np.maximum(view[:, 2], MIN_VZ)
+    pv = view[:, :2] / vz[:, None] * material.scale
+    fetches = np.zeros(n, dtype=np.int64)
+    current = sampler.sample(uv, fetches)
+    previous = current.copy()
+    k = np.zeros(n)
+    active = current[:, 3] < 1.0
+    for step in range(1, MAX_STEPS_BOUND + 1):
+        active &= step <= m
+        if not active.any():
+            break
+        idx = np.nonzero(active)[0]
+        previous[idx] = current[idx]
+        texel = sampler.sample(uv[idx] - pv[idx] * (step / m[idx])[:, None], fetches, idx)
+        current[idx] = texel
+        k[idx] = step
+        hit = texel[:, 3] >= (m[idx] - step) / m[idx]
+        active[idx[hit]] = False
+    return LinearSearch(m=m, k=k, current=current, previous=previous, pv=pv, fetches=fetches)
+
+
+def steep(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
+    """McGuire 2005: the first linear-search sample under the surface."""
+    uv = np.asarray(uv, dtype=np.float64)
+    s = linear_search(uv, view, sampler, material)
+    t = (s.m - s.k) / s.m
+    return ParallaxResult(uv=uv - s.pv * (1.0 - t)[:, None], depth=1.0 - t, surface=s.current,
+                          fetches=s.fetches)
+
+
+def pom(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
+    """Tatarchuk 2006: linear search, then intersect the last ray segment with the segment
+    between the two sampled heights: d1 = cur − r, d2 = r + 1/m − prev,
+    t = (r·d2 + (r + 1/m)·d1)/(d1 + d2), uv' = uv − PV.xy·(1 − t)."""
+    uv = np.asarray(uv, dtype=np.float64)
+    s = linear_search(uv, view, sampler, material)
+    ray = (s.m - s.k) / s.m
+    d1 = s.current[:, 3] - ray
+    d2 = ray + 1.0 / s.m - s.previous[:, 3]
+    total = d1 + d2
+    ok = (s.k > 0) & (total > MIN_SEGMENT)
+    t = np.where(ok, (ray * d2 + (ray + 1.0 / s.m) * d1) / np.where(ok, total, 1.0), ray)
+    # d1 >= 0 and d2 > 0 by construction, so t lies on the last segment; clamp for rounding.
+    t = np.clip(t, ray, ray + 1.0 / s.m)
+    shifted = uv - s.pv * (1.0 - t)[:, None]
+    result = _finish(shifted, 1.0 - t, s.fetches, sampler)
+    return result
+
+
+def relief(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
+    """Policarpo 2005: linear search, then ``refinement_steps`` bisections of the last ray
+    segment (keep the half whose ends straddle the surface); result = the final bracket's
+    midpoint."""
+    uv = np.asarray(uv, dtype=np.float64)
+    s = linear_search(uv, view, sampler, material)
+    below = (s.m - s.k) / s.m
+    above = below + 1.0 / s.m
+    refine = s.k > 0
+    fetches = s.fetches.copy()
+    for _ in range(int(_clamp_count(material.refinement_steps))):
+        idx = np.nonzero(refine)[0]
+        if len(idx) == 0:
+            break
+        middle = 0.5 * (below[idx] + above[idx])
+        h = sampler.sample(uv[idx] - s.pv[idx] * (1.0 - middle)[:, None], fetches, idx)[:, 3]
+        inside = h >= middle
+        below[idx] = np.where(inside, middle, below[idx])
+        above[idx] = np.where(inside, above[idx], middle)
+    t = np.where(refine, 0.5 * (below + above), below)
+    shifted = uv - s.pv * (1.0 - t)[:, None]
+    return _finish(shifted, 1.0 - t, fetches, sampler)
+
+
+METHOD_FUNCTIONS = {
+    "normal": no_parallax, "parallax": parallax, "offset_limited": offset_limited,
+    "iterative": iterative, "steep": steep, "pom": pom, "relief": relief,
+}
+
+
+def soft_shadow(uv, h0, light, sampler: SurfaceSampler, material, fetches=None,
+                index=None) -> np.ndarray:
+    """Soft self-shadow factor in [0, 1] (thesis 3.1.4 after Tatarchuk 2006).
+
+    uv (n, 2) the shifted uv, h0 (n,) its height, light (n, 3) unit tangent-space vector toward
+    the light. The segment from (uv, h0) to the polygon (h = 1) along the light has horizontal
+    run L.xy / max(L.z, MIN_VZ) · scale · (1 − h0); n_s samples at fractions (i + ½)/n_s keep
+    max_d = max(H − ray); the factor is 1 − max_d, clamped to [0, 1]. Adds n_s to
+    ``fetches[index]`` for every pixel with h0 < 1.
+    """
+    uv = np.asarray(uv, dtype=np.float64)
+    n_s = int(_clamp_count(material.shadow_steps))
+    h0 = np.asarray(h0, dtype=np.float64)
+    factor = np.ones(len(uv))
+    todo = np.nonzero(h0 < 1.0)[0] if n_s >= 1 else np.zeros(0, dtype=np.int64)
+    if len(todo) == 0:
+        return factor
+    lz = np.maximum(light[todo, 2], MIN_VZ)
+    run = light[todo, :2] / lz[:, None] * (material.scale * (1.0 - h0[todo]))[:, None]
+    max_d = np.zeros(len(todo))
+    for i in range(n_s):
+        f = (i + 0.5) / n_s
+        ray = h0[todo] + (1.0 - h0[todo]) * f
+        h = sampler.sample(uv[todo] + run * f)[:, 3]
+        max_d = np.maximum(h - ray, max_d)
+    if fetches is not None:
+        target = todo if index is None else np.asarray(index)[todo]
+        fetches[target] += n_s
+    factor[todo] = np.clip(1.0 - max_d, 0.0, 1.0)
+    return factor

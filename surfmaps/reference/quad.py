@@ -1,0 +1,161 @@
+"""The CPU reference picture of the flat preview quad, in closed form (float64).
+
+The quad lies in z = 0 with x, y in [−s, s], uv = ((x/s + 1)/2, (y/s + 1)/2), normal +z and
+tangent +x (w = +1), so tangent space is world space. Each pixel's ray leaves the eye through
+the pixel centre (OpenGL rasterises at centres) and meets the plane at a known point: its uv,
+position and view vector need no rasteriser. The parallax method (surfmaps.reference.parallax)
+shifts the uv, the shading (surfmaps.reference.shading) lights the result.
+
+The camera is rebuilt here from its fields (position, target, up, vertical fov) rather than
+from the renderer's matrices, so the two implementations check each other.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from surfmaps.materials import PARALLAX_METHODS, Camera, Material, PointLight
+from surfmaps.reference import parallax as methods
+from surfmaps.reference.sampling import SurfaceSampler
+from surfmaps.reference.shading import shade
+
+#: Background of colour images (alpha 0) and of study images (fetches −1), as the renderer's.
+BACKGROUND = (0.0, 0.0, 0.0, 0.0)
+STUDY_BACKGROUND = (0.0, 0.0, 0.0, -1.0)
+
+
+@dataclass
+class QuadView:
+    """Per-pixel closed-form hit of the flat quad: covered (H, W) bool; uv (n, 2), position
+    (n, 3), view (n, 3) unit toward the eye, for the n covered pixels in row-major order."""
+
+    covered: np.ndarray
+    uv: np.ndarray
+    position: np.ndarray
+    view: np.ndarray
+
+
+@dataclass
+class ReferenceResult:
+    """image (H, W, 4) float32 like RenderResult.image (colour + coverage alpha, or study
+    (u', v', depth, fetches)); covered (H, W) bool; uv/depth/fetches per covered pixel."""
+
+    image: np.ndarray
+    covered: np.ndarray
+    uv: np.ndarray
+    depth: np.ndarray
+    fetches: np.ndarray
+
+
+def pixel_rays(camera: Camera, size) -> tuple[np.ndarray, np.ndarray]:
+    """(eye (3,), directions (H, W, 3) unit) through the pixel centres, row 0 = top."""
+    width, height = int(size[0]), int(size[1])
+    eye = np.asarray(camera.position, dtype=np.float64)
+    forward = np.asarray(camera.target, dtype=np.float64) - eye
+    forward /= np.linalg.norm(forward)
+    up = np.asarray(camera.up, dtype=np.float64)
+    up = up - forward * np.dot(up, forward)
+    if np.linalg.norm(up) < 1e-12:
+        up = np.cross(np.cross(forward, [1.0, 0.0, 0.0] if abs(forward[0]) < 0.9
+                               else [0.0, 1.0, 0.0]), forward)
+    up /= np.linalg.norm(up)
+    right = np.cross(forward, up)
+    half = math.tan(math.radians(camera.fov_deg) / 2)
+    x = ((np.arange(width) + 0.5) / width * 2 - 1) * half * width / height
+    y = (1 - (np.arange(height) + 0.5) / height * 2) * half
+    directions = (forward[None, None, :] + x[None, :, None] * right[None, None, :]
+                  + y[:, None, None] * up[None, None, :])
+    directions /= np.linalg.norm(directions, axis=2, keepdims=True)
+    return eye, directions
+
+
+def quad_view(camera: Camera, size, half_size: float = 1.0) -> QuadView:
+    """Intersect every pixel ray with the quad (see module doc)."""
+    eye, directions = pixel_rays(camera, size)
+    dz = directions[..., 2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.where(np.abs(dz) > 1e-15, -eye[2] / dz, -1.0)
+    points = eye + t[..., None] * directions
+    covered = (t > 0) & (np.abs(points[..., 0]) <= half_size) & (np.abs(points[..., 1]) <= half_size)
+    position = points[covered]
+    uv = (position[:, :2] / half_size + 1.0) / 2.0
+    view = eye - position
+    view /= np.linalg.norm(view, axis=1, keepdims=True)
+    return QuadView(covered=covered, uv=uv, position=position, view=view)
+
+
+def render_reference(material: Material, lights=None, camera: Camera | None = None, *,
+                     surface_map: np.ndarray | None = None, size=(256, 256),
+                     study: bool = False, lighting: str | None = None, bounds=None,
+                     base_color_map: np.ndarray | None = None,
+                     half_size: float = 1.0) -> ReferenceResult:
+    """The picture ``surfmaps.render.preview.render(flat_quad(), ...)`` should produce.
+
+    Same arguments as the renderer (surface_map (H, W, 3|4) in [0, 1], row 0 = top, OpenGL
+    convention). lighting: "phong" / "blinn_phong" (default as plan.needs: phong for the
+    phong method, else Blinn-Phong). bounds: silhouette (u_min, u_max, v_min, v_max), default
+    (0, 1, 0, 1). Returns a ReferenceResult (float64 maths, float32 image).
+    """
+    lights = list(lights) if lights else [PointLight()]
+    if camera is None:
+        camera = Camera(position=(0.0, 0.0, 2.5))
+    width, height = int(size[0]), int(size[1])
+    hit = quad_view(camera, (width, height), half_size)
+    n = len(hit.uv)
+    normal_z = np.tile([0.0, 0.0, 1.0], (n, 1))
+    method = material.method
+    lighting = lighting or ("phong" if method == "phong" else "blinn_phong")
+    keep = np.ones(n, dtype=bool)
+    if method in methods.METHOD_FUNCTIONS:
+        if surface_map is None:
+            raise ValueError(f"{material.name}: method {method} needs a surface map")
+        sampler = SurfaceSampler(surface_map)
+        result = methods.METHOD_FUNCTIONS[method](hit.uv, hit.view, sampler, material)
+        uv, depth, fetches = result.uv, result.depth, result.fetches.copy()
+        if material.silhouettes and method in PARALLAX_METHODS:
+            b = (0.0, 1.0, 0.0, 1.0) if bounds is None else bounds
+            keep = ((uv[:, 0] >= b[0]) & (uv[:, 0] <= b[1]) & (uv[:, 1] >= b[2])
+                    & (uv[:, 1] <= b[3]))
+            # A discarded fragment never fetches its final texel.
+            fetches = np.where(keep, fetches, fetches - 1)
+        normal = methods.decode_normal(result.surface)
+        surface = result.surface
+    else:
+        sampler = None
+        uv, depth, fetches = hit.uv, np.zeros(n), np.zeros(n, dtype=np.int64)
+        normal = normal_z
+        surface = None
+
+    shadow = None
+    if material.shadows and method in PARALLAX_METHODS:
+        def shadow(_index, L, lit):
+            factor = np.ones(n)
+            todo = np.nonzero(lit & keep)[0]
+            factor[todo] = methods.soft_shadow(uv[todo], surface[todo, 3], L[todo], sampler,
+                                               material, fetches, todo)
+            return factor
+
+    base = None
+    if base_color_map is not None and material.base_color_map:
+        base = SurfaceSampler(np.asarray(base_color_map)[..., :3]).sample(uv)
+    color = shade(hit.position, normal, normal_z, hit.view, material, lights,
+                  specular=lighting, base_color=base, shadow=shadow)
+
+    covered = hit.covered.copy()
+    rows, cols = np.nonzero(hit.covered)
+    covered[rows[~keep], cols[~keep]] = False
+    image = np.empty((height, width, 4), dtype=np.float32)
+    image[:] = STUDY_BACKGROUND if study else BACKGROUND
+    r, c = rows[keep], cols[keep]
+    if study:
+        image[r, c, 0:2] = uv[keep]
+        image[r, c, 2] = depth[keep]
+        image[r, c, 3] = fetches[keep]
+    else:
+        image[r, c, :3] = color[keep]
+        image[r, c, 3] = 1.0
+    return ReferenceResult(image=image, covered=covered, uv=uv[keep], depth=depth[keep],
+                           fetches=fetches[keep])
