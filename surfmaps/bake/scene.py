@@ -1,0 +1,207 @@
+"""Bake a scene (or one material on one mesh): maps, tangents, UV bounds, then each format.
+
+    result = bake_scene(load_scene("scene.toml"), "out", formats=("glb", "osgt"))
+
+Steps, each timed in ``BakeResult.seconds``: ``maps`` (height -> normal/packed textures, each
+distinct texture once), ``meshes`` (primitives / mesh files), ``tangents`` (only for meshes whose
+material reads a normal map), ``gltf`` and ``osgt`` (the writers). What a format leaves out and
+why comes from ``plan.scene_plan`` and is listed in ``BakeResult.left_out``.
+
+Nothing is written when the scene is invalid: materials, meshes and map files are all checked
+before the first byte goes out, and every file is written atomically.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import dataclass, field
+
+from surfmaps import plan as plan_module
+from surfmaps.bake import _geometry, textures
+from surfmaps.errors import MaterialError, UsageError
+from surfmaps.materials import Material, Scene, SceneMesh, load_material, load_scene
+from surfmaps.meshes import Mesh
+
+#: Output formats: binary glTF, glTF JSON + .bin + textures, OpenSceneGraph ASCII.
+FORMATS = ("glb", "gltf", "osgt")
+DEFAULT_FORMATS = ("glb",)
+
+
+@dataclass
+class BakedMesh:
+    """One mesh ready to write: geometry (with tangents when its material needs them), the
+    material's name, the scene translation and the UV bounds (library v-up) or None."""
+
+    name: str
+    material: str
+    mesh: Mesh
+    translation: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    uv_bounds: tuple[float, float, float, float] | None = None
+
+
+@dataclass
+class BakedScene:
+    """Everything a writer needs: the scene, its plan for that writer's target, the baked meshes
+    and the texture file of each material's texture names (relative to the output folder)."""
+
+    scene: Scene
+    plan: plan_module.ScenePlan
+    meshes: list[BakedMesh]
+    texture_files: dict[str, dict[str, str]]  # material -> texture name -> relative path
+    out_dir: str
+
+
+@dataclass
+class BakeResult:
+    """What a bake wrote. outputs: asset files; textures: texture files; plans: per target;
+    left_out: (target, what, why); seconds: stage -> seconds; tangent_reports: per mesh."""
+
+    outputs: list[str] = field(default_factory=list)
+    textures: list[str] = field(default_factory=list)
+    plans: dict[str, plan_module.ScenePlan] = field(default_factory=dict)
+    left_out: list[tuple[str, str, str]] = field(default_factory=list)
+    seconds: dict[str, float] = field(default_factory=dict)
+    tangent_reports: list = field(default_factory=list)
+
+    def as_dict(self) -> dict:
+        return {
+            "outputs": self.outputs, "textures": self.textures,
+            "plans": {target: p.as_dict() for target, p in self.plans.items()},
+            "left_out": [{"format": t, "what": w, "why": y} for t, w, y in self.left_out],
+            "seconds": self.seconds,
+        }
+
+
+def _target(fmt: str) -> str:
+    return "osgt" if fmt == "osgt" else "gltf"
+
+
+def load_bake_input(path: str, mesh: str | None = None) -> Scene:
+    """A Scene from a scene TOML, or from a material TOML plus a mesh (file or primitive)."""
+    import tomllib
+
+    try:
+        with open(path, "rb") as handle:
+            data = tomllib.load(handle)
+        is_scene = "meshes" in data or "materials" in data
+    except (OSError, tomllib.TOMLDecodeError):
+        is_scene = mesh is None  # let the loader report the problem
+    if is_scene:
+        if mesh is not None:
+            raise UsageError(f"{path}: --mesh goes with a material file, not a scene")
+        return load_scene(path)
+    if mesh is None:
+        raise UsageError(f"{path}: a material file needs --mesh MESH (a mesh file or one of "
+                         f"quad, cube, cylinder, sphere)")
+    material = load_material(path)
+    from surfmaps.materials import PRIMITIVES
+    if mesh not in PRIMITIVES and not os.path.isfile(mesh):
+        raise MaterialError("no such file", path=mesh)
+    return Scene(materials={material.name: material},
+                 meshes=[SceneMesh(source=mesh, material=material.name)], path=path)
+
+
+def prepare_meshes(scene: Scene, scene_plan: plan_module.ScenePlan, seconds: dict,
+                   reports: list) -> list[BakedMesh]:
+    """Load/build every scene mesh, add tangents where the plan wants them, and UV bounds."""
+    baked = []
+    for index, item in enumerate(scene.meshes):
+        start = time.perf_counter()
+        loaded = ([_geometry.primitive(item.source)] if item.source in _PRIMITIVE_NAMES
+                  else _geometry.load_meshes(item.source))
+        seconds["meshes"] = seconds.get("meshes", 0.0) + time.perf_counter() - start
+        plan = scene_plan.plans[item.material]
+        for part, mesh in enumerate(loaded):
+            start = time.perf_counter()
+            if scene_plan.mesh_tangents[index]:
+                mesh, report = _geometry.with_tangents(mesh)
+                reports.append(report)
+            else:
+                mesh.tangents = None
+            seconds["tangents"] = seconds.get("tangents", 0.0) + time.perf_counter() - start
+            bounds = _geometry.uv_bounds(mesh) if plan.needs_uv_bounds else None
+            name = item.name or mesh.name or f"mesh{index}"
+            if len(loaded) > 1:
+                name = f"{name}_{part}"
+            baked.append(BakedMesh(name=name, material=item.material, mesh=mesh,
+                                   translation=tuple(item.translation), uv_bounds=bounds))
+    names = [m.name for m in baked]
+    for i, mesh in enumerate(baked):  # OSG and glTF viewers find nodes by name: keep them unique
+        if names.count(mesh.name) > 1:
+            mesh.name = f"{mesh.name}_{i}"
+    return baked
+
+
+_PRIMITIVE_NAMES = ("quad", "cube", "cylinder", "sphere")
+
+
+def bake_scene(scene: Scene, out_dir: str | os.PathLike,
+               formats: tuple[str, ...] = DEFAULT_FORMATS) -> BakeResult:
+    """Bake ``scene`` into ``out_dir`` in each of ``formats`` (see FORMATS).
+
+    Textures are written once under ``out_dir/textures/`` and shared by every format (a .glb
+    also embeds them). Returns a BakeResult; raises SurfmapsError subclasses before writing
+    anything when an input is bad.
+    """
+    from surfmaps.bake import gltf as gltf_writer
+    from surfmaps.bake import osg as osg_writer
+
+    formats = tuple(dict.fromkeys(formats))
+    for fmt in formats:
+        if fmt not in FORMATS:
+            raise UsageError(f"unknown format {fmt!r} (one of {', '.join(FORMATS)})")
+    out_dir = os.fspath(out_dir)
+    result = BakeResult()
+    for fmt in formats:
+        target = _target(fmt)
+        if target not in result.plans:
+            result.plans[target] = plan_module.scene_plan(scene, target)
+    any_plan = next(iter(result.plans.values()))
+    seconds = result.seconds
+
+    # Everything that can fail on input is done before the first write.
+    meshes = prepare_meshes(scene, any_plan, seconds, result.tangent_reports)
+
+    start = time.perf_counter()
+    sources = []
+    for scene_plan in result.plans.values():
+        sources.extend(s for s in scene_plan.textures if s not in sources)
+    names = textures.texture_file_names(sources)
+    pixels = {source: textures.texture_pixels(source) for source in sources}
+    seconds["maps"] = time.perf_counter() - start
+
+    if os.path.exists(out_dir) and not os.path.isdir(out_dir):
+        raise UsageError("output exists and is not a folder", path=out_dir)
+    os.makedirs(out_dir, exist_ok=True)
+    start = time.perf_counter()
+    result.textures = textures.write_textures(pixels, names, out_dir)
+    seconds["maps"] += time.perf_counter() - start
+
+    stem = os.path.splitext(os.path.basename(scene.path or "scene"))[0]
+    for fmt in formats:
+        target = _target(fmt)
+        scene_plan = result.plans[target]
+        texture_files = {material: {name: names[source] for name, source in by_name.items()}
+                         for material, by_name in scene_plan.material_textures.items()}
+        baked = BakedScene(scene=scene, plan=scene_plan, meshes=meshes,
+                           texture_files=texture_files, out_dir=out_dir)
+        start = time.perf_counter()
+        path = os.path.join(out_dir, f"{stem}.{fmt}")
+        if fmt == "osgt":
+            result.outputs.extend(osg_writer.write(baked, path))
+        else:
+            result.outputs.extend(gltf_writer.write(baked, path))
+        seconds[target] = seconds.get(target, 0.0) + time.perf_counter() - start
+    for target, scene_plan in result.plans.items():
+        result.left_out.extend((target, what, why) for what, why in scene_plan.left_out)
+    return result
+
+
+def bake_material(material: Material, mesh: str, out_dir: str | os.PathLike,
+                  formats: tuple[str, ...] = DEFAULT_FORMATS) -> BakeResult:
+    """Bake one material on one mesh (a mesh file or a primitive name)."""
+    scene = Scene(materials={material.name: material},
+                  meshes=[SceneMesh(source=mesh, material=material.name)],
+                  path=material.path or material.name)
+    return bake_scene(scene, out_dir, formats)

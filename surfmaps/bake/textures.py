@@ -1,0 +1,70 @@
+"""Baking a plan's textures: each distinct TextureSource becomes one PNG, written once.
+
+Surface textures are the normal map (RGB) or the packed normal + height map (RGBA, conventions.md
+"Encodings"), at the material's bit depth; base colour maps are re-encoded as 8-bit RGB PNGs.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from surfmaps import io, normals, packing
+from surfmaps.errors import UsageError
+from surfmaps.plan import TextureSource
+
+TEXTURE_FOLDER = "textures"
+
+
+def texture_pixels(source: TextureSource) -> np.ndarray:
+    """The integer texels of ``source``: (H, W, 3|4) uint8/uint16, or (H, W, 3) uint8 colour."""
+    if source.kind == "base_color":
+        image = io.read_image(source.base_color_map)
+        rgb = image.pixels[:, :, :3] if image.channels >= 3 else np.repeat(image.pixels[:, :, :1],
+                                                                          3, axis=2)
+        return io.quantize(rgb, 8)
+    height = None
+    if source.height_map is not None:
+        height, _ = io.read_height(source.height_map)
+    if source.normal_map is not None:
+        existing = io.read_image(source.normal_map)
+        if existing.channels < 3:
+            raise UsageError(f"a normal map needs 3 channels, has {existing.channels}",
+                             path=source.normal_map)
+        normal = normals.decode(existing.pixels[:, :, :3])
+    else:
+        options = normals.NormalOptions(scale=source.scale, filter=source.filter,
+                                        edges=source.edges)
+        normal = normals.from_height(height, options)
+    if source.channels == "RGBA":
+        if height.shape != normal.shape[:2]:
+            raise UsageError(f"height map {source.height_map} and normal map "
+                             f"{source.normal_map} differ in size")
+        return packing.pack(normal, height, bits=source.bits)
+    return packing.pack(normal, None, bits=source.bits)
+
+
+def texture_file_names(sources: list[TextureSource]) -> dict[TextureSource, str]:
+    """A distinct relative file name ("textures/STEM.png") for each source."""
+    names, taken = {}, set()
+    for source in sources:
+        stem, index = source.stem, 2
+        name = f"{TEXTURE_FOLDER}/{stem}.png"
+        while name in taken:
+            name, index = f"{TEXTURE_FOLDER}/{stem}_{index}.png", index + 1
+        taken.add(name)
+        names[source] = name
+    return names
+
+
+def write_textures(pixels: dict[TextureSource, np.ndarray], names: dict[TextureSource, str],
+                   out_dir: str) -> list[str]:
+    """Write each source's texels once as ``out_dir/names[source]``; returns the paths."""
+    written = []
+    if pixels:
+        os.makedirs(os.path.join(out_dir, TEXTURE_FOLDER), exist_ok=True)
+    for source, texels in pixels.items():
+        bits = 16 if texels.dtype == np.uint16 else 8
+        written.append(io.write_image(os.path.join(out_dir, names[source]), texels, bits=bits))
+    return written
