@@ -65,9 +65,9 @@ GLSL_TYPES = {
     "u_light_position": "vec3[]", "u_light_ambient": "vec3[]", "u_light_diffuse": "vec3[]",
     "u_light_specular": "vec3[]", "u_light_attenuation": "vec3[]",
     "u_surface_map": "sampler2D", "u_base_color_map": "sampler2D",
-    # step and iteration counts are floats: the shaders mix and clamp them in float
-    "u_scale": "float", "u_bias": "float", "u_iterations": "float", "u_min_steps": "float",
-    "u_max_steps": "float", "u_refinement_steps": "float", "u_shadow_steps": "float",
+    # step and iteration counts are ints (the shaders clamp and mix them in float)
+    "u_scale": "float", "u_bias": "float", "u_iterations": "int", "u_min_steps": "int",
+    "u_max_steps": "int", "u_refinement_steps": "int", "u_shadow_steps": "int",
     "u_uv_bounds": "vec4",
 }
 #: Texture unit of each texture name (OSG Texture2D unit, sampler uniform value).
