@@ -615,9 +615,17 @@ def _one_line(message: str) -> str:
     return " ".join(message.split())
 
 
-def _ignore_sigint() -> None:
-    """Worker initializer: Ctrl-C goes to the parent, which lets running jobs finish."""
+def _init_worker(workers: int) -> None:
+    """Process-pool worker initializer.
+
+    Ctrl-C goes to the parent, which lets running jobs finish (so none is cut mid-write). With
+    several workers each one filters on one thread: the processes already fill the cores.
+    """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if workers > 1:
+        import cv2
+
+        cv2.setNumThreads(1)
 
 
 # --------------------------------------------------------------------------------------------
@@ -830,7 +838,8 @@ def _submit(pool: cf.Executor, item, output_root: str):
 
 
 def _new_pool(workers: int) -> cf.ProcessPoolExecutor:
-    return cf.ProcessPoolExecutor(max_workers=workers, initializer=_ignore_sigint)
+    return cf.ProcessPoolExecutor(max_workers=workers, initializer=_init_worker,
+                                  initargs=(workers,))
 
 
 def _remove_stale_temporaries(jobs) -> None:
