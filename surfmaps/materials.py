@@ -362,8 +362,9 @@ def load_scene(path: str | os.PathLike) -> Scene:
     """
     data, path = _read_toml(path)
     top = _Table(data, path, "", _SCENE_KEYS)
-    materials_table = top.table("materials", (), required=False)
-    if materials_table is None or not materials_table.data:
+    if not isinstance(data.get("materials", {}), dict):
+        raise top.error("materials", f"must be a table, not {_type_name(data['materials'])}")
+    if not data.get("materials"):
         raise top.error("materials", "is missing: a scene needs at least one [materials.NAME]")
     materials: dict[str, Material] = {}
     for name, value in data["materials"].items():

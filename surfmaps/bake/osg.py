@@ -18,7 +18,8 @@ Mesh translations are applied to the vertex positions. The shaders are the previ
 the standard arrays arrive as gl_Vertex / gl_Normal / gl_MultiTexCoord0 and the per-frame
 matrices come from OSG's built-ins (gl_ModelViewMatrix, gl_ProjectionMatrix and the
 osg_ViewMatrix / osg_ViewMatrixInverse uniforms osgUtil::SceneView sets), so the asset stores no
-value for them (plan.UNIFORMS_FRAME). Floats are written with 9 significant digits.
+value for them (plan.UNIFORMS_FRAME). Floats are written as float32 values with 9 significant digits (what OSG stores and
+writes back with ``-O "precision 9"``; note the space: ``precision=9`` is ignored by 3.6.5).
 """
 
 from __future__ import annotations
@@ -56,7 +57,9 @@ _OSG_PRELUDE = ("#define SURFMAPS_OSG 1\n"
 
 
 def _fmt(value: float) -> str:
-    text = f"{float(value):.9g}"
+    """A float as OSG stores it (float32) with 9 significant digits: exactly the text OSG
+    writes back for that float32 with ``precision 9``, so a round trip compares equal."""
+    text = f"{float(np.float32(value)):.9g}"
     return "0" if text == "-0" else text
 
 

@@ -1,0 +1,40 @@
+"""surfmaps bake SCENE.toml -o OUT: shader-ready glTF / OpenSceneGraph assets of a scene."""
+
+import click
+
+from surfmaps.bake import scene as bake
+from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
+
+_FORMAT_CHOICES = bake.FORMATS + ("all",)
+
+
+@click.command(help="Bake a scene (or one material on one mesh) into shader-ready assets: "
+                    "normal/height textures, tangents only where a material reads a normal map, "
+                    "and each material's shader inputs. glb/gltf carry the parallax data in the "
+                    "SURFMAPS_parallax extension (viewers without it still show the normal map); "
+                    "osgt embeds the GLSL program and its uniforms for OpenSceneGraph.")
+@click.argument("source", type=click.Path(dir_okay=False))
+@click.option("-o", "--output", required=True, type=click.Path(file_okay=False),
+              help="Folder to write the assets and their textures/ into.")
+@click.option("--format", "formats", multiple=True, type=click.Choice(_FORMAT_CHOICES),
+              help=f"Output format, repeatable; all = {', '.join(bake.FORMATS)}. "
+                   f"[default: {', '.join(bake.DEFAULT_FORMATS)}]")
+@click.option("--mesh", default=None,
+              help="With a material file: the mesh to bake it on (a mesh file, or quad, cube, "
+                   "cylinder, sphere).")
+@click.option("--no-validate", is_flag=True,
+              help="Skip the preview-versus-reference check of each material (surfmaps "
+                   "validate), where that check is available.")
+@json_option
+@quiet_option
+@reports_errors
+def command(source, output, formats, mesh, no_validate, as_json, quiet):
+    formats = bake.FORMATS if "all" in formats else (tuple(formats) or bake.DEFAULT_FORMATS)
+    scene = bake.load_bake_input(source, mesh)
+    result = bake.bake_scene(scene, output, formats)
+    quiet = quiet or as_json
+    for target, what, why in result.left_out:
+        log(f"{target}: left out {what}: {why}", quiet=quiet)
+    log(f"{source} → {', '.join(result.outputs)} (+{len(result.textures)} textures)", quiet=quiet)
+    emit(result, as_json=as_json,
+         human="\n".join(result.outputs + result.textures), quiet=quiet)
