@@ -31,10 +31,17 @@ _FORMAT_CHOICES = bake.FORMATS + ("all",)
 def command(source, output, formats, mesh, no_validate, as_json, quiet):
     formats = bake.FORMATS if "all" in formats else (tuple(formats) or bake.DEFAULT_FORMATS)
     scene = bake.load_bake_input(source, mesh)
-    result = bake.bake_scene(scene, output, formats)
+    result = bake.bake_scene(scene, output, formats, validate=not no_validate)
     quiet = quiet or as_json
-    for target, what, why in result.left_out:
-        log(f"{target}: left out {what}: {why}", quiet=quiet)
+    for warning in result.warnings:
+        log(f"warning: {warning}", quiet=quiet)
+    targets_by_item: dict = {}
+    for target, what, why in result.left_out:  # one line per item, naming every format
+        targets_by_item.setdefault((what, why), []).append(target)
+    for (what, why), targets in targets_by_item.items():
+        log(f"left out ({', '.join(targets)}) {what}: {why}", quiet=quiet)
+    for name, report in result.validation.items():
+        log(f"validated {name}: {'passed' if report.get('passed') else 'FAILED'}", quiet=quiet)
     log(f"{source} → {', '.join(result.outputs)} (+{len(result.textures)} textures)", quiet=quiet)
     emit(result, as_json=as_json,
          human="\n".join(result.outputs + result.textures), quiet=quiet)

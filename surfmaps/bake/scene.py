@@ -63,13 +63,15 @@ class BakeResult:
     left_out: list[tuple[str, str, str]] = field(default_factory=list)
     seconds: dict[str, float] = field(default_factory=dict)
     tangent_reports: list = field(default_factory=list)
+    validation: dict[str, dict] = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)
 
     def as_dict(self) -> dict:
         return {
             "outputs": self.outputs, "textures": self.textures,
             "plans": {target: p.as_dict() for target, p in self.plans.items()},
             "left_out": [{"format": t, "what": w, "why": y} for t, w, y in self.left_out],
-            "seconds": self.seconds,
+            "seconds": self.seconds, "validation": self.validation, "warnings": self.warnings,
         }
 
 
@@ -137,12 +139,15 @@ _PRIMITIVE_NAMES = ("quad", "cube", "cylinder", "sphere")
 
 
 def bake_scene(scene: Scene, out_dir: str | os.PathLike,
-               formats: tuple[str, ...] = DEFAULT_FORMATS) -> BakeResult:
+               formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True) -> BakeResult:
     """Bake ``scene`` into ``out_dir`` in each of ``formats`` (see FORMATS).
 
     Textures are written once under ``out_dir/textures/`` and shared by every format (a .glb
-    also embeds them). Returns a BakeResult; raises SurfmapsError subclasses before writing
-    anything when an input is bad.
+    also embeds them). validate: render each material's preview against the CPU reference
+    (surfmaps.validate) with the texels about to be written, before anything is written;
+    a failure raises ValidationFailedError (exit code 4), no OpenGL context only adds a warning.
+    Returns a BakeResult; raises SurfmapsError subclasses before writing anything when an input
+    is bad.
     """
     from surfmaps.bake import gltf as gltf_writer
     from surfmaps.bake import osg as osg_writer
@@ -170,6 +175,11 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     names = textures.texture_file_names(sources)
     pixels = {source: textures.texture_pixels(source) for source in sources}
     seconds["maps"] = time.perf_counter() - start
+
+    if validate:
+        start = time.perf_counter()
+        _validate_materials(scene, any_plan, pixels, result)
+        seconds["validate"] = time.perf_counter() - start
 
     if os.path.exists(out_dir) and not os.path.isdir(out_dir):
         raise UsageError("output exists and is not a folder", path=out_dir)
@@ -199,9 +209,34 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
 
 
 def bake_material(material: Material, mesh: str, out_dir: str | os.PathLike,
-                  formats: tuple[str, ...] = DEFAULT_FORMATS) -> BakeResult:
+                  formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True
+                  ) -> BakeResult:
     """Bake one material on one mesh (a mesh file or a primitive name)."""
     scene = Scene(materials={material.name: material},
                   meshes=[SceneMesh(source=mesh, material=material.name)],
                   path=material.path or material.name)
-    return bake_scene(scene, out_dir, formats)
+    return bake_scene(scene, out_dir, formats, validate=validate)
+
+
+def _validate_materials(scene: Scene, scene_plan, pixels: dict, result: BakeResult) -> None:
+    """surfmaps.validate per used material, on the texels the bake is about to write."""
+    try:
+        from surfmaps import validate as validate_module
+    except ImportError as error:  # the preview stack is optional for a bake
+        result.warnings.append(f"validation skipped: {error}")
+        return
+    from surfmaps.errors import RenderUnavailableError
+
+    for name in scene_plan.plans:
+        sources = scene_plan.material_textures.get(name, {})
+        surface = pixels.get(sources["u_surface_map"]) if "u_surface_map" in sources else None
+        base = pixels.get(sources["u_base_color_map"]) if "u_base_color_map" in sources else None
+        try:
+            report = validate_module.validate_material(scene.materials[name], surface,
+                                                       base_color_map=base)
+        except RenderUnavailableError as error:
+            result.warnings.append(f"validation skipped (no OpenGL): {error}")
+            return
+        result.validation[name] = report.as_dict() if hasattr(report, "as_dict") else \
+            {"passed": report.passed}
+        validate_module.check(report)
