@@ -276,6 +276,9 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
     ignored = 0
     if only:
         keys, use_hints = [Path(key).as_posix() for key in only], False
+        for key in keys:
+            if os.path.isabs(key) or ".." in Path(key).parts:
+                raise UsageError(f"{key}: --only takes paths inside the input folder")
     else:
         keys, use_hints = _walk(root, skip), True
     for key in keys:
@@ -308,7 +311,8 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
             packed_path=packed_path, options=options.normal, bits=options.bits,
             nonfinite=options.nonfinite)
     for key in material_files:
-        _plan_material(root, output_root, key, options, jobs, problems)
+        if not _plan_material(root, output_root, key, options, jobs, problems):
+            ignored += 1
 
     # An output that is another job's input means an earlier run's output is being re-read.
     outputs_of = {path: job for job in jobs.values() for path in job.outputs}
@@ -336,24 +340,27 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
                 ignored=ignored)
 
 
-def _plan_material(root, output_root, key, options, jobs, problems) -> None:
-    """Add the job a material TOML asks for (its height map, its scale/filter/bits)."""
+def _plan_material(root, output_root, key, options, jobs, problems) -> bool:
+    """Add the job a material TOML asks for (its height map, its scale/filter/bits).
+
+    Returns False when the TOML is not used (material loading has not landed here, or the
+    material names no height map)."""
     from surfmaps import materials
 
     path = os.path.join(root, key)
     load_material = getattr(materials, "load_material", None)
     if load_material is None:  # materials TOML support has not landed in this checkout
-        return
+        return False
     try:
         material = load_material(path)
     except SurfmapsError as error:
         problems.append(Problem(path, error.reason if error.path else str(error)))
-        return
+        return True
     except Exception as error:  # noqa: BLE001 - one bad TOML must not stop the batch
         problems.append(Problem(path, f"cannot load material: {type(error).__name__}: {error}"))
-        return
+        return True
     if not getattr(material, "height_map", None):
-        return
+        return False
     height = os.path.normpath(os.path.join(os.path.dirname(path), material.height_map))
     inside = os.path.commonpath([root, height]) == root
     height_key = _relative(height, root) if inside else \
@@ -367,7 +374,7 @@ def _plan_material(root, output_root, key, options, jobs, problems) -> None:
         batch_options = replace(options, normal=normal_options, bits=bits)
     except SurfmapsError as error:
         problems.append(Problem(path, str(error)))
-        return
+        return True
     normal_path, packed_path = _outputs_for(height_key, batch_options, hint, output_root)
     job = Job(input=height, key=height_key, normal_path=normal_path, packed_path=packed_path,
               options=normal_options, bits=bits, nonfinite=options.nonfinite, material=path)
@@ -376,8 +383,9 @@ def _plan_material(root, output_root, key, options, jobs, problems) -> None:
             (earlier.options, earlier.bits) != (job.options, job.bits):
         problems.append(Problem(path, f"height map {height} is also baked by {earlier.material} "
                                       f"with other parameters"))
-        return
+        return True
     jobs[height] = job
+    return True
 
 
 # --------------------------------------------------------------------------------------------
@@ -695,7 +703,7 @@ def executor_from_url(url: str):
 
 def run(plan: Plan, *, executor: cf.Executor | None = None, jobs: int = 0,
         update: bool = False, fail_fast: bool = False, on_result=None,
-        max_in_flight: int | None = None) -> Summary:
+        max_in_flight: int | None = None, compact: bool = True) -> Summary:
     """Run a plan; returns its Summary (plan problems count as failures).
 
     executor: any concurrent.futures.Executor whose workers can import surfmaps (it is not shut
@@ -705,6 +713,9 @@ def run(plan: Plan, *, executor: cf.Executor | None = None, jobs: int = 0,
     fail_fast: stop submitting after the first failure. on_result: called in this process
     with each JobResult as it finishes (up-to-date skips included). Ctrl-C cancels what has not
     started, lets running jobs finish, and returns with ``interrupted`` set.
+    compact: fold the journals into the manifest before and after (False for the many small
+    ``--only`` runs of a render farm, which would otherwise each rewrite the whole manifest;
+    their journal entries count all the same and the next full run folds them in).
     """
     started = time.perf_counter()
     summary = Summary(planned=len(plan.jobs) + len(plan.problems))
@@ -722,7 +733,7 @@ def run(plan: Plan, *, executor: cf.Executor | None = None, jobs: int = 0,
 
     manifest = Manifest.load(plan.output_root)
     os.makedirs(plan.output_root, exist_ok=True)
-    if manifest._journals:
+    if compact and manifest._journals:
         manifest.compact()  # fold in what an interrupted run finished
     _remove_stale_temporaries(plan.jobs)
     queue = deque()
@@ -807,8 +818,9 @@ def run(plan: Plan, *, executor: cf.Executor | None = None, jobs: int = 0,
             finish(JobResult(input=job.input, key=job.key, status=CANCELLED))
         if own_pool and pool is not None:
             pool.shutdown(wait=True, cancel_futures=True)
-        with contextlib.suppress(OSError):
-            Manifest.load(plan.output_root).compact()
+        if compact:
+            with contextlib.suppress(OSError):
+                Manifest.load(plan.output_root).compact()
 
     for result in sorted(results, key=lambda result: result.key):
         if result.status == DONE:
@@ -857,7 +869,10 @@ def _remove_stale_temporaries(jobs) -> None:
         wanted = set(patterns)
         for name in names:
             for prefix, suffix in wanted:
-                if name.startswith(prefix) and name.endswith(suffix):
+                middle = name[len(prefix):len(name) - len(suffix)]
+                # mkstemp's random part: 8 characters, no dot (so .a.v2.* is not .a.*'s)
+                if name.startswith(prefix) and name.endswith(suffix) and len(middle) == 8 \
+                        and "." not in middle:
                     with contextlib.suppress(OSError):
                         os.remove(os.path.join(folder, name))
 

@@ -298,3 +298,21 @@ def test_material_tomls_are_baked_with_their_parameters(tmp_path):
     (job,) = plan.jobs
     assert job.material.endswith("rock.toml") and job.options.scale == 0.1
     assert job.options.filter == "sobel5" and job.bits == 16
+
+
+def test_a_killed_runs_temporary_files_are_removed_and_others_kept(tmp_path):
+    write_heights(tmp_path / "lib", 1)
+    out = tmp_path / "out"
+    out.mkdir()
+    stale = out / ".m00_height_normal.abcd1234.tmp.png"  # as io.atomic_path names them
+    other = out / ".m00_height_normal.v2.abcd1234.tmp.png"  # another output's, left alone
+    stale.write_bytes(b"\x89PNG half")
+    other.write_bytes(b"\x89PNG half")
+    batch.run(batch.plan(tmp_path / "lib", out), jobs=1)
+    assert not stale.exists() and other.exists()
+
+
+def test_only_stays_inside_the_input_folder(tmp_path):
+    write_heights(tmp_path / "lib", 1)
+    with pytest.raises(UsageError, match="inside the input folder"):
+        batch.plan(tmp_path / "lib", tmp_path / "out", only=("../lib/m00_height.png",))

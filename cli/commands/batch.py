@@ -99,7 +99,7 @@ def command(input_path, output, template, no_normal, packed_template, include, e
 
     try:
         summary = batch.run(plan, executor=pool, jobs=jobs, update=update, fail_fast=fail_fast,
-                            on_result=on_result)
+                            on_result=on_result, compact=not only)
     finally:
         progress.clear()
         if client is not None:
