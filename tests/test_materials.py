@@ -1,0 +1,176 @@
+"""Material and scene TOML loading: values, path resolution, and errors naming file + key path."""
+
+from __future__ import annotations
+
+import os
+import textwrap
+
+import pytest
+
+from surfmaps import materials, normals
+from surfmaps.errors import MaterialError
+from surfmaps.materials import Material, load_material, load_scene
+
+from conftest import SAMPLES
+
+SAMPLE_SCENE = SAMPLES / "scenes" / "sample.toml"
+
+
+def write(folder, name, text):
+    path = os.path.join(folder, name)
+    with open(path, "w", encoding="utf-8") as handle:
+        handle.write(textwrap.dedent(text))
+    return path
+
+
+@pytest.fixture
+def folder(tmp_path):
+    (tmp_path / "h.png").write_bytes(b"not read by the loader")
+    return str(tmp_path)
+
+
+def error_of(function, *args) -> str:
+    with pytest.raises(MaterialError) as info:
+        function(*args)
+    return str(info.value)
+
+
+def test_filters_and_edges_match_the_normal_map_module():
+    assert materials.FILTERS == normals.FILTERS
+    assert materials.EDGES == normals.EDGES
+
+
+def test_sample_scene_loads_with_every_material_resolved():
+    scene = load_scene(SAMPLE_SCENE)
+    assert list(scene.materials) == ["bricks", "cobblestones", "wood_planks", "rock", "bump_chart"]
+    bricks = scene.materials["bricks"]
+    assert bricks.method == "pom" and bricks.shadows and bricks.silhouettes
+    assert bricks.max_steps == 48 and bricks.bits == 16
+    assert os.path.samefile(bricks.height_map, SAMPLES / "bricks_height.png")
+    assert scene.materials["wood_planks"].scale == pytest.approx(0.02)  # depth / texture_size
+    assert [m.source for m in scene.meshes] == ["quad", "cube", "cylinder", "sphere", "quad"]
+    assert len(scene.lights) == 2
+    assert scene.lights[0].linear_attenuation == 0.05
+    assert scene.camera.position == (0.0, 0.5, 4.0)
+
+
+def test_material_defaults_and_name_from_file_stem(folder):
+    path = write(folder, "plaster.toml", 'method = "blinn_phong"\n')
+    material = load_material(path)
+    assert material.name == "plaster"
+    defaults = Material(name="plaster", method="blinn_phong")
+    for field in ("scale", "min_steps", "max_steps", "shininess", "diffuse", "bits", "filter"):
+        assert getattr(material, field) == getattr(defaults, field)
+    assert material.path == path
+
+
+def test_map_paths_resolve_against_the_toml_folder(folder):
+    os.makedirs(os.path.join(folder, "sub"))
+    path = write(folder, "sub/m.toml", 'method = "pom"\nheight_map = "../h.png"\n')
+    assert os.path.samefile(load_material(path).height_map, os.path.join(folder, "h.png"))
+
+
+def test_scene_material_file_with_overrides(folder):
+    write(folder, "base.toml", 'method = "steep"\nheight_map = "h.png"\nmax_steps = 20\n')
+    path = write(folder, "scene.toml", """
+        [materials.wall]
+        file = "base.toml"
+        shadows = true
+        [[meshes]]
+        source = "quad"
+        material = "wall"
+    """)
+    material = load_scene(path).materials["wall"]
+    assert (material.name, material.method, material.max_steps, material.shadows) == \
+        ("wall", "steep", 20, True)
+
+
+@pytest.mark.parametrize("body, key, fragment", [
+    ('method = "pom"\nheight_map = "h.png"\nmax_step = 4\n', "max_step",
+     "unknown key; did you mean 'max_steps'?"),
+    ('method = "pom"\nheight_map = "h.png"\nmin_steps = 16\nmax_steps = 8\n', "max_steps",
+     "must be ≥ min_steps"),
+    ('method = "pom"\nheight_map = "h.png"\nmin_steps = "8"\n', "min_steps",
+     "must be an integer, not a string"),
+    ('method = "pom"\nheight_map = "h.png"\nshadows = 1\n', "shadows", "must be true or false"),
+    ('method = "pom"\nheight_map = "h.png"\nmax_steps = 1000\n', "max_steps", "must be in 1..256"),
+    ('method = "pom"\nheight_map = "h.png"\nscale = -0.1\n', "scale", "must be ≥ 0"),
+    ('method = "pom"\nheight_map = "h.png"\ndiffuse = [1, 0]\n', "diffuse",
+     "must be a list of 3 numbers"),
+    ('method = "pom"\nheight_map = "h.png"\ndiffuse = [1, 0, 2]\n', "diffuse", "in [0.0, 1.0]"),
+    ('method = "pom"\nheight_map = "missing.png"\n', "height_map", "no such file: missing.png"),
+    ('method = "pom"\n', "height_map", "is missing: method pom reads a height map"),
+    ('method = "pomm"\n', "method", "must be one of"),
+    ('method = "pom"\nheight_map = "h.png"\nbits = 12\n', "bits", "must be 8 or 16"),
+    ('method = "pom"\nheight_map = "h.png"\nfilter = "box"\n', "filter", "must be one of"),
+    ('method = "pom"\nheight_map = "h.png"\nscale = 0.1\ndepth = 1\ntexture_size = 2\n',
+     "scale", "not both"),
+    ('method = "pom"\nheight_map = "h.png"\ndepth = 1\n', "depth", "go together"),
+])
+def test_material_errors_name_file_and_key(folder, body, key, fragment):
+    path = write(folder, "m.toml", body)
+    message = error_of(load_material, path)
+    assert message.startswith(f"{path}: {key}: "), message
+    assert fragment in message
+    assert "\n" not in message
+
+
+def scene_text(extra="", material="[materials.bricks]\nmethod = \"pom\"\nheight_map = \"h.png\"\n",
+               meshes='[[meshes]]\nsource = "quad"\nmaterial = "bricks"\n'):
+    return material + meshes + extra
+
+
+@pytest.mark.parametrize("text, key, fragment", [
+    (scene_text(material='[materials.bricks]\nmethod = "pom"\nheight_map = "h.png"\n'
+                         'min_steps = 40\nmax_steps = 32\n'),
+     "materials.bricks.max_steps", "must be ≥ min_steps"),
+    (scene_text(meshes='[[meshes]]\nsource = "quad"\nmaterial = "brick"\n'),
+     "meshes[0].material", "names no material of this scene: 'brick'"),
+    (scene_text(meshes='[[meshes]]\nsource = "teapot.obj"\nmaterial = "bricks"\n'),
+     "meshes[0].source", "no such file: teapot.obj"),
+    (scene_text(meshes='[[meshes]]\nmaterial = "bricks"\n'), "meshes[0].source", "is missing"),
+    (scene_text(meshes=""), "meshes", "is missing"),
+    (scene_text("".join('[[lights]]\nposition = [0, 0, 1]\n' for _ in range(9))), "lights",
+     "must hold 1..8 lights, not 9"),
+    (scene_text('[[lights]]\nposition = [0, 0]\n'), "lights[0].position",
+     "must be a list of 3 numbers"),
+    (scene_text('[[lights]]\nconstant_attenuation = 0\n'), "lights[0].constant_attenuation",
+     "must not all be 0"),
+    (scene_text('[[lights]]\nlinear_attenuation = -1\n'), "lights[0].linear_attenuation",
+     "must be ≥ 0"),
+    (scene_text('[camera]\nfov_deg = 0\n'), "camera.fov_deg", "must be > 0"),
+    (scene_text('[camera]\nposition = [0, 0, 0]\n'), "camera.target", "must differ"),
+    (scene_text('[camera]\nzoom = 2\n'), "camera.zoom", "unknown key"),
+    (scene_text('[extra]\n'), "extra", "unknown key"),
+    (scene_text(material='[materials.bricks]\nfile = "nope.toml"\n'),
+     "materials.bricks.file", "no such file: nope.toml"),
+    (scene_text(material='materials = 3\n'), "materials", "must be a table"),
+])
+def test_scene_errors_name_file_and_key_path(folder, text, key, fragment):
+    path = write(folder, "scene.toml", text)
+    message = error_of(load_scene, path)
+    assert message.startswith(f"{path}: {key}: "), message
+    assert fragment in message
+
+
+def test_error_inside_an_included_material_file_names_that_file(folder):
+    included = write(folder, "bad.toml", 'method = "pom"\nheight_map = "h.png"\nmax_steps = 0\n')
+    path = write(folder, "scene.toml", scene_text(material='[materials.b]\nfile = "bad.toml"\n',
+                                                  meshes='[[meshes]]\nsource = "quad"\n'
+                                                         'material = "b"\n'))
+    message = error_of(load_scene, path)
+    assert message.startswith(f"{included}: max_steps: must be in 1..256"), message
+
+
+def test_invalid_toml_and_missing_file(folder):
+    path = write(folder, "broken.toml", "method = \n")
+    assert error_of(load_material, path).startswith(f"{path}: invalid TOML: ")
+    missing = os.path.join(folder, "absent.toml")
+    assert error_of(load_scene, missing) == f"{missing}: no such file"
+
+
+def test_as_dict_is_plain_data():
+    scene = load_scene(SAMPLE_SCENE)
+    data = materials.as_dict(scene)
+    assert data["materials"]["rock"]["method"] == "iterative"
+    assert data["lights"][1]["position"] == [-3.0, 1.0, 2.0]
