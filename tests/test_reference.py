@@ -147,7 +147,9 @@ def test_soft_shadow_of_a_wall_between_point_and_light():
     # within one sample spacing (1/16 of the ray's rise)
     factor = ref.soft_shadow(uv, np.array([0.0]), light_toward_wall, sampler, m)[0]
     assert 0.5625 <= factor <= 0.5625 + 1 / 16
-    assert ref.soft_shadow(uv, np.array([0.0]), light_away, sampler, m)[0] == 1.0
+    # outside the wall's bilinear footprint (u < 0.4375), a light on the far side sees the sky
+    assert ref.soft_shadow(np.array([[0.4, 0.5]]), np.array([0.0]), light_away, sampler,
+                           m)[0] == 1.0
     assert ref.soft_shadow(uv, np.array([1.0]), light_toward_wall, sampler, m)[0] == 1.0
 
 
