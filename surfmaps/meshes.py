@@ -1,14 +1,27 @@
-"""Meshes: the small ``Mesh`` record every module shares, and loading through trimesh/pygltflib.
+"""Meshes: the small ``Mesh`` record every module shares, and loading/saving mesh files.
 
 UVs are stored in the library's v-up convention (conventions.md): glTF's v is flipped on read and
-on write, nowhere else.
+on write, nowhere else. glTF/GLB is read attribute by attribute with pygltflib (trimesh flips v on
+glTF load and drops UVs in some set-ups); OBJ and PLY go through trimesh with ``process=False``
+(no merging or reordering; OBJ's ``maintain_order`` option loses the UVs of all but one material
+group in trimesh 4.x, so it is not used). OBJ and PLY store v up already.
+
+Every loaded mesh is checked: triangles present, UVs present, all values finite, indices in
+range; otherwise ``MeshError`` names the file and the problem. A mesh without normals gets
+area-weighted vertex normals, and its ``notes`` say so.
 """
 
 from __future__ import annotations
 
+import base64
+import os
+import re
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
+
+from surfmaps.errors import MeshError, UsageError
 
 
 @dataclass
@@ -37,3 +50,434 @@ class Mesh:
     @property
     def triangle_count(self) -> int:
         return len(self.faces)
+
+
+#: File endings ``load`` reads and ``save`` writes.
+LOAD_FORMATS = (".glb", ".gltf", ".obj", ".ply", ".npz")
+SAVE_FORMATS = (".glb", ".obj", ".npz")
+
+
+# ------------------------------------------------------------------------------------------
+# loading
+
+
+def load(path: str | os.PathLike) -> list[Mesh]:
+    """Every triangle mesh of a file: one Mesh per glTF primitive, per OBJ object/material group,
+    per PLY file, per primitive of a surfmaps .npz.
+
+    Returns positions/normals/uvs float32 (uvs v up), faces int32. glTF primitives are read in
+    their own (mesh) space: node transforms are not applied. glTF TANGENT attributes are kept in
+    ``Mesh.tangents`` (glTF's w and ours mean the same handedness). Raises MeshError (message
+    starting with the file) for a missing, unreadable or unusable file: no triangles, no UVs,
+    NaN/Inf values, indices out of range.
+    """
+    path = os.fspath(path)
+    ext = os.path.splitext(path)[1].lower()
+    if ext not in LOAD_FORMATS:
+        raise MeshError(f"unsupported mesh format '{ext or path}' (expected one of "
+                        f"{', '.join(LOAD_FORMATS)})", path=path)
+    if not os.path.isfile(path):
+        raise MeshError("file not found" if not os.path.exists(path) else "not a file", path=path)
+    try:
+        if ext in (".glb", ".gltf"):
+            raw = _load_gltf(path)
+        elif ext == ".npz":
+            raw = _load_npz(path)
+        else:
+            raw = _load_trimesh(path)
+    except MeshError:
+        raise
+    except Exception as error:  # a corrupt file: say which, in one line
+        reason = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+        raise MeshError(f"cannot read mesh: {reason}", path=path) from error
+    if not raw:
+        raise MeshError("no triangle meshes in the file", path=path)
+    return [_checked(mesh, path) for mesh in raw]
+
+
+def _checked(mesh: Mesh, path: str) -> Mesh:
+    """Validate one loaded mesh and fill in missing normals (area-weighted)."""
+    where = f"{mesh.name}: " if mesh.name else ""
+    positions = np.asarray(mesh.positions, dtype=np.float32).reshape(-1, 3)
+    faces = np.asarray(mesh.faces)
+    if faces.size == 0:
+        raise MeshError(f"{where}no triangles", path=path)
+    if faces.ndim != 2 or faces.shape[1] != 3:
+        raise MeshError(f"{where}faces must be triangles, got shape {faces.shape}", path=path)
+    if faces.min() < 0 or faces.max() >= len(positions):
+        raise MeshError(f"{where}triangle indices out of range (0..{len(positions) - 1} allowed, "
+                        f"found {int(faces.min())}..{int(faces.max())})", path=path)
+    if not np.all(np.isfinite(positions)):
+        raise MeshError(f"{where}positions hold NaN or Inf", path=path)
+    if mesh.uvs is None or len(mesh.uvs) == 0:
+        raise MeshError(f"{where}no texture coordinates (UVs): tangents and UV bounds need them",
+                        path=path)
+    uvs = np.asarray(mesh.uvs, dtype=np.float32).reshape(-1, 2)
+    if len(uvs) != len(positions):
+        raise MeshError(f"{where}{len(uvs)} UVs for {len(positions)} vertices", path=path)
+    if not np.all(np.isfinite(uvs)):
+        raise MeshError(f"{where}texture coordinates hold NaN or Inf", path=path)
+    notes = list(mesh.notes)
+    if mesh.normals is None or len(mesh.normals) == 0:
+        normals = area_weighted_normals(positions, faces)
+        notes.append("no normals in the file: area-weighted vertex normals computed")
+    else:
+        normals = np.asarray(mesh.normals, dtype=np.float32).reshape(-1, 3)
+        if len(normals) != len(positions):
+            raise MeshError(f"{where}{len(normals)} normals for {len(positions)} vertices", path=path)
+        if not np.all(np.isfinite(normals)):
+            raise MeshError(f"{where}normals hold NaN or Inf", path=path)
+    tangents = mesh.tangents
+    if tangents is not None:
+        tangents = np.asarray(tangents, dtype=np.float32).reshape(-1, 4)
+        if len(tangents) != len(positions) or not np.all(np.isfinite(tangents)):
+            notes.append("tangents in the file are unusable (count or NaN) and were dropped")
+            tangents = None
+    return Mesh(positions=np.ascontiguousarray(positions), normals=np.ascontiguousarray(normals),
+                uvs=np.ascontiguousarray(uvs), faces=np.ascontiguousarray(faces, dtype=np.int32),
+                name=mesh.name, material=mesh.material, tangents=tangents, notes=notes)
+
+
+def area_weighted_normals(positions: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Unit vertex normals: the sum of the adjacent face normals weighted by face area.
+
+    positions (V,3) float, faces (F,3) int. Returns (V,3) float32; a vertex with no face of
+    non-zero area gets +Z (never a zero normal). The face normal follows the winding
+    (counter-clockwise = front), its length being twice the face area, so the plain sum of
+    cross products is the area-weighted sum.
+    """
+    p = np.asarray(positions, dtype=np.float64)
+    faces = np.asarray(faces, dtype=np.int64)
+    tri = p[faces]
+    face_normal = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    index = faces.ravel()
+    total = np.stack([np.bincount(index, np.repeat(face_normal[:, k], 3), minlength=len(p))
+                      for k in range(3)], -1)
+    length = np.linalg.norm(total, axis=1)
+    ok = length > 0
+    total[ok] /= length[ok, None]
+    total[~ok] = (0.0, 0.0, 1.0)
+    return total.astype(np.float32)
+
+
+# glTF ---------------------------------------------------------------------------------------
+
+_COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
+_DTYPES = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32,
+           5126: np.float32}
+_TRIANGLES, _TRIANGLE_STRIP, _TRIANGLE_FAN = 4, 5, 6
+
+
+def _load_gltf(path: str) -> list[Mesh]:
+    import pygltflib  # lazily: `import surfmaps` stays light
+
+    gltf = pygltflib.GLTF2().load(path)
+    if gltf is None:
+        raise MeshError("not a glTF file", path=path)
+    buffers: dict[int, bytes] = {}
+
+    def buffer_bytes(index: int) -> bytes:
+        if index not in buffers:
+            buffer = gltf.buffers[index]
+            if buffer.uri is None:
+                blob = gltf.binary_blob()
+                if blob is None:
+                    raise MeshError(f"buffer {index} has no data", path=path)
+                buffers[index] = bytes(blob)
+            elif buffer.uri.startswith("data:"):
+                buffers[index] = base64.b64decode(buffer.uri.split(",", 1)[1])
+            else:
+                external = Path(path).parent / buffer.uri
+                if not external.is_file():
+                    raise MeshError(f"buffer file {buffer.uri} not found", path=path)
+                buffers[index] = external.read_bytes()
+        return buffers[index]
+
+    def accessor(index: int) -> np.ndarray:
+        return _read_accessor(gltf, index, buffer_bytes, path)
+
+    stem = os.path.basename(path)
+    meshes = []
+    for mesh_index, gmesh in enumerate(gltf.meshes or []):
+        mesh_name = gmesh.name or f"mesh{mesh_index}"
+        for prim_index, prim in enumerate(gmesh.primitives):
+            mode = _TRIANGLES if prim.mode is None else prim.mode
+            if mode not in (_TRIANGLES, _TRIANGLE_STRIP, _TRIANGLE_FAN):
+                continue  # points and lines have no surface to put tangents on
+            name = f"{stem}:{mesh_name}[{prim_index}]"
+            attributes = prim.attributes
+            if attributes.POSITION is None:
+                raise MeshError(f"{name}: primitive without POSITION", path=path)
+            positions = accessor(attributes.POSITION)
+            if prim.indices is not None:
+                indices = accessor(prim.indices).ravel().astype(np.int64)
+            else:
+                indices = np.arange(len(positions), dtype=np.int64)
+            faces = _triangles(indices, mode)
+            normals = accessor(attributes.NORMAL) if attributes.NORMAL is not None else None
+            uvs = None
+            if attributes.TEXCOORD_0 is not None:
+                uvs = accessor(attributes.TEXCOORD_0).astype(np.float32)
+                uvs[:, 1] = 1 - uvs[:, 1]  # glTF v down → library v up
+            tangents = accessor(attributes.TANGENT) if attributes.TANGENT is not None else None
+            material = None
+            if prim.material is not None and prim.material < len(gltf.materials or []):
+                material = gltf.materials[prim.material].name or f"material{prim.material}"
+            meshes.append(Mesh(positions=positions, normals=normals, uvs=uvs, faces=faces,
+                               name=name, material=material, tangents=tangents))
+    return meshes
+
+
+def _triangles(indices: np.ndarray, mode: int) -> np.ndarray:
+    """(F,3) triangles from glTF index lists: TRIANGLES, TRIANGLE_STRIP or TRIANGLE_FAN."""
+    if mode == _TRIANGLES:
+        usable = len(indices) - len(indices) % 3
+        return indices[:usable].reshape(-1, 3)
+    if len(indices) < 3:
+        return np.zeros((0, 3), np.int64)
+    k = np.arange(len(indices) - 2)
+    if mode == _TRIANGLE_STRIP:  # every other triangle flips to keep the winding
+        even = k % 2 == 0
+        a = indices[k]
+        b = np.where(even, indices[k + 1], indices[k + 2])
+        c = np.where(even, indices[k + 2], indices[k + 1])
+        return np.stack([a, b, c], -1)
+    return np.stack([np.full(len(k), indices[0]), indices[k + 1], indices[k + 2]], -1)
+
+
+def _read_accessor(gltf, index: int, buffer_bytes, path: str) -> np.ndarray:
+    """One accessor as a (count, components) array; normalized integers become float32."""
+    if index >= len(gltf.accessors or []):
+        raise MeshError(f"accessor {index} does not exist", path=path)
+    acc = gltf.accessors[index]
+    components = _COMPONENTS.get(acc.type)
+    dtype = _DTYPES.get(acc.componentType)
+    if components is None or dtype is None:
+        raise MeshError(f"accessor {index}: unsupported type {acc.type}/{acc.componentType}", path=path)
+    dtype = np.dtype(dtype).newbyteorder("<")
+    count = acc.count
+    if acc.bufferView is None:
+        array = np.zeros((count, components), dtype)
+    else:
+        view = gltf.bufferViews[acc.bufferView]
+        data = buffer_bytes(view.buffer)
+        offset = (view.byteOffset or 0) + (acc.byteOffset or 0)
+        element = dtype.itemsize * components
+        stride = view.byteStride or element
+        end = offset + stride * (count - 1) + element if count else offset
+        if end > len(data) or end > (view.byteOffset or 0) + view.byteLength:
+            raise MeshError(f"accessor {index} reads past the end of its buffer", path=path)
+        array = np.ndarray((count, components), dtype=dtype, buffer=data, offset=offset,
+                           strides=(stride, dtype.itemsize)).copy()
+    if acc.sparse is not None:
+        sparse = acc.sparse
+        idx_view = gltf.bufferViews[sparse.indices.bufferView]
+        idx_dtype = np.dtype(_DTYPES[sparse.indices.componentType]).newbyteorder("<")
+        idx = np.frombuffer(buffer_bytes(idx_view.buffer), idx_dtype, sparse.count,
+                            (idx_view.byteOffset or 0) + (sparse.indices.byteOffset or 0))
+        val_view = gltf.bufferViews[sparse.values.bufferView]
+        values = np.frombuffer(buffer_bytes(val_view.buffer), dtype, sparse.count * components,
+                               (val_view.byteOffset or 0) + (sparse.values.byteOffset or 0))
+        if idx.size and idx.max() >= count:
+            raise MeshError(f"accessor {index}: sparse index out of range", path=path)
+        array[idx.astype(np.int64)] = values.reshape(-1, components)
+    if acc.normalized and dtype.kind in "iu":
+        limit = float(np.iinfo(dtype).max)
+        array = np.maximum(array.astype(np.float32) / limit, -1.0).astype(np.float32)
+    elif dtype.kind == "f":
+        array = array.astype(np.float32)
+    return array
+
+
+# OBJ / PLY (trimesh) --------------------------------------------------------------------------
+
+
+def _load_trimesh(path: str) -> list[Mesh]:
+    import trimesh  # lazily
+
+    loaded = trimesh.load(path, process=False)
+    if isinstance(loaded, trimesh.Scene):
+        items = list(loaded.geometry.items())
+    else:
+        items = [(os.path.basename(path), loaded)]
+    stem = os.path.basename(path)
+    meshes = []
+    for key, geometry in items:
+        if not isinstance(geometry, trimesh.Trimesh):
+            continue
+        name = stem if key == stem else f"{stem}:{key}"
+        visual = getattr(geometry, "visual", None)
+        uvs = getattr(visual, "uv", None)
+        material = getattr(getattr(visual, "material", None), "name", None)
+        if material is not None and re.fullmatch(r"material_\d+", material):
+            material = None  # trimesh's placeholder name for "no material"
+        # Normals only when the file had them: trimesh computes them lazily otherwise.
+        cache = getattr(getattr(geometry, "_cache", None), "cache", {})
+        normals = cache.get("vertex_normals")
+        meshes.append(Mesh(positions=np.asarray(geometry.vertices, np.float32),
+                           normals=None if normals is None else np.asarray(normals, np.float32),
+                           uvs=None if uvs is None else np.asarray(uvs, np.float32),
+                           faces=np.asarray(geometry.faces, np.int64), name=name,
+                           material=material))
+    return meshes
+
+
+# surfmaps .npz ------------------------------------------------------------------------------
+
+
+def _load_npz(path: str) -> list[Mesh]:
+    """Our own .npz (``pK_uvs`` v up) or the Khronos reference layout (``pK_uvs_gltf``)."""
+    with np.load(path, allow_pickle=False) as data:
+        keys = set(data.files)
+        prefixes = sorted({k.split("_", 1)[0] for k in keys if k.startswith("p") and "_" in k},
+                          key=lambda p: int(p[1:]) if p[1:].isdigit() else 0)
+        meshes = []
+        for prefix in prefixes:
+            def get(name):
+                key = f"{prefix}_{name}"
+                return data[key] if key in keys else None
+
+            if get("positions") is None or get("faces") is None:
+                continue
+            uvs = get("uvs")
+            if uvs is None and get("uvs_gltf") is not None:
+                uvs = get("uvs_gltf").astype(np.float32).copy()
+                uvs[:, 1] = 1 - uvs[:, 1]
+            name = get("name")
+            material = get("material")
+            meshes.append(Mesh(positions=get("positions"), normals=get("normals"), uvs=uvs,
+                               faces=get("faces"),
+                               name=str(name) if name is not None else f"{os.path.basename(path)}:{prefix}",
+                               material=str(material) if material is not None and str(material) else None,
+                               tangents=get("tangents")))
+    return meshes
+
+
+# ------------------------------------------------------------------------------------------
+# saving
+
+
+def save(meshes: list[Mesh] | Mesh, path: str | os.PathLike) -> None:
+    """Write meshes to .glb, .obj or .npz, atomically (temporary file, then rename).
+
+    .glb: one glTF mesh and node per Mesh, POSITION (with min/max), NORMAL, TEXCOORD_0 (v flipped
+    back to glTF's v down), TANGENT when present, uint32 indices, one material per distinct name.
+    .obj: ``o``/``usemtl`` groups with v/vt/vn/f; OBJ has no tangent attribute, so tangents are
+    written as ``#tangent x y z w`` comment lines that other readers ignore (the split vertices
+    keep every tangent seam, so a MikkTSpace reader recomputes the same frames).
+    .npz: per mesh K: pK_positions, pK_normals, pK_uvs (v up), pK_faces, pK_tangents and
+    pK_binormals (w·cross(N, T)) when present, pK_name, pK_material.
+    Raises UsageError for another ending.
+    """
+    from surfmaps.io import atomic_path
+
+    meshes = [meshes] if isinstance(meshes, Mesh) else list(meshes)
+    path = os.fspath(path)
+    ext = os.path.splitext(path)[1].lower()
+    writers = {".glb": _save_glb, ".obj": _save_obj, ".npz": _save_npz}
+    if ext not in writers:
+        raise UsageError(f"unsupported output format '{ext or path}' (expected one of "
+                         f"{', '.join(SAVE_FORMATS)})", path=path)
+    with atomic_path(path) as temp:
+        writers[ext](meshes, temp)
+
+
+def _save_npz(meshes: list[Mesh], path: str) -> None:
+    arrays = {}
+    for k, mesh in enumerate(meshes):
+        arrays[f"p{k}_positions"] = np.asarray(mesh.positions, np.float32)
+        arrays[f"p{k}_normals"] = np.asarray(mesh.normals, np.float32)
+        arrays[f"p{k}_uvs"] = np.asarray(mesh.uvs, np.float32)
+        arrays[f"p{k}_faces"] = np.asarray(mesh.faces, np.int32)
+        arrays[f"p{k}_name"] = np.array(mesh.name)
+        arrays[f"p{k}_material"] = np.array(mesh.material or "")
+        if mesh.tangents is not None:
+            tangents = np.asarray(mesh.tangents, np.float32)
+            arrays[f"p{k}_tangents"] = tangents
+            arrays[f"p{k}_binormals"] = (np.cross(np.asarray(mesh.normals, np.float32),
+                                                  tangents[:, :3]) * tangents[:, 3:4]).astype(np.float32)
+    with open(path, "wb") as handle:
+        np.savez(handle, **arrays)
+
+
+def _rows(fmt: str, array: np.ndarray) -> str:
+    """Format every row of a 2-D array with one printf pattern (no per-row Python loop)."""
+    if len(array) == 0:
+        return ""
+    return ((fmt + "\n") * len(array)) % tuple(array.ravel().tolist())
+
+
+def _save_obj(meshes: list[Mesh], path: str) -> None:
+    parts = ["# surfmaps OBJ: v up UVs; '#tangent x y z w' lines carry per-vertex tangents "
+             "(bitangent = w·cross(N, T))\n"]
+    base = 0
+    for mesh in meshes:
+        parts.append(f"o {(mesh.name or 'mesh').replace(' ', '_')}\n")
+        if mesh.material:
+            parts.append(f"usemtl {mesh.material.replace(' ', '_')}\n")
+        parts.append(_rows("v %.9g %.9g %.9g", np.asarray(mesh.positions, np.float64)))
+        parts.append(_rows("vt %.9g %.9g", np.asarray(mesh.uvs, np.float64)))
+        parts.append(_rows("vn %.9g %.9g %.9g", np.asarray(mesh.normals, np.float64)))
+        if mesh.tangents is not None:
+            parts.append(_rows("#tangent %.9g %.9g %.9g %.9g", np.asarray(mesh.tangents, np.float64)))
+        f = np.asarray(mesh.faces, np.int64) + base + 1
+        parts.append(_rows("f %d/%d/%d %d/%d/%d %d/%d/%d", np.repeat(f, 3, axis=1)))
+        base += len(mesh.positions)
+    with open(path, "w", encoding="utf-8") as handle:
+        handle.write("".join(parts))
+
+
+def _save_glb(meshes: list[Mesh], path: str) -> None:
+    import pygltflib as g
+
+    from surfmaps import __version__
+
+    blob = bytearray()
+    doc = g.GLTF2(asset=g.Asset(version="2.0", generator=f"surfmaps {__version__}"),
+                  scene=0, scenes=[g.Scene(nodes=[])], buffers=[], bufferViews=[], accessors=[],
+                  meshes=[], nodes=[], materials=[])
+    material_index: dict[str, int] = {}
+
+    def add(array: np.ndarray, kind: str, component: int, target: int, bounds: bool = False) -> int:
+        data = np.ascontiguousarray(array).tobytes()
+        while len(blob) % 4:
+            blob.append(0)
+        doc.bufferViews.append(g.BufferView(buffer=0, byteOffset=len(blob), byteLength=len(data),
+                                            target=target))
+        blob.extend(data)
+        accessor = g.Accessor(bufferView=len(doc.bufferViews) - 1, componentType=component,
+                              count=len(array), type=kind)
+        if bounds:
+            accessor.min = np.asarray(array).min(axis=0).astype(float).tolist()
+            accessor.max = np.asarray(array).max(axis=0).astype(float).tolist()
+        doc.accessors.append(accessor)
+        return len(doc.accessors) - 1
+
+    for mesh in meshes:
+        positions = np.asarray(mesh.positions, np.float32)
+        uv_gltf = np.asarray(mesh.uvs, np.float32).copy()
+        uv_gltf[:, 1] = 1 - uv_gltf[:, 1]  # library v up → glTF v down
+        attributes = g.Attributes(
+            POSITION=add(positions, "VEC3", g.FLOAT, g.ARRAY_BUFFER, bounds=True),
+            NORMAL=add(np.asarray(mesh.normals, np.float32), "VEC3", g.FLOAT, g.ARRAY_BUFFER),
+            TEXCOORD_0=add(uv_gltf, "VEC2", g.FLOAT, g.ARRAY_BUFFER),
+        )
+        if mesh.tangents is not None:
+            attributes.TANGENT = add(np.asarray(mesh.tangents, np.float32), "VEC4", g.FLOAT,
+                                     g.ARRAY_BUFFER)
+        indices = add(np.asarray(mesh.faces, np.uint32).ravel(), "SCALAR", g.UNSIGNED_INT,
+                      g.ELEMENT_ARRAY_BUFFER)
+        primitive = g.Primitive(attributes=attributes, indices=indices, mode=_TRIANGLES)
+        if mesh.material:
+            if mesh.material not in material_index:
+                material_index[mesh.material] = len(doc.materials)
+                doc.materials.append(g.Material(name=mesh.material))
+            primitive.material = material_index[mesh.material]
+        doc.meshes.append(g.Mesh(name=mesh.name or None, primitives=[primitive]))
+        doc.nodes.append(g.Node(mesh=len(doc.meshes) - 1, name=mesh.name or None))
+        doc.scenes[0].nodes.append(len(doc.nodes) - 1)
+    if not doc.materials:
+        doc.materials = None
+    doc.buffers.append(g.Buffer(byteLength=len(blob)))
+    doc.set_binary_blob(bytes(blob))
+    doc.save_binary(path)
