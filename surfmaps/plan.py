@@ -195,6 +195,11 @@ def needs(material: Material, light_count: int = 1, *, lighting: str | None = No
         plan.textures["u_base_color_map"] = "RGB"
         plan.uniforms.append("u_base_color_map")
         plan.defines["USE_BASE_COLOR_MAP"] = None
+    if target == "gltf" and not plan.textures:
+        # A glTF viewer reads UVs only through textures (the validator calls an unread
+        # TEXCOORD_0 an unused object); shader-carrying formats keep a_uv for the shader.
+        plan.attributes.remove("a_uv")
+        plan.left_out.append(("texture coordinates", "no texture of the material reads them"))
     return plan
 
 

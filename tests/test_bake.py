@@ -105,8 +105,8 @@ def test_gltf_holds_exactly_what_each_plan_says(baked):
         primitive = mesh["primitives"][0]
         entry = doc["materials"][primitive["material"]]
         assert entry is materials[material_name]
-        expected = {"POSITION", "NORMAL", "TEXCOORD_0"} | ({"TANGENT"} if p.needs_tangents
-                                                             else set())
+        expected = {"POSITION", "NORMAL"} | ({"TEXCOORD_0"} if p.textures else set()) | \
+            ({"TANGENT"} if p.needs_tangents else set())
         assert set(primitive["attributes"]) == expected, material_name
         assert ("normalTexture" in entry) == ("u_surface_map" in p.textures)
         ext = entry.get("extensions", {}).get(gltf_writer.EXTENSION)
@@ -156,9 +156,10 @@ def test_gltf_vertex_data_follows_the_conventions(baked):
         position = doc["accessors"][attributes["POSITION"]]
         assert position["min"] == pytest.approx(source.positions.min(axis=0).tolist())
         assert position["max"] == pytest.approx(source.positions.max(axis=0).tolist())
-        uv = accessor_array(doc, blob, attributes["TEXCOORD_0"])
-        np.testing.assert_allclose(uv[:, 0], source.uvs[:, 0])
-        np.testing.assert_allclose(uv[:, 1], 1.0 - source.uvs[:, 1], atol=1e-7)  # v flipped
+        if "TEXCOORD_0" in attributes:
+            uv = accessor_array(doc, blob, attributes["TEXCOORD_0"])
+            np.testing.assert_allclose(uv[:, 0], source.uvs[:, 0])
+            np.testing.assert_allclose(uv[:, 1], 1.0 - source.uvs[:, 1], atol=1e-7)  # v flip
         normal = accessor_array(doc, blob, attributes["NORMAL"])
         np.testing.assert_allclose(np.linalg.norm(normal, axis=1), 1.0, atol=1e-6)
         if "TANGENT" in attributes:

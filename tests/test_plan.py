@@ -148,3 +148,10 @@ def test_existing_normal_map_is_the_source_of_a_normal_material():
     source = plan.texture_sources(m, plan.needs(m))["u_surface_map"]
     assert source.normal_map == "/maps/n.png" and source.height_map is None
     assert source.stem == "n_normal"
+
+
+def test_gltf_drops_uvs_no_texture_reads_but_shader_targets_keep_them():
+    assert "a_uv" not in plan.needs(material("phong"), target="gltf").attributes
+    assert "a_uv" in plan.needs(material("phong"), target="osgt").attributes
+    assert "a_uv" in plan.needs(material("phong")).attributes
+    assert "a_uv" in plan.needs(material("normal"), target="gltf").attributes

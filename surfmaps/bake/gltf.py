@@ -1,7 +1,7 @@
 """glTF 2.0 writer (pygltflib): .glb (one file, textures embedded) or .gltf + .bin + textures.
 
 Per mesh one node (the scene translation) and one primitive with POSITION (with min/max), NORMAL,
-TEXCOORD_0 (v flipped to glTF's v-down, conventions.md), TANGENT (VEC4 float, w = ±1) only when
+TEXCOORD_0 (v flipped to glTF's v-down, conventions.md) when a texture reads it, TANGENT (VEC4 float, w = ±1) only when
 the material's Plan reads a normal map, and indices. Every buffer view starts on a 4-byte
 boundary; attributes are not interleaved (no byteStride needed).
 
@@ -203,8 +203,9 @@ def build(baked, *, binary: bool, bin_name: str | None = None) -> tuple[g.GLTF2,
         uvs = np.asarray(mesh.uvs, np.float32).copy()
         uvs[:, 1] = 1.0 - uvs[:, 1]  # library v up -> glTF v down
         attributes = g.Attributes(POSITION=accessor(positions, "VEC3", minmax=True),
-                                  NORMAL=accessor(normals, "VEC3"),
-                                  TEXCOORD_0=accessor(uvs, "VEC2"))
+                                  NORMAL=accessor(normals, "VEC3"))
+        if "a_uv" in plan.attributes:
+            attributes.TEXCOORD_0 = accessor(uvs, "VEC2")
         if plan.needs_tangents:
             tangents = np.asarray(mesh.tangents, np.float32).copy()
             xyz = tangents[:, :3]
