@@ -343,14 +343,25 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
 def _plan_material(root, output_root, key, options, jobs, problems) -> bool:
     """Add the job a material TOML asks for (its height map, its scale/filter/bits).
 
-    Returns False when the TOML is not used (material loading has not landed here, or the
-    material names no height map)."""
+    Only TOMLs with a top-level ``height_map`` are materials to bake; others (scenes, which
+    name material files, or unrelated TOMLs) are not used: returns False for them, and when
+    material loading has not landed in this checkout.
+    """
+    import tomllib
+
     from surfmaps import materials
 
     path = os.path.join(root, key)
     load_material = getattr(materials, "load_material", None)
     if load_material is None:  # materials TOML support has not landed in this checkout
         return False
+    try:
+        with open(path, "rb") as handle:
+            if "height_map" not in tomllib.load(handle):
+                return False
+    except (OSError, tomllib.TOMLDecodeError) as error:
+        problems.append(Problem(path, f"cannot read TOML: {_one_line(str(error))}"))
+        return True
     try:
         material = load_material(path)
     except SurfmapsError as error:
@@ -369,7 +380,8 @@ def _plan_material(root, output_root, key, options, jobs, problems) -> bool:
     hint = height_hint(stem, options.hints or HEIGHT_HINTS)
     try:
         normal_options = replace(options.normal, scale=float(material.scale),
-                                 filter=getattr(material, "filter", options.normal.filter))
+                                 filter=getattr(material, "filter", options.normal.filter),
+                                 edges=getattr(material, "edges", options.normal.edges))
         bits = getattr(material, "bits", options.bits)
         batch_options = replace(options, normal=normal_options, bits=bits)
     except SurfmapsError as error:

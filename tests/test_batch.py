@@ -290,14 +290,31 @@ def test_material_tomls_are_baked_with_their_parameters(tmp_path):
 
     if not hasattr(materials, "load_material"):
         pytest.skip("surfmaps.materials.load_material has not landed yet")
-    write_heights(tmp_path / "lib", 1)
-    (tmp_path / "lib/m00_height.png").rename(tmp_path / "lib/rock.png")
-    (tmp_path / "lib/rock.toml").write_text(
-        'name = "rock"\nheight_map = "rock.png"\nscale = 0.1\nfilter = "sobel5"\nbits = 16\n')
+    write_heights(tmp_path / "lib/maps", 2)
+    (tmp_path / "lib/mats").mkdir()
+    (tmp_path / "lib/mats/rock.toml").write_text(
+        'height_map = "../maps/m00_height.png"\nscale = 0.1\nfilter = "sobel5"\nbits = 16\n')
+    (tmp_path / "lib/mats/bad.toml").write_text('height_map = "../maps/m01_height.png"\nnope = 1\n')
+    (tmp_path / "lib/mats/broken.toml").write_text('height_map = "unterminated\n')
+    (tmp_path / "lib/scene.toml").write_text('[materials.rock]\nfile = "mats/rock.toml"\n')
+    (tmp_path / "lib/tool.toml").write_text('[tool]\nname = "not a material"\n')
     plan = batch.plan(tmp_path / "lib", tmp_path / "out")
-    (job,) = plan.jobs
-    assert job.material.endswith("rock.toml") and job.options.scale == 0.1
-    assert job.options.filter == "sobel5" and job.bits == 16
+    jobs = {job.key: job for job in plan.jobs}
+    assert set(jobs) == {"maps/m00_height.png", "maps/m01_height.png"}  # baked once each
+    rock = jobs["maps/m00_height.png"]
+    assert rock.material.endswith("rock.toml") and rock.options.scale == 0.1
+    assert rock.options.filter == "sobel5" and rock.bits == 16
+    assert rock.normal_path == str(tmp_path / "out/maps/m00_height_normal.png")
+    assert jobs["maps/m01_height.png"].material is None  # by its name, with the defaults
+    problems = {Path(problem.path).name: problem.reason for problem in plan.problems}
+    assert set(problems) == {"bad.toml", "broken.toml"}
+    assert "nope" in problems["bad.toml"] and "TOML" in problems["broken.toml"]
+    assert plan.ignored == 2  # scene.toml, tool.toml
+    summary = batch.run(plan, jobs=1)
+    assert (summary.done, summary.failed) == (2, 2)
+    assert io.read_image(rock.normal_path).sample_type == "uint16"
+    without = batch.plan(tmp_path / "lib", tmp_path / "out", batch.BatchOptions(materials=False))
+    assert all(job.material is None for job in without.jobs) and not without.problems
 
 
 def test_a_killed_runs_temporary_files_are_removed_and_others_kept(tmp_path):
