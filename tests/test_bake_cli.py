@@ -1,0 +1,147 @@
+"""`surfmaps bake` through the CLI: outputs, --json, and bad scenes/materials (exit code 1, one
+line naming the file and the TOML key path, nothing written)."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import textwrap
+
+import pytest
+
+from conftest import SAMPLES
+
+HEIGHT = SAMPLES / "bump_chart_height.png"
+
+
+def surfmaps(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "surfmaps.cli.main", *map(str, args)],
+                          capture_output=True, text=True, cwd=cwd, timeout=300)
+
+
+def write(path, text):
+    path.write_text(textwrap.dedent(text))
+    return path
+
+
+@pytest.fixture
+def folder(tmp_path):
+    shutil.copy(HEIGHT, tmp_path / "h.png")
+    return tmp_path
+
+
+def test_bake_one_material_on_a_primitive_as_json(folder):
+    material = write(folder / "chart.toml", 'method = "normal"\nheight_map = "h.png"\nbits = 8\n')
+    run = surfmaps("bake", material, "--mesh", "cube", "-o", folder / "out", "--format", "glb",
+                   "--format", "osgt", "--json", "--no-validate")
+    assert run.returncode == 0, run.stderr
+    result = json.loads(run.stdout)
+    assert sorted(os.path.basename(p) for p in result["outputs"]) == ["chart.glb", "chart.osgt"]
+    assert [os.path.basename(p) for p in result["textures"]] == ["h_normal.png"]
+    left_out = {(item["format"], item["what"]) for item in result["left_out"]}
+    assert ("gltf", "chart: height channel") in left_out
+    assert ("osgt", "chart: height channel") in left_out
+    assert run.stderr == ""  # --json: nothing human on stderr
+
+
+def test_sample_scene_bakes_in_every_format_and_validates(tmp_path):
+    run = surfmaps("bake", SAMPLES / "scenes" / "sample.toml", "-o", tmp_path / "sample",
+                   "--format", "all")
+    assert run.returncode == 0, run.stderr
+    for name in ("sample.glb", "sample.gltf", "sample.bin", "sample.osgt"):
+        assert (tmp_path / "sample" / name).is_file()
+    assert len(os.listdir(tmp_path / "sample" / "textures")) == 5
+    # left-out items are reported once, naming the formats they concern
+    assert "left out (gltf, osgt) bump_chart: height channel: method normal does not read " \
+           "heights" in run.stderr
+    assert "validated bricks: passed" in run.stderr or "validation skipped" in run.stderr
+
+
+BAD_SCENES = {
+    "steps": ("""
+        [materials.bricks]
+        method = "pom"
+        height_map = "h.png"
+        min_steps = 16
+        max_steps = 8
+        [[meshes]]
+        source = "quad"
+        material = "bricks"
+        """, "materials.bricks.max_steps: must be ≥ min_steps"),
+    "unknown key": ("""
+        [materials.bricks]
+        method = "pom"
+        height_map = "h.png"
+        shadow = true
+        [[meshes]]
+        source = "quad"
+        material = "bricks"
+        """, "materials.bricks.shadow: unknown key; did you mean 'shadows'?"),
+    "wrong type": ("""
+        [materials.bricks]
+        method = "pom"
+        height_map = "h.png"
+        [[meshes]]
+        source = "quad"
+        material = "bricks"
+        translation = "up"
+        """, "meshes[0].translation: must be a list of 3 numbers, not a string"),
+    "missing map": ("""
+        [materials.bricks]
+        method = "relief"
+        height_map = "nope.png"
+        [[meshes]]
+        source = "quad"
+        material = "bricks"
+        """, "materials.bricks.height_map: no such file: nope.png"),
+    "light range": ("""
+        [materials.bricks]
+        method = "phong"
+        [[meshes]]
+        source = "sphere"
+        material = "bricks"
+        [[lights]]
+        diffuse = [1, -1, 1]
+        """, "lights[0].diffuse: components must be ≥ 0.0"),
+}
+
+
+@pytest.mark.parametrize("case", BAD_SCENES)
+def test_bad_scene_exits_1_with_one_line_and_writes_nothing(folder, case):
+    text, expected = BAD_SCENES[case]
+    scene = write(folder / "scene.toml", text)
+    out = folder / "out"
+    run = surfmaps("bake", scene, "-o", out, "--format", "all", "--no-validate")
+    assert run.returncode == 1, run.stderr
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"surfmaps: {scene}: {expected}"), run.stderr
+    assert run.stdout == ""
+    assert not out.exists()
+
+
+def test_bad_material_file_names_the_key(folder):
+    material = write(folder / "m.toml", 'method = "pom"\nheight_map = "h.png"\nbits = 10\n')
+    run = surfmaps("bake", material, "--mesh", "quad", "-o", folder / "out", "--no-validate")
+    assert run.returncode == 1
+    assert run.stderr.strip() == f"surfmaps: {material}: bits: must be 8 or 16, not 10"
+    assert not (folder / "out").exists()
+
+
+def test_missing_scene_file_and_missing_mesh_file(folder):
+    run = surfmaps("bake", folder / "absent.toml", "-o", folder / "out")
+    assert run.returncode == 1 and run.stderr.strip() == \
+        f"surfmaps: {folder / 'absent.toml'}: no such file"
+    material = write(folder / "m.toml", 'method = "phong"\n')
+    run = surfmaps("bake", material, "--mesh", folder / "teapot.obj", "-o", folder / "out")
+    assert run.returncode == 1 and "teapot.obj: no such file" in run.stderr
+    assert not (folder / "out").exists()
+
+
+def test_material_without_mesh_is_a_usage_error(folder):
+    material = write(folder / "m.toml", 'method = "phong"\n')
+    run = surfmaps("bake", material, "-o", folder / "out")
+    assert run.returncode == 2 and "needs --mesh" in run.stderr
+    assert not (folder / "out").exists()
