@@ -1,0 +1,15 @@
+# Real consumers of baked assets: OpenSceneGraph (osgconv reads .osgt back, tests/test_bake_peers.py)
+# and the Khronos glTF validator (npm gltf-validator, pinned in tests/peers/package-lock.json).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+need=()
+command -v osgconv >/dev/null 2>&1 || need+=(openscenegraph)
+command -v node >/dev/null 2>&1 || need+=(nodejs)
+command -v npm >/dev/null 2>&1 || need+=(npm)
+if [ "${#need[@]}" -gt 0 ]; then
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need[@]}" >/dev/null
+fi
+(cd tests/peers && npm ci --no-audit --no-fund --loglevel=error)
+command -v osgconv >/dev/null
+node -e 'require("./tests/peers/node_modules/gltf-validator")'
