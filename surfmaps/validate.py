@@ -235,6 +235,11 @@ def validate_material(material: Material, surface_map: np.ndarray | None = None,
         surface_map = surface_map_for_material(material)
     if surface_map is not None:
         surface_map = as_float_map(surface_map)
+    if material.base_color_map:
+        base_color_map = (preview.base_color_for_material(material) if base_color_map is None
+                          else preview.as_rgb(base_color_map))
+    else:
+        base_color_map = None
     texture_size = (1, 1) if surface_map is None else (surface_map.shape[1], surface_map.shape[0])
     ctx = get_context()
     renderer = renderer_name(ctx)

@@ -140,7 +140,7 @@ def render_reference(material: Material, lights=None, camera: Camera | None = No
 
     base = None
     if base_color_map is not None and material.base_color_map:
-        base = SurfaceSampler(np.asarray(base_color_map)[..., :3]).sample(uv)
+        base = SurfaceSampler(np.asarray(base_color_map, dtype=np.float64)[..., :3]).sample(uv)
     color = shade(hit.position, normal, normal_z, hit.view, material, lights,
                   specular=lighting, base_color=base, shadow=shadow)
 

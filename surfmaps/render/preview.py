@@ -90,6 +90,31 @@ def surface_map_from_height(height: np.ndarray, scale: float, *, filter: str = "
     return np.concatenate([normal * 0.5 + 0.5, height[..., None]], axis=2).astype(np.float32)
 
 
+def base_color_for_material(material: Material) -> np.ndarray | None:
+    """The material's base colour map as (H, W, 3) float32 in [0, 1] (grey maps repeated),
+    or None when it has none. Row 0 = top; values are used as stored (linear)."""
+    if not material.base_color_map:
+        return None
+    from surfmaps import io
+
+    pixels = io.read_image(material.base_color_map).pixels
+    return as_rgb(pixels)
+
+
+def as_rgb(pixels: np.ndarray) -> np.ndarray:
+    """(H, W[, C]) texels -> (H, W, 3) float32 in [0, 1] (integer codes divided by their
+    maximum; grey repeated; alpha dropped)."""
+    pixels = np.asarray(pixels)
+    if pixels.dtype.kind == "u":
+        pixels = pixels.astype(np.float64) / np.iinfo(pixels.dtype).max
+    pixels = pixels.astype(np.float32)
+    if pixels.ndim == 2:
+        pixels = pixels[..., None]
+    if pixels.shape[2] < 3:
+        pixels = np.repeat(pixels[..., :1], 3, axis=2)
+    return np.ascontiguousarray(pixels[..., :3])
+
+
 def uv_bounds(mesh: Mesh) -> tuple[float, float, float, float]:
     """(u_min, u_max, v_min, v_max) over all of the mesh's UVs (thesis 3.2: per mesh, not per
     polygon)."""
@@ -165,7 +190,8 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
     surface_map: (H, W, 3|4) float in [0, 1], row 0 = top: RGB encoded normal, A height (see
     ``surface_map_from_height``); required by every normal-mapped method, 4 channels for the
     parallax ones. normal_convention: "opengl" or "directx" (green is negated on upload: the
-    shaders use OpenGL's +Y = +v). bounds: silhouette UV bounds (default: the mesh's).
+    shaders use OpenGL's +Y = +v). base_color_map: (H, W, C) texels (default: read from
+    ``material.base_color_map``). bounds: silhouette UV bounds (default: the mesh's).
     size: (width, height) in pixels. study: STUDY_MODE output (see module doc).
     frames: timed frames after the warm-up one (frame_ms is their median).
     Raises RenderUnavailableError (no context), ShaderCompileError, UsageError.
@@ -203,8 +229,10 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
             texture = _texture(ctx, surface)
             resources.append(texture)
             texture.use(0)
-        if "u_base_color_map" in the_plan.textures and base_color_map is not None:
-            base = _texture(ctx, np.asarray(base_color_map, dtype=np.float32)[..., :3])
+        if "u_base_color_map" in the_plan.textures:
+            if base_color_map is None:
+                base_color_map = base_color_for_material(material)
+            base = _texture(ctx, as_rgb(base_color_map))
             resources.append(base)
             base.use(1)
         if the_plan.needs_tangents and mesh.tangents is None:
