@@ -13,6 +13,7 @@ peers.md), median over ``frames`` timed frames after one warm-up frame.
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -316,3 +317,112 @@ def contact_sheet(mesh: Mesh, material: Material, methods, lights=None, camera=N
     for i, result in enumerate(results):
         sheet[:, i * (w + gap):i * (w + gap) + w] = result.image
     return sheet, results
+
+
+@dataclass
+class PreviewInput:
+    """What ``surfmaps preview`` / ``validate`` work on: materials, and the scene's lights and
+    camera when the input was a scene (else None: the caller's defaults apply)."""
+
+    materials: list[Material]
+    lights: list[PointLight] | None = None
+    camera: Camera | None = None
+
+
+#: Method of a material made from a bare height map.
+DEFAULT_METHOD = "pom"
+
+
+def load_input(path, *, method: str | None = None, scale: float | None = None) -> PreviewInput:
+    """Materials to preview from ``path``: a scene TOML (every material a mesh uses, with the
+    scene's lights and camera), a material TOML (``surfmaps.materials.load_material``), or a
+    height map image (a material of method ``method`` or DEFAULT_METHOD). ``method`` and
+    ``scale`` override the file's values when given. Raises MaterialError / UsageError."""
+    import os
+    from dataclasses import replace
+
+    from surfmaps import materials as materials_module
+    from surfmaps.materials import METHODS
+
+    if method is not None and method not in METHODS:
+        raise UsageError(f"unknown method {method!r} (one of {', '.join(METHODS)})")
+    path = os.fspath(path)
+    lights = camera = None
+    if path.lower().endswith(".toml"):
+        import tomllib
+
+        try:
+            with open(path, "rb") as handle:
+                is_scene = "materials" in tomllib.load(handle)
+        except (OSError, tomllib.TOMLDecodeError):
+            is_scene = False  # let load_material report the problem with its key path
+        if is_scene:
+            scene = materials_module.load_scene(path)
+            used = []
+            for mesh in scene.meshes:
+                if mesh.material not in used:
+                    used.append(mesh.material)
+            found = [scene.materials[name] for name in used]
+            lights, camera = list(scene.lights), scene.camera
+        else:
+            found = [materials_module.load_material(path)]
+    else:
+        stem = os.path.splitext(os.path.basename(path))[0]
+        if not os.path.isfile(path):
+            from surfmaps.errors import ImageReadError
+
+            raise ImageReadError("no such file", path=path)
+        found = [Material(name=stem[:-len("_height")] if stem.endswith("_height") else stem,
+                          method=method or DEFAULT_METHOD, height_map=path)]
+    changes = {}
+    if method is not None:
+        changes["method"] = method
+    if scale is not None:
+        if not scale >= 0:
+            raise UsageError(f"scale must be >= 0, not {scale}")
+        changes["scale"] = float(scale)
+    return PreviewInput(materials=[replace(m, **changes) for m in found], lights=lights,
+                        camera=camera)
+
+
+def ring_lights(count: int, *, elevation_deg: float = 40.0, distance: float = 3.0,
+                first_azimuth_deg: float = 180.0) -> list[PointLight]:
+    """``count`` (1..8) white point lights evenly around the quad at ``elevation_deg``; the
+    first from ``first_azimuth_deg`` (180 = from -x, the left of the default views). Diffuse,
+    specular and ambient are divided by ``count`` so the total light stays the same."""
+    from surfmaps.materials import MAX_LIGHTS
+
+    if not 1 <= count <= MAX_LIGHTS:
+        raise UsageError(f"light count must be 1..{MAX_LIGHTS}, not {count}")
+    e = math.radians(elevation_deg)
+    lights = []
+    for i in range(count):
+        a = math.radians(first_azimuth_deg + 360.0 * i / count)
+        position = (distance * math.cos(e) * math.cos(a), distance * math.cos(e) * math.sin(a),
+                    distance * math.sin(e))
+        share = 1.0 / count
+        lights.append(PointLight(position=position, ambient=(0.1 * share,) * 3,
+                                 diffuse=(share,) * 3, specular=(share,) * 3))
+    return lights
+
+
+def mesh_for(name: str | None) -> Mesh:
+    """The preview mesh: None or "quad" -> ``flat_quad()`` (the validation geometry); "cube",
+    "cylinder", "sphere" -> surfmaps.primitives with tangents (surfmaps.tangents)."""
+    if name in (None, "quad"):
+        return flat_quad()
+    from surfmaps import primitives, tangents
+
+    builders = {"cube": primitives.cube, "cylinder": primitives.cylinder,
+                "sphere": primitives.uv_sphere}
+    if name not in builders:
+        raise UsageError(f"mesh must be one of quad, {', '.join(builders)}, not {name!r}")
+    mesh, _report = tangents.with_tangents(builders[name]())
+    return mesh
+
+
+def to_display(image: np.ndarray) -> np.ndarray:
+    """(H, W, 4) colour render -> (H, W, 3) float32 in [0, 1] for an 8-bit PNG: linear values
+    clamped (no gamma: the shaders write linear light, as the thesis' did), background black."""
+    rgb = np.where(image[..., 3:4] > 0.5, image[..., :3], 0.0)
+    return np.clip(np.nan_to_num(rgb, nan=0.0), 0.0, 1.0).astype(np.float32)

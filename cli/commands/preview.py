@@ -1,0 +1,111 @@
+"""surfmaps preview INPUT -o OUT.png: a headless GLSL render of a material (or every method)."""
+
+from __future__ import annotations
+
+import os
+
+import click
+
+from surfmaps.materials import METHODS
+from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
+
+
+def parse_size(value: str) -> tuple[int, int]:
+    """'512' or '640x480' -> (width, height)."""
+    try:
+        parts = [int(p) for p in value.lower().split("x")]
+    except ValueError:
+        parts = []
+    if len(parts) == 1:
+        parts *= 2
+    if len(parts) != 2 or min(parts) < 1 or max(parts) > 8192:
+        raise click.BadParameter(f"expected WxH (1..8192), not {value!r}")
+    return parts[0], parts[1]
+
+
+def parse_view(value: str) -> tuple[float, float]:
+    """'elev,azim' (degrees) -> (elevation, azimuth); azimuth defaults to 0."""
+    try:
+        parts = [float(p) for p in value.split(",")]
+    except ValueError:
+        parts = []
+    if len(parts) == 1:
+        parts.append(0.0)
+    if len(parts) != 2 or not -90 <= parts[0] <= 90:
+        raise click.BadParameter(f"expected ELEVATION[,AZIMUTH] in degrees, not {value!r}")
+    return parts[0], parts[1]
+
+
+def _output_for(output: str, name: str, count: int) -> str:
+    if count == 1:
+        return output
+    stem, ext = os.path.splitext(output)
+    return f"{stem}_{name}{ext}"
+
+
+@click.command(help="Render a material headlessly with the bundled GLSL shaders (OpenGL 3.3 "
+                    "through EGL; llvmpipe works) and write the picture. INPUT is a height map "
+                    "(previewed with --method, default pom), a material TOML or a scene TOML "
+                    "(one picture per material, with the scene's lights). --sheet renders "
+                    "every method side by side on the same maps, like the thesis' figures "
+                    "2.12-2.29, to see what each method buys. Exit code 3 when no OpenGL "
+                    "context can be made.")
+@click.argument("input_path", metavar="INPUT", type=click.Path(dir_okay=False))
+@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
+              help="Picture to write (.png, 8-bit, linear values clamped to [0, 1]).")
+@click.option("--method", type=click.Choice(METHODS), default=None,
+              help="Override the material's method (a bare height map defaults to pom).")
+@click.option("--scale", type=float, default=None,
+              help="Override the relief depth in UV units (drives normals and parallax).")
+@click.option("--size", default="512x512", show_default=True, help="Picture size WxH.")
+@click.option("--view", default="45,30", show_default=True,
+              help="Camera ELEVATION,AZIMUTH in degrees (90 = straight down; 0 azimuth looks "
+                   "along +v).")
+@click.option("--lights", "light_count", type=click.IntRange(1, 8), default=None,
+              help="N white lights around the surface instead of the scene's (default 1).")
+@click.option("--mesh", type=click.Choice(["quad", "cube", "cylinder", "sphere"]),
+              default="quad", show_default=True, help="Mesh to render on.")
+@click.option("--sheet", is_flag=True, help="One cell per method, side by side.")
+@json_option
+@quiet_option
+@reports_errors
+def command(input_path, output, method, scale, size, view, light_count, mesh, sheet, as_json,
+            quiet):
+    from surfmaps import io, validate
+    from surfmaps.render import camera as cameras
+    from surfmaps.render import preview
+
+    width, height = parse_size(size)
+    elevation, azimuth = parse_view(view)
+    loaded = preview.load_input(input_path, method=method, scale=scale)
+    lights = (preview.ring_lights(light_count) if light_count
+              else loaded.lights or preview.ring_lights(1))
+    camera = cameras.camera_for_view(elevation, azimuth)
+    geometry = preview.mesh_for(mesh)
+    results = []
+    for material in loaded.materials:
+        path = _output_for(output, material.name, len(loaded.materials))
+        sheet_material = material
+        if sheet and material.method not in ("parallax", "offset_limited", "iterative", "steep",
+                                             "pom", "relief"):
+            from dataclasses import replace
+
+            sheet_material = replace(material, method="pom")  # the sheet needs heights
+        surface = validate.surface_map_for_material(sheet_material)
+        if sheet:
+            image, renders = preview.contact_sheet(geometry, sheet_material, METHODS, lights,
+                                                   camera, surface_map=surface,
+                                                   size=(width, height))
+        else:
+            render = preview.render(geometry, material, lights, camera, surface_map=surface,
+                                    size=(width, height))
+            image, renders = render.image, [render]
+        io.write_image(path, preview.to_display(image), bits=8)
+        entry = {"material": material.name, "output": path, "renderer": renders[0].renderer,
+                 "frames": [{"method": m, "frame_ms": r.frame_ms, "defines": r.defines}
+                            for m, r in zip(METHODS if sheet else [material.method], renders)]}
+        results.append(entry)
+        timing = ", ".join(f"{f['method']} {f['frame_ms']:.1f} ms" for f in entry["frames"])
+        log(f"{input_path} [{material.name}] → {path} ({timing}; {entry['renderer']})",
+            quiet=quiet or as_json)
+    emit(results, as_json=as_json, human="\n".join(r["output"] for r in results), quiet=quiet)

@@ -1,0 +1,41 @@
+"""surfmaps validate INPUT: each material's GLSL preview against the CPU reference."""
+
+from __future__ import annotations
+
+import click
+
+from surfmaps.materials import METHODS
+from surfmaps.cli.commands.preview import parse_size
+from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, reports_errors
+
+
+@click.command(help="Render each material of INPUT (a height map, a material TOML or a scene "
+                    "TOML) on the flat preview quad at 90°, 45° and 10° elevation and compare "
+                    "every pixel with the independent numpy reference of the same method: "
+                    "colour and uv error, texture-fetch counts, coverage (silhouettes), "
+                    "NaN/Inf count, frame time. Catches driver and shader bugs before an asset "
+                    "ships. Exit code 4 when a material fails its tolerances (documented in "
+                    "surfmaps.validate), 3 when no OpenGL context can be made.")
+@click.argument("input_path", metavar="INPUT", type=click.Path(dir_okay=False))
+@click.option("--method", type=click.Choice(METHODS), default=None,
+              help="Override the material's method (a bare height map defaults to pom).")
+@click.option("--scale", type=float, default=None, help="Override the relief depth (UV units).")
+@click.option("--size", default="128x128", show_default=True,
+              help="Render size WxH of each view.")
+@json_option
+@quiet_option
+@reports_errors
+def command(input_path, method, scale, size, as_json, quiet):
+    from surfmaps import validate
+    from surfmaps.render import preview
+
+    width, height = parse_size(size)
+    loaded = preview.load_input(input_path, method=method, scale=scale)
+    reports = [validate.validate_material(material, lights=loaded.lights,
+                                          size=(width, height))
+               for material in loaded.materials]
+    emit(reports, as_json=as_json, human="\n".join(r.summary() for r in reports), quiet=quiet)
+    failed = [r.material for r in reports if not r.passed]
+    if failed:
+        fail(f"{input_path}: validation failed for {', '.join(failed)}", 4)
+    log(f"{input_path}: {len(reports)} material(s) passed", quiet=quiet or as_json)
