@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -44,10 +45,16 @@ def test_cli_executor_url_runs_on_the_cluster(tmp_path, cluster):
 
     write_heights(tmp_path / "lib", 4)
     address = cluster.scheduler_address.replace("tcp://", "dask://")
-    result = CliRunner().invoke(cli, ["batch", str(tmp_path / "lib"), "-o", str(tmp_path / "out"),
-                                      "--executor", address, "--json"])
+    command = ["batch", str(tmp_path / "lib"), "-o", str(tmp_path / "out"), "--executor", address,
+               "--json"]
+
+    def summary_of(result):
+        # stdout only: under load, distributed may log warnings on stderr
+        lines = [json.loads(line) for line in result.stdout.splitlines() if line.startswith("{")]
+        return lines[-1]
+
+    result = CliRunner().invoke(cli, command)
     assert result.exit_code == 0, result.output
-    assert '"done": 4' in result.output.splitlines()[-1]
-    again = CliRunner().invoke(cli, ["batch", str(tmp_path / "lib"), "-o", str(tmp_path / "out"),
-                                     "--executor", address, "--json", "-u"])
-    assert '"up_to_date": 4' in again.output.splitlines()[-1]
+    assert summary_of(result)["done"] == 4
+    again = CliRunner().invoke(cli, command + ["-u"])
+    assert summary_of(again)["up_to_date"] == 4
