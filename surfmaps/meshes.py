@@ -204,7 +204,8 @@ def _load_gltf(path: str) -> list[Mesh]:
             mode = _TRIANGLES if prim.mode is None else prim.mode
             if mode not in (_TRIANGLES, _TRIANGLE_STRIP, _TRIANGLE_FAN):
                 continue  # points and lines have no surface to put tangents on
-            name = f"{stem}:{mesh_name}[{prim_index}]"
+            name = f"{stem}:{mesh_name}" if len(gmesh.primitives) == 1 \
+                else f"{stem}:{mesh_name}[{prim_index}]"
             attributes = prim.attributes
             if attributes.POSITION is None:
                 raise MeshError(f"{name}: primitive without POSITION", path=path)
@@ -407,12 +408,17 @@ def _rows(fmt: str, array: np.ndarray) -> str:
     return ((fmt + "\n") * len(array)) % tuple(array.ravel().tolist())
 
 
+def _short_name(name: str) -> str | None:
+    """A mesh's name without the "file:" prefix ``load`` adds, so names survive round trips."""
+    return (name.split(":", 1)[1] if ":" in name else name) or None
+
+
 def _save_obj(meshes: list[Mesh], path: str) -> None:
     parts = ["# surfmaps OBJ: v up UVs; '#tangent x y z w' lines carry per-vertex tangents "
              "(bitangent = w·cross(N, T))\n"]
     base = 0
     for mesh in meshes:
-        parts.append(f"o {(mesh.name or 'mesh').replace(' ', '_')}\n")
+        parts.append(f"o {(_short_name(mesh.name) or 'mesh').replace(' ', '_')}\n")
         if mesh.material:
             parts.append(f"usemtl {mesh.material.replace(' ', '_')}\n")
         parts.append(_rows("v %.9g %.9g %.9g", np.asarray(mesh.positions, np.float64)))
@@ -473,8 +479,9 @@ def _save_glb(meshes: list[Mesh], path: str) -> None:
                 material_index[mesh.material] = len(doc.materials)
                 doc.materials.append(g.Material(name=mesh.material))
             primitive.material = material_index[mesh.material]
-        doc.meshes.append(g.Mesh(name=mesh.name or None, primitives=[primitive]))
-        doc.nodes.append(g.Node(mesh=len(doc.meshes) - 1, name=mesh.name or None))
+        short = _short_name(mesh.name)
+        doc.meshes.append(g.Mesh(name=short, primitives=[primitive]))
+        doc.nodes.append(g.Node(mesh=len(doc.meshes) - 1, name=short))
         doc.scenes[0].nodes.append(len(doc.nodes) - 1)
     if not doc.materials:
         doc.materials = None

@@ -322,15 +322,17 @@ def _face_kernel(faces, px, py, pz, pu, pv, nx, ny, nz, compat):
     ll01 = e01[0] * e01[0] + e01[1] * e01[1] + e01[2] * e01[2]
     ll02 = e02[0] * e02[0] + e02[1] * e02[1] + e02[2] * e02[2]
     ll12 = e12[0] * e12[0] + e12[1] * e12[1] + e12[2] * e12[2]
+    # c = e01 × e02 (twice the area vector): every corner's a × b is −c, so the sine of a
+    # corner angle within the normal plane is |n·c| (exact, unlike acos near 0).
+    cx = e01[1] * e02[2] - e01[2] * e02[1]
+    cy = e01[2] * e02[0] - e01[0] * e02[2]
+    cz = e01[0] * e02[1] - e01[1] * e02[0]
     if compat:
         bm = [b * du21 - a * du31 for a, b in zip(e01, e02)]  # B·M
         bm_len = np.sqrt(bm[0] * bm[0] + bm[1] * bm[1] + bm[2] * bm[2])
         zero_position = np.zeros(len(faces), bool)
         zero_uv = ~(np.abs(det) > FLT_MIN) | ~(tm_len > FLT_MIN) | ~(bm_len > FLT_MIN)
     else:
-        cx = e01[1] * e02[2] - e01[2] * e02[1]
-        cy = e01[2] * e02[0] - e01[0] * e02[2]
-        cz = e01[0] * e02[1] - e01[1] * e02[0]
         longest = np.maximum(np.maximum(ll01, ll02), ll12)
         zero_position = ~(cx * cx + cy * cy + cz * cz > (ROBUST_POSITION_EPS ** 2) * longest * longest)
         du32, dv32 = du31 - du21, dv31 - dv21
@@ -354,12 +356,14 @@ def _face_kernel(faces, px, py, pz, pu, pv, nx, ny, nz, compat):
         na = (n[0] * a[0] + n[1] * a[1] + n[2] * a[2]) * np.float32(sign_a)
         nb = (n[0] * b[0] + n[1] * b[1] + n[2] * b[2]) * np.float32(sign_b)
         nt = n[0] * t[0] + n[1] * t[1] + n[2] * t[2]
-        # Angle between the edges projected into the normal plane (MikkTSpace's weight):
-        # (a − (n·a)n)·(b − (n·b)n) = a·b − (n·a)(n·b), |a − (n·a)n|² = |a|² − (n·a)².
-        projected = np.maximum(aa - na * na, 0) * np.maximum(bb - nb * nb, 0)
-        root = np.sqrt(projected)
-        cos = np.divide(ab - na * nb, root, out=np.zeros_like(root), where=root > 0)
-        angle = np.arccos(np.clip(cos, -1, 1, out=cos), out=cos)
+        # Angle between the edges projected into the normal plane (MikkTSpace's weight), as
+        # atan2(sin, cos): (a − (n·a)n)·(b − (n·b)n) = a·b − (n·a)(n·b), and the sine part is
+        # |n·(a × b)| = |n·c|.
+        sine = np.abs(n[0] * cx + n[1] * cy + n[2] * cz)
+        angle = np.arctan2(sine, ab - na * nb)
+        if compat:  # MikkTSpace leaves a zero projected edge at zero length: cos 0, angle π/2
+            flat = ~((aa - na * na) > FLT_MIN) | ~((bb - nb * nb) > FLT_MIN)
+            angle[flat] = np.float32(np.pi / 2)
         tangent_len2 = 1 - nt * nt                       # |T − (n·T)n|² for unit n and T
         usable = valid & (tangent_len2 > (0 if compat else 1e-12))
         weight = np.where(usable, angle, np.float32(0))
