@@ -180,7 +180,9 @@ def _write_program(w: _Writer, name: str, plan: Plan) -> None:
     if bindings:
         w.open(f"AttribBinding {len(bindings)}")
         for attribute, location in bindings:
-            w.line(f"{_quote(attribute)} {location} ")
+            # a bare word: OSG reads this key with `is >> string`, which keeps quotes as part
+            # of the name (a quoted "a_tangent" binds nothing and the tangent reads (0,0,0,1))
+            w.line(f"{attribute} {location} ")
         w.close()
     w.open("Shaders 2")
     for kind, source in (("VERTEX", vertex), ("FRAGMENT", fragment)):
@@ -373,10 +375,23 @@ def write(baked, path: str) -> list[str]:
 _TOKEN = re.compile(r'"((?:[^"\\]|\\.)*)"|(\{)|(\})|(\n)|([^\s{}"]+)')
 
 
+class _Quoted(str):
+    """A token that was a quoted string in the file (compares equal to its text; ``raw`` keeps
+    the quotes, so a summary can tell ``"a_tangent"`` from ``a_tangent``)."""
+
+    @property
+    def raw(self) -> str:
+        return '"' + self + '"'
+
+
+def _raw(token: str) -> str:
+    return token.raw if isinstance(token, _Quoted) else str(token)
+
+
 def parse(text: str) -> list:
     """The .osgt text as nested statements: each is (tokens, children) where tokens are the
-    words of one line (quoted strings unquoted) and children the statements inside its braces
-    (None when the line opens no block). Header lines (#...) are skipped."""
+    words of one line (quoted strings unquoted, as _Quoted) and children the statements inside
+    its braces (None when the line opens no block). Header lines (#...) are skipped."""
     stack, current, tokens = [], [], []
 
     def flush(children=None):
@@ -388,7 +403,7 @@ def parse(text: str) -> list:
     for match in _TOKEN.finditer(text):
         string, opening, closing, newline, word = match.groups()
         if string is not None:
-            tokens.append(re.sub(r"\\(.)", r"\1", string))
+            tokens.append(_Quoted(re.sub(r"\\(.)", r"\1", string)))
         elif opening:
             block: list = []
             current.append((tokens, block))
@@ -475,7 +490,8 @@ def _read_stateset(stateset, ids, entry) -> None:
                 shaders[type_tokens[1] if type_tokens else "?"] = [
                     tokens[0] if tokens else "" for tokens, _ in (source or [])]
             entry["program"] = {
-                "bindings": {tokens[0]: tokens[1] for tokens, _ in (binding or [])},
+                # raw tokens: a quoted attribute name is a different (wrong) name to OSG
+                "bindings": {_raw(tokens[0]): tokens[1] for tokens, _ in (binding or [])},
                 "shaders": shaders}
     _, texture_list = _field(stateset, "TextureAttributeList")
     for unit, (tokens, data) in enumerate(texture_list or []):
