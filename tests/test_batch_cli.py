@@ -231,3 +231,25 @@ def test_sigkill_leaves_no_truncated_output_and_update_finishes_the_rest(tmp_pat
     process.communicate(timeout=60)
     assert process.returncode == -signal.SIGKILL
     _check_complete_then_update(lib, out, total=40)
+
+
+def test_dry_run_and_emit_commands_with_update_show_only_what_is_left(tmp_path):
+    (tmp_path / "lib").mkdir()
+    for i in range(3):
+        io.write_image(tmp_path / f"lib/u{i}_height.png", height_field(i, 32, 32))
+    past = time.time() - 60
+    for path in (tmp_path / "lib").iterdir():
+        os.utime(path, (past, past))
+    assert surfmaps("batch", tmp_path / "lib", "-o", tmp_path / "out", "-q").returncode == 0
+    io.write_image(tmp_path / "lib/u1_height.png", height_field(9, 32, 32))  # new content
+    (tmp_path / "out/u2_height_normal.png").unlink()
+    plan = json_lines(surfmaps("batch", tmp_path / "lib", "-o", tmp_path / "out", "-n", "-u",
+                               "--json").stdout)
+    states = {line["key"]: line["state"] for line in plan if line["type"] == "plan"}
+    assert states.pop("u1_height.png") in ("input", "verify")  # "verify" if the size is equal
+    assert states == {"u0_height.png": "current", "u2_height.png": "output"}
+    assert plan[-1]["to_do"] == 2
+    emitted = surfmaps("batch", tmp_path / "lib", "-o", tmp_path / "out", "--emit-commands", "-u")
+    lines = emitted.stdout.splitlines()
+    assert len(lines) == 2 and all(line.endswith(" -u -q") for line in lines)
+    assert "u0_height.png" not in emitted.stdout
