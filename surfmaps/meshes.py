@@ -62,8 +62,8 @@ SAVE_FORMATS = (".glb", ".obj", ".npz")
 
 
 def load(path: str | os.PathLike) -> list[Mesh]:
-    """Every triangle mesh of a file: one Mesh per glTF primitive, per OBJ object/material group,
-    per PLY file, per primitive of a surfmaps .npz.
+    """Every triangle mesh of a file: one Mesh per glTF primitive, per OBJ object/material group
+    (in trimesh's order: sorted by name), per PLY file, per primitive of a surfmaps .npz.
 
     Returns positions/normals/uvs float32 (uvs v up), faces int32. glTF primitives are read in
     their own (mesh) space: node transforms are not applied. glTF TANGENT attributes are kept in
@@ -296,7 +296,10 @@ def _read_accessor(gltf, index: int, buffer_bytes, path: str) -> np.ndarray:
 def _load_trimesh(path: str) -> list[Mesh]:
     import trimesh  # lazily
 
-    loaded = trimesh.load(path, process=False)
+    # split_objects: one mesh per OBJ object (trimesh merges objects otherwise); trimesh
+    # returns groups sorted by name, not in file order.
+    options = {"split_objects": True} if path.lower().endswith(".obj") else {}
+    loaded = trimesh.load(path, process=False, **options)
     if isinstance(loaded, trimesh.Scene):
         items = list(loaded.geometry.items())
     else:
