@@ -95,10 +95,10 @@ def command(input_path, output, method, scale, size, view, light_count, mesh, sh
         if sheet:
             image, renders = preview.contact_sheet(geometry, sheet_material, METHODS, lights,
                                                    camera, surface_map=surface,
-                                                   size=(width, height))
+                                                   size=(width, height), mipmaps=True)
         else:
             render = preview.render(geometry, material, lights, camera, surface_map=surface,
-                                    size=(width, height))
+                                    size=(width, height), mipmaps=True)
             image, renders = render.image, [render]
         io.write_image(path, preview.to_display(image), bits=8)
         entry = {"material": material.name, "output": path, "renderer": renders[0].renderer,

@@ -165,7 +165,7 @@ def _set_uniform(member, value) -> None:
         member.value = value
 
 
-def _texture(ctx, image: np.ndarray):
+def _texture(ctx, image: np.ndarray, mipmaps: bool = False):
     image = np.asarray(image, dtype=np.float32)
     if image.ndim == 2:
         image = image[..., None]
@@ -176,14 +176,19 @@ def _texture(ctx, image: np.ndarray):
     texture.repeat_x = texture.repeat_y = True
     import moderngl
 
-    texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
+    if mipmaps:
+        texture.build_mipmaps()
+        texture.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
+    else:
+        texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
     return texture
 
 
 def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = None, *,
            surface_map: np.ndarray | None = None, base_color_map: np.ndarray | None = None,
            bounds=None, size=(256, 256), study: bool = False, lighting: str | None = None,
-           normal_convention: str = "opengl", frames: int = 1, ctx=None) -> RenderResult:
+           normal_convention: str = "opengl", frames: int = 1, mipmaps: bool = False,
+           ctx=None) -> RenderResult:
     """Render ``mesh`` with ``material`` headlessly (OpenGL 3.3 core through EGL).
 
     mesh: Mesh with tangents (V, 4) when the method normal-maps. lights: up to 8 PointLight
@@ -195,6 +200,8 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
     ``material.base_color_map``). bounds: silhouette UV bounds (default: the mesh's).
     size: (width, height) in pixels. study: STUDY_MODE output (see module doc).
     frames: timed frames after the warm-up one (frame_ms is their median).
+    mipmaps: trilinear filtering of the maps (less aliasing in pictures; the CPU reference
+    samples level 0 only, so validation renders without).
     Raises RenderUnavailableError (no context), ShaderCompileError, UsageError.
     """
     from surfmaps.render.context import get_context, renderer_name
@@ -227,13 +234,13 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
             elif normal_convention != "opengl":
                 raise UsageError(f"normal_convention must be opengl or directx, "
                                  f"not {normal_convention!r}")
-            texture = _texture(ctx, surface)
+            texture = _texture(ctx, surface, mipmaps)
             resources.append(texture)
             texture.use(0)
         if "u_base_color_map" in the_plan.textures:
             if base_color_map is None:
                 base_color_map = base_color_for_material(material)
-            base = _texture(ctx, as_rgb(base_color_map))
+            base = _texture(ctx, as_rgb(base_color_map), mipmaps)
             resources.append(base)
             base.use(1)
         if the_plan.needs_tangents and mesh.tangents is None:
