@@ -11,6 +11,7 @@ import os
 import shutil
 import subprocess
 
+import numpy as np
 import pytest
 
 from surfmaps.bake import osg
@@ -162,3 +163,67 @@ def test_round_trip_comparison_catches_what_osg_silently_skips(variants, tmp_pat
     written = osg.summary(broken.read_text())
     read_back = osg.summary(osg_round_trip(str(broken), str(tmp_path)))
     assert read_back != written
+
+
+# ------------------------------------------------------------------------------------------
+# One frame through OpenSceneGraph itself: the .osgt round trip cannot see a field that OSG
+# reads "successfully" into the wrong meaning (a quoted AttribBinding name, say), a frame can.
+
+needs_capture = pytest.mark.skipif(
+    shutil.which("osgautocapture") is None or shutil.which("xvfb-run") is None,
+    reason="osgautocapture (openscenegraph) or xvfb-run (xvfb) not installed")
+
+
+def osg_frame(path, work, size=192):
+    """Render ``path`` in OSG offscreen (Y-up scene turned to face OSG's -Y viewer) -> RGB."""
+    from surfmaps import io
+
+    png = os.path.join(work, "frame.png")
+    run = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 640x480x24", "osgautocapture",
+                          "--window", "0", "0", str(size), str(size), "--filename", png,
+                          f"{path}.90,0,0.rot"], capture_output=True, text=True, timeout=120,
+                         env=dict(os.environ, OSG_NOTIFY_LEVEL="WARN"))
+    log = run.stdout + run.stderr
+    assert run.returncode == 0 and os.path.isfile(png), log
+    return io.read_image(png).pixels[:, :, :3], log
+
+
+def with_shaders(text, vertex, fragment):
+    import re
+
+    def block(lines):
+        return "ShaderSource %d {\n%s\n}\n" % (len(lines),
+                                                "\n".join(f'"{line}"' for line in lines))
+    text = re.sub(r"(Type VERTEX \n\s*)ShaderSource \d+ \{.*?\n\s*\}\n",
+                  lambda m: m.group(1) + block(vertex), text, flags=re.S)
+    return re.sub(r"(Type FRAGMENT \n\s*)ShaderSource \d+ \{.*?\n\s*\}\n",
+                  lambda m: m.group(1) + block(fragment), text, flags=re.S)
+
+
+@needs_capture
+def test_osg_delivers_the_tangent_array_to_the_bound_attribute(variants, tmp_path):
+    """Our own vertex/fragment pair that shows a_tangent raw: an unbound attribute reads the
+    default (0, 0, 0, 1) and the frame would be grey."""
+    out, _ = variants
+    shutil.copytree(os.path.join(out, "textures"), tmp_path / "textures")
+    text = open(os.path.join(out, "variants.osgt"), encoding="utf-8").read()
+    probe = tmp_path / "probe.osgt"
+    probe.write_text(with_shaders(
+        text,
+        ["#version 330 compatibility", "in vec4 a_tangent;", "out vec4 v_t;", "void main() {",
+         "v_t = a_tangent;", "gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;", "}"],
+        ["#version 330 compatibility", "in vec4 v_t;", "out vec4 o_color;", "void main() {",
+         "o_color = vec4(0.5 + 0.5 * v_t.xyz, 1.0);", "}"]))
+    frame, log = osg_frame(str(probe), str(tmp_path))
+    quads = (frame[:, :, 0] > 0.95) & (np.abs(frame[:, :, 1] - 0.5) < 0.02)  # T = (1, 0, 0)
+    assert quads.mean() > 0.05, log
+
+
+@needs_capture
+def test_sample_scene_renders_in_openscenegraph_without_glsl_errors(sample, tmp_path):
+    out, _ = sample
+    frame, log = osg_frame(os.path.join(out, "sample.osgt"), str(tmp_path))
+    assert "error" not in log.lower(), log
+    background = frame[0, 0]
+    covered = np.abs(frame - background).max(axis=2) > 0.02
+    assert covered.mean() > 0.1  # the meshes were drawn by the program, not dropped

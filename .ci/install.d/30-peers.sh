@@ -4,6 +4,8 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 need=()
 command -v osgconv >/dev/null 2>&1 || need+=(openscenegraph)
+# one offscreen frame through OSG (osgautocapture) needs an X server: Xvfb
+command -v xvfb-run >/dev/null 2>&1 || need+=(xvfb xauth libgl1-mesa-dri)
 command -v node >/dev/null 2>&1 || need+=(nodejs)
 command -v npm >/dev/null 2>&1 || need+=(npm)
 if [ "${#need[@]}" -gt 0 ]; then
