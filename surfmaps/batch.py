@@ -685,10 +685,14 @@ class Summary:
 
 
 def default_workers(jobs: int = 0) -> int:
-    """Worker count for ``-j``: 0 means every core."""
+    """Worker count for ``-j``: 0 means every core this process may run on."""
     if jobs < 0:
         raise UsageError(f"jobs must be >= 0 (0 = all cores), not {jobs}")
-    return jobs or os.cpu_count() or 1
+    if jobs:
+        return jobs
+    if hasattr(os, "sched_getaffinity"):  # the cores of this container / taskset, not the host's
+        return len(os.sched_getaffinity(0)) or 1
+    return os.cpu_count() or 1
 
 
 def executor_from_url(url: str):
