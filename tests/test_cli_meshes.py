@@ -1,0 +1,89 @@
+"""surfmaps tangents / surfmaps bounds: outputs, reports, bad inputs (exit 1, one line, no file)."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from surfmaps import meshes, primitives
+from surfmaps.cli.main import cli
+
+
+def run(*args):
+    return CliRunner().invoke(cli, [str(a) for a in args])
+
+
+@pytest.fixture
+def sphere_glb(tmp_path):
+    path = tmp_path / "sphere.glb"
+    meshes.save([primitives.uv_sphere(8, 12)], path)
+    return path
+
+
+@pytest.mark.parametrize("ext", ["glb", "obj", "npz"])
+def test_tangents_writes_the_mesh_with_tangents(tmp_path, sphere_glb, ext):
+    out = tmp_path / f"out.{ext}"
+    result = run("tangents", sphere_glb, "-o", out, "--json")
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    assert report["mode"] == "robust" and report["meshes"][0]["triangles"] == 2 * 12 * 7
+    (mesh,) = meshes.load(out)
+    if ext != "obj":
+        assert mesh.tangents.shape == (mesh.vertex_count, 4)
+        np.testing.assert_allclose(np.linalg.norm(mesh.tangents[:, :3], axis=1), 1, atol=1e-6)
+
+
+def test_tangents_human_output_and_compat_mode(tmp_path, sphere_glb):
+    result = run("tangents", sphere_glb, "-o", tmp_path / "o.glb", "--mode", "compat")
+    assert result.exit_code == 0
+    assert "0 mirrored" in result.stderr and "→" in result.stderr
+
+
+def test_bounds_per_mesh_material_island(tmp_path):
+    cube = primitives.cube()
+    cube.material = "box"
+    path = tmp_path / "cube.glb"
+    meshes.save([cube], path)
+    result = run("bounds", path, "--json")
+    assert result.exit_code == 0
+    data = json.loads(result.stdout)
+    assert data["convention"] == "v up"
+    assert [data["bounds"][0][k] for k in ("umin", "umax", "vmin", "vmax")] == [0, 1, 0, 1]
+    assert len(json.loads(run("bounds", path, "--per", "island", "--json").stdout)["bounds"]) == 6
+    material = json.loads(run("bounds", path, "--per", "material", "--json").stdout)["bounds"]
+    assert [b["name"] for b in material] == ["box"]
+    human = run("bounds", path)
+    assert "u 0..1  v 0..1" in human.stdout
+
+
+NO_UV_OBJ = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
+
+
+@pytest.mark.parametrize("command", ["tangents", "bounds"])
+@pytest.mark.parametrize("name, content", [
+    ("missing.glb", None),
+    ("corrupt.glb", "not a glb at all"),
+    ("nouv.obj", NO_UV_OBJ),
+    ("lines.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n"),
+])
+def test_bad_inputs_exit_1_one_line_no_output(tmp_path, command, name, content):
+    source = tmp_path / name
+    if content is not None:
+        source.write_text(content)
+    out = tmp_path / "out.glb"
+    args = [command, source] + (["-o", out] if command == "tangents" else [])
+    result = run(*args)
+    assert result.exit_code == 1
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and str(source) in lines[0] and lines[0].startswith("surfmaps: ")
+    assert not out.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ([name] if content is not None else [])
+
+
+def test_unsupported_output_is_a_usage_error(tmp_path, sphere_glb):
+    result = run("tangents", sphere_glb, "-o", tmp_path / "out.fbx")
+    assert result.exit_code == 2 and "unsupported output format" in result.stderr
+    assert not (tmp_path / "out.fbx").exists()
