@@ -18,7 +18,7 @@ from surfmaps.bake import osg
 from surfmaps.bake.scene import bake_scene
 from surfmaps.materials import load_scene
 
-from conftest import REPO, SAMPLES
+from conftest import PEER_DATA, REPO, SAMPLES
 from test_bake import variant_scene
 
 PEERS = REPO / "tests" / "peers"
@@ -227,3 +227,21 @@ def test_sample_scene_renders_in_openscenegraph_without_glsl_errors(sample, tmp_
     background = frame[0, 0]
     covered = np.abs(frame - background).max(axis=2) > 0.02
     assert covered.mean() > 0.1  # the meshes were drawn by the program, not dropped
+
+
+MIRROR = PEER_DATA / "khronos" / "NormalTangentMirrorTest" / "NormalTangentMirrorTest.glb"
+
+
+@needs_validator
+@needs_osgconv
+@pytest.mark.skipif(not MIRROR.is_file(), reason=f"{MIRROR} not present")
+def test_material_on_a_real_mesh_file_passes_both_peers(tmp_path):
+    from surfmaps.bake.scene import bake_material
+    from surfmaps.materials import load_material
+
+    material = load_material(SAMPLES / "scenes" / "materials" / "bricks.toml")
+    result = bake_material(material, str(MIRROR), tmp_path / "out", ("glb", "osgt"),
+                           validate=False)
+    assert_clean(validate(tmp_path / "out" / "bricks.glb")[0])
+    compare_round_trip(str(tmp_path / "out" / "bricks.osgt"), str(tmp_path))
+    assert result.plans["gltf"].mesh_tangents == [True]
