@@ -284,3 +284,22 @@ def check(report: ValidationReport) -> ValidationReport:
         raise ValidationFailedError(f"{report.material}: preview disagrees with the reference: "
                                     + "; ".join(reasons))
     return report
+
+
+def write_previews(report: ValidationReport, folder, stem: str | None = None) -> list[str]:
+    """Write the GPU picture of every view of a ``validate_material(..., keep_images=True)``
+    report as ``{stem}_preview_{elevation}_{azimuth}.png`` (8-bit, linear values clamped) into
+    ``folder``; returns the paths written (none when the report kept no images)."""
+    import os
+
+    from surfmaps import io
+    from surfmaps.render.preview import to_display
+
+    stem = stem or report.material
+    paths = []
+    for (elevation, azimuth), images in report.images.items():
+        path = os.path.join(os.fspath(folder),
+                            f"{stem}_preview_{elevation:g}_{azimuth:g}.png")
+        io.write_image(path, to_display(images["gpu"]), bits=8)
+        paths.append(path)
+    return paths

@@ -171,3 +171,14 @@ def test_no_opengl_is_exit_code_3(height_file, tmp_path):
                           capture_output=True, text=True)
     assert run_.returncode == 3, run_.stderr
     assert run_.stderr.startswith("surfmaps: ")
+
+
+@needs_gl
+def test_previews_of_a_kept_report_are_written(tmp_path):
+    m = Material(name="smooth", method="pom", scale=0.08)
+    report = validate.validate_material(m, _smooth_surface(), size=(32, 32), keep_images=True)
+    paths = validate.write_previews(report, tmp_path)
+    assert [os.path.basename(p) for p in paths] == [
+        "smooth_preview_90_0.png", "smooth_preview_45_30.png", "smooth_preview_10_0.png"]
+    assert io.read_image(paths[0]).pixels.shape[:2] == (32, 32)
+    assert "images" not in report.as_dict()
