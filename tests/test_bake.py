@@ -22,6 +22,7 @@ VARIANTS = {method: {} for method in METHODS}
 VARIANTS["pom_full"] = {"method": "pom", "shadows": True, "silhouettes": True}
 VARIANTS["iterative_full"] = {"method": "iterative", "shadows": True, "silhouettes": True}
 VARIANTS["relief_twin"] = {"method": "relief"}  # same texels as "relief": shares its texture
+VARIANTS["colour_clamp"] = {"method": "blinn_phong", "base_color_map": True, "edges": "clamp"}
 
 
 def make_height(path, size=32):
@@ -33,10 +34,14 @@ def make_height(path, size=32):
 
 def variant_scene(folder) -> Scene:
     height = make_height(os.path.join(folder, "wave_height.png"))
+    colour = os.path.join(folder, "paint.png")
+    io.write_image(colour, np.full((8, 8, 3), 0.5, np.float32), bits=8)
     materials = {}
     for name, options in VARIANTS.items():
         options = dict(options)
         method = options.pop("method", name)
+        if options.get("base_color_map"):
+            options["base_color_map"] = colour
         materials[name] = Material(name=name, method=method, height_map=height, scale=0.04,
                                    min_steps=6, max_steps=20, **options)
     meshes = [SceneMesh(source="sphere" if name == "normal" else "quad", material=name,
@@ -85,7 +90,7 @@ def test_outputs_and_shared_texture_written_once(baked):
     assert names == ["variants.bin", "variants.glb", "variants.gltf", "variants.osgt"]
     files = sorted(os.listdir(os.path.join(out, "textures")))
     # RGBA for all parallax variants (same height, scale, filter, bits) + RGB for "normal"
-    assert files == ["wave_normal.png", "wave_normal_height.png"]
+    assert files == ["paint_base_color.png", "wave_normal.png", "wave_normal_height.png"]
     assert io.read_image(os.path.join(out, "textures", "wave_normal.png")).channels == 3
     packed = io.read_image(os.path.join(out, "textures", "wave_normal_height.png"))
     assert packed.channels == 4 and packed.bits == 16
@@ -136,12 +141,18 @@ def test_gltf_holds_exactly_what_each_plan_says(baked):
 def test_gltf_shared_texture_is_one_texture_and_image(baked):
     _, out, _ = baked
     doc, _ = gltf_document(out)
-    assert len(doc["images"]) == 2 and len(doc["textures"]) == 2
+    assert len(doc["images"]) == 3 and len(doc["textures"]) == 3
     materials = {m["name"]: m for m in doc["materials"]}
     assert materials["relief"]["normalTexture"] == materials["relief_twin"]["normalTexture"]
     assert materials["pom"]["normalTexture"] == materials["steep"]["normalTexture"]
     assert {image["uri"] for image in doc["images"]} == {"textures/wave_normal.png",
-                                                          "textures/wave_normal_height.png"}
+                                                          "textures/wave_normal_height.png",
+                                                          "textures/paint_base_color.png"}
+    colour = materials["colour_clamp"]
+    assert "normalTexture" not in colour
+    texture = doc["textures"][colour["pbrMetallicRoughness"]["baseColorTexture"]["index"]]
+    sampler = doc["samplers"][texture["sampler"]]
+    assert sampler["wrapS"] == sampler["wrapT"] == gltf_writer.CLAMP_TO_EDGE
 
 
 def test_gltf_vertex_data_follows_the_conventions(baked):
@@ -185,7 +196,7 @@ def test_glb_embeds_the_same_document(baked):
     _, out, _ = baked
     glb = pygltflib.GLTF2.load(os.path.join(out, "variants.glb"))
     doc, _ = gltf_document(out)
-    assert len(glb.meshes) == len(doc["meshes"]) and len(glb.images) == 2
+    assert len(glb.meshes) == len(doc["meshes"]) and len(glb.images) == 3
     assert all(image.bufferView is not None and image.mimeType == "image/png"
                for image in glb.images)
     assert glb.buffers[0].uri is None
@@ -233,7 +244,15 @@ def test_osgt_holds_exactly_what_each_plan_says(baked):
                                                     "textures/wave_normal_height.png")
             assert os.path.isfile(os.path.join(out, entry["textures"][0]["file"]))
         else:
-            assert attributes is None and program["bindings"] == {} and entry["textures"] == {}
+            assert attributes is None and program["bindings"] == {}
+            assert 0 not in entry["textures"]
+        if material.base_color_map:
+            texture = entry["textures"][plan.TEXTURE_UNITS["u_base_color_map"]]
+            assert texture["file"] == "textures/paint_base_color.png"
+            assert texture["WRAP_S"] == texture["WRAP_T"] == "CLAMP_TO_EDGE"
+            assert entry["uniforms"]["u_base_color_map"]["values"] == ["1"]
+        else:
+            assert plan.TEXTURE_UNITS["u_base_color_map"] not in entry["textures"]
         assert entry["primitives"][0]["mode"] == "TRIANGLES"
         assert entry["primitives"][0]["kind"] == "osg::DrawElementsUInt"
 
@@ -287,3 +306,25 @@ def test_result_as_dict_is_json(baked):
     data = json.loads(json.dumps(result.as_dict()))
     assert set(data["plans"]) == {"gltf", "osgt"}
     assert {"maps", "tangents", "gltf", "osgt"} <= set(data["seconds"])
+
+
+def test_failed_validation_exits_4_and_writes_nothing(tmp_path, monkeypatch):
+    from surfmaps import validate
+    from surfmaps.errors import ValidationFailedError
+
+    class Failed:
+        passed = False
+        failures = ["colour differs"]
+
+        def as_dict(self):
+            return {"passed": False}
+
+    monkeypatch.setattr(validate, "validate_material", lambda *a, **k: Failed())
+    monkeypatch.setattr(validate, "check", lambda report: (_ for _ in ()).throw(
+        ValidationFailedError("m: colour differs")))
+    scene = Scene(materials={"m": Material(name="m", method="phong")},
+                  meshes=[SceneMesh(source="quad", material="m")], path=str(tmp_path / "s.toml"))
+    with pytest.raises(ValidationFailedError) as info:
+        bake_scene(scene, tmp_path / "out", ("glb",), validate=True)
+    assert info.value.exit_code == 4
+    assert not (tmp_path / "out").exists()
