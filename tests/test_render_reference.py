@@ -97,3 +97,27 @@ def test_validation_of_one_material_takes_under_two_seconds():
     surface = preview.surface_map_from_height(FIELDS["smooth"].astype(np.float32), m.scale)
     report = validate.validate_material(m, surface)  # default 128², three views
     assert report.passed and report.elapsed_s < 2.0, report.summary()
+
+
+@pytest.mark.parametrize("lighting", ["phong", "blinn_phong"])
+def test_eight_attenuated_lights_with_either_specular_match_reference(lighting):
+    from surfmaps.reference import render_reference
+    from surfmaps.render import camera as cameras
+
+    lights = preview.ring_lights(8, elevation_deg=25.0, distance=2.0)
+    for i, light in enumerate(lights):
+        light.linear_attenuation = 0.1 * i
+        light.quadratic_attenuation = 0.05 * (7 - i)
+        light.specular = (1.0, 0.5, 0.25)
+    m = Material(name="eight", method="pom", scale=0.08, shadows=True, shadow_steps=4,
+                 shininess=8.0, specular=(0.6, 0.6, 0.6))
+    surface = preview.surface_map_from_height(FIELDS["smooth"].astype(np.float32), m.scale)
+    camera = cameras.camera_for_view(40.0, 60.0)
+    gpu = preview.render(preview.flat_quad(), m, lights, camera, surface_map=surface, size=SIZE,
+                         lighting=lighting)
+    ref = render_reference(m, lights, camera, surface_map=surface, size=SIZE, lighting=lighting)
+    both = gpu.coverage & ref.covered
+    error = np.abs(gpu.image[..., :3] - ref.image[..., :3]).max(axis=2)[both]
+    assert np.percentile(error, 99) < STRICT.color_p99
+    assert gpu.defines["LIGHT_COUNT"] == 8
+    assert ("SPECULAR_PHONG" in gpu.defines) == (lighting == "phong")
