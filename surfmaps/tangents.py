@@ -229,6 +229,8 @@ def _row_ids(bits: np.ndarray) -> tuple[np.ndarray, int, np.ndarray]:
 
     Returns (ids (N,) int64, n, first (n,) int64): rows i and j are equal iff ids[i] == ids[j];
     ids are numbered by first occurrence, and first[g] is the first row of group g.
+    Linear: rows are hashed to 64 bits and bucketed (8 buckets per row); only rows sharing a
+    bucket are sorted by hash and compared bit for bit.
     """
     count = len(bits)
     if count == 0:
@@ -241,24 +243,29 @@ def _row_ids(bits: np.ndarray) -> tuple[np.ndarray, int, np.ndarray]:
         for k in range(wide.shape[1]):  # a handful of columns, not rows
             digest = (digest ^ wide[:, k]) * np.uint64(0x9E3779B97F4A7C15)
             digest ^= digest >> np.uint64(29)
-    if not np.any(np.diff(np.sort(digest)) == 0):  # the common case: every row distinct
-        every = np.arange(count, dtype=np.int64)
+        digest *= np.uint64(0xBF58476D1CE4E5B9)
+    every = np.arange(count, dtype=np.int64)
+    shift = 64 - max(1, int(np.ceil(np.log2(8 * count))))
+    bucket = (digest >> np.uint64(shift)).astype(np.int64)
+    crowded = np.bincount(bucket, minlength=1 << (64 - shift))[bucket] > 1
+    candidates = np.flatnonzero(crowded)
+    representative = every
+    if len(candidates):
+        order = candidates[np.argsort(digest[candidates], kind="stable")]
+        same = digest[order][1:] == digest[order][:-1]
+        pairs = np.flatnonzero(same)
+        if len(pairs):
+            same[pairs] = np.all(bits[order[pairs + 1]] == bits[order[pairs]], axis=1)
+        if same.any():
+            starts = np.concatenate([[True], ~same])
+            run_start = order[starts][np.cumsum(starts) - 1]  # the first (smallest) index of its run
+            representative = every.copy()
+            representative[order] = run_start
+    if representative is every:
         return every, count, every
-    order = np.argsort(digest, kind="stable")
-    sorted_digest = digest[order]
-    same = sorted_digest[1:] == sorted_digest[:-1]
-    if same.any():
-        candidates = np.flatnonzero(same)
-        same[candidates] = np.all(bits[order[candidates + 1]] == bits[order[candidates]], axis=1)
-    starts = np.concatenate([[True], ~same])
-    group = np.cumsum(starts) - 1
-    ids = np.empty(count, np.int64)
-    ids[order] = group
-    first = order[starts]            # stable sort: the first row of each run is its smallest index
-    renumber = np.empty(len(first), np.int64)
-    by_first = np.argsort(first, kind="stable")
-    renumber[by_first] = np.arange(len(first))
-    return renumber[ids], len(first), first[by_first]
+    is_first = representative == every
+    ids = (np.cumsum(is_first) - 1)[representative]
+    return ids, int(is_first.sum()), np.flatnonzero(is_first)
 
 
 def _validate(mesh: Mesh) -> None:

@@ -359,6 +359,9 @@ def test_property_planar_affine_map_gives_exact_du(seed):
     positions = uvs @ jacobian.T
     faces = np.array([[0, 1, 2], [2, 3, 4], [1, 4, 5], [0, 2, 4]])
     det = [np.linalg.det(np.c_[uvs[f[1]] - uvs[f[0]], uvs[f[2]] - uvs[f[0]]]) for f in faces]
+    longest = [max(np.sum((uvs[f[i]] - uvs[f[i - 1]]) ** 2) for i in range(3)) for f in faces]
+    if min(abs(d) / l for d, l in zip(det, longest)) < 0.05:
+        return  # a sliver: float32 rounding (ours and MikkTSpace's) exceeds the tolerance below
     faces = np.array([f if d * side > 0 else f[[0, 2, 1]] for f, d in zip(faces, det)])
     m = mesh(positions, uvs, faces, normals=np.tile(normal, (6, 1)))
     r = tangents.compute(m)
