@@ -49,7 +49,7 @@ def test_bake_one_material_on_a_primitive_as_json(folder):
 
 def test_sample_scene_bakes_in_every_format_and_validates(tmp_path):
     run = surfmaps("bake", SAMPLES / "scenes" / "sample.toml", "-o", tmp_path / "sample",
-                   "--format", "all")
+                   "--format", "all", "--previews")
     assert run.returncode == 0, run.stderr
     for name in ("sample.glb", "sample.gltf", "sample.bin", "sample.osgt"):
         assert (tmp_path / "sample" / name).is_file()
@@ -57,7 +57,10 @@ def test_sample_scene_bakes_in_every_format_and_validates(tmp_path):
     # left-out items are reported once, naming the formats they concern
     assert "left out (gltf, osgt) bump_chart: height channel: method normal does not read " \
            "heights" in run.stderr
-    assert "validated bricks: passed" in run.stderr or "validation skipped" in run.stderr
+    if "validation skipped" not in run.stderr:
+        assert "validated bricks: passed" in run.stderr
+        previews = os.listdir(tmp_path / "sample" / "previews")
+        assert any(name.startswith("bricks_preview_") for name in previews)
 
 
 BAD_SCENES = {

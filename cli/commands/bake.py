@@ -25,13 +25,16 @@ _FORMAT_CHOICES = bake.FORMATS + ("all",)
 @click.option("--no-validate", is_flag=True,
               help="Skip the preview-versus-reference check of each material (surfmaps "
                    "validate), where that check is available.")
+@click.option("--previews", is_flag=True,
+              help="Also write the validated views' GPU pictures to OUT/previews/.")
 @json_option
 @quiet_option
 @reports_errors
-def command(source, output, formats, mesh, no_validate, as_json, quiet):
+def command(source, output, formats, mesh, no_validate, previews, as_json, quiet):
     formats = bake.FORMATS if "all" in formats else (tuple(formats) or bake.DEFAULT_FORMATS)
     scene = bake.load_bake_input(source, mesh)
-    result = bake.bake_scene(scene, output, formats, validate=not no_validate)
+    result = bake.bake_scene(scene, output, formats, validate=not no_validate,
+                             previews=previews)
     quiet = quiet or as_json
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet)

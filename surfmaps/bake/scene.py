@@ -139,13 +139,15 @@ _PRIMITIVE_NAMES = ("quad", "cube", "cylinder", "sphere")
 
 
 def bake_scene(scene: Scene, out_dir: str | os.PathLike,
-               formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True) -> BakeResult:
+               formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True,
+               previews: bool = False) -> BakeResult:
     """Bake ``scene`` into ``out_dir`` in each of ``formats`` (see FORMATS).
 
     Textures are written once under ``out_dir/textures/`` and shared by every format (a .glb
     also embeds them). validate: render each material's preview against the CPU reference
     (surfmaps.validate) with the texels about to be written, before anything is written;
     a failure raises ValidationFailedError (exit code 4), no OpenGL context only adds a warning.
+    previews: also write each validated view's GPU picture to ``out_dir/previews/``.
     Returns a BakeResult; raises SurfmapsError subclasses before writing anything when an input
     is bad.
     """
@@ -178,7 +180,7 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
 
     if validate:
         start = time.perf_counter()
-        _validate_materials(scene, any_plan, pixels, result)
+        reports = _validate_materials(scene, any_plan, pixels, result, keep_images=previews)
         seconds["validate"] = time.perf_counter() - start
 
     if os.path.exists(out_dir) and not os.path.isdir(out_dir):
@@ -186,6 +188,13 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     os.makedirs(out_dir, exist_ok=True)
     start = time.perf_counter()
     result.textures = textures.write_textures(pixels, names, out_dir)
+    if validate and previews and reports:
+        from surfmaps import validate as validate_module
+
+        os.makedirs(os.path.join(out_dir, "previews"), exist_ok=True)
+        for report in reports:
+            result.textures.extend(validate_module.write_previews(
+                report, os.path.join(out_dir, "previews")))
     seconds["maps"] += time.perf_counter() - start
 
     stem = os.path.splitext(os.path.basename(scene.path or "scene"))[0]
@@ -218,13 +227,16 @@ def bake_material(material: Material, mesh: str, out_dir: str | os.PathLike,
     return bake_scene(scene, out_dir, formats, validate=validate)
 
 
-def _validate_materials(scene: Scene, scene_plan, pixels: dict, result: BakeResult) -> None:
-    """surfmaps.validate per used material, on the texels the bake is about to write."""
+def _validate_materials(scene: Scene, scene_plan, pixels: dict, result: BakeResult, *,
+                        keep_images: bool = False) -> list:
+    """surfmaps.validate per used material, on the texels the bake is about to write; returns
+    the reports (raises ValidationFailedError on the first failure)."""
+    reports = []
     try:
         from surfmaps import validate as validate_module
     except ImportError as error:  # the preview stack is optional for a bake
         result.warnings.append(f"validation skipped: {error}")
-        return
+        return reports
     from surfmaps.errors import RenderUnavailableError
 
     for name in scene_plan.plans:
@@ -233,10 +245,13 @@ def _validate_materials(scene: Scene, scene_plan, pixels: dict, result: BakeResu
         base = pixels.get(sources["u_base_color_map"]) if "u_base_color_map" in sources else None
         try:
             report = validate_module.validate_material(scene.materials[name], surface,
-                                                       base_color_map=base)
+                                                       base_color_map=base,
+                                                       keep_images=keep_images)
         except RenderUnavailableError as error:
             result.warnings.append(f"validation skipped (no OpenGL): {error}")
-            return
+            return reports
         result.validation[name] = report.as_dict() if hasattr(report, "as_dict") else \
             {"passed": report.passed}
         validate_module.check(report)
+        reports.append(report)
+    return reports
