@@ -65,6 +65,7 @@ class BakeResult:
     tangent_reports: list = field(default_factory=list)
     validation: dict[str, dict] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
+    previews: list[str] = field(default_factory=list)
 
     def as_dict(self) -> dict:
         return {
@@ -72,6 +73,7 @@ class BakeResult:
             "plans": {target: p.as_dict() for target, p in self.plans.items()},
             "left_out": [{"format": t, "what": w, "why": y} for t, w, y in self.left_out],
             "seconds": self.seconds, "validation": self.validation, "warnings": self.warnings,
+            "previews": self.previews,
         }
 
 
@@ -193,7 +195,7 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
 
         os.makedirs(os.path.join(out_dir, "previews"), exist_ok=True)
         for report in reports:
-            result.textures.extend(validate_module.write_previews(
+            result.previews.extend(validate_module.write_previews(
                 report, os.path.join(out_dir, "previews")))
     seconds["maps"] += time.perf_counter() - start
 
