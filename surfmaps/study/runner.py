@@ -1,0 +1,248 @@
+"""The study grid: methods × parameters × height fields × views × scales, against the exact
+ground truth, on the CPU reference (surfmaps.reference.parallax).
+
+A view is orthographic: every ray of a configuration shares the tangent-space view vector
+V = (sin a·cos e, −cos a·cos e, sin e) of elevation e and azimuth a (the convention of
+surfmaps.render.camera.camera_for_view: azimuth 0 looks from the −v side toward +v), and the
+rays enter the polygon on a regular rows × cols grid of uvs over the unit square (shifted off
+the texel lattice so that no ray runs along a cell edge), stored row-major like an image so
+that the 8×4 pixel-group divergence proxy means what it does on a GPU.
+
+Per (field, scale, view) the ground truth is computed once and every method configuration is
+measured against it; ``run`` returns the report dictionary (see surfmaps.study.report for
+its schema) and never writes files.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from concurrent.futures import Executor
+from dataclasses import asdict, dataclass, field, replace
+
+import numpy as np
+
+from surfmaps.materials import Material
+from surfmaps.reference import parallax as reference
+from surfmaps.reference.sampling import SurfaceSampler
+from surfmaps.study import fields as fields_module
+from surfmaps.study import ground_truth as gt
+from surfmaps.study import metrics
+
+#: Version of the report layout; bump on any change a reader must know about.
+SCHEMA = "surfmaps.study.report/1"
+ELEVATIONS_DEG = (90.0, 60.0, 45.0, 30.0, 20.0, 10.0, 5.0, 3.0, 2.0, 1.0)
+AZIMUTHS_DEG = (0.0, 45.0)
+SCALES = (0.01, 0.05, 0.1, 0.2)
+#: Fields whose truth is another field: the 8-bit copy is judged against the float surface it
+#: encodes, so its rows show the 8-bit error floor (conventions.md).
+TRUTH_OF = {"smooth8": "smooth"}
+
+
+@dataclass(frozen=True)
+class MethodConfig:
+    """One method with fixed parameters: ``label`` names it in tables ("pom-32"), ``params``
+    are Material field overrides (steps as min_steps = max_steps for a fixed count)."""
+
+    method: str
+    label: str
+    params: tuple = ()
+
+    def material(self, scale: float) -> Material:
+        """The Material this configuration runs with at relief depth ``scale``."""
+        return Material(name=self.label, method=self.method, scale=float(scale),
+                        **dict(self.params))
+
+    def as_dict(self) -> dict:
+        return {"method": self.method, "label": self.label, "params": dict(self.params)}
+
+
+def fixed_steps(method: str, steps: int, **extra) -> MethodConfig:
+    """A marching method with a fixed step count (min_steps = max_steps = steps)."""
+    suffix = "".join(f"-r{v}" for k, v in extra.items() if k == "refinement_steps")
+    return MethodConfig(method, f"{method}-{steps}{suffix}",
+                        tuple(sorted(dict(min_steps=steps, max_steps=steps, **extra).items())))
+
+
+def method_grid(quick: bool = False) -> tuple[MethodConfig, ...]:
+    """The methods and parameters of the study (quick: a small subset)."""
+    if quick:
+        return (MethodConfig("normal", "normal"), MethodConfig("parallax", "parallax"),
+                MethodConfig("offset_limited", "offset_limited"),
+                MethodConfig("iterative", "iterative-4", (("iterations", 4),)),
+                fixed_steps("steep", 32), fixed_steps("pom", 8), fixed_steps("pom", 32),
+                fixed_steps("pom", 128), fixed_steps("relief", 32, refinement_steps=5))
+    grid = [MethodConfig("normal", "normal"), MethodConfig("parallax", "parallax"),
+            MethodConfig("offset_limited", "offset_limited")]
+    grid += [MethodConfig("iterative", f"iterative-{k}", (("iterations", k),))
+             for k in (1, 2, 4, 8)]
+    grid += [fixed_steps("steep", m) for m in (8, 32, 128)]
+    grid += [fixed_steps("pom", m) for m in (8, 16, 32, 64, 128, 256)]
+    grid.append(MethodConfig("pom", "pom-mix-8-32", (("max_steps", 32), ("min_steps", 8))))
+    grid += [fixed_steps("relief", m, refinement_steps=r) for m in (8, 32) for r in (2, 5, 8)]
+    return tuple(grid)
+
+
+@dataclass
+class StudyOptions:
+    """What ``run`` measures. size: map size N (N × N texels); rays: (rows, cols) entry grid;
+    light: (elevation, azimuth) degrees of the shadow light; shadow_steps: n_s of the thesis'
+    soft shadow measured for every parallax method; soft_radius_deg / soft_samples: the disc
+    light of the soft-shadow truth; max_cells: ground-truth walk bound."""
+
+    size: int = 256
+    rays: tuple[int, int] = (64, 64)
+    fields: tuple[str, ...] = fields_module.SYNTHETIC_FIELDS
+    samples: tuple[str, ...] = ()
+    elevations: tuple[float, ...] = ELEVATIONS_DEG
+    azimuths: tuple[float, ...] = AZIMUTHS_DEG
+    scales: tuple[float, ...] = SCALES
+    methods: tuple[MethodConfig, ...] = field(default_factory=method_grid)
+    light: tuple[float, float] = (30.0, 135.0)
+    shadow_steps: int = 8
+    soft_radius_deg: float = 5.0
+    soft_samples: int = 16
+    max_cells: int = gt.MAX_CELLS
+
+    def as_dict(self) -> dict:
+        out = asdict(self)
+        out["methods"] = [m.as_dict() for m in self.methods]
+        return out
+
+
+def full_options() -> StudyOptions:
+    """The issue's grid at 256², every synthetic field and sample material."""
+    return StudyOptions(samples=tuple(fields_module.sample_names()))
+
+
+def quick_options() -> StudyOptions:
+    """A small grid (about a minute on two cores): 64² maps, 32² rays, 4 fields, 4 views."""
+    samples = tuple(fields_module.sample_names()[:1])
+    return StudyOptions(size=64, rays=(32, 32), fields=("smooth", "walls", "const_half"),
+                        samples=samples, elevations=(45.0, 10.0, 2.0), azimuths=(0.0, 45.0),
+                        scales=(0.05,), methods=method_grid(quick=True), soft_samples=8)
+
+
+def view_vector(elevation_deg: float, azimuth_deg: float = 0.0) -> np.ndarray:
+    """Unit tangent-space vector toward the eye (module doc), (3,) float64."""
+    e, a = math.radians(elevation_deg), math.radians(azimuth_deg)
+    return np.array([math.sin(a) * math.cos(e), -math.cos(a) * math.cos(e), math.sin(e)])
+
+
+def entry_grid(rows: int, cols: int) -> np.ndarray:
+    """(rows·cols, 2) entry uvs, row-major, row 0 = top (v near 1), cell-centred and shifted
+    by (0.1234, 0.0567) of a grid cell so that rays avoid the texel lattice."""
+    u = (np.arange(cols) + 0.5 + 0.1234) / cols
+    v = 1.0 - (np.arange(rows) + 0.5 + 0.0567) / rows
+    uu, vv = np.meshgrid(u, v)
+    return np.stack([uu.ravel(), vv.ravel()], axis=1)
+
+
+def surface_map(height: np.ndarray, scale: float) -> np.ndarray:
+    """RGBA surface map of ``height`` (normals baked with ``scale``, A = height), float32."""
+    from surfmaps.render.preview import surface_map_from_height
+
+    return surface_map_from_height(height, scale)
+
+
+def measure_view(height: np.ndarray, truth_height: np.ndarray, sampler: SurfaceSampler,
+                 scale: float, elevation: float, azimuth: float,
+                 options: StudyOptions) -> tuple[dict, list[dict]]:
+    """Ground truth and every method of ``options.methods`` for one view of one field.
+
+    height: what the methods sample (through ``sampler``); truth_height: the surface they
+    should find (usually the same array). Returns (truth summary, method rows)."""
+    rows, cols = options.rays
+    uv = entry_grid(rows, cols)
+    view_one = view_vector(elevation, azimuth)
+    view = np.tile(view_one, (len(uv), 1))
+    start = time.perf_counter()
+    truth = gt.first_hit(truth_height, uv, view_one, scale, max_cells=options.max_cells)
+    truth_ms = (time.perf_counter() - start) * 1e3
+    light = view_vector(*options.light)
+    texels = gt.gl_texels(truth_height)
+    start = time.perf_counter()
+    hard = gt.hard_shadow(None, truth.uv, truth.height, light, scale, texels=texels,
+                          max_cells=options.max_cells)
+    soft = gt.soft_shadow(truth_height, truth.uv, truth.height, light, scale,
+                          radius_deg=options.soft_radius_deg, samples=options.soft_samples,
+                          max_cells=options.max_cells)
+    shadow_ms = (time.perf_counter() - start) * 1e3
+    truth_row = {"valid_rays": int(truth.valid.sum()), "rays": int(len(uv)),
+                 "cells_mean": float(truth.cells.mean()), "cells_max": int(truth.cells.max()),
+                 "ms": truth_ms, "shadow_ms": shadow_ms,
+                 "tunnelable_rate": float(np.isfinite(truth.exit_depth).mean()),
+                 "lit_rate": float(hard.mean())}
+    out = []
+    for config in options.methods:
+        material = config.material(scale)
+        function = reference.METHOD_FUNCTIONS[config.method]
+        start = time.perf_counter()
+        result = function(uv, view, sampler, material)
+        cpu_ms = (time.perf_counter() - start) * 1e3
+        row = {"method": config.method, "label": config.label, "params": dict(config.params),
+               "cpu_ms": cpu_ms}
+        row.update(metrics.view_metrics(uv, result.uv, result.depth, truth, height.shape,
+                                        fetches=result.fetches, image_shape=(rows, cols)))
+        if config.method != "normal":
+            shadow_material = replace(material, shadows=True, shadow_steps=options.shadow_steps)
+            factor = reference.soft_shadow(result.uv, result.surface[:, 3],
+                                           np.tile(light, (len(uv), 1)), sampler,
+                                           shadow_material)
+            row["shadow"] = metrics.shadow_metrics(factor, hard, soft)
+        out.append(row)
+    return truth_row, out
+
+
+def _field_scale_task(args) -> dict:
+    name, scale, options = args
+    height = fields_module.make(name, options.size)
+    truth_name = TRUTH_OF.get(name)
+    truth_height = fields_module.make(truth_name, options.size) if truth_name else height
+    sampler = SurfaceSampler(surface_map(height, scale))
+    truths, rows = [], []
+    for elevation in options.elevations:
+        for azimuth in options.azimuths:
+            key = {"field": name, "scale": scale, "elevation_deg": elevation,
+                   "azimuth_deg": azimuth}
+            truth_row, method_rows = measure_view(height, truth_height, sampler, scale,
+                                                  elevation, azimuth, options)
+            truths.append({**key, **truth_row})
+            rows += [{**key, **row} for row in method_rows]
+    return {"truth": truths, "rows": rows}
+
+
+def tasks(options: StudyOptions) -> list[tuple]:
+    """The independent units of work: one per (field, scale)."""
+    names = list(options.fields) + list(options.samples)
+    return [(name, float(scale), options) for name in names for scale in options.scales]
+
+
+def run(options: StudyOptions | None = None, *, executor: Executor | None = None,
+        progress=None) -> dict:
+    """Run the study; returns the report dictionary (schema SCHEMA, see surfmaps.study.report).
+
+    executor: any concurrent.futures.Executor to spread the (field, scale) tasks over (None:
+    in this process). progress: callable(done, total, task name) after each task."""
+    from surfmaps import __version__
+    from surfmaps.study import stiff
+
+    options = options or StudyOptions()
+    work = tasks(options)
+    start = time.perf_counter()
+    results = (executor.map(_field_scale_task, work) if executor is not None
+               else map(_field_scale_task, work))
+    truth, rows = [], []
+    for done, (item, result) in enumerate(zip(work, results), 1):
+        truth += result["truth"]
+        rows += result["rows"]
+        if progress is not None:
+            progress(done, len(work), f"{item[0]} scale {item[1]}")
+    suite = stiff.run_suite()
+    return {
+        "schema": SCHEMA, "surfmaps_version": __version__,
+        "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        "backend": "cpu-reference", "renderer": None,
+        "options": options.as_dict(), "elapsed_s": time.perf_counter() - start,
+        "truth": truth, "rows": rows, "stiff": suite,
+    }
