@@ -239,3 +239,11 @@ def test_reference_picture_is_finite_for_lights_at_and_below_the_plane():
         out = render_reference(m, [light], Camera(position=(0.3, -1.0, 2.0)),
                                surface_map=_surface(height), size=(16, 16))
         assert np.isfinite(out.image).all()
+
+
+def test_clamp_to_edge_repeats_the_border_texels():
+    image = np.array([[0.0, 1.0]])
+    assert bilinear(image, np.array([0.0, 0.5]), repeat=False)[0] == pytest.approx(0.0)
+    assert bilinear(image, np.array([1.0, 0.5]), repeat=False)[0] == pytest.approx(1.0)
+    assert bilinear(image, np.array([-1e9, 3.0]), repeat=False)[0] == pytest.approx(0.0)
+    assert bilinear(image, np.array([0.5, 0.5]), repeat=False)[0] == pytest.approx(0.5)

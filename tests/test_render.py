@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from surfmaps import normals
-from surfmaps.materials import Material, PointLight
+from surfmaps.materials import Camera, Material, PointLight
 from surfmaps.render import camera as cameras
 from surfmaps.render import context, preview
 
@@ -188,3 +188,23 @@ def test_contact_sheet_places_methods_side_by_side():
     assert sheet.shape == (20, 3 * 24 + 2 * 2, 4)
     assert np.array_equal(sheet[:, 26:50], results[1].image)
     assert math.isfinite(float(sheet.sum()))
+
+
+def test_scene_renders_every_mesh_with_its_material(tmp_path):
+    from surfmaps.materials import Scene, SceneMesh
+
+    height = gaussian_bump(32, 5.0)
+    scene = Scene(
+        materials={"bump": Material(name="bump", method="pom", scale=0.1),
+                   "plain": Material(name="plain", method="phong", diffuse=(0.9, 0.1, 0.1))},
+        meshes=[SceneMesh(source="quad", material="bump", translation=(-1.2, 0.0, 0.0)),
+                SceneMesh(source="cube", material="plain", translation=(1.3, 0.0, 0.0))],
+        lights=[PointLight(position=(0.0, 1.0, 4.0))],
+        camera=Camera(position=(0.0, 0.0, 6.0)))
+    surface = preview.surface_map_from_height(height, 0.1)
+    out = preview.render_scene(scene, size=(96, 48), surface_maps={"bump": surface})
+    assert np.isfinite(out.image).all()
+    left, right = out.coverage[:, :48], out.coverage[:, 48:]
+    assert left.mean() > 0.1 and right.mean() > 0.1
+    red = out.image[..., 0] > 2 * out.image[..., 1] + 0.05
+    assert red[:, 48:].sum() > 10 * max(1, red[:, :48].sum())  # the cube is the red one

@@ -121,3 +121,19 @@ def test_eight_attenuated_lights_with_either_specular_match_reference(lighting):
     assert np.percentile(error, 99) < STRICT.color_p99
     assert gpu.defines["LIGHT_COUNT"] == 8
     assert ("SPECULAR_PHONG" in gpu.defines) == (lighting == "phong")
+
+
+def test_clamped_decal_edges_match_reference():
+    """edges = "clamp" samples with GL_CLAMP_TO_EDGE on both sides."""
+    m = Material(name="decal", method="pom", scale=0.15, edges="clamp", min_steps=8,
+                 max_steps=24)
+    _check(m, FIELDS["noise"])
+    m.edges = "wrap"
+    wrapped = preview.surface_map_from_height(FIELDS["noise"].astype(np.float32), m.scale)
+    from surfmaps.render import camera as cameras
+
+    camera = cameras.camera_for_view(10.0)
+    a = preview.render(preview.flat_quad(), m, LIGHTS, camera, surface_map=wrapped, size=SIZE)
+    m.edges = "clamp"
+    b = preview.render(preview.flat_quad(), m, LIGHTS, camera, surface_map=wrapped, size=SIZE)
+    assert np.abs(a.image - b.image).max() > 0.01  # the wrap mode really changed

@@ -182,3 +182,35 @@ def test_previews_of_a_kept_report_are_written(tmp_path):
         "smooth_preview_90_0.png", "smooth_preview_45_30.png", "smooth_preview_10_0.png"]
     assert io.read_image(paths[0]).pixels.shape[:2] == (32, 32)
     assert "images" not in report.as_dict()
+
+
+@needs_gl
+def test_preview_command_renders_a_scene_in_one_picture(height_file, tmp_path):
+    scene = tmp_path / "scene.toml"
+    scene.write_text(f'''
+[materials.bump]
+method = "relief"
+height_map = "{height_file.name}"
+[materials.plain]
+method = "blinn_phong"
+[[meshes]]
+source = "quad"
+material = "bump"
+translation = [-1.1, 0.0, 0.0]
+[[meshes]]
+source = "sphere"
+material = "plain"
+translation = [1.1, 0.0, 0.0]
+[camera]
+position = [0.0, 0.0, 5.0]
+''')
+    out = tmp_path / "scene.png"
+    result = run("preview", scene, "-o", out, "--size", "64x32", "--json")
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.stdout)[0]["output"] == str(out)
+    picture = io.read_image(out).pixels
+    assert picture.shape[:2] == (32, 64)
+    assert picture[:, :32].max() > 0.1 and picture[:, 32:].max() > 0.1
+    result = run("validate", scene, "--size", "40", "--json")
+    assert result.exit_code == 0, result.output
+    assert [r["material"] for r in json.loads(result.stdout)] == ["bump", "plain"]

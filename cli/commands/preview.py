@@ -58,13 +58,15 @@ def _output_for(output: str, name: str, count: int) -> str:
 @click.option("--scale", type=float, default=None,
               help="Override the relief depth in UV units (drives normals and parallax).")
 @click.option("--size", default="512x512", show_default=True, help="Picture size WxH.")
-@click.option("--view", default="45,30", show_default=True,
+@click.option("--view", default=None,
               help="Camera ELEVATION,AZIMUTH in degrees (90 = straight down; 0 azimuth looks "
-                   "along +v).")
+                   "along +v). [default: the scene's camera, else 45,30]")
 @click.option("--lights", "light_count", type=click.IntRange(1, 8), default=None,
               help="N white lights around the surface instead of the scene's (default 1).")
 @click.option("--mesh", type=click.Choice(["quad", "cube", "cylinder", "sphere"]),
-              default="quad", show_default=True, help="Mesh to render on.")
+              default="quad", show_default=True,
+              help="Mesh to render each material on (a scene without --sheet is rendered "
+                   "with its own meshes unless a mesh other than quad is named).")
 @click.option("--sheet", is_flag=True, help="One cell per method, side by side.")
 @json_option
 @quiet_option
@@ -76,11 +78,20 @@ def command(input_path, output, method, scale, size, view, light_count, mesh, sh
     from surfmaps.render import preview
 
     width, height = parse_size(size)
-    elevation, azimuth = parse_view(view)
     loaded = preview.load_input(input_path, method=method, scale=scale)
     lights = (preview.ring_lights(light_count) if light_count
               else loaded.lights or preview.ring_lights(1))
-    camera = cameras.camera_for_view(elevation, azimuth)
+    camera = cameras.camera_for_view(*parse_view(view or "45,30"))
+    if loaded.scene is not None and not sheet and mesh == "quad":
+        # a scene: all its meshes in one picture, from its camera unless --view is given
+        result = preview.render_scene(loaded.scene, camera if view else None, lights=lights,
+                                      size=(width, height))
+        io.write_image(output, preview.to_display(result.image), bits=8)
+        log(f"{input_path} → {output} ({len(loaded.scene.meshes)} meshes, "
+            f"{result.frame_ms:.1f} ms; {result.renderer})", quiet=quiet or as_json)
+        emit([{"scene": input_path, "output": output, "renderer": result.renderer,
+               "frame_ms": result.frame_ms}], as_json=as_json, human=output, quiet=quiet)
+        return
     geometry = preview.mesh_for(mesh)
     results = []
     for material in loaded.materials:

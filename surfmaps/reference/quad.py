@@ -112,7 +112,8 @@ def render_reference(material: Material, lights=None, camera: Camera | None = No
     if method in methods.METHOD_FUNCTIONS:
         if surface_map is None:
             raise ValueError(f"{material.name}: method {method} needs a surface map")
-        sampler = SurfaceSampler(surface_map)
+        repeat = getattr(material, "edges", "wrap") != "clamp"
+        sampler = SurfaceSampler(surface_map, repeat=repeat)
         result = methods.METHOD_FUNCTIONS[method](hit.uv, hit.view, sampler, material)
         uv, depth, fetches = result.uv, result.depth, result.fetches.copy()
         if material.silhouettes and method in PARALLAX_METHODS:
@@ -140,7 +141,8 @@ def render_reference(material: Material, lights=None, camera: Camera | None = No
 
     base = None
     if base_color_map is not None and material.base_color_map:
-        base = SurfaceSampler(np.asarray(base_color_map, dtype=np.float64)[..., :3]).sample(uv)
+        base = SurfaceSampler(np.asarray(base_color_map, dtype=np.float64)[..., :3],
+                              repeat=getattr(material, "edges", "wrap") != "clamp").sample(uv)
     color = shade(hit.position, normal, normal_z, hit.view, material, lights,
                   specular=lighting, base_color=base, shadow=shadow)
 

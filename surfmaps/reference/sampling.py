@@ -1,9 +1,10 @@
-"""Texture sampling as OpenGL does it (GL_LINEAR, GL_REPEAT, no mipmaps), in float64.
+"""Texture sampling as OpenGL does it (GL_LINEAR, GL_REPEAT or GL_CLAMP_TO_EDGE, no mipmaps),
+in float64.
 
 Texel centres sit at ((i + ½)/W, (j + ½)/H) in (u, v) with v up (conventions.md): image row r
 of H holds v = 1 − (r + ½)/H, column c holds u = (c + ½)/W. A sample at (u, v) is the bilinear
 blend of the four texels around x = u·W − ½, y_gl = v·H − ½ (OpenGL 4.5 core spec, 8.14.2),
-indices wrapped modulo the size.
+indices wrapped modulo the size (repeat) or clamped to [0, size − 1] (clamp to edge).
 """
 
 from __future__ import annotations
@@ -19,7 +20,8 @@ class SurfaceSampler:
     mode.
     """
 
-    def __init__(self, texture: np.ndarray):
+    def __init__(self, texture: np.ndarray, *, repeat: bool = True):
+        self.repeat = bool(repeat)
         texture = np.asarray(texture, dtype=np.float64)
         if texture.ndim == 2:
             texture = texture[..., None]
@@ -38,10 +40,19 @@ class SurfaceSampler:
         y0 = np.floor(y)
         fx = (x - x0)[:, None]
         fy = (y - y0)[:, None]
-        i0 = np.mod(x0, self.width).astype(np.int64)
-        j0 = np.mod(y0, self.height).astype(np.int64)
-        i1 = (i0 + 1) % self.width
-        j1 = (j0 + 1) % self.height
+        if self.repeat:
+            i0 = np.mod(x0, self.width).astype(np.int64)
+            j0 = np.mod(y0, self.height).astype(np.int64)
+            i1 = (i0 + 1) % self.width
+            j1 = (j0 + 1) % self.height
+        else:
+            # far-away uvs (grazing parallax) stay finite integers before the clamp
+            x0 = np.clip(x0, -1, self.width)
+            y0 = np.clip(y0, -1, self.height)
+            i0 = np.clip(x0, 0, self.width - 1).astype(np.int64)
+            j0 = np.clip(y0, 0, self.height - 1).astype(np.int64)
+            i1 = np.clip(x0 + 1, 0, self.width - 1).astype(np.int64)
+            j1 = np.clip(y0 + 1, 0, self.height - 1).astype(np.int64)
         t = self.texels
         bottom = t[j0, i0] * (1 - fx) + t[j0, i1] * fx
         top = t[j1, i0] * (1 - fx) + t[j1, i1] * fx
@@ -53,10 +64,10 @@ class SurfaceSampler:
         return bottom * (1 - fy) + top * fy
 
 
-def bilinear(texture: np.ndarray, uv: np.ndarray) -> np.ndarray:
+def bilinear(texture: np.ndarray, uv: np.ndarray, *, repeat: bool = True) -> np.ndarray:
     """Sample ``texture`` (H, W[, C]), row 0 = top, at ``uv`` (..., 2) v-up, GL_LINEAR +
-    GL_REPEAT. Returns (..., C) float64."""
+    GL_REPEAT (or GL_CLAMP_TO_EDGE with repeat=False). Returns (..., C) float64."""
     uv = np.asarray(uv, dtype=np.float64)
-    sampler = SurfaceSampler(texture)
+    sampler = SurfaceSampler(texture, repeat=repeat)
     out = sampler.sample(uv.reshape(-1, 2))
     return out.reshape(uv.shape[:-1] + (sampler.channels,))

@@ -125,13 +125,13 @@ def uv_bounds(mesh: Mesh) -> tuple[float, float, float, float]:
 
 
 def material_uniforms(material: Material, lights, camera: Camera, mesh: Mesh,
-                      bounds=None, aspect: float = 1.0) -> dict:
+                      bounds=None, aspect: float = 1.0, *, model=None) -> dict:
     """Every uniform value a program may read, by name (the program sets those it declares).
 
     Counts (iterations, steps) are ints (plan.GLSL_TYPES); the shader clamps them in float to
     [0, MAX_STEPS_BOUND] (conventions.md).
     """
-    model = np.eye(4)
+    model = np.eye(4) if model is None else np.asarray(model, dtype=np.float64)
     values = {
         "u_model": model, "u_normal_matrix": np.linalg.inv(model[:3, :3]).T,
         "u_view": camera_module.view_matrix(camera),
@@ -165,7 +165,7 @@ def _set_uniform(member, value) -> None:
         member.value = value
 
 
-def _texture(ctx, image: np.ndarray, mipmaps: bool = False):
+def _texture(ctx, image: np.ndarray, mipmaps: bool = False, repeat: bool = True):
     image = np.asarray(image, dtype=np.float32)
     if image.ndim == 2:
         image = image[..., None]
@@ -173,7 +173,8 @@ def _texture(ctx, image: np.ndarray, mipmaps: bool = False):
     # Row 0 of the image is the top (v = 1): GL's first row is t = 0, so flip.
     data = np.ascontiguousarray(image[::-1])
     texture = ctx.texture((w, h), c, data.tobytes(), dtype="f4")
-    texture.repeat_x = texture.repeat_y = True
+    # GL_REPEAT for tiling maps, GL_CLAMP_TO_EDGE for decals (material.edges)
+    texture.repeat_x = texture.repeat_y = bool(repeat)
     import moderngl
 
     if mipmaps:
@@ -182,6 +183,131 @@ def _texture(ctx, image: np.ndarray, mipmaps: bool = False):
     else:
         texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
     return texture
+
+
+@dataclass
+class _Drawable:
+    """One mesh ready to draw: program, vertex array, textures by unit, uniform values."""
+
+    program: object
+    vao: object
+    textures: list
+    values: dict
+    plan: object
+    attributes: list
+    compile_ms: float
+
+
+def _prepare(ctx, mesh: Mesh, material: Material, lights, camera: Camera, *, surface_map,
+             base_color_map, bounds, aspect, study, lighting, normal_convention, mipmaps,
+             resources: list, model=None) -> _Drawable:
+    """Compile (cached) and upload what drawing ``mesh`` with ``material`` needs; every GL
+    object made is appended to ``resources`` (the caller releases them)."""
+    the_plan = plan_module.needs(material, len(lights), lighting=lighting)
+    started = time.perf_counter()
+    program = shaders.compile_program(ctx, the_plan.defines, study=study)
+    compile_ms = (time.perf_counter() - started) * 1000.0
+    textures = []
+    if "u_surface_map" in the_plan.textures:
+        if surface_map is None:
+            raise UsageError(f"{material.name}: method {material.method} needs a surface map")
+        surface = np.asarray(surface_map, dtype=np.float32)
+        if surface.ndim != 3 or surface.shape[2] not in (3, 4):
+            raise UsageError(f"surface_map must be (H, W, 3|4), got {surface.shape}")
+        if the_plan.needs_height and surface.shape[2] != 4:
+            raise UsageError(f"{material.name}: method {material.method} needs the height "
+                             f"channel (RGBA surface map)")
+        if normal_convention == "directx":
+            surface = surface.copy()
+            surface[..., 1] = 1.0 - surface[..., 1]
+        elif normal_convention != "opengl":
+            raise UsageError(f"normal_convention must be opengl or directx, "
+                             f"not {normal_convention!r}")
+        texture = _texture(ctx, surface, mipmaps, _repeats(material))
+        resources.append(texture)
+        textures.append((texture, 0))
+    if "u_base_color_map" in the_plan.textures:
+        if base_color_map is None:
+            base_color_map = base_color_for_material(material)
+        base = _texture(ctx, as_rgb(base_color_map), mipmaps, _repeats(material))
+        resources.append(base)
+        textures.append((base, 1))
+    if the_plan.needs_tangents and mesh.tangents is None:
+        raise UsageError(f"{mesh.name or 'mesh'}: method {material.method} needs tangents")
+
+    values = material_uniforms(material, lights, camera, mesh, bounds, aspect, model=model)
+    arrays = {"a_position": mesh.positions, "a_normal": mesh.normals, "a_uv": mesh.uvs,
+              "a_tangent": mesh.tangents}
+    if mesh.tangents is not None:
+        t = np.asarray(mesh.tangents, dtype=np.float32)
+        arrays["a_binormal"] = t[:, 3:4] * np.cross(np.asarray(mesh.normals), t[:, :3])
+    formats = {"a_position": "3f", "a_normal": "3f", "a_uv": "2f", "a_tangent": "4f",
+               "a_binormal": "3f"}
+    active = [name for name in program if name in arrays]
+    content = []
+    for name in active:
+        buffer = ctx.buffer(np.ascontiguousarray(arrays[name], dtype=np.float32).tobytes())
+        resources.append(buffer)
+        content.append((buffer, formats[name], name))
+    index = ctx.buffer(np.ascontiguousarray(mesh.faces, dtype=np.int32).tobytes())
+    resources.append(index)
+    vao = ctx.vertex_array(program, content, index_buffer=index, index_element_size=4)
+    resources.append(vao)
+    return _Drawable(program=program, vao=vao, textures=textures, values=values, plan=the_plan,
+                     attributes=active, compile_ms=compile_ms)
+
+
+def _repeats(material: Material) -> bool:
+    """Texture wrap of a material: repeat unless its edges are "clamp" (decals)."""
+    return getattr(material, "edges", "wrap") != "clamp"
+
+
+def _draw(drawable: _Drawable) -> None:
+    import moderngl
+
+    program = drawable.program
+    for name in program:
+        if name in drawable.values and hasattr(program[name], "value"):
+            _set_uniform(program[name], drawable.values[name])
+    for texture, unit in drawable.textures:
+        texture.use(unit)
+    drawable.vao.render(moderngl.TRIANGLES)
+
+
+def _frames(ctx, drawables, size, study: bool, frames: int, resources: list):
+    """Draw ``drawables`` into a fresh RGBA32F + depth target, 1 warm-up + ``frames`` timed
+    frames; returns ((H, W, 4) float32 image with row 0 = top, [ms per timed frame])."""
+    import moderngl
+
+    width, height = size
+    color = ctx.texture((width, height), 4, dtype="f4")
+    depth = ctx.depth_renderbuffer((width, height))
+    fbo = ctx.framebuffer(color_attachments=[color], depth_attachment=depth)
+    resources.extend([fbo, color, depth])
+    fbo.use()
+    ctx.viewport = (0, 0, width, height)
+    ctx.enable(moderngl.DEPTH_TEST)
+    ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
+    clear = STUDY_BACKGROUND if study else BACKGROUND
+    times = []
+    for frame in range(max(1, int(frames)) + 1):
+        ctx.finish()
+        start = time.perf_counter()
+        fbo.clear(*clear, depth=1.0)
+        for drawable in drawables:
+            _draw(drawable)
+        ctx.finish()
+        if frame > 0:
+            times.append((time.perf_counter() - start) * 1000.0)
+    data = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype=np.float32)
+    return data.reshape(height, width, 4)[::-1].copy(), times
+
+
+def _size(size) -> tuple[int, int]:
+    width, height = (int(size[0]), int(size[1]))
+    if width < 1 or height < 1:
+        raise UsageError(f"size must be positive, not {size}")
+    return width, height
 
 
 def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = None, *,
@@ -208,97 +334,86 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
 
     lights = list(lights) if lights else [PointLight()]
     camera = camera or camera_module.camera_for_view(90.0)
-    width, height = (int(size[0]), int(size[1]))
-    if width < 1 or height < 1:
-        raise UsageError(f"size must be positive, not {size}")
-    the_plan = plan_module.needs(material, len(lights), lighting=lighting)
+    width, height = _size(size)
     ctx = ctx or get_context()
-    started = time.perf_counter()
-    program = shaders.compile_program(ctx, the_plan.defines, study=study)
-    compile_ms = (time.perf_counter() - started) * 1000.0
-
     resources = []
     try:
-        if "u_surface_map" in the_plan.textures:
-            if surface_map is None:
-                raise UsageError(f"{material.name}: method {material.method} needs a surface map")
-            surface = np.asarray(surface_map, dtype=np.float32)
-            if surface.ndim != 3 or surface.shape[2] not in (3, 4):
-                raise UsageError(f"surface_map must be (H, W, 3|4), got {surface.shape}")
-            if the_plan.needs_height and surface.shape[2] != 4:
-                raise UsageError(f"{material.name}: method {material.method} needs the height "
-                                 f"channel (RGBA surface map)")
-            if normal_convention == "directx":
-                surface = surface.copy()
-                surface[..., 1] = 1.0 - surface[..., 1]
-            elif normal_convention != "opengl":
-                raise UsageError(f"normal_convention must be opengl or directx, "
-                                 f"not {normal_convention!r}")
-            texture = _texture(ctx, surface, mipmaps)
-            resources.append(texture)
-            texture.use(0)
-        if "u_base_color_map" in the_plan.textures:
-            if base_color_map is None:
-                base_color_map = base_color_for_material(material)
-            base = _texture(ctx, as_rgb(base_color_map), mipmaps)
-            resources.append(base)
-            base.use(1)
-        if the_plan.needs_tangents and mesh.tangents is None:
-            raise UsageError(f"{mesh.name or 'mesh'}: method {material.method} needs tangents")
-
-        values = material_uniforms(material, lights, camera, mesh, bounds, width / height)
-        for name in program:
-            if name in values and hasattr(program[name], "value"):
-                _set_uniform(program[name], values[name])
-
-        arrays = {"a_position": mesh.positions, "a_normal": mesh.normals, "a_uv": mesh.uvs,
-                  "a_tangent": mesh.tangents}
-        if mesh.tangents is not None:
-            t = np.asarray(mesh.tangents, dtype=np.float32)
-            arrays["a_binormal"] = t[:, 3:4] * np.cross(np.asarray(mesh.normals), t[:, :3])
-        formats = {"a_position": "3f", "a_normal": "3f", "a_uv": "2f", "a_tangent": "4f",
-                   "a_binormal": "3f"}
-        active = [name for name in program if name in arrays]
-        content = []
-        for name in active:
-            buffer = ctx.buffer(np.ascontiguousarray(arrays[name], dtype=np.float32).tobytes())
-            resources.append(buffer)
-            content.append((buffer, formats[name], name))
-        index = ctx.buffer(np.ascontiguousarray(mesh.faces, dtype=np.int32).tobytes())
-        resources.append(index)
-        vao = ctx.vertex_array(program, content, index_buffer=index, index_element_size=4)
-        resources.append(vao)
-
-        color = ctx.texture((width, height), 4, dtype="f4")
-        depth = ctx.depth_renderbuffer((width, height))
-        fbo = ctx.framebuffer(color_attachments=[color], depth_attachment=depth)
-        resources.extend([fbo, color, depth])
-        fbo.use()
-        ctx.viewport = (0, 0, width, height)
-        import moderngl
-
-        ctx.enable(moderngl.DEPTH_TEST)
-        ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
-        clear = STUDY_BACKGROUND if study else BACKGROUND
-        times = []
-        for frame in range(max(1, int(frames)) + 1):
-            ctx.finish()
-            start = time.perf_counter()
-            fbo.clear(*clear, depth=1.0)
-            vao.render(moderngl.TRIANGLES)
-            ctx.finish()
-            if frame > 0:
-                times.append((time.perf_counter() - start) * 1000.0)
-        data = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype=np.float32)
-        image = data.reshape(height, width, 4)[::-1].copy()
+        drawable = _prepare(ctx, mesh, material, lights, camera, surface_map=surface_map,
+                            base_color_map=base_color_map, bounds=bounds,
+                            aspect=width / height, study=study, lighting=lighting,
+                            normal_convention=normal_convention, mipmaps=mipmaps,
+                            resources=resources)
+        image, times = _frames(ctx, [drawable], (width, height), study, frames, resources)
+        program = drawable.program
         return RenderResult(image=image, frame_ms=float(np.median(times)),
-                            renderer=renderer_name(ctx), defines=dict(program_defines(the_plan,
-                                                                                      study)),
-                            uniforms=[n for n in program if n not in arrays],
-                            attributes=active, compile_ms=compile_ms, frame_times_ms=times)
+                            renderer=renderer_name(ctx),
+                            defines=program_defines(drawable.plan, study),
+                            uniforms=[n for n in program if not n.startswith("a_")],
+                            attributes=drawable.attributes, compile_ms=drawable.compile_ms,
+                            frame_times_ms=times)
     finally:
         for resource in reversed(resources):
             resource.release()
+
+
+def render_scene(scene, camera: Camera | None = None, *, lights=None, size=(512, 512),
+                 frames: int = 1, mipmaps: bool = True, surface_maps: dict | None = None,
+                 ctx=None) -> RenderResult:
+    """Render every mesh of a ``surfmaps.materials.Scene`` with its material in one picture.
+
+    Meshes are primitives ("quad", "cube", "cylinder", "sphere") or files (every primitive of
+    the file), moved by their translation; tangents are computed (surfmaps.tangents) where a
+    material normal-maps and the file has none; silhouette bounds are per mesh. camera:
+    default the scene's; lights: default the scene's. surface_maps: material name -> map
+    (default built from the material's files). ``defines`` of the result is the first mesh's;
+    ``frame_ms`` covers all meshes.
+    """
+    from surfmaps.render.context import get_context, renderer_name
+    from surfmaps.validate import surface_map_for_material
+
+    lights = list(lights) if lights else list(scene.lights)
+    camera = camera or scene.camera
+    width, height = _size(size)
+    ctx = ctx or get_context()
+    maps = dict(surface_maps or {})
+    resources = []
+    try:
+        drawables = []
+        for entry in scene.meshes:
+            material = scene.materials[entry.material]
+            if material.name not in maps:
+                maps[material.name] = surface_map_for_material(material)
+            model = np.eye(4)
+            model[:3, 3] = entry.translation
+            for mesh in _scene_meshes(entry.source, plan_module.needs(material, len(lights))):
+                drawables.append(_prepare(
+                    ctx, mesh, material, lights, camera, surface_map=maps[material.name],
+                    base_color_map=None, bounds=None, aspect=width / height, study=False,
+                    lighting=None, normal_convention="opengl", mipmaps=mipmaps,
+                    resources=resources, model=model))
+        image, times = _frames(ctx, drawables, (width, height), False, frames, resources)
+        first = drawables[0]
+        return RenderResult(image=image, frame_ms=float(np.median(times)),
+                            renderer=renderer_name(ctx), defines=program_defines(first.plan),
+                            uniforms=[n for n in first.program if not n.startswith("a_")],
+                            attributes=first.attributes,
+                            compile_ms=sum(d.compile_ms for d in drawables),
+                            frame_times_ms=times)
+    finally:
+        for resource in reversed(resources):
+            resource.release()
+
+
+def _scene_meshes(source: str, the_plan) -> list[Mesh]:
+    if source in ("quad", "cube", "cylinder", "sphere"):
+        return [mesh_for(source)]
+    from surfmaps import meshes, tangents
+
+    loaded = meshes.load(source)
+    if the_plan.needs_tangents:
+        loaded = [mesh if mesh.tangents is not None else tangents.with_tangents(mesh)[0]
+                  for mesh in loaded]
+    return loaded
 
 
 def program_defines(the_plan, study: bool = False) -> dict:
@@ -334,6 +449,7 @@ class PreviewInput:
     materials: list[Material]
     lights: list[PointLight] | None = None
     camera: Camera | None = None
+    scene: object | None = None
 
 
 #: Method of a material made from a bare height map.
@@ -388,8 +504,11 @@ def load_input(path, *, method: str | None = None, scale: float | None = None) -
         if not scale >= 0:
             raise UsageError(f"scale must be >= 0, not {scale}")
         changes["scale"] = float(scale)
-    return PreviewInput(materials=[replace(m, **changes) for m in found], lights=lights,
-                        camera=camera)
+    found = [replace(m, **changes) for m in found]
+    if is_scene_input := (camera is not None):
+        scene.materials = {**scene.materials, **{m.name: m for m in found}}
+    return PreviewInput(materials=found, lights=lights, camera=camera,
+                        scene=scene if is_scene_input else None)
 
 
 def ring_lights(count: int, *, elevation_deg: float = 40.0, distance: float = 3.0,
