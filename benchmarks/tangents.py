@@ -46,20 +46,27 @@ def with_degenerate(mesh: Mesh, count: int, seed: int = 7) -> Mesh:
     a = rng.integers(0, mesh.vertex_count, count)
     b = rng.integers(0, mesh.vertex_count, count)
     extra = np.stack([a, a, b], -1).astype(np.int32)
-    faces = np.vstack([mesh.faces, extra])
-    # Spread them through the mesh, as a real asset has them.
-    order = rng.permutation(len(faces))
-    return Mesh(mesh.positions, mesh.normals, mesh.uvs, faces[order], name=mesh.name + "+degenerate")
+    # Spread them through the mesh, as a real asset has them, keeping the order of the others.
+    where = np.sort(rng.integers(0, mesh.triangle_count + 1, count))
+    faces = np.insert(mesh.faces, where, extra, axis=0)
+    return Mesh(mesh.positions, mesh.normals, mesh.uvs, faces, name=mesh.name + "+degenerate")
 
 
-def time_ours(mesh: Mesh, options: tangents.TangentOptions, repeats: int):
-    tangents.compute(mesh, options)  # warm-up: page faults of the first large allocations
-    seconds = []
+def time_pair(clean: Mesh, dirty: Mesh, options: tangents.TangentOptions, repeats: int):
+    """Median seconds of clean and dirty runs, interleaved so both see the same machine load,
+    plus the median of the per-pair ratios (the number to read on a shared machine)."""
+    tangents.compute(clean, options)  # warm-up: page faults of the first large allocations
+    tangents.compute(dirty, options)
+    clean_s, dirty_s = [], []
     for _ in range(repeats):
         start = time.perf_counter()
-        result = tangents.compute(mesh, options)
-        seconds.append(time.perf_counter() - start)
-    return statistics.median(seconds), result
+        clean_result = tangents.compute(clean, options)
+        clean_s.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        dirty_result = tangents.compute(dirty, options)
+        dirty_s.append(time.perf_counter() - start)
+    ratio = statistics.median(d / c for c, d in zip(clean_s, dirty_s))
+    return statistics.median(clean_s), statistics.median(dirty_s), ratio, clean_result, dirty_result
 
 
 def time_weld(mesh: Mesh, corner_tangents: np.ndarray, repeats: int) -> float:
@@ -109,7 +116,7 @@ def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--rings", type=int, default=501)
     parser.add_argument("--segments", type=int, default=1000)
-    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--repeats", type=int, default=7)
     parser.add_argument("--quick", action="store_true", help="a 200k-triangle sphere")
     parser.add_argument("--no-mikktspace", action="store_true")
     parser.add_argument("--mikktspace-timeout", type=float, default=300.0)
@@ -123,19 +130,17 @@ def main(argv=None) -> None:
 
     robust = tangents.TangentOptions("robust")
     compat = tangents.TangentOptions("compat")
-    t_clean, clean_result = time_ours(clean, robust, args.repeats)
-    t_dirty, dirty_result = time_ours(dirty, robust, args.repeats)
-    t_compat, _ = time_ours(clean, compat, args.repeats)
-    t_compat_dirty, _ = time_ours(dirty, compat, args.repeats)
+    t_clean, t_dirty, ratio, clean_result, dirty_result = time_pair(clean, dirty, robust, args.repeats)
+    t_compat, t_compat_dirty, compat_ratio, _, _ = time_pair(clean, dirty, compat, args.repeats)
     t_weld = time_weld(clean, clean_result.corner_tangents, args.repeats)
     reported = dirty_result.report.degenerate_triangle_count
     rows += [
         ("surfmaps robust", "sphere", clean.triangle_count, t_clean, ""),
         ("surfmaps robust", f"+{DEGENERATE} degenerate", dirty.triangle_count, t_dirty,
-         f"{t_dirty / t_clean:.2f}× clean; {reported} reported"),
+         f"{ratio:.2f}× clean (paired); {reported} reported"),
         ("surfmaps compat", "sphere", clean.triangle_count, t_compat, ""),
         ("surfmaps compat", f"+{DEGENERATE} degenerate", dirty.triangle_count, t_compat_dirty,
-         f"{t_compat_dirty / t_compat:.2f}× clean"),
+         f"{compat_ratio:.2f}× clean (paired)"),
         ("surfmaps weld (per-vertex)", "sphere", clean.triangle_count, t_weld,
          "extra, after compute"),
     ]

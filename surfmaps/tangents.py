@@ -301,7 +301,7 @@ def _repair_normals(mesh: Mesh, p: np.ndarray, faces: np.ndarray):
 # the computation
 
 
-def _face_kernel(faces, px, py, pz, pu, pv, nx, ny, nz, compat):
+def _face_kernel(faces, repeated, px, py, pz, pu, pv, nx, ny, nz, compat):
     """Per-corner weighted tangent terms for a block of faces (structure of arrays, float32).
 
     Returns (terms (4, f, 3) float32: s·Tx, s·Ty, s·Tz and the corner weight, with
@@ -348,7 +348,7 @@ def _face_kernel(faces, px, py, pz, pu, pv, nx, ny, nz, compat):
         magnitude = np.maximum(np.maximum(np.abs(u0), np.abs(v0)), np.float32(1))
         uv_floor = ROBUST_UV_EPS * longest_uv + (8 * _EPS32) * magnitude * np.sqrt(longest_uv)
         zero_uv = ~(np.abs(det) > uv_floor) | ~(tm_len > 0)
-    valid = ~(zero_position | zero_uv)
+    valid = ~(zero_position | zero_uv | repeated)
 
     d0102 = e01[0] * e02[0] + e01[1] * e02[1] + e01[2] * e02[2]
     d0112 = e01[0] * e12[0] + e01[1] * e12[1] + e01[2] * e12[2]
@@ -412,16 +412,16 @@ def compute(mesh: Mesh, options: TangentOptions = TangentOptions()) -> TangentRe
     zero_position = np.empty(face_count, bool)
     zero_uv = np.empty(face_count, bool)
 
+    # A repeated welded vertex is MikkTSpace's MARK_DEGENERATE.
+    wf = faces if welded is None else welded[faces]
+    repeated = (wf[:, 0] == wf[:, 1]) | (wf[:, 1] == wf[:, 2]) | (wf[:, 0] == wf[:, 2])
+
     def run(block):
-        out = _face_kernel(faces[block], *columns, compat)
+        out = _face_kernel(faces[block], repeated[block], *columns, compat)
         terms[:, block], orient[block], zero_position[block], zero_uv[block] = out
 
     _map_blocks(run, blocks)
 
-    wf = faces if welded is None else welded[faces]
-    repeated = (wf[:, 0] == wf[:, 1]) | (wf[:, 1] == wf[:, 2]) | (wf[:, 0] == wf[:, 2])
-    if repeated.any():  # a repeated welded vertex: MikkTSpace's MARK_DEGENERATE
-        terms[:, repeated] = 0
     degenerate = repeated | zero_position | zero_uv
 
     # Sum per (welded vertex, handedness), then project into the vertex's normal plane (exact:
