@@ -83,12 +83,21 @@ def test_silhouettes_discard_pixels_at_grazing_views():
     assert not (with_discard.coverage & ~without.coverage).any()
 
 
-@pytest.mark.skipif(not (SAMPLES / "bricks_height.png").exists(), reason="no sample textures")
-def test_sample_material_pom_with_shadows_matches_reference():
+SAMPLE_METHODS = {"bricks": ("pom", True), "cobblestones": ("relief", True),
+                  "wood_planks": ("steep", False), "rock": ("iterative", False),
+                  "bump_chart": ("offset_limited", False)}
+
+
+@pytest.mark.parametrize("sample", list(SAMPLE_METHODS))
+def test_sample_material_matches_reference(sample):
     from surfmaps import io
 
-    height, _ = io.read_height(SAMPLES / "bricks_height.png")
-    m = Material(name="bricks", method="pom", scale=0.04, shadows=True)
+    path = SAMPLES / f"{sample}_height.png"
+    if not path.exists():
+        pytest.skip(f"{path} not present")
+    height, _ = io.read_height(path)
+    method, shadows = SAMPLE_METHODS[sample]
+    m = Material(name=sample, method=method, scale=0.04, shadows=shadows)
     _check(m, height[::4, ::4])
 
 
