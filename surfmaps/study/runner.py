@@ -42,7 +42,10 @@ TRUTH_OF = {"smooth8": "smooth"}
 @dataclass(frozen=True)
 class MethodConfig:
     """One method with fixed parameters: ``label`` names it in tables ("pom-32"), ``params``
-    are Material field overrides (steps as min_steps = max_steps for a fixed count)."""
+    are Material field overrides (steps as min_steps = max_steps for a fixed count), plus
+    ``bias_scale``: bias = bias_scale · scale (−1 puts the one-shot methods' reference plane at
+    the polygon = the top of the relief, where the marching methods and the truth have it;
+    the thesis' default −½ puts the relief's mid-plane there)."""
 
     method: str
     label: str
@@ -50,8 +53,10 @@ class MethodConfig:
 
     def material(self, scale: float) -> Material:
         """The Material this configuration runs with at relief depth ``scale``."""
-        return Material(name=self.label, method=self.method, scale=float(scale),
-                        **dict(self.params))
+        params = dict(self.params)
+        if "bias_scale" in params:
+            params["bias"] = float(params.pop("bias_scale")) * float(scale)
+        return Material(name=self.label, method=self.method, scale=float(scale), **params)
 
     def as_dict(self) -> dict:
         return {"method": self.method, "label": self.label, "params": dict(self.params)}
@@ -68,12 +73,15 @@ def method_grid(quick: bool = False) -> tuple[MethodConfig, ...]:
     """The methods and parameters of the study (quick: a small subset)."""
     if quick:
         return (MethodConfig("normal", "normal"), MethodConfig("parallax", "parallax"),
+                MethodConfig("parallax", "parallax-top", (("bias_scale", -1.0),)),
                 MethodConfig("offset_limited", "offset_limited"),
                 MethodConfig("iterative", "iterative-4", (("iterations", 4),)),
                 fixed_steps("steep", 32), fixed_steps("pom", 8), fixed_steps("pom", 32),
                 fixed_steps("pom", 128), fixed_steps("relief", 32, refinement_steps=5))
     grid = [MethodConfig("normal", "normal"), MethodConfig("parallax", "parallax"),
-            MethodConfig("offset_limited", "offset_limited")]
+            MethodConfig("parallax", "parallax-top", (("bias_scale", -1.0),)),
+            MethodConfig("offset_limited", "offset_limited"),
+            MethodConfig("offset_limited", "offset_limited-top", (("bias_scale", -1.0),))]
     grid += [MethodConfig("iterative", f"iterative-{k}", (("iterations", k),))
              for k in (1, 2, 4, 8)]
     grid += [fixed_steps("steep", m) for m in (8, 32, 128)]
@@ -101,7 +109,7 @@ class StudyOptions:
     light: tuple[float, float] = (30.0, 135.0)
     shadow_steps: int = 8
     soft_radius_deg: float = 5.0
-    soft_samples: int = 16
+    soft_samples: int = 8
     max_cells: int = gt.MAX_CELLS
 
     def as_dict(self) -> dict:
@@ -116,11 +124,14 @@ def full_options() -> StudyOptions:
 
 
 def quick_options() -> StudyOptions:
-    """A small grid (about a minute on two cores): 64² maps, 32² rays, 4 fields, 4 views."""
+    """A small grid (well under a minute on two cores): 256² maps, 32² rays, 5 fields + 1
+    sample material, elevations 45/10/5/2/1°, azimuths 0/45°, scale 0.05."""
     samples = tuple(fields_module.sample_names()[:1])
-    return StudyOptions(size=64, rays=(32, 32), fields=("smooth", "walls", "const_half"),
-                        samples=samples, elevations=(45.0, 10.0, 2.0), azimuths=(0.0, 45.0),
-                        scales=(0.05,), methods=method_grid(quick=True), soft_samples=8)
+    return StudyOptions(size=256, rays=(32, 32),
+                        fields=("smooth", "walls", "grooves", "const_half", "smooth8"),
+                        samples=samples, elevations=(45.0, 10.0, 5.0, 2.0, 1.0),
+                        azimuths=(0.0, 45.0), scales=(0.05,), methods=method_grid(quick=True),
+                        soft_samples=8)
 
 
 def view_vector(elevation_deg: float, azimuth_deg: float = 0.0) -> np.ndarray:

@@ -197,7 +197,7 @@ def _parallel_to_slope():
     off_surface = 0.0
     for tilt in (-1e-9, 0.0, 1e-9):
         elevation = math.degrees(math.atan(1.0 / cot)) + tilt
-        view = _view(elevation, -90.0)  # eye on +u side: the ray moves toward −u
+        view = _view(elevation, 90.0)  # eye on the +u side: the ray moves toward −u
         uv, results = _run_all(height, view, scale)
         bad += _nonfinite(results)
         truth = gt.first_hit(height, uv, view, scale)
