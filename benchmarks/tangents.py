@@ -53,8 +53,8 @@ def with_degenerate(mesh: Mesh, count: int, seed: int = 7) -> Mesh:
 
 
 def time_pair(clean: Mesh, dirty: Mesh, options: tangents.TangentOptions, repeats: int):
-    """Median seconds of clean and dirty runs, interleaved so both see the same machine load,
-    plus the median of the per-pair ratios (the number to read on a shared machine)."""
+    """Best-of-N seconds of clean and dirty runs, interleaved so both see the same machine load,
+    and the ratio of the two (best-of-N is the least noisy estimate on a shared machine)."""
     tangents.compute(clean, options)  # warm-up: page faults of the first large allocations
     tangents.compute(dirty, options)
     clean_s, dirty_s = [], []
@@ -65,8 +65,7 @@ def time_pair(clean: Mesh, dirty: Mesh, options: tangents.TangentOptions, repeat
         start = time.perf_counter()
         dirty_result = tangents.compute(dirty, options)
         dirty_s.append(time.perf_counter() - start)
-    ratio = statistics.median(d / c for c, d in zip(clean_s, dirty_s))
-    return statistics.median(clean_s), statistics.median(dirty_s), ratio, clean_result, dirty_result
+    return min(clean_s), min(dirty_s), min(dirty_s) / min(clean_s), clean_result, dirty_result
 
 
 def time_weld(mesh: Mesh, corner_tangents: np.ndarray, repeats: int) -> float:
@@ -75,7 +74,7 @@ def time_weld(mesh: Mesh, corner_tangents: np.ndarray, repeats: int) -> float:
         start = time.perf_counter()
         tangents.weld(mesh, corner_tangents)
         seconds.append(time.perf_counter() - start)
-    return statistics.median(seconds)
+    return min(seconds)
 
 
 def mikktspace_available() -> str | None:
@@ -87,7 +86,7 @@ def mikktspace_available() -> str | None:
 
 
 def time_mikktspace(mesh: Mesh, repeats: int, timeout: float):
-    """(median seconds, per-corner tangents (F,3,4)) or (None, reason)."""
+    """(best-of-N seconds, per-corner tangents (F,3,4)) or (None, reason)."""
     corners = mesh.faces.ravel()
     with tempfile.TemporaryDirectory(prefix="surfmaps-mikk-") as folder:
         for name, array in (("positions", mesh.positions), ("normals", mesh.normals),
@@ -102,7 +101,7 @@ def time_mikktspace(mesh: Mesh, repeats: int, timeout: float):
             return None, "failed: " + (out.stderr.strip().splitlines() or ["?"])[-1]
         seconds = json.loads(out.stdout.splitlines()[-1])["seconds"]
         result = np.fromfile(os.path.join(folder, "tangents.f32"), "<f4").reshape(-1, 3, 4)
-    return statistics.median(seconds), result
+    return min(seconds), result
 
 
 def agreement(ours: np.ndarray, theirs: np.ndarray) -> str:
@@ -137,10 +136,10 @@ def main(argv=None) -> None:
     rows += [
         ("surfmaps robust", "sphere", clean.triangle_count, t_clean, ""),
         ("surfmaps robust", f"+{DEGENERATE} degenerate", dirty.triangle_count, t_dirty,
-         f"{ratio:.2f}× clean (paired); {reported} reported"),
+         f"{ratio:.2f}× clean; {reported} reported"),
         ("surfmaps compat", "sphere", clean.triangle_count, t_compat, ""),
         ("surfmaps compat", f"+{DEGENERATE} degenerate", dirty.triangle_count, t_compat_dirty,
-         f"{compat_ratio:.2f}× clean (paired)"),
+         f"{compat_ratio:.2f}× clean"),
         ("surfmaps weld (per-vertex)", "sphere", clean.triangle_count, t_weld,
          "extra, after compute"),
     ]
@@ -158,8 +157,9 @@ def main(argv=None) -> None:
         rows.append(("npm mikktspace (WASM)", f"+{DEGENERATE} degenerate", dirty.triangle_count,
                      t_mikk_dirty, note))
 
-    print(f"tangent generation, {os.cpu_count()} CPU cores, median of {args.repeats} runs "
-          f"(MikkTSpace: of up to 3, degenerate: 1), numpy {np.__version__}")
+    print(f"tangent generation, {os.cpu_count()} CPU cores, best of {args.repeats} runs "
+          f"(clean/degenerate interleaved; MikkTSpace: best of up to 3, degenerate: 1 run), "
+          f"numpy {np.__version__}, load average {os.getloadavg()[0]:.1f}")
     header = ("implementation", "mesh", "triangles", "seconds", "M triangles/s", "vs surfmaps", "note")
     lines = [header]
     for name, mesh_name, count, seconds, note in rows:

@@ -390,8 +390,8 @@ def compute(mesh: Mesh, options: TangentOptions = TangentOptions()) -> TangentRe
     int. Returns a TangentResult whose ``corner_tangents`` (F,3,4) float32 hold, per corner, xyz
     unit and ⟂ the vertex normal, w = ±1 (bitangent = w·cross(N, T), T = ∂P/∂u, B along ∂P/∂v).
     Degenerate triangles contribute nothing; see TangentReport. Vectorised (float32 per-face
-    work in blocks, float64 sums per vertex) and linear in the size of the mesh apart from one
-    argsort of vertex hashes for the weld.
+    work in blocks on up to two threads, float64 sums per vertex with bincount) and linear in
+    the size of the mesh, however many triangles are degenerate.
     """
     _validate(mesh)
     compat = options.mode == "compat"
@@ -475,7 +475,7 @@ def compute(mesh: Mesh, options: TangentOptions = TangentOptions()) -> TangentRe
         mirrored_triangle_count=int((~degenerate & ~orient).sum()),
         degenerate_triangles=np.flatnonzero(degenerate),
         degenerate_reasons=reasons,
-        fallback_vertices=np.unique(faces.ravel()[fallback]) if fallback.any() else np.zeros(0, np.int64),
+        fallback_vertices=np.unique(faces.ravel()[fallback]).astype(np.int64),
         zero_normals=zero_normals,
         non_unit_normals=non_unit_normals,
     )
