@@ -148,3 +148,22 @@ def test_material_without_mesh_is_a_usage_error(folder):
     run = surfmaps("bake", material, "-o", folder / "out")
     assert run.returncode == 2 and "needs --mesh" in run.stderr
     assert not (folder / "out").exists()
+
+
+def test_bake_writes_previews_and_validation_report_next_to_the_asset(tmp_path):
+    import json as json_module
+
+    pytest.importorskip("moderngl")
+    from click.testing import CliRunner
+
+    from surfmaps.cli.main import cli
+
+    scene = SAMPLES / "scenes" / "sample.toml"
+    result = CliRunner().invoke(cli, ["bake", str(scene), "-o", str(tmp_path / "out"), "-q"])
+    if "validation skipped" in result.stderr:
+        pytest.skip("no OpenGL context here")
+    assert result.exit_code == 0, result.output
+    report = json_module.loads((tmp_path / "out" / "sample_validation.json").read_text())
+    assert report and all(entry["passed"] for entry in report.values())
+    previews = sorted((tmp_path / "out" / "previews").glob("*.png"))
+    assert len(previews) >= len(report)

@@ -25,8 +25,9 @@ _FORMAT_CHOICES = bake.FORMATS + ("all",)
 @click.option("--no-validate", is_flag=True,
               help="Skip the preview-versus-reference check of each material (surfmaps "
                    "validate), where that check is available.")
-@click.option("--previews", is_flag=True,
-              help="Also write the validated views' GPU pictures to OUT/previews/.")
+@click.option("--previews/--no-previews", default=True, show_default=True,
+              help="Write the validated views' GPU pictures to OUT/previews/ (the validation "
+                   "report SCENE_validation.json is written whenever validation runs).")
 @json_option
 @quiet_option
 @reports_errors

@@ -13,6 +13,7 @@ before the first byte goes out, and every file is written atomically.
 
 from __future__ import annotations
 
+import json
 import os
 import time
 from dataclasses import dataclass, field
@@ -20,6 +21,7 @@ from dataclasses import dataclass, field
 from surfmaps import plan as plan_module
 from surfmaps.bake import _geometry, textures
 from surfmaps.errors import MaterialError, UsageError
+from surfmaps.io import atomic_path
 from surfmaps.materials import Material, Scene, SceneMesh, load_material, load_scene
 from surfmaps.meshes import Mesh
 
@@ -142,14 +144,16 @@ _PRIMITIVE_NAMES = ("quad", "cube", "cylinder", "sphere")
 
 def bake_scene(scene: Scene, out_dir: str | os.PathLike,
                formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True,
-               previews: bool = False) -> BakeResult:
+               previews: bool = True) -> BakeResult:
     """Bake ``scene`` into ``out_dir`` in each of ``formats`` (see FORMATS).
 
     Textures are written once under ``out_dir/textures/`` and shared by every format (a .glb
     also embeds them). validate: render each material's preview against the CPU reference
     (surfmaps.validate) with the texels about to be written, before anything is written;
     a failure raises ValidationFailedError (exit code 4), no OpenGL context only adds a warning.
-    previews: also write each validated view's GPU picture to ``out_dir/previews/``.
+    previews: write each validated view's GPU picture to ``out_dir/previews/``. Validation also
+    writes its report (per material and view: error statistics, NaN count, coverage, frame time,
+    renderer) as ``out_dir/<scene>_validation.json``.
     Returns a BakeResult; raises SurfmapsError subclasses before writing anything when an input
     is bad.
     """
@@ -200,6 +204,12 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     seconds["maps"] += time.perf_counter() - start
 
     stem = os.path.splitext(os.path.basename(scene.path or "scene"))[0]
+    if validate and result.validation:
+        report_path = os.path.join(out_dir, f"{stem}_validation.json")
+        with atomic_path(report_path) as temp:
+            with open(temp, "w", encoding="utf-8") as handle:
+                json.dump(result.validation, handle, indent=2, default=str)
+        result.outputs.append(report_path)
     for fmt in formats:
         target = _target(fmt)
         scene_plan = result.plans[target]
