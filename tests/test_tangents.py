@@ -372,3 +372,59 @@ def test_property_planar_affine_map_gives_exact_du(seed):
     assert np.all(r.corner_tangents[..., 3] == side)
     b = tangents.binormals(np.tile(normal, (12, 1)), r.corner_tangents.reshape(-1, 4))
     assert np.all(b @ jacobian[:, 1] > 0)
+
+
+# --- against the npm mikktspace package itself (when installed) -----------------------------
+
+MIKK = Path(__file__).resolve().parent / "peers" / "mikktspace"
+
+
+def npm_mikktspace(m):
+    """Per-corner tangents from npm mikktspace (WebAssembly), via tests/peers/mikktspace/bench.js."""
+    import os
+    import shutil
+    import subprocess
+    import tempfile
+
+    if shutil.which("node") is None or not (MIKK / "node_modules" / "mikktspace").is_dir():
+        pytest.skip("npm mikktspace not installed (cd tests/peers/mikktspace && npm ci)")
+    corners = m.faces.ravel()
+    with tempfile.TemporaryDirectory() as folder:
+        for name in ("positions", "normals", "uvs"):
+            np.ascontiguousarray(getattr(m, name)[corners], "<f4").tofile(os.path.join(folder, f"{name}.f32"))
+        subprocess.run(["node", str(MIKK / "bench.js"), folder, "1"], check=True,
+                       capture_output=True, timeout=60)
+        return np.fromfile(os.path.join(folder, "tangents.f32"), "<f4").reshape(-1, 3, 4)
+
+
+def partly_mirrored_sphere():
+    s = primitives.uv_sphere(12, 16)
+    s.uvs[s.positions[:, 0] > 0.3, 0] *= -1  # a mirrored cap: seams where handedness flips
+    s.name = "partly mirrored sphere"
+    return s
+
+
+@pytest.mark.parametrize("make", [partly_mirrored_sphere, mirrored_quad, primitives.cube,
+                                  lambda: primitives.cylinder(9)],
+                         ids=["mirrored-sphere", "mirrored-quad", "cube", "cylinder"])
+def test_agrees_with_npm_mikktspace(make):
+    m = make()
+    reference = npm_mikktspace(m)
+    for mode in tangents.MODES:
+        ours = tangents.compute(m, TangentOptions(mode)).corner_tangents
+        assert angle_deg(ours[..., :3], reference[..., :3]).max() < 1e-3
+        np.testing.assert_array_equal(ours[..., 3], reference[..., 3])
+
+
+def test_where_mikktspace_has_no_frame_we_still_give_one():
+    # A zero-area triangle with a valid UV footprint: MikkTSpace writes zero tangents on two of
+    # its corners; we give the vertex's tangent (or the fallback), unit and ⟂ N.
+    quad = primitives.quad()
+    m = with_extra(quad, [[0.0, -1.0, 0.0]], [[0.2, 0.3]], [[0, 0, 0]])
+    m.faces[-1] = [0, 1, 4]
+    reference = npm_mikktspace(m)
+    assert (np.linalg.norm(reference[2, :, :3], axis=-1) < 0.5).sum() == 2
+    for mode in tangents.MODES:
+        r = tangents.compute(m, TangentOptions(mode))
+        assert_valid_frames(r, m.normals, m.faces)
+        np.testing.assert_array_equal(r.corner_tangents[:2], reference[:2])
