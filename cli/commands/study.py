@@ -29,15 +29,20 @@ from surfmaps.study import runner
 @click.option("-j", "--jobs", type=click.IntRange(1, 64), default=1, show_default=True,
               help="Worker processes (one (field, scale) task each).")
 @click.option("--no-plots", is_flag=True, help="Skip the PNG Pareto plots.")
+@click.option("--glsl", is_flag=True,
+              help="Also run the shaders' study mode (OpenGL 3.3 needed; exit 3 without) and "
+                   "compare it with the CPU reference pixel by pixel.")
 @json_option
 @quiet_option
 @reports_errors
-def command(output, quick, size, rays, jobs, no_plots, as_json, quiet):
+def command(output, quick, size, rays, jobs, no_plots, glsl, as_json, quiet):
     options = runner.quick_options() if quick else runner.full_options()
     if size is not None:
         options = replace(options, size=size)
     if rays is not None:
         options = replace(options, rays=(rays, rays))
+    if glsl:
+        options = replace(options, glsl=True)
 
     def progress(done, total, name):
         log(f"[{done}/{total}] {name}", quiet=quiet or as_json)
@@ -49,7 +54,8 @@ def command(output, quick, size, rays, jobs, no_plots, as_json, quiet):
         result = runner.run(options, progress=progress)
     paths = report_module.write(result, output, plots=not no_plots)
     failed = [case["name"] for case in result["stiff"] if not case["passed"]]
-    nonfinite = sum(row["nonfinite"] for row in result["rows"])
+    nonfinite = (sum(row["nonfinite"] for row in result["rows"])
+                 + sum(row["gl_nonfinite"] for row in result["glsl"]))
     log(f"study → {os.path.join(output, 'report.md')} ({len(result['rows'])} rows, "
         f"{result['elapsed_s']:.0f} s)", quiet=quiet or as_json)
     summary = {"output": output, "files": paths, "rows": len(result["rows"]),

@@ -15,6 +15,9 @@ report.json (schema ``surfmaps.study.report/1``, runner.SCHEMA)::
                 fetches {mean, max, group_max_mean},
                 shadow {nonfinite, hard_mean_abs_error, hard_max_abs_error, flipped_rate,
                         soft_mean_abs_error}   (not for "normal")}]
+    glsl      [{field, scale, elevation_deg, azimuth_deg, label, method, pixels, frame_ms,
+                gl_nonfinite, gl {view metrics}, cpu {view metrics}, fetch_equal_rate,
+                uv_diff_texels {...}}]   (empty unless the run used --glsl)
     stiff     [{name, expected, passed, observed {...}}]
 
 Units: texels of the height map, height units (1 = the relief's depth), fractions for rates.
@@ -181,6 +184,7 @@ def markdown(report: dict, plot_names=()) -> str:
                           f"({plot})"]
         lines.append("")
 
+    lines += _glsl_table(report.get("glsl", []), report.get("renderer"))
     lines += _shadow_table(rows, labels) + _silhouette_table(merged, labels, reference_elevation,
                                                              grazing)
     lines += ["## Stiff and extreme cases", "", "| case | expected | result | observed |",
@@ -198,6 +202,24 @@ def markdown(report: dict, plot_names=()) -> str:
                      f"{np.mean([g['ms'] for g in group]):.1f} |")
     lines.append("")
     return "\n".join(lines)
+
+
+def _glsl_table(rows, renderer):
+    if not rows:
+        return []
+    lines = [f"## GLSL study mode against the CPU reference ({renderer})", "",
+             "Perspective views of the flat quad (camera_for_view), RGBA32F surface map. "
+             "Gates: fetch counts equal on ≥ 99.9 % of pixels, UV p99 difference ≤ 1e-3 texel.",
+             "", "| field | elevation | azimuth | method | pixels | ms/frame | fetches equal % | "
+             "UV diff p99 (texels) | GPU p95 error | CPU p95 error | GPU non-finite |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['field']} | {r['elevation_deg']:g}° | {r['azimuth_deg']:g}° | "
+                     f"{r['label']} | {r['pixels']} | {r['frame_ms']:.2f} | "
+                     f"{100 * r['fetch_equal_rate']:.2f} | {_fmt(r['uv_diff_texels']['p99'])} | "
+                     f"{_fmt(r['gl']['uv_error_texels']['p95'])} | "
+                     f"{_fmt(r['cpu']['uv_error_texels']['p95'])} | {r['gl_nonfinite']} |")
+    return lines + [""]
 
 
 def _shadow_table(rows, labels):

@@ -51,15 +51,49 @@ class MethodConfig:
     label: str
     params: tuple = ()
 
-    def material(self, scale: float) -> Material:
-        """The Material this configuration runs with at relief depth ``scale``."""
+    def material(self, scale: float, *, size: int | None = None,
+                 elevation_deg: float | None = None) -> Material:
+        """The Material this configuration runs with at relief depth ``scale``; a
+        ``texels_per_step`` parameter (the Λ rule, see ``budget_steps``) needs the map
+        ``size`` and the view's ``elevation_deg``."""
         params = dict(self.params)
         if "bias_scale" in params:
             params["bias"] = float(params.pop("bias_scale")) * float(scale)
+        if "texels_per_step" in params:
+            if size is None or elevation_deg is None:
+                raise ValueError(f"{self.label}: the Λ step rule needs size and elevation")
+            steps = budget_steps(scale, size, elevation_deg, params.pop("texels_per_step"))
+            params["min_steps"] = params["max_steps"] = steps
         return Material(name=self.label, method=self.method, scale=float(scale), **params)
 
     def as_dict(self) -> dict:
         return {"method": self.method, "label": self.label, "params": dict(self.params)}
+
+
+def crossing_texels(scale: float, size: int, elevation_deg: float) -> float:
+    """Λ = scale · N · cot(elevation): texels the view ray's footprint crosses sideways while
+    it falls through the whole relief (= |PV.xy|·N, PV the parallax vector of methods.md)."""
+    e = math.radians(elevation_deg)
+    if e <= 0:
+        return math.inf
+    return float(scale) * float(size) * math.cos(e) / math.sin(e)
+
+
+def budget_steps(scale: float, size: int, elevation_deg: float, texels_per_step: float = 1.0,
+                 *, low: int = 4, high: int = reference.MAX_STEPS_BOUND) -> int:
+    """Step count of the Λ rule: ceil(Λ / texels_per_step) clamped to [low, high], so each
+    linear-search step advances at most ``texels_per_step`` texels (issue 7, item 5a; the
+    thesis mixes min/max steps by N·V instead, which ignores scale and N)."""
+    lam = crossing_texels(scale, size, elevation_deg)
+    if not math.isfinite(lam):
+        return int(high)
+    return int(min(max(math.ceil(lam / float(texels_per_step)), low), high))
+
+
+def lambda_steps(method: str, texels_per_step: float, **extra) -> MethodConfig:
+    """A marching method whose step count follows the Λ rule (``budget_steps``)."""
+    return MethodConfig(method, f"{method}-Λ{texels_per_step:g}",
+                        tuple(sorted(dict(texels_per_step=texels_per_step, **extra).items())))
 
 
 def fixed_steps(method: str, steps: int, **extra) -> MethodConfig:
@@ -77,7 +111,8 @@ def method_grid(quick: bool = False) -> tuple[MethodConfig, ...]:
                 MethodConfig("offset_limited", "offset_limited"),
                 MethodConfig("iterative", "iterative-4", (("iterations", 4),)),
                 fixed_steps("steep", 32), fixed_steps("pom", 8), fixed_steps("pom", 32),
-                fixed_steps("pom", 128), fixed_steps("relief", 32, refinement_steps=5))
+                fixed_steps("pom", 128), lambda_steps("pom", 1.0),
+                fixed_steps("relief", 32, refinement_steps=5))
     grid = [MethodConfig("normal", "normal"), MethodConfig("parallax", "parallax"),
             MethodConfig("parallax", "parallax-top", (("bias_scale", -1.0),)),
             MethodConfig("offset_limited", "offset_limited"),
@@ -87,6 +122,7 @@ def method_grid(quick: bool = False) -> tuple[MethodConfig, ...]:
     grid += [fixed_steps("steep", m) for m in (8, 32, 128)]
     grid += [fixed_steps("pom", m) for m in (8, 16, 32, 64, 128, 256)]
     grid.append(MethodConfig("pom", "pom-mix-8-32", (("max_steps", 32), ("min_steps", 8))))
+    grid += [lambda_steps("pom", k) for k in (4.0, 2.0, 1.0, 0.5)]
     grid += [fixed_steps("relief", m, refinement_steps=r) for m in (8, 32) for r in (2, 5, 8)]
     return tuple(grid)
 
@@ -111,6 +147,11 @@ class StudyOptions:
     soft_radius_deg: float = 5.0
     soft_samples: int = 8
     max_cells: int = gt.MAX_CELLS
+    #: GLSL study mode (surfmaps.study.glsl) on these fields at the first scale, every view.
+    glsl: bool = False
+    glsl_fields: tuple[str, ...] = ("smooth", "walls")
+    glsl_size: tuple[int, int] = (128, 128)
+    glsl_frames: int = 5
 
     def as_dict(self) -> dict:
         out = asdict(self)
@@ -186,7 +227,7 @@ def measure_view(height: np.ndarray, truth_height: np.ndarray, sampler: SurfaceS
                  "lit_rate": float(hard.mean())}
     out = []
     for config in options.methods:
-        material = config.material(scale)
+        material = config.material(scale, size=height.shape[1], elevation_deg=elevation)
         function = reference.METHOD_FUNCTIONS[config.method]
         start = time.perf_counter()
         result = function(uv, view, sampler, material)
@@ -250,10 +291,23 @@ def run(options: StudyOptions | None = None, *, executor: Executor | None = None
         if progress is not None:
             progress(done, len(work), f"{item[0]} scale {item[1]}")
     suite = stiff.run_suite()
+    renderer, glsl_rows = None, []
+    if options.glsl:
+        from surfmaps.study import glsl
+
+        views = [(e, a) for e in options.elevations for a in options.azimuths]
+        scale = float(options.scales[0])
+        for name in options.glsl_fields:
+            renderer, part = glsl.measure(fields_module.make(name, options.size), scale,
+                                          options.methods, views, size=options.glsl_size,
+                                          frames=options.glsl_frames)
+            glsl_rows += [{"field": name, "scale": scale, **row} for row in part]
+            if progress is not None:
+                progress(len(work), len(work), f"glsl {name}")
     return {
         "schema": SCHEMA, "surfmaps_version": __version__,
         "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-        "backend": "cpu-reference", "renderer": None,
+        "backend": "cpu-reference" + ("+glsl" if options.glsl else ""), "renderer": renderer,
         "options": options.as_dict(), "elapsed_s": time.perf_counter() - start,
-        "truth": truth, "rows": rows, "stiff": suite,
+        "truth": truth, "rows": rows, "glsl": glsl_rows, "stiff": suite,
     }
