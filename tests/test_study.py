@@ -231,3 +231,30 @@ def test_disc_light_fraction_matches_geometry_on_a_ramp():
     value = gt.soft_shadow(flat, [[0.4, 0.4]], 0.5, light, 0.05, radius_deg=6.0, samples=32)
     assert value[0] == pytest.approx(expected)
     assert 0.5 < expected < 1.0 and math.isfinite(value[0])
+
+
+# --- error-budgeted choice (method = "auto" selection rule) ----------------------------------
+
+def _row(label, method, elevation, p95, cost, azimuth=0.0):
+    return {"field": "f", "scale": 0.05, "label": label, "method": method, "params": {},
+            "elevation_deg": elevation, "azimuth_deg": azimuth,
+            "uv_error_texels": {"p95": p95}, "fetches": {"mean": cost, "group_max_mean": cost}}
+
+
+def test_budget_picks_the_cheapest_configuration_meeting_it_at_and_above_the_elevation():
+    from surfmaps.study import budget
+
+    rows = [_row("cheap", "pom", 10.0, 0.2, 5), _row("cheap", "pom", 45.0, 0.9, 5),  # fails above
+            _row("mid", "pom", 10.0, 0.4, 9), _row("mid", "pom", 45.0, 0.1, 9),
+            _row("mid", "pom", 10.0, 0.45, 9, azimuth=45.0),
+            _row("dear", "relief", 10.0, 0.01, 30), _row("dear", "relief", 45.0, 0.01, 30)]
+    choice = budget.cheapest(rows, field_name="f", scale=0.05, budget_texels=0.5,
+                             elevation_deg=10.0)
+    assert choice.label == "mid" and choice.error_texels == 0.45 and choice.fetches == 9
+    assert [x["label"] for x in choice.left_out] == ["cheap", "dear"]
+    assert "> budget" in choice.left_out[0]["reason"]
+    none = budget.cheapest(rows, field_name="f", scale=0.05, budget_texels=0.001,
+                           elevation_deg=10.0)
+    assert none.label is None and len(none.left_out) == 3
+    with pytest.raises(ValueError):
+        budget.cheapest(rows, field_name="f", scale=0.05, budget_texels=1, elevation_deg=2.0)
