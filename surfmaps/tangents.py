@@ -41,12 +41,17 @@ Two modes decide what "degenerate" means:
     FLT_MIN. Triangles with zero position area but a valid UV footprint still contribute, with the
     corner angles MikkTSpace gives them (π/2 for a zero-length edge).
 
-Differences from mikktspace.c that remain (documented in docs/tangents.md): MikkTSpace merges only
-corners of the same handedness that are connected through shared edges around the vertex (two
-fans meeting at one vertex, or a fan whose handedness alternates +,−,+, get two same-handedness
-tangents there); we merge all corners of one handedness at a welded vertex. Its fallback for a
-group with no valid triangle is a zero tangent; ours is a defined unit tangent. Input normals
-are normalised before use here (MikkTSpace uses them as given).
+Grouping: MikkTSpace merges the corners of one handedness at a vertex only when they are connected
+through shared edges around it. Summing per (vertex, handedness) is the same everywhere except
+where a fan's handedness alternates (+, −, +) or where the weld joined separate fans; at those
+vertices (and only there) the corners are regrouped by edge connectivity, as MikkTSpace does.
+
+Differences from mikktspace.c that remain (documented in docs/tangents.md): a non-manifold vertex
+of the input itself (two fans through one input vertex, not created by the weld) is summed as one
+fan; degenerate (GROUP_WITH_ANY) triangles take the handedness of their lowest-index valid
+neighbour, where MikkTSpace takes that of whichever group reaches them first (its one order
+dependency). Its fallback for a group with no valid triangle is a zero tangent; ours is a defined
+unit tangent. Input normals are normalised before use here (MikkTSpace uses them as given).
 
 MikkTSpace copies a tangent to each corner of a degenerate triangle by a linear search, which is
 quadratic in the number of degenerate triangles; everything here is sorting and bincount, linear.
@@ -461,6 +466,35 @@ def compute(mesh: Mesh, options: TangentOptions = TangentOptions()) -> TangentRe
         table[empty, 3] = 1.0
     corner_tangents = table[chosen].reshape(face_count, 3, 4)
 
+    # Where one handedness is interrupted by the other around a vertex, MikkTSpace keeps the
+    # edge-connected pieces apart: regroup the corners there (only the faces touching them).
+    # Also where the weld merged several input vertices: their fans may not be connected.
+    counted = np.bincount(key[np.repeat(~repeated, 3)] if repeated.any() else key, minlength=slots)
+    candidate = (counted[0::2] > 0) & (counted[1::2] > 0)
+    if welded is not None:
+        candidate |= np.bincount(welded, minlength=welded_count) > 1
+    groups = _fan_groups(wf, orient, repeated, degenerate & ~repeated, candidate) \
+        if candidate.any() else None
+    if groups is not None:
+        group_faces, labels, group_count, handedness = groups
+        flat_labels = labels.ravel()
+        part = terms[:, group_faces, :].reshape(4, -1)
+        group_sums = np.stack([np.bincount(flat_labels, part[c], minlength=group_count)
+                               for c in range(4)], -1)
+        corner_vertex = wf[group_faces].ravel()
+        group_normal = np.empty((group_count, 3))
+        group_normal[flat_labels] = vertex_normal[corner_vertex]
+        projected = group_sums[:, :3] - _dot(group_sums[:, :3], group_normal)[:, None] * group_normal
+        group_unit, group_len = _unit_rows(projected)
+        group_usable = group_len > np.maximum(floor * group_sums[:, 3], FLT_MIN)
+        override = candidate[corner_vertex] & group_usable[flat_labels]
+        if override.any():
+            rows = np.repeat(group_faces, 3)[override]
+            slots_k = np.tile(np.arange(3), len(group_faces))[override]
+            corner_tangents[rows, slots_k, :3] = group_unit[flat_labels[override]]
+            corner_tangents[rows, slots_k, 3] = np.where(np.repeat(handedness, 3)[override], 1.0, -1.0)
+            fallback.reshape(face_count, 3)[rows, slots_k] = False
+
     reasons = {
         "repeated_vertex": int(repeated.sum()),
         "zero_position_area": int((zero_position & ~repeated).sum()),
@@ -505,6 +539,77 @@ def _map_blocks(function, blocks) -> None:
 
 
 _THREADS = max(1, min(2, os.cpu_count() or 1))
+
+
+def _fan_groups(wf, orient, repeated, degenerate, candidate):
+    """MikkTSpace's grouping of corners around the vertices where it matters.
+
+    MikkTSpace (Build4RuleGroups) merges the corners of one vertex only when they are connected
+    through shared edges (with opposite winding, as BuildNeighborsFast pairs them) and have the
+    same handedness. Summing per (vertex, handedness) gives the same result except at vertices
+    where one handedness is interrupted by the other, e.g. a fan +, −, + around the vertex.
+    Those are the vertices having both handedness values, plus the vertices the weld merged from
+    several input vertices (their fans need not be connected) (``candidate``, (W,) bool); only the
+    faces touching them are examined. Degenerate triangles other than repeated-vertex ones join
+    like MikkTSpace's GROUP_WITH_ANY: they take the handedness of their first (lowest-index)
+    non-degenerate neighbour. Returns (faces (S,) int64, labels (S,3) int64 in [0, n), n,
+    handedness (S,) bool), or None when no vertex needs it.
+    """
+    touches = candidate[wf].any(axis=1) & ~repeated
+    faces = np.flatnonzero(touches)
+    if len(faces) == 0:
+        return None
+    local = wf[faces].astype(np.int64)
+    count = len(faces)
+    width = int(wf.max()) + 1
+    start, end = local, local[:, [1, 2, 0]]                    # edge slot e: corner e → e+1
+    key = (np.minimum(start, end) * width + np.maximum(start, end)).ravel()
+    forward = (start < end).ravel()
+    order = np.argsort(key, kind="stable")                     # by (edge, face): MikkTSpace's order
+    sorted_key, sorted_forward = key[order], forward[order]
+    new_run = np.concatenate([[True], sorted_key[1:] != sorted_key[:-1]])
+    run = np.cumsum(new_run) - 1
+    # Rank of each entry among the entries of its edge with the same direction; BuildNeighborsFast
+    # pairs the k-th of one direction with the k-th of the other (first unassigned, in face order).
+    run_start = np.flatnonzero(new_run)
+    seen_forward = np.cumsum(sorted_forward) - sorted_forward
+    seen_backward = np.cumsum(~sorted_forward) - ~sorted_forward
+    base = run_start[run]
+    rank = np.where(sorted_forward, seen_forward - seen_forward[base],
+                    seen_backward - seen_backward[base])
+    pair_key = (run * (3 * count + 1) + rank) * 2 + sorted_forward
+    pair_order = np.argsort(pair_key, kind="stable")
+    pk = pair_key[pair_order]
+    matched = np.flatnonzero((pk[1:] >> 1) == (pk[:-1] >> 1))
+    half_a = order[pair_order[matched]]                        # flat index 3·s + e
+    half_b = order[pair_order[matched + 1]]
+    face_a, slot_a = half_a // 3, half_a % 3
+    face_b, slot_b = half_b // 3, half_b % 3
+
+    degenerate_local = degenerate[faces]
+    handedness = orient[faces].copy()
+    if degenerate_local.any():
+        # GROUP_WITH_ANY: take the handedness of the lowest-index non-degenerate neighbour.
+        neighbour = np.concatenate([face_b, face_a])
+        of = np.concatenate([face_a, face_b])
+        usable = degenerate_local[of] & ~degenerate_local[neighbour]
+        best = np.full(count, count, np.int64)
+        np.minimum.at(best, of[usable], neighbour[usable])
+        inherit = best < count
+        handedness[inherit] = orient[faces][best[inherit]]
+
+    same = handedness[face_a] == handedness[face_b]
+    face_a, slot_a, face_b, slot_b = face_a[same], slot_a[same], face_b[same], slot_b[same]
+    # Edge (a → b) in face A is (b → a) in face B: corner e of A meets corner e+1 of B (vertex a),
+    # corner e+1 of A meets corner e of B (vertex b).
+    rows = np.concatenate([3 * face_a + slot_a, 3 * face_a + (slot_a + 1) % 3])
+    cols = np.concatenate([3 * face_b + (slot_b + 1) % 3, 3 * face_b + slot_b])
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    graph = coo_matrix((np.ones(len(rows), np.int8), (rows, cols)), shape=(3 * count, 3 * count))
+    n, labels = connected_components(graph, directed=False)
+    return faces, labels.reshape(count, 3).astype(np.int64), n, handedness
 
 
 def weld(mesh: Mesh, corner_tangents: np.ndarray) -> Mesh:

@@ -165,6 +165,42 @@ def test_repeated_vertex_and_vertex_only_used_by_degenerate_triangles():
     assert_valid_frames(r, m.normals, m.faces)
 
 
+def alternating_fan(twist_deg=20.0):
+    """An open fan of three triangles around vertex 0: +, − (u mirrored), + (UVs rotated)."""
+    angles = np.radians([0, 60, 120, 180])
+    rim = np.c_[np.cos(angles), np.sin(angles), np.zeros(4)]
+    positions = np.vstack([[0, 0, 0], rim, rim[[1, 2]]])         # 5, 6: copies of 2, 3
+    uvs = np.vstack([[0.5, 0.5], rim[:, :2] * 0.4 + 0.5, rim[[1, 2], :2] * 0.4 + 0.5])
+    uvs[5:, 0] = 1 - uvs[5:, 0]                                   # the mirrored middle triangle
+    turn = np.radians(twist_deg)
+    rotation = np.array([[np.cos(turn), -np.sin(turn)], [np.sin(turn), np.cos(turn)]])
+    uvs[[3, 4]] = (uvs[[3, 4]] - 0.5) @ rotation.T + 0.5          # the last triangle's T turns
+    return mesh(positions, uvs, [[0, 1, 2], [0, 5, 6], [0, 3, 4]], name="fan")
+
+
+def test_alternating_fan_keeps_mikktspace_groups():
+    # MikkTSpace merges corners of one handedness only through shared edges: the two '+'
+    # triangles at vertex 0 are separated by the '−' one, so each keeps its own tangent.
+    r = tangents.compute(alternating_fan())
+    at_centre = r.corner_tangents[:, 0]
+    np.testing.assert_allclose(at_centre[0], [1, 0, 0, 1], atol=1e-6)
+    np.testing.assert_allclose(at_centre[1], [-1, 0, 0, -1], atol=1e-6)
+    turned = np.radians(-20)
+    np.testing.assert_allclose(at_centre[2], [np.cos(turned), np.sin(turned), 0, 1], atol=1e-6)
+
+
+def test_welded_bowtie_keeps_both_fans():
+    # Two triangles meeting only at one vertex that exists twice with identical attributes:
+    # the weld merges it, but the two fans stay apart (as in MikkTSpace).
+    positions = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 0], [-1, 0, 0], [0, -1, 0]]
+    uvs = [[0.5, 0.5], [0.9, 0.5], [0.5, 0.9], [0.5, 0.5], [0.5, 0.9], [0.1, 0.5]]
+    m = mesh(positions, uvs, [[0, 1, 2], [3, 4, 5]])
+    r = tangents.compute(m)
+    assert r.report.welded_vertex_count == 5
+    np.testing.assert_allclose(r.corner_tangents[0, 0], [1, 0, 0, 1], atol=1e-6)
+    np.testing.assert_allclose(r.corner_tangents[1, 0], [0, 1, 0, 1], atol=1e-6)
+
+
 def test_degenerate_triangles_never_change_the_others():
     sphere = primitives.uv_sphere(6, 8)
     rng = np.random.default_rng(1)
@@ -405,8 +441,8 @@ def partly_mirrored_sphere():
 
 
 @pytest.mark.parametrize("make", [partly_mirrored_sphere, mirrored_quad, primitives.cube,
-                                  lambda: primitives.cylinder(9)],
-                         ids=["mirrored-sphere", "mirrored-quad", "cube", "cylinder"])
+                                  lambda: primitives.cylinder(9), alternating_fan],
+                         ids=["mirrored-sphere", "mirrored-quad", "cube", "cylinder", "fan"])
 def test_agrees_with_npm_mikktspace(make):
     m = make()
     reference = npm_mikktspace(m)
