@@ -55,7 +55,8 @@ def write(report: dict, directory: str | os.PathLike, *, plots: bool = True) -> 
     json_path = os.path.join(directory, "report.json")
     with io.atomic_path(json_path) as temp:
         with open(temp, "w", encoding="utf-8") as handle:
-            json.dump(report, handle, indent=1, allow_nan=False, default=_jsonable)
+            json.dump(report, handle, separators=(",", ":"), allow_nan=False,
+                      default=_jsonable)
     paths.append(json_path)
     plot_names = []
     if plots:
@@ -267,8 +268,9 @@ def _silhouette_table(merged, labels, reference_elevation, grazing):
 
 def pareto_image(rows, field: str, scale: float, *, panel=(360, 260)) -> np.ndarray:
     """(H, W, 3) uint8 RGB: one panel per elevation, p95 UV error (texels, log10, floored at
-    1e-3) against mean fetches per pixel (log2), one polyline per method through its
-    configurations sorted by cost, worst azimuth per configuration."""
+    1e-3) against mean fetches per pixel (log2), worst azimuth per configuration; per method
+    a filled dot and a line through its Pareto front (no cheaper configuration of the method
+    is as accurate), hollow dots for its dominated configurations."""
     import cv2
 
     merged = worst_over_azimuths(rows)
@@ -326,11 +328,17 @@ def pareto_image(rows, field: str, scale: float, *, panel=(360, 260)) -> np.ndar
             points = sorted((r["fetches"]["mean"], r["uv_error_texels"]["p95"])
                             for k, r in merged.items() if k[3] == elevation
                             and r["method"] == method)
-            xy = [(px(f), py(e)) for f, e in points]
+            front, best = [], math.inf
+            for f, e in points:
+                if e < best:
+                    front.append((px(f), py(e)))
+                    best = e
             colour = colours[method]
-            for a, b in zip(xy, xy[1:]):
+            for a, b in zip(front, front[1:]):
                 cv2.line(image, a, b, colour, 2, cv2.LINE_AA)
-            for p in xy:
+            for f, e in points:
+                cv2.circle(image, (px(f), py(e)), 3, colour, 1, cv2.LINE_AA)
+            for p in front:
                 cv2.circle(image, p, 3, colour, -1, cv2.LINE_AA)
     x = 8
     y = image.shape[0] - 9
