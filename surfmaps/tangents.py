@@ -54,7 +54,8 @@ dependency). Its fallback for a group with no valid triangle is a zero tangent; 
 unit tangent. Input normals are normalised before use here (MikkTSpace uses them as given).
 
 MikkTSpace copies a tangent to each corner of a degenerate triangle by a linear search, which is
-quadratic in the number of degenerate triangles; everything here is sorting and bincount, linear.
+quadratic in the number of degenerate triangles; everything here is hashing and bincount (plus
+a sort of the few faces around regrouped vertices), linear in practice.
 """
 
 from __future__ import annotations
