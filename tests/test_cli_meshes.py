@@ -42,6 +42,22 @@ def test_tangents_human_output_and_compat_mode(tmp_path, sphere_glb):
     assert "0 mirrored" in result.stderr and "→" in result.stderr
 
 
+def test_tangents_reports_splits_and_computed_normals(tmp_path):
+    # Two quads side by side, the right one's u mirrored, no normals in the file.
+    source = tmp_path / "mirror.obj"
+    source.write_text("v -1 -1 0\nv 0 -1 0\nv 1 -1 0\nv -1 1 0\nv 0 1 0\nv 1 1 0\n"
+                      "vt 0 0\nvt 1 0\nvt 0 0\nvt 0 1\nvt 1 1\nvt 0 1\n"
+                      "f 1/1 2/2 5/5\nf 1/1 5/5 4/4\nf 2/2 3/3 6/6\nf 2/2 6/6 5/5\n")
+    result = run("tangents", source, "-o", tmp_path / "out.npz", "--json")
+    assert result.exit_code == 0, result.output
+    (summary,) = json.loads(result.stdout)["meshes"]
+    assert summary["mirrored_triangles"] == 2 and summary["output_vertices"] == 8
+    assert any("area-weighted" in note for note in summary["mesh_notes"])
+    assert any("split 2 vertices" in note for note in summary["mesh_notes"])
+    human = run("tangents", source, "-o", tmp_path / "out.glb")
+    assert "note: tangents: split 2 vertices" in human.stderr
+
+
 def test_bounds_per_mesh_material_island(tmp_path):
     cube = primitives.cube()
     cube.material = "box"

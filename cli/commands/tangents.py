@@ -25,8 +25,12 @@ def command(mesh, output, mode, as_json, quiet):
     loaded = meshes.load(mesh)
     results = [tangents.with_tangents(item, options) for item in loaded]
     meshes.save([result[0] for result in results], output)
-    reports = [report for _, report in results]
-    for report in reports:
+    summaries = []
+    for written, report in results:
         log(report.summary(), quiet=quiet or as_json)
+        for note in written.notes:
+            log(f"  note: {note}", quiet=quiet or as_json)
+        summaries.append({**report.as_dict(), "output_vertices": written.vertex_count,
+                          "mesh_notes": list(written.notes)})
     log(f"{mesh} → {output}", quiet=quiet or as_json)
-    emit({"input": mesh, "output": output, "mode": mode, "meshes": reports}, as_json=as_json)
+    emit({"input": mesh, "output": output, "mode": mode, "meshes": summaries}, as_json=as_json)
