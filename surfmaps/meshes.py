@@ -16,6 +16,7 @@ from __future__ import annotations
 import base64
 import os
 import re
+from urllib.parse import unquote
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -166,6 +167,9 @@ _COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
 _DTYPES = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32,
            5126: np.float32}
 _TRIANGLES, _TRIANGLE_STRIP, _TRIANGLE_FAN = 4, 5, 6
+#: Compression extensions whose data pygltflib cannot decode: rejected instead of read as zeros.
+_UNSUPPORTED_EXTENSIONS = {"KHR_draco_mesh_compression", "EXT_meshopt_compression",
+                           "KHR_meshopt_compression"}
 
 
 def _load_gltf(path: str) -> list[Mesh]:
@@ -187,7 +191,7 @@ def _load_gltf(path: str) -> list[Mesh]:
             elif buffer.uri.startswith("data:"):
                 buffers[index] = base64.b64decode(buffer.uri.split(",", 1)[1])
             else:
-                external = Path(path).parent / buffer.uri
+                external = Path(path).parent / unquote(buffer.uri)
                 if not external.is_file():
                     raise MeshError(f"buffer file {buffer.uri} not found", path=path)
                 buffers[index] = external.read_bytes()
@@ -206,6 +210,10 @@ def _load_gltf(path: str) -> list[Mesh]:
                 continue  # points and lines have no surface to put tangents on
             name = f"{stem}:{mesh_name}" if len(gmesh.primitives) == 1 \
                 else f"{stem}:{mesh_name}[{prim_index}]"
+            compressed = set(prim.extensions or {}) & _UNSUPPORTED_EXTENSIONS
+            if compressed:
+                raise MeshError(f"{name}: {', '.join(sorted(compressed))} primitives are not "
+                                "supported (decompress first, e.g. gltf-transform copy)", path=path)
             attributes = prim.attributes
             if attributes.POSITION is None:
                 raise MeshError(f"{name}: primitive without POSITION", path=path)
@@ -261,6 +269,10 @@ def _read_accessor(gltf, index: int, buffer_bytes, path: str) -> np.ndarray:
         array = np.zeros((count, components), dtype)
     else:
         view = gltf.bufferViews[acc.bufferView]
+        compressed = set(view.extensions or {}) & _UNSUPPORTED_EXTENSIONS
+        if compressed:
+            raise MeshError(f"accessor {index}: {', '.join(sorted(compressed))} buffer views are "
+                            "not supported (decompress first)", path=path)
         data = buffer_bytes(view.buffer)
         offset = (view.byteOffset or 0) + (acc.byteOffset or 0)
         element = dtype.itemsize * components

@@ -124,6 +124,31 @@ def test_saved_glb_passes_the_khronos_validator(tmp_path):
     assert report["issues"]["numWarnings"] == 0, report["issues"]["messages"]
 
 
+def test_draco_primitives_are_rejected_not_read_as_zeros(tmp_path):
+    import pygltflib
+
+    meshes.save([primitives.quad()], tmp_path / "q.glb")
+    doc = pygltflib.GLTF2().load(str(tmp_path / "q.glb"))
+    doc.meshes[0].primitives[0].extensions = {"KHR_draco_mesh_compression": {"bufferView": 0,
+                                                                             "attributes": {}}}
+    doc.save_binary(str(tmp_path / "draco.glb"))
+    with pytest.raises(MeshError, match="KHR_draco_mesh_compression"):
+        meshes.load(tmp_path / "draco.glb")
+
+
+def test_gltf_with_external_buffer(tmp_path):
+    import pygltflib
+
+    meshes.save([primitives.quad()], tmp_path / "q.glb")
+    doc = pygltflib.GLTF2().load(str(tmp_path / "q.glb"))
+    (tmp_path / "my data.bin").write_bytes(doc.binary_blob())
+    doc.buffers[0].uri = "my%20data.bin"
+    doc.set_binary_blob(b"")
+    doc.save_json(str(tmp_path / "q.gltf"))
+    (mesh,) = meshes.load(tmp_path / "q.gltf")
+    np.testing.assert_array_equal(mesh.uvs, primitives.quad().uvs)
+
+
 def test_triangle_strips_and_fans():
     strip = meshes._triangles(np.arange(5), 5)
     np.testing.assert_array_equal(strip, [[0, 1, 2], [1, 3, 2], [2, 3, 4]])
