@@ -15,3 +15,6 @@ fi
 (cd tests/peers && npm ci --no-audit --no-fund --loglevel=error)
 command -v osgconv >/dev/null
 node -e 'require("./tests/peers/node_modules/gltf-validator")'
+# MikkTSpace itself (npm mikktspace, WebAssembly build) for the tangent agreement tests.
+(cd tests/peers/mikktspace && npm ci --no-audit --no-fund --loglevel=error)
+node -e 'require("./tests/peers/mikktspace/node_modules/mikktspace")'
