@@ -185,8 +185,10 @@ def test_contact_sheet_places_methods_side_by_side():
     methods = ["phong", "normal", "pom"]
     sheet, results = preview.contact_sheet(preview.flat_quad(), m, methods,
                                            surface_map=surface, size=(24, 20), gap=2)
-    assert sheet.shape == (20, 3 * 24 + 2 * 2, 4)
-    assert np.array_equal(sheet[:, 26:50], results[1].image)
+    label = 14  # the name strip above each cell (at least 14 rows)
+    assert sheet.shape == (20 + label, 3 * 24 + 2 * 2, 4)
+    assert np.array_equal(sheet[label:, 26:50], results[1].image)
+    assert sheet[:label, 26:50, :3].max() > 0.5  # the method's name is written in its strip
     assert math.isfinite(float(sheet.sum()))
 
 

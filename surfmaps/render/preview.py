@@ -426,18 +426,29 @@ def program_defines(the_plan, study: bool = False) -> dict:
 
 def contact_sheet(mesh: Mesh, material: Material, methods, lights=None, camera=None, *,
                   surface_map=None, size=(256, 256), gap: int = 4, **options):
-    """Render ``material`` once per method, side by side (like the thesis' figures 2.12-2.29).
+    """Render ``material`` once per method, side by side (like the thesis' figures 2.12-2.29),
+    each cell labelled with its method's name in a strip above it.
 
-    Returns ((H, n*W + (n-1)*gap, 4) float32 image, [RenderResult per method]).
+    Returns ((H + label strip, n*W + (n-1)*gap, 4) float32 image, [RenderResult per method]).
     """
     from dataclasses import replace
 
+    import cv2
+
+    methods = list(methods)
     results = [render(mesh, replace(material, method=method), lights, camera,
                       surface_map=surface_map, size=size, **options) for method in methods]
     w, h = int(size[0]), int(size[1])
-    sheet = np.zeros((h, len(results) * (w + gap) - gap, 4), dtype=np.float32)
-    for i, result in enumerate(results):
-        sheet[:, i * (w + gap):i * (w + gap) + w] = result.image
+    label = max(14, h // 12)
+    sheet = np.zeros((h + label, len(results) * (w + gap) - gap, 4), dtype=np.float32)
+    sheet[..., 3] = 1.0
+    for i, (method, result) in enumerate(zip(methods, results)):
+        left = i * (w + gap)
+        sheet[label:, left:left + w] = result.image
+        strip = np.zeros((label, w, 3), np.uint8)  # OpenCV draws text on 8-bit images only
+        cv2.putText(strip, method, (3, label - 4), cv2.FONT_HERSHEY_SIMPLEX,
+                    0.4 * label / 14, (255, 255, 255), 1, cv2.LINE_AA)
+        sheet[:label, left:left + w, :3] = strip / np.float32(255)
     return sheet, results
 
 
