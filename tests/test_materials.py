@@ -51,7 +51,7 @@ def test_sample_scene_loads_with_every_material_resolved():
     assert [m.source for m in scene.meshes] == ["quad", "cube", "cylinder", "sphere", "quad"]
     assert len(scene.lights) == 2
     assert scene.lights[0].linear_attenuation == 0.05
-    assert scene.camera.position == (0.0, 0.5, 4.0)
+    assert scene.camera.position == (0.0, 2.0, 10.0)
 
 
 def test_material_defaults_and_name_from_file_stem(folder):
@@ -173,4 +173,4 @@ def test_as_dict_is_plain_data():
     scene = load_scene(SAMPLE_SCENE)
     data = materials.as_dict(scene)
     assert data["materials"]["rock"]["method"] == "iterative"
-    assert data["lights"][1]["position"] == [-3.0, 1.0, 2.0]
+    assert data["lights"][1]["position"] == [-6.0, 2.0, 4.0]
