@@ -1,0 +1,121 @@
+"""The max pyramid (surfmaps.pyramid) bounds the GL_LINEAR + GL_REPEAT field conservatively."""
+
+import numpy as np
+import pytest
+
+from surfmaps import pyramid
+from surfmaps.errors import UsageError
+from surfmaps.reference.sampling import bilinear
+
+
+def _samples_of_cell(p: pyramid.MaxPyramid, level: int, row: int, col: int, rng, extra=64):
+    """uvs covering cell (row, col) of ``level``: every texel centre of its footprint (where
+    the bilinear maxima are: a patch peaks at a corner), its edges densely, random interior
+    points. Footprints past 1 are sampled as they are (the sampler wraps)."""
+    u0, u1, v0, v1 = p.footprint_uv(level, row, col)
+    cw, ch = p.cell_size(level)
+    us = np.linspace(u0, u1, int(round(cw)) + 1)
+    vs = np.linspace(v0, v1, int(round(ch)) + 1)
+    grid = np.stack(np.meshgrid(us, vs), axis=-1).reshape(-1, 2)
+    edge = np.linspace(0.0, 1.0, 33)
+    edges = np.concatenate([
+        np.stack([u0 + (u1 - u0) * edge, np.full_like(edge, v0)], 1),
+        np.stack([u0 + (u1 - u0) * edge, np.full_like(edge, v1)], 1),
+        np.stack([np.full_like(edge, u0), v0 + (v1 - v0) * edge], 1),
+        np.stack([np.full_like(edge, u1), v0 + (v1 - v0) * edge], 1)])
+    inside = np.stack([rng.uniform(u0, u1, extra), rng.uniform(v0, v1, extra)], 1)
+    return grid, np.concatenate([grid, edges, inside])
+
+
+def _check_conservative(height, rng):
+    p = pyramid.build(height)
+    for level in range(p.top + 1):
+        rows, cols = p.level_shape(level)
+        bound = p.levels[level]
+        for r in range(rows):
+            for c in range(cols):
+                centres, points = _samples_of_cell(p, level, r, c, rng)
+                values = bilinear(height, points)[:, 0]
+                assert values.max() <= bound[r, c] + 1e-12, (level, r, c)
+                # tight: the maximum is attained at a texel centre of the footprint
+                assert bilinear(height, centres)[:, 0].max() == pytest.approx(bound[r, c],
+                                                                              abs=1e-12)
+    return p
+
+
+def test_every_level_and_texel_bounds_its_bilinear_footprint():
+    rng = np.random.default_rng(3)
+    height = rng.random((16, 16))
+    _check_conservative(height, rng)
+
+
+def test_bound_holds_across_the_wrap_seam():
+    rng = np.random.default_rng(5)
+    height = np.zeros((8, 16))
+    height[0, 15] = 1.0   # top-right texel: GL row 7, column 15, the corner of the seam cells
+    height[4, 0] = 0.75   # left edge: its cell on the left lies across the u seam
+    p = _check_conservative(height, rng)
+    gl = height[::-1]
+    # the cell whose right corners sit on column 0 (wrapped) sees the left-edge texel
+    assert p.levels[0][3, 15] == 0.75
+    # the seam cell at (row 7, column 15) has corners (7,15), (7,0), (0,15), (0,0)
+    assert p.levels[0][7, 15] == 1.0 and p.levels[0][0, 15] == 0.0 and gl[7, 15] == 1.0
+    assert p.levels[0][6, 15] == 1.0 and p.levels[0][7, 14] == 1.0 and p.levels[0][6, 14] == 1.0
+
+
+def test_non_square_chain_halves_each_axis_down_to_one():
+    p = pyramid.build(np.random.default_rng(1).random((4, 16)))
+    assert [p.level_shape(k) for k in range(p.top + 1)] == [(4, 16), (2, 8), (1, 4), (1, 2),
+                                                             (1, 1)]
+    assert p.top + 1 == pyramid.level_count(16, 4)
+    _check_conservative(np.random.default_rng(2).random((4, 16)), np.random.default_rng(0))
+
+
+def test_single_texel_and_constant_maps():
+    p = pyramid.build(np.full((1, 1), 0.25))
+    assert p.top == 0 and p.levels[0][0, 0] == 0.25
+    assert (p.corners == 0.25).all()
+    p = pyramid.build(np.full((4, 4), 0.5))
+    assert all((level == 0.5).all() for level in p.levels)
+
+
+def test_corners_are_the_cell_patch():
+    height = np.arange(16.0).reshape(4, 4) / 16
+    p = pyramid.build(height)
+    gl = height[::-1]
+    assert tuple(p.corners[1, 2]) == (gl[1, 2], gl[1, 3], gl[2, 2], gl[2, 3])
+    assert tuple(p.corners[3, 3]) == (gl[3, 3], gl[3, 0], gl[0, 3], gl[0, 0])
+
+
+def test_codes_round_up_and_integer_pyramids_are_exact():
+    rng = np.random.default_rng(4)
+    height = rng.random((8, 8)).astype(np.float32)
+    p = pyramid.build(height)
+    codes = pyramid.to_codes(p, 16)
+    assert codes.corners.dtype == np.uint16
+    back = pyramid.as_float(codes)
+    for level, original in zip(back.levels, p.levels):
+        assert (level.astype(np.float64) >= original.astype(np.float64) - 1e-7).all()
+        assert (codes.levels[0].astype(np.float64) / 65535 >= p.levels[0]).all()
+    integer = pyramid.build(np.round(height * 65535).astype(np.uint16))
+    assert integer.levels[-1].dtype == np.uint16
+    assert integer.levels[-1][0, 0] == np.round(height * 65535).astype(np.uint16).max()
+
+
+def test_rejects_bad_input():
+    with pytest.raises(UsageError, match="power-of-two"):
+        pyramid.build(np.zeros((6, 8)))
+    with pytest.raises(UsageError, match=r"\(H, W\)"):
+        pyramid.build(np.zeros((4, 4, 3)))
+    bad = np.zeros((4, 4))
+    bad[1, 1] = np.nan
+    with pytest.raises(UsageError, match="NaN"):
+        pyramid.build(bad)
+
+
+def test_texture_levels_match_gl_mip_sizes():
+    p = pyramid.build(np.random.default_rng(0).random((8, 8)))
+    levels = pyramid.texture_levels(p)
+    assert [lv.shape for lv in levels] == [(8, 8, 4), (4, 4, 4), (2, 2, 4), (1, 1, 4)]
+    assert (levels[0].max(axis=2) == p.levels[0]).all()
+    assert (levels[2][..., 1] == p.levels[2]).all()
