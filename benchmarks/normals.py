@@ -3,7 +3,9 @@
 Prints one table. For each size (default 2048² and 8192²):
   * floor: one numpy pass reading the float32 height and writing the RGBA8 output (the memory-
     bandwidth floor); every in-memory row's ratio is its time over this floor, same run;
-  * in-memory height -> packed RGBA8, per filter (MP/s);
+  * in-memory height -> packed RGBA8, per filter (MP/s), with each filter's mean angular error
+    on an analytic field (h = 0.5 + 0.4 sin(2πx/8) sin(2πy/8), scale 0.02 at 256²: an 8-texel
+    period, the finest detail where the filters differ) against its exact normals;
   * file to file (16-bit PNG height in -> 8-bit RGBA PNG out), split into decode, compute and
     encode, as `surfmaps pack` runs it;
   * baselines in the same run: the same RGBA arrays written with OpenImageIO's default PNG
@@ -46,6 +48,21 @@ def realistic_height(size: int, seed: int = 0) -> np.ndarray:
     return field
 
 
+def filter_error_deg(filter_name: str, size: int = 256, period: float = 8.0,
+                     scale: float = 0.02) -> float:
+    """Mean angle (degrees) between a filter's normals and the exact ones on a periodic sine."""
+    row, col = np.mgrid[0:size, 0:size].astype(np.float64)
+    w = 2 * np.pi / period
+    height = 0.5 + 0.4 * np.sin(w * col) * np.sin(w * row)
+    exact = np.stack([-scale * size * 0.4 * w * np.cos(w * col) * np.sin(w * row),
+                      scale * size * 0.4 * w * np.sin(w * col) * np.cos(w * row),
+                      np.ones_like(height)], -1)
+    exact /= np.linalg.norm(exact, axis=-1, keepdims=True)
+    result = normals.from_height(height.astype(np.float32),
+                                 normals.NormalOptions(scale=scale, filter=filter_name))
+    return float(packing.angle_between_deg(result, exact).mean())
+
+
 def best_of(repeats: int, function):
     times = []
     result = None
@@ -80,7 +97,8 @@ def main(argv=None) -> None:
             seconds, _ = best_of(args.repeats,
                                  lambda: packing.height_to_packed(height, options, bits=8))
             rows.append((size, f"in memory, {filter_name}", seconds,
-                         f"{seconds / floor:.1f}x floor"))
+                         f"{seconds / floor:.1f}x floor; mean error "
+                         f"{filter_error_deg(filter_name):.2f}° on 8-texel sine"))
 
         source = os.path.join(workdir, f"height_{size}.png")
         io.write_image(source, height, bits=16, png_compression=6)

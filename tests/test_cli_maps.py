@@ -106,7 +106,15 @@ def _bad_inputs(folder):
     nan = np.zeros((4, 4), np.float32)
     nan[1, 2] = np.nan
     io.write_image(folder / "nan_height.exr", nan, bits="float")
+    import OpenImageIO as oiio
+
+    five = str(folder / "five_height.exr")
+    output = oiio.ImageOutput.create(five)
+    output.open(five, oiio.ImageSpec(4, 4, 5, oiio.HALF))
+    output.write_image(np.zeros((4, 4, 5), np.float32))
+    output.close()
     return {
+        "five_height.exr": "unsupported channel count 5",
         "missing_height.png": "no such file",
         "zero_height.png": "empty file",
         "text_height.png": "cannot decode",
