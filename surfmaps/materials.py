@@ -36,6 +36,8 @@ NORMAL_MAPPED_METHODS = ("normal",) + PARALLAX_METHODS
 MAX_LIGHTS = 8
 #: Upper bound of every step or iteration count (the shaders' compile-time loop bound).
 MAX_STEPS_BOUND = 256
+#: Compile-time bound of the maxmip traversal loop (pyramid fetches per pixel; docs/maxmip.md).
+MAXMIP_ITERATIONS = 512
 #: Built-in mesh sources a scene may name instead of a file.
 PRIMITIVES = ("quad", "cube", "cylinder", "sphere")
 #: Normal-map gradient filters and edge modes (kept equal to surfmaps.normals' lists by a test;

@@ -253,3 +253,9 @@ def soft_shadow(uv, h0, light, sampler: SurfaceSampler, material, fetches=None,
         fetches[target] += n_s
     factor[todo] = np.clip(1.0 - max_d, 0.0, 1.0)
     return factor
+
+
+# Maximum-mipmap tracing lives in its own module (it imports this one).
+from surfmaps.reference.maxmip import maxmip as _maxmip  # noqa: E402
+
+METHOD_FUNCTIONS["maxmip"] = _maxmip

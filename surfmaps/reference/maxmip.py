@@ -1,0 +1,251 @@
+"""CPU (numpy, float64) reference of the maximum-mipmap relief tracer (method ``maxmip``).
+
+The view ray of every other marching method (methods.md): it enters the polygon (h = 1) at uv
+and is at depth s (height 1 − s) over uv − PV.xy·s, PV.xy = V.xy / max(V.z, MIN_VZ) · scale.
+In texel-centre coordinates x = u·W − ½, y = v·H − ½ it is (x0 + dx·s, y0 + dy·s).
+
+The traversal walks the cells of the max pyramid (surfmaps.pyramid: level k's cells are
+2^k × 2^k bilinear cells, each holding the maximum of the sampled field over it), one fetch of
+one pyramid texel per iteration:
+
+1. Start at s = 0 in the cell the ray moves into, at the level whose cells are about an eighth
+   of the ray's whole sideways run (``start_level``; Tevs et al. start at the 1 × 1 top, which
+   costs a fetch per level that can only be descended).
+2. Exit depth of the current cell: s_exit = min(first x boundary, first y boundary, 1), each
+   boundary computed from the origin (never accumulated).
+3. Fetch the cell's bound B. If the ray is still at or above it where it leaves the cell
+   (1 − s_exit ≥ B) no hit is possible in the cell: move to s_exit and into the neighbouring
+   cell; if that crossed a boundary of the parent cell too, ascend one level (Tevs et al.).
+4. Otherwise the ray passes below B inside the cell: advance to the depth where it reaches B,
+   s = max(s, 1 − B) (nothing above B can be hit), and descend to the child cell containing
+   the ray there (index clamped to the parent's children against rounding).
+5. At level 0 the fetch returns the cell's four corner heights (the bilinear patch, its max is
+   B): the segment [s, s_exit] is intersected exactly with the patch, the quadratic of
+   surfmaps.study.ground_truth (stable roots, linear case, an entry at or inside the surface
+   is a hit at the entry). No root: continue as in 3.
+
+It stops at the first hit, or at depth 1 (the ray reached h = 0: every map is hit there). The
+loop is bounded by ``max_iterations`` (the shader's compile-time MAXMIP_ITERATIONS); a ray that
+reaches it returns the depth it has safely reached (the ray is still above the surface there:
+a graceful, too-shallow answer, never a tunnel). Fetches = iterations + 1 (the final surface
+fetch at uv', as for every method). Exact up to the bilinear model and float rounding: for the
+study's fields it agrees with surfmaps.study.ground_truth.first_hit to about 1e-9 texel.
+
+Needs power-of-two maps and wrapping edges (a tiling map; the pyramid bounds the repeated
+field).
+
+References
+----------
+Tevs, Ihrke & Seidel 2008, "Maximum mipmaps for fast, accurate, and scalable dynamic height
+field rendering", I3D (traversal, ascend after leaving a cell).
+Drobot 2009, "Quadtree displacement mapping with height blending", GPU Pro (descent to the
+bound's height).
+Amanatides & Woo 1987, "A fast voxel traversal algorithm for ray tracing" (cell exits).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from surfmaps import pyramid as pyramid_module
+from surfmaps.errors import UsageError
+from surfmaps.materials import MAXMIP_ITERATIONS
+from surfmaps.reference.parallax import MIN_VZ, ParallaxResult, _finish
+from surfmaps.reference.sampling import SurfaceSampler
+from surfmaps.study.ground_truth import ROOT_SLACK, cell_root
+
+
+@dataclass
+class Traversal:
+    """depth (n,) s of the hit (or of the fallback); found (n,) bool: a hit (or depth 1) was
+    reached within the bound; iterations (n,) int pyramid fetches."""
+
+    depth: np.ndarray
+    found: np.ndarray
+    iterations: np.ndarray
+
+
+#: The walk starts this many levels below the level whose cells match the ray's whole run
+#: (measured on the study's fields: 3 needs the fewest fetches on smooth and wall fields).
+START_LEVEL_DROP = 3
+
+
+def pyramid_for(sampler: SurfaceSampler) -> pyramid_module.MaxPyramid:
+    """The max pyramid of the sampler's height channel (A of an RGBA map, else the first),
+    built once per sampler (cached on it)."""
+    cached = getattr(sampler, "_maxmip_pyramid", None)
+    if cached is not None:
+        return cached
+    if not sampler.repeat:
+        raise UsageError("method maxmip needs wrapping edges (a tiling map), not clamp")
+    channel = 3 if sampler.channels >= 4 else 0
+    built = pyramid_module.build(sampler.texels[..., channel], gl_order=True)
+    sampler._maxmip_pyramid = built
+    return built
+
+
+def _floor_toward(q: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """Index of the cell a ray moving with sign(d) is in at coordinate q (cell units): on a
+    boundary, the one it moves into."""
+    return np.where(d < 0, np.ceil(q) - 1.0, np.floor(q))
+
+
+def start_level(dx, dy, top: int) -> np.ndarray:
+    """Level the walk starts at: clamp(ceil(log2(run + 1)) − START_LEVEL_DROP, 0, top), run =
+    max(|dx|, |dy|) the texels the ray crosses sideways over the whole relief. A cell much
+    wider than the run can only ever be descended; starting lower saves those fetches
+    (straight down: level 0, one fetch). Any start level gives the same hit."""
+    run = np.maximum(np.abs(np.asarray(dx, dtype=np.float64)),
+                     np.abs(np.asarray(dy, dtype=np.float64)))
+    wanted = np.ceil(np.log2(run + 1.0)) - START_LEVEL_DROP
+    return np.clip(wanted, 0, top).astype(np.int64)
+
+
+def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
+             max_iterations: int = MAXMIP_ITERATIONS) -> Traversal:
+    """First hit depth of rays (x0 + dx·s, y0 + dy·s) at height 1 − s with the field bounded
+    by ``p`` (texel-centre coordinates; module doc for the algorithm). All (n,) float64."""
+    x0, y0, dx, dy = (np.asarray(a, dtype=np.float64) for a in (x0, y0, dx, dy))
+    n = len(x0)
+    width, height = p.width, p.height
+    top = p.top
+    rows = np.array([p.level_shape(k)[0] for k in range(top + 1)], dtype=np.float64)
+    cols = np.array([p.level_shape(k)[1] for k in range(top + 1)], dtype=np.float64)
+    cell_w = width / cols
+    cell_h = height / rows
+    offsets = np.concatenate([[0], np.cumsum([lv.size for lv in p.levels])[:-1]]).astype(
+        np.int64)
+    flat = np.concatenate([np.asarray(lv, dtype=np.float64).ravel() for lv in p.levels])
+    corners = np.asarray(p.corners, dtype=np.float64).reshape(-1, 4)
+
+    level = start_level(dx, dy, top)
+    ci = _floor_toward(x0 / cell_w[level], dx)
+    cj = _floor_toward(y0 / cell_h[level], dy)
+    s = np.zeros(n)
+    depth = np.zeros(n)
+    found = np.zeros(n, dtype=bool)
+    iterations = np.zeros(n, dtype=np.int64)
+    idx = np.arange(n)
+    for _ in range(int(max_iterations)):
+        if len(idx) == 0:
+            break
+        L = level[idx]
+        i, j, sc = ci[idx], cj[idx], s[idx]
+        ddx, ddy, xx, yy = dx[idx], dy[idx], x0[idx], y0[idx]
+        cw, ch = cell_w[L], cell_h[L]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            bx = np.where(ddx > 0, ((i + 1.0) * cw - xx) / ddx,
+                          np.where(ddx < 0, (i * cw - xx) / ddx, np.inf))
+            by = np.where(ddy > 0, ((j + 1.0) * ch - yy) / ddy,
+                          np.where(ddy < 0, (j * ch - yy) / ddy, np.inf))
+        so = np.maximum(np.minimum(np.minimum(bx, by), 1.0), sc)
+        ii = np.mod(i, cols[L]).astype(np.int64)
+        jj = np.mod(j, rows[L]).astype(np.int64)
+        texel = jj * cols[L].astype(np.int64) + ii
+        bound = flat[offsets[L] + texel]
+        iterations[idx] += 1
+        below = (1.0 - so) < bound
+        sa = np.maximum(sc, 1.0 - bound)
+
+        hit = np.zeros(len(idx), dtype=bool)
+        s_hit = np.zeros(len(idx))
+        exact = np.nonzero(below & (L == 0))[0]
+        if len(exact):
+            h = corners[texel[exact]]
+            a0, b0 = sa[exact], so[exact]
+            ex_x, ex_y = xx[exact], yy[exact]
+            ex_dx, ex_dy = ddx[exact], ddy[exact]
+            ie, je = i[exact], j[exact]
+            x_in = np.clip(ex_x + ex_dx * a0 - ie, 0.0, 1.0)
+            y_in = np.clip(ex_y + ex_dy * a0 - je, 0.0, 1.0)
+            x_end = np.clip(ex_x + ex_dx * b0 - ie, 0.0, 1.0)
+            y_end = np.clip(ex_y + ex_dy * b0 - je, 0.0, 1.0)
+            b = h[:, 1] - h[:, 0]
+            c = h[:, 2] - h[:, 0]
+            d = h[:, 0] - h[:, 1] - h[:, 2] + h[:, 3]
+            ex = x_end - x_in
+            ey = y_end - y_in
+            alpha = d * ex * ey
+            beta = b * ex + c * ey + d * (x_in * ey + y_in * ex) - (a0 - b0)
+            gamma = h[:, 0] + b * x_in + c * y_in + d * x_in * y_in - (1.0 - a0)
+            t = cell_root(alpha, beta, gamma, "enter")
+            ok = np.isfinite(t) & (t >= -ROOT_SLACK) & (t <= 1.0 + ROOT_SLACK)
+            entry = gamma >= 0.0
+            t = np.where(entry, 0.0, np.clip(np.where(ok, t, 0.0), 0.0, 1.0))
+            hit[exact] = entry | ok
+            s_hit[exact] = a0 + t * (b0 - a0)
+
+        done = idx[hit]
+        depth[done] = s_hit[hit]
+        found[done] = True
+
+        descend = below & (L > 0)
+        g = np.nonzero(descend)[0]
+        if len(g):
+            Lg = L[g]
+            child = Lg - 1
+            sg = sa[g]
+            s[idx[g]] = sg
+            px = xx[g] + ddx[g] * sg
+            py = yy[g] + ddy[g] * sg
+            nx = _floor_toward(px / cell_w[child], ddx[g])
+            ny = _floor_toward(py / cell_h[child], ddy[g])
+            split_x = cols[child] > cols[Lg]
+            split_y = rows[child] > rows[Lg]
+            nx = np.clip(nx, np.where(split_x, 2.0 * i[g], i[g]),
+                         np.where(split_x, 2.0 * i[g] + 1.0, i[g]))
+            ny = np.clip(ny, np.where(split_y, 2.0 * j[g], j[g]),
+                         np.where(split_y, 2.0 * j[g] + 1.0, j[g]))
+            ci[idx[g]] = nx
+            cj[idx[g]] = ny
+            level[idx[g]] = child
+
+        advance = ~hit & ~descend
+        at_end = advance & (so >= 1.0)
+        depth[idx[at_end]] = 1.0
+        found[idx[at_end]] = True
+        go = np.nonzero(advance & ~at_end)[0]
+        if len(go):
+            Lg = L[go]
+            sg = so[go]
+            s[idx[go]] = sg
+            ni = i[go] + np.where(bx[go] <= sg, np.sign(ddx[go]), 0.0)
+            nj = j[go] + np.where(by[go] <= sg, np.sign(ddy[go]), 0.0)
+            up = np.minimum(Lg + 1, top)
+            half_x = cols[up] < cols[Lg]
+            half_y = rows[up] < rows[Lg]
+            pi_old = np.where(half_x, np.floor(i[go] * 0.5), i[go])
+            pi_new = np.where(half_x, np.floor(ni * 0.5), ni)
+            pj_old = np.where(half_y, np.floor(j[go] * 0.5), j[go])
+            pj_new = np.where(half_y, np.floor(nj * 0.5), nj)
+            ascend = (Lg < top) & ((pi_old != pi_new) | (pj_old != pj_new))
+            ci[idx[go]] = np.where(ascend, pi_new, ni)
+            cj[idx[go]] = np.where(ascend, pj_new, nj)
+            level[idx[go]] = np.where(ascend, up, Lg)
+        idx = idx[~hit & ~at_end]
+    # Rays still walking when the bound ran out keep the depth they safely reached.
+    depth[idx] = s[idx]
+    return Traversal(depth=depth, found=found, iterations=iterations)
+
+
+def maxmip(uv, view, sampler: SurfaceSampler, material, *,
+           max_iterations: int = MAXMIP_ITERATIONS) -> ParallaxResult:
+    """Maximum-mipmap relief tracing (module doc): the exact first hit of the view ray with the
+    bilinear height field, uv' = uv − PV.xy·s, depth s; fetches = pyramid texels read + 1.
+
+    uv (n, 2) v-up entry uvs, view (n, 3) unit tangent-space vectors toward the eye, sampler
+    of the RGBA surface map (A = height; power-of-two, wrapping), material.scale the relief
+    depth. Raises UsageError for clamp edges or non-power-of-two maps."""
+    uv = np.asarray(uv, dtype=np.float64)
+    view = np.asarray(view, dtype=np.float64)
+    p = pyramid_for(sampler)
+    vz = np.maximum(view[:, 2], MIN_VZ)
+    pv = view[:, :2] / vz[:, None] * float(material.scale)
+    x0 = uv[:, 0] * p.width - 0.5
+    y0 = uv[:, 1] * p.height - 0.5
+    walk = traverse(p, x0, y0, -pv[:, 0] * p.width, -pv[:, 1] * p.height,
+                    max_iterations=max_iterations)
+    shifted = uv - pv * walk.depth[:, None]
+    return _finish(shifted, walk.depth, walk.iterations.copy(), sampler)
