@@ -21,7 +21,7 @@ QUICK_OPTIONS = runner.quick_options
 def tiny_options(**overrides):
     options = replace(QUICK_OPTIONS(), size=32, rays=(8, 16), fields=("smooth", "walls"),
                       samples=(), elevations=(45.0, 5.0), azimuths=(0.0, 45.0),
-                      scales=(0.05,), soft_samples=4)
+                      scales=(0.05,), soft_samples=4, filter_size=32)
     return replace(options, **overrides)
 
 
@@ -123,6 +123,7 @@ def test_run_covers_the_grid_with_finite_values():
     assert sum(r["nonfinite"] for r in result["rows"]) == 0
     assert all(t["valid_rays"] == t["rays"] for t in result["truth"])
     assert all(case["passed"] for case in result["stiff"])
+    assert {r["filter"] for r in result["filters"]} == {"central", "sobel3", "scharr", "sobel5"}
     pom = [r for r in result["rows"] if r["label"] == "pom-32"]
     assert all(r["fetches"]["max"] <= 34 for r in pom)
     json.dumps(result, allow_nan=False)
@@ -259,3 +260,31 @@ def test_budget_picks_the_cheapest_configuration_meeting_it_at_and_above_the_ele
     assert none.label is None and len(none.left_out) == 3
     with pytest.raises(ValueError):
         budget.cheapest(rows, field_name="f", scale=0.05, budget_texels=1, elevation_deg=2.0)
+
+
+# --- normal-map filters ----------------------------------------------------------------------
+
+def test_filter_study_matches_the_central_difference_closed_form():
+    # Central differences of sin(ωx) at texel centres give cos(ωx)·sin(ω)/ω: the slope shrinks
+    # by sin(ω)/ω, so the measured angle must equal the angle between the two normals.
+    from surfmaps.study import filters
+
+    size, period, scale = 64, 8.0, 0.05
+    rows = filters.measure(size=size, scale=scale, periods=(period,), filters=("central",),
+                           repeats=1)
+    _height, slopes = filters.sine_field(size, period)
+    w = 2 * np.pi / period
+    truth = filters.exact_normal(slopes, scale)
+    shrunk = filters.exact_normal(slopes * math.sin(w) / w, scale)
+    expected = np.degrees(np.arccos(np.clip((truth * shrunk).sum(-1), -1, 1)))
+    assert rows[0]["angle_deg"]["max"] == pytest.approx(expected.max(), abs=2e-3)  # float32 map
+    assert rows[0]["mp_per_s"] > 0
+
+
+def test_filter_errors_grow_as_the_period_shrinks():
+    from surfmaps.study import filters
+
+    rows = filters.measure(size=64, periods=(32.0, 4.0), repeats=1)
+    by = {(r["filter"], r["period_texels"]): r["angle_deg"]["mean"] for r in rows}
+    for name in ("central", "sobel3", "scharr", "sobel5"):
+        assert by[(name, 4.0)] > by[(name, 32.0)]

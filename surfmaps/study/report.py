@@ -19,6 +19,8 @@ report.json (schema ``surfmaps.study.report/1``, runner.SCHEMA)::
                 gl_nonfinite, gl {view metrics}, cpu {view metrics}, fetch_equal_rate,
                 uv_diff_texels {...}}]   (empty unless the run used --glsl)
     stiff     [{name, expected, passed, observed {...}}]
+    filters   [{filter, period_texels, size, scale, angle_deg {mean, p50, p95, p99, max},
+                mp_per_s}]   (normal-map filters against the analytic sinusoid)
 
 Units: texels of the height map, height units (1 = the relief's depth), fractions for rates.
 The Markdown tables take, per elevation, the worst azimuth (largest p95) and the mean of the
@@ -188,6 +190,7 @@ def markdown(report: dict, plot_names=()) -> str:
     lines += _glsl_table(report.get("glsl", []), report.get("renderer"))
     lines += _shadow_table(rows, labels) + _silhouette_table(merged, labels, reference_elevation,
                                                              grazing)
+    lines += _filter_table(report.get("filters", []))
     lines += ["## Stiff and extreme cases", "", "| case | expected | result | observed |",
               "|---|---|---|---|"]
     for case in report.get("stiff", []):
@@ -203,6 +206,27 @@ def markdown(report: dict, plot_names=()) -> str:
                      f"{np.mean([g['ms'] for g in group]):.1f} |")
     lines.append("")
     return "\n".join(lines)
+
+
+def _filter_table(rows):
+    if not rows:
+        return []
+    periods = sorted({r["period_texels"] for r in rows}, reverse=True)
+    names = list(dict.fromkeys(r["filter"] for r in rows))
+    first = rows[0]
+    lines = ["## Normal-map filters against the analytic normal", "",
+             f"h = ½ + ½·sin(2πx/P)·sin(2πy/P) on {first['size']}², scale {first['scale']:g}; "
+             "angle to the exact normal in degrees (mean / p95) per period P, throughput of "
+             "normals.from_height (best of 3).", "",
+             "| filter | " + " | ".join(f"P = {p:g}" for p in periods) + " | MP/s |",
+             "|---|" + "---|" * (len(periods) + 1)]
+    for name in names:
+        mine = {r["period_texels"]: r for r in rows if r["filter"] == name}
+        cells = [f"{mine[p]['angle_deg']['mean']:.3g} / {mine[p]['angle_deg']['p95']:.3g}"
+                 for p in periods]
+        rate = np.median([r["mp_per_s"] for r in mine.values()])
+        lines.append(f"| {name} | " + " | ".join(cells) + f" | {rate:.0f} |")
+    return lines + [""]
 
 
 def _glsl_table(rows, renderer):

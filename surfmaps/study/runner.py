@@ -152,6 +152,8 @@ class StudyOptions:
     glsl_fields: tuple[str, ...] = ("smooth", "walls")
     glsl_size: tuple[int, int] = (128, 128)
     glsl_frames: int = 5
+    #: Map size of the normal-filter study (surfmaps.study.filters); 0 skips it.
+    filter_size: int = 512
 
     def as_dict(self) -> dict:
         out = asdict(self)
@@ -291,6 +293,9 @@ def run(options: StudyOptions | None = None, *, executor: Executor | None = None
         if progress is not None:
             progress(done, len(work), f"{item[0]} scale {item[1]}")
     suite = stiff.run_suite()
+    from surfmaps.study import filters
+
+    filter_rows = filters.measure(size=options.filter_size) if options.filter_size else []
     renderer, glsl_rows = None, []
     if options.glsl:
         from surfmaps.study import glsl
@@ -310,4 +315,5 @@ def run(options: StudyOptions | None = None, *, executor: Executor | None = None
         "backend": "cpu-reference" + ("+glsl" if options.glsl else ""), "renderer": renderer,
         "options": options.as_dict(), "elapsed_s": time.perf_counter() - start,
         "truth": truth, "rows": rows, "glsl": glsl_rows, "stiff": suite,
+        "filters": filter_rows,
     }
