@@ -287,3 +287,19 @@ def test_every_output_finite_at_grazing_views_on_hard_fields():
         assert np.isfinite(hit.uv).all() and np.isfinite(hit.depth).all()
         # The hit lies on the surface.
         np.testing.assert_allclose(gt.sample(height, hit.uv), hit.height, atol=1e-9)
+
+
+def test_cell_maxima_bound_every_bilinear_sample_including_the_wrap_seam():
+    height = fields.white(16)
+    bound = gt.cell_maxima(height)
+    rng = np.random.default_rng(9)
+    uv = rng.random((4000, 2))
+    uv[:200, 0] = 1.0 - rng.random(200) * 0.5 / 16  # the cells across the u seam
+    values = gt.sample(height, uv)
+    # Which cell each sample is in: lower-left texel (GL column i, GL row j) → image row.
+    i = np.floor(uv[:, 0] * 16 - 0.5).astype(int) % 16
+    j = np.floor(uv[:, 1] * 16 - 0.5).astype(int) % 16
+    assert np.all(values <= bound[15 - j, i] + 1e-15)
+    # Tight: the bound is attained at a corner of the cell.
+    t = height[::-1]
+    np.testing.assert_array_equal(bound[15 - 3, 5], max(t[3, 5], t[3, 6], t[4, 5], t[4, 6]))

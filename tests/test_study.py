@@ -288,3 +288,25 @@ def test_filter_errors_grow_as_the_period_shrinks():
     by = {(r["filter"], r["period_texels"]): r["angle_deg"]["mean"] for r in rows}
     for name in ("central", "sobel3", "scharr", "sobel5"):
         assert by[(name, 4.0)] > by[(name, 32.0)]
+
+
+# --- GLSL study mode -------------------------------------------------------------------------
+
+def test_glsl_study_mode_matches_the_reference_on_a_smooth_field():
+    from surfmaps.render.context import available
+
+    if not available():
+        pytest.skip("no OpenGL 3.3 context")
+    from surfmaps.study import glsl
+
+    configs = (runner.fixed_steps("pom", 16), runner.MethodConfig("parallax", "parallax"))
+    renderer, rows = glsl.measure(fields.smooth(64), 0.05, configs, [(45.0, 0.0), (10.0, 45.0)],
+                                  size=(48, 48), frames=1)
+    assert renderer
+    for row in rows:
+        assert "error" not in row, row
+        assert row["pixels"] > 100 and row["gl_nonfinite"] == 0
+        # Issue 7's gates on a well-conditioned case: equal fetches, ≤ 1e-3 texel apart.
+        assert row["fetch_equal_rate"] >= 0.999
+        assert row["uv_diff_texels"]["p99"] <= 1e-3
+        assert row["frame_ms"] > 0

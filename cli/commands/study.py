@@ -55,7 +55,7 @@ def command(output, quick, size, rays, jobs, no_plots, glsl, as_json, quiet):
     paths = report_module.write(result, output, plots=not no_plots)
     failed = [case["name"] for case in result["stiff"] if not case["passed"]]
     nonfinite = (sum(row["nonfinite"] for row in result["rows"])
-                 + sum(row["gl_nonfinite"] for row in result["glsl"]))
+                 + sum(row.get("gl_nonfinite", 0) for row in result["glsl"]))
     log(f"study → {os.path.join(output, 'report.md')} ({len(result['rows'])} rows, "
         f"{result['elapsed_s']:.0f} s)", quiet=quiet or as_json)
     summary = {"output": output, "files": paths, "rows": len(result["rows"]),

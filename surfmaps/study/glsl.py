@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from surfmaps.errors import SurfmapsError
 from surfmaps.study import ground_truth as gt
 from surfmaps.study import metrics
 
@@ -29,7 +30,9 @@ def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128)
     Returns (GL_RENDERER, rows); each row: elevation_deg, azimuth_deg, label, method,
     pixels, frame_ms, gl (view_metrics of the GPU result against the truth), cpu (the same
     for the reference), fetch_equal_rate, uv_diff_texels (summary of |GPU − CPU|),
-    gl_nonfinite (NaN/Inf anywhere in the GPU's study image).
+    gl_nonfinite (NaN/Inf anywhere in the GPU's study image). A configuration the renderer
+    refuses (a SurfmapsError, e.g. a method without a shader yet) gives a row with "error"
+    instead of the measurements.
     """
     from surfmaps.reference.quad import quad_view, render_reference
     from surfmaps.render import camera as camera_module
@@ -48,10 +51,16 @@ def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128)
         for config in configs:
             material = config.material(scale, size=height.shape[1],
                                        elevation_deg=elevation)
-            gl = preview.render(mesh, material, camera=camera, surface_map=surface, size=size,
-                                study=True, frames=1, ctx=ctx)
-            timed = preview.render(mesh, material, camera=camera, surface_map=surface,
-                                   size=size, frames=frames, ctx=ctx)
+            try:
+                gl = preview.render(mesh, material, camera=camera, surface_map=surface,
+                                    size=size, study=True, frames=1, ctx=ctx)
+                timed = preview.render(mesh, material, camera=camera, surface_map=surface,
+                                       size=size, frames=frames, ctx=ctx)
+            except SurfmapsError as error:  # e.g. a method the shaders do not have yet
+                rows.append({"elevation_deg": elevation, "azimuth_deg": azimuth,
+                             "label": config.label, "method": config.method,
+                             "error": str(error)})
+                continue
             cpu = render_reference(material, camera=camera, surface_map=surface, size=size,
                                    study=True)
             both = gl.coverage & cpu.covered & rays.covered

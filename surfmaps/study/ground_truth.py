@@ -95,6 +95,20 @@ def _sample_gl(texels: np.ndarray, uv: np.ndarray) -> np.ndarray:
     return bottom * (1 - fy) + top * fy
 
 
+def cell_maxima(height: np.ndarray) -> np.ndarray:
+    """Maximum of the bilinear field over each cell, (H, W) float64 in image order (row 0 =
+    top): the cell whose lower-left corner is texel (row r, column c) in GL terms, i.e. the
+    square between the texel centres (c, c+1) × (v-rows r, r+1) wrapping at the edges.
+
+    A bilinear patch is linear along each axis, so its maximum is at a corner: this is the
+    exact (tightest) bound a conservative maximum-height pyramid must hold at level 0 for
+    GL_LINEAR sampling (issue 8)."""
+    t = gl_texels(height)
+    m = np.maximum(np.maximum(t, np.roll(t, -1, axis=1)),
+                   np.maximum(np.roll(t, -1, axis=0), np.roll(np.roll(t, -1, axis=0), -1, axis=1)))
+    return np.ascontiguousarray(m[::-1])
+
+
 def cell_root(alpha, beta, gamma, kind: str) -> np.ndarray:
     """The root of α t² + β t + γ of the given kind ("enter": f' ≥ 0 there, f goes from < 0 to
     ≥ 0; "exit": f' < 0), per element; NaN where there is none. Stable form (module doc);

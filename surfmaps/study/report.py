@@ -239,6 +239,10 @@ def _glsl_table(rows, renderer):
              "UV diff p99 (texels) | GPU p95 error | CPU p95 error | GPU non-finite |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
+        if "error" in r:
+            lines.append(f"| {r['field']} | {r['elevation_deg']:g}° | {r['azimuth_deg']:g}° | "
+                         f"{r['label']} | not rendered: {r['error']} |||||||")
+            continue
         lines.append(f"| {r['field']} | {r['elevation_deg']:g}° | {r['azimuth_deg']:g}° | "
                      f"{r['label']} | {r['pixels']} | {r['frame_ms']:.2f} | "
                      f"{100 * r['fetch_equal_rate']:.2f} | {_fmt(r['uv_diff_texels']['p99'])} | "

@@ -112,7 +112,9 @@ def method_grid(quick: bool = False) -> tuple[MethodConfig, ...]:
                 MethodConfig("iterative", "iterative-4", (("iterations", 4),)),
                 fixed_steps("steep", 32), fixed_steps("pom", 8), fixed_steps("pom", 32),
                 fixed_steps("pom", 128), lambda_steps("pom", 1.0),
-                fixed_steps("relief", 32, refinement_steps=5))
+                fixed_steps("relief", 32, refinement_steps=5)) + _other_methods(
+                    ("normal", "parallax", "offset_limited", "iterative", "steep", "pom",
+                     "relief"))
     grid = [MethodConfig("normal", "normal"), MethodConfig("parallax", "parallax"),
             MethodConfig("parallax", "parallax-top", (("bias_scale", -1.0),)),
             MethodConfig("offset_limited", "offset_limited"),
@@ -124,7 +126,15 @@ def method_grid(quick: bool = False) -> tuple[MethodConfig, ...]:
     grid.append(MethodConfig("pom", "pom-mix-8-32", (("max_steps", 32), ("min_steps", 8))))
     grid += [lambda_steps("pom", k) for k in (4.0, 2.0, 1.0, 0.5)]
     grid += [fixed_steps("relief", m, refinement_steps=r) for m in (8, 32) for r in (2, 5, 8)]
-    return tuple(grid)
+    return tuple(grid) + _other_methods(grid)
+
+
+def _other_methods(grid) -> tuple[MethodConfig, ...]:
+    """Methods of the CPU reference the grid does not name yet (e.g. a new tracer), with
+    their Material defaults, so that every method of METHOD_FUNCTIONS is measured."""
+    named = {c if isinstance(c, str) else c.method for c in grid}
+    return tuple(MethodConfig(name, name) for name in reference.METHOD_FUNCTIONS
+                 if name not in named)
 
 
 @dataclass

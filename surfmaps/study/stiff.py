@@ -23,8 +23,8 @@ from surfmaps.study import metrics
 
 SIZE = 32
 RAYS = 8  # RAYS × RAYS entry points
-#: The parallax methods of the reference, with the parameters the suite runs them at.
-SUITE_METHODS = ("normal", "parallax", "offset_limited", "iterative", "steep", "pom", "relief")
+#: Every method of the CPU reference (new ones, e.g. maxmip, join the suite automatically).
+SUITE_METHODS = tuple(reference.METHOD_FUNCTIONS)
 
 
 @dataclass(frozen=True)
