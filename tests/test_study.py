@@ -310,3 +310,19 @@ def test_glsl_study_mode_matches_the_reference_on_a_smooth_field():
         assert row["fetch_equal_rate"] >= 0.999
         assert row["uv_diff_texels"]["p99"] <= 1e-3
         assert row["frame_ms"] > 0
+
+
+def test_choose_for_height_meets_the_budget_and_undercuts_pom32_when_it_can():
+    from surfmaps.study import budget
+
+    height = fields.load_sample("bricks", 64)
+    configs = (runner.fixed_steps("pom", 8), runner.fixed_steps("pom", 32),
+               runner.fixed_steps("pom", 128), runner.fixed_steps("relief", 32,
+                                                                   refinement_steps=5))
+    for budget_texels in (0.5, 2.0):
+        choice = budget.choose_for_height(height, 0.05, budget_texels=budget_texels,
+                                          elevation_deg=20.0, configs=configs, rays=16)
+        assert choice.label is not None and choice.error_texels <= budget_texels
+        pom32 = next((x for x in choice.left_out if x["label"] == "pom-32"), None)
+        if pom32 is None or pom32["error"] <= budget_texels:  # POM-32 qualifies: not dearer
+            assert choice.fetches <= (pom32["cost"] if pom32 else choice.fetches)

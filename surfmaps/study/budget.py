@@ -72,3 +72,40 @@ def cheapest(rows, *, field_name: str, scale: float, budget_texels: float,
         return Choice(None, None, {}, float("nan"), float("nan"), left_out)
     spend, worst, label, row = chosen
     return Choice(label, row["method"], dict(row["params"]), worst, spend, left_out)
+
+
+def choose_for_height(height, scale: float, *, budget_texels: float, elevation_deg: float,
+                      configs=None, rays: int = 32, azimuths=(0.0, 45.0),
+                      elevations=None, cost: str = "group_max_mean") -> Choice:
+    """Measure ``configs`` (default: runner.method_grid()) on this height map at the stated
+    elevation and every study elevation above it, then pick with ``cheapest``.
+
+    height (H, W) in [0, 1] (the material's own map; power-of-two and tiling for maxmip),
+    scale its relief depth, rays² entry points per view. About 1–3 s at 256² on one core.
+    This is what a baker would call for ``method = "auto"`` with ``error_budget`` (texels) at
+    ``elevation_deg``; the returned Choice lists what it left out and why."""
+    from dataclasses import replace
+
+    import numpy as np
+
+    from surfmaps.reference.sampling import SurfaceSampler
+    from surfmaps.study import runner
+
+    height = np.asarray(height, dtype=np.float32)
+    configs = tuple(configs or runner.method_grid())
+    if elevations is None:
+        elevations = [e for e in runner.ELEVATIONS_DEG if e >= elevation_deg]
+        if elevation_deg not in elevations:
+            elevations.append(float(elevation_deg))
+    options = replace(runner.StudyOptions(), size=height.shape[1], rays=(rays, rays),
+                      methods=configs, soft_samples=1)
+    sampler = SurfaceSampler(runner.surface_map(height, scale))
+    rows = []
+    for elevation in elevations:
+        for azimuth in azimuths:
+            _truth, part = runner.measure_view(height, height, sampler, scale, elevation,
+                                               azimuth, options)
+            rows += [{"field": "material", "scale": scale, "elevation_deg": elevation,
+                      "azimuth_deg": azimuth, **row} for row in part]
+    return cheapest(rows, field_name="material", scale=scale, budget_texels=budget_texels,
+                    elevation_deg=elevation_deg, cost=cost)
