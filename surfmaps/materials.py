@@ -13,6 +13,8 @@ Methods (methods.md section numbers):
   steep                    2.4  McGuire: linear search only
   pom                      2.4  Tatarchuk: linear search + segment refinement
   relief                   2.4  Policarpo: linear search + binary refinement
+  maxmip                   -    Tevs et al. 2008: exact tracing over a max-height pyramid
+                                (docs/maxmip.md; not in the thesis)
 """
 
 from __future__ import annotations
@@ -26,9 +28,12 @@ from dataclasses import dataclass, field, fields
 from surfmaps.errors import MaterialError
 
 METHODS = ("phong", "blinn_phong", "normal", "parallax", "offset_limited", "iterative", "steep",
-           "pom", "relief")
+           "pom", "relief", "maxmip")
 #: Methods that shift the texture coordinate (they read the height map).
-PARALLAX_METHODS = ("parallax", "offset_limited", "iterative", "steep", "pom", "relief")
+PARALLAX_METHODS = ("parallax", "offset_limited", "iterative", "steep", "pom", "relief",
+                    "maxmip")
+#: Methods that trace the max pyramid of the height map (surfmaps.pyramid; docs/maxmip.md).
+PYRAMID_METHODS = ("maxmip",)
 #: Methods that march a ray through the height field with a step count.
 MARCHING_METHODS = ("steep", "pom", "relief")
 #: Methods that read a normal map.

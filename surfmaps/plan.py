@@ -8,10 +8,12 @@ declared.
 
 Names (the shader contract):
   attributes  a_position (vec3), a_normal (vec3), a_uv (vec2), a_tangent (vec4, w = ±1)
-  textures    u_surface_map: RGB normal, or RGBA normal + height; u_base_color_map (optional)
+  textures    u_surface_map: RGB normal, or RGBA normal + height; u_base_color_map (optional);
+              u_height_pyramid: the max pyramid of the height (maxmip only; surfmaps.pyramid)
   defines     LIGHT_COUNT n; SPECULAR_PHONG or SPECULAR_BLINN; USE_NORMAL_MAP; USE_HEIGHT;
               METHOD_<NAME> (e.g. METHOD_POM); MAX_STEPS_BOUND (compile-time loop bound);
-              SOFT_SHADOWS; SILHOUETTES; USE_BASE_COLOR_MAP
+              SOFT_SHADOWS; SILHOUETTES; USE_BASE_COLOR_MAP; MAXMIP_ITERATIONS (maxmip's
+              compile-time loop bound)
   uniforms    see UNIFORMS_* below
 """
 
@@ -23,10 +25,12 @@ from surfmaps.errors import UsageError
 from surfmaps.materials import (
     MARCHING_METHODS,
     MAX_LIGHTS,
-    MAX_STEPS_BOUND,  # re-exported: the compile-time bound of every sampling loop
+    MAX_STEPS_BOUND,
+    MAXMIP_ITERATIONS,  # re-exported: the compile-time bound of every sampling loop
     METHODS,
     NORMAL_MAPPED_METHODS,
     PARALLAX_METHODS,
+    PYRAMID_METHODS,
     Material,
     Scene,
 )
@@ -49,7 +53,11 @@ UNIFORMS_BY_METHOD = {
     "steep": ("u_scale", "u_min_steps", "u_max_steps"),
     "pom": ("u_scale", "u_min_steps", "u_max_steps"),
     "relief": ("u_scale", "u_min_steps", "u_max_steps", "u_refinement_steps"),
+    "maxmip": ("u_scale", "u_height_pyramid"),
 }
+#: Channels string of the max pyramid texture: level 0 holds each bilinear cell's four corner
+#: heights (RGBA), levels >= 1 the cell maxima (surfmaps.pyramid.texture_levels).
+PYRAMID_CHANNELS = "RGBA"
 UNIFORMS_SHADOWS = ("u_shadow_steps",)
 UNIFORMS_SILHOUETTES = ("u_uv_bounds",)
 #: Uniforms the renderer sets every frame from the camera and the node's transform: a baked
@@ -65,13 +73,14 @@ GLSL_TYPES = {
     "u_light_position": "vec3[]", "u_light_ambient": "vec3[]", "u_light_diffuse": "vec3[]",
     "u_light_specular": "vec3[]", "u_light_attenuation": "vec3[]",
     "u_surface_map": "sampler2D", "u_base_color_map": "sampler2D",
+    "u_height_pyramid": "sampler2D",
     # step and iteration counts are ints (the shaders clamp and mix them in float)
     "u_scale": "float", "u_bias": "float", "u_iterations": "int", "u_min_steps": "int",
     "u_max_steps": "int", "u_refinement_steps": "int", "u_shadow_steps": "int",
     "u_uv_bounds": "vec4",
 }
 #: Texture unit of each texture name (OSG Texture2D unit, sampler uniform value).
-TEXTURE_UNITS = {"u_surface_map": 0, "u_base_color_map": 1}
+TEXTURE_UNITS = {"u_surface_map": 0, "u_base_color_map": 1, "u_height_pyramid": 2}
 
 
 @dataclass
@@ -172,6 +181,14 @@ def needs(material: Material, light_count: int = 1, *, lighting: str | None = No
         plan.uniforms.extend(UNIFORMS_BY_METHOD[method])
         if method in MARCHING_METHODS:
             plan.defines["MAX_STEPS_BOUND"] = MAX_STEPS_BOUND
+        if method in PYRAMID_METHODS:
+            if material.edges == "clamp":
+                raise UsageError(f"{material.name}: method {method} needs edges = wrap (its max "
+                                 f"pyramid bounds a tiling map)")
+            plan.textures["u_height_pyramid"] = PYRAMID_CHANNELS
+            plan.defines["MAXMIP_ITERATIONS"] = MAXMIP_ITERATIONS
+        else:
+            plan.left_out.append(("max pyramid", f"method {method} does not trace it"))
     if material.shadows:
         if parallax:
             plan.defines["SOFT_SHADOWS"] = None
@@ -208,7 +225,8 @@ class TextureSource:
     """Everything that decides a baked texture's texels, so equal sources are written once.
 
     kind: "surface" (normal from ``height_map`` or ``normal_map``, plus the height in A when
-    ``channels`` is "RGBA") or "base_color"; the rest as in Material.
+    ``channels`` is "RGBA"), "base_color", or "pyramid" (the max pyramid of ``height_map`` at
+    ``bits``, surfmaps.pyramid); the rest as in Material.
     """
 
     kind: str
@@ -230,6 +248,8 @@ class TextureSource:
         stem = os.path.splitext(os.path.basename(source))[0]
         if stem.endswith("_height"):
             stem = stem[: -len("_height")]
+        if self.kind == "pyramid":
+            return f"{stem}_maxmip"
         suffix = {"RGBA": "normal_height", "RGB": "normal"}[self.channels] \
             if self.kind == "surface" else "base_color"
         return f"{stem}_{suffix}"
@@ -249,6 +269,10 @@ def texture_sources(material: Material, plan: Plan) -> dict[str, TextureSource]:
                 scale=float(material.scale) if from_height else 0.0,
                 filter=material.filter if from_height else "",
                 edges=material.edges, bits=material.bits)
+        elif name == "u_height_pyramid":
+            sources[name] = TextureSource(kind="pyramid", channels=channels,
+                                          height_map=material.height_map, filter="",
+                                          edges=material.edges, bits=material.bits)
         elif name == "u_base_color_map":
             sources[name] = TextureSource(kind="base_color", channels=channels,
                                           base_color_map=material.base_color_map, filter="",

@@ -148,6 +148,38 @@ def as_float(pyramid: MaxPyramid, bits: int | None = None) -> MaxPyramid:
                       levels=[convert(level) for level in pyramid.levels])
 
 
+def atlas_offset(level: int, width: int, height: int) -> tuple[int, int]:
+    """(x, y) of ``level``'s texel (0, 0) in the atlas (GL order): level 0 at (0, 0), level
+    k ≥ 1 in a column right of it, x = W, y = Σ_{m=1}^{k−1} max(1, H >> m) (the shader computes
+    the same in closed form)."""
+    if level == 0:
+        return 0, 0
+    return int(width), int(sum(max(1, height >> m) for m in range(1, level)))
+
+
+def atlas_shape(width: int, height: int) -> tuple[int, int]:
+    """(rows, cols) of the atlas of a W × H map."""
+    levels = level_count(width, height)
+    if levels == 1:
+        return int(height), int(width)
+    column = sum(max(1, height >> m) for m in range(1, levels))
+    return int(max(height, column)), int(width + max(1, width >> 1))
+
+
+def atlas(pyramid: MaxPyramid) -> np.ndarray:
+    """The whole pyramid in one RGBA image (GL order: row 0 = v = 0; flip it for a file), the
+    texture ``u_height_pyramid`` that the shader reads with texelFetch at level 0 (a PNG holds
+    no mip chain, so a baked glTF/OSG asset carries the atlas and works as written):
+    ``texture_levels`` placed at ``atlas_offset``; unused texels are 0. Returns
+    (rows, cols, 4) of the pyramid's dtype."""
+    width, height = pyramid.width, pyramid.height
+    out = np.zeros(atlas_shape(width, height) + (4,), dtype=pyramid.corners.dtype)
+    for k, level in enumerate(texture_levels(pyramid)):
+        x, y = atlas_offset(k, width, height)
+        out[y:y + level.shape[0], x:x + level.shape[1]] = level
+    return out
+
+
 def texture_levels(pyramid: MaxPyramid) -> list[np.ndarray]:
     """The mip chain as the shader reads it (``u_height_pyramid``, GL order, RGBA per level):
     level 0 = the corners (h00, h10, h01, h11) of each cell, level k ≥ 1 = the bound repeated

@@ -90,7 +90,9 @@ def test_outputs_and_shared_texture_written_once(baked):
     assert names == ["variants.bin", "variants.glb", "variants.gltf", "variants.osgt"]
     files = sorted(os.listdir(os.path.join(out, "textures")))
     # RGBA for all parallax variants (same height, scale, filter, bits) + RGB for "normal"
-    assert files == ["paint_base_color.png", "wave_normal.png", "wave_normal_height.png"]
+    # + the max-pyramid atlas that only the maxmip variant reads
+    assert files == ["paint_base_color.png", "wave_maxmip.png", "wave_normal.png",
+                     "wave_normal_height.png"]
     assert io.read_image(os.path.join(out, "textures", "wave_normal.png")).channels == 3
     packed = io.read_image(os.path.join(out, "textures", "wave_normal_height.png"))
     assert packed.channels == 4 and packed.bits == 16
@@ -124,6 +126,7 @@ def test_gltf_holds_exactly_what_each_plan_says(baked):
         keys |= {"iterations"} if material.method == "iterative" else set()
         keys |= {"minSteps", "maxSteps"} if material.method in ("steep", "pom", "relief") else set()
         keys |= {"refinementSteps"} if material.method == "relief" else set()
+        keys |= {"maxPyramid"} if material.method == "maxmip" else set()
         keys |= {"shadows", "silhouettes"} if material.shadows else set()
         assert set(ext) == keys, material_name
         assert ext["heightTexture"] == {"index": entry["normalTexture"]["index"], "texCoord": 0,

@@ -45,7 +45,8 @@ def test_exact_and_no_tunnelling_down_to_one_degree(field, azimuth):
         assert m["nonfinite"] == 0
         assert m["valid_rays"] == len(uv)
         assert m["uv_error_texels"]["p95"] <= 0.5, (name, elevation)
-        assert m["uv_error_texels"]["max"] <= 1e-6, (name, elevation)
+        # exact up to the corner rule (CORNER_TEXELS = 1e-3 texel) and rounding
+        assert m["uv_error_texels"]["max"] <= 1e-3, (name, elevation)
         assert m["tunnelling_rate"] == 0.0
         if elevation <= 10.0:
             pom = parallax.pom(uv, view, sampler, Material(name="p", method="pom", scale=SCALE,

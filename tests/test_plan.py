@@ -38,7 +38,9 @@ def test_normal_mapping_gets_rgb_and_tangents_but_no_height():
 @pytest.mark.parametrize("method", PARALLAX_METHODS)
 def test_parallax_methods_get_normal_and_height(method):
     p = plan.needs(material(method))
-    assert p.textures == {"u_surface_map": "RGBA"}
+    # the max pyramid only for the method that traces it (leave out what it does not need)
+    pyramid = {"u_height_pyramid": "RGBA"} if method == "maxmip" else {}
+    assert p.textures == {"u_surface_map": "RGBA", **pyramid}
     assert p.needs_tangents and p.needs_height
     assert f"METHOD_{method.upper()}" in p.defines
     for uniform in plan.UNIFORMS_BY_METHOD[method]:

@@ -119,3 +119,18 @@ def test_texture_levels_match_gl_mip_sizes():
     assert [lv.shape for lv in levels] == [(8, 8, 4), (4, 4, 4), (2, 2, 4), (1, 1, 4)]
     assert (levels[0].max(axis=2) == p.levels[0]).all()
     assert (levels[2][..., 1] == p.levels[2]).all()
+
+
+@pytest.mark.parametrize("shape", [(8, 8), (4, 16), (16, 4), (1, 1), (2, 1)])
+def test_atlas_holds_every_level_at_its_offset(shape):
+    height = np.random.default_rng(9).random(shape)
+    p = pyramid.build(height)
+    image = pyramid.atlas(p)
+    assert image.shape[:2] == pyramid.atlas_shape(shape[1], shape[0])
+    placed = np.zeros(image.shape[:2], dtype=bool)
+    for k, level in enumerate(pyramid.texture_levels(p)):
+        x, y = pyramid.atlas_offset(k, shape[1], shape[0])
+        block = image[y:y + level.shape[0], x:x + level.shape[1]]
+        assert (block == level).all()
+        assert not placed[y:y + level.shape[0], x:x + level.shape[1]].any()  # no overlap
+        placed[y:y + level.shape[0], x:x + level.shape[1]] = True

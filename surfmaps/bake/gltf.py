@@ -44,6 +44,21 @@ def roughness_from_shininess(shininess: float) -> float:
     return float(min(1.0, max(0.0, math.sqrt(2.0 / (shininess + 2.0)))))
 
 
+def max_pyramid_entry(relative: str, material: Material, out_dir: str, binary: bool) -> dict:
+    """The extension's ``maxPyramid`` object (docs/gltf-extension.md): the max-pyramid atlas
+    PNG of a maxmip material. Not a glTF texture: only our extension reads it, and the Khronos
+    validator reports a texture that no core property uses (UNUSED_OBJECT). A .gltf refers to
+    the file beside it, a .glb embeds it as a data URI (one file)."""
+    uri = relative
+    if binary:
+        import base64
+
+        with open(os.path.join(out_dir, relative), "rb") as handle:
+            uri = "data:image/png;base64," + base64.b64encode(handle.read()).decode("ascii")
+    return {"uri": uri, "mimeType": "image/png", "layout": "surfmaps.pyramid.atlas/1",
+            "bits": int(material.bits)}
+
+
 def parallax_extension(material: Material, plan: Plan, height_texture: int) -> dict:
     """The material's SURFMAPS_parallax object (docs/gltf-extension.md)."""
     ext = {"method": material.method,
@@ -187,6 +202,9 @@ def build(baked, *, binary: bool, bin_name: str | None = None) -> tuple[g.GLTF2,
             entry.normalTexture = g.NormalMaterialTexture(index=surface, texCoord=0, scale=1.0)
             if material.method in PARALLAX_METHODS:
                 ext = parallax_extension(material, plan, surface)
+                if "u_height_pyramid" in files:
+                    ext["maxPyramid"] = max_pyramid_entry(files["u_height_pyramid"],
+                                                          material, baked.out_dir, binary)
                 entry.extensions = {EXTENSION: ext}
                 extras[EXTENSION] = json.loads(json.dumps(ext))
                 uses_extension = True

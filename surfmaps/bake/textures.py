@@ -1,7 +1,9 @@
 """Baking a plan's textures: each distinct TextureSource becomes one PNG, written once.
 
 Surface textures are the normal map (RGB) or the packed normal + height map (RGBA, conventions.md
-"Encodings"), at the material's bit depth; base colour maps are re-encoded as 8-bit RGB PNGs.
+"Encodings"), at the material's bit depth; base colour maps are re-encoded as 8-bit RGB PNGs;
+the max pyramid of a maxmip material is its atlas (surfmaps.pyramid.atlas) as an RGBA PNG at the
+material's bit depth.
 """
 
 from __future__ import annotations
@@ -27,6 +29,8 @@ def texture_pixels(source: TextureSource) -> np.ndarray:
     height = None
     if source.height_map is not None:
         height, _ = io.read_height(source.height_map)
+    if source.kind == "pyramid":
+        return pyramid_pixels(height, source.bits)
     if source.normal_map is not None:
         existing = io.read_image(source.normal_map)
         if existing.channels < 3:
@@ -43,6 +47,17 @@ def texture_pixels(source: TextureSource) -> np.ndarray:
                              f"{source.normal_map} differ in size")
         return packing.pack(normal, height, bits=source.bits)
     return packing.pack(normal, None, bits=source.bits)
+
+
+def pyramid_pixels(height: np.ndarray, bits: int) -> np.ndarray:
+    """The max-pyramid atlas (surfmaps.pyramid.atlas) of ``height`` (H, W) in [0, 1], row 0 =
+    top, as (rows, cols, 4) ``bits``-bit codes, row 0 = top. Built from the same codes the
+    packed map's A channel stores (round(h·(2^bits − 1))), so every bound is exact for the
+    texture the shader samples (the maximum of codes needs no rounding)."""
+    from surfmaps import pyramid
+
+    codes = io.quantize(np.asarray(height, dtype=np.float32), bits)
+    return np.ascontiguousarray(pyramid.atlas(pyramid.build(codes))[::-1])
 
 
 def texture_file_names(sources: list[TextureSource]) -> dict[TextureSource, str]:

@@ -15,10 +15,11 @@ one pyramid texel per iteration:
    boundary computed from the origin (never accumulated).
 3. Fetch the cell's bound B. If the ray is still at or above it where it leaves the cell
    (1 − s_exit ≥ B) no hit is possible in the cell: move to s_exit and into the neighbouring
-   cell; if that crossed a boundary of the parent cell too, ascend one level (Tevs et al.).
+   cell (both neighbours at once within CORNER_TEXELS of a corner); if that crossed a boundary of the parent cell too, ascend one level (Tevs et al.).
 4. Otherwise the ray passes below B inside the cell: advance to the depth where it reaches B,
    s = max(s, 1 − B) (nothing above B can be hit), and descend to the child cell containing
-   the ray there (index clamped to the parent's children against rounding).
+   the ray there (chosen by the depth at which the ray crosses the midline between the
+   children, with the corner rule's tolerance: robust where the descent starts on an edge).
 5. At level 0 the fetch returns the cell's four corner heights (the bilinear patch, its max is
    B): the segment [s, s_exit] is intersected exactly with the patch, the quadratic of
    surfmaps.study.ground_truth (stable roots, linear case, an entry at or inside the surface
@@ -54,7 +55,6 @@ from surfmaps.errors import UsageError
 from surfmaps.materials import MAXMIP_ITERATIONS
 from surfmaps.reference.parallax import MIN_VZ, ParallaxResult, _finish
 from surfmaps.reference.sampling import SurfaceSampler
-from surfmaps.study.ground_truth import ROOT_SLACK, cell_root
 
 
 @dataclass
@@ -66,6 +66,18 @@ class Traversal:
     found: np.ndarray
     iterations: np.ndarray
 
+
+#: Roots this far outside a cell's segment [0, 1] are accepted (the shader's slack: float32).
+ROOT_SLACK = 1e-6
+#: |α| ≤ LINEAR_EPS·(|β| + |γ|) is solved as linear (the shader's threshold; the quadratic's
+#: other root is then far outside the cell, so float64 and float32 agree).
+LINEAR_EPS = 1e-7
+
+#: A ray passing this close to a cell corner (texels) crosses both of its edges at once: the
+#: order of two nearly equal exits is below float32 resolution (a symmetric camera puts whole
+#: pixel diagonals exactly through corners), and the sliver skipped is checked at the next
+#: cell's entry.
+CORNER_TEXELS = 1e-3
 
 #: The walk starts this many levels below the level whose cells match the ray's whole run
 #: (measured on the study's fields: 3 needs the fewest fetches on smooth and wall fields).
@@ -86,6 +98,23 @@ def pyramid_for(sampler: SurfaceSampler) -> pyramid_module.MaxPyramid:
     return built
 
 
+def entry_root(alpha, beta, gamma) -> np.ndarray:
+    """The root of α t² + β t + γ where f goes from < 0 to ≥ 0 (the larger root for α > 0,
+    the smaller for α < 0, −γ/β for a rising linear f), NaN where there is none. The stable
+    form of surfmaps.study.ground_truth.cell_root, with the shader's linear threshold."""
+    alpha, beta, gamma = (np.asarray(a, dtype=np.float64) for a in (alpha, beta, gamma))
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        disc = beta * beta - 4.0 * alpha * gamma
+        root = np.sqrt(np.maximum(disc, 0.0))
+        q = -0.5 * (beta + np.where(beta >= 0.0, root, -root))
+        ta = q / alpha
+        tb = np.where(q != 0.0, gamma / q, ta)
+        quadratic = np.where(alpha > 0.0, np.fmax(ta, tb), np.fmin(ta, tb))
+        linear_t = np.where(beta > 0.0, -gamma / beta, np.nan)
+    linear = np.abs(alpha) <= LINEAR_EPS * (np.abs(beta) + np.abs(gamma))
+    return np.where(linear, linear_t, np.where(disc >= 0.0, quadratic, np.nan))
+
+
 def _floor_toward(q: np.ndarray, d: np.ndarray) -> np.ndarray:
     """Index of the cell a ray moving with sign(d) is in at coordinate q (cell units): on a
     boundary, the one it moves into."""
@@ -101,6 +130,20 @@ def start_level(dx, dy, top: int) -> np.ndarray:
                      np.abs(np.asarray(dy, dtype=np.float64)))
     wanted = np.ceil(np.log2(run + 1.0)) - START_LEVEL_DROP
     return np.clip(wanted, 0, top).astype(np.int64)
+
+
+def _child(index, split, child_size, origin, d, s, tie) -> np.ndarray:
+    """Child index (one axis) of the cell ``index`` that a ray at depth s is in: where the
+    axis splits, the far child once the ray has reached the midline between the two (its
+    crossing depth ≤ s + tie, the corner rule again: a descent often starts exactly on a
+    child edge, where the position alone is a float-rounding coin toss)."""
+    first = np.where(split, 2.0 * index, index)
+    mid = (first + 1.0) * child_size
+    with np.errstate(divide="ignore", invalid="ignore"):
+        reached = np.where(d != 0.0, (mid - origin) / np.where(d != 0.0, d, 1.0) <= s + tie,
+                           origin >= mid)
+    far = np.where(d < 0.0, ~reached, reached)
+    return np.where(split & far, first + 1.0, first)
 
 
 def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
@@ -121,6 +164,8 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
     corners = np.asarray(p.corners, dtype=np.float64).reshape(-1, 4)
 
     level = start_level(dx, dy, top)
+    with np.errstate(divide="ignore"):
+        corner_s = CORNER_TEXELS / np.maximum(np.maximum(np.abs(dx), np.abs(dy)), 1e-300)
     ci = _floor_toward(x0 / cell_w[level], dx)
     cj = _floor_toward(y0 / cell_h[level], dy)
     s = np.zeros(n)
@@ -170,7 +215,7 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
             alpha = d * ex * ey
             beta = b * ex + c * ey + d * (x_in * ey + y_in * ex) - (a0 - b0)
             gamma = h[:, 0] + b * x_in + c * y_in + d * x_in * y_in - (1.0 - a0)
-            t = cell_root(alpha, beta, gamma, "enter")
+            t = entry_root(alpha, beta, gamma)
             ok = np.isfinite(t) & (t >= -ROOT_SLACK) & (t <= 1.0 + ROOT_SLACK)
             entry = gamma >= 0.0
             t = np.where(entry, 0.0, np.clip(np.where(ok, t, 0.0), 0.0, 1.0))
@@ -188,16 +233,9 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
             child = Lg - 1
             sg = sa[g]
             s[idx[g]] = sg
-            px = xx[g] + ddx[g] * sg
-            py = yy[g] + ddy[g] * sg
-            nx = _floor_toward(px / cell_w[child], ddx[g])
-            ny = _floor_toward(py / cell_h[child], ddy[g])
-            split_x = cols[child] > cols[Lg]
-            split_y = rows[child] > rows[Lg]
-            nx = np.clip(nx, np.where(split_x, 2.0 * i[g], i[g]),
-                         np.where(split_x, 2.0 * i[g] + 1.0, i[g]))
-            ny = np.clip(ny, np.where(split_y, 2.0 * j[g], j[g]),
-                         np.where(split_y, 2.0 * j[g] + 1.0, j[g]))
+            tie = corner_s[idx[g]]
+            nx = _child(i[g], cols[child] > cols[Lg], cell_w[child], xx[g], ddx[g], sg, tie)
+            ny = _child(j[g], rows[child] > rows[Lg], cell_h[child], yy[g], ddy[g], sg, tie)
             ci[idx[g]] = nx
             cj[idx[g]] = ny
             level[idx[g]] = child
@@ -211,8 +249,9 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
             Lg = L[go]
             sg = so[go]
             s[idx[go]] = sg
-            ni = i[go] + np.where(bx[go] <= sg, np.sign(ddx[go]), 0.0)
-            nj = j[go] + np.where(by[go] <= sg, np.sign(ddy[go]), 0.0)
+            tie = corner_s[idx[go]]
+            ni = i[go] + np.where(bx[go] <= sg + tie, np.sign(ddx[go]), 0.0)
+            nj = j[go] + np.where(by[go] <= sg + tie, np.sign(ddy[go]), 0.0)
             up = np.minimum(Lg + 1, top)
             half_x = cols[up] < cols[Lg]
             half_y = rows[up] < rows[Lg]

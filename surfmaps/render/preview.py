@@ -151,7 +151,7 @@ def material_uniforms(material: Material, lights, camera: Camera, mesh: Mesh,
         "u_refinement_steps": int(material.refinement_steps),
         "u_shadow_steps": int(material.shadow_steps),
         "u_uv_bounds": tuple(bounds if bounds is not None else uv_bounds(mesh)),
-        "u_surface_map": 0, "u_base_color_map": 1,
+        "u_surface_map": 0, "u_base_color_map": 1, "u_height_pyramid": 2,
     }
     return values
 
@@ -226,6 +226,15 @@ def _prepare(ctx, mesh: Mesh, material: Material, lights, camera: Camera, *, sur
         texture = _texture(ctx, surface, mipmaps, _repeats(material))
         resources.append(texture)
         textures.append((texture, 0))
+        if "u_height_pyramid" in the_plan.textures:
+            from surfmaps import pyramid
+
+            # the atlas of the max pyramid of the heights as uploaded (float32: exact bounds);
+            # read with texelFetch, so the filter does not matter; rows flipped back to top-down
+            atlas = pyramid.atlas(pyramid.build(surface[..., 3]))[::-1]
+            chain = _texture(ctx, atlas, False, True)
+            resources.append(chain)
+            textures.append((chain, plan_module.TEXTURE_UNITS["u_height_pyramid"]))
     if "u_base_color_map" in the_plan.textures:
         if base_color_map is None:
             base_color_map = base_color_for_material(material)

@@ -3,7 +3,8 @@
 // surfmaps.render.shaders.specialise; names and defines come from surfmaps.plan.needs:
 //   LIGHT_COUNT n, SPECULAR_PHONG | SPECULAR_BLINN, USE_NORMAL_MAP, USE_HEIGHT,
 //   METHOD_PARALLAX | METHOD_OFFSET_LIMITED | METHOD_ITERATIVE | METHOD_STEEP | METHOD_POM |
-//   METHOD_RELIEF, MAX_STEPS_BOUND, SOFT_SHADOWS, SILHOUETTES, USE_BASE_COLOR_MAP;
+//   METHOD_RELIEF | METHOD_MAXMIP, MAX_STEPS_BOUND, MAXMIP_ITERATIONS, SOFT_SHADOWS,
+//   SILHOUETTES, USE_BASE_COLOR_MAP;
 //   STUDY_MODE (renderer option): write (final uv, ray depth, fetch count) instead of colour.
 //
 // Methods (methods.md; thesis section numbers):
@@ -15,6 +16,8 @@
 //        refinement and soft shadows (Tatarchuk 2006; thesis 3.1.4), relief mapping with a
 //        binary search (Policarpo et al. 2005)
 //   3.2  silhouette discard against the mesh's UV bounds
+//   -    maximum-mipmap relief tracing (Tevs, Ihrke & Seidel 2008; Drobot 2009): exact first
+//        hit with the bilinear height field over a max pyramid (docs/maxmip.md)
 // Every uniform is declared only under the defines of the methods that read it, so the program
 // holds exactly the uniforms the Plan lists. Robust forms (conventions.md): V.z and L.z clamped
 // away from 0 before dividing, N.V clamped before the step mix, step counts clamped in float and
@@ -82,6 +85,24 @@ uniform int u_max_steps;
 #ifdef METHOD_RELIEF
 uniform int u_refinement_steps;
 #endif
+#ifdef METHOD_MAXMIP
+// Max pyramid atlas (surfmaps.pyramid.atlas), read with texelFetch only: level 0 (at the
+// origin, the height map's size) texel (i, j) = the corner heights (h00, h10, h01, h11) of the
+// bilinear cell [i, i+1] x [j, j+1] in texel-centre coordinates; level k >= 1 (in a column at
+// x = W) = the maximum over its 2^k x 2^k cells (in .r). One plain 2-D image, so a baked PNG
+// works as written (a PNG holds no mip chain).
+uniform sampler2D u_height_pyramid;
+#ifndef MAXMIP_ITERATIONS
+#define MAXMIP_ITERATIONS 512
+#endif
+// The walk starts this many levels below the level matching the ray's sideways run.
+#define MAXMIP_START_DROP 3.0
+// Roots this far outside the cell's segment [0, 1] are accepted (float rounding at edges).
+#define MAXMIP_ROOT_SLACK 1e-6
+// Within this many texels of a cell corner both edges are crossed at once (exit order below
+// float resolution; surfmaps.reference.maxmip.CORNER_TEXELS).
+#define MAXMIP_CORNER_TEXELS 1e-3
+#endif
 #ifdef SOFT_SHADOWS
 uniform int u_shadow_steps;
 #endif
@@ -110,6 +131,146 @@ vec4 fetch_surface(vec2 uv) {
 
 vec3 decode_normal(vec4 texel) {
     return safe_normalize(texel.rgb * 2.0 - 1.0, vec3(0.0, 0.0, 1.0));
+}
+#endif
+
+#ifdef METHOD_MAXMIP
+// Cells (columns, rows) of pyramid level k: max(1, size >> k). Computed, not textureSize(lod):
+// llvmpipe (Mesa, LLVM 15) returns wrong per-level sizes from textureSize(sampler, lod > 0).
+vec2 maxmip_cells(vec2 map_size, float level) {
+    return max(floor(map_size * exp2(-level) + 0.5), vec2(1.0));
+}
+
+// Atlas texel of texel `texel` of pyramid level `level` (surfmaps.pyramid.atlas_offset in
+// closed form: y = H - H 2^-min(k-1, log2 H) + max(0, k-1-log2 H) for k >= 1).
+ivec2 maxmip_atlas(vec2 texel, float level, vec2 map_size) {
+    if (level < 0.5) {
+        return ivec2(texel);
+    }
+    float log_h = floor(log2(map_size.y) + 0.5);
+    float m = min(level - 1.0, log_h);
+    float y = map_size.y - floor(map_size.y * exp2(-m) + 0.5) + max(0.0, level - 1.0 - log_h);
+    return ivec2(texel + vec2(map_size.x, y));
+}
+
+// Index of the cell a ray moving with sign(d) is in at coordinate q (in cells): on a boundary,
+// the one it moves into.
+float maxmip_cell(float q, float d) {
+    return d < 0.0 ? ceil(q) - 1.0 : floor(q);
+}
+
+// Child index (one axis) of cell ``index`` holding the ray at depth s: where the axis splits,
+// the far child once the ray's crossing of the midline between the two lies at or before
+// s + tie (a descent often starts exactly on a child edge; surfmaps.reference.maxmip._child).
+float maxmip_child(float index, float split, float child_size, float origin, float d, float s,
+                   float tie) {
+    float first = split > 0.5 ? 2.0 * index : index;
+    if (split < 0.5) {
+        return first;
+    }
+    float mid = (first + 1.0) * child_size;
+    bool reached = d != 0.0 ? (mid - origin) / d <= s + tie : origin >= mid;
+    bool far = d < 0.0 ? !reached : reached;
+    return far ? first + 1.0 : first;
+}
+
+// Entry root in [0, 1] of alpha t^2 + beta t + gamma (f goes from < 0 to >= 0), or -1.0:
+// the stable form of surfmaps.study.ground_truth.cell_root, linear when alpha is negligible.
+float maxmip_entry_root(float alpha, float beta, float gamma) {
+    if (abs(alpha) <= 1e-7 * (abs(beta) + abs(gamma))) {
+        return beta > 0.0 ? -gamma / beta : -1.0;
+    }
+    float disc = beta * beta - 4.0 * alpha * gamma;
+    if (disc < 0.0) {
+        return -1.0;
+    }
+    float root = sqrt(disc);
+    float q = -0.5 * (beta + (beta >= 0.0 ? root : -root));
+    float ta = q / alpha;
+    float tb = q != 0.0 ? gamma / q : ta;
+    return alpha > 0.0 ? max(ta, tb) : min(ta, tb);
+}
+
+// Depth s in [0, 1] of the first hit of the ray (origin + dir * s, height 1 - s), texel-centre
+// coordinates, with the bilinear field bounded by u_height_pyramid (surfmaps.reference.maxmip
+// is the same walk in numpy): step cell by cell at the current level; fetch the cell's bound;
+// ray above it where it leaves the cell -> next cell (one level up when the parent cell
+// changes); below -> advance to the bound's height and descend; at level 0 intersect the
+// bilinear patch exactly. At MAXMIP_ITERATIONS the depth reached so far is returned (the ray is
+// still above the surface there).
+float maxmip_trace(vec2 origin, vec2 dir) {
+    vec2 map_size = vec2(textureSize(u_surface_map, 0));
+    float top = floor(log2(max(map_size.x, map_size.y)) + 0.5);
+    float run = max(abs(dir.x), abs(dir.y));
+    float level = clamp(ceil(log2(run + 1.0)) - MAXMIP_START_DROP, 0.0, top);
+    vec2 cell = map_size / maxmip_cells(map_size, level);
+    vec2 index = vec2(maxmip_cell(origin.x / cell.x, dir.x), maxmip_cell(origin.y / cell.y, dir.y));
+    float corner = MAXMIP_CORNER_TEXELS / max(run, 1e-30);
+    float s = 0.0;
+    for (int iteration = 0; iteration < MAXMIP_ITERATIONS; ++iteration) {
+        vec2 cells = maxmip_cells(map_size, level);
+        cell = map_size / cells;
+        // Exit depths of the cell, from the origin (never accumulated); 2.0 = never.
+        float bx = dir.x > 0.0 ? ((index.x + 1.0) * cell.x - origin.x) / dir.x
+                 : (dir.x < 0.0 ? (index.x * cell.x - origin.x) / dir.x : 2.0);
+        float by = dir.y > 0.0 ? ((index.y + 1.0) * cell.y - origin.y) / dir.y
+                 : (dir.y < 0.0 ? (index.y * cell.y - origin.y) / dir.y : 2.0);
+        float s_exit = max(min(min(bx, by), 1.0), s);
+        vec2 texel = clamp(floor(mod(index, cells) + 0.5), vec2(0.0), cells - 1.0);
+        vec4 value = texelFetch(u_height_pyramid, maxmip_atlas(texel, level, map_size), 0);
+        g_fetches += 1.0;
+        float bound = level < 0.5 ? max(max(value.x, value.y), max(value.z, value.w)) : value.x;
+        bool below = (1.0 - s_exit) < bound;
+        float s_bound = max(s, 1.0 - bound);
+        if (below && level < 0.5) {
+            // The bilinear patch h = a + b fx + c fy + d fx fy along the segment [s_bound,
+            // s_exit], re-parametrised by t in [0, 1] (ground_truth.py's quadratic).
+            vec2 p_in = clamp(origin + dir * s_bound - index, 0.0, 1.0);
+            vec2 p_end = clamp(origin + dir * s_exit - index, 0.0, 1.0);
+            float b = value.y - value.x;
+            float c = value.z - value.x;
+            float d = value.x - value.y - value.z + value.w;
+            vec2 e = p_end - p_in;
+            float alpha = d * e.x * e.y;
+            float beta = b * e.x + c * e.y + d * (p_in.x * e.y + p_in.y * e.x) - (s_bound - s_exit);
+            float gamma = value.x + b * p_in.x + c * p_in.y + d * p_in.x * p_in.y - (1.0 - s_bound);
+            if (gamma >= 0.0) {
+                return s_bound;
+            }
+            float t = maxmip_entry_root(alpha, beta, gamma);
+            if (t >= -MAXMIP_ROOT_SLACK && t <= 1.0 + MAXMIP_ROOT_SLACK) {
+                return s_bound + clamp(t, 0.0, 1.0) * (s_exit - s_bound);
+            }
+        } else if (below) {
+            // Descend to the child cell the ray is in at the bound's height.
+            s = s_bound;
+            level -= 1.0;
+            vec2 child_cells = maxmip_cells(map_size, level);
+            vec2 child = map_size / child_cells;
+            vec2 split = vec2(greaterThan(child_cells, cells));
+            index = vec2(maxmip_child(index.x, split.x, child.x, origin.x, dir.x, s, corner),
+                         maxmip_child(index.y, split.y, child.y, origin.y, dir.y, s, corner));
+            continue;
+        }
+        // Leave the cell.
+        if (s_exit >= 1.0) {
+            return 1.0;
+        }
+        s = s_exit;
+        vec2 next = index + vec2(bx <= s_exit + corner ? sign(dir.x) : 0.0,
+                                 by <= s_exit + corner ? sign(dir.y) : 0.0);
+        float up = min(level + 1.0, top);
+        vec2 halves = vec2(lessThan(maxmip_cells(map_size, up), cells));
+        vec2 parent_old = mix(index, floor(index * 0.5), halves);
+        vec2 parent_new = mix(next, floor(next * 0.5), halves);
+        if (level < top && any(notEqual(parent_old, parent_new))) {
+            index = parent_new;
+            level = up;
+        } else {
+            index = next;
+        }
+    }
+    return s;
 }
 #endif
 
@@ -262,6 +423,14 @@ void main() {
 #endif
     uv = v_uv - pv * (1.0 - t_hit);
     depth = 1.0 - t_hit;
+#elif defined(METHOD_MAXMIP)
+    // Tevs et al. 2008: the exact first hit of the view ray (uv - PV.xy * s at height 1 - s,
+    // PV.xy = V.xy / V.z * scale) with the bilinear field, traced over the max pyramid.
+    vec2 pv = view_t.xy / max(view_t.z, SURFMAPS_MIN_VZ) * u_scale;
+    vec2 map_size = vec2(textureSize(u_surface_map, 0));
+    float s_hit = maxmip_trace(v_uv * map_size - 0.5, -pv * map_size);
+    uv = v_uv - pv * s_hit;
+    depth = s_hit;
 #endif  // methods
 
 #ifdef SILHOUETTES
@@ -274,7 +443,7 @@ void main() {
     if (!have_surface) {
         surface = fetch_surface(uv);
     }
-#if defined(USE_HEIGHT) && !defined(SURFMAPS_MARCHING)
+#if defined(USE_HEIGHT) && !defined(SURFMAPS_MARCHING) && !defined(METHOD_MAXMIP)
     depth = 1.0 - surface.a;
 #endif
     normal = tbn_ok ? safe_normalize(tbn * decode_normal(surface), n_interp) : n_interp;
