@@ -47,6 +47,8 @@ CONFIGS = [
                                          silhouettes=True)),
     ("relief", "32 steps + 5 bisections", dict(method="relief", min_steps=32, max_steps=32,
                                                refinement_steps=5)),
+    ("maxmip", "exact (max pyramid)", dict(method="maxmip")),
+    ("maxmip", "+ 5 shadow", dict(method="maxmip", shadows=True, shadow_steps=5)),
 ]
 
 
