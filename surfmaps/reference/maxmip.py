@@ -270,13 +270,16 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
 
 
 def maxmip(uv, view, sampler: SurfaceSampler, material, *,
-           max_iterations: int = MAXMIP_ITERATIONS) -> ParallaxResult:
+           max_iterations: int | None = None) -> ParallaxResult:
     """Maximum-mipmap relief tracing (module doc): the exact first hit of the view ray with the
     bilinear height field, uv' = uv − PV.xy·s, depth s; fetches = pyramid texels read + 1.
 
     uv (n, 2) v-up entry uvs, view (n, 3) unit tangent-space vectors toward the eye, sampler
     of the RGBA surface map (A = height; power-of-two, wrapping), material.scale the relief
-    depth. Raises UsageError for clamp edges or non-power-of-two maps."""
+    depth. max_iterations: the loop bound (default MAXMIP_ITERATIONS, the shader's).
+    Raises UsageError for clamp edges or non-power-of-two maps."""
+    if max_iterations is None:
+        max_iterations = MAXMIP_ITERATIONS
     uv = np.asarray(uv, dtype=np.float64)
     view = np.asarray(view, dtype=np.float64)
     p = pyramid_for(sampler)

@@ -1,0 +1,97 @@
+"""The GLSL maxmip path in study mode against the CPU reference and the exact ground truth.
+
+Gates (issue 8): fetch counts equal on ≥ 99.9 % of pixels and UV p99 difference ≤ 1e-3 texel
+with float heights, measured here at 128² renders of 256² maps (scale 0.05) down to 5°. Below
+that the GPU's float32 view vector alone moves the hit by ~1e-3 texel (its run is ~700 texels;
+POM-128 differs from its reference as much), so 2° and 1° get the looser, measured gate
+(fetches equal ≥ 99 %, p99 ≤ 5e-3 texel) while the GPU's own result must still be exact
+(p95 ≤ 0.5 texel against the ground truth, no tunnelling).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from surfmaps.materials import Material
+from surfmaps.render import camera as cameras
+from surfmaps.render import context, preview
+from surfmaps.study import fields, glsl, runner
+
+pytestmark = pytest.mark.skipif(not context.available(),
+                                reason="no OpenGL 3.3 context (EGL) on this machine")
+
+MAXMIP = runner.MethodConfig("maxmip", "maxmip")
+STRICT_VIEWS = [(90.0, 0.0), (45.0, 45.0), (10.0, 0.0), (10.0, 45.0), (5.0, 0.0)]
+GRAZING_VIEWS = [(2.0, 45.0), (1.0, 0.0), (1.0, 45.0)]
+
+
+@pytest.fixture(scope="module", params=["smooth", "walls"])
+def rows(request):
+    height = fields.make(request.param, 256)
+    _renderer, measured = glsl.measure(height, 0.05, (MAXMIP,), STRICT_VIEWS + GRAZING_VIEWS,
+                                       size=(128, 128), frames=1)
+    return {(r["elevation_deg"], r["azimuth_deg"]): r for r in measured}
+
+
+def test_study_mode_matches_the_reference(rows):
+    for view in STRICT_VIEWS:
+        row = rows[view]
+        assert "error" not in row, row
+        assert row["gl_nonfinite"] == 0
+        assert row["fetch_equal_rate"] >= 0.999, view
+        assert row["uv_diff_texels"]["p99"] <= 1e-3, view
+        assert row["gl"]["uv_error_texels"]["p95"] <= 0.5 and row["gl"]["tunnelling_rate"] == 0
+
+
+def test_grazing_views_stay_exact_on_the_gpu(rows):
+    for view in GRAZING_VIEWS:
+        row = rows[view]
+        assert row["gl_nonfinite"] == 0
+        assert row["fetch_equal_rate"] >= 0.99, view
+        assert row["uv_diff_texels"]["p99"] <= 5e-3, view
+        assert row["gl"]["uv_error_texels"]["p95"] <= 0.5, view
+        assert row["gl"]["tunnelling_rate"] == 0.0, view
+
+
+def test_iteration_bound_fallback_is_finite_and_matches_the_reference(monkeypatch):
+    """A tiny MAXMIP_ITERATIONS: both stop early at the depth they safely reached."""
+    from surfmaps import plan
+    from surfmaps.reference import maxmip as reference_maxmip
+    from surfmaps.reference.quad import render_reference
+
+    monkeypatch.setattr(plan, "MAXMIP_ITERATIONS", 6)
+    monkeypatch.setattr(reference_maxmip, "MAXMIP_ITERATIONS", 6)
+    height = fields.make("white", 32)
+    material = Material(name="w", method="maxmip", scale=0.2)
+    surface = runner.surface_map(height, material.scale)
+    camera = cameras.camera_for_view(3.0, 30.0)
+    gl = preview.render(preview.flat_quad(), material, camera=camera, surface_map=surface,
+                        size=(48, 48), study=True)
+    cpu = render_reference(material, camera=camera, surface_map=surface, size=(48, 48),
+                           study=True)
+    assert np.isfinite(gl.image).all()
+    both = gl.coverage & cpu.covered
+    assert gl.image[..., 3][both].max() == 6 + 1
+    assert (gl.image[..., 3][both] == cpu.image[..., 3][both]).mean() >= 0.99
+
+
+@pytest.mark.parametrize("shape", [(16, 64), (64, 16)])
+def test_non_square_maps(shape):
+    """Levels stop halving one axis at 1 (the atlas column then outgrows short maps)."""
+    from surfmaps.reference.quad import render_reference
+
+    height = np.random.default_rng(2).random(shape).astype(np.float32)
+    material = Material(name="n", method="maxmip", scale=0.1)
+    surface = preview.surface_map_from_height(height, material.scale)
+    for elevation, azimuth in ((60.0, 20.0), (8.0, 120.0)):
+        camera = cameras.camera_for_view(elevation, azimuth)
+        gl = preview.render(preview.flat_quad(), material, camera=camera, surface_map=surface,
+                            size=(64, 64), study=True)
+        cpu = render_reference(material, camera=camera, surface_map=surface, size=(64, 64),
+                               study=True)
+        both = gl.coverage & cpu.covered
+        # a pixel or two of the ~700 at 8° may take the other side of a float tie
+        assert (gl.image[..., 3][both] == cpu.image[..., 3][both]).mean() >= 0.995
+        diff = np.abs(gl.image[..., :2][both] - cpu.image[..., :2][both]) * shape[::-1]
+        assert np.percentile(diff.max(axis=1), 99) <= 1e-3
