@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from surfmaps.errors import SurfmapsError
 from surfmaps.study import ground_truth as gt
 from surfmaps.study import metrics
 
@@ -31,7 +30,7 @@ def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128)
     pixels, frame_ms, gl (view_metrics of the GPU result against the truth), cpu (the same
     for the reference), fetch_equal_rate, uv_diff_texels (summary of |GPU − CPU|),
     gl_nonfinite (NaN/Inf anywhere in the GPU's study image). A configuration the renderer
-    refuses (a SurfmapsError, e.g. a method without a shader yet) gives a row with "error"
+    cannot draw (any exception, e.g. a method without a shader yet) gives a row with "error"
     instead of the measurements.
     """
     from surfmaps.reference.quad import quad_view, render_reference
@@ -56,10 +55,12 @@ def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128)
                                     size=size, study=True, frames=1, ctx=ctx)
                 timed = preview.render(mesh, material, camera=camera, surface_map=surface,
                                        size=size, frames=frames, ctx=ctx)
-            except SurfmapsError as error:  # e.g. a method the shaders do not have yet
+            except Exception as error:  # noqa: BLE001 - report, never lose the CPU rows
+                # A method the shaders do not have yet (SurfmapsError), or a renderer being
+                # changed under the study: the row says so and the run goes on.
                 rows.append({"elevation_deg": elevation, "azimuth_deg": azimuth,
                              "label": config.label, "method": config.method,
-                             "error": str(error)})
+                             "error": f"{type(error).__name__}: {error}"})
                 continue
             cpu = render_reference(material, camera=camera, surface_map=surface, size=size,
                                    study=True)
