@@ -42,6 +42,9 @@ def command(output, quick, size, rays, jobs, no_plots, glsl, as_json, quiet):
     if rays is not None:
         options = replace(options, rays=(rays, rays))
     if glsl:
+        from surfmaps.render.context import get_context
+
+        get_context()  # no OpenGL: RenderUnavailableError (exit 3) before the long CPU part
         options = replace(options, glsl=True)
 
     def progress(done, total, name):
