@@ -14,13 +14,14 @@ Levels (all in GL order: row 0 is v = 0, the image's bottom row; column i, row j
   bilinear patch of a cell (GLSL 3.30 has no textureGather).
 - ``levels[0]`` (H, W): the cell's bound, max of its corners = max of the bilinear field over
   the cell.
-- ``levels[k]`` (max(1, H >> k), max(1, W >> k)): max of the 2×2 level k−1 bounds below (one
-  axis stops halving at 1). Level k's cell (j, i) spans x ∈ [i·W/w_k, (i+1)·W/w_k] (and the
-  same in y): the footprint of 2^k × 2^k cells, i.e. the (2^k + 1)² texels the bilinear field
-  over it interpolates, across the wrap seam where it crosses it. Its value is the max of that
-  footprint, so no bilinear sample inside the cell exceeds it.
+- ``levels[k]`` (⌈H / 2^k⌉, ⌈W / 2^k⌉): max of the (up to) 2×2 level k−1 bounds below.
+  Level k's cell (j, i) spans x ∈ [i·2^k, min((i+1)·2^k, W)] (and the same in y): the
+  footprint of up to 2^k × 2^k cells, i.e. the texels the bilinear field over it interpolates,
+  across the wrap seam where it crosses it. Its value is the max of that footprint, so no
+  bilinear sample inside the cell exceeds it.
 
-Sizes must be powers of two (each level's cells tile the period exactly, as GL mip levels do).
+Any size works: where a size is not a power of two the last cell of a level is shorter (the
+cells of every level tile one period exactly; an odd count's last cell has one child).
 The maximum is exact in any dtype, so a pyramid built from integer codes (``build`` on uint16)
 bounds the quantised texture exactly; ``to_codes`` quantises a float pyramid *up* (ceil), so
 it stays conservative.
@@ -39,10 +40,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from surfmaps.errors import UsageError
-
-
-def _power_of_two(n: int) -> bool:
-    return n >= 1 and (n & (n - 1)) == 0
 
 
 @dataclass
@@ -71,38 +68,38 @@ class MaxPyramid:
         """(rows, cols) of ``level``."""
         return tuple(int(n) for n in self.levels[level].shape)
 
-    def cell_size(self, level: int) -> tuple[float, float]:
-        """(x, y) extent of one cell of ``level`` in texel-centre units."""
-        rows, cols = self.level_shape(level)
-        return self.width / cols, self.height / rows
+    def cell_span(self, level: int, row: int, col: int) -> tuple[int, int, int, int]:
+        """(x0, x1, y0, y1) of the cell (row, col) of ``level`` in texel-centre units:
+        [col·2^k, min((col+1)·2^k, W)] × [row·2^k, min((row+1)·2^k, H)]."""
+        w = 1 << level
+        return (col * w, min((col + 1) * w, self.width), row * w, min((row + 1) * w,
+                                                                       self.height))
 
     def footprint_uv(self, level: int, row: int, col: int) -> tuple[float, float, float, float]:
         """(u0, u1, v0, v1) of the cell (row, col) of ``level`` (v up; may pass 1 where the
-        footprint crosses the wrap seam): x ∈ [col·cw, (col+1)·cw] → u = (x + ½)/W."""
-        cw, ch = self.cell_size(level)
-        return ((col * cw + 0.5) / self.width, ((col + 1) * cw + 0.5) / self.width,
-                (row * ch + 0.5) / self.height, ((row + 1) * ch + 0.5) / self.height)
+        footprint crosses the wrap seam): x ∈ [x0, x1] → u = (x + ½)/W."""
+        x0, x1, y0, y1 = self.cell_span(level, row, col)
+        return ((x0 + 0.5) / self.width, (x1 + 0.5) / self.width,
+                (y0 + 0.5) / self.height, (y1 + 0.5) / self.height)
 
 
 def level_count(width: int, height: int) -> int:
-    """Levels of a full chain down to 1 × 1 (as GL's mip chain): floor(log2(max)) + 1."""
-    return int(max(width, height)).bit_length()
+    """Levels of the chain down to 1 × 1: ⌈log2(max(W, H))⌉ + 1 (GL's count for powers of
+    two)."""
+    return (int(max(width, height)) - 1).bit_length() + 1
 
 
 def build(height: np.ndarray, *, gl_order: bool = False) -> MaxPyramid:
     """The max pyramid of ``height``.
 
     height (H, W) heights (float in [0, 1], or integer codes), row 0 = top as files store them
-    (``gl_order=True``: row 0 = v = 0 already, e.g. ``SurfaceSampler.texels[..., 3]``);
-    H and W powers of two. Returns a MaxPyramid of the same dtype (float64 stays float64).
-    Raises UsageError on other shapes, non-power-of-two sizes or NaN/Inf texels.
+    (``gl_order=True``: row 0 = v = 0 already, e.g. ``SurfaceSampler.texels[..., 3]``); any
+    size. Returns a MaxPyramid of the same dtype (float64 stays float64).
+    Raises UsageError on other shapes or NaN/Inf texels.
     """
     height = np.asarray(height)
     if height.ndim != 2 or 0 in height.shape:
         raise UsageError(f"height must be (H, W), got shape {height.shape}")
-    rows, cols = height.shape
-    if not (_power_of_two(rows) and _power_of_two(cols)):
-        raise UsageError(f"the max pyramid needs power-of-two sizes, got {cols}×{rows}")
     if height.dtype.kind == "f" and not np.isfinite(height).all():
         raise UsageError("height has NaN or Inf texels")
     t = np.ascontiguousarray(height if gl_order else height[::-1])
@@ -112,8 +109,12 @@ def build(height: np.ndarray, *, gl_order: bool = False) -> MaxPyramid:
     while levels[-1].shape != (1, 1):
         level = levels[-1]
         if level.shape[1] > 1:
+            if level.shape[1] % 2:  # the last cell of an odd count has one child
+                level = np.concatenate([level, level[:, -1:]], axis=1)
             level = np.maximum(level[:, 0::2], level[:, 1::2])
         if level.shape[0] > 1:
+            if level.shape[0] % 2:
+                level = np.concatenate([level, level[-1:, :]], axis=0)
             level = np.maximum(level[0::2, :], level[1::2, :])
         levels.append(np.ascontiguousarray(level))
     return MaxPyramid(corners=np.ascontiguousarray(corners), levels=levels)
@@ -150,11 +151,13 @@ def as_float(pyramid: MaxPyramid, bits: int | None = None) -> MaxPyramid:
 
 def atlas_offset(level: int, width: int, height: int) -> tuple[int, int]:
     """(x, y) of ``level``'s texel (0, 0) in the atlas (GL order): level 0 at (0, 0), level
-    k ≥ 1 in a column right of it, x = W, y = Σ_{m=1}^{k−1} max(1, H >> m) (the shader computes
-    the same in closed form)."""
+    k ≥ 1 in a column right of it at x = W, y = ⌈H − H·2^(1−k)⌉ + (k − 1), a closed form the
+    shader evaluates in float exactly (level k has ⌈H/2^k⌉ ≤ H/2^k + 1 rows, so the levels
+    never overlap; for powers of two the column leaves k − 1 spare rows)."""
     if level == 0:
         return 0, 0
-    return int(width), int(sum(max(1, height >> m) for m in range(1, level)))
+    y = -((-height * ((1 << (level - 1)) - 1)) // (1 << (level - 1)))  # ceil(H − H/2^(k−1))
+    return int(width), int(y + level - 1)
 
 
 def atlas_shape(width: int, height: int) -> tuple[int, int]:
@@ -162,8 +165,8 @@ def atlas_shape(width: int, height: int) -> tuple[int, int]:
     levels = level_count(width, height)
     if levels == 1:
         return int(height), int(width)
-    column = sum(max(1, height >> m) for m in range(1, levels))
-    return int(max(height, column)), int(width + max(1, width >> 1))
+    _x, y_top = atlas_offset(levels - 1, width, height)
+    return int(max(height, y_top + 1)), int(width + (width + 1) // 2)
 
 
 def atlas(pyramid: MaxPyramid) -> np.ndarray:

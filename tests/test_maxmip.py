@@ -109,3 +109,19 @@ def test_registered_and_rejects_clamp_edges():
     with pytest.raises(UsageError, match="wrap"):
         maxmip(np.zeros((1, 2)), np.array([[0.0, 0.0, 1.0]]), sampler,
                Material(name="m", method="maxmip"))
+
+
+@pytest.mark.parametrize("shape", [(80, 96), (37, 50)])
+def test_sizes_that_are_not_powers_of_two(shape):
+    rng = np.random.default_rng(shape[0])
+    height = np.clip(fields.make("smooth", 128)[:shape[0], :shape[1]]
+                     + 0.05 * rng.random(shape), 0, 1).astype(np.float32)
+    sampler = SurfaceSampler(surface_map(height, SCALE))
+    uv = entry_grid(24, 24)
+    for elevation, azimuth in ((45.0, 30.0), (5.0, 200.0), (1.0, 45.0)):
+        v = view_vector(elevation, azimuth)
+        view = np.tile(v, (len(uv), 1))
+        result = maxmip(uv, view, sampler, Material(name="m", method="maxmip", scale=SCALE))
+        truth = gt.first_hit(height, uv, v, SCALE)
+        m = metrics.view_metrics(uv, result.uv, result.depth, truth, height.shape)
+        assert m["uv_error_texels"]["max"] <= 1e-3 and m["tunnelling_rate"] == 0.0, elevation

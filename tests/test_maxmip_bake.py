@@ -53,7 +53,7 @@ def test_pyramid_texture_written_once_and_only_for_maxmip(baked, tmp_path):
 def test_atlas_is_the_pyramid_of_the_packed_codes(baked):
     _folder, out, _ = baked
     image = io.read_image(os.path.join(out, "textures", "wave_maxmip.png"))
-    assert image.sample_type == "uint16" and image.pixels.shape == (32, 48, 4)
+    assert image.sample_type == "uint16" and image.pixels.shape == (35, 48, 4)
     packed = io.read_image(os.path.join(out, "textures", "wave_normal_height.png")).pixels
     codes = np.rint(packed[..., 3].astype(np.float64) * 65535).astype(np.uint16)
     expected = pyramid.atlas(pyramid.build(codes))[::-1]

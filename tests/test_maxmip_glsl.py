@@ -95,3 +95,21 @@ def test_non_square_maps(shape):
         assert (gl.image[..., 3][both] == cpu.image[..., 3][both]).mean() >= 0.995
         diff = np.abs(gl.image[..., :2][both] - cpu.image[..., :2][both]) * shape[::-1]
         assert np.percentile(diff.max(axis=1), 99) <= 1e-3
+
+
+def test_sizes_that_are_not_powers_of_two():
+    from surfmaps.reference.quad import render_reference
+
+    height = np.random.default_rng(5).random((24, 40)).astype(np.float32)
+    material = Material(name="n", method="maxmip", scale=0.1)
+    surface = preview.surface_map_from_height(height, material.scale)
+    for elevation, azimuth in ((50.0, 10.0), (6.0, 70.0)):
+        camera = cameras.camera_for_view(elevation, azimuth)
+        gl = preview.render(preview.flat_quad(), material, camera=camera, surface_map=surface,
+                            size=(64, 64), study=True)
+        cpu = render_reference(material, camera=camera, surface_map=surface, size=(64, 64),
+                               study=True)
+        both = gl.coverage & cpu.covered
+        assert (gl.image[..., 3][both] == cpu.image[..., 3][both]).mean() >= 0.995
+        diff = np.abs(gl.image[..., :2][both] - cpu.image[..., :2][both]) * (40, 24)
+        assert np.percentile(diff.max(axis=1), 99) <= 1e-3

@@ -13,9 +13,9 @@ def _samples_of_cell(p: pyramid.MaxPyramid, level: int, row: int, col: int, rng,
     the bilinear maxima are: a patch peaks at a corner), its edges densely, random interior
     points. Footprints past 1 are sampled as they are (the sampler wraps)."""
     u0, u1, v0, v1 = p.footprint_uv(level, row, col)
-    cw, ch = p.cell_size(level)
-    us = np.linspace(u0, u1, int(round(cw)) + 1)
-    vs = np.linspace(v0, v1, int(round(ch)) + 1)
+    x0, x1, y0, y1 = p.cell_span(level, row, col)
+    us = np.linspace(u0, u1, x1 - x0 + 1)
+    vs = np.linspace(v0, v1, y1 - y0 + 1)
     grid = np.stack(np.meshgrid(us, vs), axis=-1).reshape(-1, 2)
     edge = np.linspace(0.0, 1.0, 33)
     edges = np.concatenate([
@@ -102,9 +102,19 @@ def test_codes_round_up_and_integer_pyramids_are_exact():
     assert integer.levels[-1][0, 0] == np.round(height * 65535).astype(np.uint16).max()
 
 
+@pytest.mark.parametrize("shape", [(6, 10), (7, 5), (3, 1), (1, 9)])
+def test_sizes_that_are_not_powers_of_two(shape):
+    """The last cell of a level is shorter; the bound still holds everywhere, seam included."""
+    rng = np.random.default_rng(sum(shape))
+    height = rng.random(shape)
+    height[0, -1] = 1.5  # the seam corner texel (GL row H−1, column W−1) is the maximum
+    p = _check_conservative(height, rng)
+    assert [p.level_shape(k) for k in range(p.top + 1)][-1] == (1, 1)
+    assert p.top + 1 == pyramid.level_count(shape[1], shape[0])
+    assert p.levels[1].shape == (-(-shape[0] // 2), -(-shape[1] // 2))
+
+
 def test_rejects_bad_input():
-    with pytest.raises(UsageError, match="power-of-two"):
-        pyramid.build(np.zeros((6, 8)))
     with pytest.raises(UsageError, match=r"\(H, W\)"):
         pyramid.build(np.zeros((4, 4, 3)))
     bad = np.zeros((4, 4))
@@ -121,7 +131,7 @@ def test_texture_levels_match_gl_mip_sizes():
     assert (levels[2][..., 1] == p.levels[2]).all()
 
 
-@pytest.mark.parametrize("shape", [(8, 8), (4, 16), (16, 4), (1, 1), (2, 1)])
+@pytest.mark.parametrize("shape", [(8, 8), (4, 16), (16, 4), (1, 1), (2, 1), (5, 7), (30, 3)])
 def test_atlas_holds_every_level_at_its_offset(shape):
     height = np.random.default_rng(9).random(shape)
     p = pyramid.build(height)

@@ -32,7 +32,8 @@ a graceful, too-shallow answer, never a tunnel). Fetches = iterations + 1 (the f
 fetch at uv', as for every method). Exact up to the bilinear model and float rounding: for the
 study's fields it agrees with surfmaps.study.ground_truth.first_hit to about 1e-9 texel.
 
-Needs power-of-two maps and wrapping edges (a tiling map; the pyramid bounds the repeated
+Any map size (the last cell of a level is shorter where a size is not a power of two); needs
+wrapping edges (a tiling map; the pyramid bounds the repeated
 field).
 
 References
@@ -132,18 +133,56 @@ def start_level(dx, dy, top: int) -> np.ndarray:
     return np.clip(wanted, 0, top).astype(np.int64)
 
 
-def _child(index, split, child_size, origin, d, s, tie) -> np.ndarray:
-    """Child index (one axis) of the cell ``index`` that a ray at depth s is in: where the
-    axis splits, the far child once the ray has reached the midline between the two (its
-    crossing depth ≤ s + tie, the corner rule again: a descent often starts exactly on a
-    child edge, where the position alone is a float-rounding coin toss)."""
-    first = np.where(split, 2.0 * index, index)
-    mid = (first + 1.0) * child_size
-    with np.errstate(divide="ignore", invalid="ignore"):
-        reached = np.where(d != 0.0, (mid - origin) / np.where(d != 0.0, d, 1.0) <= s + tie,
-                           origin >= mid)
-    far = np.where(d < 0.0, ~reached, reached)
-    return np.where(split & far, first + 1.0, first)
+class _Axis:
+    """Cell geometry of one axis (size N texels) at every level: level k has c_k = ⌈N / 2^k⌉
+    cells per period, cell i spanning [i·2^k, min((i+1)·2^k, N)] (the last one is shorter when
+    N is not a power of two). A ray's cell is an unwrapped index I = p·c_k + i (period p)."""
+
+    def __init__(self, size: int, counts):
+        self.size = float(size)
+        self.counts = np.asarray(counts, dtype=np.float64)
+        self.nominal = 2.0 ** np.arange(len(self.counts))
+
+    def split(self, index, level):
+        c = self.counts[level]
+        period = np.floor(index / c)
+        return period, index - period * c
+
+    def bounds(self, index, level):
+        period, i = self.split(index, level)
+        start = period * self.size
+        w = self.nominal[level]
+        return start + i * w, start + np.minimum((i + 1.0) * w, self.size)
+
+    def start(self, x, level, d):
+        """Unwrapped index of the cell a ray moving with sign(d) is in at x (on a boundary,
+        the one it moves into)."""
+        c = self.counts[level]
+        period = np.floor(x / self.size)
+        i = _floor_toward((x - period * self.size) / self.nominal[level], d)
+        i = np.clip(i, -1.0, c - 1.0)
+        wrap = i < 0
+        return np.where(wrap, (period - 1.0) * c + c - 1.0, period * c + i)
+
+    def parent(self, index, level):
+        period, i = self.split(index, level)
+        return period * self.counts[level + 1] + np.floor(i * 0.5)
+
+    def child(self, index, level, origin, d, s, tie):
+        """Index at level − 1 of the child of ``index`` holding the ray at depth s: the far one
+        of the two once the ray has reached the midline between them (its crossing depth ≤
+        s + tie: the corner rule again; a descent often starts exactly on a child edge, where
+        the position alone is a float-rounding coin toss)."""
+        period, i = self.split(index, level)
+        below = level - 1
+        first = period * self.counts[below] + 2.0 * i
+        second = 2.0 * i + 1.0 < self.counts[below]
+        mid = period * self.size + (2.0 * i + 1.0) * self.nominal[below]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            reached = np.where(d != 0.0, (mid - origin) / np.where(d != 0.0, d, 1.0) <= s + tie,
+                               origin >= mid)
+        far = np.where(d < 0.0, ~reached, reached)
+        return np.where(second & far, first + 1.0, first)
 
 
 def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
@@ -152,12 +191,10 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
     by ``p`` (texel-centre coordinates; module doc for the algorithm). All (n,) float64."""
     x0, y0, dx, dy = (np.asarray(a, dtype=np.float64) for a in (x0, y0, dx, dy))
     n = len(x0)
-    width, height = p.width, p.height
     top = p.top
-    rows = np.array([p.level_shape(k)[0] for k in range(top + 1)], dtype=np.float64)
-    cols = np.array([p.level_shape(k)[1] for k in range(top + 1)], dtype=np.float64)
-    cell_w = width / cols
-    cell_h = height / rows
+    ax = _Axis(p.width, [p.level_shape(k)[1] for k in range(top + 1)])
+    ay = _Axis(p.height, [p.level_shape(k)[0] for k in range(top + 1)])
+    cols = ax.counts.astype(np.int64)
     offsets = np.concatenate([[0], np.cumsum([lv.size for lv in p.levels])[:-1]]).astype(
         np.int64)
     flat = np.concatenate([np.asarray(lv, dtype=np.float64).ravel() for lv in p.levels])
@@ -166,8 +203,8 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
     level = start_level(dx, dy, top)
     with np.errstate(divide="ignore"):
         corner_s = CORNER_TEXELS / np.maximum(np.maximum(np.abs(dx), np.abs(dy)), 1e-300)
-    ci = _floor_toward(x0 / cell_w[level], dx)
-    cj = _floor_toward(y0 / cell_h[level], dy)
+    ci = ax.start(x0, level, dx)
+    cj = ay.start(y0, level, dy)
     s = np.zeros(n)
     depth = np.zeros(n)
     found = np.zeros(n, dtype=bool)
@@ -179,16 +216,17 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
         L = level[idx]
         i, j, sc = ci[idx], cj[idx], s[idx]
         ddx, ddy, xx, yy = dx[idx], dy[idx], x0[idx], y0[idx]
-        cw, ch = cell_w[L], cell_h[L]
+        x_lo, x_hi = ax.bounds(i, L)
+        y_lo, y_hi = ay.bounds(j, L)
         with np.errstate(divide="ignore", invalid="ignore"):
-            bx = np.where(ddx > 0, ((i + 1.0) * cw - xx) / ddx,
-                          np.where(ddx < 0, (i * cw - xx) / ddx, np.inf))
-            by = np.where(ddy > 0, ((j + 1.0) * ch - yy) / ddy,
-                          np.where(ddy < 0, (j * ch - yy) / ddy, np.inf))
+            bx = np.where(ddx > 0, (x_hi - xx) / ddx,
+                          np.where(ddx < 0, (x_lo - xx) / ddx, np.inf))
+            by = np.where(ddy > 0, (y_hi - yy) / ddy,
+                          np.where(ddy < 0, (y_lo - yy) / ddy, np.inf))
         so = np.maximum(np.minimum(np.minimum(bx, by), 1.0), sc)
-        ii = np.mod(i, cols[L]).astype(np.int64)
-        jj = np.mod(j, rows[L]).astype(np.int64)
-        texel = jj * cols[L].astype(np.int64) + ii
+        ii = ax.split(i, L)[1].astype(np.int64)
+        jj = ay.split(j, L)[1].astype(np.int64)
+        texel = jj * cols[L] + ii
         bound = flat[offsets[L] + texel]
         iterations[idx] += 1
         below = (1.0 - so) < bound
@@ -234,8 +272,8 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
             sg = sa[g]
             s[idx[g]] = sg
             tie = corner_s[idx[g]]
-            nx = _child(i[g], cols[child] > cols[Lg], cell_w[child], xx[g], ddx[g], sg, tie)
-            ny = _child(j[g], rows[child] > rows[Lg], cell_h[child], yy[g], ddy[g], sg, tie)
+            nx = ax.child(i[g], Lg, xx[g], ddx[g], sg, tie)
+            ny = ay.child(j[g], Lg, yy[g], ddy[g], sg, tie)
             ci[idx[g]] = nx
             cj[idx[g]] = ny
             level[idx[g]] = child
@@ -253,13 +291,14 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
             ni = i[go] + np.where(bx[go] <= sg + tie, np.sign(ddx[go]), 0.0)
             nj = j[go] + np.where(by[go] <= sg + tie, np.sign(ddy[go]), 0.0)
             up = np.minimum(Lg + 1, top)
-            half_x = cols[up] < cols[Lg]
-            half_y = rows[up] < rows[Lg]
-            pi_old = np.where(half_x, np.floor(i[go] * 0.5), i[go])
-            pi_new = np.where(half_x, np.floor(ni * 0.5), ni)
-            pj_old = np.where(half_y, np.floor(j[go] * 0.5), j[go])
-            pj_new = np.where(half_y, np.floor(nj * 0.5), nj)
-            ascend = (Lg < top) & ((pi_old != pi_new) | (pj_old != pj_new))
+            if top > 0:
+                at = np.minimum(Lg, top - 1)  # parent() needs a level that has one
+                pi_old, pi_new = ax.parent(i[go], at), ax.parent(ni, at)
+                pj_old, pj_new = ay.parent(j[go], at), ay.parent(nj, at)
+                ascend = (Lg < top) & ((pi_old != pi_new) | (pj_old != pj_new))
+            else:
+                pi_new, pj_new = ni, nj
+                ascend = np.zeros(len(go), dtype=bool)
             ci[idx[go]] = np.where(ascend, pi_new, ni)
             cj[idx[go]] = np.where(ascend, pj_new, nj)
             level[idx[go]] = np.where(ascend, up, Lg)
@@ -275,9 +314,9 @@ def maxmip(uv, view, sampler: SurfaceSampler, material, *,
     bilinear height field, uv' = uv − PV.xy·s, depth s; fetches = pyramid texels read + 1.
 
     uv (n, 2) v-up entry uvs, view (n, 3) unit tangent-space vectors toward the eye, sampler
-    of the RGBA surface map (A = height; power-of-two, wrapping), material.scale the relief
+    of the RGBA surface map (A = height; any size, wrapping), material.scale the relief
     depth. max_iterations: the loop bound (default MAXMIP_ITERATIONS, the shader's).
-    Raises UsageError for clamp edges or non-power-of-two maps."""
+    Raises UsageError for clamp edges."""
     if max_iterations is None:
         max_iterations = MAXMIP_ITERATIONS
     uv = np.asarray(uv, dtype=np.float64)

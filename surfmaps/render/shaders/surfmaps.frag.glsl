@@ -135,22 +135,29 @@ vec3 decode_normal(vec4 texel) {
 #endif
 
 #ifdef METHOD_MAXMIP
-// Cells (columns, rows) of pyramid level k: max(1, size >> k). Computed, not textureSize(lod):
-// llvmpipe (Mesa, LLVM 15) returns wrong per-level sizes from textureSize(sampler, lod > 0).
-vec2 maxmip_cells(vec2 map_size, float level) {
-    return max(floor(map_size * exp2(-level) + 0.5), vec2(1.0));
+// Cell geometry per axis (surfmaps.reference.maxmip._Axis): level k has ceil(N / 2^k) cells per
+// period, cell i spanning [i 2^k, min((i+1) 2^k, N)] (the last one shorter for sizes that are
+// not powers of two); a ray's cell is the unwrapped index I = p c + i (period p). Level sizes
+// are computed, not read with textureSize(lod): llvmpipe (Mesa, LLVM 15) returns wrong
+// per-level sizes, and the atlas has a single level anyway.
+vec2 maxmip_counts(vec2 map_size, float level) {
+    return ceil(map_size * exp2(-level));
 }
 
-// Atlas texel of texel `texel` of pyramid level `level` (surfmaps.pyramid.atlas_offset in
-// closed form: y = H - H 2^-min(k-1, log2 H) + max(0, k-1-log2 H) for k >= 1).
-ivec2 maxmip_atlas(vec2 texel, float level, vec2 map_size) {
+// Period p and in-period index i of unwrapped indices I.
+void maxmip_split(vec2 index, vec2 counts, out vec2 period, out vec2 i) {
+    period = floor(index / counts);
+    i = index - period * counts;
+}
+
+// Atlas texel of in-period texel i of pyramid level k (surfmaps.pyramid.atlas_offset: x = W,
+// y = ceil(H - H 2^(1-k)) + k - 1 for k >= 1).
+ivec2 maxmip_atlas(vec2 i, float level, vec2 map_size) {
     if (level < 0.5) {
-        return ivec2(texel);
+        return ivec2(i);
     }
-    float log_h = floor(log2(map_size.y) + 0.5);
-    float m = min(level - 1.0, log_h);
-    float y = map_size.y - floor(map_size.y * exp2(-m) + 0.5) + max(0.0, level - 1.0 - log_h);
-    return ivec2(texel + vec2(map_size.x, y));
+    float y = ceil(map_size.y - map_size.y * exp2(1.0 - level)) + level - 1.0;
+    return ivec2(i + vec2(map_size.x, y));
 }
 
 // Index of the cell a ray moving with sign(d) is in at coordinate q (in cells): on a boundary,
@@ -159,16 +166,24 @@ float maxmip_cell(float q, float d) {
     return d < 0.0 ? ceil(q) - 1.0 : floor(q);
 }
 
-// Child index (one axis) of cell ``index`` holding the ray at depth s: where the axis splits,
-// the far child once the ray's crossing of the midline between the two lies at or before
-// s + tie (a descent often starts exactly on a child edge; surfmaps.reference.maxmip._child).
-float maxmip_child(float index, float split, float child_size, float origin, float d, float s,
-                   float tie) {
-    float first = split > 0.5 ? 2.0 * index : index;
-    if (split < 0.5) {
+// Unwrapped index (one axis, size n, c cells of nominal width w) of the cell holding x.
+float maxmip_start(float x, float n, float c, float w, float d) {
+    float period = floor(x / n);
+    float i = clamp(maxmip_cell((x - period * n) / w, d), -1.0, c - 1.0);
+    return i < 0.0 ? (period - 1.0) * c + c - 1.0 : period * c + i;
+}
+
+// Child index (one axis) of the cell (period, i) holding the ray at depth s, at the level below
+// (c_child cells of nominal width w_child): the far one of two once the ray's crossing of the
+// midline between them lies at or before s + tie (a descent often starts exactly on a child
+// edge; surfmaps.reference.maxmip._Axis.child).
+float maxmip_child(float period, float i, float n, float c_child, float w_child, float origin,
+                   float d, float s, float tie) {
+    float first = period * c_child + 2.0 * i;
+    if (2.0 * i + 1.0 >= c_child) {
         return first;
     }
-    float mid = (first + 1.0) * child_size;
+    float mid = period * n + (2.0 * i + 1.0) * w_child;
     bool reached = d != 0.0 ? (mid - origin) / d <= s + tie : origin >= mid;
     bool far = d < 0.0 ? !reached : reached;
     return far ? first + 1.0 : first;
@@ -200,23 +215,31 @@ float maxmip_entry_root(float alpha, float beta, float gamma) {
 // still above the surface there).
 float maxmip_trace(vec2 origin, vec2 dir) {
     vec2 map_size = vec2(textureSize(u_surface_map, 0));
-    float top = floor(log2(max(map_size.x, map_size.y)) + 0.5);
+    // ceil(log2(max size)): exact for sizes up to 2^16 (log2 of a non-power of two is at least
+    // 2e-5 away from an integer there)
+    float top = max(ceil(log2(max(map_size.x, map_size.y)) - 1e-5), 0.0);
     float run = max(abs(dir.x), abs(dir.y));
     float level = clamp(ceil(log2(run + 1.0)) - MAXMIP_START_DROP, 0.0, top);
-    vec2 cell = map_size / maxmip_cells(map_size, level);
-    vec2 index = vec2(maxmip_cell(origin.x / cell.x, dir.x), maxmip_cell(origin.y / cell.y, dir.y));
     float corner = MAXMIP_CORNER_TEXELS / max(run, 1e-30);
+    vec2 counts = maxmip_counts(map_size, level);
+    float nominal = exp2(level);
+    vec2 index = vec2(maxmip_start(origin.x, map_size.x, counts.x, nominal, dir.x),
+                      maxmip_start(origin.y, map_size.y, counts.y, nominal, dir.y));
     float s = 0.0;
     for (int iteration = 0; iteration < MAXMIP_ITERATIONS; ++iteration) {
-        vec2 cells = maxmip_cells(map_size, level);
-        cell = map_size / cells;
+        counts = maxmip_counts(map_size, level);
+        nominal = exp2(level);
+        vec2 period, i;
+        maxmip_split(index, counts, period, i);
+        vec2 low = period * map_size + i * nominal;
+        vec2 high = period * map_size + min((i + 1.0) * nominal, map_size);
         // Exit depths of the cell, from the origin (never accumulated); 2.0 = never.
-        float bx = dir.x > 0.0 ? ((index.x + 1.0) * cell.x - origin.x) / dir.x
-                 : (dir.x < 0.0 ? (index.x * cell.x - origin.x) / dir.x : 2.0);
-        float by = dir.y > 0.0 ? ((index.y + 1.0) * cell.y - origin.y) / dir.y
-                 : (dir.y < 0.0 ? (index.y * cell.y - origin.y) / dir.y : 2.0);
+        float bx = dir.x > 0.0 ? (high.x - origin.x) / dir.x
+                 : (dir.x < 0.0 ? (low.x - origin.x) / dir.x : 2.0);
+        float by = dir.y > 0.0 ? (high.y - origin.y) / dir.y
+                 : (dir.y < 0.0 ? (low.y - origin.y) / dir.y : 2.0);
         float s_exit = max(min(min(bx, by), 1.0), s);
-        vec2 texel = clamp(floor(mod(index, cells) + 0.5), vec2(0.0), cells - 1.0);
+        vec2 texel = clamp(i, vec2(0.0), counts - 1.0);
         vec4 value = texelFetch(u_height_pyramid, maxmip_atlas(texel, level, map_size), 0);
         g_fetches += 1.0;
         float bound = level < 0.5 ? max(max(value.x, value.y), max(value.z, value.w)) : value.x;
@@ -245,11 +268,12 @@ float maxmip_trace(vec2 origin, vec2 dir) {
             // Descend to the child cell the ray is in at the bound's height.
             s = s_bound;
             level -= 1.0;
-            vec2 child_cells = maxmip_cells(map_size, level);
-            vec2 child = map_size / child_cells;
-            vec2 split = vec2(greaterThan(child_cells, cells));
-            index = vec2(maxmip_child(index.x, split.x, child.x, origin.x, dir.x, s, corner),
-                         maxmip_child(index.y, split.y, child.y, origin.y, dir.y, s, corner));
+            vec2 child_counts = maxmip_counts(map_size, level);
+            float child = exp2(level);
+            index = vec2(maxmip_child(period.x, i.x, map_size.x, child_counts.x, child, origin.x,
+                                      dir.x, s, corner),
+                         maxmip_child(period.y, i.y, map_size.y, child_counts.y, child, origin.y,
+                                      dir.y, s, corner));
             continue;
         }
         // Leave the cell.
@@ -259,16 +283,19 @@ float maxmip_trace(vec2 origin, vec2 dir) {
         s = s_exit;
         vec2 next = index + vec2(bx <= s_exit + corner ? sign(dir.x) : 0.0,
                                  by <= s_exit + corner ? sign(dir.y) : 0.0);
-        float up = min(level + 1.0, top);
-        vec2 halves = vec2(lessThan(maxmip_cells(map_size, up), cells));
-        vec2 parent_old = mix(index, floor(index * 0.5), halves);
-        vec2 parent_new = mix(next, floor(next * 0.5), halves);
-        if (level < top && any(notEqual(parent_old, parent_new))) {
-            index = parent_new;
-            level = up;
-        } else {
-            index = next;
+        if (level < top) {
+            vec2 up_counts = maxmip_counts(map_size, level + 1.0);
+            vec2 next_period, next_i;
+            maxmip_split(next, counts, next_period, next_i);
+            vec2 parent_old = period * up_counts + floor(i * 0.5);
+            vec2 parent_new = next_period * up_counts + floor(next_i * 0.5);
+            if (any(notEqual(parent_old, parent_new))) {
+                index = parent_new;
+                level += 1.0;
+                continue;
+            }
         }
+        index = next;
     }
     return s;
 }
