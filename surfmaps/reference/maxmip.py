@@ -5,8 +5,8 @@ and is at depth s (height 1 − s) over uv − PV.xy·s, PV.xy = V.xy / max(V.z,
 In texel-centre coordinates x = u·W − ½, y = v·H − ½ it is (x0 + dx·s, y0 + dy·s).
 
 The traversal walks the cells of the max pyramid (surfmaps.pyramid: level k's cells are
-2^k × 2^k bilinear cells, each holding the maximum of the sampled field over it), one fetch of
-one pyramid texel per iteration:
+(up to) 2^k × 2^k bilinear cells, each holding the maximum of the sampled field over it), one
+fetch of one pyramid texel per iteration:
 
 1. Start at s = 0 in the cell the ray moves into, at the level whose cells are about an eighth
    of the ray's whole sideways run (``start_level``; Tevs et al. start at the 1 × 1 top, which
@@ -15,7 +15,8 @@ one pyramid texel per iteration:
    boundary computed from the origin (never accumulated).
 3. Fetch the cell's bound B. If the ray is still at or above it where it leaves the cell
    (1 − s_exit ≥ B) no hit is possible in the cell: move to s_exit and into the neighbouring
-   cell (both neighbours at once within CORNER_TEXELS of a corner); if that crossed a boundary of the parent cell too, ascend one level (Tevs et al.).
+   cell (both neighbours at once within CORNER_TEXELS of a corner); if that crossed a
+   boundary of the parent cell too, ascend one level (Tevs et al.).
 4. Otherwise the ray passes below B inside the cell: advance to the depth where it reaches B,
    s = max(s, 1 − B) (nothing above B can be hit), and descend to the child cell containing
    the ray there (chosen by the depth at which the ray crosses the midline between the
@@ -29,12 +30,12 @@ It stops at the first hit, or at depth 1 (the ray reached h = 0: every map is hi
 loop is bounded by ``max_iterations`` (the shader's compile-time MAXMIP_ITERATIONS); a ray that
 reaches it returns the depth it has safely reached (the ray is still above the surface there:
 a graceful, too-shallow answer, never a tunnel). Fetches = iterations + 1 (the final surface
-fetch at uv', as for every method). Exact up to the bilinear model and float rounding: for the
-study's fields it agrees with surfmaps.study.ground_truth.first_hit to about 1e-9 texel.
+fetch at uv', as for every method). Exact up to the bilinear model, float rounding and the
+corner rule: on the study's fields it agrees with surfmaps.study.ground_truth.first_hit to
+about 1e-14 texel at p95 and within 2e-4 texel everywhere (the rule's sliver, ≤ 1e-3).
 
 Any map size (the last cell of a level is shorter where a size is not a power of two); needs
-wrapping edges (a tiling map; the pyramid bounds the repeated
-field).
+wrapping edges (a tiling map; the pyramid bounds the repeated field).
 
 References
 ----------
