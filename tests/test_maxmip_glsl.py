@@ -113,3 +113,27 @@ def test_sizes_that_are_not_powers_of_two():
         assert (gl.image[..., 3][both] == cpu.image[..., 3][both]).mean() >= 0.995
         diff = np.abs(gl.image[..., :2][both] - cpu.image[..., :2][both]) * (40, 24)
         assert np.percentile(diff.max(axis=1), 99) <= 1e-3
+
+
+def test_contact_sheet_of_a_clamped_decal_leaves_maxmip_out(tmp_path):
+    """maxmip needs a tiling map: the sheet of a clamp-edged material shows the other methods."""
+    from click.testing import CliRunner
+
+    from surfmaps import io
+    from surfmaps.cli.main import cli
+    from surfmaps.materials import METHODS
+
+    height = tmp_path / "decal_height.png"
+    io.write_image(str(height), np.random.default_rng(1).random((16, 16)).astype(np.float32),
+                   bits=16)
+    toml = tmp_path / "decal.toml"
+    toml.write_text('method = "pom"\nheight_map = "decal_height.png"\nedges = "clamp"\n')
+    sheet = tmp_path / "sheet.png"
+    result = CliRunner().invoke(cli, ["preview", str(toml), "-o", str(sheet), "--size", "32",
+                                      "--sheet", "--json"])
+    assert result.exit_code == 0, result.output
+    assert io.read_image(str(sheet)).pixels.shape[1] == (len(METHODS) - 1) * 36 - 4
+    import json
+
+    frames = [f["method"] for f in json.loads(result.stdout)[0]["frames"]]
+    assert "maxmip" not in frames and "pom" in frames

@@ -6,7 +6,7 @@ import os
 
 import click
 
-from surfmaps.materials import METHODS
+from surfmaps.materials import METHODS, PYRAMID_METHODS
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 
 
@@ -103,8 +103,11 @@ def command(input_path, output, method, scale, size, view, light_count, mesh, sh
 
             sheet_material = replace(material, method="pom")  # the sheet needs heights
         surface = validate.surface_map_for_material(sheet_material)
+        # the pyramid tracers need a tiling map: a clamp-edged decal's sheet leaves them out
+        methods = [m for m in METHODS
+                   if m not in PYRAMID_METHODS or sheet_material.edges != "clamp"]
         if sheet:
-            image, renders = preview.contact_sheet(geometry, sheet_material, METHODS, lights,
+            image, renders = preview.contact_sheet(geometry, sheet_material, methods, lights,
                                                    camera, surface_map=surface,
                                                    size=(width, height), mipmaps=True)
         else:
@@ -114,7 +117,7 @@ def command(input_path, output, method, scale, size, view, light_count, mesh, sh
         io.write_image(path, preview.to_display(image), bits=8)
         entry = {"material": material.name, "output": path, "renderer": renders[0].renderer,
                  "frames": [{"method": m, "frame_ms": r.frame_ms, "defines": r.defines}
-                            for m, r in zip(METHODS if sheet else [material.method], renders)]}
+                            for m, r in zip(methods if sheet else [material.method], renders)]}
         results.append(entry)
         timing = ", ".join(f"{f['method']} {f['frame_ms']:.1f} ms" for f in entry["frames"])
         log(f"{input_path} [{material.name}] → {path} ({timing}; {entry['renderer']})",
