@@ -326,3 +326,27 @@ def test_choose_for_height_meets_the_budget_and_undercuts_pom32_when_it_can():
         pom32 = next((x for x in choice.left_out if x["label"] == "pom-32"), None)
         if pom32 is None or pom32["error"] <= budget_texels:  # POM-32 qualifies: not dearer
             assert choice.fetches <= (pom32["cost"] if pom32 else choice.fetches)
+
+
+# --- issue 8's study gate for the max-mip tracer (skips until the reference has it) ---------
+
+@pytest.mark.parametrize("field_name", ["smooth", "walls"])
+def test_gate_maxmip_is_exact_and_cheaper_than_pom128(field_name):
+    from surfmaps.reference import parallax as reference
+
+    if "maxmip" not in reference.METHOD_FUNCTIONS:
+        pytest.skip("no maxmip in the CPU reference")
+    size = 256
+    height = fields.make(field_name, size)
+    sampler = SurfaceSampler(runner.surface_map(height, 0.05))
+    options = replace(runner.StudyOptions(), size=size, rays=(16, 16), soft_samples=1,
+                      methods=(runner.MethodConfig("maxmip", "maxmip"),
+                               runner.fixed_steps("pom", 128)))
+    for elevation in (10.0, 2.0):
+        _truth, rows = runner.measure_view(height, height, sampler, 0.05, elevation, 45.0,
+                                           options)
+        by = {r["label"]: r for r in rows}
+        # First full run: p95 ≤ 3e-14 texel, 0 tunnelling, 12.5–26 fetches vs POM-128's 22–65.
+        assert by["maxmip"]["uv_error_texels"]["p95"] <= 0.5
+        assert by["maxmip"]["tunnelling_rate"] == 0.0
+        assert by["maxmip"]["fetches"]["mean"] < by["pom-128"]["fetches"]["mean"]
