@@ -42,7 +42,10 @@ MAX_LIGHTS = 8
 #: Upper bound of every step or iteration count (the shaders' compile-time loop bound).
 MAX_STEPS_BOUND = 256
 #: Compile-time bound of the maxmip traversal loop (pyramid fetches per pixel; docs/maxmip.md).
-MAXMIP_ITERATIONS = 512
+#: The study's worst ray needs 1,332 (terraces at scale 0.2, 1°, running along a plateau edge:
+#: square cells that fit beside the edge are 1 texel wide); 512 left 12–25 % of those rays
+#: short. Rays that hit the surface sooner exit the loop sooner, so the bound costs nothing else.
+MAXMIP_ITERATIONS = 2048
 #: Built-in mesh sources a scene may name instead of a file.
 PRIMITIVES = ("quad", "cube", "cylinder", "sphere")
 #: Normal-map gradient filters and edge modes (kept equal to surfmaps.normals' lists by a test;

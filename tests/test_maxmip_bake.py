@@ -78,7 +78,9 @@ def test_gltf_extension_names_the_atlas_only_on_maxmip(baked):
     # not a glTF texture or image: one image, the shared packed map
     assert len(doc["images"]) == 1
     defines = _gltf_material(doc, "maxmip")["extras"]["surfmaps"]["defines"]
-    assert defines["MAXMIP_ITERATIONS"] == 512
+    from surfmaps.materials import MAXMIP_ITERATIONS
+
+    assert defines["MAXMIP_ITERATIONS"] == MAXMIP_ITERATIONS
 
 
 def test_glb_embeds_the_atlas(baked):

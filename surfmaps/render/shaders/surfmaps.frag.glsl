@@ -93,7 +93,7 @@ uniform int u_refinement_steps;
 // works as written (a PNG holds no mip chain).
 uniform sampler2D u_height_pyramid;
 #ifndef MAXMIP_ITERATIONS
-#define MAXMIP_ITERATIONS 512
+#define MAXMIP_ITERATIONS 2048
 #endif
 // The walk starts this many levels below the level matching the ray's sideways run.
 #define MAXMIP_START_DROP 3.0
