@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from surfmaps.materials import Camera, Material, PointLight
+from surfmaps.materials import MAXMIP_ITERATIONS, Camera, Material, PointLight
 from surfmaps.reference import parallax as ref
 from surfmaps.reference import quad_view, render_reference
 from surfmaps.reference.sampling import SurfaceSampler, bilinear
@@ -225,7 +225,9 @@ def test_every_method_is_finite_on_extreme_views_scales_steps_and_constant_maps(
                              shadow_steps=steps)
                 result = ref.METHOD_FUNCTIONS[method](uv, views, sampler, m)
                 assert np.isfinite(result.uv).all() and np.isfinite(result.depth).all()
-                assert (result.fetches <= 2 * ref.MAX_STEPS_BOUND + 2).all()
+                # maxmip's loop has its own compile-time bound (materials.MAXMIP_ITERATIONS)
+                bound = MAXMIP_ITERATIONS + 1 if method == "maxmip" else 2 * ref.MAX_STEPS_BOUND
+                assert (result.fetches <= bound + 2).all()
                 shadow = ref.soft_shadow(result.uv, result.surface[:, 3], views, sampler, m)
                 assert np.isfinite(shadow).all() and (shadow >= 0).all() and (shadow <= 1).all()
 

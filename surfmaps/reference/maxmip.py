@@ -16,7 +16,8 @@ fetch of one pyramid texel per iteration:
 3. Fetch the cell's bound B. If the ray is still at or above it where it leaves the cell
    (1 − s_exit ≥ B) no hit is possible in the cell: move to s_exit and into the neighbouring
    cell (both neighbours at once within CORNER_TEXELS of a corner); if that crossed a
-   boundary of the parent cell too, ascend one level (Tevs et al.).
+   boundary of the parent cell too, ascend one level (Tevs et al.). At the top level (one
+   cell per period, every period the same bound) leap straight to depth 1 − B instead.
 4. Otherwise the ray passes below B inside the cell: advance to the depth where it reaches B,
    s = max(s, 1 − B) (nothing above B can be hit), and descend to the child cell containing
    the ray there (chosen by the depth at which the ray crosses the midline between the
@@ -280,10 +281,20 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
             level[idx[g]] = child
 
         advance = ~hit & ~descend
+        # Every period has the same top-level bound: a ray above it there leaps straight to
+        # the depth where it reaches it, however many periods away (no walk across copies).
+        leap = advance & ~below & (L == top) & (1.0 - bound > so)
+        so = np.where(leap, 1.0 - bound, so)
         at_end = advance & (so >= 1.0)
         depth[idx[at_end]] = 1.0
         found[idx[at_end]] = True
-        go = np.nonzero(advance & ~at_end)[0]
+        jump = np.nonzero(leap & ~at_end)[0]
+        if len(jump):
+            sj = so[jump]
+            s[idx[jump]] = sj
+            ci[idx[jump]] = ax.start(xx[jump] + ddx[jump] * sj, L[jump], ddx[jump])
+            cj[idx[jump]] = ay.start(yy[jump] + ddy[jump] * sj, L[jump], ddy[jump])
+        go = np.nonzero(advance & ~at_end & ~leap)[0]
         if len(go):
             Lg = L[go]
             sg = so[go]

@@ -276,6 +276,18 @@ float maxmip_trace(vec2 origin, vec2 dir) {
                                       dir.y, s, corner));
             continue;
         }
+        // Every period has the same top-level bound: above it, leap to the depth where the ray
+        // reaches it, however many periods away.
+        if (!below && level >= top && 1.0 - bound > s_exit) {
+            s = 1.0 - bound;
+            if (s >= 1.0) {
+                return 1.0;
+            }
+            vec2 p_leap = origin + dir * s;
+            index = vec2(maxmip_start(p_leap.x, map_size.x, counts.x, nominal, dir.x),
+                         maxmip_start(p_leap.y, map_size.y, counts.y, nominal, dir.y));
+            continue;
+        }
         // Leave the cell.
         if (s_exit >= 1.0) {
             return 1.0;
