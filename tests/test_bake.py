@@ -116,6 +116,9 @@ def test_gltf_holds_exactly_what_each_plan_says(baked):
             ({"TANGENT"} if p.needs_tangents else set())
         assert set(primitive["attributes"]) == expected, material_name
         assert ("normalTexture" in entry) == ("u_surface_map" in p.textures)
+        # Every define of the plan is recorded, bare flags (#define X) as true.
+        assert entry["extras"]["surfmaps"]["defines"] == {
+            key: True if value is None else value for key, value in p.defines.items()}
         ext = entry.get("extensions", {}).get(gltf_writer.EXTENSION)
         if material.method not in plan.PARALLAX_METHODS:
             assert ext is None and gltf_writer.EXTENSION not in entry["extras"]

@@ -196,7 +196,10 @@ def build(baked, *, binary: bool, bin_name: str | None = None) -> tuple[g.GLTF2,
         extras = {"surfmaps": {"method": material.method, "shininess": float(material.shininess),
                                "ambient": [float(x) for x in material.ambient],
                                "specular": [float(x) for x in material.specular],
-                               "defines": dict(plan.defines)}}
+                               # A bare flag (#define X) is written as true: pygltflib drops
+                               # None values when it serialises, which lost METHOD_* flags.
+                               "defines": {key: True if value is None else value
+                                           for key, value in plan.defines.items()}}}
         if "u_surface_map" in files:
             surface = texture(files["u_surface_map"], material.edges)
             entry.normalTexture = g.NormalMaterialTexture(index=surface, texCoord=0, scale=1.0)
