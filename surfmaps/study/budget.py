@@ -80,7 +80,7 @@ def choose_for_height(height, scale: float, *, budget_texels: float, elevation_d
     """Measure ``configs`` (default: runner.method_grid()) on this height map at the stated
     elevation and every study elevation above it, then pick with ``cheapest``.
 
-    height (H, W) in [0, 1] (the material's own map; power-of-two and tiling for maxmip),
+    height (H, W) in [0, 1] (the material's own map; tiling for maxmip, any size),
     scale its relief depth, rays² entry points per view. About 1–3 s at 256² on one core.
     This is what a baker would call for ``method = "auto"`` with ``error_budget`` (texels) at
     ``elevation_deg``; the returned Choice lists what it left out and why."""
