@@ -15,6 +15,11 @@ Methods (methods.md section numbers):
   relief                   2.4  Policarpo: linear search + binary refinement
   maxmip                   -    Tevs et al. 2008: exact tracing over a max-height pyramid
                                 (docs/maxmip.md; not in the thesis)
+
+``method = "auto"`` (AUTO) is not a method: with ``error_budget`` (texels, at the grazing
+elevation ``budget_elevation_deg``) the baker replaces it by the cheapest concrete method and
+parameters that meet the budget on the material's own height map
+(``surfmaps.study.budget.resolve_material``) before anything is planned.
 """
 
 from __future__ import annotations
@@ -38,6 +43,10 @@ PYRAMID_METHODS = ("maxmip",)
 MARCHING_METHODS = ("steep", "pom", "relief")
 #: Methods that read a normal map.
 NORMAL_MAPPED_METHODS = ("normal",) + PARALLAX_METHODS
+#: The ``method`` value that asks the baker to choose (needs ``error_budget``).
+AUTO = "auto"
+#: Default grazing elevation (degrees) an ``error_budget`` holds at (and at every view above).
+DEFAULT_BUDGET_ELEVATION_DEG = 10.0
 MAX_LIGHTS = 8
 #: Upper bound of every step or iteration count (the shaders' compile-time loop bound).
 MAX_STEPS_BOUND = 256
@@ -64,6 +73,8 @@ class Material:
     step counts (more steps at grazing views). refinement_steps: binary-search steps (relief).
     shadows: soft self-shadowing (thesis 3.1.4) with shadow_steps samples.
     silhouettes: discard fragments whose shifted UV leaves the mesh's UV bounds (thesis 3.2).
+    error_budget: with method "auto", the p95 UV error in texels the chosen method may have at
+    ``budget_elevation_deg`` (degrees above the surface, in (0, 90]) and every view above it.
     filter, edges, bits: how the normal/height maps are baked (edges "wrap" for tiling
     textures, "clamp" for decals). Colours are linear RGB in [0, 1]. Map paths are as given in
     code, or resolved against the folder of the TOML file they were read from.
@@ -90,6 +101,8 @@ class Material:
     ambient: tuple[float, float, float] = (0.1, 0.1, 0.1)
     diffuse: tuple[float, float, float] = (0.8, 0.8, 0.8)
     specular: tuple[float, float, float] = (0.3, 0.3, 0.3)
+    error_budget: float | None = None
+    budget_elevation_deg: float = DEFAULT_BUDGET_ELEVATION_DEG
     #: The TOML file the material came from (None when built in code).
     path: str | None = None
 
@@ -151,7 +164,7 @@ _COLOR_KEYS = ("ambient", "diffuse", "specular")
 _MATERIAL_KEYS = ("name", "method", "height_map", "base_color_map", "normal_map", "scale",
                   "depth", "texture_size", "bias", "iterations", "min_steps", "max_steps",
                   "refinement_steps", "shadows", "shadow_steps", "silhouettes", "filter", "edges",
-                  "bits", "shininess") + _COLOR_KEYS
+                  "bits", "shininess", "error_budget", "budget_elevation_deg") + _COLOR_KEYS
 _LIGHT_KEYS = ("position", "ambient", "diffuse", "specular", "constant_attenuation",
                "linear_attenuation", "quadratic_attenuation")
 _CAMERA_KEYS = ("position", "target", "up", "fov_deg")
@@ -301,7 +314,7 @@ def _material_from(table: _Table, default_name: str, base: Material | None = Non
     name = table.string("name", m.name)
     if not name:
         raise table.error("name", "must not be empty")
-    method = table.string("method", m.method, METHODS)
+    method = table.string("method", m.method, METHODS + (AUTO,))
     if table.has("scale") and (table.has("depth") or table.has("texture_size")):
         raise table.error("scale", "give either scale or depth with texture_size, not both")
     if table.has("depth") != table.has("texture_size"):
@@ -336,7 +349,19 @@ def _material_from(table: _Table, default_name: str, base: Material | None = Non
     height_map = table.file("height_map") or m.height_map
     normal_map = table.file("normal_map") or m.normal_map
     base_color_map = table.file("base_color_map") or m.base_color_map
-    if method in PARALLAX_METHODS and height_map is None:
+    error_budget = table.number("error_budget", m.error_budget, low=0.0, low_open=True)
+    budget_elevation = table.number("budget_elevation_deg", m.budget_elevation_deg, low=0.0,
+                                    low_open=True, high=90.0)
+    if method == AUTO and error_budget is None:
+        raise table.error("error_budget" if not table.has("method") else "method",
+                          'method = "auto" needs error_budget (the p95 UV error in texels '
+                          'allowed at budget_elevation_deg)')
+    if method != AUTO:
+        for key in ("error_budget", "budget_elevation_deg"):
+            if table.has(key):
+                raise table.error(key, f'goes with method = "auto", not {method!r}')
+        error_budget = None  # a file's budget does not survive a concrete override
+    if (method in PARALLAX_METHODS or method == AUTO) and height_map is None:
         raise table.error("height_map", f"is missing: method {method} reads a height map")
     if method == "normal" and height_map is None and normal_map is None:
         raise table.error("height_map", "is missing: method normal needs a height_map (or a "
@@ -346,7 +371,8 @@ def _material_from(table: _Table, default_name: str, base: Material | None = Non
                     iterations=iterations, min_steps=min_steps, max_steps=max_steps,
                     refinement_steps=refinement_steps, shadows=shadows,
                     shadow_steps=shadow_steps, silhouettes=silhouettes, filter=filter_name,
-                    edges=edges, bits=bits, shininess=shininess, path=table.path, **colors)
+                    edges=edges, bits=bits, shininess=shininess, error_budget=error_budget,
+                    budget_elevation_deg=budget_elevation, path=table.path, **colors)
 
 
 def load_material(path: str | os.PathLike) -> Material:

@@ -146,6 +146,10 @@ def needs(material: Material, light_count: int = 1, *, lighting: str | None = No
     if target is not None and target not in TARGETS:
         raise UsageError(f"{material.name}: unknown target {target!r} (one of {', '.join(TARGETS)})")
     method = material.method
+    if method == "auto":
+        raise UsageError(f"{material.name}: method auto must be resolved to a concrete method "
+                         f"before planning (surfmaps.study.budget.resolve_material; the baker "
+                         f"does this)")
     if method not in METHODS:
         raise UsageError(f"{material.name}: unknown method {method!r}")
     if not 1 <= light_count <= MAX_LIGHTS:

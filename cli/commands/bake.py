@@ -44,6 +44,13 @@ def command(source, output, formats, mesh, no_validate, previews, as_json, quiet
         targets_by_item.setdefault((what, why), []).append(target)
     for (what, why), targets in targets_by_item.items():
         log(f"left out ({', '.join(targets)}) {what}: {why}", quiet=quiet)
+    for name, auto in result.auto.items():
+        over = sum(1 for item in auto["left_out"] if item["reason"] != "costs more")
+        log(f"auto {name}: {auto['chosen']} ({auto['method']}) p95 {auto['error_texels']:.3g} "
+            f"texels ≤ budget {auto['error_budget_texels']:g} at ≥ {auto['elevation_deg']:g}°, "
+            f"{auto['fetches']:.1f} fetches (8×4 group max); left out "
+            f"{len(auto['left_out'])}: {over} over budget, "
+            f"{len(auto['left_out']) - over} cost more", quiet=quiet)
     for name, report in result.validation.items():
         log(f"validated {name}: {'passed' if report.get('passed') else 'FAILED'}", quiet=quiet)
     log(f"{source} → {', '.join(result.outputs)} (+{len(result.textures)} textures)", quiet=quiet)

@@ -57,7 +57,9 @@ class BakedScene:
 @dataclass
 class BakeResult:
     """What a bake wrote. outputs: asset files; textures: texture files; plans: per target;
-    left_out: (target, what, why); seconds: stage -> seconds; tangent_reports: per mesh."""
+    left_out: (target, what, why); seconds: stage -> seconds; tangent_reports: per mesh;
+    auto: per ``method = "auto"`` material, the method chosen, its measured error and fetches
+    at the budget's elevation and what it left out (``resolve_auto``)."""
 
     outputs: list[str] = field(default_factory=list)
     textures: list[str] = field(default_factory=list)
@@ -68,6 +70,8 @@ class BakeResult:
     validation: dict[str, dict] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
     previews: list[str] = field(default_factory=list)
+    #: material -> what ``method = "auto"`` chose (surfmaps.study.budget.auto_report)
+    auto: dict[str, dict] = field(default_factory=dict)
 
     def as_dict(self) -> dict:
         return {
@@ -75,7 +79,7 @@ class BakeResult:
             "plans": {target: p.as_dict() for target, p in self.plans.items()},
             "left_out": [{"format": t, "what": w, "why": y} for t, w, y in self.left_out],
             "seconds": self.seconds, "validation": self.validation, "warnings": self.warnings,
-            "previews": self.previews,
+            "previews": self.previews, "auto": self.auto,
         }
 
 
@@ -142,6 +146,33 @@ def prepare_meshes(scene: Scene, scene_plan: plan_module.ScenePlan, seconds: dic
 _PRIMITIVE_NAMES = ("quad", "cube", "cylinder", "sphere")
 
 
+def resolve_auto(scene: Scene, result: BakeResult | None = None) -> Scene:
+    """``scene`` with every used ``method = "auto"`` material replaced by the concrete one
+    ``surfmaps.study.budget.resolve_material`` chooses (a copy; the input is not changed).
+
+    Each choice is recorded in ``result.auto`` (and its time in ``result.seconds["auto"]``).
+    Raises MaterialError when no method meets a material's budget."""
+    from dataclasses import replace
+
+    from surfmaps.materials import AUTO
+
+    used = [m.material for m in scene.meshes]
+    names = [n for n, m in scene.materials.items() if m.method == AUTO and n in used]
+    if not names:
+        return scene
+    from surfmaps.study import budget
+
+    materials = dict(scene.materials)
+    for name in names:
+        start = time.perf_counter()
+        materials[name], choice = budget.resolve_material(scene.materials[name])
+        spent = time.perf_counter() - start
+        if result is not None:
+            result.auto[name] = budget.auto_report(materials[name], choice, spent)
+            result.seconds["auto"] = result.seconds.get("auto", 0.0) + spent
+    return replace(scene, materials=materials)
+
+
 def bake_scene(scene: Scene, out_dir: str | os.PathLike,
                formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True,
                previews: bool = True) -> BakeResult:
@@ -154,6 +185,8 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     previews: write each validated view's GPU picture to ``out_dir/previews/``. Validation also
     writes its report (per material and view: error statistics, NaN count, coverage, frame time,
     renderer) as ``out_dir/<scene>_validation.json``.
+    A ``method = "auto"`` material is first resolved to the cheapest method meeting its
+    ``error_budget`` (``resolve_auto``; the choice is in ``BakeResult.auto``).
     Returns a BakeResult; raises SurfmapsError subclasses before writing anything when an input
     is bad.
     """
@@ -166,6 +199,7 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
             raise UsageError(f"unknown format {fmt!r} (one of {', '.join(FORMATS)})")
     out_dir = os.fspath(out_dir)
     result = BakeResult()
+    scene = resolve_auto(scene, result)  # plan, shaders and writers see concrete methods only
     for fmt in formats:
         target = _target(fmt)
         if target not in result.plans:

@@ -109,3 +109,141 @@ def choose_for_height(height, scale: float, *, budget_texels: float, elevation_d
                       "azimuth_deg": azimuth, **row} for row in part]
     return cheapest(rows, field_name="material", scale=scale, budget_texels=budget_texels,
                     elevation_deg=elevation_deg, cost=cost)
+
+
+#: Material fields a study configuration sets (MethodConfig.material); resolve_material copies
+#: exactly these from the measured configuration, so the baked material is the one measured.
+_MEASURED_FIELDS = ("bias", "iterations", "min_steps", "max_steps", "refinement_steps")
+
+
+def auto_configs(material, size: int, configs=None) -> tuple:
+    """The configurations ``method = "auto"`` measures for ``material`` on a size² map.
+
+    configs (default runner.method_grid()) with every Λ-rule configuration replaced by the
+    fixed step count it has at the material's budget elevation (a Material holds step counts,
+    not the Λ rule), duplicates dropped; maxmip only with edges = "wrap" (it tiles); "normal"
+    left out when the material asks for shadows or silhouettes (it shifts no UV)."""
+    from surfmaps.materials import PYRAMID_METHODS
+    from surfmaps.study import runner
+
+    out, seen = [], set()
+    for config in tuple(configs or runner.method_grid()):
+        params = dict(config.params)
+        if "texels_per_step" in params:
+            steps = runner.budget_steps(material.scale, size, material.budget_elevation_deg,
+                                        params.pop("texels_per_step"))
+            config = runner.fixed_steps(config.method, steps, **params)
+        if config.method in PYRAMID_METHODS and material.edges != "wrap":
+            continue
+        if config.method == "normal" and (material.shadows or material.silhouettes):
+            continue
+        key = (config.method, tuple(sorted(config.params)))
+        if key not in seen:
+            seen.add(key)
+            out.append(config)
+    return tuple(out)
+
+
+def material_height(material):
+    """The height the shader samples for ``material``: its height map quantised to its
+    ``bits`` (the packed texture's A channel), as float32 in [0, 1], row 0 = top."""
+    import numpy as np
+
+    from surfmaps import io
+
+    height, _image = io.read_height(material.height_map)
+    top = float(2 ** material.bits - 1)
+    return (io.quantize(np.asarray(height, dtype=np.float32), material.bits) / top
+            ).astype(np.float32)
+
+
+def resolve_material(material, *, rays: int = 32, confirm_rays: int | None = 64,
+                     azimuths=(0.0, 45.0), configs=None, height=None, batch: int = 4):
+    """(concrete Material, Choice) for a ``method = "auto"`` material.
+
+    Measures ``auto_configs`` on the material's own height map (``material_height``; or
+    ``height`` when given) at ``budget_elevation_deg`` and every study elevation above it
+    with rays² entry points per view (``choose_for_height``) and returns a copy of the
+    material with the chosen method and the chosen configuration's parameters (bias, steps,
+    iterations, refinement as measured), ``error_budget`` kept for the record.
+
+    confirm_rays: the p95 of a regular rays² grid varies with the grid on maps with periodic
+    thin features (bricks' mortar, plank gaps: pom-22 on bricks at 20° is 0.51 texel on 32²,
+    1.18 on 64²), so the candidates within budget on the coarse grid are re-measured, cheapest
+    first and ``batch`` at a time, on the study's confirm_rays² grid, and the first batch with
+    one within budget there gives the choice (its error and fetches are the confirm grid's).
+    None skips this. About 1–5 s at 512² (32² + 64²) on one core. A material whose method is not "auto" comes back
+    unchanged with Choice None. Raises MaterialError when no configuration meets the budget."""
+    from dataclasses import replace
+
+    from surfmaps.errors import MaterialError
+    from surfmaps.materials import AUTO
+
+    if material.method != AUTO:
+        return material, None
+    if material.error_budget is None or not material.error_budget > 0:
+        raise MaterialError(f"{material.name}: error_budget: method = \"auto\" needs a budget "
+                            f"> 0 (texels)", path=material.path)
+    if material.height_map is None and height is None:
+        raise MaterialError(f"{material.name}: height_map: is missing: method auto reads a "
+                            f"height map", path=material.path)
+    if height is None:
+        height = material_height(material)
+    chosen_from = auto_configs(material, height.shape[1], configs)
+    choice = choose_for_height(height, material.scale, budget_texels=material.error_budget,
+                               elevation_deg=material.budget_elevation_deg,
+                               configs=chosen_from, rays=rays, azimuths=azimuths)
+    if choice.method is not None and confirm_rays:
+        choice = _confirm(height, material, choice, chosen_from, confirm_rays, azimuths, batch)
+    if choice.method is None:
+        best = min(choice.left_out, key=lambda c: c["error"], default=None)
+        hint = (f" (most accurate: {best['label']}, p95 {best['error']:.3g} texels)"
+                if best else "")
+        raise MaterialError(f"{material.name}: error_budget: no method meets "
+                            f"{material.error_budget:g} texels at "
+                            f"{material.budget_elevation_deg:g}°{hint}", path=material.path)
+    config = next(c for c in chosen_from if c.label == choice.label)
+    measured = config.material(material.scale)
+    concrete = replace(material, method=choice.method,
+                       **{k: getattr(measured, k) for k in _MEASURED_FIELDS})
+    return concrete, choice
+
+
+def auto_report(material, choice, seconds: float | None = None) -> dict:
+    """The bake report's record of one auto choice (JSON-ready): budget, elevation, what was
+    chosen (label, method, params), its p95 error and fetches (8×4 group maximum, mean over
+    pixels) at that elevation, and every configuration left out with its reason."""
+    return {"material": material.name, "error_budget_texels": material.error_budget,
+            "elevation_deg": material.budget_elevation_deg, "chosen": choice.label,
+            "method": choice.method, "params": choice.params,
+            "error_texels": choice.error_texels, "fetches": choice.fetches,
+            "statistic": "p95 UV error, worst azimuth, at and above the elevation",
+            "cost": "fetches per pixel, mean of 8x4 group maxima",
+            "seconds": seconds, "left_out": choice.left_out}
+
+
+def _confirm(height, material, coarse: Choice, configs, rays: int, azimuths, batch: int
+             ) -> Choice:
+    """Re-measure the coarse grid's within-budget candidates (cheapest first, ``batch`` at a
+    time) on rays² and return the first batch's choice that still meets the budget; the
+    others are left out with the confirm grid's reason. Choice(None) when none does."""
+    by_label = {c.label: c for c in configs}
+    passing = [coarse.label] + [item["label"] for item in coarse.left_out
+                                if item["reason"] == "costs more"]
+    dropped = []
+    for start in range(0, len(passing), batch):
+        labels = passing[start:start + batch]
+        fine = choose_for_height(height, material.scale, budget_texels=material.error_budget,
+                                 elevation_deg=material.budget_elevation_deg,
+                                 configs=[by_label[label] for label in labels], rays=rays,
+                                 azimuths=azimuths)
+        if fine.method is not None:
+            rest = [item for item in coarse.left_out if item["label"] not in labels]
+            fine.left_out = dropped + [dict(item, reason=f"{item['reason']} (on {rays}² rays)")
+                                       for item in fine.left_out] + rest
+            fine.left_out.sort(key=lambda item: item["cost"])
+            return fine
+        dropped += [dict(item, reason=f"{item['reason']} on {rays}² rays (met it on the "
+                                      f"coarser grid)") for item in fine.left_out]
+    left_out = dropped + [item for item in coarse.left_out if item["label"] not in passing]
+    return Choice(None, None, {}, float("nan"), float("nan"), left_out)

@@ -1,0 +1,267 @@
+"""``method = "auto"`` with ``error_budget``: TOML errors, the choice on every sample material
+(meets its budget in the study's own measurement, costs fewer fetches than POM-32), and a
+bake that resolves it before planning and reports what it chose (issue 7, item 5c)."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import textwrap
+from dataclasses import replace
+
+import pytest
+
+from surfmaps import plan
+from surfmaps.bake.scene import bake_scene, load_bake_input
+from surfmaps.errors import MaterialError, UsageError
+from surfmaps.materials import AUTO, METHODS, Material, load_material, load_scene
+from surfmaps.study import budget, runner
+
+from conftest import SAMPLES
+
+MATERIALS = SAMPLES / "scenes" / "materials"
+SAMPLE_NAMES = ("bricks", "cobblestones", "wood_planks", "rock", "bump_chart")
+#: The check's setting: a 1-texel p95 budget holding at 20° and above. POM-32 (what a user
+#: would otherwise pick) meets it on every sample material, so "cheaper" is a fair comparison.
+BUDGET, ELEVATION = 1.0, 20.0
+CHECK_RAYS = 64    # the study's full-run grid (rays² per view)
+
+
+def write(folder, name, text):
+    path = os.path.join(folder, name)
+    with open(path, "w", encoding="utf-8") as handle:
+        handle.write(textwrap.dedent(text))
+    return path
+
+
+@pytest.fixture
+def folder(tmp_path):
+    (tmp_path / "h.png").write_bytes(b"not read by the loader")
+    return str(tmp_path)
+
+
+def error_of(function, *args) -> str:
+    with pytest.raises(MaterialError) as info:
+        function(*args)
+    return str(info.value)
+
+
+# ------------------------------------------------------------------------------------------
+# TOML
+
+def test_auto_loads_with_a_budget(folder):
+    path = write(folder, "m.toml", """
+        method = "auto"
+        height_map = "h.png"
+        error_budget = 0.5
+        budget_elevation_deg = 15
+    """)
+    m = load_material(path)
+    assert (m.method, m.error_budget, m.budget_elevation_deg) == ("auto", 0.5, 15.0)
+    assert AUTO not in METHODS  # never a method plan/shaders/writers know
+    default = load_material(write(folder, "d.toml", 'method = "auto"\nheight_map = "h.png"\n'
+                                                    'error_budget = 2\n'))
+    assert default.budget_elevation_deg == 10.0
+
+
+@pytest.mark.parametrize("text, expected", [
+    ('method = "auto"\nheight_map = "h.png"\n',
+     'method: method = "auto" needs error_budget'),
+    ('method = "auto"\nheight_map = "h.png"\nerror_budget = 0\n', "error_budget: must be > 0.0"),
+    ('method = "auto"\nheight_map = "h.png"\nerror_budget = -1\n', "error_budget: must be > 0.0"),
+    ('method = "auto"\nheight_map = "h.png"\nerror_budget = "1"\n',
+     "error_budget: must be a number"),
+    ('method = "auto"\nheight_map = "h.png"\nerror_budget = 1\nbudget_elevation_deg = 0\n',
+     "budget_elevation_deg: must be > 0.0"),
+    ('method = "auto"\nheight_map = "h.png"\nerror_budget = 1\nbudget_elevation_deg = 91\n',
+     "budget_elevation_deg: must be ≤ 90.0"),
+    ('method = "auto"\nerror_budget = 1\n', "height_map: is missing: method auto"),
+    ('method = "pom"\nheight_map = "h.png"\nerror_budget = 1\n',
+     'error_budget: goes with method = "auto"'),
+    ('method = "pom"\nheight_map = "h.png"\nbudget_elevation_deg = 5\n',
+     'budget_elevation_deg: goes with method = "auto"'),
+    ('method = "auto"\nheight_map = "h.png"\nerror_budjet = 1\n',
+     "error_budjet: unknown key; did you mean 'error_budget'?"),
+])
+def test_auto_errors_name_file_and_key(folder, text, expected):
+    path = write(folder, "m.toml", text)
+    message = error_of(load_material, path)
+    assert message.startswith(f"{path}: "), message
+    assert expected in message, message
+
+
+def test_scene_errors_carry_the_key_path(folder):
+    write(folder, "base.toml", 'method = "pom"\nheight_map = "h.png"\n')
+    path = write(folder, "scene.toml", """
+        [materials.wall]
+        file = "base.toml"
+        method = "auto"
+        [[meshes]]
+        source = "quad"
+        material = "wall"
+    """)
+    assert "scene.toml: materials.wall.method: method = \"auto\" needs error_budget" in \
+        error_of(load_scene, path)
+    # a file's auto material overridden by a concrete method loses its budget
+    write(folder, "auto.toml", 'method = "auto"\nheight_map = "h.png"\nerror_budget = 1\n')
+    path = write(folder, "scene2.toml", """
+        [materials.wall]
+        file = "auto.toml"
+        method = "relief"
+        [[meshes]]
+        source = "quad"
+        material = "wall"
+    """)
+    wall = load_scene(path).materials["wall"]
+    assert (wall.method, wall.error_budget) == ("relief", None)
+
+
+def test_plan_refuses_an_unresolved_auto_material():
+    with pytest.raises(UsageError, match="resolved"):
+        plan.needs(Material(name="x", method="auto", height_map="h.png", error_budget=1.0))
+
+
+# ------------------------------------------------------------------------------------------
+# The choice on the sample materials
+
+def sample_auto(name: str) -> Material:
+    return replace(load_material(MATERIALS / f"{name}.toml"), method="auto",
+                   error_budget=BUDGET, budget_elevation_deg=ELEVATION)
+
+
+def study_numbers(height, scale, configs, rays=CHECK_RAYS) -> dict:
+    """label -> (worst-azimuth p95 at ELEVATION and every study elevation above, mean
+    fetches, mean of 8×4 group maxima at ELEVATION): the study's own measurement (its runner
+    and full-run grid of 64² rays per view, azimuths 0° and 45°), one truth for all configs."""
+    from surfmaps.reference.sampling import SurfaceSampler
+    from surfmaps.study.report import worst_over_azimuths
+
+    options = replace(runner.StudyOptions(), size=height.shape[1], rays=(rays, rays),
+                      methods=tuple(configs), soft_samples=1)
+    sampler = SurfaceSampler(runner.surface_map(height, scale))
+    elevations = [e for e in runner.ELEVATIONS_DEG if e >= ELEVATION]
+    rows = []
+    for elevation in elevations:
+        for azimuth in (0.0, 45.0):
+            _truth, part = runner.measure_view(height, height, sampler, scale, elevation,
+                                               azimuth, options)
+            rows += [{"field": "m", "scale": scale, "elevation_deg": elevation, **r}
+                     for r in part]
+    merged = worst_over_azimuths(rows)
+    out = {}
+    for config in configs:
+        worst = max(merged[("m", scale, config.label, e)]["uv_error_texels"]["p95"]
+                    for e in elevations)
+        fetches = merged[("m", scale, config.label, ELEVATION)]["fetches"]
+        out[config.label] = (worst, fetches["mean"], fetches["group_max_mean"])
+    return out
+
+
+def as_config(material: Material) -> runner.MethodConfig:
+    params = {k: getattr(material, k) for k in budget._MEASURED_FIELDS}
+    return runner.MethodConfig(material.method, "resolved", tuple(sorted(params.items())))
+
+
+@pytest.mark.parametrize("name", SAMPLE_NAMES)
+def test_auto_meets_its_budget_and_costs_less_than_pom32(name):
+    material = sample_auto(name)
+    height = budget.material_height(material)
+    concrete, choice = budget.resolve_material(material, height=height)  # the baker's call
+    assert concrete.method in METHODS and concrete.method == choice.method
+    assert choice.error_texels <= BUDGET and choice.left_out
+    assert all(item["reason"] for item in choice.left_out)
+    plan.needs(concrete)  # plannable as it is
+    numbers = study_numbers(height, material.scale,
+                            [as_config(concrete), runner.fixed_steps("pom", 32)])
+    error, mean, group = numbers["resolved"]
+    pom_error, pom_mean, pom_group = numbers["pom-32"]
+    print(f"{name}: {choice.label} p95 {error:.3g}, fetches mean {mean:.2f} / group max "
+          f"{group:.2f} (pom-32: p95 {pom_error:.3g}, {pom_mean:.2f} / {pom_group:.2f})")
+    assert error <= BUDGET and pom_error <= BUDGET  # both meet it: a fair comparison
+    assert group < pom_group  # the cost the choice minimises (what a GPU pays, 8×4 groups)
+    if name == "bricks":
+        # relief-32-r2 (the cheapest that holds on 64² rays) beats POM-32 on group maxima
+        # (14.3 vs 24.7) but not on the per-pixel mean (9.2 vs 7.2)
+        assert mean < 1.5 * pom_mean
+    else:
+        assert mean < pom_mean
+
+
+def test_clamped_or_shadowed_materials_leave_out_what_cannot_serve_them():
+    base = sample_auto("rock")
+    labels = [c.label for c in budget.auto_configs(replace(base, edges="clamp"), 512)]
+    assert "maxmip" not in labels and "normal" in labels
+    labels = [c.label for c in budget.auto_configs(replace(base, shadows=True), 512)]
+    assert "normal" not in labels and "maxmip" in labels
+    assert not any("Λ" in label for label in labels)  # Λ configs become fixed step counts
+
+
+def test_an_unmeetable_budget_is_an_error_naming_the_material():
+    material = replace(sample_auto("bricks"), edges="clamp", error_budget=1e-9,
+                       budget_elevation_deg=5.0)
+    height = budget.material_height(material)[::4, ::4]
+    with pytest.raises(MaterialError, match="bricks: error_budget: no method meets 1e-09"):
+        budget.resolve_material(material, rays=8, height=height)
+
+
+def test_a_concrete_material_passes_through():
+    material = load_material(MATERIALS / "bricks.toml")
+    assert budget.resolve_material(material) == (material, None)
+
+
+# ------------------------------------------------------------------------------------------
+# The bake
+
+def test_bake_resolves_auto_before_planning_and_reports_it(tmp_path):
+    scene_path = tmp_path / "scene.toml"
+    scene_path.write_text(textwrap.dedent(f"""
+        [materials.wood]
+        file = "{(MATERIALS / 'wood_planks.toml').as_posix()}"
+        method = "auto"
+        error_budget = {BUDGET}
+        budget_elevation_deg = {ELEVATION}
+        [materials.chart]
+        file = "{(MATERIALS / 'bump_chart.toml').as_posix()}"
+        [[meshes]]
+        source = "quad"
+        material = "wood"
+        [[meshes]]
+        source = "cube"
+        material = "chart"
+    """))
+    scene = load_bake_input(str(scene_path))
+    result = bake_scene(scene, tmp_path / "out", ("glb", "osgt"), validate=False)
+    assert scene.materials["wood"].method == "auto"  # the input is not changed
+    auto = result.auto["wood"]
+    assert auto["method"] in METHODS and auto["error_texels"] <= BUDGET
+    assert auto["elevation_deg"] == ELEVATION and auto["error_budget_texels"] == BUDGET
+    assert auto["fetches"] > 0 and auto["left_out"] and auto["seconds"] < 10
+    assert "chart" not in result.auto
+    for scene_plan in result.plans.values():
+        assert scene_plan.plans["wood"].method == auto["method"]
+    data = json.loads(json.dumps(result.as_dict(), default=str))
+    assert data["auto"]["wood"]["chosen"] == auto["chosen"]
+    with open(tmp_path / "out" / "scene.osgt", encoding="utf-8") as handle:
+        assert f"METHOD_{auto['method'].upper()}" in handle.read()
+
+
+def test_bake_cli_logs_the_choice(tmp_path):
+    import subprocess
+    import sys
+
+    material = tmp_path / "wood.toml"
+    material.write_text(textwrap.dedent(f"""
+        method = "auto"
+        height_map = "{(SAMPLES / 'wood_planks_height.png').as_posix()}"
+        scale = 0.02
+        error_budget = {BUDGET}
+        budget_elevation_deg = {ELEVATION}
+    """))
+    run = subprocess.run([sys.executable, "-m", "surfmaps.cli.main", "bake", str(material),
+                          "--mesh", "quad", "-o", str(tmp_path / "out"), "--no-validate"],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    assert "auto wood: " in run.stderr and f"≤ budget {BUDGET:g} at ≥ {ELEVATION:g}°" in \
+        run.stderr, run.stderr
+    assert "left out" in run.stderr
