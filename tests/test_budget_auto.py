@@ -265,3 +265,14 @@ def test_bake_cli_logs_the_choice(tmp_path):
     assert "auto wood: " in run.stderr and f"≤ budget {BUDGET:g} at ≥ {ELEVATION:g}°" in \
         run.stderr, run.stderr
     assert "left out" in run.stderr
+
+
+def test_preview_and_validate_inputs_resolve_auto_too(tmp_path):
+    from surfmaps.render.preview import load_input
+
+    material = tmp_path / "wood.toml"
+    material.write_text(f'method = "auto"\nheight_map = "'
+                        f'{(SAMPLES / "wood_planks_height.png").as_posix()}"\nscale = 0.02\n'
+                        f'error_budget = {BUDGET}\nbudget_elevation_deg = {ELEVATION}\n')
+    (loaded,) = load_input(material).materials
+    assert loaded.method in METHODS

@@ -480,7 +480,9 @@ def load_input(path, *, method: str | None = None, scale: float | None = None) -
     """Materials to preview from ``path``: a scene TOML (every material a mesh uses, with the
     scene's lights and camera), a material TOML (``surfmaps.materials.load_material``), or a
     height map image (a material of method ``method`` or DEFAULT_METHOD). ``method`` and
-    ``scale`` override the file's values when given. Raises MaterialError / UsageError."""
+    ``scale`` override the file's values when given; a ``method = "auto"`` material is resolved
+    to its concrete method (surfmaps.study.budget.resolve_material). Raises MaterialError /
+    UsageError."""
     import os
     from dataclasses import replace
 
@@ -525,6 +527,10 @@ def load_input(path, *, method: str | None = None, scale: float | None = None) -
             raise UsageError(f"scale must be >= 0, not {scale}")
         changes["scale"] = float(scale)
     found = [replace(m, **changes) for m in found]
+    if any(m.method == materials_module.AUTO for m in found):  # as the baker does
+        from surfmaps.study import budget
+
+        found = [budget.resolve_material(m)[0] for m in found]
     if is_scene_input := (camera is not None):
         scene.materials = {**scene.materials, **{m.name: m for m in found}}
     return PreviewInput(materials=found, lights=lights, camera=camera,
