@@ -86,7 +86,6 @@ def main(argv=None) -> None:
     rows = []  # (size, case, seconds, note)
 
     for size in sizes:
-        megapixels = size * size / 1e6
         height = realistic_height(size)
         output = np.empty((size, size, 4), np.uint8)
         floor, _ = best_of(args.repeats, lambda: np.copyto(output, height[:, :, None],
@@ -135,7 +134,6 @@ def main(argv=None) -> None:
                              "not installed (Debian libnvtt-bin)"))
         for path in (source, target):
             os.remove(path)
-        del height, output
 
     print(f"height -> packed RGBA8 normal map ({os.cpu_count()} cores, best of {args.repeats})")
     print(f"| {'size':>5} | {'case':<40} | {'seconds':>8} | {'MP/s':>7} | note |")

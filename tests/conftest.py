@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -49,6 +51,30 @@ def analytic_normals(dh_dcol, dh_drow, scale, rows, cols):
     """The conventions.md normal: normalize(-s W dh/dcol, +s H dh/drow, 1), float64."""
     n = np.stack([-scale * cols * dh_dcol, scale * rows * dh_drow, np.ones_like(dh_dcol)], -1)
     return n / np.linalg.norm(n, axis=-1, keepdims=True)
+
+
+def write(folder, name, text):
+    """Write dedented ``text`` to folder/name; return the path (material and scene TOMLs)."""
+    path = os.path.join(folder, name)
+    with open(path, "w", encoding="utf-8") as handle:
+        handle.write(textwrap.dedent(text))
+    return path
+
+
+@pytest.fixture
+def folder(tmp_path):
+    """A folder holding a placeholder h.png that TOML files can name as their height map."""
+    (tmp_path / "h.png").write_bytes(b"not read by the loader")
+    return str(tmp_path)
+
+
+def error_of(function, *args) -> str:
+    """The message of the MaterialError that function(*args) raises."""
+    from surfmaps.errors import MaterialError
+
+    with pytest.raises(MaterialError) as info:
+        function(*args)
+    return str(info.value)
 
 
 @pytest.fixture

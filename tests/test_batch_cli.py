@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from surfmaps import batch, io
-from test_batch_tree import LOCKED, height_field, make_tree
+from test_batch_tree import height_field, make_tree
 
 SURFMAPS = [sys.executable, "-m", "surfmaps.cli.main"]
 # Root reads any file whatever its mode; without these capabilities it is refused like anyone.

@@ -5,8 +5,6 @@ bake that resolves it before planning and reports what it chose (issue 7, item 5
 from __future__ import annotations
 
 import json
-import math
-import os
 import textwrap
 from dataclasses import replace
 
@@ -18,7 +16,7 @@ from surfmaps.errors import MaterialError, UsageError
 from surfmaps.materials import AUTO, METHODS, Material, load_material, load_scene
 from surfmaps.study import budget, runner
 
-from conftest import SAMPLES
+from conftest import SAMPLES, error_of, write
 
 MATERIALS = SAMPLES / "scenes" / "materials"
 SAMPLE_NAMES = ("bricks", "cobblestones", "wood_planks", "rock", "bump_chart")
@@ -27,24 +25,6 @@ SAMPLE_NAMES = ("bricks", "cobblestones", "wood_planks", "rock", "bump_chart")
 BUDGET, ELEVATION = 1.0, 20.0
 CHECK_RAYS = 64    # the study's full-run grid (rays² per view)
 
-
-def write(folder, name, text):
-    path = os.path.join(folder, name)
-    with open(path, "w", encoding="utf-8") as handle:
-        handle.write(textwrap.dedent(text))
-    return path
-
-
-@pytest.fixture
-def folder(tmp_path):
-    (tmp_path / "h.png").write_bytes(b"not read by the loader")
-    return str(tmp_path)
-
-
-def error_of(function, *args) -> str:
-    with pytest.raises(MaterialError) as info:
-        function(*args)
-    return str(info.value)
 
 
 # ------------------------------------------------------------------------------------------

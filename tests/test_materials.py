@@ -3,36 +3,16 @@
 from __future__ import annotations
 
 import os
-import textwrap
 
 import pytest
 
 from surfmaps import materials, normals
-from surfmaps.errors import MaterialError
 from surfmaps.materials import Material, load_material, load_scene
 
-from conftest import SAMPLES
+from conftest import SAMPLES, error_of, write
 
 SAMPLE_SCENE = SAMPLES / "scenes" / "sample.toml"
 
-
-def write(folder, name, text):
-    path = os.path.join(folder, name)
-    with open(path, "w", encoding="utf-8") as handle:
-        handle.write(textwrap.dedent(text))
-    return path
-
-
-@pytest.fixture
-def folder(tmp_path):
-    (tmp_path / "h.png").write_bytes(b"not read by the loader")
-    return str(tmp_path)
-
-
-def error_of(function, *args) -> str:
-    with pytest.raises(MaterialError) as info:
-        function(*args)
-    return str(info.value)
 
 
 def test_filters_and_edges_match_the_normal_map_module():

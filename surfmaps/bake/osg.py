@@ -32,7 +32,7 @@ import numpy as np
 from surfmaps import __version__
 from surfmaps.errors import UsageError
 from surfmaps.io import atomic_path
-from surfmaps.plan import GLSL_TYPES, TEXTURE_UNITS, UNIFORMS_FRAME, Plan
+from surfmaps.plan import GLSL_TYPES, TEXTURE_UNITS, Plan
 
 TANGENT_LOCATION = 6
 BINORMAL_LOCATION = 7
