@@ -209,6 +209,25 @@ def _check_finite(pixels: np.ndarray, path: str, policy: str) -> np.ndarray:
     return cleaned
 
 
+def read_image_bytes(data: bytes, *, suffix: str, name: str,
+                     nonfinite: str = "reject") -> Image:
+    """Decode an image held in memory (e.g. embedded in a .glb) like ``read_image``.
+
+    suffix: the format's file ending (".png"); name: what error messages call it (the asset and
+    the image's name). The bytes go through a temporary file, removed again.
+    """
+    handle, temp = tempfile.mkstemp(suffix=suffix)
+    try:
+        with os.fdopen(handle, "wb") as stream:
+            stream.write(data)
+        image = read_image(temp, nonfinite=nonfinite)
+    except (ImageReadError, ImageFormatError, NonFiniteError) as error:
+        raise type(error)(error.reason, path=name) from None
+    finally:
+        os.remove(temp)
+    return Image(pixels=image.pixels, sample_type=image.sample_type, bits=image.bits, path=name)
+
+
 def to_height(image: Image) -> np.ndarray:
     """The height channel of an image, (H, W) float32.
 

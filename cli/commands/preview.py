@@ -7,6 +7,7 @@ import os
 import click
 
 from surfmaps.materials import METHODS, PYRAMID_METHODS
+from surfmaps.errors import UsageError
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 
 
@@ -93,6 +94,11 @@ def command(input_path, output, method, scale, size, view, light_count, mesh, sh
                "frame_ms": result.frame_ms}], as_json=as_json, human=output, quiet=quiet)
         return
     geometry = preview.mesh_for(mesh)
+    if sheet:  # checked before any picture is written
+        for name, baked in loaded.surface_maps.items():
+            if baked.shape[2] < 4:
+                raise UsageError(f"{input_path}: {name}: the baked asset has no height "
+                                 f"channel, so --sheet cannot show the parallax methods")
     results = []
     for material in loaded.materials:
         path = _output_for(output, material.name, len(loaded.materials))
@@ -102,7 +108,9 @@ def command(input_path, output, method, scale, size, view, light_count, mesh, sh
             from dataclasses import replace
 
             sheet_material = replace(material, method="pom")  # the sheet needs heights
-        surface = validate.surface_map_for_material(sheet_material)
+        surface = loaded.surface_maps.get(material.name)
+        if surface is None or sheet_material is not material:
+            surface = validate.surface_map_for_material(sheet_material)
         # the pyramid tracers need a tiling map: a clamp-edged decal's sheet leaves them out
         methods = [m for m in METHODS
                    if m not in PYRAMID_METHODS or sheet_material.edges != "clamp"]

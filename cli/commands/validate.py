@@ -9,8 +9,8 @@ from surfmaps.cli.commands.preview import parse_size
 from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, reports_errors
 
 
-@click.command(help="Render each material of INPUT (a height map, a material TOML or a scene "
-                    "TOML) on the flat preview quad at 90°, 45° and 10° elevation and compare "
+@click.command(help="Render each material of INPUT (a height map, a material TOML, a scene "
+                    "TOML or a baked .glb/.gltf asset, with the texels it holds) on the flat preview quad at 90°, 45° and 10° elevation and compare "
                     "every pixel with the independent numpy reference of the same method: "
                     "colour and uv error, texture-fetch counts, coverage (silhouettes), "
                     "NaN/Inf count, frame time. Catches driver and shader bugs before an asset "
@@ -31,8 +31,10 @@ def command(input_path, method, scale, size, as_json, quiet):
 
     width, height = parse_size(size)
     loaded = preview.load_input(input_path, method=method, scale=scale)
-    reports = [validate.validate_material(material, lights=loaded.lights,
-                                          size=(width, height))
+    reports = [validate.validate_material(material, loaded.surface_maps.get(material.name),
+                                          lights=loaded.lights, size=(width, height),
+                                          base_color_map=loaded.base_color_maps.get(
+                                              material.name))
                for material in loaded.materials]
     emit(reports, as_json=as_json, human="\n".join(r.summary() for r in reports), quiet=quiet)
     failed = [r.material for r in reports if not r.passed]

@@ -470,6 +470,9 @@ class PreviewInput:
     lights: list[PointLight] | None = None
     camera: Camera | None = None
     scene: object | None = None
+    #: Texels by material name, for a baked asset (what the bake wrote; else built from files).
+    surface_maps: dict = field(default_factory=dict)
+    base_color_maps: dict = field(default_factory=dict)
 
 
 #: Method of a material made from a bare height map.
@@ -478,8 +481,9 @@ DEFAULT_METHOD = "pom"
 
 def load_input(path, *, method: str | None = None, scale: float | None = None) -> PreviewInput:
     """Materials to preview from ``path``: a scene TOML (every material a mesh uses, with the
-    scene's lights and camera), a material TOML (``surfmaps.materials.load_material``), or a
-    height map image (a material of method ``method`` or DEFAULT_METHOD). ``method`` and
+    scene's lights and camera), a material TOML (``surfmaps.materials.load_material``), a
+    baked .glb/.gltf asset (its materials and the texels it holds,
+    ``surfmaps.bake.gltf_read``), or a height map image (a material of method ``method`` or DEFAULT_METHOD). ``method`` and
     ``scale`` override the file's values when given; a ``method = "auto"`` material is resolved
     to its concrete method (surfmaps.study.budget.resolve_material). Raises MaterialError /
     UsageError."""
@@ -493,7 +497,17 @@ def load_input(path, *, method: str | None = None, scale: float | None = None) -
         raise UsageError(f"unknown method {method!r} (one of {', '.join(METHODS)})")
     path = os.fspath(path)
     lights = camera = None
-    if path.lower().endswith(".toml"):
+    surface_maps, base_color_maps = {}, {}
+    if path.lower().endswith((".glb", ".gltf")):
+        from surfmaps.bake import gltf_read
+
+        assets = gltf_read.read_materials(path)
+        found = [asset.material for asset in assets]
+        surface_maps = {a.material.name: a.surface_map for a in assets
+                        if a.surface_map is not None}
+        base_color_maps = {a.material.name: a.base_color_map for a in assets
+                           if a.base_color_map is not None}
+    elif path.lower().endswith(".toml"):
         import tomllib
 
         try:
@@ -533,8 +547,13 @@ def load_input(path, *, method: str | None = None, scale: float | None = None) -
         found = [budget.resolve_material(m)[0] for m in found]
     if is_scene_input := (camera is not None):
         scene.materials = {**scene.materials, **{m.name: m for m in found}}
+    if changes and surface_maps:
+        # The asset's texels were baked for its own method and scale (an RGB-only normal map
+        # has no heights to march): render the asset as it is.
+        raise UsageError(f"{path}: --method and --scale do not apply to a baked asset")
     return PreviewInput(materials=found, lights=lights, camera=camera,
-                        scene=scene if is_scene_input else None)
+                        scene=scene if is_scene_input else None, surface_maps=surface_maps,
+                        base_color_maps=base_color_maps)
 
 
 def ring_lights(count: int, *, elevation_deg: float = 40.0, distance: float = 3.0,
