@@ -26,6 +26,30 @@ STRICT_VIEWS = [(90.0, 0.0), (45.0, 45.0), (10.0, 0.0), (10.0, 45.0), (5.0, 0.0)
 GRAZING_VIEWS = [(2.0, 45.0), (1.0, 0.0), (1.0, 45.0)]
 
 
+def study_pair(material, surface, camera, size):
+    """The GLSL and CPU-reference study-mode renders of one view, and the pixels both cover."""
+    from surfmaps.reference.quad import render_reference
+
+    gl = preview.render(preview.flat_quad(), material, camera=camera, surface_map=surface,
+                        size=size, study=True)
+    cpu = render_reference(material, camera=camera, surface_map=surface, size=size, study=True)
+    return gl, cpu, gl.coverage & cpu.covered
+
+
+def assert_gl_matches_cpu(height, views, fetch_rate):
+    """maxmip in study mode on ``height`` at ``views``: fetch counts equal on ``fetch_rate`` of
+    the covered pixels, UV p99 difference <= 1e-3 texel (map texels, per axis)."""
+    material = Material(name="n", method="maxmip", scale=0.1)
+    surface = preview.surface_map_from_height(height, material.scale)
+    texels = height.shape[::-1]
+    for elevation, azimuth in views:
+        gl, cpu, both = study_pair(material, surface, cameras.camera_for_view(elevation, azimuth),
+                                   (64, 64))
+        assert (gl.image[..., 3][both] == cpu.image[..., 3][both]).mean() >= fetch_rate
+        diff = np.abs(gl.image[..., :2][both] - cpu.image[..., :2][both]) * texels
+        assert np.percentile(diff.max(axis=1), 99) <= 1e-3
+
+
 @pytest.fixture(scope="module", params=["smooth", "walls"])
 def rows(request):
     height = fields.make(request.param, 256)
@@ -58,20 +82,14 @@ def test_iteration_bound_fallback_is_finite_and_matches_the_reference(monkeypatc
     """A tiny MAXMIP_ITERATIONS: both stop early at the depth they safely reached."""
     from surfmaps import plan
     from surfmaps.reference import maxmip as reference_maxmip
-    from surfmaps.reference.quad import render_reference
 
     monkeypatch.setattr(plan, "MAXMIP_ITERATIONS", 6)
     monkeypatch.setattr(reference_maxmip, "MAXMIP_ITERATIONS", 6)
     height = fields.make("white", 32)
     material = Material(name="w", method="maxmip", scale=0.2)
     surface = runner.surface_map(height, material.scale)
-    camera = cameras.camera_for_view(3.0, 30.0)
-    gl = preview.render(preview.flat_quad(), material, camera=camera, surface_map=surface,
-                        size=(48, 48), study=True)
-    cpu = render_reference(material, camera=camera, surface_map=surface, size=(48, 48),
-                           study=True)
+    gl, cpu, both = study_pair(material, surface, cameras.camera_for_view(3.0, 30.0), (48, 48))
     assert np.isfinite(gl.image).all()
-    both = gl.coverage & cpu.covered
     assert gl.image[..., 3][both].max() == 6 + 1
     assert (gl.image[..., 3][both] == cpu.image[..., 3][both]).mean() >= 0.99
 
@@ -79,40 +97,14 @@ def test_iteration_bound_fallback_is_finite_and_matches_the_reference(monkeypatc
 @pytest.mark.parametrize("shape", [(16, 64), (64, 16)])
 def test_non_square_maps(shape):
     """Levels stop halving one axis at 1 (the atlas column then outgrows short maps)."""
-    from surfmaps.reference.quad import render_reference
-
     height = np.random.default_rng(2).random(shape).astype(np.float32)
-    material = Material(name="n", method="maxmip", scale=0.1)
-    surface = preview.surface_map_from_height(height, material.scale)
-    for elevation, azimuth in ((60.0, 20.0), (8.0, 120.0)):
-        camera = cameras.camera_for_view(elevation, azimuth)
-        gl = preview.render(preview.flat_quad(), material, camera=camera, surface_map=surface,
-                            size=(64, 64), study=True)
-        cpu = render_reference(material, camera=camera, surface_map=surface, size=(64, 64),
-                               study=True)
-        both = gl.coverage & cpu.covered
-        # a pixel or two of the ~700 at 8° may take the other side of a float tie
-        assert (gl.image[..., 3][both] == cpu.image[..., 3][both]).mean() >= 0.995
-        diff = np.abs(gl.image[..., :2][both] - cpu.image[..., :2][both]) * shape[::-1]
-        assert np.percentile(diff.max(axis=1), 99) <= 1e-3
+    # a pixel or two of the ~700 at 8° may take the other side of a float tie
+    assert_gl_matches_cpu(height, ((60.0, 20.0), (8.0, 120.0)), fetch_rate=0.995)
 
 
 def test_sizes_that_are_not_powers_of_two():
-    from surfmaps.reference.quad import render_reference
-
     height = np.random.default_rng(5).random((24, 40)).astype(np.float32)
-    material = Material(name="n", method="maxmip", scale=0.1)
-    surface = preview.surface_map_from_height(height, material.scale)
-    for elevation, azimuth in ((50.0, 10.0), (6.0, 70.0)):
-        camera = cameras.camera_for_view(elevation, azimuth)
-        gl = preview.render(preview.flat_quad(), material, camera=camera, surface_map=surface,
-                            size=(64, 64), study=True)
-        cpu = render_reference(material, camera=camera, surface_map=surface, size=(64, 64),
-                               study=True)
-        both = gl.coverage & cpu.covered
-        assert (gl.image[..., 3][both] == cpu.image[..., 3][both]).mean() >= 0.995
-        diff = np.abs(gl.image[..., :2][both] - cpu.image[..., :2][both]) * (40, 24)
-        assert np.percentile(diff.max(axis=1), 99) <= 1e-3
+    assert_gl_matches_cpu(height, ((50.0, 10.0), (6.0, 70.0)), fetch_rate=0.995)
 
 
 def test_contact_sheet_of_a_clamped_decal_leaves_maxmip_out(tmp_path):
