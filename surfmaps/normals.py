@@ -16,6 +16,8 @@ Jähne, Digital Image Processing, ch. 12 (normalised derivative filters).
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import cv2
@@ -84,7 +86,7 @@ def gradients(height: np.ndarray, filter_name: str = "central", edges: str = "wr
     periodic (cv2.Sobel refuses BORDER_WRAP, so the map is padded with wrap, filtered, cropped).
     Returns two (H, W) float32 arrays.
     """
-    height = _as_height(height)
+    height = as_height(height)
     return _band_slopes(height, 0, height.shape[0], filter_name, edges)
 
 
@@ -134,9 +136,6 @@ def band_normals(height: np.ndarray, first_row: int, end_row: int, options: Norm
 def for_each_band(height: np.ndarray, work, *, threads: int | None = None) -> None:
     """Call work(first_row, end_row) over row bands of height, on all cores (cv2 and numpy
     release the GIL)."""
-    import os
-    from concurrent.futures import ThreadPoolExecutor
-
     rows, cols = height.shape
     step = max(1, _BAND_TEXELS // max(cols, 1))
     starts = range(0, rows, step)
@@ -158,7 +157,7 @@ def from_height(height: np.ndarray, options: NormalOptions = NormalOptions()) ->
     of ``options``. A constant map gives exactly (0, 0, 1); never NaN. Runs in row bands on all
     cores.
     """
-    height = _as_height(height)
+    height = as_height(height)
     normal = np.empty(height.shape + (3,), np.float32)
 
     def work(first_row, end_row):
@@ -172,7 +171,9 @@ def from_height(height: np.ndarray, options: NormalOptions = NormalOptions()) ->
     return normal
 
 
-def _as_height(height: np.ndarray) -> np.ndarray:
+def as_height(height: np.ndarray) -> np.ndarray:
+    """``height`` as a contiguous (H, W) float32 array; UsageError for another shape, an empty
+    map or NaN/Inf values."""
     height = np.asarray(height)
     if height.ndim == 3 and height.shape[2] == 1:
         height = height[:, :, 0]
