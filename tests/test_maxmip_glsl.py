@@ -1,11 +1,13 @@
 """The GLSL maxmip path in study mode against the CPU reference and the exact ground truth.
 
 Gates (issue 8): fetch counts equal on ≥ 99.9 % of pixels and UV p99 difference ≤ 1e-3 texel
-with float heights, measured here at 128² renders of 256² maps (scale 0.05) down to 5°. Below
-that the GPU's float32 view vector alone moves the hit by ~1e-3 texel (its run is ~700 texels;
-POM-128 differs from its reference as much), so 2° and 1° get the looser, measured gate
-(fetches equal ≥ 99 %, p99 ≤ 5e-3 texel) while the GPU's own result must still be exact
-(p95 ≤ 0.5 texel against the ground truth, no tunnelling).
+with float heights, measured here at 128² renders of 256² maps (scale 0.05) at every view
+down to 1°, the reference tracing from the GPU's own float32 entry uv and view
+(surfmaps.study.glsl). Against the closed-form rays instead, the rasteriser's float32 view
+alone moves a 1° hit by ~1e-3 texel (its run is ~700 texels): that comparison is kept in the
+rows (``closed_form``) and held to the looser, measured bound it meets (≥ 99 %, ≤ 5e-3).
+The GPU's own result must be exact at every view (p95 ≤ 0.5 texel against the ground truth,
+no tunnelling).
 """
 
 from __future__ import annotations
@@ -59,7 +61,7 @@ def rows(request):
 
 
 def test_study_mode_matches_the_reference(rows):
-    for view in STRICT_VIEWS:
+    for view in STRICT_VIEWS + GRAZING_VIEWS:
         row = rows[view]
         assert "error" not in row, row
         assert row["gl_nonfinite"] == 0
@@ -72,8 +74,9 @@ def test_grazing_views_stay_exact_on_the_gpu(rows):
     for view in GRAZING_VIEWS:
         row = rows[view]
         assert row["gl_nonfinite"] == 0
-        assert row["fetch_equal_rate"] >= 0.99, view
-        assert row["uv_diff_texels"]["p99"] <= 5e-3, view
+        closed = row["closed_form"]
+        assert closed["fetch_equal_rate"] >= 0.99, view
+        assert closed["uv_diff_texels"]["p99"] <= 5e-3, view
         assert row["gl"]["uv_error_texels"]["p95"] <= 0.5, view
         assert row["gl"]["tunnelling_rate"] == 0.0, view
 

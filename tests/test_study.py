@@ -312,6 +312,92 @@ def test_glsl_study_mode_matches_the_reference_on_a_smooth_field():
         assert row["frame_ms"] > 0
 
 
+@pytest.fixture(scope="module")
+def walls_gate_rows():
+    """GLSL study rows on the 1-texel walls (256², scale 0.05, 128² renders) where the
+    closed-form comparison missed the gates before the reference traced from the GPU's own
+    inputs: straight down (ties of a sample with a ray height) and 1° (float32 inputs)."""
+    from surfmaps.render.context import available
+
+    if not available():
+        pytest.skip("no OpenGL 3.3 context")
+    from surfmaps.study import glsl
+
+    configs = (runner.fixed_steps("pom", 32), runner.fixed_steps("relief", 32,
+                                                                 refinement_steps=5),
+               runner.MethodConfig("maxmip", "maxmip"),
+               runner.MethodConfig("iterative", "iterative-8", (("iterations", 8),)))
+    pooled = {}
+    _renderer, rows = glsl.measure(fields.make("walls", 256), 0.05, configs,
+                                   [(90.0, 45.0), (1.0, 0.0)], size=(128, 128), frames=1,
+                                   pooled=pooled)
+    return {(r["label"], r["elevation_deg"]): r for r in rows}, pooled
+
+
+def test_glsl_gate_compares_the_traversals_on_the_same_inputs(walls_gate_rows):
+    from surfmaps.study import glsl
+
+    rows, pooled = walls_gate_rows
+    straight = rows[("pom-32", 90.0)]
+    # Same inputs: within both gates (measured 100 % and ~1e-5 texel); the closed-form
+    # reference, fed the exact rays rather than the rasteriser's float32 ones, matched only
+    # 99.65 % of the fetch counts here (a sample on the wall's slope a float32 coordinate
+    # step away from a ray height).
+    assert straight["fetch_equal_rate"] >= 0.999 and straight["uv_diff_texels"]["p99"] <= 1e-3
+    assert straight["closed_form"]["fetch_equal_rate"] <= straight["fetch_equal_rate"]
+    assert straight["closed_form"]["input_uv_diff_texels"]["max"] > 0  # float32 inputs
+    for label in ("relief-32-r5", "maxmip"):
+        for elevation in (90.0, 1.0):
+            assert glsl.row_meets_gate(rows[(label, elevation)]), (label, elevation)
+        assert pooled[label]["meets_gate"]
+    # At 1° the closed-form comparison is many texels apart on the walls (the rasteriser's
+    # uv is ~1e-3 texel off and the walls turn that into other hits); same inputs are not.
+    grazing = rows[("relief-32-r5", 1.0)]
+    assert grazing["closed_form"]["uv_diff_texels"]["p99"] > 10 * grazing["uv_diff_texels"]["p99"]
+
+
+def test_glsl_gate_names_ill_conditioned_views(walls_gate_rows):
+    """Iterative parallax on unit height jumps is chaotic: one float32 ulp on the reference's
+    own inputs moves its answer by more than the gate (measured 1e-2 – 1 texel p99), so the
+    view is reported as ill-conditioned, and the GPU must then be within that sensitivity."""
+    from surfmaps.study import glsl
+
+    rows, pooled = walls_gate_rows
+    for elevation in (90.0, 1.0):
+        row = rows[("iterative-8", elevation)]
+        assert not glsl.row_meets_gate(row)
+        assert glsl.ill_conditioned(row)
+    gate = pooled["iterative-8"]
+    assert gate["rows_ill_conditioned"] == 2 and gate["rows_within_sensitivity"] == 2
+    # Well-conditioned views are never excused: the sensitivity there is far below the gate.
+    assert rows[("maxmip", 1.0)]["reference_sensitivity"]["uv_diff_texels"]["p99"] < 1e-3
+
+
+def test_nudge_moves_each_component_by_one_float32_ulp():
+    from surfmaps.study import glsl
+
+    values = np.array([[0.5, -3.0, 1e-3], [128.25, 0.0, 1.0]], dtype=np.float32)
+    moved = glsl.nudge_float32(values, 7).astype(np.float32)
+    up = np.nextafter(values, np.float32(np.inf))
+    down = np.nextafter(values, np.float32(-np.inf))
+    assert np.all((moved == up) | (moved == down)) and np.all(moved != values)
+
+
+def test_gpu_coordinates_round_the_texel_coordinate_as_float32():
+    """A 1-texel step from 0 to 1 between texels 127 and 128 of a 256-wide row: at
+    u = (128 − 1e-6)/256 (x = 127.499999 in float64) float32 rounds u·W to exactly 128, so
+    the GPU-style sampler blends at fx = 0.5 where the float64 one blends at 0.499999."""
+    from surfmaps.reference.sampling import SurfaceSampler
+
+    row = np.zeros((1, 256, 1))
+    row[0, 128:] = 1.0
+    uv = np.array([[(128 - 1e-6) / 256, 0.5]])
+    exact = SurfaceSampler(row).sample(uv)[0, 0]
+    gpu = SurfaceSampler(row, gpu_coordinates=True).sample(uv)[0, 0]
+    assert exact == pytest.approx(0.5 - 1e-6, abs=1e-12)
+    assert gpu == 0.5
+
+
 def test_choose_for_height_meets_the_budget_and_undercuts_pom32_when_it_can():
     from surfmaps.study import budget
 

@@ -138,6 +138,17 @@ def step_count(view_z: np.ndarray, min_steps, max_steps) -> np.ndarray:
     return np.clip(np.floor(m + 0.5), 1.0, MAX_STEPS_BOUND)
 
 
+def _along_ray(uv, pv, fraction, sampler: SurfaceSampler) -> np.ndarray:
+    """uv − PV.xy·fraction: (n, 2) sample points of the view ray. With a sampler that forms
+    coordinates as the GPU does (``gpu_coordinates``) the sum is rounded as the shader's
+    float32 arithmetic rounds it (inputs rounded to float32, one rounding per operation),
+    so both sample the same texel coordinates."""
+    if not getattr(sampler, "gpu_coordinates", False):
+        return uv - pv * fraction[:, None]
+    f32 = np.float32
+    return (uv.astype(f32) - pv.astype(f32) * fraction.astype(f32)[:, None]).astype(np.float64)
+
+
 def linear_search(uv, view, sampler: SurfaceSampler, material) -> LinearSearch:
     """March the view ray from height 1 (at uv) down to 0 in m equal steps; stop at the first
     sample whose height is ≥ the ray's (thesis 3.1.4; ray height r_k = (m − k)/m)."""
@@ -157,7 +168,8 @@ def linear_search(uv, view, sampler: SurfaceSampler, material) -> LinearSearch:
             break
         idx = np.nonzero(active)[0]
         previous[idx] = current[idx]
-        texel = sampler.sample(uv[idx] - pv[idx] * (step / m[idx])[:, None], fetches, idx)
+        texel = sampler.sample(_along_ray(uv[idx], pv[idx], step / m[idx], sampler), fetches,
+                               idx)
         current[idx] = texel
         k[idx] = step
         hit = texel[:, 3] >= (m[idx] - step) / m[idx]

@@ -87,6 +87,50 @@ def quad_view(camera: Camera, size, half_size: float = 1.0) -> QuadView:
     return QuadView(covered=covered, uv=uv, position=position, view=view)
 
 
+@dataclass
+class TracedRays:
+    """The parallax step of the reference for n rays: uv (n, 2) shifted uv, depth (n,),
+    fetches (n,) int (a discarded ray's final fetch not counted), keep (n,) bool (False: the
+    silhouette test discards it), surface (n, 4) texel at uv, sampler the SurfaceSampler."""
+
+    uv: np.ndarray
+    depth: np.ndarray
+    fetches: np.ndarray
+    keep: np.ndarray
+    surface: np.ndarray
+    sampler: SurfaceSampler
+
+
+def trace_rays(material: Material, uv, view, surface_map: np.ndarray, *,
+               bounds=None, gpu_coordinates: bool = False) -> TracedRays:
+    """The material's parallax method (surfmaps.reference.parallax) for rays entering at uv
+    (n, 2) with tangent-space unit view vectors (n, 3) toward the eye, then the silhouette test
+    (bounds (u_min, u_max, v_min, v_max), default (0, 1, 0, 1)) when the material asks for it.
+
+    The study feeds it the closed-form rays of ``quad_view`` or the GPU's own float32 inputs
+    (``RenderResult.study_entry_uv`` / ``study_view``), sampling with float32 texel
+    coordinates (``gpu_coordinates``, surfmaps.reference.sampling). Raises ValueError without
+    a map."""
+    method = material.method
+    if surface_map is None:
+        raise ValueError(f"{material.name}: method {method} needs a surface map")
+    uv = np.asarray(uv, dtype=np.float64)
+    view = np.asarray(view, dtype=np.float64)
+    repeat = getattr(material, "edges", "wrap") != "clamp"
+    sampler = SurfaceSampler(surface_map, repeat=repeat, gpu_coordinates=gpu_coordinates)
+    result = methods.METHOD_FUNCTIONS[method](uv, view, sampler, material)
+    shifted, fetches = result.uv, result.fetches.copy()
+    keep = np.ones(len(uv), dtype=bool)
+    if material.silhouettes and method in PARALLAX_METHODS:
+        b = (0.0, 1.0, 0.0, 1.0) if bounds is None else bounds
+        keep = ((shifted[:, 0] >= b[0]) & (shifted[:, 0] <= b[1]) & (shifted[:, 1] >= b[2])
+                & (shifted[:, 1] <= b[3]))
+        # A discarded fragment never fetches its final texel.
+        fetches = np.where(keep, fetches, fetches - 1)
+    return TracedRays(uv=shifted, depth=result.depth, fetches=fetches, keep=keep,
+                      surface=result.surface, sampler=sampler)
+
+
 def render_reference(material: Material, lights=None, camera: Camera | None = None, *,
                      surface_map: np.ndarray | None = None, size=(256, 256),
                      study: bool = False, lighting: str | None = None, bounds=None,
@@ -108,23 +152,13 @@ def render_reference(material: Material, lights=None, camera: Camera | None = No
     normal_z = np.tile([0.0, 0.0, 1.0], (n, 1))
     method = material.method
     lighting = lighting or ("phong" if method == "phong" else "blinn_phong")
-    keep = np.ones(n, dtype=bool)
     if method in methods.METHOD_FUNCTIONS:
-        if surface_map is None:
-            raise ValueError(f"{material.name}: method {method} needs a surface map")
-        repeat = getattr(material, "edges", "wrap") != "clamp"
-        sampler = SurfaceSampler(surface_map, repeat=repeat)
-        result = methods.METHOD_FUNCTIONS[method](hit.uv, hit.view, sampler, material)
-        uv, depth, fetches = result.uv, result.depth, result.fetches.copy()
-        if material.silhouettes and method in PARALLAX_METHODS:
-            b = (0.0, 1.0, 0.0, 1.0) if bounds is None else bounds
-            keep = ((uv[:, 0] >= b[0]) & (uv[:, 0] <= b[1]) & (uv[:, 1] >= b[2])
-                    & (uv[:, 1] <= b[3]))
-            # A discarded fragment never fetches its final texel.
-            fetches = np.where(keep, fetches, fetches - 1)
-        normal = methods.decode_normal(result.surface)
-        surface = result.surface
+        traced = trace_rays(material, hit.uv, hit.view, surface_map, bounds=bounds)
+        uv, depth, fetches, keep = traced.uv, traced.depth, traced.fetches, traced.keep
+        sampler, surface = traced.sampler, traced.surface
+        normal = methods.decode_normal(surface)
     else:
+        keep = np.ones(n, dtype=bool)
         sampler = None
         uv, depth, fetches = hit.uv, np.zeros(n), np.zeros(n, dtype=np.int64)
         normal = normal_z

@@ -5,6 +5,13 @@ Texel centres sit at ((i + ½)/W, (j + ½)/H) in (u, v) with v up (conventions.m
 of H holds v = 1 − (r + ½)/H, column c holds u = (c + ½)/W. A sample at (u, v) is the bilinear
 blend of the four texels around x = u·W − ½, y_gl = v·H − ½ (OpenGL 4.5 core spec, 8.14.2),
 indices wrapped modulo the size (repeat) or clamped to [0, size − 1] (clamp to edge).
+
+``gpu_coordinates=True`` forms x = u·W − ½ the way a GPU does, from the uv rounded to float32
+and in float32 arithmetic (the bilinear blend itself stays float64). A float32 texel
+coordinate has a resolution of about 1e-5 texel at x ≈ 128, which on a map with a unit
+height jump per texel moves a sample by 1e-5 in height: enough to flip a "sample ≥ ray
+height" comparison that a float64 coordinate decides the other way. The study compares the
+GPU with the reference traced from the GPU's own inputs this way (surfmaps.study.glsl).
 """
 
 from __future__ import annotations
@@ -20,8 +27,10 @@ class SurfaceSampler:
     mode.
     """
 
-    def __init__(self, texture: np.ndarray, *, repeat: bool = True):
+    def __init__(self, texture: np.ndarray, *, repeat: bool = True,
+                 gpu_coordinates: bool = False):
         self.repeat = bool(repeat)
+        self.gpu_coordinates = bool(gpu_coordinates)
         texture = np.asarray(texture, dtype=np.float64)
         if texture.ndim == 2:
             texture = texture[..., None]
@@ -34,8 +43,14 @@ class SurfaceSampler:
     def sample(self, uv: np.ndarray, counter: np.ndarray | None = None,
                index: np.ndarray | None = None) -> np.ndarray:
         uv = np.asarray(uv, dtype=np.float64)
-        x = uv[:, 0] * self.width - 0.5
-        y = uv[:, 1] * self.height - 0.5
+        if self.gpu_coordinates:
+            uv32 = uv.astype(np.float32)
+            half = np.float32(0.5)
+            x = (uv32[:, 0] * np.float32(self.width) - half).astype(np.float64)
+            y = (uv32[:, 1] * np.float32(self.height) - half).astype(np.float64)
+        else:
+            x = uv[:, 0] * self.width - 0.5
+            y = uv[:, 1] * self.height - 0.5
         x0 = np.floor(x)
         y0 = np.floor(y)
         fx = (x - x0)[:, None]

@@ -8,7 +8,9 @@ peers.md), median over ``frames`` timed frames after one warm-up frame.
 
 ``study=True`` compiles the same program with STUDY_MODE: each covered pixel holds
 (u', v', ray depth, texture fetches) instead of a colour; background pixels hold
-(0, 0, 0, -1).
+(0, 0, 0, -1). Two more RGBA32F attachments then hold each fragment's ray inputs as the GPU
+computed them in float32 (``RenderResult.study_entry_uv``, ``study_view``), so the CPU
+reference can trace from exactly the same inputs (surfmaps.study.glsl).
 """
 
 from __future__ import annotations
@@ -50,6 +52,10 @@ class RenderResult:
     attributes: list[str] = field(default_factory=list)
     compile_ms: float = 0.0
     frame_times_ms: list[float] = field(default_factory=list)
+    #: Study renders only: (H, W, 2) entry uv (v_uv) and (H, W, 3) tangent-space unit view
+    #: toward the eye, per pixel as the fragment shader had them (float32); None otherwise.
+    study_entry_uv: np.ndarray | None = None
+    study_view: np.ndarray | None = None
 
     @property
     def coverage(self) -> np.ndarray:
@@ -285,14 +291,16 @@ def _draw(drawable: _Drawable) -> None:
 
 def _frames(ctx, drawables, size, study: bool, frames: int, resources: list):
     """Draw ``drawables`` into a fresh RGBA32F + depth target, 1 warm-up + ``frames`` timed
-    frames; returns ((H, W, 4) float32 image with row 0 = top, [ms per timed frame])."""
+    frames; returns ((H, W, 4) float32 image with row 0 = top, [ms per timed frame], the
+    study attachments [(H, W, 4), (H, W, 4)]: ray entry and view; [] without study)."""
     import moderngl
 
     width, height = size
-    color = ctx.texture((width, height), 4, dtype="f4")
+    attachments = [ctx.texture((width, height), 4, dtype="f4")
+                   for _ in range(3 if study else 1)]
     depth = ctx.depth_renderbuffer((width, height))
-    fbo = ctx.framebuffer(color_attachments=[color], depth_attachment=depth)
-    resources.extend([fbo, color, depth])
+    fbo = ctx.framebuffer(color_attachments=attachments, depth_attachment=depth)
+    resources.extend([fbo, *attachments, depth])
     fbo.use()
     ctx.viewport = (0, 0, width, height)
     ctx.enable(moderngl.DEPTH_TEST)
@@ -308,8 +316,12 @@ def _frames(ctx, drawables, size, study: bool, frames: int, resources: list):
         ctx.finish()
         if frame > 0:
             times.append((time.perf_counter() - start) * 1000.0)
-    data = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype=np.float32)
-    return data.reshape(height, width, 4)[::-1].copy(), times
+    def read(attachment: int) -> np.ndarray:
+        data = np.frombuffer(fbo.read(components=4, dtype="f4", attachment=attachment),
+                             dtype=np.float32)
+        return data.reshape(height, width, 4)[::-1].copy()
+
+    return read(0), times, [read(k) for k in range(1, len(attachments))]
 
 
 def _size(size) -> tuple[int, int]:
@@ -352,14 +364,17 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
                             aspect=width / height, study=study, lighting=lighting,
                             normal_convention=normal_convention, mipmaps=mipmaps,
                             resources=resources)
-        image, times = _frames(ctx, [drawable], (width, height), study, frames, resources)
+        image, times, rays = _frames(ctx, [drawable], (width, height), study, frames,
+                                     resources)
         program = drawable.program
         return RenderResult(image=image, frame_ms=float(np.median(times)),
                             renderer=renderer_name(ctx),
                             defines=program_defines(drawable.plan, study),
                             uniforms=[n for n in program if not n.startswith("a_")],
                             attributes=drawable.attributes, compile_ms=drawable.compile_ms,
-                            frame_times_ms=times)
+                            frame_times_ms=times,
+                            study_entry_uv=rays[0][..., :2] if rays else None,
+                            study_view=rays[1][..., :3] if rays else None)
     finally:
         for resource in reversed(resources):
             resource.release()
@@ -400,7 +415,7 @@ def render_scene(scene, camera: Camera | None = None, *, lights=None, size=(512,
                     base_color_map=None, bounds=None, aspect=width / height, study=False,
                     lighting=None, normal_convention="opengl", mipmaps=mipmaps,
                     resources=resources, model=model))
-        image, times = _frames(ctx, drawables, (width, height), False, frames, resources)
+        image, times, _rays = _frames(ctx, drawables, (width, height), False, frames, resources)
         first = drawables[0]
         return RenderResult(image=image, frame_ms=float(np.median(times)),
                             renderer=renderer_name(ctx), defines=program_defines(first.plan),

@@ -17,7 +17,13 @@ report.json (schema ``surfmaps.study.report/1``, runner.SCHEMA)::
                         soft_mean_abs_error}   (not for "normal")}]
     glsl      [{field, scale, elevation_deg, azimuth_deg, label, method, pixels, frame_ms,
                 gl_nonfinite, gl {view metrics}, cpu {view metrics}, fetch_equal_rate,
-                uv_diff_texels {...}}]   (empty unless the run used --glsl)
+                uv_diff_texels {...} (GPU against the reference traced from the GPU's own
+                float32 inputs), reference_sensitivity {fetch_equal_rate, uv_diff_texels},
+                closed_form {fetch_equal_rate, uv_diff_texels, input_uv_diff_texels,
+                input_view_diff}}]   (empty unless the run used --glsl)
+    glsl_gates [{field, scale, label, pixels, fetch_equal_rate, uv_diff_texels, meets_gate,
+                rows, rows_within, rows_ill_conditioned, rows_within_sensitivity}]
+                (surfmaps.study.glsl.pooled_gate: every view's pixels together)
     stiff     [{name, expected, passed, observed {...}}]
     filters   [{filter, period_texels, size, scale, angle_deg {mean, p50, p95, p99, max},
                 mp_per_s}]   (normal-map filters against the analytic sinusoid)
@@ -187,6 +193,7 @@ def markdown(report: dict, plot_names=()) -> str:
                           f"({plot})"]
         lines.append("")
 
+    lines += _glsl_gate_table(report.get("glsl_gates", []))
     lines += _glsl_table(report.get("glsl", []), report.get("renderer"))
     lines += _shadow_table(rows, labels) + _silhouette_table(merged, labels, reference_elevation,
                                                              grazing)
@@ -229,6 +236,27 @@ def _filter_table(rows):
     return lines + [""]
 
 
+def _glsl_gate_table(gates):
+    if not gates:
+        return []
+    lines = ["## GLSL against the CPU reference: the gates", "",
+             "Per field and method, every view's pixels together; the reference traces from "
+             "the GPU's own float32 inputs. Gates: fetch counts equal on ≥ 99.9 % of pixels, "
+             "UV p99 difference ≤ 1e-3 texel. Views outside the gate on their own are "
+             "ill-conditioned when one float32 ulp on the reference's inputs moves its own "
+             "answer past the gate.", "",
+             "| field | method | pixels | fetches equal % | UV diff p99 | gate | views within | "
+             "ill-conditioned views (GPU within their sensitivity) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for g in gates:
+        lines.append(f"| {g['field']} | {g['label']} | {g['pixels']} | "
+                     f"{100 * g['fetch_equal_rate']:.3f} | {_fmt(g['uv_diff_texels']['p99'])} | "
+                     f"{'met' if g['meets_gate'] else 'MISSED'} | "
+                     f"{g['rows_within']} of {g['rows']} | "
+                     f"{g['rows_ill_conditioned']} ({g['rows_within_sensitivity']}) |")
+    return lines + [""]
+
+
 def _glsl_table(rows, renderer):
     if not rows:
         return []
@@ -241,11 +269,14 @@ def _glsl_table(rows, renderer):
     for r in rows:
         if "error" in r:
             lines.append(f"| {r['field']} | {r['elevation_deg']:g}° | {r['azimuth_deg']:g}° | "
-                         f"{r['label']} | not rendered: {r['error']} |||||||")
+                         f"{r['label']} | not rendered: {r['error']} |||||||||")
             continue
         lines.append(f"| {r['field']} | {r['elevation_deg']:g}° | {r['azimuth_deg']:g}° | "
                      f"{r['label']} | {r['pixels']} | {r['frame_ms']:.2f} | "
                      f"{100 * r['fetch_equal_rate']:.2f} | {_fmt(r['uv_diff_texels']['p99'])} | "
+                     f"{_fmt(r['reference_sensitivity']['uv_diff_texels']['p99'])} | "
+                     f"{100 * r['closed_form']['fetch_equal_rate']:.2f} / "
+                     f"{_fmt(r['closed_form']['uv_diff_texels']['p99'])} | "
                      f"{_fmt(r['gl']['uv_error_texels']['p95'])} | "
                      f"{_fmt(r['cpu']['uv_error_texels']['p95'])} | {r['gl_nonfinite']} |")
     return lines + [""]

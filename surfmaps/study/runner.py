@@ -306,17 +306,20 @@ def run(options: StudyOptions | None = None, *, executor: Executor | None = None
     from surfmaps.study import filters
 
     filter_rows = filters.measure(size=options.filter_size) if options.filter_size else []
-    renderer, glsl_rows = None, []
+    renderer, glsl_rows, glsl_pooled = None, [], []
     if options.glsl:
         from surfmaps.study import glsl
 
         views = [(e, a) for e in options.elevations for a in options.azimuths]
         scale = float(options.scales[0])
         for name in options.glsl_fields:
+            pooled = {}
             renderer, part = glsl.measure(fields_module.make(name, options.size), scale,
                                           options.methods, views, size=options.glsl_size,
-                                          frames=options.glsl_frames)
+                                          frames=options.glsl_frames, pooled=pooled)
             glsl_rows += [{"field": name, "scale": scale, **row} for row in part]
+            glsl_pooled += [{"field": name, "scale": scale, "label": label, **gate}
+                            for label, gate in pooled.items()]
             if progress is not None:
                 progress(len(work), len(work), f"glsl {name}")
     return {
@@ -324,6 +327,7 @@ def run(options: StudyOptions | None = None, *, executor: Executor | None = None
         "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         "backend": "cpu-reference" + ("+glsl" if options.glsl else ""), "renderer": renderer,
         "options": options.as_dict(), "elapsed_s": time.perf_counter() - start,
-        "truth": truth, "rows": rows, "glsl": glsl_rows, "stiff": suite,
+        "truth": truth, "rows": rows, "glsl": glsl_rows, "glsl_gates": glsl_pooled,
+        "stiff": suite,
         "filters": filter_rows,
     }

@@ -5,7 +5,9 @@
 //   METHOD_PARALLAX | METHOD_OFFSET_LIMITED | METHOD_ITERATIVE | METHOD_STEEP | METHOD_POM |
 //   METHOD_RELIEF | METHOD_MAXMIP, MAX_STEPS_BOUND, MAXMIP_ITERATIONS, SOFT_SHADOWS,
 //   SILHOUETTES, USE_BASE_COLOR_MAP;
-//   STUDY_MODE (renderer option): write (final uv, ray depth, fetch count) instead of colour.
+//   STUDY_MODE (renderer option): write (final uv, ray depth, fetch count) instead of colour,
+//   and the ray's inputs as the fragment computed them (entry uv, tangent-space view) to
+//   attachments 1 and 2, so the CPU reference can trace from the very same float32 inputs.
 //
 // Methods (methods.md; thesis section numbers):
 //   2.1  Phong (Phong 1973) / Blinn-Phong (Blinn 1977), point lights with attenuation
@@ -111,8 +113,14 @@ uniform int u_shadow_steps;
 uniform vec4 u_uv_bounds;
 #endif
 
-out vec4 o_color;
+layout(location = 0) out vec4 o_color;
+#ifdef STUDY_MODE
+layout(location = 1) out vec4 o_study_entry;  // (v_uv, 0, 1)
+layout(location = 2) out vec4 o_study_view;   // (tangent-space view toward the eye, 1)
+#endif
 
+// Tangent-space view vector the parallax methods used (straight down without a normal map).
+vec3 g_view_t = vec3(0.0, 0.0, 1.0);
 // Texture fetches of u_surface_map made by this fragment (STUDY_MODE writes it out).
 float g_fetches = 0.0;
 vec2 g_duv_dx;
@@ -374,6 +382,7 @@ void main() {
     // Tangent-space view vector (toward the eye); a degenerate frame looks straight down,
     // which makes every parallax offset zero.
     vec3 view_t = tbn_ok ? view * tbn : vec3(0.0, 0.0, 1.0);
+    g_view_t = view_t;
     vec4 surface = vec4(0.5, 0.5, 1.0, 1.0);
     bool have_surface = false;
 
@@ -531,6 +540,8 @@ void main() {
     vec3 color = u_ambient * base_color * ambient_light + lit;
 #ifdef STUDY_MODE
     o_color = vec4(uv, depth, g_fetches);
+    o_study_entry = vec4(v_uv, 0.0, 1.0);
+    o_study_view = vec4(g_view_t, 1.0);
 #else
     o_color = vec4(color, 1.0);
 #endif
