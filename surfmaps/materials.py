@@ -71,6 +71,10 @@ class Material:
     scale: relief depth in UV units; bias: Kaneko/Welsh offset (None = -scale/2, thesis 2.3.3).
     iterations: iterative parallax steps. min_steps/max_steps: view-dependent linear-search
     step counts (more steps at grazing views). refinement_steps: binary-search steps (relief).
+    refinement_tolerance_texels: relief only; None = exactly ``refinement_steps`` bisections;
+    a number > 0 = bisect until the bracket's sideways extent in texels is within it, at most
+    ``refinement_steps`` times (per pixel: n = clamp(ceil(log2(B / tol)), 0, refinement_steps),
+    B = max(|PV.x|·W, |PV.y|·H) / m; surfmaps.reference.parallax.refinement_count).
     shadows: soft self-shadowing (thesis 3.1.4) with shadow_steps samples.
     silhouettes: discard fragments whose shifted UV leaves the mesh's UV bounds (thesis 3.2).
     error_budget: with method "auto", the p95 UV error in texels the chosen method may have at
@@ -91,6 +95,7 @@ class Material:
     min_steps: int = 8
     max_steps: int = 32
     refinement_steps: int = 5
+    refinement_tolerance_texels: float | None = None
     shadows: bool = False
     shadow_steps: int = 8
     silhouettes: bool = False
@@ -163,8 +168,9 @@ class Scene:
 _COLOR_KEYS = ("ambient", "diffuse", "specular")
 _MATERIAL_KEYS = ("name", "method", "height_map", "base_color_map", "normal_map", "scale",
                   "depth", "texture_size", "bias", "iterations", "min_steps", "max_steps",
-                  "refinement_steps", "shadows", "shadow_steps", "silhouettes", "filter", "edges",
-                  "bits", "shininess", "error_budget", "budget_elevation_deg") + _COLOR_KEYS
+                  "refinement_steps", "refinement_tolerance_texels", "shadows", "shadow_steps",
+                  "silhouettes", "filter", "edges", "bits", "shininess", "error_budget",
+                  "budget_elevation_deg") + _COLOR_KEYS
 _LIGHT_KEYS = ("position", "ambient", "diffuse", "specular", "constant_attenuation",
                "linear_attenuation", "quadratic_attenuation")
 _CAMERA_KEYS = ("position", "target", "up", "fov_deg")
@@ -336,6 +342,13 @@ def _material_from(table: _Table, default_name: str, base: Material | None = Non
                           if table.has("max_steps") else
                           f"must be ≤ max_steps (min_steps {min_steps} > max_steps {max_steps})")
     refinement_steps = table.integer("refinement_steps", m.refinement_steps, 0, 32)
+    refinement_tolerance = table.number("refinement_tolerance_texels",
+                                        m.refinement_tolerance_texels, low=0.0, low_open=True)
+    if method != "relief":
+        if table.has("refinement_tolerance_texels"):
+            raise table.error("refinement_tolerance_texels",
+                              f'goes with method = "relief" (its binary search), not {method!r}')
+        refinement_tolerance = None  # a file's tolerance does not survive another method
     shadows = table.boolean("shadows", m.shadows)
     shadow_steps = table.integer("shadow_steps", m.shadow_steps, 1, MAX_STEPS_BOUND)
     silhouettes = table.boolean("silhouettes", m.silhouettes)
@@ -369,7 +382,8 @@ def _material_from(table: _Table, default_name: str, base: Material | None = Non
     return Material(name=name, method=method, height_map=height_map,
                     base_color_map=base_color_map, normal_map=normal_map, scale=scale, bias=bias,
                     iterations=iterations, min_steps=min_steps, max_steps=max_steps,
-                    refinement_steps=refinement_steps, shadows=shadows,
+                    refinement_steps=refinement_steps,
+                    refinement_tolerance_texels=refinement_tolerance, shadows=shadows,
                     shadow_steps=shadow_steps, silhouettes=silhouettes, filter=filter_name,
                     edges=edges, bits=bits, shininess=shininess, error_budget=error_budget,
                     budget_elevation_deg=budget_elevation, path=table.path, **colors)

@@ -13,7 +13,8 @@ Names (the shader contract):
   defines     LIGHT_COUNT n; SPECULAR_PHONG or SPECULAR_BLINN; USE_NORMAL_MAP; USE_HEIGHT;
               METHOD_<NAME> (e.g. METHOD_POM); MAX_STEPS_BOUND (compile-time loop bound);
               SOFT_SHADOWS; SILHOUETTES; USE_BASE_COLOR_MAP; MAXMIP_ITERATIONS (maxmip's
-              compile-time loop bound)
+              compile-time loop bound); REFINEMENT_TOLERANCE (relief with
+              refinement_tolerance_texels: bisect until the bracket is that narrow in texels)
   uniforms    see UNIFORMS_* below
 """
 
@@ -58,6 +59,9 @@ UNIFORMS_BY_METHOD = {
 #: Channels string of the max pyramid texture: level 0 holds each bilinear cell's four corner
 #: heights (RGBA), levels >= 1 the cell maxima (surfmaps.pyramid.texture_levels).
 PYRAMID_CHANNELS = "RGBA"
+#: Relief's texel stopping tolerance: only for a relief material that sets one (without it the
+#: shader bisects exactly u_refinement_steps times and declares no such uniform).
+UNIFORMS_REFINEMENT_TOLERANCE = ("u_refinement_tolerance",)
 UNIFORMS_SHADOWS = ("u_shadow_steps",)
 UNIFORMS_SILHOUETTES = ("u_uv_bounds",)
 #: Uniforms the renderer sets every frame from the camera and the node's transform: a baked
@@ -77,6 +81,7 @@ GLSL_TYPES = {
     # step and iteration counts are ints (the shaders clamp and mix them in float)
     "u_scale": "float", "u_bias": "float", "u_iterations": "int", "u_min_steps": "int",
     "u_max_steps": "int", "u_refinement_steps": "int", "u_shadow_steps": "int",
+    "u_refinement_tolerance": "float",
     "u_uv_bounds": "vec4",
 }
 #: Texture unit of each texture name (OSG Texture2D unit, sampler uniform value).
@@ -185,6 +190,16 @@ def needs(material: Material, light_count: int = 1, *, lighting: str | None = No
         plan.uniforms.extend(UNIFORMS_BY_METHOD[method])
         if method in MARCHING_METHODS:
             plan.defines["MAX_STEPS_BOUND"] = MAX_STEPS_BOUND
+        tolerance = getattr(material, "refinement_tolerance_texels", None)
+        if method == "relief" and tolerance is not None:
+            plan.defines["REFINEMENT_TOLERANCE"] = None
+            plan.uniforms.extend(UNIFORMS_REFINEMENT_TOLERANCE)
+        elif method == "relief":
+            plan.left_out.append(("refinement tolerance", "refinement_tolerance_texels is "
+                                  "not set: exactly refinement_steps bisections"))
+        elif tolerance is not None:
+            plan.left_out.append(("refinement tolerance", f"method {method} has no binary "
+                                                          f"search"))
         if method in PYRAMID_METHODS:
             if material.edges == "clamp":
                 raise UsageError(f"{material.name}: method {method} needs edges = wrap (its max "

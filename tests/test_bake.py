@@ -22,6 +22,7 @@ VARIANTS = {method: {} for method in METHODS}
 VARIANTS["pom_full"] = {"method": "pom", "shadows": True, "silhouettes": True}
 VARIANTS["iterative_full"] = {"method": "iterative", "shadows": True, "silhouettes": True}
 VARIANTS["relief_twin"] = {"method": "relief"}  # same texels as "relief": shares its texture
+VARIANTS["relief_tolerance"] = {"method": "relief", "refinement_tolerance_texels": 0.25}
 VARIANTS["colour_clamp"] = {"method": "blinn_phong", "base_color_map": True, "edges": "clamp"}
 
 
@@ -129,6 +130,7 @@ def test_gltf_holds_exactly_what_each_plan_says(baked):
         keys |= {"iterations"} if material.method == "iterative" else set()
         keys |= {"minSteps", "maxSteps"} if material.method in ("steep", "pom", "relief") else set()
         keys |= {"refinementSteps"} if material.method == "relief" else set()
+        keys |= {"refinementToleranceTexels"} if material.refinement_tolerance_texels else set()
         keys |= {"maxPyramid"} if material.method == "maxmip" else set()
         keys |= {"shadows", "silhouettes"} if material.shadows else set()
         assert set(ext) == keys, material_name

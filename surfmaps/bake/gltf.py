@@ -72,6 +72,8 @@ def parallax_extension(material: Material, plan: Plan, height_texture: int) -> d
         ext["minSteps"], ext["maxSteps"] = int(material.min_steps), int(material.max_steps)
     if "u_refinement_steps" in plan.uniforms:
         ext["refinementSteps"] = int(material.refinement_steps)
+    if "u_refinement_tolerance" in plan.uniforms:
+        ext["refinementToleranceTexels"] = float(material.refinement_tolerance_texels)
     if "u_shadow_steps" in plan.uniforms:
         ext["shadows"] = {"steps": int(material.shadow_steps)}
     if plan.needs_uv_bounds:

@@ -91,6 +91,8 @@ def _material(name, method, record, entry, parallax) -> Material:
                        ("maxSteps", "max_steps"), ("refinementSteps", "refinement_steps")):
         if key in parallax:
             setattr(material, field, int(parallax[key]))
+    if "refinementToleranceTexels" in parallax:
+        material.refinement_tolerance_texels = float(parallax["refinementToleranceTexels"])
     if "shadows" in parallax:
         material.shadows = True
         material.shadow_steps = int(parallax["shadows"].get("steps", material.shadow_steps))

@@ -193,18 +193,60 @@ def pom(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
     return result
 
 
+def bracket_texels(pv: np.ndarray, m: np.ndarray, width: int, height: int) -> np.ndarray:
+    """Sideways extent in texels of the linear search's last segment [r_k, r_k + 1/m]:
+    B = max(|PV.x|·W, |PV.y|·H) / m (the larger axis of the footprint), (n,) float64 ≥ 0.
+    pv (n, 2) the parallax vector V.xy / max(V.z, MIN_VZ) · scale, m (n,) steps ≥ 1,
+    W × H the map's size in texels. 0 for a straight-down view (PV.xy = 0)."""
+    pv = np.asarray(pv, dtype=np.float64)
+    return np.maximum(np.abs(pv[:, 0]) * float(width), np.abs(pv[:, 1]) * float(height)) \
+        / np.asarray(m, dtype=np.float64)
+
+
+def refinement_count(bracket: np.ndarray, tolerance_texels: float | None, steps) -> np.ndarray:
+    """Bisections of relief's binary search per pixel, (n,) int64.
+
+    Without a tolerance (None): ``steps`` clamped to [0, MAX_STEPS_BOUND] for every pixel.
+    With one: the fewest bisections n ≥ 0 after which the bracket's sideways extent
+    ``bracket``·2⁻ⁿ (texels, ``bracket_texels``) is ≤ tolerance, at most ``steps``:
+    n = clamp(ceil(log2(bracket / tolerance)), 0, steps), 0 where bracket ≤ tolerance (a
+    straight-down view has bracket 0). Evaluated as the shader does it, by halving and
+    comparing (exact in binary floating point: no log2, so nothing to guard and no NaN/Inf;
+    a tolerance ≤ 0 or NaN, which materials refuse, never stops early).
+    """
+    bracket = np.asarray(bracket, dtype=np.float64)
+    cap = int(_clamp_count(steps))
+    if tolerance_texels is None:
+        return np.full(bracket.shape, cap, dtype=np.int64)
+    tolerance = float(tolerance_texels)
+    count = np.zeros(bracket.shape, dtype=np.int64)
+    width = bracket.copy()
+    for _ in range(cap):
+        more = ~(width <= tolerance)
+        if not more.any():
+            break
+        count += more
+        width = np.where(more, width * 0.5, width)
+    return count
+
+
 def relief(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
-    """Policarpo 2005: linear search, then ``refinement_steps`` bisections of the last ray
-    segment (keep the half whose ends straddle the surface); result = the final bracket's
-    midpoint."""
+    """Policarpo 2005: linear search, then bisections of the last ray segment (keep the half
+    whose ends straddle the surface); result = the final bracket's midpoint.
+
+    The count is ``refinement_steps``, or with ``refinement_tolerance_texels`` the per-pixel
+    ``refinement_count`` of the segment's sideways extent (one fetch per bisection)."""
     uv = np.asarray(uv, dtype=np.float64)
     s = linear_search(uv, view, sampler, material)
     below = (s.m - s.k) / s.m
     above = below + 1.0 / s.m
     refine = s.k > 0
+    tolerance = getattr(material, "refinement_tolerance_texels", None)
+    count = refinement_count(bracket_texels(s.pv, s.m, sampler.width, sampler.height),
+                             tolerance, material.refinement_steps)
     fetches = s.fetches.copy()
-    for _ in range(int(_clamp_count(material.refinement_steps))):
-        idx = np.nonzero(refine)[0]
+    for step in range(int(_clamp_count(material.refinement_steps))):
+        idx = np.nonzero(refine & (count > step))[0]
         if len(idx) == 0:
             break
         middle = 0.5 * (below[idx] + above[idx])

@@ -153,6 +153,8 @@ def material_uniforms(material: Material, lights, camera: Camera, mesh: Mesh,
         "u_uv_bounds": tuple(bounds if bounds is not None else uv_bounds(mesh)),
         "u_surface_map": 0, "u_base_color_map": 1, "u_height_pyramid": 2,
     }
+    if getattr(material, "refinement_tolerance_texels", None) is not None:
+        values["u_refinement_tolerance"] = float(material.refinement_tolerance_texels)
     return values
 
 

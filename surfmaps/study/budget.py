@@ -113,7 +113,8 @@ def choose_for_height(height, scale: float, *, budget_texels: float, elevation_d
 
 #: Material fields a study configuration sets (MethodConfig.material); resolve_material copies
 #: exactly these from the measured configuration, so the baked material is the one measured.
-_MEASURED_FIELDS = ("bias", "iterations", "min_steps", "max_steps", "refinement_steps")
+_MEASURED_FIELDS = ("bias", "iterations", "min_steps", "max_steps", "refinement_steps",
+                    "refinement_tolerance_texels")
 
 
 def auto_configs(material, size: int, configs=None) -> tuple:
@@ -165,7 +166,8 @@ def resolve_material(material, *, rays: int = 32, confirm_rays: int | None = 64,
     ``height`` when given) at ``budget_elevation_deg`` and every study elevation above it
     with rays² entry points per view (``choose_for_height``) and returns a copy of the
     material with the chosen method and the chosen configuration's parameters (bias, steps,
-    iterations, refinement as measured), ``error_budget`` kept for the record.
+    iterations, refinement steps and texel tolerance as measured), ``error_budget`` kept for
+    the record.
 
     confirm_rays: the p95 of a regular rays² grid varies with the grid on maps with periodic
     thin features (bricks' mortar, plank gaps: pom-22 on bricks at 20° is 0.51 texel on 32²,

@@ -97,8 +97,12 @@ def lambda_steps(method: str, texels_per_step: float, **extra) -> MethodConfig:
 
 
 def fixed_steps(method: str, steps: int, **extra) -> MethodConfig:
-    """A marching method with a fixed step count (min_steps = max_steps = steps)."""
-    suffix = "".join(f"-r{v}" for k, v in extra.items() if k == "refinement_steps")
+    """A marching method with a fixed step count (min_steps = max_steps = steps); the label
+    adds -r<refinement_steps> and -tol<refinement_tolerance_texels> when given
+    ("relief-32-r8-tol0.1": at most 8 bisections, stop at 0.1 texel)."""
+    suffix = f"-r{extra['refinement_steps']}" if "refinement_steps" in extra else ""
+    if extra.get("refinement_tolerance_texels") is not None:
+        suffix += f"-tol{extra['refinement_tolerance_texels']:g}"
     return MethodConfig(method, f"{method}-{steps}{suffix}",
                         tuple(sorted(dict(min_steps=steps, max_steps=steps, **extra).items())))
 
@@ -126,6 +130,10 @@ def method_grid(quick: bool = False) -> tuple[MethodConfig, ...]:
     grid.append(MethodConfig("pom", "pom-mix-8-32", (("max_steps", 32), ("min_steps", 8))))
     grid += [lambda_steps("pom", k) for k in (4.0, 2.0, 1.0, 0.5)]
     grid += [fixed_steps("relief", m, refinement_steps=r) for m in (8, 32) for r in (2, 5, 8)]
+    # Issue 7 item 5b: stop bisecting once the bracket is within a tolerance in texels (at
+    # most 8 bisections), next to the fixed counts above.
+    grid += [fixed_steps("relief", 32, refinement_steps=8, refinement_tolerance_texels=tol)
+             for tol in (0.1, 0.5)]
     return tuple(grid) + _other_methods(grid)
 
 

@@ -4,7 +4,7 @@
 //   LIGHT_COUNT n, SPECULAR_PHONG | SPECULAR_BLINN, USE_NORMAL_MAP, USE_HEIGHT,
 //   METHOD_PARALLAX | METHOD_OFFSET_LIMITED | METHOD_ITERATIVE | METHOD_STEEP | METHOD_POM |
 //   METHOD_RELIEF | METHOD_MAXMIP, MAX_STEPS_BOUND, MAXMIP_ITERATIONS, SOFT_SHADOWS,
-//   SILHOUETTES, USE_BASE_COLOR_MAP;
+//   SILHOUETTES, USE_BASE_COLOR_MAP, REFINEMENT_TOLERANCE (relief: stop bisecting by texels);
 //   STUDY_MODE (renderer option): write (final uv, ray depth, fetch count) instead of colour.
 //
 // Methods (methods.md; thesis section numbers):
@@ -84,6 +84,11 @@ uniform int u_max_steps;
 #endif
 #ifdef METHOD_RELIEF
 uniform int u_refinement_steps;
+#ifdef REFINEMENT_TOLERANCE
+// Bisect until the bracket's sideways extent is within this many texels (u_refinement_steps
+// stays the upper bound).
+uniform float u_refinement_tolerance;
+#endif
 #endif
 #ifdef METHOD_MAXMIP
 // Max pyramid atlas (surfmaps.pyramid.atlas), read with texelFetch only: level 0 (at the
@@ -446,10 +451,25 @@ void main() {
         float above = ray_h + 1.0 / m;
         float refinements = clamp(float(u_refinement_steps), 0.0,
                                   float(SURFMAPS_MAX_REFINEMENT));
+#ifdef REFINEMENT_TOLERANCE
+        // Sideways extent of the bracket in texels, the larger axis of its footprint:
+        // max(|PV.x| W, |PV.y| H) / m (0 straight down). Each bisection halves it, so the count
+        // is clamp(ceil(log2(extent / tolerance)), 0, refinements), evaluated by halving and
+        // comparing (exact in float: no log2 of 0, no NaN; surfmaps.reference.parallax.
+        // refinement_count).
+        vec2 map_texels = vec2(textureSize(u_surface_map, 0));
+        float extent = max(abs(pv.x) * map_texels.x, abs(pv.y) * map_texels.y) / m;
+#endif
         for (int i = 0; i < SURFMAPS_MAX_REFINEMENT; ++i) {
             if (float(i) >= refinements) {
                 break;
             }
+#ifdef REFINEMENT_TOLERANCE
+            if (extent <= u_refinement_tolerance) {
+                break;
+            }
+            extent *= 0.5;
+#endif
             float middle = 0.5 * (below + above);
             if (fetch_surface(v_uv - pv * (1.0 - middle)).a >= middle) {
                 below = middle;
