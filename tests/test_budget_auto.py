@@ -160,12 +160,7 @@ def test_auto_meets_its_budget_and_costs_less_than_pom32(name):
           f"{group:.2f} (pom-32: p95 {pom_error:.3g}, {pom_mean:.2f} / {pom_group:.2f})")
     assert error <= BUDGET and pom_error <= BUDGET  # both meet it: a fair comparison
     assert group < pom_group  # the cost the choice minimises (what a GPU pays, 8×4 groups)
-    if name == "bricks":
-        # relief-32-r2 (the cheapest that holds on 64² rays) beats POM-32 on group maxima
-        # (14.3 vs 24.7) but not on the per-pixel mean (9.2 vs 7.2)
-        assert mean < 1.5 * pom_mean
-    else:
-        assert mean < pom_mean
+    assert mean < pom_mean    # and the per-pixel mean the thesis' tables count
 
 
 def test_clamped_or_shadowed_materials_leave_out_what_cannot_serve_them():

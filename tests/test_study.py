@@ -436,3 +436,18 @@ def test_gate_maxmip_is_exact_and_cheaper_than_pom128(field_name):
         assert by["maxmip"]["uv_error_texels"]["p95"] <= 0.5
         assert by["maxmip"]["tunnelling_rate"] == 0.0
         assert by["maxmip"]["fetches"]["mean"] < by["pom-128"]["fetches"]["mean"]
+
+
+def test_worst_over_azimuths_takes_the_worst_error_and_every_azimuths_cost():
+    """Costs of two configurations are compared over the same views: the group maximum and
+    mean are averaged over azimuths, the max is the largest, whichever azimuth is worst."""
+    def row(azimuth, p95, mean, group, top):
+        return {"field": "f", "scale": 0.05, "label": "x", "elevation_deg": 20.0,
+                "azimuth_deg": azimuth, "uv_error_texels": {"p95": p95},
+                "fetches": {"mean": mean, "group_max_mean": group, "max": top}}
+
+    merged = report.worst_over_azimuths([row(0.0, 0.2, 7.0, 24.0, 27),
+                                         row(45.0, 0.7, 6.0, 12.0, 17)])
+    only = merged[("f", 0.05, "x", 20.0)]
+    assert only["uv_error_texels"]["p95"] == 0.7 and only["azimuth_deg"] == 45.0
+    assert only["fetches"] == {"mean": 6.5, "group_max_mean": 18.0, "max": 27}

@@ -117,10 +117,26 @@ _MEASURED_FIELDS = ("bias", "iterations", "min_steps", "max_steps", "refinement_
                     "refinement_tolerance_texels")
 
 
+def auto_ladder() -> tuple:
+    """Configurations ``method = "auto"`` measures besides the study grid: the step counts
+    between the grid's (POM 12, 20, 24, 28; relief 16/24 with 2 bisections) and the thesis'
+    N·V mix with a higher floor (POM 12–32, 16–32). The grid's counts double from one to the
+    next; a budget that 16 steps miss and 32 meet is often met by 24 or 28, or by the mix
+    that spends its 32 only at grazing views."""
+    from surfmaps.study import runner
+
+    return (tuple(runner.fixed_steps("pom", m) for m in (12, 20, 24, 28))
+            + tuple(runner.fixed_steps("relief", m, refinement_steps=2) for m in (16, 24))
+            + tuple(runner.MethodConfig("pom", f"pom-mix-{low}-32",
+                                        (("max_steps", 32), ("min_steps", low)))
+                    for low in (12, 16)))
+
+
 def auto_configs(material, size: int, configs=None) -> tuple:
     """The configurations ``method = "auto"`` measures for ``material`` on a size² map.
 
-    configs (default runner.method_grid()) with every Λ-rule configuration replaced by the
+    configs (default runner.method_grid() + auto_ladder()) with every Λ-rule configuration
+    replaced by the
     fixed step count it has at the material's budget elevation (a Material holds step counts,
     not the Λ rule), duplicates dropped; maxmip only with edges = "wrap" (it tiles); "normal"
     left out when the material asks for shadows or silhouettes (it shifts no UV)."""
@@ -128,7 +144,7 @@ def auto_configs(material, size: int, configs=None) -> tuple:
     from surfmaps.study import runner
 
     out, seen = [], set()
-    for config in tuple(configs or runner.method_grid()):
+    for config in tuple(configs or runner.method_grid() + auto_ladder()):
         params = dict(config.params)
         if "texels_per_step" in params:
             steps = runner.budget_steps(material.scale, size, material.budget_elevation_deg,

@@ -106,14 +106,20 @@ def _group(rows, *keys):
 
 def worst_over_azimuths(rows) -> dict:
     """{(field, scale, label, elevation): merged row} taking, over azimuths, the row with the
-    largest p95 UV error, with fetches.mean replaced by the mean over azimuths."""
+    largest p95 UV error, with its costs over every azimuth: fetches.mean and
+    fetches.group_max_mean the means over azimuths, fetches.max the largest (so two
+    configurations' costs are compared over the same views whichever azimuth is worst)."""
     merged = {}
     for key, group in _group(rows, "field", "scale", "label", "elevation_deg").items():
         worst = max(group, key=lambda r: r["uv_error_texels"]["p95"])
         row = dict(worst)
         if "fetches" in worst:
             row["fetches"] = dict(worst["fetches"])
-            row["fetches"]["mean"] = float(np.mean([r["fetches"]["mean"] for r in group]))
+            for key_ in ("mean", "group_max_mean"):
+                if key_ in worst["fetches"]:
+                    row["fetches"][key_] = float(np.mean([r["fetches"][key_] for r in group]))
+            if "max" in worst["fetches"]:
+                row["fetches"]["max"] = max(r["fetches"]["max"] for r in group)
         merged[key] = row
     return merged
 
