@@ -37,6 +37,8 @@ from surfmaps.reference.sampling import SurfaceSampler
 MIN_VZ = 1e-3
 #: Compile-time bound of every loop (surfmaps.materials.MAX_STEPS_BOUND).
 MAX_STEPS_BOUND = 256
+#: Channel of the surface map holding the height (RGB = encoded normal).
+HEIGHT = 3
 #: Guard of the POM segment intersection: below this d1 + d2 the refinement is skipped.
 MIN_SEGMENT = 1e-12
 
@@ -120,12 +122,14 @@ def iterative(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
 @dataclass
 class LinearSearch:
     """Result of the linear search: steps m, index k of the first sample at or under the
-    surface (0 = at the entry point), its texel and the previous one, the parallax vector."""
+    surface (0 = at the entry point), its height and the previous sample's (n,), the uv it
+    was sampled at (n, 2), the parallax vector, the fetches made."""
 
     m: np.ndarray
     k: np.ndarray
     current: np.ndarray
     previous: np.ndarray
+    current_uv: np.ndarray
     pv: np.ndarray
     fetches: np.ndarray
 
@@ -158,23 +162,27 @@ def linear_search(uv, view, sampler: SurfaceSampler, material) -> LinearSearch:
     vz = np.maximum(view[:, 2], MIN_VZ)
     pv = view[:, :2] / vz[:, None] * material.scale
     fetches = np.zeros(n, dtype=np.int64)
-    current = sampler.sample(uv, fetches)
+    # Only the height decides the search (the shader fetches RGBA; the count is the same).
+    current = sampler.sample(uv, fetches, channel=HEIGHT)
     previous = current.copy()
+    current_uv = uv.copy()
     k = np.zeros(n)
-    active = current[:, 3] < 1.0
+    active = current < 1.0
     for step in range(1, MAX_STEPS_BOUND + 1):
         active &= step <= m
         if not active.any():
             break
         idx = np.nonzero(active)[0]
         previous[idx] = current[idx]
-        texel = sampler.sample(_along_ray(uv[idx], pv[idx], step / m[idx], sampler), fetches,
-                               idx)
-        current[idx] = texel
+        point = _along_ray(uv[idx], pv[idx], step / m[idx], sampler)
+        h = sampler.sample(point, fetches, idx, channel=HEIGHT)
+        current[idx] = h
+        current_uv[idx] = point
         k[idx] = step
-        hit = texel[:, 3] >= (m[idx] - step) / m[idx]
+        hit = h >= (m[idx] - step) / m[idx]
         active[idx[hit]] = False
-    return LinearSearch(m=m, k=k, current=current, previous=previous, pv=pv, fetches=fetches)
+    return LinearSearch(m=m, k=k, current=current, previous=previous, current_uv=current_uv,
+                        pv=pv, fetches=fetches)
 
 
 def steep(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
@@ -182,7 +190,9 @@ def steep(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
     uv = np.asarray(uv, dtype=np.float64)
     s = linear_search(uv, view, sampler, material)
     t = (s.m - s.k) / s.m
-    return ParallaxResult(uv=uv - s.pv * (1.0 - t)[:, None], depth=1.0 - t, surface=s.current,
+    # The shader keeps the whole texel of that sample; read it again here (not a new fetch).
+    surface = sampler.sample(s.current_uv)
+    return ParallaxResult(uv=uv - s.pv * (1.0 - t)[:, None], depth=1.0 - t, surface=surface,
                           fetches=s.fetches)
 
 
@@ -193,8 +203,8 @@ def pom(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
     uv = np.asarray(uv, dtype=np.float64)
     s = linear_search(uv, view, sampler, material)
     ray = (s.m - s.k) / s.m
-    d1 = s.current[:, 3] - ray
-    d2 = ray + 1.0 / s.m - s.previous[:, 3]
+    d1 = s.current - ray
+    d2 = ray + 1.0 / s.m - s.previous
     total = d1 + d2
     ok = (s.k > 0) & (total > MIN_SEGMENT)
     t = np.where(ok, (ray * d2 + (ray + 1.0 / s.m) * d1) / np.where(ok, total, 1.0), ray)
@@ -263,7 +273,7 @@ def relief(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
             break
         middle = 0.5 * (below[idx] + above[idx])
         point = _along_ray(uv[idx], s.pv[idx], 1.0 - middle, sampler)
-        h = sampler.sample(point, fetches, idx)[:, 3]
+        h = sampler.sample(point, fetches, idx, channel=HEIGHT)
         inside = h >= middle
         below[idx] = np.where(inside, middle, below[idx])
         above[idx] = np.where(inside, above[idx], middle)
@@ -301,7 +311,7 @@ def soft_shadow(uv, h0, light, sampler: SurfaceSampler, material, fetches=None,
     for i in range(n_s):
         f = (i + 0.5) / n_s
         ray = h0[todo] + (1.0 - h0[todo]) * f
-        h = sampler.sample(uv[todo] + run * f)[:, 3]
+        h = sampler.sample(uv[todo] + run * f, channel=HEIGHT)
         max_d = np.maximum(h - ray, max_d)
     if fetches is not None:
         target = todo if index is None else np.asarray(index)[todo]

@@ -22,9 +22,11 @@ import numpy as np
 class SurfaceSampler:
     """Bilinear, repeating sampler of an (H, W, C) texture (row 0 = top) that counts fetches.
 
-    ``sample(uv, counter, index)`` returns (n, C) float64 texels for (n, 2) uvs and adds 1 to
-    ``counter[index]`` (the pixels that fetched), the same bookkeeping as the shader's study
-    mode.
+    ``sample(uv, counter, index, channel=None)`` returns (n, C) float64 texels for (n, 2) uvs
+    (or (n,) values of one ``channel``: the marching methods read only the height) and adds 1
+    to ``counter[index]`` (the pixels that fetched), the same bookkeeping as the shader's
+    study mode. The texels are stored once with a one-texel border (wrapped for repeat,
+    replicated for clamp), so the four texels of a sample are four flat-index gathers.
     """
 
     def __init__(self, texture: np.ndarray, *, repeat: bool = True,
@@ -39,43 +41,56 @@ class SurfaceSampler:
         # OpenGL's first row is v = 0, the image's last row.
         self.texels = np.ascontiguousarray(texture[::-1])
         self.height, self.width, self.channels = self.texels.shape
+        bordered = np.pad(self.texels, ((1, 1), (1, 1), (0, 0)),
+                          mode="wrap" if self.repeat else "edge")
+        self._stride = self.width + 2
+        self._flat = np.ascontiguousarray(bordered.reshape(-1, self.channels))
+        self._planes = [np.ascontiguousarray(self._flat[:, c]) for c in range(self.channels)]
 
-    def sample(self, uv: np.ndarray, counter: np.ndarray | None = None,
-               index: np.ndarray | None = None) -> np.ndarray:
-        uv = np.asarray(uv, dtype=np.float64)
+    def _coordinates(self, uv: np.ndarray):
+        """x = u·W − ½, y = v·H − ½ (float64, or as a GPU forms them: gpu_coordinates)."""
         if self.gpu_coordinates:
             uv32 = uv.astype(np.float32)
             half = np.float32(0.5)
-            x = (uv32[:, 0] * np.float32(self.width) - half).astype(np.float64)
-            y = (uv32[:, 1] * np.float32(self.height) - half).astype(np.float64)
-        else:
-            x = uv[:, 0] * self.width - 0.5
-            y = uv[:, 1] * self.height - 0.5
+            return ((uv32[:, 0] * np.float32(self.width) - half).astype(np.float64),
+                    (uv32[:, 1] * np.float32(self.height) - half).astype(np.float64))
+        return uv[:, 0] * self.width - 0.5, uv[:, 1] * self.height - 0.5
+
+    def sample(self, uv: np.ndarray, counter: np.ndarray | None = None,
+               index: np.ndarray | None = None, channel: int | None = None) -> np.ndarray:
+        uv = np.asarray(uv, dtype=np.float64)
+        x, y = self._coordinates(uv)
         x0 = np.floor(x)
         y0 = np.floor(y)
-        fx = (x - x0)[:, None]
-        fy = (y - y0)[:, None]
+        fx = x - x0
+        fy = y - y0
         if self.repeat:
-            i0 = np.mod(x0, self.width).astype(np.int64)
-            j0 = np.mod(y0, self.height).astype(np.int64)
-            i1 = (i0 + 1) % self.width
-            j1 = (j0 + 1) % self.height
+            column = np.mod(x0, self.width)
+            row = np.mod(y0, self.height)
         else:
-            # far-away uvs (grazing parallax) stay finite integers before the clamp
-            x0 = np.clip(x0, -1, self.width)
-            y0 = np.clip(y0, -1, self.height)
-            i0 = np.clip(x0, 0, self.width - 1).astype(np.int64)
-            j0 = np.clip(y0, 0, self.height - 1).astype(np.int64)
-            i1 = np.clip(x0 + 1, 0, self.width - 1).astype(np.int64)
-            j1 = np.clip(y0 + 1, 0, self.height - 1).astype(np.int64)
-        t = self.texels
-        bottom = t[j0, i0] * (1 - fx) + t[j0, i1] * fx
-        top = t[j1, i0] * (1 - fx) + t[j1, i1] * fx
+            # far-away uvs (grazing parallax) stay finite integers before the clamp; the
+            # border replicates the edge texels, so -1 and W - 1 blend the edge with itself
+            column = np.clip(x0, -1, self.width - 1)
+            row = np.clip(y0, -1, self.height - 1)
+        first = ((row + 1.0) * self._stride + (column + 1.0)).astype(np.int64)
         if counter is not None:
             if index is None:
                 counter += 1
             else:
                 counter[index] += 1
+        if channel is not None:
+            plane = self._planes[channel]
+            t00, t10 = plane.take(first), plane.take(first + 1)
+            t01 = plane.take(first + self._stride)
+            t11 = plane.take(first + self._stride + 1)
+        else:
+            fx, fy = fx[:, None], fy[:, None]
+            t = self._flat
+            t00, t10 = t.take(first, axis=0), t.take(first + 1, axis=0)
+            t01 = t.take(first + self._stride, axis=0)
+            t11 = t.take(first + self._stride + 1, axis=0)
+        bottom = t00 * (1 - fx) + t10 * fx
+        top = t01 * (1 - fx) + t11 * fx
         return bottom * (1 - fy) + top * fy
 
 
