@@ -165,9 +165,10 @@ class StudyOptions:
     soft_radius_deg: float = 5.0
     soft_samples: int = 8
     max_cells: int = gt.MAX_CELLS
-    #: GLSL study mode (surfmaps.study.glsl) on these fields at the first scale, every view.
+    #: GLSL study mode (surfmaps.study.glsl) on these fields at glsl_scale, every view.
     glsl: bool = False
     glsl_fields: tuple[str, ...] = ("smooth", "walls")
+    glsl_scale: float = 0.05
     glsl_size: tuple[int, int] = (128, 128)
     glsl_frames: int = 5
     #: Map size of the normal-filter study (surfmaps.study.filters); 0 skips it.
@@ -319,7 +320,7 @@ def run(options: StudyOptions | None = None, *, executor: Executor | None = None
         from surfmaps.study import glsl
 
         views = [(e, a) for e in options.elevations for a in options.azimuths]
-        scale = float(options.scales[0])
+        scale = float(options.glsl_scale)
         for name in options.glsl_fields:
             pooled = {}
             renderer, part = glsl.measure(fields_module.make(name, options.size), scale,
