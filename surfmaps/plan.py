@@ -56,7 +56,8 @@ UNIFORMS_BY_METHOD = {
     "maxmip": ("u_scale", "u_height_pyramid"),
 }
 #: Channels string of the max pyramid texture: level 0 holds each bilinear cell's four corner
-#: heights (RGBA), levels >= 1 the cell maxima (surfmaps.pyramid.texture_levels).
+#: heights (RGBA), levels >= 1 the maxima of each cell's 2 x 2 children
+#: (surfmaps.pyramid.texture_levels).
 PYRAMID_CHANNELS = "RGBA"
 UNIFORMS_SHADOWS = ("u_shadow_steps",)
 UNIFORMS_SILHOUETTES = ("u_uv_bounds",)

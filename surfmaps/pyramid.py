@@ -14,7 +14,8 @@ Levels (all in GL order: row 0 is v = 0, the image's bottom row; column i, row j
   bilinear patch of a cell (GLSL 3.30 has no textureGather).
 - ``levels[0]`` (H, W): the cell's bound, max of its corners = max of the bilinear field over
   the cell.
-- ``levels[k]`` (⌈H / 2^k⌉, ⌈W / 2^k⌉): max of the (up to) 2×2 level k−1 bounds below.
+- ``levels[k]`` (⌈H / 2^k⌉, ⌈W / 2^k⌉): max of the (up to) 2×2 level k−1 bounds below
+  (its children).
   Level k's cell (j, i) spans x ∈ [i·2^k, min((i+1)·2^k, W)] (and the same in y): the
   footprint of up to 2^k × 2^k cells, i.e. the texels the bilinear field over it interpolates,
   across the wrap seam where it crosses it. Its value is the max of that footprint, so no
@@ -22,6 +23,8 @@ Levels (all in GL order: row 0 is v = 0, the image's bottom row; column i, row j
 
 Any size works: where a size is not a power of two the last cell of a level is shorter (the
 cells of every level tile one period exactly; an odd count's last cell has one child).
+The texture the shader reads (``texture_levels``, ``atlas``) stores in each texel what lies
+below its cell: level 0 its four corner heights, level k ≥ 1 the bounds of its 2 × 2 children.
 The maximum is exact in any dtype, so a pyramid built from integer codes (``build`` on uint16)
 bounds the quantised texture exactly; ``to_codes`` quantises a float pyramid *up* (ceil), so
 it stays conservative.
@@ -149,6 +152,15 @@ def as_float(pyramid: MaxPyramid, bits: int | None = None) -> MaxPyramid:
                       levels=[convert(level) for level in pyramid.levels])
 
 
+#: The atlas layout's name, as the glTF extension records it (``maxPyramid.layout``). /2: level
+#: k ≥ 1 texels hold their 2 × 2 children's bounds (/1 held the cell's own bound ×4).
+ATLAS_LAYOUT = "surfmaps.pyramid.atlas/2"
+
+#: Channel of a level-k texel (k ≥ 1) that holds the bound of its child at offset (dx, dy):
+#: ``CHILD_CHANNEL[dy][dx]`` = dx + 2·dy (``texture_levels``; the shader's maxmip_trace).
+CHILD_CHANNEL = ((0, 1), (2, 3))
+
+
 def atlas_offset(level: int, width: int, height: int) -> tuple[int, int]:
     """(x, y) of ``level``'s texel (0, 0) in the atlas (GL order): level 0 at (0, 0), level
     k ≥ 1 in a column right of it at x = W, y = ⌈H − H·2^(1−k)⌉ + (k − 1), a closed form the
@@ -184,10 +196,24 @@ def atlas(pyramid: MaxPyramid) -> np.ndarray:
 
 
 def texture_levels(pyramid: MaxPyramid) -> list[np.ndarray]:
-    """The mip chain as the shader reads it (``u_height_pyramid``, GL order, RGBA per level):
-    level 0 = the corners (h00, h10, h01, h11) of each cell, level k ≥ 1 = the bound repeated
-    in all four channels. Returns a list of (h_k, w_k, 4) arrays."""
+    """The pyramid as the shader reads it (``u_height_pyramid``, GL order, RGBA per level):
+    every texel holds what lies *below* its cell, so the max of its channels is the cell's
+    bound and one fetch of it gives the bounds of all its children.
+
+    - level 0, texel (j, i): the cell's corner heights (h00, h10, h01, h11) (its bilinear
+      patch);
+    - level k ≥ 1, texel (j, i): the bounds (``levels[k − 1]``) of its (up to) 2 × 2 children
+      (2i + dx, 2j + dy), channel ``CHILD_CHANNEL[dy][dx]``: x = (0, 0), y = (1, 0),
+      z = (0, 1), w = (1, 1). A child past the end of an odd count (or of an axis that stopped
+      halving at 1) repeats its sibling at dx = 0 (dy = 0), so max of the channels =
+      ``levels[k][j, i]`` exactly.
+
+    Returns a list of (h_k, w_k, 4) arrays of the pyramid's dtype."""
     out = [pyramid.corners]
-    for level in pyramid.levels[1:]:
-        out.append(np.repeat(level[..., None], 4, axis=2))
+    for k in range(1, len(pyramid.levels)):
+        child = np.asarray(pyramid.levels[k - 1])
+        rows, cols = pyramid.levels[k].shape
+        padded = np.pad(child, ((0, 2 * rows - child.shape[0]), (0, 2 * cols - child.shape[1])),
+                        mode="edge")
+        out.append(np.stack([padded[dy::2, dx::2] for dy in (0, 1) for dx in (0, 1)], axis=2))
     return out

@@ -54,6 +54,66 @@ def test_exact_and_no_tunnelling_down_to_one_degree(field, azimuth):
             assert result.fetches.mean() < pom.fetches.mean(), (name, elevation)
 
 
+@pytest.fixture(scope="module")
+def deep_smooth():
+    """The study's hardest view for the fetch gate: the smooth field at its deepest scale."""
+    height = fields.make("smooth", SIZE)
+    return SurfaceSampler(surface_map(height, 0.2))
+
+
+@pytest.mark.parametrize("elevation", [2.0, 1.0])
+@pytest.mark.parametrize("azimuth", [0.0, 45.0])
+def test_fewer_fetches_than_pom_128_on_the_deepest_smooth_relief(deep_smooth, elevation,
+                                                                 azimuth):
+    """The issue's gate at its hardest views (scale 0.2, 1-2°: a ~1,500-2,900-texel run), the
+    study's 64 × 64 rays: the texel cache keeps maxmip below POM-128 (measured 38.8 vs 39.8 at
+    1°/45°, 28.6 vs 40.4 at 2°/45°; 66.0 and 48.4 before the cache)."""
+    uv = entry_grid(64, 64)
+    view = np.tile(view_vector(elevation, azimuth), (len(uv), 1))
+    result = maxmip(uv, view, deep_smooth, Material(name="m", method="maxmip", scale=0.2))
+    pom = parallax.pom(uv, view, deep_smooth, Material(name="p", method="pom", scale=0.2,
+                                                       min_steps=128, max_steps=128))
+    assert result.fetches.mean() < pom.fetches.mean()
+
+
+def test_cache_reads_fewer_texels_than_cells_visited():
+    """Fetches = distinct texel reads + 1: moving among siblings (their bounds are in the
+    cached parent texel) reads nothing, so fetches <= cells visited + 1 and well below it."""
+    from surfmaps.reference.maxmip import pyramid_for, traverse
+
+    height = fields.make("smooth", 64)
+    sampler = SurfaceSampler(surface_map(height, 0.1))
+    p = pyramid_for(sampler)
+    uv = entry_grid(16, 16)
+    v = view_vector(2.0, 30.0)
+    pv = v[:2] / v[2] * 0.1
+    walk = traverse(p, uv[:, 0] * 64 - 0.5, uv[:, 1] * 64 - 0.5,
+                    np.full(len(uv), -pv[0] * 64), np.full(len(uv), -pv[1] * 64))
+    assert (walk.fetches >= 1).all() and (walk.fetches <= walk.iterations).all()
+    assert walk.fetches.mean() < 0.8 * walk.iterations.mean()
+    result = maxmip(uv, np.tile(v, (len(uv), 1)), sampler,
+                    Material(name="m", method="maxmip", scale=0.1))
+    assert (result.fetches == walk.fetches + 1).all()
+
+
+def test_shader_constants_match_the_reference():
+    """The walk's constants are written twice, here and in surfmaps.frag.glsl."""
+    import re
+
+    from surfmaps.reference import maxmip as reference
+    from surfmaps.render import shaders
+
+    source = shaders.load_source(shaders.FRAGMENT_FILE)
+
+    def define(name):
+        return float(re.search(rf"#define {name} (\S+)", source).group(1))
+
+    assert define("MAXMIP_CACHE_LEVELS") == reference.CACHE_LEVELS
+    assert define("MAXMIP_START_DROP") == reference.START_LEVEL_DROP
+    assert define("MAXMIP_CORNER_TEXELS") == reference.CORNER_TEXELS
+    assert define("MAXMIP_ROOT_SLACK") == reference.ROOT_SLACK
+
+
 def test_fetches_are_pyramid_reads_plus_the_final_fetch(field):
     _name, height, sampler = field
     uv = entry_grid(8, 8)

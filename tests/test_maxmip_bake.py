@@ -58,9 +58,19 @@ def test_atlas_is_the_pyramid_of_the_packed_codes(baked):
     codes = np.rint(packed[..., 3].astype(np.float64) * 65535).astype(np.uint16)
     expected = pyramid.atlas(pyramid.build(codes))[::-1]
     assert (np.rint(image.pixels.astype(np.float64) * 65535).astype(np.uint16) == expected).all()
-    # the top bound is the largest height code the shader samples, exactly
+    gl = expected[::-1]
+    built = pyramid.build(codes)
+    # the top bound (max of the 1 × 1 level's channels) is the largest height code the shader
+    # samples, exactly
     x, y = pyramid.atlas_offset(5, 32, 32)  # the 1 × 1 level of a 32² map (GL order)
-    assert int(expected[::-1][y, x, 0]) == int(codes.max())
+    assert int(gl[y, x].max()) == int(codes.max())
+    # layout /2: a level-1 texel holds its 2 × 2 children's level-0 bounds in x, y, z, w
+    x, y = pyramid.atlas_offset(1, 32, 32)
+    level1 = gl[y:y + 16, x:x + 16]
+    assert (level1[..., 0] == built.levels[0][0::2, 0::2]).all()
+    assert (level1[..., 1] == built.levels[0][0::2, 1::2]).all()
+    assert (level1[..., 2] == built.levels[0][1::2, 0::2]).all()
+    assert (level1[..., 3] == built.levels[0][1::2, 1::2]).all()
 
 
 def _gltf_material(doc, name):
@@ -73,7 +83,7 @@ def test_gltf_extension_names_the_atlas_only_on_maxmip(baked):
         doc = json.load(handle)
     ext = _gltf_material(doc, "maxmip")["extensions"]["SURFMAPS_parallax"]
     assert ext["maxPyramid"] == {"uri": "textures/wave_maxmip.png", "mimeType": "image/png",
-                                 "layout": "surfmaps.pyramid.atlas/1", "bits": 16}
+                                 "layout": "surfmaps.pyramid.atlas/2", "bits": 16}
     assert "maxPyramid" not in _gltf_material(doc, "pom")["extensions"]["SURFMAPS_parallax"]
     # not a glTF texture or image: one image, the shared packed map
     assert len(doc["images"]) == 1

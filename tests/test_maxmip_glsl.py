@@ -88,10 +88,21 @@ def test_iteration_bound_fallback_is_finite_and_matches_the_reference(monkeypatc
     height = fields.make("white", 32)
     material = Material(name="w", method="maxmip", scale=0.2)
     surface = runner.surface_map(height, material.scale)
-    gl, cpu, both = study_pair(material, surface, cameras.camera_for_view(3.0, 30.0), (48, 48))
+    camera = cameras.camera_for_view(3.0, 30.0)
+    gl, cpu, both = study_pair(material, surface, camera, (48, 48))
     assert np.isfinite(gl.image).all()
-    assert gl.image[..., 3][both].max() == 6 + 1
+    # at most one pyramid texel per iteration (the per-level cache saves some) + the final fetch
+    assert gl.image[..., 3][both].max() <= 6 + 1
     assert (gl.image[..., 3][both] == cpu.image[..., 3][both]).mean() >= 0.99
+    assert np.percentile(np.abs(gl.image[..., 2][both] - cpu.image[..., 2][both]), 99) <= 1e-4
+    # both stopped short: the full bound goes deeper on many pixels, never shallower
+    from surfmaps.reference.quad import render_reference
+
+    monkeypatch.setattr(reference_maxmip, "MAXMIP_ITERATIONS", 2048)
+    full = render_reference(material, camera=camera, surface_map=surface, size=(48, 48),
+                            study=True)
+    assert (full.image[..., 2][both] >= cpu.image[..., 2][both] - 1e-12).all()
+    assert (full.image[..., 2][both] > cpu.image[..., 2][both] + 1e-6).mean() > 0.5
 
 
 @pytest.mark.parametrize("shape", [(16, 64), (64, 16)])

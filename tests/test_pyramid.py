@@ -127,8 +127,42 @@ def test_texture_levels_match_gl_mip_sizes():
     p = pyramid.build(np.random.default_rng(0).random((8, 8)))
     levels = pyramid.texture_levels(p)
     assert [lv.shape for lv in levels] == [(8, 8, 4), (4, 4, 4), (2, 2, 4), (1, 1, 4)]
-    assert (levels[0].max(axis=2) == p.levels[0]).all()
-    assert (levels[2][..., 1] == p.levels[2]).all()
+    # the max of every texel is its cell's bound (level 0: the corners' max)
+    for texels, bound in zip(levels, p.levels):
+        assert (texels.max(axis=2) == bound).all()
+
+
+@pytest.mark.parametrize("shape", [(8, 8), (6, 10), (7, 5), (4, 16), (16, 4), (3, 1), (1, 9),
+                                   (1, 1)])
+def test_each_channel_is_its_childs_bound(shape):
+    """Level k >= 1 texel (j, i), channel CHILD_CHANNEL[dy][dx] = the level k-1 bound of child
+    (2i + dx, 2j + dy); a child past an odd count (or an axis already at 1) repeats its sibling
+    at offset 0, so the channels' max is the cell's own bound."""
+    p = pyramid.build(np.random.default_rng(sum(shape)).random(shape))
+    levels = pyramid.texture_levels(p)
+    for k in range(1, p.top + 1):
+        child = p.levels[k - 1]
+        rows, cols = p.level_shape(k)
+        for j in range(rows):
+            for i in range(cols):
+                for dy in (0, 1):
+                    for dx in (0, 1):
+                        cj = 2 * j + dy if 2 * j + dy < child.shape[0] else 2 * j
+                        ci = 2 * i + dx if 2 * i + dx < child.shape[1] else 2 * i
+                        value = levels[k][j, i, pyramid.CHILD_CHANNEL[dy][dx]]
+                        assert value == child[cj, ci], (k, j, i, dx, dy)
+                assert levels[k][j, i].max() == p.levels[k][j, i]
+
+
+def test_child_channels_by_hand():
+    height = np.arange(16.0).reshape(4, 4)[::-1] / 16  # GL row j = j*4 + column, / 16
+    p = pyramid.build(height)
+    level1 = pyramid.texture_levels(p)[1]
+    # child (0, 0) of level-1 texel (0, 0) is level-0 cell (0, 0): corners t[0,0], t[0,1],
+    # t[1,0], t[1,1] -> max t[1,1] = 5/16; child (1, 0): cell (0, 1) -> t[1,2] = 6/16; ...
+    assert tuple(level1[0, 0] * 16) == (5, 6, 9, 10)
+    # the seam cell (row 3, column 3) wraps to t[0, 0]: its corners max is t[3, 3] = 15/16
+    assert tuple(level1[1, 1] * 16) == (15, 15, 15, 15)
 
 
 @pytest.mark.parametrize("shape", [(8, 8), (4, 16), (16, 4), (1, 1), (2, 1), (5, 7), (30, 3)])

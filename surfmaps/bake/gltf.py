@@ -27,6 +27,7 @@ import pygltflib as g
 
 from surfmaps import __version__
 from surfmaps.io import atomic_path
+from surfmaps.pyramid import ATLAS_LAYOUT
 from surfmaps.materials import MARCHING_METHODS, PARALLAX_METHODS, Material
 from surfmaps.plan import Plan
 
@@ -55,7 +56,7 @@ def max_pyramid_entry(relative: str, material: Material, out_dir: str, binary: b
 
         with open(os.path.join(out_dir, relative), "rb") as handle:
             uri = "data:image/png;base64," + base64.b64encode(handle.read()).decode("ascii")
-    return {"uri": uri, "mimeType": "image/png", "layout": "surfmaps.pyramid.atlas/1",
+    return {"uri": uri, "mimeType": "image/png", "layout": ATLAS_LAYOUT,
             "bits": int(material.bits)}
 
 

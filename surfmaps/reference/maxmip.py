@@ -5,15 +5,17 @@ and is at depth s (height 1 − s) over uv − PV.xy·s, PV.xy = V.xy / max(V.z,
 In texel-centre coordinates x = u·W − ½, y = v·H − ½ it is (x0 + dx·s, y0 + dy·s).
 
 The traversal walks the cells of the max pyramid (surfmaps.pyramid: level k's cells are
-(up to) 2^k × 2^k bilinear cells, each holding the maximum of the sampled field over it), one
-fetch of one pyramid texel per iteration:
+(up to) 2^k × 2^k bilinear cells, each bounded by the maximum of the sampled field over it).
+The texture it reads (``pyramid.texture_levels``) holds in each texel what lies below its
+cell — level 0 the four corner heights, level k ≥ 1 the bounds of its 2 × 2 children — so the
+max of a texel is its cell's bound. One cell per iteration:
 
 1. Start at s = 0 in the cell the ray moves into, at the level whose cells are about an eighth
    of the ray's whole sideways run (``start_level``; Tevs et al. start at the 1 × 1 top, which
-   costs a fetch per level that can only be descended).
+   costs fetches for levels that can only be descended).
 2. Exit depth of the current cell: s_exit = min(first x boundary, first y boundary, 1), each
    boundary computed from the origin (never accumulated).
-3. Fetch the cell's bound B. If the ray is still at or above it where it leaves the cell
+3. The cell's bound B. If the ray is still at or above it where it leaves the cell
    (1 − s_exit ≥ B) no hit is possible in the cell: move to s_exit and into the neighbouring
    cell (both neighbours at once within CORNER_TEXELS of a corner); if that crossed a
    boundary of the parent cell too, ascend one level (Tevs et al.). At the top level (one
@@ -22,18 +24,32 @@ fetch of one pyramid texel per iteration:
    s = max(s, 1 − B) (nothing above B can be hit), and descend to the child cell containing
    the ray there (chosen by the depth at which the ray crosses the midline between the
    children, with the corner rule's tolerance: robust where the descent starts on an edge).
-5. At level 0 the fetch returns the cell's four corner heights (the bilinear patch, its max is
+5. At level 0 the cell's texel is its four corner heights (the bilinear patch, its max is
    B): the segment [s, s_exit] is intersected exactly with the patch, the quadratic of
    surfmaps.study.ground_truth (stable roots, linear case, an entry at or inside the surface
    is a hit at the entry). No root: continue as in 3.
 
+**Fetches: a texel cache.** The walk keeps the last texel read at its current level L and at
+the CACHE_LEVELS − 1 levels above it (their in-period indices; numpy: an (n, CACHE_LEVELS)
+array, GLSL: registers), sliding the entries with the walk when it descends or ascends. A
+cell's bound is the channel of its parent's texel where that is the cached one — free while
+the walk moves among siblings, or just after descending from a cell whose own texel it read —
+else the max of the cell's own texel. The own texel is needed where the bound comes from it
+and, at level 0, for the exact test; it is read (one fetch) unless it is the cached one. So
+an iteration reads at most one texel, a straight descent reads one texel per two levels (a
+texel gives the child's bound; the grandchild's own texel gives its bound and its children's),
+and fetches = texels read + 1 (the final surface fetch at uv', as for every method). The
+bounds, hence the walk and its hits, are those of a walk that fetches a bound per cell; only
+the count differs (smooth field, scale 0.2, 1°, azimuth 45°: 38.8 fetches per pixel instead
+of 66.0).
+
 It stops at the first hit, or at depth 1 (the ray reached h = 0: every map is hit there). The
-loop is bounded by ``max_iterations`` (the shader's compile-time MAXMIP_ITERATIONS); a ray that
-reaches it returns the depth it has safely reached (the ray is still above the surface there:
-a graceful, too-shallow answer, never a tunnel). Fetches = iterations + 1 (the final surface
-fetch at uv', as for every method). Exact up to the bilinear model, float rounding and the
-corner rule: on the study's fields it agrees with surfmaps.study.ground_truth.first_hit to
-about 1e-14 texel at p95 and within 2e-4 texel everywhere (the rule's sliver, ≤ 1e-3).
+loop is bounded by ``max_iterations`` cells (the shader's compile-time MAXMIP_ITERATIONS); a
+ray that reaches it returns the depth it has safely reached (the ray is still above the
+surface there: a graceful, too-shallow answer, never a tunnel). Exact up to the bilinear
+model, float rounding and the corner rule: on the study's fields it agrees with
+surfmaps.study.ground_truth.first_hit to about 1e-14 texel at p95 and within 2e-4 texel
+everywhere (the rule's sliver, ≤ 1e-3).
 
 Any map size (the last cell of a level is shorter where a size is not a power of two); needs
 wrapping edges (a tiling map; the pyramid bounds the repeated field).
@@ -63,11 +79,13 @@ from surfmaps.reference.sampling import SurfaceSampler
 @dataclass
 class Traversal:
     """depth (n,) s of the hit (or of the fallback); found (n,) bool: a hit (or depth 1) was
-    reached within the bound; iterations (n,) int pyramid fetches."""
+    reached within the bound; iterations (n,) int cells visited (the loop bound counts these);
+    fetches (n,) int pyramid texels read (≤ iterations: the texel cache)."""
 
     depth: np.ndarray
     found: np.ndarray
     iterations: np.ndarray
+    fetches: np.ndarray
 
 
 #: Roots this far outside a cell's segment [0, 1] are accepted (the shader's slack: float32).
@@ -81,6 +99,13 @@ LINEAR_EPS = 1e-7
 #: pixel diagonals exactly through corners), and the sliver skipped is checked at the next
 #: cell's entry.
 CORNER_TEXELS = 1e-3
+
+#: Levels the texel cache remembers: the walk's current level and the CACHE_LEVELS − 1 above
+#: it (the parent's texel gives a cell's bound; a grandparent's still gives it after an ascend).
+#: The shader keeps them in registers (MAXMIP_CACHE_LEVELS); remembering every level (a
+#: dynamically indexed array: about 50 % slower frames on llvmpipe) saves at most 1.1 more
+#: fetches per pixel on the study's hardest views (docs/maxmip.md).
+CACHE_LEVELS = 4
 
 #: The walk starts this many levels below the level whose cells match the ray's whole run
 #: (measured on the study's fields: 3 needs the fewest fetches on smooth and wall fields).
@@ -190,17 +215,24 @@ class _Axis:
 def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
              max_iterations: int = MAXMIP_ITERATIONS) -> Traversal:
     """First hit depth of rays (x0 + dx·s, y0 + dy·s) at height 1 − s with the field bounded
-    by ``p`` (texel-centre coordinates; module doc for the algorithm). All (n,) float64."""
+    by ``p`` (texel-centre coordinates; module doc for the algorithm and the fetch rule).
+    All (n,) float64."""
     x0, y0, dx, dy = (np.asarray(a, dtype=np.float64) for a in (x0, y0, dx, dy))
     n = len(x0)
     top = p.top
     ax = _Axis(p.width, [p.level_shape(k)[1] for k in range(top + 1)])
     ay = _Axis(p.height, [p.level_shape(k)[0] for k in range(top + 1)])
     cols = ax.counts.astype(np.int64)
-    offsets = np.concatenate([[0], np.cumsum([lv.size for lv in p.levels])[:-1]]).astype(
-        np.int64)
-    flat = np.concatenate([np.asarray(lv, dtype=np.float64).ravel() for lv in p.levels])
-    corners = np.asarray(p.corners, dtype=np.float64).reshape(-1, 4)
+    # The texels as the shader reads them (surfmaps.pyramid.texture_levels): level 0 the
+    # corners, level k >= 1 the bounds of the 2 x 2 children; max of a texel = its cell's bound.
+    texels = [np.asarray(t, dtype=np.float64).reshape(-1, 4) for t in
+              pyramid_module.texture_levels(p)]
+    offsets = np.concatenate([[0], np.cumsum([len(t) for t in texels])[:-1]]).astype(np.int64)
+    flat = np.concatenate(texels)
+    channel = np.asarray(pyramid_module.CHILD_CHANNEL, dtype=np.int64)
+    # The texel cache: column c = in-period index of the last texel read at level L + c (-1:
+    # none), L the ray's current level; it slides with the walk (CACHE_LEVELS).
+    cached = np.full((n, CACHE_LEVELS), -1, dtype=np.int64)
 
     level = start_level(dx, dy, top)
     with np.errstate(divide="ignore"):
@@ -211,6 +243,7 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
     depth = np.zeros(n)
     found = np.zeros(n, dtype=bool)
     iterations = np.zeros(n, dtype=np.int64)
+    fetches = np.zeros(n, dtype=np.int64)
     idx = np.arange(n)
     for _ in range(int(max_iterations)):
         if len(idx) == 0:
@@ -229,16 +262,28 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
         ii = ax.split(i, L)[1].astype(np.int64)
         jj = ay.split(j, L)[1].astype(np.int64)
         texel = jj * cols[L] + ii
-        bound = flat[offsets[L] + texel]
         iterations[idx] += 1
+        # The bound: a channel of the parent's texel where that is the cached one (free while
+        # the walk moves among siblings or just descended), else max of the cell's own texel.
+        up = np.minimum(L + 1, top)
+        parent = (jj // 2) * cols[up] + ii // 2
+        from_parent = (L < top) & (cached[idx, 1] == parent)
+        own = flat[offsets[L] + texel]
+        bound = np.where(from_parent, flat[offsets[up] + parent, channel[jj % 2, ii % 2]],
+                         own.max(axis=1))
         below = (1.0 - so) < bound
+        # The own texel is read where the bound came from it or for the exact test at level
+        # 0 (the corners), unless it is the cached one: at most one fetch per iteration.
+        read = (~from_parent | (below & (L == 0))) & (cached[idx, 0] != texel)
+        fetches[idx[read]] += 1
+        cached[idx[read], 0] = texel[read]
         sa = np.maximum(sc, 1.0 - bound)
 
         hit = np.zeros(len(idx), dtype=bool)
         s_hit = np.zeros(len(idx))
         exact = np.nonzero(below & (L == 0))[0]
         if len(exact):
-            h = corners[texel[exact]]
+            h = own[exact]
             a0, b0 = sa[exact], so[exact]
             ex_x, ex_y = xx[exact], yy[exact]
             ex_dx, ex_dy = ddx[exact], ddy[exact]
@@ -279,6 +324,9 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
             ci[idx[g]] = nx
             cj[idx[g]] = ny
             level[idx[g]] = child
+            # the cache slides down a level: the child level's entry is unknown
+            cached[idx[g], 1:] = cached[idx[g], :-1]
+            cached[idx[g], 0] = -1
 
         advance = ~hit & ~descend
         # Every period has the same top-level bound: a ray above it there leaps straight to
@@ -314,16 +362,21 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
             ci[idx[go]] = np.where(ascend, pi_new, ni)
             cj[idx[go]] = np.where(ascend, pj_new, nj)
             level[idx[go]] = np.where(ascend, up, Lg)
+            # the cache slides up a level: the new top entry is unknown
+            rows = idx[go[ascend]]
+            cached[rows, :-1] = cached[rows, 1:]
+            cached[rows, -1] = -1
         idx = idx[~hit & ~at_end]
     # Rays still walking when the bound ran out keep the depth they safely reached.
     depth[idx] = s[idx]
-    return Traversal(depth=depth, found=found, iterations=iterations)
+    return Traversal(depth=depth, found=found, iterations=iterations, fetches=fetches)
 
 
 def maxmip(uv, view, sampler: SurfaceSampler, material, *,
            max_iterations: int | None = None) -> ParallaxResult:
     """Maximum-mipmap relief tracing (module doc): the exact first hit of the view ray with the
-    bilinear height field, uv' = uv − PV.xy·s, depth s; fetches = pyramid texels read + 1.
+    bilinear height field, uv' = uv − PV.xy·s, depth s; fetches = pyramid texels read (the
+    per-level cache's misses) + 1.
 
     uv (n, 2) v-up entry uvs, view (n, 3) unit tangent-space vectors toward the eye, sampler
     of the RGBA surface map (A = height; any size, wrapping), material.scale the relief
@@ -341,4 +394,4 @@ def maxmip(uv, view, sampler: SurfaceSampler, material, *,
     walk = traverse(p, x0, y0, -pv[:, 0] * p.width, -pv[:, 1] * p.height,
                     max_iterations=max_iterations)
     shifted = uv - pv * walk.depth[:, None]
-    return _finish(shifted, walk.depth, walk.iterations.copy(), sampler)
+    return _finish(shifted, walk.depth, walk.fetches.copy(), sampler)

@@ -86,15 +86,19 @@ uniform int u_max_steps;
 uniform int u_refinement_steps;
 #endif
 #ifdef METHOD_MAXMIP
-// Max pyramid atlas (surfmaps.pyramid.atlas), read with texelFetch only: level 0 (at the
-// origin, the height map's size) texel (i, j) = the corner heights (h00, h10, h01, h11) of the
-// bilinear cell [i, i+1] x [j, j+1] in texel-centre coordinates; level k >= 1 (in a column at
-// x = W) = the maximum over its 2^k x 2^k cells (in .r). One plain 2-D image, so a baked PNG
-// works as written (a PNG holds no mip chain).
+// Max pyramid atlas (surfmaps.pyramid.atlas, layout /2), read with texelFetch only: level 0 (at
+// the origin, the height map's size) texel (i, j) = the corner heights (h00, h10, h01, h11) of
+// the bilinear cell [i, i+1] x [j, j+1] in texel-centre coordinates; level k >= 1 (in a column
+// at x = W) texel (i, j) = the bounds of its 2 x 2 children (2i + dx, 2j + dy) at level k - 1
+// in x = (0, 0), y = (1, 0), z = (0, 1), w = (1, 1). The max of a texel is its cell's bound.
+// One plain 2-D image, so a baked PNG works as written (a PNG holds no mip chain).
 uniform sampler2D u_height_pyramid;
 #ifndef MAXMIP_ITERATIONS
 #define MAXMIP_ITERATIONS 2048
 #endif
+// Levels the texel cache remembers: the current one and the MAXMIP_CACHE_LEVELS - 1 above it
+// (surfmaps.reference.maxmip.CACHE_LEVELS).
+#define MAXMIP_CACHE_LEVELS 4
 // The walk starts this many levels below the level matching the ray's sideways run.
 #define MAXMIP_START_DROP 3.0
 // Roots this far outside the cell's segment [0, 1] are accepted (float rounding at edges).
@@ -208,11 +212,11 @@ float maxmip_entry_root(float alpha, float beta, float gamma) {
 
 // Depth s in [0, 1] of the first hit of the ray (origin + dir * s, height 1 - s), texel-centre
 // coordinates, with the bilinear field bounded by u_height_pyramid (surfmaps.reference.maxmip
-// is the same walk in numpy): step cell by cell at the current level; fetch the cell's bound;
-// ray above it where it leaves the cell -> next cell (one level up when the parent cell
-// changes); below -> advance to the bound's height and descend; at level 0 intersect the
-// bilinear patch exactly. At MAXMIP_ITERATIONS the depth reached so far is returned (the ray is
-// still above the surface there).
+// is the same walk in numpy): step cell by cell at the current level; the cell's bound (from
+// the cached parent texel, else its own texel); ray above it where it leaves the cell -> next
+// cell (one level up when the parent cell changes); below -> advance to the bound's height and
+// descend; at level 0 intersect the bilinear patch exactly. At MAXMIP_ITERATIONS the depth
+// reached so far is returned (the ray is still above the surface there).
 float maxmip_trace(vec2 origin, vec2 dir) {
     vec2 map_size = vec2(textureSize(u_surface_map, 0));
     // ceil(log2(max size)): exact for sizes up to 2^16 (log2 of a non-power of two is at least
@@ -226,6 +230,18 @@ float maxmip_trace(vec2 origin, vec2 dir) {
     vec2 index = vec2(maxmip_start(origin.x, map_size.x, counts.x, nominal, dir.x),
                       maxmip_start(origin.y, map_size.y, counts.y, nominal, dir.y));
     float s = 0.0;
+    // The texel cache of surfmaps.reference.maxmip: entry c holds the last texel read at level
+    // level + c (in-period index, (-1, -1) = none, and its value); it slides with the walk.
+    // A cell's bound is a channel of its parent's texel (entry 1) while that is the cached one
+    // (moving among siblings, or just descended from a cell whose texel was read: no fetch),
+    // else the max of its own texel (entry 0). Indexed by constants only, so it stays in
+    // registers (a dynamically indexed array costs a gather per lane on llvmpipe).
+    vec2 cache_key[MAXMIP_CACHE_LEVELS];
+    vec4 cache_value[MAXMIP_CACHE_LEVELS];
+    for (int c = 0; c < MAXMIP_CACHE_LEVELS; ++c) {
+        cache_key[c] = vec2(-1.0);
+        cache_value[c] = vec4(0.0);
+    }
     for (int iteration = 0; iteration < MAXMIP_ITERATIONS; ++iteration) {
         counts = maxmip_counts(map_size, level);
         nominal = exp2(level);
@@ -240,9 +256,30 @@ float maxmip_trace(vec2 origin, vec2 dir) {
                  : (dir.y < 0.0 ? (low.y - origin.y) / dir.y : 2.0);
         float s_exit = max(min(min(bx, by), 1.0), s);
         vec2 texel = clamp(i, vec2(0.0), counts - 1.0);
-        vec4 value = texelFetch(u_height_pyramid, maxmip_atlas(texel, level, map_size), 0);
-        g_fetches += 1.0;
-        float bound = level < 0.5 ? max(max(value.x, value.y), max(value.z, value.w)) : value.x;
+        bool from_parent = false;
+        float bound = 0.0;
+        if (level < top) {
+            vec2 parent = floor(texel * 0.5);
+            if (all(equal(cache_key[1], parent))) {
+                vec2 slot = texel - 2.0 * parent;
+                vec2 row = slot.y < 0.5 ? cache_value[1].xy : cache_value[1].zw;
+                bound = slot.x < 0.5 ? row.x : row.y;
+                from_parent = true;
+            }
+        }
+        // The cell's own texel (level 0: its corners) is read where the bound comes from it
+        // or for the exact test, unless it is the cached one: at most one fetch per iteration.
+        bool need_own = !from_parent || (level < 0.5 && (1.0 - s_exit) < bound);
+        if (need_own && any(notEqual(cache_key[0], texel))) {
+            cache_value[0] = texelFetch(u_height_pyramid, maxmip_atlas(texel, level, map_size),
+                                        0);
+            cache_key[0] = texel;
+            g_fetches += 1.0;
+        }
+        vec4 value = cache_value[0];
+        if (!from_parent) {
+            bound = max(max(value.x, value.y), max(value.z, value.w));
+        }
         bool below = (1.0 - s_exit) < bound;
         float s_bound = max(s, 1.0 - bound);
         if (below && level < 0.5) {
@@ -267,6 +304,12 @@ float maxmip_trace(vec2 origin, vec2 dir) {
         } else if (below) {
             // Descend to the child cell the ray is in at the bound's height.
             s = s_bound;
+            // the cache slides down a level (entry c -> c + 1; the child level's is unknown)
+            for (int c = MAXMIP_CACHE_LEVELS - 1; c > 0; --c) {
+                cache_key[c] = cache_key[c - 1];
+                cache_value[c] = cache_value[c - 1];
+            }
+            cache_key[0] = vec2(-1.0);
             level -= 1.0;
             vec2 child_counts = maxmip_counts(map_size, level);
             float child = exp2(level);
@@ -302,6 +345,12 @@ float maxmip_trace(vec2 origin, vec2 dir) {
             vec2 parent_old = period * up_counts + floor(i * 0.5);
             vec2 parent_new = next_period * up_counts + floor(next_i * 0.5);
             if (any(notEqual(parent_old, parent_new))) {
+                // the cache slides up a level (entry c + 1 -> c; the new top one is unknown)
+                for (int c = 0; c < MAXMIP_CACHE_LEVELS - 1; ++c) {
+                    cache_key[c] = cache_key[c + 1];
+                    cache_value[c] = cache_value[c + 1];
+                }
+                cache_key[MAXMIP_CACHE_LEVELS - 1] = vec2(-1.0);
                 index = parent_new;
                 level += 1.0;
                 continue;
