@@ -57,7 +57,8 @@ UNIFORMS_BY_METHOD = {
     "maxmip": ("u_scale", "u_height_pyramid"),
 }
 #: Channels string of the max pyramid texture: level 0 holds each bilinear cell's four corner
-#: heights (RGBA), levels >= 1 the cell maxima (surfmaps.pyramid.texture_levels).
+#: heights (RGBA), levels >= 1 the maxima of each cell's 2 x 2 children
+#: (surfmaps.pyramid.texture_levels).
 PYRAMID_CHANNELS = "RGBA"
 #: Relief's texel stopping tolerance: only for a relief material that sets one (without it the
 #: shader bisects exactly u_refinement_steps times and declares no such uniform).
