@@ -451,3 +451,41 @@ def test_worst_over_azimuths_takes_the_worst_error_and_every_azimuths_cost():
     only = merged[("f", 0.05, "x", 20.0)]
     assert only["uv_error_texels"]["p95"] == 0.7 and only["azimuth_deg"] == 45.0
     assert only["fetches"] == {"mean": 6.5, "group_max_mean": 18.0, "max": 27}
+
+
+def test_unorm8_filter_rounds_weights_and_each_lerp_to_8_bits():
+    """llvmpipe's 8.8 fixed-point filter of an RGBA8 texture, by hand: codes 0 and 255 along x,
+    f = 0.3 → weight round(76.8) = 77 → round(255·77/256) = round(76.70) = 77 → 77/255; along
+    y between that row (77) and a row of codes 10 and 20 (lerp 0.3: round((10·179 + 20·77)/256)
+    = round(13.01) = 13) at f = 0.5 (weight 128): round((77 + 13)/2) = 45 → 45/255."""
+    from surfmaps.reference.sampling import SurfaceSampler
+
+    texels = np.array([[[10 / 255], [20 / 255]], [[0.0], [1.0]]])  # row 0 = top = v 1
+    sampler = SurfaceSampler(texels, repeat=False, unorm8_filter=True)
+    # x = u·2 − ½ = 0.3 → u = 0.4; y = v·2 − ½: 0 at the bottom row (v = 0.25), 0.5 at v = 0.5
+    assert sampler.sample(np.array([[0.4, 0.25]]))[0, 0] == 77 / 255
+    assert sampler.sample(np.array([[0.4, 0.5]]))[0, 0] == 45 / 255
+    plain = SurfaceSampler(texels, repeat=False).sample(np.array([[0.4, 0.25]]))[0, 0]
+    assert plain == pytest.approx(0.3, abs=1e-12)
+
+
+@pytest.mark.parametrize("bits", [16, 8])
+def test_glsl_study_mode_with_integer_height_textures(bits):
+    """R16 and R8 heights (normalised integer textures, as a baked PNG is sampled): the
+    same-input reference meets the gates (on llvmpipe at 8 bits only with its fixed-point
+    filter modelled: 97.3 % equal fetch counts without it, measured)."""
+    from surfmaps.render.context import available, get_context, renderer_name
+
+    if not available():
+        pytest.skip("no OpenGL 3.3 context")
+    from surfmaps.study import glsl
+
+    configs = (runner.fixed_steps("pom", 16), runner.MethodConfig("maxmip", "maxmip"))
+    pooled = {}
+    _renderer, rows = glsl.measure(fields.smooth(64), 0.05, configs, [(45.0, 0.0), (10.0, 45.0)],
+                                   size=(48, 48), frames=1, pooled=pooled, height_bits=bits)
+    assert all(r["height_bits"] == bits and r["gl_nonfinite"] == 0 for r in rows)
+    if bits == 8 and "llvmpipe" not in renderer_name(get_context()).lower():
+        pytest.skip("the 8-bit filter model is llvmpipe's")
+    for label in ("pom-16", "maxmip"):
+        assert pooled[label]["meets_gate"], (label, pooled[label])

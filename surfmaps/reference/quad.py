@@ -102,22 +102,24 @@ class TracedRays:
 
 
 def trace_rays(material: Material, uv, view, surface_map: np.ndarray, *,
-               bounds=None, gpu_coordinates: bool = False) -> TracedRays:
+               bounds=None, gpu_coordinates: bool = False,
+               unorm8_filter: bool = False) -> TracedRays:
     """The material's parallax method (surfmaps.reference.parallax) for rays entering at uv
     (n, 2) with tangent-space unit view vectors (n, 3) toward the eye, then the silhouette test
     (bounds (u_min, u_max, v_min, v_max), default (0, 1, 0, 1)) when the material asks for it.
 
     The study feeds it the closed-form rays of ``quad_view`` or the GPU's own float32 inputs
     (``RenderResult.study_entry_uv`` / ``study_view``), sampling with float32 texel
-    coordinates (``gpu_coordinates``, surfmaps.reference.sampling). Raises ValueError without
-    a map."""
+    coordinates (``gpu_coordinates``) and, for an 8-bit texture, llvmpipe's fixed-point filter
+    (``unorm8_filter``; surfmaps.reference.sampling). Raises ValueError without a map."""
     method = material.method
     if surface_map is None:
         raise ValueError(f"{material.name}: method {method} needs a surface map")
     uv = np.asarray(uv, dtype=np.float64)
     view = np.asarray(view, dtype=np.float64)
     repeat = getattr(material, "edges", "wrap") != "clamp"
-    sampler = SurfaceSampler(surface_map, repeat=repeat, gpu_coordinates=gpu_coordinates)
+    sampler = SurfaceSampler(surface_map, repeat=repeat, gpu_coordinates=gpu_coordinates,
+                             unorm8_filter=unorm8_filter)
     result = methods.METHOD_FUNCTIONS[method](uv, view, sampler, material)
     shifted, fetches = result.uv, result.fetches.copy()
     keep = np.ones(len(uv), dtype=bool)

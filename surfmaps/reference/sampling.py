@@ -12,6 +12,13 @@ coordinate has a resolution of about 1e-5 texel at x ≈ 128, which on a map wit
 height jump per texel moves a sample by 1e-5 in height: enough to flip a "sample ≥ ray
 height" comparison that a float64 coordinate decides the other way. The study compares the
 GPU with the reference traced from the GPU's own inputs this way (surfmaps.study.glsl).
+
+``unorm8_filter=True`` filters an 8-bit normalised texture (texels = codes/255) the way
+llvmpipe (Mesa, LLVM 15) does: 8.8 fixed point, weights round(f·256)/256 and each of the three
+lerps rounded to an 8-bit code (round half up). Measured: with it the reference's fetch counts
+equal llvmpipe's on 100 % of pixels for POM and relief on the study's smooth and wall fields
+with RGBA8 heights (97.3 % with float filtering). A GPU that filters 8-bit textures otherwise
+needs its own model.
 """
 
 from __future__ import annotations
@@ -30,9 +37,10 @@ class SurfaceSampler:
     """
 
     def __init__(self, texture: np.ndarray, *, repeat: bool = True,
-                 gpu_coordinates: bool = False):
+                 gpu_coordinates: bool = False, unorm8_filter: bool = False):
         self.repeat = bool(repeat)
         self.gpu_coordinates = bool(gpu_coordinates)
+        self.unorm8_filter = bool(unorm8_filter)
         texture = np.asarray(texture, dtype=np.float64)
         if texture.ndim == 2:
             texture = texture[..., None]
@@ -45,6 +53,9 @@ class SurfaceSampler:
                           mode="wrap" if self.repeat else "edge")
         self._stride = self.width + 2
         self._flat = np.ascontiguousarray(bordered.reshape(-1, self.channels))
+        if self.unorm8_filter:
+            # 8-bit codes, exactly as uploaded
+            self._flat = np.rint(np.clip(self._flat, 0.0, 1.0) * 255.0)
         self._planes = [np.ascontiguousarray(self._flat[:, c]) for c in range(self.channels)]
 
     def _coordinates(self, uv: np.ndarray):
@@ -89,6 +100,13 @@ class SurfaceSampler:
             t00, t10 = t.take(first, axis=0), t.take(first + 1, axis=0)
             t01 = t.take(first + self._stride, axis=0)
             t11 = t.take(first + self._stride + 1, axis=0)
+        if self.unorm8_filter:
+            wx, wy = np.rint(fx * 256.0), np.rint(fy * 256.0)
+
+            def lerp(a, b, w):
+                return np.floor((a * (256.0 - w) + b * w) / 256.0 + 0.5)
+
+            return lerp(lerp(t00, t10, wx), lerp(t01, t11, wx), wy) / 255.0
         bottom = t00 * (1 - fx) + t10 * fx
         top = t01 * (1 - fx) + t11 * fx
         return bottom * (1 - fy) + top * fy

@@ -173,14 +173,28 @@ def _set_uniform(member, value) -> None:
         member.value = value
 
 
-def _texture(ctx, image: np.ndarray, mipmaps: bool = False, repeat: bool = True):
+#: Texel formats of ``texture_bits``: bits -> (moderngl dtype, numpy code type). 8 and 16 are
+#: normalised integers (GL_RGBA8 / GL_RGBA16: value = code / (2^bits − 1)), None 32-bit float.
+_TEXEL_FORMATS = {8: ("f1", np.uint8), 16: ("nu2", np.uint16)}
+
+
+def _texture(ctx, image: np.ndarray, mipmaps: bool = False, repeat: bool = True,
+             bits: int | None = None):
     image = np.asarray(image, dtype=np.float32)
     if image.ndim == 2:
         image = image[..., None]
     h, w, c = image.shape
     # Row 0 of the image is the top (v = 1): GL's first row is t = 0, so flip.
     data = np.ascontiguousarray(image[::-1])
-    texture = ctx.texture((w, h), c, data.tobytes(), dtype="f4")
+    if bits is None:
+        texture = ctx.texture((w, h), c, data.tobytes(), dtype="f4")
+    else:
+        if bits not in _TEXEL_FORMATS:
+            raise UsageError(f"texture bits must be 8, 16 or None (float), not {bits!r}")
+        dtype, code_type = _TEXEL_FORMATS[bits]
+        top = float(2 ** bits - 1)
+        codes = np.rint(np.clip(data, 0.0, 1.0) * top).astype(code_type)
+        texture = ctx.texture((w, h), c, codes.tobytes(), dtype=dtype)
     # GL_REPEAT for tiling maps, GL_CLAMP_TO_EDGE for decals (material.edges)
     texture.repeat_x = texture.repeat_y = bool(repeat)
     import moderngl
@@ -208,7 +222,7 @@ class _Drawable:
 
 def _prepare(ctx, mesh: Mesh, material: Material, lights, camera: Camera, *, surface_map,
              base_color_map, bounds, aspect, study, lighting, normal_convention, mipmaps,
-             resources: list, model=None) -> _Drawable:
+             resources: list, model=None, surface_bits: int | None = None) -> _Drawable:
     """Compile (cached) and upload what drawing ``mesh`` with ``material`` needs; every GL
     object made is appended to ``resources`` (the caller releases them)."""
     the_plan = plan_module.needs(material, len(lights), lighting=lighting)
@@ -231,16 +245,17 @@ def _prepare(ctx, mesh: Mesh, material: Material, lights, camera: Camera, *, sur
         elif normal_convention != "opengl":
             raise UsageError(f"normal_convention must be opengl or directx, "
                              f"not {normal_convention!r}")
-        texture = _texture(ctx, surface, mipmaps, _repeats(material))
+        texture = _texture(ctx, surface, mipmaps, _repeats(material), bits=surface_bits)
         resources.append(texture)
         textures.append((texture, 0))
         if "u_height_pyramid" in the_plan.textures:
             from surfmaps import pyramid
 
-            # the atlas of the max pyramid of the heights as uploaded (float32: exact bounds);
-            # read with texelFetch, so the filter does not matter; rows flipped back to top-down
+            # the atlas of the max pyramid of the heights as uploaded (the same texel format:
+            # exact bounds); read with texelFetch, so the filter does not matter; rows flipped
+            # back to top-down
             atlas = pyramid.atlas(pyramid.build(surface[..., 3]))[::-1]
-            chain = _texture(ctx, atlas, False, True)
+            chain = _texture(ctx, atlas, False, True, bits=surface_bits)
             resources.append(chain)
             textures.append((chain, plan_module.TEXTURE_UNITS["u_height_pyramid"]))
     if "u_base_color_map" in the_plan.textures:
@@ -337,7 +352,7 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
            surface_map: np.ndarray | None = None, base_color_map: np.ndarray | None = None,
            bounds=None, size=(256, 256), study: bool = False, lighting: str | None = None,
            normal_convention: str = "opengl", frames: int = 1, mipmaps: bool = False,
-           ctx=None) -> RenderResult:
+           surface_bits: int | None = None, ctx=None) -> RenderResult:
     """Render ``mesh`` with ``material`` headlessly (OpenGL 3.3 core through EGL).
 
     mesh: Mesh with tangents (V, 4) when the method normal-maps. lights: up to 8 PointLight
@@ -350,7 +365,9 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
     size: (width, height) in pixels. study: STUDY_MODE output (see module doc).
     frames: timed frames after the warm-up one (frame_ms is their median).
     mipmaps: trilinear filtering of the maps (less aliasing in pictures; the CPU reference
-    samples level 0 only, so validation renders without).
+    samples level 0 only, so validation renders without). surface_bits: texel format of the
+    surface map (and the max pyramid): None 32-bit float (R32F-exact heights), 16 or 8 a
+    normalised integer texture as a baked PNG is sampled (values rounded to code/(2^bits−1)).
     Raises RenderUnavailableError (no context), ShaderCompileError, UsageError.
     """
     from surfmaps.render.context import get_context, renderer_name
@@ -365,7 +382,7 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
                             base_color_map=base_color_map, bounds=bounds,
                             aspect=width / height, study=study, lighting=lighting,
                             normal_convention=normal_convention, mipmaps=mipmaps,
-                            resources=resources)
+                            resources=resources, surface_bits=surface_bits)
         image, times, rays = _frames(ctx, [drawable], (width, height), study, frames,
                                      resources)
         program = drawable.program

@@ -53,7 +53,8 @@ def nudge_float32(values: np.ndarray, seed: int) -> np.ndarray:
 
 
 def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128),
-            frames: int = 5, ctx=None, pooled: dict | None = None) -> tuple[str, list[dict]]:
+            frames: int = 5, ctx=None, pooled: dict | None = None,
+            height_bits: int = 32) -> tuple[str, list[dict]]:
     """GLSL study-mode rows for ``configs`` (runner.MethodConfig) × ``views`` ((elevation,
     azimuth) degrees) on ``height`` (H, W) at relief depth ``scale``; image ``size`` (w, h).
 
@@ -70,6 +71,12 @@ def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128)
 
     pooled: a dict to fill with ``pooled_gate`` per configuration label, over the pixels of
     every view (the issue's gate counts pixels; a 1° view covers only a few hundred).
+
+    height_bits: 32 uploads the surface map as RGBA32F (R32F-exact heights: the gates' case);
+    16 or 8 rounds it to codes/(2^bits − 1) and uploads a normalised integer texture, as a
+    baked PNG is sampled; the reference and the truth then use the same rounded map (and on
+    llvmpipe at 8 bits the same-input reference filters as llvmpipe does: its 8.8 fixed-point
+    path, ``SurfaceSampler(unorm8_filter=True)``; the closed-form reference stays float).
     """
     from surfmaps.reference.quad import quad_view, render_reference, trace_rays
     from surfmaps.render import camera as camera_module
@@ -79,6 +86,16 @@ def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128)
 
     ctx = ctx or get_context()
     surface = surface_map(height, scale)
+    surface_bits = None
+    if height_bits != 32:
+        if height_bits not in (8, 16):
+            raise ValueError(f"height_bits must be 32, 16 or 8, not {height_bits!r}")
+        top = float(2 ** height_bits - 1)
+        surface = np.rint(np.clip(surface, 0.0, 1.0) * top) / top
+        height = surface[..., 3]
+        surface_bits = height_bits
+    # llvmpipe filters 8-bit textures in 8.8 fixed point: the same-input reference models it
+    unorm8 = height_bits == 8 and "llvmpipe" in renderer_name(ctx).lower()
     mesh = preview.flat_quad()
     rows = []
     pixels = {}  # label -> [(fetches equal (n,), uv diff (n,))] over the views
@@ -91,9 +108,11 @@ def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128)
                                        elevation_deg=elevation)
             try:
                 gl = preview.render(mesh, material, camera=camera, surface_map=surface,
-                                    size=size, study=True, frames=1, ctx=ctx)
+                                    size=size, study=True, frames=1, ctx=ctx,
+                                    surface_bits=surface_bits)
                 timed = preview.render(mesh, material, camera=camera, surface_map=surface,
-                                       size=size, frames=frames, ctx=ctx)
+                                       size=size, frames=frames, ctx=ctx,
+                                       surface_bits=surface_bits)
             except Exception as error:  # noqa: BLE001 - report, never lose the CPU rows
                 # A method the shaders do not have yet (SurfmapsError), or a renderer being
                 # changed under the study: the row says so and the run goes on.
@@ -118,15 +137,17 @@ def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128)
             c = cpu.image[both].astype(np.float64)
             gpu_uv = gl.study_entry_uv[both].astype(np.float64)
             gpu_view = gl.study_view[both].astype(np.float64)
-            same = trace_rays(material, gpu_uv, gpu_view, surface, gpu_coordinates=True)
+            same = trace_rays(material, gpu_uv, gpu_view, surface, gpu_coordinates=True,
+                              unorm8_filter=unorm8)
             nudged = trace_rays(material, nudge_float32(gpu_uv, 1), nudge_float32(gpu_view, 2),
-                                surface, gpu_coordinates=True)
+                                surface, gpu_coordinates=True, unorm8_filter=unorm8)
             sensitivity = agreement(np.column_stack([same.uv, same.depth, same.fetches]),
                                     nudged.uv, nudged.fetches, height.shape)
             # Both sides discard by the same silhouette test; compare where both kept the ray.
             kept = same.keep
             row = {"elevation_deg": elevation, "azimuth_deg": azimuth, "label": config.label,
-                   "method": config.method, "pixels": int(both.sum()),
+                   "method": config.method, "height_bits": height_bits,
+                   "pixels": int(both.sum()),
                    "frame_ms": timed.frame_ms,
                    "gl_nonfinite": int((~np.isfinite(gl.image)).sum()),
                    "gl": metrics.view_metrics(entry, g[:, :2], g[:, 2], truth, height.shape,

@@ -15,13 +15,14 @@ report.json (schema ``surfmaps.study.report/1``, runner.SCHEMA)::
                 fetches {mean, max, group_max_mean},
                 shadow {nonfinite, hard_mean_abs_error, hard_max_abs_error, flipped_rate,
                         soft_mean_abs_error}   (not for "normal")}]
-    glsl      [{field, scale, elevation_deg, azimuth_deg, label, method, pixels, frame_ms,
+    glsl      [{field, scale, elevation_deg, azimuth_deg, label, method, height_bits, pixels,
+                frame_ms,
                 gl_nonfinite, gl {view metrics}, cpu {view metrics}, fetch_equal_rate,
                 uv_diff_texels {...} (GPU against the reference traced from the GPU's own
                 float32 inputs), reference_sensitivity {fetch_equal_rate, uv_diff_texels},
                 closed_form {fetch_equal_rate, uv_diff_texels, input_uv_diff_texels,
                 input_view_diff}}]   (empty unless the run used --glsl)
-    glsl_gates [{field, scale, label, pixels, fetch_equal_rate, uv_diff_texels, meets_gate,
+    glsl_gates [{field, scale, height_bits, label, pixels, fetch_equal_rate, uv_diff_texels, meets_gate,
                 rows, rows_within, rows_ill_conditioned, rows_within_sensitivity}]
                 (surfmaps.study.glsl.pooled_gate: every view's pixels together)
     stiff     [{name, expected, passed, observed {...}}]
@@ -251,11 +252,14 @@ def _glsl_gate_table(gates):
              "UV p99 difference ≤ 1e-3 texel. Views outside the gate on their own are "
              "ill-conditioned when one float32 ulp on the reference's inputs moves its own "
              "answer past the gate.", "",
-             "| field | method | pixels | fetches equal % | UV diff p99 | gate | views within | "
-             "ill-conditioned views (GPU within their sensitivity) |",
-             "|---|---|---|---|---|---|---|---|"]
+             "The gates are the issue's for R32F heights (32 bits); 16 and 8 bits show the "
+             "same comparison with the integer textures a baked PNG gives.", "",
+             "| field | bits | method | pixels | fetches equal % | UV diff p99 | gate | "
+             "views within | ill-conditioned views (GPU within their sensitivity) |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for g in gates:
-        lines.append(f"| {g['field']} | {g['label']} | {g['pixels']} | "
+        lines.append(f"| {g['field']} | {g.get('height_bits', 32)} | {g['label']} | "
+                     f"{g['pixels']} | "
                      f"{100 * g['fetch_equal_rate']:.3f} | {_fmt(g['uv_diff_texels']['p99'])} | "
                      f"{'met' if g['meets_gate'] else 'MISSED'} | "
                      f"{g['rows_within']} of {g['rows']} | "
@@ -274,10 +278,12 @@ def _glsl_table(rows, renderer):
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         if "error" in r:
-            lines.append(f"| {r['field']} | {r['elevation_deg']:g}° | {r['azimuth_deg']:g}° | "
+            lines.append(f"| {r['field']} | {r.get('height_bits', 32)} | "
+                         f"{r['elevation_deg']:g}° | {r['azimuth_deg']:g}° | "
                          f"{r['label']} | not rendered: {r['error']} |||||||||")
             continue
-        lines.append(f"| {r['field']} | {r['elevation_deg']:g}° | {r['azimuth_deg']:g}° | "
+        lines.append(f"| {r['field']} | {r.get('height_bits', 32)} | "
+                     f"{r['elevation_deg']:g}° | {r['azimuth_deg']:g}° | "
                      f"{r['label']} | {r['pixels']} | {r['frame_ms']:.2f} | "
                      f"{100 * r['fetch_equal_rate']:.2f} | {_fmt(r['uv_diff_texels']['p99'])} | "
                      f"{_fmt(r['reference_sensitivity']['uv_diff_texels']['p99'])} | "

@@ -169,6 +169,11 @@ class StudyOptions:
     glsl: bool = False
     glsl_fields: tuple[str, ...] = ("smooth", "walls")
     glsl_scale: float = 0.05
+    #: Height texel formats of the GLSL part: 32 (RGBA32F, every configuration: the gates),
+    #: then 16 and 8 (normalised integer textures, as baked PNGs are sampled) for the
+    #: configurations named in glsl_low_bit_labels.
+    glsl_bits: tuple[int, ...] = (32, 16, 8)
+    glsl_low_bit_labels: tuple[str, ...] = ("pom-32", "relief-32-r5", "maxmip")
     glsl_size: tuple[int, int] = (128, 128)
     glsl_frames: int = 5
     #: Map size of the normal-filter study (surfmaps.study.filters); 0 skips it.
@@ -322,13 +327,20 @@ def run(options: StudyOptions | None = None, *, executor: Executor | None = None
         views = [(e, a) for e in options.elevations for a in options.azimuths]
         scale = float(options.glsl_scale)
         for name in options.glsl_fields:
-            pooled = {}
-            renderer, part = glsl.measure(fields_module.make(name, options.size), scale,
-                                          options.methods, views, size=options.glsl_size,
-                                          frames=options.glsl_frames, pooled=pooled)
-            glsl_rows += [{"field": name, "scale": scale, **row} for row in part]
-            glsl_pooled += [{"field": name, "scale": scale, "label": label, **gate}
-                            for label, gate in pooled.items()]
+            for bits in options.glsl_bits:
+                configs = (options.methods if bits == 32 else
+                           tuple(c for c in options.methods
+                                 if c.label in options.glsl_low_bit_labels))
+                if not configs:
+                    continue
+                pooled = {}
+                renderer, part = glsl.measure(fields_module.make(name, options.size), scale,
+                                              configs, views, size=options.glsl_size,
+                                              frames=options.glsl_frames, pooled=pooled,
+                                              height_bits=bits)
+                glsl_rows += [{"field": name, "scale": scale, **row} for row in part]
+                glsl_pooled += [{"field": name, "scale": scale, "height_bits": bits,
+                                 "label": label, **gate} for label, gate in pooled.items()]
             if progress is not None:
                 progress(len(work), len(work), f"glsl {name}")
     return {
