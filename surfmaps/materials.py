@@ -48,6 +48,9 @@ AUTO = "auto"
 #: Default grazing elevation (degrees) an ``error_budget`` holds at (and at every view above).
 DEFAULT_BUDGET_ELEVATION_DEG = 10.0
 MAX_LIGHTS = 8
+#: Half-angle (degrees) of maxmip's disc light (``shadow_radius_deg``), the study's soft-shadow
+#: truth's default (surfmaps.study.runner.StudyOptions.soft_radius_deg).
+DEFAULT_SHADOW_RADIUS_DEG = 5.0
 #: Upper bound of every step or iteration count (the shaders' compile-time loop bound).
 MAX_STEPS_BOUND = 256
 #: Compile-time bound of the maxmip traversal loop (pyramid fetches per pixel; docs/maxmip.md).
@@ -75,7 +78,10 @@ class Material:
     a number > 0 = bisect until the bracket's sideways extent in texels is within it, at most
     ``refinement_steps`` times (per pixel: n = clamp(ceil(log2(B / tol)), 0, refinement_steps),
     B = max(|PV.x|·W, |PV.y|·H) / m; surfmaps.reference.parallax.refinement_count).
-    shadows: soft self-shadowing (thesis 3.1.4) with shadow_steps samples.
+    shadows: soft self-shadowing (thesis 3.1.4) with shadow_steps samples; for maxmip a disc
+    light instead: shadow_steps directions over a cone of half-angle ``shadow_radius_deg``
+    (degrees, in (0, 90); maxmip with shadows only), each light ray traced through the max
+    pyramid (docs/maxmip.md).
     silhouettes: discard fragments whose shifted UV leaves the mesh's UV bounds (thesis 3.2).
     error_budget: with method "auto", the p95 UV error in texels the chosen method may have at
     ``budget_elevation_deg`` (degrees above the surface, in (0, 90]) and every view above it.
@@ -98,6 +104,7 @@ class Material:
     refinement_tolerance_texels: float | None = None
     shadows: bool = False
     shadow_steps: int = 8
+    shadow_radius_deg: float = DEFAULT_SHADOW_RADIUS_DEG
     silhouettes: bool = False
     filter: str = "central"
     edges: str = "wrap"
@@ -169,8 +176,8 @@ _COLOR_KEYS = ("ambient", "diffuse", "specular")
 _MATERIAL_KEYS = ("name", "method", "height_map", "base_color_map", "normal_map", "scale",
                   "depth", "texture_size", "bias", "iterations", "min_steps", "max_steps",
                   "refinement_steps", "refinement_tolerance_texels", "shadows", "shadow_steps",
-                  "silhouettes", "filter", "edges", "bits", "shininess", "error_budget",
-                  "budget_elevation_deg") + _COLOR_KEYS
+                  "shadow_radius_deg", "silhouettes", "filter", "edges", "bits", "shininess",
+                  "error_budget", "budget_elevation_deg") + _COLOR_KEYS
 _LIGHT_KEYS = ("position", "ambient", "diffuse", "specular", "constant_attenuation",
                "linear_attenuation", "quadratic_attenuation")
 _CAMERA_KEYS = ("position", "target", "up", "fov_deg")
@@ -351,6 +358,19 @@ def _material_from(table: _Table, default_name: str, base: Material | None = Non
         refinement_tolerance = None  # a file's tolerance does not survive another method
     shadows = table.boolean("shadows", m.shadows)
     shadow_steps = table.integer("shadow_steps", m.shadow_steps, 1, MAX_STEPS_BOUND)
+    shadow_radius = table.number("shadow_radius_deg", m.shadow_radius_deg, low=0.0,
+                                 low_open=True)
+    if table.has("shadow_radius_deg"):
+        if shadow_radius >= 90.0:
+            raise table.error("shadow_radius_deg", f"must be < 90, not {shadow_radius}")
+        if method != "maxmip" or not shadows:
+            raise table.error("shadow_radius_deg",
+                              f'goes with method = "maxmip" and shadows = true (its disc light), '
+                              f"not method {method!r} with shadows = "
+                              f"{'true' if shadows else 'false'}")
+    elif method != "maxmip":
+        # a file's radius does not survive another method
+        shadow_radius = DEFAULT_SHADOW_RADIUS_DEG
     silhouettes = table.boolean("silhouettes", m.silhouettes)
     filter_name = table.string("filter", m.filter, FILTERS)
     edges = table.string("edges", m.edges, EDGES)
@@ -384,7 +404,8 @@ def _material_from(table: _Table, default_name: str, base: Material | None = Non
                     iterations=iterations, min_steps=min_steps, max_steps=max_steps,
                     refinement_steps=refinement_steps,
                     refinement_tolerance_texels=refinement_tolerance, shadows=shadows,
-                    shadow_steps=shadow_steps, silhouettes=silhouettes, filter=filter_name,
+                    shadow_steps=shadow_steps, shadow_radius_deg=shadow_radius,
+                    silhouettes=silhouettes, filter=filter_name,
                     edges=edges, bits=bits, shininess=shininess, error_budget=error_budget,
                     budget_elevation_deg=budget_elevation, path=table.path, **colors)
 

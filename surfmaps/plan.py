@@ -12,7 +12,8 @@ Names (the shader contract):
               u_height_pyramid: the max pyramid of the height (maxmip only; surfmaps.pyramid)
   defines     LIGHT_COUNT n; SPECULAR_PHONG or SPECULAR_BLINN; USE_NORMAL_MAP; USE_HEIGHT;
               METHOD_<NAME> (e.g. METHOD_POM); MAX_STEPS_BOUND (compile-time loop bound);
-              SOFT_SHADOWS; SILHOUETTES; USE_BASE_COLOR_MAP; MAXMIP_ITERATIONS (maxmip's
+              SOFT_SHADOWS (the thesis' stepped shadow); MAXMIP_SHADOWS (maxmip with
+              shadows: light rays traced through the pyramid); SILHOUETTES; USE_BASE_COLOR_MAP; MAXMIP_ITERATIONS (maxmip's
               compile-time loop bound); REFINEMENT_TOLERANCE (relief with
               refinement_tolerance_texels: bisect until the bracket is that narrow in texels)
   uniforms    see UNIFORMS_* below
@@ -64,6 +65,9 @@ PYRAMID_CHANNELS = "RGBA"
 #: shader bisects exactly u_refinement_steps times and declares no such uniform).
 UNIFORMS_REFINEMENT_TOLERANCE = ("u_refinement_tolerance",)
 UNIFORMS_SHADOWS = ("u_shadow_steps",)
+#: maxmip's shadows (MAXMIP_SHADOWS): u_shadow_steps directions over a disc light of half-angle
+#: u_shadow_radius degrees, each traced through the max pyramid (docs/maxmip.md).
+UNIFORMS_MAXMIP_SHADOWS = ("u_shadow_steps", "u_shadow_radius")
 UNIFORMS_SILHOUETTES = ("u_uv_bounds",)
 #: Uniforms the renderer sets every frame from the camera and the node's transform: a baked
 #: asset stores no value for them (OSG maps them to its built-ins, glTF to its node/camera).
@@ -82,7 +86,7 @@ GLSL_TYPES = {
     # step and iteration counts are ints (the shaders clamp and mix them in float)
     "u_scale": "float", "u_bias": "float", "u_iterations": "int", "u_min_steps": "int",
     "u_max_steps": "int", "u_refinement_steps": "int", "u_shadow_steps": "int",
-    "u_refinement_tolerance": "float",
+    "u_refinement_tolerance": "float", "u_shadow_radius": "float",
     "u_uv_bounds": "vec4",
 }
 #: Texture unit of each texture name (OSG Texture2D unit, sampler uniform value).
@@ -210,7 +214,15 @@ def needs(material: Material, light_count: int = 1, *, lighting: str | None = No
         else:
             plan.left_out.append(("max pyramid", f"method {method} does not trace it"))
     if material.shadows:
-        if parallax:
+        if method in PYRAMID_METHODS:
+            # The light rays are traced through the max pyramid (a disc light of
+            # u_shadow_steps directions); the thesis' stepped shadow is not compiled.
+            plan.defines["MAXMIP_SHADOWS"] = None
+            plan.defines.setdefault("MAX_STEPS_BOUND", MAX_STEPS_BOUND)
+            plan.uniforms.extend(u for u in UNIFORMS_MAXMIP_SHADOWS if u not in plan.uniforms)
+            plan.left_out.append(("stepped soft shadow", f"method {method} traces its light "
+                                                         f"rays through the max pyramid"))
+        elif parallax:
             plan.defines["SOFT_SHADOWS"] = None
             plan.defines.setdefault("MAX_STEPS_BOUND", MAX_STEPS_BOUND)
             plan.uniforms.extend(u for u in UNIFORMS_SHADOWS if u not in plan.uniforms)

@@ -56,7 +56,10 @@ def test_shadow_and_silhouette_uniforms_only_when_switched_on(method):
     assert "u_shadow_steps" not in off.uniforms and "u_uv_bounds" not in off.uniforms
     assert not off.needs_uv_bounds
     assert {"u_shadow_steps", "u_uv_bounds"} <= set(on.uniforms) and on.needs_uv_bounds
-    assert {"SOFT_SHADOWS", "SILHOUETTES"} <= set(on.defines)
+    # maxmip traces its light rays through the pyramid instead of the stepped shadow
+    shadow = "MAXMIP_SHADOWS" if method == "maxmip" else "SOFT_SHADOWS"
+    assert {shadow, "SILHOUETTES"} <= set(on.defines)
+    assert not {"SOFT_SHADOWS", "MAXMIP_SHADOWS"} - {shadow} & set(on.defines)
     assert ("shadow uniforms", "shadows are off") in off.left_out
 
 

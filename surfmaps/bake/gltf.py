@@ -77,6 +77,8 @@ def parallax_extension(material: Material, plan: Plan, height_texture: int) -> d
         ext["refinementToleranceTexels"] = float(material.refinement_tolerance_texels)
     if "u_shadow_steps" in plan.uniforms:
         ext["shadows"] = {"steps": int(material.shadow_steps)}
+        if "u_shadow_radius" in plan.uniforms:
+            ext["shadows"]["radiusDeg"] = float(material.shadow_radius_deg)
     if plan.needs_uv_bounds:
         ext["silhouettes"] = True
     return ext

@@ -96,6 +96,8 @@ def _material(name, method, record, entry, parallax) -> Material:
     if "shadows" in parallax:
         material.shadows = True
         material.shadow_steps = int(parallax["shadows"].get("steps", material.shadow_steps))
+        if "radiusDeg" in parallax["shadows"]:
+            material.shadow_radius_deg = float(parallax["shadows"]["radiusDeg"])
     material.silhouettes = bool(parallax.get("silhouettes", False))
     return material
 

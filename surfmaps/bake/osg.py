@@ -128,6 +128,7 @@ def uniform_values(name: str, material, scene, mesh=None) -> tuple[str, int, lis
         "u_iterations": [material.iterations], "u_min_steps": [material.min_steps],
         "u_max_steps": [material.max_steps], "u_refinement_steps": [material.refinement_steps],
         "u_shadow_steps": [material.shadow_steps],
+        "u_shadow_radius": [material.shadow_radius_deg],
         "u_refinement_tolerance": [material.refinement_tolerance_texels],
         "u_light_position": [x for light in lights for x in light.position],
         "u_light_ambient": [x for light in lights for x in light.ambient],

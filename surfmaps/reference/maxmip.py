@@ -65,6 +65,7 @@ Amanatides & Woo 1987, "A fast voxel traversal algorithm for ray tracing" (cell 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -99,6 +100,11 @@ LINEAR_EPS = 1e-7
 #: pixel diagonals exactly through corners), and the sliver skipped is checked at the next
 #: cell's entry.
 CORNER_TEXELS = 1e-3
+
+#: A shadow ray's start counts as on the surface where the height read there and the patch's
+#: value differ by at most this (height units): on a GPU they are two float32 computations of
+#: the same bilinear sample at a float32 point, which on steep relief differ by ~1e-5.
+START_SLACK = 1e-4
 
 #: Levels the texel cache remembers: the walk's current level and the CACHE_LEVELS − 1 above
 #: it (the parent's texel gives a cell's bound; a grandparent's still gives it after an ascend).
@@ -212,6 +218,29 @@ class _Axis:
         return np.where(second & far, first + 1.0, first)
 
 
+def _axes(p: pyramid_module.MaxPyramid) -> tuple[_Axis, _Axis]:
+    """The x and y cell geometry of ``p`` at every level."""
+    top = p.top
+    return (_Axis(p.width, [p.level_shape(k)[1] for k in range(top + 1)]),
+            _Axis(p.height, [p.level_shape(k)[0] for k in range(top + 1)]))
+
+
+def _texel_table(p: pyramid_module.MaxPyramid) -> tuple[np.ndarray, np.ndarray]:
+    """(flat (texels, 4) float64, offsets (levels,) int64): the texels as the shader reads them
+    (surfmaps.pyramid.texture_levels: level 0 the corners, level k >= 1 the bounds of the
+    2 x 2 children; max of a texel = its cell's bound), level k's texel (j, i) at
+    flat[offsets[k] + j·cols_k + i]. Built once per pyramid (cached on it)."""
+    cached = getattr(p, "_texel_table", None)
+    if cached is not None:
+        return cached
+    texels = [np.asarray(t, dtype=np.float64).reshape(-1, 4) for t in
+              pyramid_module.texture_levels(p)]
+    offsets = np.concatenate([[0], np.cumsum([len(t) for t in texels])[:-1]]).astype(np.int64)
+    table = (np.concatenate(texels), offsets)
+    p._texel_table = table
+    return table
+
+
 def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
              max_iterations: int = MAXMIP_ITERATIONS) -> Traversal:
     """First hit depth of rays (x0 + dx·s, y0 + dy·s) at height 1 − s with the field bounded
@@ -220,15 +249,9 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
     x0, y0, dx, dy = (np.asarray(a, dtype=np.float64) for a in (x0, y0, dx, dy))
     n = len(x0)
     top = p.top
-    ax = _Axis(p.width, [p.level_shape(k)[1] for k in range(top + 1)])
-    ay = _Axis(p.height, [p.level_shape(k)[0] for k in range(top + 1)])
+    ax, ay = _axes(p)
     cols = ax.counts.astype(np.int64)
-    # The texels as the shader reads them (surfmaps.pyramid.texture_levels): level 0 the
-    # corners, level k >= 1 the bounds of the 2 x 2 children; max of a texel = its cell's bound.
-    texels = [np.asarray(t, dtype=np.float64).reshape(-1, 4) for t in
-              pyramid_module.texture_levels(p)]
-    offsets = np.concatenate([[0], np.cumsum([len(t) for t in texels])[:-1]]).astype(np.int64)
-    flat = np.concatenate(texels)
+    flat, offsets = _texel_table(p)
     channel = np.asarray(pyramid_module.CHILD_CHANNEL, dtype=np.int64)
     # The texel cache: column c = in-period index of the last texel read at level L + c (-1:
     # none), L the ray's current level; it slides with the walk (CACHE_LEVELS).
@@ -395,3 +418,262 @@ def maxmip(uv, view, sampler: SurfaceSampler, material, *,
                     max_iterations=max_iterations)
     shifted = uv - pv * walk.depth[:, None]
     return _finish(shifted, walk.depth, walk.fetches.copy(), sampler)
+
+
+# --------------------------------------------------------------------------------------------
+# Shadows: the light ray rises through the same pyramid (docs/maxmip.md, "Shadows").
+
+
+@dataclass
+class ShadowTraversal:
+    """visible (n,) bool: the light ray rose clear of the field; resolved (n,) bool: the walk
+    finished within the bound (an unresolved ray counts as blocked: ``shadow_traverse``);
+    iterations (n,) int cells visited; fetches (n,) int pyramid texels read (the texel cache,
+    as in ``traverse``)."""
+
+    visible: np.ndarray
+    resolved: np.ndarray
+    iterations: np.ndarray
+    fetches: np.ndarray
+
+
+def shadow_traverse(p: pyramid_module.MaxPyramid, x0, y0, h0, dx, dy, *,
+                    max_iterations: int = MAXMIP_ITERATIONS) -> ShadowTraversal:
+    """Visibility of rising rays (x0 + dx·t, y0 + dy·t) at height h0 + t (texel-centre
+    coordinates; t ≥ 0 the height risen) that start on the surface, over the field bounded by
+    ``p``. All (n,) float64.
+
+    The walk of ``traverse`` with the rising ray's rules: a rising ray's lowest point in a cell
+    is where it enters it, so a cell is skipped when h0 + t_entry ≥ its bound B (next cell,
+    ascending as the view walk does), else the walk descends into the child holding the ray at
+    t_entry (no advance to the bound: the ray is under it already); at level 0 the bilinear
+    patch is intersected exactly on [t_entry, t_exit] for an *entry* (f = h − ray going from
+    < 0 to ≥ 0). The start lies on the surface: in the first level-0 cell an f ≥ 0 at the
+    start is not a hit by itself, the start root is typed by the slope instead (a light under
+    the local tangent plane enters the solid at once: blocked), as
+    ground_truth.first_crossing(check_start=False) does; at later cell entries f ≥ 0 is a hit.
+    The ray is visible once it is skipped at the top level (one cell per period, the global
+    bound: rising, it stays above it) or reaches height 1 (the polygon; no height exceeds
+    it). Fetches: the texel cache of ``traverse``, fresh per ray.
+
+    Loop bound: a ray still walking after ``max_iterations`` cells counts as blocked
+    (resolved False), the convention of ground_truth.hard_shadow for an unfinished walk: the
+    rays that run out skim a long stretch of relief at a grazing light (where N·L is small
+    and most of them are blocked), and no light is let through a stretch that was not
+    checked."""
+    x0, y0, h0, dx, dy = (np.asarray(a, dtype=np.float64) for a in (x0, y0, h0, dx, dy))
+    n = len(x0)
+    top = p.top
+    ax, ay = _axes(p)
+    cols = ax.counts.astype(np.int64)
+    flat, offsets = _texel_table(p)
+    channel = np.asarray(pyramid_module.CHILD_CHANNEL, dtype=np.int64)
+    cached = np.full((n, CACHE_LEVELS), -1, dtype=np.int64)
+
+    t_end = np.maximum(1.0 - h0, 0.0)
+    level = start_level(dx * t_end, dy * t_end, top)
+    with np.errstate(divide="ignore"):
+        corner_t = CORNER_TEXELS / np.maximum(np.maximum(np.abs(dx), np.abs(dy)), 1e-300)
+    ci = ax.start(x0, level, dx)
+    cj = ay.start(y0, level, dy)
+    t = np.zeros(n)
+    first = np.ones(n, dtype=bool)
+    visible = np.zeros(n, dtype=bool)
+    resolved = np.zeros(n, dtype=bool)
+    iterations = np.zeros(n, dtype=np.int64)
+    fetches = np.zeros(n, dtype=np.int64)
+    above = h0 >= 1.0  # on the polygon: nothing is higher
+    visible[above] = True
+    resolved[above] = True
+    idx = np.nonzero(~above)[0]
+    for _ in range(int(max_iterations)):
+        if len(idx) == 0:
+            break
+        L = level[idx]
+        i, j, tc = ci[idx], cj[idx], t[idx]
+        ddx, ddy, xx, yy, hh = dx[idx], dy[idx], x0[idx], y0[idx], h0[idx]
+        x_lo, x_hi = ax.bounds(i, L)
+        y_lo, y_hi = ay.bounds(j, L)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            bx = np.where(ddx > 0, (x_hi - xx) / ddx,
+                          np.where(ddx < 0, (x_lo - xx) / ddx, np.inf))
+            by = np.where(ddy > 0, (y_hi - yy) / ddy,
+                          np.where(ddy < 0, (y_lo - yy) / ddy, np.inf))
+        te = t_end[idx]
+        to = np.maximum(np.minimum(np.minimum(bx, by), te), tc)
+        ii = ax.split(i, L)[1].astype(np.int64)
+        jj = ay.split(j, L)[1].astype(np.int64)
+        texel = jj * cols[L] + ii
+        iterations[idx] += 1
+        up = np.minimum(L + 1, top)
+        parent = (jj // 2) * cols[up] + ii // 2
+        from_parent = (L < top) & (cached[idx, 1] == parent)
+        own = flat[offsets[L] + texel]
+        bound = np.where(from_parent, flat[offsets[up] + parent, channel[jj % 2, ii % 2]],
+                         own.max(axis=1))
+        # rising: the ray's lowest point in the cell is its entry
+        below = (hh + tc) < bound
+        read = (~from_parent | (below & (L == 0))) & (cached[idx, 0] != texel)
+        fetches[idx[read]] += 1
+        cached[idx[read], 0] = texel[read]
+
+        blocked = np.zeros(len(idx), dtype=bool)
+        exact = np.nonzero(below & (L == 0))[0]
+        if len(exact):
+            h = own[exact]
+            a0, b0 = tc[exact], to[exact]
+            ex_x, ex_y = xx[exact], yy[exact]
+            ex_dx, ex_dy = ddx[exact], ddy[exact]
+            ie, je = i[exact], j[exact]
+            x_in = np.clip(ex_x + ex_dx * a0 - ie, 0.0, 1.0)
+            y_in = np.clip(ex_y + ex_dy * a0 - je, 0.0, 1.0)
+            x_end = np.clip(ex_x + ex_dx * b0 - ie, 0.0, 1.0)
+            y_end = np.clip(ex_y + ex_dy * b0 - je, 0.0, 1.0)
+            b = h[:, 1] - h[:, 0]
+            c = h[:, 2] - h[:, 0]
+            d = h[:, 0] - h[:, 1] - h[:, 2] + h[:, 3]
+            ex = x_end - x_in
+            ey = y_end - y_in
+            alpha = d * ex * ey
+            beta = b * ex + c * ey + d * (x_in * ey + y_in * ex) - (b0 - a0)
+            gamma = h[:, 0] + b * x_in + c * y_in + d * x_in * y_in - (hh[exact] + a0)
+            root = entry_root(alpha, beta, gamma)
+            ok = np.isfinite(root) & (root >= -ROOT_SLACK) & (root <= 1.0 + ROOT_SLACK)
+            starting = first[idx[exact]]
+            entry = ~starting & (gamma >= 0.0)
+            # the start root typed by the slope f'(0) = β: a start on the surface (|f| within
+            # START_SLACK: the height read at the point against the patch) with the ray going
+            # into the solid is blocked at once, whatever float rounding did to the root
+            into = starting & (beta > 0.0) & (np.abs(gamma) <= START_SLACK)
+            blocked[exact] = entry | ok | into
+        resolved[idx[blocked]] = True
+
+        descend = below & (L > 0)
+        g = np.nonzero(descend)[0]
+        if len(g):
+            Lg = L[g]
+            tg = tc[g]
+            tie = corner_t[idx[g]]
+            ci[idx[g]] = ax.child(i[g], Lg, xx[g], ddx[g], tg, tie)
+            cj[idx[g]] = ay.child(j[g], Lg, yy[g], ddy[g], tg, tie)
+            level[idx[g]] = Lg - 1
+            cached[idx[g], 1:] = cached[idx[g], :-1]
+            cached[idx[g], 0] = -1
+
+        advance = ~blocked & ~descend
+        # Skipped at the top level: above the global bound, and rising.
+        clear = advance & (~below & (L == top) | (to >= te))
+        visible[idx[clear]] = True
+        resolved[idx[clear]] = True
+        go = np.nonzero(advance & ~clear)[0]
+        if len(go):
+            Lg = L[go]
+            tg = to[go]
+            t[idx[go]] = tg
+            first[idx[go]] = False
+            tie = corner_t[idx[go]]
+            ni = i[go] + np.where(bx[go] <= tg + tie, np.sign(ddx[go]), 0.0)
+            nj = j[go] + np.where(by[go] <= tg + tie, np.sign(ddy[go]), 0.0)
+            up = np.minimum(Lg + 1, top)
+            if top > 0:
+                at = np.minimum(Lg, top - 1)
+                pi_old, pi_new = ax.parent(i[go], at), ax.parent(ni, at)
+                pj_old, pj_new = ay.parent(j[go], at), ay.parent(nj, at)
+                ascend = (Lg < top) & ((pi_old != pi_new) | (pj_old != pj_new))
+            else:
+                pi_new, pj_new = ni, nj
+                ascend = np.zeros(len(go), dtype=bool)
+            ci[idx[go]] = np.where(ascend, pi_new, ni)
+            cj[idx[go]] = np.where(ascend, pj_new, nj)
+            level[idx[go]] = np.where(ascend, up, Lg)
+            rows = idx[go[ascend]]
+            cached[rows, :-1] = cached[rows, 1:]
+            cached[rows, -1] = -1
+        idx = idx[~blocked & ~clear]
+    # Rays still walking when the bound ran out: blocked (visible stays False), unresolved.
+    return ShadowTraversal(visible=visible, resolved=resolved, iterations=iterations,
+                           fetches=fetches)
+
+
+def hard_shadow(uv, h0, light, sampler: SurfaceSampler, material, *,
+                max_iterations: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Hard-shadow visibility of a light direction from surface points, traced through the
+    max pyramid (``shadow_traverse``): uv (n, 2) points on the relief, h0 (n,) their heights,
+    light (n, 3) unit tangent-space vectors toward the light. The ray is P(t) = uv + L.xy /
+    max(L.z, MIN_VZ) · scale · t at height h0 + t, as ground_truth.hard_shadow's (whose
+    light_step divides by L.z itself). L.z ≤ 0 (or a non-finite L): blocked, no fetch.
+    Returns (visible (n,) float64 1/0, fetches (n,) int64 pyramid texels read)."""
+    if max_iterations is None:
+        max_iterations = MAXMIP_ITERATIONS
+    uv = np.atleast_2d(np.asarray(uv, dtype=np.float64))
+    n = len(uv)
+    h0 = np.broadcast_to(np.asarray(h0, dtype=np.float64), (n,))
+    light = np.broadcast_to(np.asarray(light, dtype=np.float64), (n, 3))
+    p = pyramid_for(sampler)
+    ok = (light[:, 2] > 0.0) & np.isfinite(light).all(axis=1)
+    visible = np.zeros(n)
+    fetches = np.zeros(n, dtype=np.int64)
+    k = np.nonzero(ok)[0]
+    if len(k):
+        lz = np.maximum(light[k, 2], MIN_VZ)
+        step = light[k, :2] / lz[:, None] * float(material.scale)
+        # the start in texel-centre coordinates formed as the sampler formed the point where
+        # it read h0 (float32 like a GPU with gpu_coordinates), so the start is on the surface
+        x0, y0 = sampler._coordinates(uv[k])
+        walk = shadow_traverse(p, x0, y0, h0[k], step[:, 0] * p.width, step[:, 1] * p.height,
+                               max_iterations=max_iterations)
+        visible[k] = walk.visible
+        fetches[k] = walk.fetches
+    return visible, fetches
+
+
+def disc_directions(light, radius_deg: float, samples: int) -> np.ndarray:
+    """ground_truth.disc_directions for each of n lights (n, 3) (normalised here): the same
+    equal-solid-angle spiral over the cone of half-angle radius_deg, the same basis e1 =
+    normalize(L × helper), helper x unless |L.x| ≥ 0.9 (then y), e2 = L × e1. Returns
+    (samples, n, 3)."""
+    light = np.atleast_2d(np.asarray(light, dtype=np.float64))
+    length = np.linalg.norm(light, axis=1, keepdims=True)
+    light = light / np.where(length > 0.0, length, 1.0)
+    helper = np.where((np.abs(light[:, 0]) < 0.9)[:, None], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
+    e1 = np.cross(light, helper)
+    e1 /= np.maximum(np.linalg.norm(e1, axis=1, keepdims=True), 1e-300)
+    e2 = np.cross(light, e1)
+    k = np.arange(int(samples))
+    # the same cos θ uniform in [cos ρ, 1], in the cancellation-free form the shader uses
+    # (1 − cos ρ = 2 sin²(ρ/2), sin²θ = (1 − cos θ)(1 + cos θ)); equal to ground truth's to
+    # float64 rounding
+    cap = 2.0 * math.sin(0.5 * math.radians(radius_deg)) ** 2
+    one_minus_cos = (k + 0.5) / samples * cap
+    cos_theta = 1.0 - one_minus_cos
+    sin_theta = np.sqrt(np.maximum(0.0, one_minus_cos * (2.0 - one_minus_cos)))
+    phi = k * math.pi * (3.0 - math.sqrt(5.0))
+    return (cos_theta[:, None, None] * light[None]
+            + sin_theta[:, None, None] * (np.cos(phi)[:, None, None] * e1[None]
+                                          + np.sin(phi)[:, None, None] * e2[None]))
+
+
+def soft_shadow(uv, h0, light, sampler: SurfaceSampler, material, fetches=None,
+                index=None, *, max_iterations: int | None = None) -> np.ndarray:
+    """maxmip's shadow of a disc light (the signature of surfmaps.reference.parallax.
+    soft_shadow): the fraction of material.shadow_steps directions over the cone of
+    half-angle material.shadow_radius_deg around each light (n, 3) (``disc_directions``)
+    that ``hard_shadow`` finds unblocked from (uv (n, 2), h0 (n,)) — the definition of
+    ground_truth.soft_shadow traced through the pyramid. Adds the texels read by all the
+    directions' walks to ``fetches[index]``. Returns (n,) float64 in [0, 1]."""
+    from surfmaps.reference.parallax import _clamp_count
+
+    uv = np.atleast_2d(np.asarray(uv, dtype=np.float64))
+    n = len(uv)
+    h0 = np.broadcast_to(np.asarray(h0, dtype=np.float64), (n,))
+    n_s = int(_clamp_count(material.shadow_steps))
+    if n_s < 1 or n == 0:
+        return np.ones(n)
+    directions = disc_directions(light, float(material.shadow_radius_deg), n_s)
+    visible, count = hard_shadow(np.tile(uv, (n_s, 1)), np.tile(h0, n_s),
+                                 directions.reshape(-1, 3), sampler, material,
+                                 max_iterations=max_iterations)
+    if fetches is not None:
+        target = np.arange(n) if index is None else np.asarray(index)
+        fetches[target] += count.reshape(n_s, n).sum(axis=0)
+    return visible.reshape(n_s, n).mean(axis=0)

@@ -322,5 +322,15 @@ def soft_shadow(uv, h0, light, sampler: SurfaceSampler, material, fetches=None,
 
 # Maximum-mipmap tracing lives in its own module (it imports this one).
 from surfmaps.reference.maxmip import maxmip as _maxmip  # noqa: E402
+from surfmaps.reference.maxmip import soft_shadow as _maxmip_soft_shadow  # noqa: E402
 
 METHOD_FUNCTIONS["maxmip"] = _maxmip
+#: The shadow each method's shader computes, where it is not the thesis' stepped
+#: ``soft_shadow``: maxmip traces a disc light's rays through its max pyramid (MAXMIP_SHADOWS).
+SHADOW_FUNCTIONS = {"maxmip": _maxmip_soft_shadow}
+
+
+def shadow_function(method: str):
+    """The shadow function (``soft_shadow``'s signature: uv, h0, light, sampler, material,
+    fetches, index) the shader of ``method`` uses."""
+    return SHADOW_FUNCTIONS.get(method, soft_shadow)

@@ -169,8 +169,9 @@ def render_reference(material: Material, lights=None, camera: Camera | None = No
         def shadow(_index, L, lit):
             factor = np.ones(n)
             todo = np.nonzero(lit & keep)[0]
-            factor[todo] = methods.soft_shadow(uv[todo], surface[todo, 3], L[todo], sampler,
-                                               material, fetches, todo)
+            # maxmip: its disc light traced through the pyramid; the others: the thesis'
+            factor[todo] = methods.shadow_function(method)(uv[todo], surface[todo, 3], L[todo],
+                                                           sampler, material, fetches, todo)
             return factor
 
     base = None

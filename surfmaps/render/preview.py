@@ -156,6 +156,7 @@ def material_uniforms(material: Material, lights, camera: Camera, mesh: Mesh,
         "u_max_steps": int(material.max_steps),
         "u_refinement_steps": int(material.refinement_steps),
         "u_shadow_steps": int(material.shadow_steps),
+        "u_shadow_radius": float(getattr(material, "shadow_radius_deg", 5.0)),
         "u_uv_bounds": tuple(bounds if bounds is not None else uv_bounds(mesh)),
         "u_surface_map": 0, "u_base_color_map": 1, "u_height_pyramid": 2,
     }

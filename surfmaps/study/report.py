@@ -14,7 +14,9 @@ report.json (schema ``surfmaps.study.report/1``, runner.SCHEMA)::
                 silhouette {kept, false_keep, false_discard, discarded},
                 fetches {mean, max, group_max_mean},
                 shadow {nonfinite, hard_mean_abs_error, hard_max_abs_error, flipped_rate,
-                        soft_mean_abs_error}   (not for "normal")}]
+                        soft_mean_abs_error, fetches_mean (shadow fetches per pixel)}
+                        (not for "normal"; maxmip: its disc light traced through the
+                        pyramid)}]
     glsl      [{field, scale, elevation_deg, azimuth_deg, label, method, pixels, frame_ms,
                 gl_nonfinite, gl {view metrics}, cpu {view metrics}, fetch_equal_rate,
                 uv_diff_texels {...} (GPU against the reference traced from the GPU's own
@@ -288,16 +290,24 @@ def _glsl_table(rows, renderer):
     return lines + [""]
 
 
+def _shadow_fetches(shadows) -> str:
+    """Mean shadow fetches per pixel of a group ('' for reports written before they were
+    recorded)."""
+    values = [x["fetches_mean"] for x in shadows if "fetches_mean" in x]
+    return f"{np.mean(values):.1f}" if values else ""
+
+
 def _shadow_table(rows, labels):
     with_shadow = [r for r in rows if "shadow" in r]
     if not with_shadow:
         return []
     lines = ["## Soft shadows against exact visibility", "",
-             "Thesis soft shadow (n_s samples) at the method's uv', against the exact hard "
-             "visibility and the disc-light fraction at the exact hit; mean over every view "
-             "and field of each scale.", "",
+             "Thesis soft shadow (n_s samples) at the method's uv' — for maxmip its disc "
+             "light traced through the max pyramid (the truth's radius and directions) — "
+             "against the exact hard visibility and the disc-light fraction at the exact hit; "
+             "mean over every view and field of each scale; shadow fetches per pixel.", "",
              "| method | scale | mean abs error (hard) | flipped lit/shadow % | "
-             "mean abs error (disc) |", "|---|---|---|---|---|"]
+             "mean abs error (disc) | shadow fetches |", "|---|---|---|---|---|---|"]
     for (label, scale), group in sorted(_group(with_shadow, "label", "scale").items(),
                                         key=lambda kv: (labels.index(kv[0][0])
                                                         if kv[0][0] in labels else 99,
@@ -306,7 +316,8 @@ def _shadow_table(rows, labels):
         lines.append(f"| {label} | {scale:g} | "
                      f"{np.mean([x['hard_mean_abs_error'] for x in s]):.3f} | "
                      f"{100 * np.mean([x['flipped_rate'] for x in s]):.1f} | "
-                     f"{np.mean([x.get('soft_mean_abs_error', 0.0) for x in s]):.3f} |")
+                     f"{np.mean([x.get('soft_mean_abs_error', 0.0) for x in s]):.3f} | "
+                     f"{_shadow_fetches(s)} |")
     return lines + [""]
 
 

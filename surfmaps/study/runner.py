@@ -22,7 +22,7 @@ from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
-from surfmaps.materials import Material
+from surfmaps.materials import PYRAMID_METHODS, Material
 from surfmaps.reference import parallax as reference
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.study import fields as fields_module
@@ -258,11 +258,21 @@ def measure_view(height: np.ndarray, truth_height: np.ndarray, sampler: SurfaceS
         row.update(metrics.view_metrics(uv, result.uv, result.depth, truth, height.shape,
                                         fetches=result.fetches, image_shape=(rows, cols)))
         if config.method != "normal":
-            shadow_material = replace(material, shadows=True, shadow_steps=options.shadow_steps)
-            factor = reference.soft_shadow(result.uv, result.surface[:, 3],
-                                           np.tile(light, (len(uv), 1)), sampler,
-                                           shadow_material)
+            if config.method in PYRAMID_METHODS:
+                # maxmip traces the disc light of the soft truth (same radius and directions)
+                # through its pyramid, from its own hit
+                shadow_material = replace(material, shadows=True,
+                                          shadow_steps=options.soft_samples,
+                                          shadow_radius_deg=options.soft_radius_deg)
+            else:
+                shadow_material = replace(material, shadows=True,
+                                          shadow_steps=options.shadow_steps)
+            shadow_fetches = np.zeros(len(uv), dtype=np.int64)
+            factor = reference.shadow_function(config.method)(
+                result.uv, result.surface[:, 3], np.tile(light, (len(uv), 1)), sampler,
+                shadow_material, shadow_fetches)
             row["shadow"] = metrics.shadow_metrics(factor, hard, soft)
+            row["shadow"]["fetches_mean"] = float(shadow_fetches.mean())
         out.append(row)
     return truth_row, out
 

@@ -4,6 +4,7 @@
 //   LIGHT_COUNT n, SPECULAR_PHONG | SPECULAR_BLINN, USE_NORMAL_MAP, USE_HEIGHT,
 //   METHOD_PARALLAX | METHOD_OFFSET_LIMITED | METHOD_ITERATIVE | METHOD_STEEP | METHOD_POM |
 //   METHOD_RELIEF | METHOD_MAXMIP, MAX_STEPS_BOUND, MAXMIP_ITERATIONS, SOFT_SHADOWS,
+//   MAXMIP_SHADOWS (maxmip: the light rays traced through the pyramid, a disc light),
 //   SILHOUETTES, USE_BASE_COLOR_MAP, REFINEMENT_TOLERANCE (relief: stop bisecting by texels);
 //   STUDY_MODE (renderer option): write (final uv, ray depth, fetch count) instead of colour,
 //   and the ray's inputs as the fragment computed them (entry uv, tangent-space view) to
@@ -113,9 +114,16 @@ uniform sampler2D u_height_pyramid;
 // Within this many texels of a cell corner both edges are crossed at once (exit order below
 // float resolution; surfmaps.reference.maxmip.CORNER_TEXELS).
 #define MAXMIP_CORNER_TEXELS 1e-3
+// A shadow ray's start is on the surface where the height read there and its patch differ by at
+// most this (surfmaps.reference.maxmip.START_SLACK).
+#define MAXMIP_START_SLACK 1e-4
 #endif
-#ifdef SOFT_SHADOWS
+#if defined(SOFT_SHADOWS) || defined(MAXMIP_SHADOWS)
 uniform int u_shadow_steps;
+#endif
+#ifdef MAXMIP_SHADOWS
+// Half-angle of maxmip's disc light in degrees (material shadow_radius_deg).
+uniform float u_shadow_radius;
 #endif
 #ifdef SILHOUETTES
 // (u_min, u_max, v_min, v_max) of the whole mesh (thesis 3.2).
@@ -373,6 +381,184 @@ float maxmip_trace(vec2 origin, vec2 dir) {
     }
     return s;
 }
+
+#ifdef MAXMIP_SHADOWS
+// Visibility (1.0 / 0.0) of the rising light ray (origin + dir * t at height h0 + t, t >= 0 the
+// height risen; texel-centre coordinates) from a point on the surface, traced over the same
+// pyramid (surfmaps.reference.maxmip.shadow_traverse is the same walk in numpy). A rising ray
+// is lowest where it enters a cell: skip the cell when h0 + t_entry >= its bound (next cell,
+// ascending as maxmip_trace does), else descend to the child holding the ray at t_entry; at
+// level 0 intersect the bilinear patch on [t_entry, t_exit] for an entry. The start lies on the
+// surface: in the first cell an f >= 0 at the start is no hit by itself, the start root is
+// typed by the slope (a light under the local tangent plane is blocked at once); at later cell
+// entries f >= 0 is a hit. Visible once skipped at the top level (the global bound) or at
+// height 1. At MAXMIP_ITERATIONS: blocked (as ground_truth.hard_shadow's unfinished walks).
+float maxmip_shadow_trace(vec2 origin, float h0, vec2 dir) {
+    if (h0 >= 1.0) {
+        return 1.0;
+    }
+    vec2 map_size = vec2(textureSize(u_surface_map, 0));
+    float top = max(ceil(log2(max(map_size.x, map_size.y)) - 1e-5), 0.0);
+    float t_end = max(1.0 - h0, 0.0);
+    float run = max(abs(dir.x), abs(dir.y));
+    float level = clamp(ceil(log2(run * t_end + 1.0)) - MAXMIP_START_DROP, 0.0, top);
+    float corner = MAXMIP_CORNER_TEXELS / max(run, 1e-30);
+    vec2 counts = maxmip_counts(map_size, level);
+    float nominal = exp2(level);
+    vec2 index = vec2(maxmip_start(origin.x, map_size.x, counts.x, nominal, dir.x),
+                      maxmip_start(origin.y, map_size.y, counts.y, nominal, dir.y));
+    float t = 0.0;
+    bool first = true;
+    vec2 cache_key[MAXMIP_CACHE_LEVELS];
+    vec4 cache_value[MAXMIP_CACHE_LEVELS];
+    for (int c = 0; c < MAXMIP_CACHE_LEVELS; ++c) {
+        cache_key[c] = vec2(-1.0);
+        cache_value[c] = vec4(0.0);
+    }
+    for (int iteration = 0; iteration < MAXMIP_ITERATIONS; ++iteration) {
+        counts = maxmip_counts(map_size, level);
+        nominal = exp2(level);
+        vec2 period, i;
+        maxmip_split(index, counts, period, i);
+        vec2 low = period * map_size + i * nominal;
+        vec2 high = period * map_size + min((i + 1.0) * nominal, map_size);
+        float bx = dir.x > 0.0 ? (high.x - origin.x) / dir.x
+                 : (dir.x < 0.0 ? (low.x - origin.x) / dir.x : 2.0);
+        float by = dir.y > 0.0 ? (high.y - origin.y) / dir.y
+                 : (dir.y < 0.0 ? (low.y - origin.y) / dir.y : 2.0);
+        float t_exit = max(min(min(bx, by), t_end), t);
+        vec2 texel = clamp(i, vec2(0.0), counts - 1.0);
+        bool from_parent = false;
+        float bound = 0.0;
+        if (level < top) {
+            vec2 parent = floor(texel * 0.5);
+            if (all(equal(cache_key[1], parent))) {
+                vec2 slot = texel - 2.0 * parent;
+                vec2 row = slot.y < 0.5 ? cache_value[1].xy : cache_value[1].zw;
+                bound = slot.x < 0.5 ? row.x : row.y;
+                from_parent = true;
+            }
+        }
+        bool need_own = !from_parent || (level < 0.5 && h0 + t < bound);
+        if (need_own && any(notEqual(cache_key[0], texel))) {
+            cache_value[0] = texelFetch(u_height_pyramid, maxmip_atlas(texel, level, map_size),
+                                        0);
+            cache_key[0] = texel;
+            g_fetches += 1.0;
+        }
+        vec4 value = cache_value[0];
+        if (!from_parent) {
+            bound = max(max(value.x, value.y), max(value.z, value.w));
+        }
+        // rising: the ray's lowest point in the cell is its entry
+        bool below = h0 + t < bound;
+        if (below && level < 0.5) {
+            vec2 p_in = clamp(origin + dir * t - index, 0.0, 1.0);
+            vec2 p_end = clamp(origin + dir * t_exit - index, 0.0, 1.0);
+            float b = value.y - value.x;
+            float c = value.z - value.x;
+            float d = value.x - value.y - value.z + value.w;
+            vec2 e = p_end - p_in;
+            float alpha = d * e.x * e.y;
+            float beta = b * e.x + c * e.y + d * (p_in.x * e.y + p_in.y * e.x) - (t_exit - t);
+            float gamma = value.x + b * p_in.x + c * p_in.y + d * p_in.x * p_in.y - (h0 + t);
+            if (!first && gamma >= 0.0) {
+                return 0.0;
+            }
+            // the start root typed by the slope f'(0) = beta (surfmaps.reference.maxmip.
+            // START_SLACK): on the surface and going into the solid, blocked at once
+            if (first && beta > 0.0 && abs(gamma) <= MAXMIP_START_SLACK) {
+                return 0.0;
+            }
+            float root = maxmip_entry_root(alpha, beta, gamma);
+            if (root >= -MAXMIP_ROOT_SLACK && root <= 1.0 + MAXMIP_ROOT_SLACK) {
+                return 0.0;
+            }
+        } else if (below) {
+            for (int c = MAXMIP_CACHE_LEVELS - 1; c > 0; --c) {
+                cache_key[c] = cache_key[c - 1];
+                cache_value[c] = cache_value[c - 1];
+            }
+            cache_key[0] = vec2(-1.0);
+            level -= 1.0;
+            vec2 child_counts = maxmip_counts(map_size, level);
+            float child = exp2(level);
+            index = vec2(maxmip_child(period.x, i.x, map_size.x, child_counts.x, child, origin.x,
+                                      dir.x, t, corner),
+                         maxmip_child(period.y, i.y, map_size.y, child_counts.y, child, origin.y,
+                                      dir.y, t, corner));
+            continue;
+        }
+        // Skipped at the top level (above the global bound, rising) or at height 1: visible.
+        if ((!below && level >= top) || t_exit >= t_end) {
+            return 1.0;
+        }
+        t = t_exit;
+        first = false;
+        vec2 next = index + vec2(bx <= t_exit + corner ? sign(dir.x) : 0.0,
+                                 by <= t_exit + corner ? sign(dir.y) : 0.0);
+        if (level < top) {
+            vec2 up_counts = maxmip_counts(map_size, level + 1.0);
+            vec2 next_period, next_i;
+            maxmip_split(next, counts, next_period, next_i);
+            vec2 parent_old = period * up_counts + floor(i * 0.5);
+            vec2 parent_new = next_period * up_counts + floor(next_i * 0.5);
+            if (any(notEqual(parent_old, parent_new))) {
+                for (int c = 0; c < MAXMIP_CACHE_LEVELS - 1; ++c) {
+                    cache_key[c] = cache_key[c + 1];
+                    cache_value[c] = cache_value[c + 1];
+                }
+                cache_key[MAXMIP_CACHE_LEVELS - 1] = vec2(-1.0);
+                index = parent_new;
+                level += 1.0;
+                continue;
+            }
+        }
+        index = next;
+    }
+    return 0.0;
+}
+
+// maxmip's shadow of a disc light: the fraction of u_shadow_steps directions over the cone of
+// half-angle u_shadow_radius degrees around L that maxmip_shadow_trace finds unblocked, on the
+// equal-solid-angle spiral of surfmaps.study.ground_truth.disc_directions (same basis: e1 =
+// normalize(L x helper), helper x unless |L.x| >= 0.9, e2 = L x e1). Directions at or under the
+// polygon's plane are blocked; the ray's run is L.xy / max(L.z, 1e-3) * scale per height.
+float maxmip_soft_shadow(vec2 uv, float h0, vec3 light_t) {
+    float n_s = clamp(float(u_shadow_steps), 0.0, float(MAX_STEPS_BOUND));
+    if (n_s < 1.0) {
+        return 1.0;
+    }
+    vec3 l = safe_normalize(light_t, vec3(0.0, 0.0, 1.0));
+    vec3 helper = abs(l.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
+    vec3 e1 = safe_normalize(cross(l, helper), vec3(0.0, 0.0, 1.0));
+    vec3 e2 = cross(l, e1);
+    // 1 - cos(rho) = 2 sin^2(rho / 2) and sin^2(theta) = (1 - cos theta)(1 + cos theta): no
+    // cancellation in float32 (1 - cos of a 5-degree cone loses 4 digits)
+    float half_sin = sin(0.5 * radians(clamp(u_shadow_radius, 0.0, 90.0)));
+    float cap = 2.0 * half_sin * half_sin;
+    vec2 map_size = vec2(textureSize(u_surface_map, 0));
+    vec2 origin = uv * map_size - 0.5;
+    float golden = 3.14159265358979 * (3.0 - sqrt(5.0));
+    float lit = 0.0;
+    for (int k = 0; k < MAX_STEPS_BOUND; ++k) {
+        float fk = float(k);
+        if (fk >= n_s) {
+            break;
+        }
+        float one_minus_cos = (fk + 0.5) / n_s * cap;
+        float cos_theta = 1.0 - one_minus_cos;
+        float sin_theta = sqrt(max(0.0, one_minus_cos * (2.0 - one_minus_cos)));
+        float phi = fk * golden;
+        vec3 dir = cos_theta * l + sin_theta * (cos(phi) * e1 + sin(phi) * e2);
+        if (dir.z > 0.0) {
+            vec2 step = dir.xy / max(dir.z, SURFMAPS_MIN_VZ) * u_scale;
+            lit += maxmip_shadow_trace(origin, h0, step * map_size);
+        }
+    }
+    return lit / n_s;
+}
+#endif
 #endif
 
 #ifdef SOFT_SHADOWS
@@ -602,6 +788,11 @@ void main() {
 #if defined(SOFT_SHADOWS) && defined(USE_NORMAL_MAP)
         if (tbn_ok) {
             shadow = soft_shadow(uv, surface.a, light * tbn);
+        }
+#endif
+#if defined(MAXMIP_SHADOWS) && defined(USE_NORMAL_MAP) && defined(METHOD_MAXMIP)
+        if (tbn_ok) {
+            shadow = maxmip_soft_shadow(uv, surface.a, light * tbn);
         }
 #endif
         lit += attenuation * shadow * (diffuse + specular);
