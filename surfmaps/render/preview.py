@@ -518,8 +518,8 @@ def load_input(path, *, method: str | None = None, scale: float | None = None) -
     """Materials to preview from ``path``: a scene TOML (every material a mesh uses, with the
     scene's lights and camera), a material TOML (``surfmaps.materials.load_material``), a
     baked .glb/.gltf asset (its materials and the texels it holds,
-    ``surfmaps.bake.gltf_read``), or a height map image (a material of method ``method`` or DEFAULT_METHOD). ``method`` and
-    ``scale`` override the file's values when given; a ``method = "auto"`` material is resolved
+    ``surfmaps.bake.gltf_read``), or a height map image (a material of method ``method`` or
+    DEFAULT_METHOD). ``method`` and ``scale`` override the file's values when given; a ``method = "auto"`` material is resolved
     to its concrete method (surfmaps.study.budget.resolve_material). Raises MaterialError /
     UsageError."""
     import os

@@ -190,8 +190,9 @@ def resolve_material(material, *, rays: int = 32, confirm_rays: int | None = 64,
     1.18 on 64²), so the candidates within budget on the coarse grid are re-measured, cheapest
     first and ``batch`` at a time, on the study's confirm_rays² grid, and the first batch with
     one within budget there gives the choice (its error and fetches are the confirm grid's).
-    None skips this. About 1–5 s at 512² (32² + 64²) on one core. A material whose method is not "auto" comes back
-    unchanged with Choice None. Raises MaterialError when no configuration meets the budget."""
+    None skips this. About 1–5 s at 512² (32² + 64²) on one core. A material whose method is
+    not "auto" comes back unchanged with Choice None. Raises MaterialError when no
+    configuration meets the budget."""
     from dataclasses import replace
 
     from surfmaps.errors import MaterialError
