@@ -241,6 +241,123 @@ def _texel_table(p: pyramid_module.MaxPyramid) -> tuple[np.ndarray, np.ndarray]:
     return table
 
 
+class _Walk:
+    """State and steps shared by the view walk (``traverse``) and the light walk
+    (``shadow_traverse``): the cell geometry, the texel table, and per ray its cell (ci, cj)
+    at ``level``, the texel cache and the fetch count. The two walks differ only in how a
+    ray's height runs (falling 1 − s, rising h0 + t) and in what they do with a cell."""
+
+    def __init__(self, p: pyramid_module.MaxPyramid, x0, y0, dx, dy, level):
+        self.top = p.top
+        self.ax, self.ay = _axes(p)
+        self.cols = self.ax.counts.astype(np.int64)
+        self.flat, self.offsets = _texel_table(p)
+        self.channel = np.asarray(pyramid_module.CHILD_CHANNEL, dtype=np.int64)
+        self.x0, self.y0, self.dx, self.dy = x0, y0, dx, dy
+        n = len(x0)
+        # The texel cache: column c = in-period index of the last texel read at level L + c
+        # (-1: none), L the ray's current level; it slides with the walk (CACHE_LEVELS).
+        self.cached = np.full((n, CACHE_LEVELS), -1, dtype=np.int64)
+        self.fetches = np.zeros(n, dtype=np.int64)
+        self.level = level
+        with np.errstate(divide="ignore"):
+            self.corner = CORNER_TEXELS / np.maximum(np.maximum(np.abs(dx), np.abs(dy)), 1e-300)
+        self.ci = self.ax.start(x0, level, dx)
+        self.cj = self.ay.start(y0, level, dy)
+
+    def exits(self, idx):
+        """(L, i, j, bx, by) of rays idx: level, cell, and the ray parameters of the cell's
+        exits in x and y (from the origin, never accumulated; inf where the ray is parallel)."""
+        L, i, j = self.level[idx], self.ci[idx], self.cj[idx]
+        ddx, ddy, xx, yy = self.dx[idx], self.dy[idx], self.x0[idx], self.y0[idx]
+        x_lo, x_hi = self.ax.bounds(i, L)
+        y_lo, y_hi = self.ay.bounds(j, L)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            bx = np.where(ddx > 0, (x_hi - xx) / ddx,
+                          np.where(ddx < 0, (x_lo - xx) / ddx, np.inf))
+            by = np.where(ddy > 0, (y_hi - yy) / ddy,
+                          np.where(ddy < 0, (y_lo - yy) / ddy, np.inf))
+        return L, i, j, bx, by
+
+    def bound(self, idx, L, i, j):
+        """(texel, own (m, 4), bound, from_parent) of rays idx's cells: the bound is a channel
+        of the parent's texel where that is the cached one (free while the walk moves among
+        siblings or just descended), else the max of the cell's own texel."""
+        ii = self.ax.split(i, L)[1].astype(np.int64)
+        jj = self.ay.split(j, L)[1].astype(np.int64)
+        texel = jj * self.cols[L] + ii
+        up = np.minimum(L + 1, self.top)
+        parent = (jj // 2) * self.cols[up] + ii // 2
+        from_parent = (L < self.top) & (self.cached[idx, 1] == parent)
+        own = self.flat[self.offsets[L] + texel]
+        bound = np.where(from_parent,
+                         self.flat[self.offsets[up] + parent, self.channel[jj % 2, ii % 2]],
+                         own.max(axis=1))
+        return texel, own, bound, from_parent
+
+    def read(self, idx, texel, needed):
+        """Count the own texels the rays need (where the bound came from them, or for the
+        exact test at level 0) unless cached: at most one fetch per iteration."""
+        read = needed & (self.cached[idx, 0] != texel)
+        self.fetches[idx[read]] += 1
+        self.cached[idx[read], 0] = texel[read]
+
+    def descend(self, rows, L, i, j, s):
+        """Rays ``rows`` (indices) go down to the child of cell (i, j) at level L holding
+        them at parameter s; the cache slides down (the child level's entry is unknown)."""
+        tie = self.corner[rows]
+        self.ci[rows] = self.ax.child(i, L, self.x0[rows], self.dx[rows], s, tie)
+        self.cj[rows] = self.ay.child(j, L, self.y0[rows], self.dy[rows], s, tie)
+        self.level[rows] = L - 1
+        self.cached[rows, 1:] = self.cached[rows, :-1]
+        self.cached[rows, 0] = -1
+
+    def leave(self, rows, L, i, j, bx, by, s_exit):
+        """Rays ``rows`` leave cell (i, j) at s_exit into the neighbour (both neighbours within
+        CORNER_TEXELS of a corner), one level up when that left the parent cell too (Tevs et
+        al.); the cache slides up then (the new top entry is unknown)."""
+        tie = self.corner[rows]
+        ni = i + np.where(bx <= s_exit + tie, np.sign(self.dx[rows]), 0.0)
+        nj = j + np.where(by <= s_exit + tie, np.sign(self.dy[rows]), 0.0)
+        top = self.top
+        up = np.minimum(L + 1, top)
+        if top > 0:
+            at = np.minimum(L, top - 1)  # parent() needs a level that has one
+            pi_old, pi_new = self.ax.parent(i, at), self.ax.parent(ni, at)
+            pj_old, pj_new = self.ay.parent(j, at), self.ay.parent(nj, at)
+            ascend = (L < top) & ((pi_old != pi_new) | (pj_old != pj_new))
+        else:
+            pi_new, pj_new = ni, nj
+            ascend = np.zeros(len(rows), dtype=bool)
+        self.ci[rows] = np.where(ascend, pi_new, ni)
+        self.cj[rows] = np.where(ascend, pj_new, nj)
+        self.level[rows] = np.where(ascend, up, L)
+        going_up = rows[ascend]
+        self.cached[going_up, :-1] = self.cached[going_up, 1:]
+        self.cached[going_up, -1] = -1
+
+
+def _patch_coefficients(corners, x, y, dx, dy, i, j, a0, b0, height_in, height_change):
+    """(α, β, γ) of f(t) = h(P(t)) − R(t) on a level-0 cell's segment [a0, b0] re-parametrised
+    by t in [0, 1]: corners (m, 4) the cell's h00, h10, h01, h11 (bilinear patch a + b fx +
+    c fy + d fx fy), the ray (x + dx·s, y + dy·s) in cell (i, j), R = height_in at a0 changing
+    by height_change to b0 (the quadratic of surfmaps.study.ground_truth)."""
+    x_in = np.clip(x + dx * a0 - i, 0.0, 1.0)
+    y_in = np.clip(y + dy * a0 - j, 0.0, 1.0)
+    x_end = np.clip(x + dx * b0 - i, 0.0, 1.0)
+    y_end = np.clip(y + dy * b0 - j, 0.0, 1.0)
+    h = corners
+    b = h[:, 1] - h[:, 0]
+    c = h[:, 2] - h[:, 0]
+    d = h[:, 0] - h[:, 1] - h[:, 2] + h[:, 3]
+    ex = x_end - x_in
+    ey = y_end - y_in
+    alpha = d * ex * ey
+    beta = b * ex + c * ey + d * (x_in * ey + y_in * ex) - height_change
+    gamma = h[:, 0] + b * x_in + c * y_in + d * x_in * y_in - height_in
+    return alpha, beta, gamma
+
+
 def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
              max_iterations: int = MAXMIP_ITERATIONS) -> Traversal:
     """First hit depth of rays (x0 + dx·s, y0 + dy·s) at height 1 − s with the field bounded
@@ -249,80 +366,34 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
     x0, y0, dx, dy = (np.asarray(a, dtype=np.float64) for a in (x0, y0, dx, dy))
     n = len(x0)
     top = p.top
-    ax, ay = _axes(p)
-    cols = ax.counts.astype(np.int64)
-    flat, offsets = _texel_table(p)
-    channel = np.asarray(pyramid_module.CHILD_CHANNEL, dtype=np.int64)
-    # The texel cache: column c = in-period index of the last texel read at level L + c (-1:
-    # none), L the ray's current level; it slides with the walk (CACHE_LEVELS).
-    cached = np.full((n, CACHE_LEVELS), -1, dtype=np.int64)
-
-    level = start_level(dx, dy, top)
-    with np.errstate(divide="ignore"):
-        corner_s = CORNER_TEXELS / np.maximum(np.maximum(np.abs(dx), np.abs(dy)), 1e-300)
-    ci = ax.start(x0, level, dx)
-    cj = ay.start(y0, level, dy)
+    walk = _Walk(p, x0, y0, dx, dy, start_level(dx, dy, top))
     s = np.zeros(n)
     depth = np.zeros(n)
     found = np.zeros(n, dtype=bool)
     iterations = np.zeros(n, dtype=np.int64)
-    fetches = np.zeros(n, dtype=np.int64)
     idx = np.arange(n)
     for _ in range(int(max_iterations)):
         if len(idx) == 0:
             break
-        L = level[idx]
-        i, j, sc = ci[idx], cj[idx], s[idx]
-        ddx, ddy, xx, yy = dx[idx], dy[idx], x0[idx], y0[idx]
-        x_lo, x_hi = ax.bounds(i, L)
-        y_lo, y_hi = ay.bounds(j, L)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            bx = np.where(ddx > 0, (x_hi - xx) / ddx,
-                          np.where(ddx < 0, (x_lo - xx) / ddx, np.inf))
-            by = np.where(ddy > 0, (y_hi - yy) / ddy,
-                          np.where(ddy < 0, (y_lo - yy) / ddy, np.inf))
+        L, i, j, bx, by = walk.exits(idx)
+        sc = s[idx]
         so = np.maximum(np.minimum(np.minimum(bx, by), 1.0), sc)
-        ii = ax.split(i, L)[1].astype(np.int64)
-        jj = ay.split(j, L)[1].astype(np.int64)
-        texel = jj * cols[L] + ii
         iterations[idx] += 1
-        # The bound: a channel of the parent's texel where that is the cached one (free while
-        # the walk moves among siblings or just descended), else max of the cell's own texel.
-        up = np.minimum(L + 1, top)
-        parent = (jj // 2) * cols[up] + ii // 2
-        from_parent = (L < top) & (cached[idx, 1] == parent)
-        own = flat[offsets[L] + texel]
-        bound = np.where(from_parent, flat[offsets[up] + parent, channel[jj % 2, ii % 2]],
-                         own.max(axis=1))
+        texel, own, bound, from_parent = walk.bound(idx, L, i, j)
         below = (1.0 - so) < bound
-        # The own texel is read where the bound came from it or for the exact test at level
-        # 0 (the corners), unless it is the cached one: at most one fetch per iteration.
-        read = (~from_parent | (below & (L == 0))) & (cached[idx, 0] != texel)
-        fetches[idx[read]] += 1
-        cached[idx[read], 0] = texel[read]
+        walk.read(idx, texel, ~from_parent | (below & (L == 0)))
         sa = np.maximum(sc, 1.0 - bound)
 
         hit = np.zeros(len(idx), dtype=bool)
         s_hit = np.zeros(len(idx))
         exact = np.nonzero(below & (L == 0))[0]
         if len(exact):
-            h = own[exact]
+            rows = idx[exact]
             a0, b0 = sa[exact], so[exact]
-            ex_x, ex_y = xx[exact], yy[exact]
-            ex_dx, ex_dy = ddx[exact], ddy[exact]
-            ie, je = i[exact], j[exact]
-            x_in = np.clip(ex_x + ex_dx * a0 - ie, 0.0, 1.0)
-            y_in = np.clip(ex_y + ex_dy * a0 - je, 0.0, 1.0)
-            x_end = np.clip(ex_x + ex_dx * b0 - ie, 0.0, 1.0)
-            y_end = np.clip(ex_y + ex_dy * b0 - je, 0.0, 1.0)
-            b = h[:, 1] - h[:, 0]
-            c = h[:, 2] - h[:, 0]
-            d = h[:, 0] - h[:, 1] - h[:, 2] + h[:, 3]
-            ex = x_end - x_in
-            ey = y_end - y_in
-            alpha = d * ex * ey
-            beta = b * ex + c * ey + d * (x_in * ey + y_in * ex) - (a0 - b0)
-            gamma = h[:, 0] + b * x_in + c * y_in + d * x_in * y_in - (1.0 - a0)
+            # falling: height 1 − a0 at the segment's start, changing by a0 − b0
+            alpha, beta, gamma = _patch_coefficients(own[exact], x0[rows], y0[rows], dx[rows],
+                                                     dy[rows], i[exact], j[exact], a0, b0,
+                                                     1.0 - a0, a0 - b0)
             t = entry_root(alpha, beta, gamma)
             ok = np.isfinite(t) & (t >= -ROOT_SLACK) & (t <= 1.0 + ROOT_SLACK)
             entry = gamma >= 0.0
@@ -337,19 +408,8 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
         descend = below & (L > 0)
         g = np.nonzero(descend)[0]
         if len(g):
-            Lg = L[g]
-            child = Lg - 1
-            sg = sa[g]
-            s[idx[g]] = sg
-            tie = corner_s[idx[g]]
-            nx = ax.child(i[g], Lg, xx[g], ddx[g], sg, tie)
-            ny = ay.child(j[g], Lg, yy[g], ddy[g], sg, tie)
-            ci[idx[g]] = nx
-            cj[idx[g]] = ny
-            level[idx[g]] = child
-            # the cache slides down a level: the child level's entry is unknown
-            cached[idx[g], 1:] = cached[idx[g], :-1]
-            cached[idx[g], 0] = -1
+            s[idx[g]] = sa[g]
+            walk.descend(idx[g], L[g], i[g], j[g], sa[g])
 
         advance = ~hit & ~descend
         # Every period has the same top-level bound: a ray above it there leaps straight to
@@ -361,38 +421,19 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
         found[idx[at_end]] = True
         jump = np.nonzero(leap & ~at_end)[0]
         if len(jump):
+            rows = idx[jump]
             sj = so[jump]
-            s[idx[jump]] = sj
-            ci[idx[jump]] = ax.start(xx[jump] + ddx[jump] * sj, L[jump], ddx[jump])
-            cj[idx[jump]] = ay.start(yy[jump] + ddy[jump] * sj, L[jump], ddy[jump])
+            s[rows] = sj
+            walk.ci[rows] = walk.ax.start(x0[rows] + dx[rows] * sj, L[jump], dx[rows])
+            walk.cj[rows] = walk.ay.start(y0[rows] + dy[rows] * sj, L[jump], dy[rows])
         go = np.nonzero(advance & ~at_end & ~leap)[0]
         if len(go):
-            Lg = L[go]
-            sg = so[go]
-            s[idx[go]] = sg
-            tie = corner_s[idx[go]]
-            ni = i[go] + np.where(bx[go] <= sg + tie, np.sign(ddx[go]), 0.0)
-            nj = j[go] + np.where(by[go] <= sg + tie, np.sign(ddy[go]), 0.0)
-            up = np.minimum(Lg + 1, top)
-            if top > 0:
-                at = np.minimum(Lg, top - 1)  # parent() needs a level that has one
-                pi_old, pi_new = ax.parent(i[go], at), ax.parent(ni, at)
-                pj_old, pj_new = ay.parent(j[go], at), ay.parent(nj, at)
-                ascend = (Lg < top) & ((pi_old != pi_new) | (pj_old != pj_new))
-            else:
-                pi_new, pj_new = ni, nj
-                ascend = np.zeros(len(go), dtype=bool)
-            ci[idx[go]] = np.where(ascend, pi_new, ni)
-            cj[idx[go]] = np.where(ascend, pj_new, nj)
-            level[idx[go]] = np.where(ascend, up, Lg)
-            # the cache slides up a level: the new top entry is unknown
-            rows = idx[go[ascend]]
-            cached[rows, :-1] = cached[rows, 1:]
-            cached[rows, -1] = -1
+            s[idx[go]] = so[go]
+            walk.leave(idx[go], L[go], i[go], j[go], bx[go], by[go], so[go])
         idx = idx[~hit & ~at_end]
     # Rays still walking when the bound ran out keep the depth they safely reached.
     depth[idx] = s[idx]
-    return Traversal(depth=depth, found=found, iterations=iterations, fetches=fetches)
+    return Traversal(depth=depth, found=found, iterations=iterations, fetches=walk.fetches)
 
 
 def maxmip(uv, view, sampler: SurfaceSampler, material, *,
@@ -464,24 +505,13 @@ def shadow_traverse(p: pyramid_module.MaxPyramid, x0, y0, h0, dx, dy, *,
     x0, y0, h0, dx, dy = (np.asarray(a, dtype=np.float64) for a in (x0, y0, h0, dx, dy))
     n = len(x0)
     top = p.top
-    ax, ay = _axes(p)
-    cols = ax.counts.astype(np.int64)
-    flat, offsets = _texel_table(p)
-    channel = np.asarray(pyramid_module.CHILD_CHANNEL, dtype=np.int64)
-    cached = np.full((n, CACHE_LEVELS), -1, dtype=np.int64)
-
     t_end = np.maximum(1.0 - h0, 0.0)
-    level = start_level(dx * t_end, dy * t_end, top)
-    with np.errstate(divide="ignore"):
-        corner_t = CORNER_TEXELS / np.maximum(np.maximum(np.abs(dx), np.abs(dy)), 1e-300)
-    ci = ax.start(x0, level, dx)
-    cj = ay.start(y0, level, dy)
+    walk = _Walk(p, x0, y0, dx, dy, start_level(dx * t_end, dy * t_end, top))
     t = np.zeros(n)
     first = np.ones(n, dtype=bool)
     visible = np.zeros(n, dtype=bool)
     resolved = np.zeros(n, dtype=bool)
     iterations = np.zeros(n, dtype=np.int64)
-    fetches = np.zeros(n, dtype=np.int64)
     above = h0 >= 1.0  # on the polygon: nothing is higher
     visible[above] = True
     resolved[above] = True
@@ -489,57 +519,27 @@ def shadow_traverse(p: pyramid_module.MaxPyramid, x0, y0, h0, dx, dy, *,
     for _ in range(int(max_iterations)):
         if len(idx) == 0:
             break
-        L = level[idx]
-        i, j, tc = ci[idx], cj[idx], t[idx]
-        ddx, ddy, xx, yy, hh = dx[idx], dy[idx], x0[idx], y0[idx], h0[idx]
-        x_lo, x_hi = ax.bounds(i, L)
-        y_lo, y_hi = ay.bounds(j, L)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            bx = np.where(ddx > 0, (x_hi - xx) / ddx,
-                          np.where(ddx < 0, (x_lo - xx) / ddx, np.inf))
-            by = np.where(ddy > 0, (y_hi - yy) / ddy,
-                          np.where(ddy < 0, (y_lo - yy) / ddy, np.inf))
-        te = t_end[idx]
+        L, i, j, bx, by = walk.exits(idx)
+        tc, hh, te = t[idx], h0[idx], t_end[idx]
         to = np.maximum(np.minimum(np.minimum(bx, by), te), tc)
-        ii = ax.split(i, L)[1].astype(np.int64)
-        jj = ay.split(j, L)[1].astype(np.int64)
-        texel = jj * cols[L] + ii
         iterations[idx] += 1
-        up = np.minimum(L + 1, top)
-        parent = (jj // 2) * cols[up] + ii // 2
-        from_parent = (L < top) & (cached[idx, 1] == parent)
-        own = flat[offsets[L] + texel]
-        bound = np.where(from_parent, flat[offsets[up] + parent, channel[jj % 2, ii % 2]],
-                         own.max(axis=1))
+        texel, own, bound, from_parent = walk.bound(idx, L, i, j)
         # rising: the ray's lowest point in the cell is its entry
         below = (hh + tc) < bound
-        read = (~from_parent | (below & (L == 0))) & (cached[idx, 0] != texel)
-        fetches[idx[read]] += 1
-        cached[idx[read], 0] = texel[read]
+        walk.read(idx, texel, ~from_parent | (below & (L == 0)))
 
         blocked = np.zeros(len(idx), dtype=bool)
         exact = np.nonzero(below & (L == 0))[0]
         if len(exact):
-            h = own[exact]
+            rows = idx[exact]
             a0, b0 = tc[exact], to[exact]
-            ex_x, ex_y = xx[exact], yy[exact]
-            ex_dx, ex_dy = ddx[exact], ddy[exact]
-            ie, je = i[exact], j[exact]
-            x_in = np.clip(ex_x + ex_dx * a0 - ie, 0.0, 1.0)
-            y_in = np.clip(ex_y + ex_dy * a0 - je, 0.0, 1.0)
-            x_end = np.clip(ex_x + ex_dx * b0 - ie, 0.0, 1.0)
-            y_end = np.clip(ex_y + ex_dy * b0 - je, 0.0, 1.0)
-            b = h[:, 1] - h[:, 0]
-            c = h[:, 2] - h[:, 0]
-            d = h[:, 0] - h[:, 1] - h[:, 2] + h[:, 3]
-            ex = x_end - x_in
-            ey = y_end - y_in
-            alpha = d * ex * ey
-            beta = b * ex + c * ey + d * (x_in * ey + y_in * ex) - (b0 - a0)
-            gamma = h[:, 0] + b * x_in + c * y_in + d * x_in * y_in - (hh[exact] + a0)
+            # rising: height h0 + a0 at the segment's start, changing by b0 − a0
+            alpha, beta, gamma = _patch_coefficients(own[exact], x0[rows], y0[rows], dx[rows],
+                                                     dy[rows], i[exact], j[exact], a0, b0,
+                                                     hh[exact] + a0, b0 - a0)
             root = entry_root(alpha, beta, gamma)
             ok = np.isfinite(root) & (root >= -ROOT_SLACK) & (root <= 1.0 + ROOT_SLACK)
-            starting = first[idx[exact]]
+            starting = first[rows]
             entry = ~starting & (gamma >= 0.0)
             # the start root typed by the slope f'(0) = β: a start on the surface (|f| within
             # START_SLACK: the height read at the point against the patch) with the ray going
@@ -551,14 +551,7 @@ def shadow_traverse(p: pyramid_module.MaxPyramid, x0, y0, h0, dx, dy, *,
         descend = below & (L > 0)
         g = np.nonzero(descend)[0]
         if len(g):
-            Lg = L[g]
-            tg = tc[g]
-            tie = corner_t[idx[g]]
-            ci[idx[g]] = ax.child(i[g], Lg, xx[g], ddx[g], tg, tie)
-            cj[idx[g]] = ay.child(j[g], Lg, yy[g], ddy[g], tg, tie)
-            level[idx[g]] = Lg - 1
-            cached[idx[g], 1:] = cached[idx[g], :-1]
-            cached[idx[g], 0] = -1
+            walk.descend(idx[g], L[g], i[g], j[g], tc[g])
 
         advance = ~blocked & ~descend
         # Skipped at the top level: above the global bound, and rising.
@@ -567,32 +560,13 @@ def shadow_traverse(p: pyramid_module.MaxPyramid, x0, y0, h0, dx, dy, *,
         resolved[idx[clear]] = True
         go = np.nonzero(advance & ~clear)[0]
         if len(go):
-            Lg = L[go]
-            tg = to[go]
-            t[idx[go]] = tg
+            t[idx[go]] = to[go]
             first[idx[go]] = False
-            tie = corner_t[idx[go]]
-            ni = i[go] + np.where(bx[go] <= tg + tie, np.sign(ddx[go]), 0.0)
-            nj = j[go] + np.where(by[go] <= tg + tie, np.sign(ddy[go]), 0.0)
-            up = np.minimum(Lg + 1, top)
-            if top > 0:
-                at = np.minimum(Lg, top - 1)
-                pi_old, pi_new = ax.parent(i[go], at), ax.parent(ni, at)
-                pj_old, pj_new = ay.parent(j[go], at), ay.parent(nj, at)
-                ascend = (Lg < top) & ((pi_old != pi_new) | (pj_old != pj_new))
-            else:
-                pi_new, pj_new = ni, nj
-                ascend = np.zeros(len(go), dtype=bool)
-            ci[idx[go]] = np.where(ascend, pi_new, ni)
-            cj[idx[go]] = np.where(ascend, pj_new, nj)
-            level[idx[go]] = np.where(ascend, up, Lg)
-            rows = idx[go[ascend]]
-            cached[rows, :-1] = cached[rows, 1:]
-            cached[rows, -1] = -1
+            walk.leave(idx[go], L[go], i[go], j[go], bx[go], by[go], to[go])
         idx = idx[~blocked & ~clear]
     # Rays still walking when the bound ran out: blocked (visible stays False), unresolved.
     return ShadowTraversal(visible=visible, resolved=resolved, iterations=iterations,
-                           fetches=fetches)
+                           fetches=walk.fetches)
 
 
 def hard_shadow(uv, h0, light, sampler: SurfaceSampler, material, *,
