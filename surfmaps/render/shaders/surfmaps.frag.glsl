@@ -231,6 +231,143 @@ float maxmip_entry_root(float alpha, float beta, float gamma) {
     return alpha > 0.0 ? max(ta, tb) : min(ta, tb);
 }
 
+// The texel cache of surfmaps.reference.maxmip: entry c holds the last texel read at level
+// level + c (in-period index, (-1, -1) = none, and its value); it slides with the walk. A
+// cell's bound is a channel of its parent's texel (entry 1) while that is the cached one
+// (moving among siblings, or just descended from a cell whose texel was read: no fetch), else
+// the max of its own texel (entry 0). Indexed by constants only, so it stays in registers (a
+// dynamically indexed array costs a gather per lane on llvmpipe).
+struct MaxmipCache {
+    vec2 key[MAXMIP_CACHE_LEVELS];
+    vec4 value[MAXMIP_CACHE_LEVELS];
+};
+
+MaxmipCache maxmip_empty_cache() {
+    MaxmipCache cache;
+    for (int c = 0; c < MAXMIP_CACHE_LEVELS; ++c) {
+        cache.key[c] = vec2(-1.0);
+        cache.value[c] = vec4(0.0);
+    }
+    return cache;
+}
+
+// Descending: entry c -> c + 1; the child level's entry is unknown.
+void maxmip_cache_down(inout MaxmipCache cache) {
+    for (int c = MAXMIP_CACHE_LEVELS - 1; c > 0; --c) {
+        cache.key[c] = cache.key[c - 1];
+        cache.value[c] = cache.value[c - 1];
+    }
+    cache.key[0] = vec2(-1.0);
+}
+
+// Ascending: entry c + 1 -> c; the new top entry is unknown.
+void maxmip_cache_up(inout MaxmipCache cache) {
+    for (int c = 0; c < MAXMIP_CACHE_LEVELS - 1; ++c) {
+        cache.key[c] = cache.key[c + 1];
+        cache.value[c] = cache.value[c + 1];
+    }
+    cache.key[MAXMIP_CACHE_LEVELS - 1] = vec2(-1.0);
+}
+
+// Geometry of the walk's cell: counts and nominal width of its level, its period and
+// in-period index i, and the ray parameters bx, by of its exits (from the origin, never
+// accumulated; 2.0 = never).
+void maxmip_cell(vec2 origin, vec2 dir, vec2 index, float level, vec2 map_size,
+                 out vec2 counts, out vec2 period, out vec2 i, out float bx, out float by) {
+    counts = maxmip_counts(map_size, level);
+    float nominal = exp2(level);
+    maxmip_split(index, counts, period, i);
+    vec2 low = period * map_size + i * nominal;
+    vec2 high = period * map_size + min((i + 1.0) * nominal, map_size);
+    bx = dir.x > 0.0 ? (high.x - origin.x) / dir.x
+       : (dir.x < 0.0 ? (low.x - origin.x) / dir.x : 2.0);
+    by = dir.y > 0.0 ? (high.y - origin.y) / dir.y
+       : (dir.y < 0.0 ? (low.y - origin.y) / dir.y : 2.0);
+}
+
+// The bound of the cell at in-period texel from its parent's cached texel; false when that is
+// not the cached one (the bound then comes from the cell's own texel).
+bool maxmip_parent_bound(MaxmipCache cache, vec2 texel, float level, float top,
+                         out float bound) {
+    bound = 0.0;
+    if (level < top) {
+        vec2 parent = floor(texel * 0.5);
+        if (all(equal(cache.key[1], parent))) {
+            vec2 slot = texel - 2.0 * parent;
+            vec2 row = slot.y < 0.5 ? cache.value[1].xy : cache.value[1].zw;
+            bound = slot.x < 0.5 ? row.x : row.y;
+            return true;
+        }
+    }
+    return false;
+}
+
+// The cell's own texel (level 0: its corners), read when needed unless it is the cached one:
+// at most one fetch per iteration.
+vec4 maxmip_own_texel(inout MaxmipCache cache, vec2 texel, float level, vec2 map_size,
+                      bool needed) {
+    if (needed && any(notEqual(cache.key[0], texel))) {
+        cache.value[0] = texelFetch(u_height_pyramid, maxmip_atlas(texel, level, map_size), 0);
+        cache.key[0] = texel;
+        g_fetches += 1.0;
+    }
+    return cache.value[0];
+}
+
+// alpha t^2 + beta t + gamma = the bilinear patch h = a + b fx + c fy + d fx fy of a level-0
+// cell (corners in value) minus the ray height along the segment [a0, b0], re-parametrised by
+// t in [0, 1] (ground_truth.py's quadratic): the ray is at height_in at a0 and changes by
+// height_change to b0.
+vec3 maxmip_patch(vec4 value, vec2 origin, vec2 dir, vec2 index, float a0, float b0,
+                  float height_in, float height_change) {
+    vec2 p_in = clamp(origin + dir * a0 - index, 0.0, 1.0);
+    vec2 p_end = clamp(origin + dir * b0 - index, 0.0, 1.0);
+    float b = value.y - value.x;
+    float c = value.z - value.x;
+    float d = value.x - value.y - value.z + value.w;
+    vec2 e = p_end - p_in;
+    float alpha = d * e.x * e.y;
+    float beta = b * e.x + c * e.y + d * (p_in.x * e.y + p_in.y * e.x) - height_change;
+    float gamma = value.x + b * p_in.x + c * p_in.y + d * p_in.x * p_in.y - height_in;
+    return vec3(alpha, beta, gamma);
+}
+
+// Descend to the child cell holding the ray at parameter s.
+void maxmip_descend(inout vec2 index, inout float level, inout MaxmipCache cache, vec2 period,
+                    vec2 i, vec2 map_size, vec2 origin, vec2 dir, float s, float corner) {
+    maxmip_cache_down(cache);
+    level -= 1.0;
+    vec2 child_counts = maxmip_counts(map_size, level);
+    float child = exp2(level);
+    index = vec2(maxmip_child(period.x, i.x, map_size.x, child_counts.x, child, origin.x,
+                              dir.x, s, corner),
+                 maxmip_child(period.y, i.y, map_size.y, child_counts.y, child, origin.y,
+                              dir.y, s, corner));
+}
+
+// Leave the cell at s_exit into the neighbour (both within the corner rule), one level up when
+// that left the parent cell too (Tevs et al.).
+void maxmip_leave(inout vec2 index, inout float level, inout MaxmipCache cache, vec2 counts,
+                  vec2 period, vec2 i, float bx, float by, float s_exit, vec2 dir,
+                  float corner, float top, vec2 map_size) {
+    vec2 next = index + vec2(bx <= s_exit + corner ? sign(dir.x) : 0.0,
+                             by <= s_exit + corner ? sign(dir.y) : 0.0);
+    if (level < top) {
+        vec2 up_counts = maxmip_counts(map_size, level + 1.0);
+        vec2 next_period, next_i;
+        maxmip_split(next, counts, next_period, next_i);
+        vec2 parent_old = period * up_counts + floor(i * 0.5);
+        vec2 parent_new = next_period * up_counts + floor(next_i * 0.5);
+        if (any(notEqual(parent_old, parent_new))) {
+            maxmip_cache_up(cache);
+            index = parent_new;
+            level += 1.0;
+            return;
+        }
+    }
+    index = next;
+}
+
 // Depth s in [0, 1] of the first hit of the ray (origin + dir * s, height 1 - s), texel-centre
 // coordinates, with the bilinear field bounded by u_height_pyramid (surfmaps.reference.maxmip
 // is the same walk in numpy): step cell by cell at the current level; the cell's bound (from
@@ -251,93 +388,37 @@ float maxmip_trace(vec2 origin, vec2 dir) {
     vec2 index = vec2(maxmip_start(origin.x, map_size.x, counts.x, nominal, dir.x),
                       maxmip_start(origin.y, map_size.y, counts.y, nominal, dir.y));
     float s = 0.0;
-    // The texel cache of surfmaps.reference.maxmip: entry c holds the last texel read at level
-    // level + c (in-period index, (-1, -1) = none, and its value); it slides with the walk.
-    // A cell's bound is a channel of its parent's texel (entry 1) while that is the cached one
-    // (moving among siblings, or just descended from a cell whose texel was read: no fetch),
-    // else the max of its own texel (entry 0). Indexed by constants only, so it stays in
-    // registers (a dynamically indexed array costs a gather per lane on llvmpipe).
-    vec2 cache_key[MAXMIP_CACHE_LEVELS];
-    vec4 cache_value[MAXMIP_CACHE_LEVELS];
-    for (int c = 0; c < MAXMIP_CACHE_LEVELS; ++c) {
-        cache_key[c] = vec2(-1.0);
-        cache_value[c] = vec4(0.0);
-    }
+    MaxmipCache cache = maxmip_empty_cache();
     for (int iteration = 0; iteration < MAXMIP_ITERATIONS; ++iteration) {
-        counts = maxmip_counts(map_size, level);
-        nominal = exp2(level);
         vec2 period, i;
-        maxmip_split(index, counts, period, i);
-        vec2 low = period * map_size + i * nominal;
-        vec2 high = period * map_size + min((i + 1.0) * nominal, map_size);
-        // Exit depths of the cell, from the origin (never accumulated); 2.0 = never.
-        float bx = dir.x > 0.0 ? (high.x - origin.x) / dir.x
-                 : (dir.x < 0.0 ? (low.x - origin.x) / dir.x : 2.0);
-        float by = dir.y > 0.0 ? (high.y - origin.y) / dir.y
-                 : (dir.y < 0.0 ? (low.y - origin.y) / dir.y : 2.0);
+        float bx, by;
+        maxmip_cell(origin, dir, index, level, map_size, counts, period, i, bx, by);
         float s_exit = max(min(min(bx, by), 1.0), s);
         vec2 texel = clamp(i, vec2(0.0), counts - 1.0);
-        bool from_parent = false;
-        float bound = 0.0;
-        if (level < top) {
-            vec2 parent = floor(texel * 0.5);
-            if (all(equal(cache_key[1], parent))) {
-                vec2 slot = texel - 2.0 * parent;
-                vec2 row = slot.y < 0.5 ? cache_value[1].xy : cache_value[1].zw;
-                bound = slot.x < 0.5 ? row.x : row.y;
-                from_parent = true;
-            }
-        }
-        // The cell's own texel (level 0: its corners) is read where the bound comes from it
-        // or for the exact test, unless it is the cached one: at most one fetch per iteration.
+        float bound;
+        bool from_parent = maxmip_parent_bound(cache, texel, level, top, bound);
         bool need_own = !from_parent || (level < 0.5 && (1.0 - s_exit) < bound);
-        if (need_own && any(notEqual(cache_key[0], texel))) {
-            cache_value[0] = texelFetch(u_height_pyramid, maxmip_atlas(texel, level, map_size),
-                                        0);
-            cache_key[0] = texel;
-            g_fetches += 1.0;
-        }
-        vec4 value = cache_value[0];
+        vec4 value = maxmip_own_texel(cache, texel, level, map_size, need_own);
         if (!from_parent) {
             bound = max(max(value.x, value.y), max(value.z, value.w));
         }
         bool below = (1.0 - s_exit) < bound;
         float s_bound = max(s, 1.0 - bound);
         if (below && level < 0.5) {
-            // The bilinear patch h = a + b fx + c fy + d fx fy along the segment [s_bound,
-            // s_exit], re-parametrised by t in [0, 1] (ground_truth.py's quadratic).
-            vec2 p_in = clamp(origin + dir * s_bound - index, 0.0, 1.0);
-            vec2 p_end = clamp(origin + dir * s_exit - index, 0.0, 1.0);
-            float b = value.y - value.x;
-            float c = value.z - value.x;
-            float d = value.x - value.y - value.z + value.w;
-            vec2 e = p_end - p_in;
-            float alpha = d * e.x * e.y;
-            float beta = b * e.x + c * e.y + d * (p_in.x * e.y + p_in.y * e.x) - (s_bound - s_exit);
-            float gamma = value.x + b * p_in.x + c * p_in.y + d * p_in.x * p_in.y - (1.0 - s_bound);
-            if (gamma >= 0.0) {
+            // falling: height 1 - s_bound at the segment's start, changing by s_bound - s_exit
+            vec3 q = maxmip_patch(value, origin, dir, index, s_bound, s_exit, 1.0 - s_bound,
+                                  s_bound - s_exit);
+            if (q.z >= 0.0) {
                 return s_bound;
             }
-            float t = maxmip_entry_root(alpha, beta, gamma);
+            float t = maxmip_entry_root(q.x, q.y, q.z);
             if (t >= -MAXMIP_ROOT_SLACK && t <= 1.0 + MAXMIP_ROOT_SLACK) {
                 return s_bound + clamp(t, 0.0, 1.0) * (s_exit - s_bound);
             }
         } else if (below) {
             // Descend to the child cell the ray is in at the bound's height.
             s = s_bound;
-            // the cache slides down a level (entry c -> c + 1; the child level's is unknown)
-            for (int c = MAXMIP_CACHE_LEVELS - 1; c > 0; --c) {
-                cache_key[c] = cache_key[c - 1];
-                cache_value[c] = cache_value[c - 1];
-            }
-            cache_key[0] = vec2(-1.0);
-            level -= 1.0;
-            vec2 child_counts = maxmip_counts(map_size, level);
-            float child = exp2(level);
-            index = vec2(maxmip_child(period.x, i.x, map_size.x, child_counts.x, child, origin.x,
-                                      dir.x, s, corner),
-                         maxmip_child(period.y, i.y, map_size.y, child_counts.y, child, origin.y,
-                                      dir.y, s, corner));
+            maxmip_descend(index, level, cache, period, i, map_size, origin, dir, s, corner);
             continue;
         }
         // Every period has the same top-level bound: above it, leap to the depth where the ray
@@ -347,37 +428,18 @@ float maxmip_trace(vec2 origin, vec2 dir) {
             if (s >= 1.0) {
                 return 1.0;
             }
+            nominal = exp2(level);
             vec2 p_leap = origin + dir * s;
             index = vec2(maxmip_start(p_leap.x, map_size.x, counts.x, nominal, dir.x),
                          maxmip_start(p_leap.y, map_size.y, counts.y, nominal, dir.y));
             continue;
         }
-        // Leave the cell.
         if (s_exit >= 1.0) {
             return 1.0;
         }
         s = s_exit;
-        vec2 next = index + vec2(bx <= s_exit + corner ? sign(dir.x) : 0.0,
-                                 by <= s_exit + corner ? sign(dir.y) : 0.0);
-        if (level < top) {
-            vec2 up_counts = maxmip_counts(map_size, level + 1.0);
-            vec2 next_period, next_i;
-            maxmip_split(next, counts, next_period, next_i);
-            vec2 parent_old = period * up_counts + floor(i * 0.5);
-            vec2 parent_new = next_period * up_counts + floor(next_i * 0.5);
-            if (any(notEqual(parent_old, parent_new))) {
-                // the cache slides up a level (entry c + 1 -> c; the new top one is unknown)
-                for (int c = 0; c < MAXMIP_CACHE_LEVELS - 1; ++c) {
-                    cache_key[c] = cache_key[c + 1];
-                    cache_value[c] = cache_value[c + 1];
-                }
-                cache_key[MAXMIP_CACHE_LEVELS - 1] = vec2(-1.0);
-                index = parent_new;
-                level += 1.0;
-                continue;
-            }
-        }
-        index = next;
+        maxmip_leave(index, level, cache, counts, period, i, bx, by, s_exit, dir, corner, top,
+                     map_size);
     }
     return s;
 }
@@ -409,84 +471,39 @@ float maxmip_shadow_trace(vec2 origin, float h0, vec2 dir) {
                       maxmip_start(origin.y, map_size.y, counts.y, nominal, dir.y));
     float t = 0.0;
     bool first = true;
-    vec2 cache_key[MAXMIP_CACHE_LEVELS];
-    vec4 cache_value[MAXMIP_CACHE_LEVELS];
-    for (int c = 0; c < MAXMIP_CACHE_LEVELS; ++c) {
-        cache_key[c] = vec2(-1.0);
-        cache_value[c] = vec4(0.0);
-    }
+    MaxmipCache cache = maxmip_empty_cache();
     for (int iteration = 0; iteration < MAXMIP_ITERATIONS; ++iteration) {
-        counts = maxmip_counts(map_size, level);
-        nominal = exp2(level);
         vec2 period, i;
-        maxmip_split(index, counts, period, i);
-        vec2 low = period * map_size + i * nominal;
-        vec2 high = period * map_size + min((i + 1.0) * nominal, map_size);
-        float bx = dir.x > 0.0 ? (high.x - origin.x) / dir.x
-                 : (dir.x < 0.0 ? (low.x - origin.x) / dir.x : 2.0);
-        float by = dir.y > 0.0 ? (high.y - origin.y) / dir.y
-                 : (dir.y < 0.0 ? (low.y - origin.y) / dir.y : 2.0);
+        float bx, by;
+        maxmip_cell(origin, dir, index, level, map_size, counts, period, i, bx, by);
         float t_exit = max(min(min(bx, by), t_end), t);
         vec2 texel = clamp(i, vec2(0.0), counts - 1.0);
-        bool from_parent = false;
-        float bound = 0.0;
-        if (level < top) {
-            vec2 parent = floor(texel * 0.5);
-            if (all(equal(cache_key[1], parent))) {
-                vec2 slot = texel - 2.0 * parent;
-                vec2 row = slot.y < 0.5 ? cache_value[1].xy : cache_value[1].zw;
-                bound = slot.x < 0.5 ? row.x : row.y;
-                from_parent = true;
-            }
-        }
+        float bound;
+        bool from_parent = maxmip_parent_bound(cache, texel, level, top, bound);
         bool need_own = !from_parent || (level < 0.5 && h0 + t < bound);
-        if (need_own && any(notEqual(cache_key[0], texel))) {
-            cache_value[0] = texelFetch(u_height_pyramid, maxmip_atlas(texel, level, map_size),
-                                        0);
-            cache_key[0] = texel;
-            g_fetches += 1.0;
-        }
-        vec4 value = cache_value[0];
+        vec4 value = maxmip_own_texel(cache, texel, level, map_size, need_own);
         if (!from_parent) {
             bound = max(max(value.x, value.y), max(value.z, value.w));
         }
         // rising: the ray's lowest point in the cell is its entry
         bool below = h0 + t < bound;
         if (below && level < 0.5) {
-            vec2 p_in = clamp(origin + dir * t - index, 0.0, 1.0);
-            vec2 p_end = clamp(origin + dir * t_exit - index, 0.0, 1.0);
-            float b = value.y - value.x;
-            float c = value.z - value.x;
-            float d = value.x - value.y - value.z + value.w;
-            vec2 e = p_end - p_in;
-            float alpha = d * e.x * e.y;
-            float beta = b * e.x + c * e.y + d * (p_in.x * e.y + p_in.y * e.x) - (t_exit - t);
-            float gamma = value.x + b * p_in.x + c * p_in.y + d * p_in.x * p_in.y - (h0 + t);
-            if (!first && gamma >= 0.0) {
+            // rising: height h0 + t at the segment's start, changing by t_exit - t
+            vec3 q = maxmip_patch(value, origin, dir, index, t, t_exit, h0 + t, t_exit - t);
+            if (!first && q.z >= 0.0) {
                 return 0.0;
             }
             // the start root typed by the slope f'(0) = beta (surfmaps.reference.maxmip.
             // START_SLACK): on the surface and going into the solid, blocked at once
-            if (first && beta > 0.0 && abs(gamma) <= MAXMIP_START_SLACK) {
+            if (first && q.y > 0.0 && abs(q.z) <= MAXMIP_START_SLACK) {
                 return 0.0;
             }
-            float root = maxmip_entry_root(alpha, beta, gamma);
+            float root = maxmip_entry_root(q.x, q.y, q.z);
             if (root >= -MAXMIP_ROOT_SLACK && root <= 1.0 + MAXMIP_ROOT_SLACK) {
                 return 0.0;
             }
         } else if (below) {
-            for (int c = MAXMIP_CACHE_LEVELS - 1; c > 0; --c) {
-                cache_key[c] = cache_key[c - 1];
-                cache_value[c] = cache_value[c - 1];
-            }
-            cache_key[0] = vec2(-1.0);
-            level -= 1.0;
-            vec2 child_counts = maxmip_counts(map_size, level);
-            float child = exp2(level);
-            index = vec2(maxmip_child(period.x, i.x, map_size.x, child_counts.x, child, origin.x,
-                                      dir.x, t, corner),
-                         maxmip_child(period.y, i.y, map_size.y, child_counts.y, child, origin.y,
-                                      dir.y, t, corner));
+            maxmip_descend(index, level, cache, period, i, map_size, origin, dir, t, corner);
             continue;
         }
         // Skipped at the top level (above the global bound, rising) or at height 1: visible.
@@ -495,26 +512,8 @@ float maxmip_shadow_trace(vec2 origin, float h0, vec2 dir) {
         }
         t = t_exit;
         first = false;
-        vec2 next = index + vec2(bx <= t_exit + corner ? sign(dir.x) : 0.0,
-                                 by <= t_exit + corner ? sign(dir.y) : 0.0);
-        if (level < top) {
-            vec2 up_counts = maxmip_counts(map_size, level + 1.0);
-            vec2 next_period, next_i;
-            maxmip_split(next, counts, next_period, next_i);
-            vec2 parent_old = period * up_counts + floor(i * 0.5);
-            vec2 parent_new = next_period * up_counts + floor(next_i * 0.5);
-            if (any(notEqual(parent_old, parent_new))) {
-                for (int c = 0; c < MAXMIP_CACHE_LEVELS - 1; ++c) {
-                    cache_key[c] = cache_key[c + 1];
-                    cache_value[c] = cache_value[c + 1];
-                }
-                cache_key[MAXMIP_CACHE_LEVELS - 1] = vec2(-1.0);
-                index = parent_new;
-                level += 1.0;
-                continue;
-            }
-        }
-        index = next;
+        maxmip_leave(index, level, cache, counts, period, i, bx, by, t_exit, dir, corner, top,
+                     map_size);
     }
     return 0.0;
 }
