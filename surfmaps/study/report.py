@@ -1,6 +1,9 @@
 """Report writers of the study: report.json, report.md and Pareto plots (PNG).
 
-report.json (schema ``surfmaps.study.report/1``, runner.SCHEMA)::
+report.json (schema ``surfmaps.study.report/2``, runner.SCHEMA; in /2 the GLSL rows'
+fetch_equal_rate and uv_diff_texels compare the GPU with the reference traced from the GPU's
+own inputs, where /1 compared it with the closed-form rays (now ``closed_form``); glsl_gates,
+height_bits and the shadow rows' fetches_mean are new)::
 
     schema, surfmaps_version, created_utc, backend, renderer, elapsed_s,
     options   {size, rays [rows, cols], fields, samples, elevations, azimuths, scales,

@@ -30,7 +30,7 @@ from surfmaps.study import ground_truth as gt
 from surfmaps.study import metrics
 
 #: Version of the report layout; bump on any change a reader must know about.
-SCHEMA = "surfmaps.study.report/1"
+SCHEMA = "surfmaps.study.report/2"
 ELEVATIONS_DEG = (90.0, 60.0, 45.0, 30.0, 20.0, 10.0, 5.0, 3.0, 2.0, 1.0)
 AZIMUTHS_DEG = (0.0, 45.0)
 SCALES = (0.01, 0.05, 0.1, 0.2)
