@@ -32,14 +32,18 @@ from surfmaps.study import ground_truth as gt
 from surfmaps.study import metrics
 
 
-def agreement(gpu: np.ndarray, cpu_uv: np.ndarray, cpu_fetches: np.ndarray,
-              shape) -> dict:
-    """fetch_equal_rate (share of rays whose fetch counts are equal) and uv_diff_texels
-    (metrics.summary of the texel distance between the final uvs) of GPU study values gpu
-    (n, 4) against a CPU answer (n, 2) uv and (n,) fetches, on a map of ``shape`` (H, W)."""
-    return {"fetch_equal_rate": float((gpu[:, 3] == cpu_fetches).mean()) if len(gpu) else 1.0,
-            "uv_diff_texels": metrics.summary(
-                metrics.texel_distance(gpu[:, :2], cpu_uv, shape))}
+def pixel_agreement(uv_a, fetches_a, uv_b, fetches_b, shape) -> tuple[np.ndarray, np.ndarray]:
+    """Per ray of two answers (uv (n, 2), fetches (n,)) on a map of ``shape`` (H, W): fetch
+    counts equal (n,) bool and the texel distance between the final uvs (n,)."""
+    return (np.asarray(fetches_a) == np.asarray(fetches_b),
+            metrics.texel_distance(uv_a, uv_b, shape))
+
+
+def agreement(equal: np.ndarray, diff: np.ndarray) -> dict:
+    """fetch_equal_rate (share of rays with equal fetch counts) and uv_diff_texels
+    (metrics.summary of the uv distances) of ``pixel_agreement``'s arrays."""
+    return {"fetch_equal_rate": float(equal.mean()) if len(equal) else 1.0,
+            "uv_diff_texels": metrics.summary(diff)}
 
 
 def nudge_float32(values: np.ndarray, seed: int) -> np.ndarray:
@@ -141,10 +145,12 @@ def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128)
                               unorm8_filter=unorm8)
             nudged = trace_rays(material, nudge_float32(gpu_uv, 1), nudge_float32(gpu_view, 2),
                                 surface, gpu_coordinates=True, unorm8_filter=unorm8)
-            sensitivity = agreement(np.column_stack([same.uv, same.depth, same.fetches]),
-                                    nudged.uv, nudged.fetches, height.shape)
+            sensitivity = agreement(*pixel_agreement(same.uv, same.fetches, nudged.uv,
+                                                     nudged.fetches, height.shape))
             # Both sides discard by the same silhouette test; compare where both kept the ray.
             kept = same.keep
+            equal, diff = pixel_agreement(g[kept, :2], g[kept, 3], same.uv[kept],
+                                          same.fetches[kept], height.shape)
             row = {"elevation_deg": elevation, "azimuth_deg": azimuth, "label": config.label,
                    "method": config.method, "height_bits": height_bits,
                    "pixels": int(both.sum()),
@@ -154,18 +160,17 @@ def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128)
                                               fetches=g[:, 3]),
                    "cpu": metrics.view_metrics(entry, c[:, :2], c[:, 2], truth, height.shape,
                                                fetches=c[:, 3]),
-                   **agreement(g[kept], same.uv[kept], same.fetches[kept], height.shape),
+                   **agreement(equal, diff),
                    "reference_sensitivity": sensitivity,
                    "closed_form": {
-                       **agreement(g, c[:, :2], c[:, 3], height.shape),
+                       **agreement(*pixel_agreement(g[:, :2], g[:, 3], c[:, :2], c[:, 3],
+                                                    height.shape)),
                        "input_uv_diff_texels": metrics.summary(
                            metrics.texel_distance(gpu_uv, entry, height.shape)),
                        "input_view_diff": metrics.summary(
                            np.linalg.norm(gpu_view - rays.view[index], axis=1))}}
             rows.append(row)
-            pixels.setdefault(config.label, []).append(
-                (g[kept, 3] == same.fetches[kept],
-                 metrics.texel_distance(g[kept, :2], same.uv[kept], height.shape)))
+            pixels.setdefault(config.label, []).append((equal, diff))
     if pooled is not None:
         for label, parts in pixels.items():
             mine = [r for r in rows if r["label"] == label and "error" not in r]
@@ -201,8 +206,8 @@ def pooled_gate(parts, rows) -> dict:
     rows_within_sensitivity (of those, views whose GPU difference is within it)."""
     equal = np.concatenate([p[0] for p in parts]) if parts else np.zeros(0, dtype=bool)
     diff = np.concatenate([p[1] for p in parts]) if parts else np.zeros(0)
-    summary = metrics.summary(diff)
-    rate = float(equal.mean()) if len(equal) else 1.0
+    pooled = agreement(equal, diff)
+    rate, summary = pooled["fetch_equal_rate"], pooled["uv_diff_texels"]
     outside = [r for r in rows if not row_meets_gate(r)]
     ill = [r for r in outside if ill_conditioned(r)]
     return {"pixels": int(len(equal)), "fetch_equal_rate": rate, "uv_diff_texels": summary,
