@@ -332,6 +332,23 @@ vec3 maxmip_patch(vec4 value, vec2 origin, vec2 dir, vec2 index, float a0, float
     return vec3(alpha, beta, gamma);
 }
 
+// Where a walk starts: the top level, the start level (its cells about an eighth of the ray's
+// sideways run over the parameter span [0, span]; surfmaps.reference.maxmip.start_level), the
+// corner rule's tolerance in ray parameter, and the cell the ray moves into at the origin.
+void maxmip_begin(vec2 origin, vec2 dir, float span, vec2 map_size, out float top,
+                  out float level, out float corner, out vec2 index) {
+    // ceil(log2(max size)): exact for sizes up to 2^16 (log2 of a non-power of two is at least
+    // 2e-5 away from an integer there)
+    top = max(ceil(log2(max(map_size.x, map_size.y)) - 1e-5), 0.0);
+    float run = max(abs(dir.x), abs(dir.y));
+    level = clamp(ceil(log2(run * span + 1.0)) - MAXMIP_START_DROP, 0.0, top);
+    corner = MAXMIP_CORNER_TEXELS / max(run, 1e-30);
+    vec2 counts = maxmip_counts(map_size, level);
+    float nominal = exp2(level);
+    index = vec2(maxmip_start(origin.x, map_size.x, counts.x, nominal, dir.x),
+                 maxmip_start(origin.y, map_size.y, counts.y, nominal, dir.y));
+}
+
 // Descend to the child cell holding the ray at parameter s.
 void maxmip_descend(inout vec2 index, inout float level, inout MaxmipCache cache, vec2 period,
                     vec2 i, vec2 map_size, vec2 origin, vec2 dir, float s, float corner) {
@@ -377,16 +394,10 @@ void maxmip_leave(inout vec2 index, inout float level, inout MaxmipCache cache, 
 // reached so far is returned (the ray is still above the surface there).
 float maxmip_trace(vec2 origin, vec2 dir) {
     vec2 map_size = vec2(textureSize(u_surface_map, 0));
-    // ceil(log2(max size)): exact for sizes up to 2^16 (log2 of a non-power of two is at least
-    // 2e-5 away from an integer there)
-    float top = max(ceil(log2(max(map_size.x, map_size.y)) - 1e-5), 0.0);
-    float run = max(abs(dir.x), abs(dir.y));
-    float level = clamp(ceil(log2(run + 1.0)) - MAXMIP_START_DROP, 0.0, top);
-    float corner = MAXMIP_CORNER_TEXELS / max(run, 1e-30);
-    vec2 counts = maxmip_counts(map_size, level);
-    float nominal = exp2(level);
-    vec2 index = vec2(maxmip_start(origin.x, map_size.x, counts.x, nominal, dir.x),
-                      maxmip_start(origin.y, map_size.y, counts.y, nominal, dir.y));
+    float top, level, corner;
+    vec2 index;
+    maxmip_begin(origin, dir, 1.0, map_size, top, level, corner, index);
+    vec2 counts;
     float s = 0.0;
     MaxmipCache cache = maxmip_empty_cache();
     for (int iteration = 0; iteration < MAXMIP_ITERATIONS; ++iteration) {
@@ -428,7 +439,7 @@ float maxmip_trace(vec2 origin, vec2 dir) {
             if (s >= 1.0) {
                 return 1.0;
             }
-            nominal = exp2(level);
+            float nominal = exp2(level);
             vec2 p_leap = origin + dir * s;
             index = vec2(maxmip_start(p_leap.x, map_size.x, counts.x, nominal, dir.x),
                          maxmip_start(p_leap.y, map_size.y, counts.y, nominal, dir.y));
@@ -460,15 +471,11 @@ float maxmip_shadow_trace(vec2 origin, float h0, vec2 dir) {
         return 1.0;
     }
     vec2 map_size = vec2(textureSize(u_surface_map, 0));
-    float top = max(ceil(log2(max(map_size.x, map_size.y)) - 1e-5), 0.0);
     float t_end = max(1.0 - h0, 0.0);
-    float run = max(abs(dir.x), abs(dir.y));
-    float level = clamp(ceil(log2(run * t_end + 1.0)) - MAXMIP_START_DROP, 0.0, top);
-    float corner = MAXMIP_CORNER_TEXELS / max(run, 1e-30);
-    vec2 counts = maxmip_counts(map_size, level);
-    float nominal = exp2(level);
-    vec2 index = vec2(maxmip_start(origin.x, map_size.x, counts.x, nominal, dir.x),
-                      maxmip_start(origin.y, map_size.y, counts.y, nominal, dir.y));
+    float top, level, corner;
+    vec2 index;
+    maxmip_begin(origin, dir, t_end, map_size, top, level, corner, index);
+    vec2 counts;
     float t = 0.0;
     bool first = true;
     MaxmipCache cache = maxmip_empty_cache();
