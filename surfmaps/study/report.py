@@ -121,9 +121,9 @@ def worst_over_azimuths(rows) -> dict:
         row = dict(worst)
         if "fetches" in worst:
             row["fetches"] = dict(worst["fetches"])
-            for key_ in ("mean", "group_max_mean"):
-                if key_ in worst["fetches"]:
-                    row["fetches"][key_] = float(np.mean([r["fetches"][key_] for r in group]))
+            for cost in ("mean", "group_max_mean"):
+                if cost in worst["fetches"]:
+                    row["fetches"][cost] = float(np.mean([r["fetches"][cost] for r in group]))
             if "max" in worst["fetches"]:
                 row["fetches"]["max"] = max(r["fetches"]["max"] for r in group)
         merged[key] = row
