@@ -147,7 +147,7 @@ def _along_ray(uv, pv, fraction, sampler: SurfaceSampler) -> np.ndarray:
     coordinates as the GPU does (``gpu_coordinates``) the sum is rounded as the shader's
     float32 arithmetic rounds it (inputs rounded to float32, one rounding per operation),
     so both sample the same texel coordinates."""
-    if not getattr(sampler, "gpu_coordinates", False):
+    if not sampler.gpu_coordinates:
         return uv - pv * fraction[:, None]
     f32 = np.float32
     return (uv.astype(f32) - pv.astype(f32) * fraction.astype(f32)[:, None]).astype(np.float64)
