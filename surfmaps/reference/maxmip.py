@@ -73,7 +73,8 @@ import numpy as np
 from surfmaps import pyramid as pyramid_module
 from surfmaps.errors import UsageError
 from surfmaps.materials import MAXMIP_ITERATIONS
-from surfmaps.reference.parallax import MIN_VZ, ParallaxResult, _finish
+from surfmaps.reference._common import MIN_VZ, ParallaxResult, clamp_count
+from surfmaps.reference._common import finish as _finish
 from surfmaps.reference.sampling import SurfaceSampler
 
 
@@ -635,12 +636,10 @@ def soft_shadow(uv, h0, light, sampler: SurfaceSampler, material, fetches=None,
     that ``hard_shadow`` finds unblocked from (uv (n, 2), h0 (n,)) — the definition of
     ground_truth.soft_shadow traced through the pyramid. Adds the texels read by all the
     directions' walks to ``fetches[index]``. Returns (n,) float64 in [0, 1]."""
-    from surfmaps.reference.parallax import _clamp_count
-
     uv = np.atleast_2d(np.asarray(uv, dtype=np.float64))
     n = len(uv)
     h0 = np.broadcast_to(np.asarray(h0, dtype=np.float64), (n,))
-    n_s = int(_clamp_count(material.shadow_steps))
+    n_s = int(clamp_count(material.shadow_steps))
     if n_s < 1 or n == 0:
         return np.ones(n)
     directions = disc_directions(light, float(material.shadow_radius_deg), n_s)

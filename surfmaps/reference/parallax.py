@@ -31,46 +31,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
+# The result record, the robust constants and the helpers that the maxmip tracer shares live
+# in surfmaps.reference._common; re-exported here, where callers have always found them.
+from surfmaps.reference._common import (
+    HEIGHT,
+    MAX_STEPS_BOUND,
+    MIN_VZ,
+    ParallaxResult,
+    decode_normal,
+)
+from surfmaps.reference._common import clamp_count as _clamp_count
+from surfmaps.reference._common import finish as _finish
 from surfmaps.reference.sampling import SurfaceSampler
 
-#: Smallest V.z (and L.z) divided by: 1e-3, about 0.057° of elevation.
-MIN_VZ = 1e-3
-#: Compile-time bound of every loop (surfmaps.materials.MAX_STEPS_BOUND).
-MAX_STEPS_BOUND = 256
-#: Channel of the surface map holding the height (RGB = encoded normal).
-HEIGHT = 3
 #: Guard of the POM segment intersection: below this d1 + d2 the refinement is skipped.
 MIN_SEGMENT = 1e-12
-
-
-@dataclass
-class ParallaxResult:
-    """uv (n, 2) shifted texture coordinate; depth (n,) in height units below the polygon;
-    surface (n, 4) texel sampled at uv; fetches (n,) int texture fetches made."""
-
-    uv: np.ndarray
-    depth: np.ndarray
-    surface: np.ndarray
-    fetches: np.ndarray
-
-
-def decode_normal(texel: np.ndarray) -> np.ndarray:
-    """n = normalize(rgb · 2 − 1) for (n, ≥3) texels; (0, 0, 1) where the length is ~0."""
-    n = texel[:, :3] * 2.0 - 1.0
-    length = np.linalg.norm(n, axis=1, keepdims=True)
-    ok = length > 1e-20
-    return np.where(ok, n / np.where(ok, length, 1.0), np.array([0.0, 0.0, 1.0]))
-
-
-def _clamp_count(value, low: float = 0.0) -> float:
-    return float(np.clip(float(value), low, MAX_STEPS_BOUND))
-
-
-def _finish(uv, depth, fetches, sampler, surface=None) -> ParallaxResult:
-    if surface is None:
-        surface = sampler.sample(uv)
-        fetches = fetches + 1
-    return ParallaxResult(uv=uv, depth=depth, surface=surface, fetches=fetches)
 
 
 def no_parallax(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
@@ -282,6 +257,8 @@ def relief(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
     return _finish(shifted, 1.0 - t, fetches, sampler)
 
 
+#: The thesis' methods by name. surfmaps.reference.methods adds maxmip to this same dict (the
+#: registry of every CPU tracer; import it from there).
 METHOD_FUNCTIONS = {
     "normal": no_parallax, "parallax": parallax, "offset_limited": offset_limited,
     "iterative": iterative, "steep": steep, "pom": pom, "relief": relief,
@@ -318,19 +295,3 @@ def soft_shadow(uv, h0, light, sampler: SurfaceSampler, material, fetches=None,
         fetches[target] += n_s
     factor[todo] = np.clip(1.0 - max_d, 0.0, 1.0)
     return factor
-
-
-# Maximum-mipmap tracing lives in its own module (it imports this one).
-from surfmaps.reference.maxmip import maxmip as _maxmip  # noqa: E402
-from surfmaps.reference.maxmip import soft_shadow as _maxmip_soft_shadow  # noqa: E402
-
-METHOD_FUNCTIONS["maxmip"] = _maxmip
-#: The shadow each method's shader computes, where it is not the thesis' stepped
-#: ``soft_shadow``: maxmip traces a disc light's rays through its max pyramid (MAXMIP_SHADOWS).
-SHADOW_FUNCTIONS = {"maxmip": _maxmip_soft_shadow}
-
-
-def shadow_function(method: str):
-    """The shadow function (``soft_shadow``'s signature: uv, h0, light, sampler, material,
-    fetches, index) the shader of ``method`` uses."""
-    return SHADOW_FUNCTIONS.get(method, soft_shadow)

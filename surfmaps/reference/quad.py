@@ -18,7 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from surfmaps.materials import PARALLAX_METHODS, Camera, Material, PointLight
-from surfmaps.reference import parallax as methods
+from surfmaps.reference import methods
+from surfmaps.reference._common import decode_normal
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.reference.shading import shade
 
@@ -158,7 +159,7 @@ def render_reference(material: Material, lights=None, camera: Camera | None = No
         traced = trace_rays(material, hit.uv, hit.view, surface_map, bounds=bounds)
         uv, depth, fetches, keep = traced.uv, traced.depth, traced.fetches, traced.keep
         sampler, surface = traced.sampler, traced.surface
-        normal = methods.decode_normal(surface)
+        normal = decode_normal(surface)
     else:
         keep = np.ones(n, dtype=bool)
         sampler = None

@@ -23,7 +23,8 @@ from dataclasses import asdict, dataclass, field, replace
 import numpy as np
 
 from surfmaps.materials import PYRAMID_METHODS, Material
-from surfmaps.reference import parallax as reference
+from surfmaps.reference import methods as reference
+from surfmaps.reference import parallax
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.study import fields as fields_module
 from surfmaps.study import ground_truth as gt
@@ -80,7 +81,7 @@ def crossing_texels(scale: float, size: int, elevation_deg: float) -> float:
 
 
 def budget_steps(scale: float, size: int, elevation_deg: float, texels_per_step: float = 1.0,
-                 *, low: int = 4, high: int = reference.MAX_STEPS_BOUND) -> int:
+                 *, low: int = 4, high: int = parallax.MAX_STEPS_BOUND) -> int:
     """Step count of the Λ rule: ceil(Λ / texels_per_step) clamped to [low, high], so each
     linear-search step advances at most ``texels_per_step`` texels (issue 7, item 5a; the
     thesis mixes min/max steps by N·V instead, which ignores scale and N)."""

@@ -15,7 +15,8 @@ from typing import Callable
 import numpy as np
 
 from surfmaps.materials import Material
-from surfmaps.reference import parallax as reference
+from surfmaps.reference import methods as reference
+from surfmaps.reference import parallax
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.study import fields
 from surfmaps.study import ground_truth as gt
@@ -124,7 +125,7 @@ def _light_case(lz):
         light = np.tile([math.sqrt(max(0.0, 1 - lz * lz)), 0.0, lz], (len(uv), 1))
         sampler = _sampler(height)
         h0 = sampler.sample(uv)[:, 3]
-        factor = reference.soft_shadow(uv, h0, light, sampler,
+        factor = parallax.soft_shadow(uv, h0, light, sampler,
                                        replace(_material("pom"), shadows=True))
         hard = gt.hard_shadow(height, uv, h0, light[0], 0.05)
         ok = bool(np.isfinite(factor).all() and (factor >= 0).all() and (factor <= 1).all())

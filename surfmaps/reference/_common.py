@@ -1,0 +1,52 @@
+"""What every CPU tracer of surfmaps.reference shares: the result record, the robust constants
+of docs/shaders.md, the count clamp and the final surface fetch.
+
+Its own module so that the tracers (``parallax``: the thesis' methods, ``maxmip``: the
+max-pyramid tracer) never import each other; ``surfmaps.reference.methods`` registers them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: Smallest V.z (and L.z) divided by: 1e-3, about 0.057° of elevation.
+MIN_VZ = 1e-3
+#: Compile-time bound of every loop (surfmaps.materials.MAX_STEPS_BOUND).
+MAX_STEPS_BOUND = 256
+#: Channel of the surface map holding the height (RGB = encoded normal).
+HEIGHT = 3
+
+
+@dataclass
+class ParallaxResult:
+    """uv (n, 2) shifted texture coordinate; depth (n,) in height units below the polygon;
+    surface (n, 4) texel sampled at uv; fetches (n,) int texture fetches made."""
+
+    uv: np.ndarray
+    depth: np.ndarray
+    surface: np.ndarray
+    fetches: np.ndarray
+
+
+def decode_normal(texel: np.ndarray) -> np.ndarray:
+    """n = normalize(rgb · 2 − 1) for (n, ≥3) texels; (0, 0, 1) where the length is ~0."""
+    n = texel[:, :3] * 2.0 - 1.0
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    ok = length > 1e-20
+    return np.where(ok, n / np.where(ok, length, 1.0), np.array([0.0, 0.0, 1.0]))
+
+
+def clamp_count(value, low: float = 0.0) -> float:
+    """A step or iteration count clamped to [low, MAX_STEPS_BOUND], as a float."""
+    return float(np.clip(float(value), low, MAX_STEPS_BOUND))
+
+
+def finish(uv, depth, fetches, sampler, surface=None) -> ParallaxResult:
+    """The result at the shifted ``uv``: the surface texel there is fetched (one more fetch)
+    unless the tracer already holds it in ``surface``."""
+    if surface is None:
+        surface = sampler.sample(uv)
+        fetches = fetches + 1
+    return ParallaxResult(uv=uv, depth=depth, surface=surface, fetches=fetches)
