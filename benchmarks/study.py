@@ -19,7 +19,7 @@ import time
 import numpy as np
 
 from surfmaps.study import fields
-from surfmaps.study import ground_truth as gt
+from surfmaps.select import ground_truth as gt
 from surfmaps.study.runner import entry_grid, view_vector
 
 

@@ -38,7 +38,7 @@ from collections import deque
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from surfmaps import __version__, convert, io, normals
+from surfmaps import __version__, convert, io, materials, normals
 from surfmaps.errors import SurfmapsError, UsageError
 
 #: Name endings (of the file name without its extension, case-insensitive) that mark height maps.
@@ -278,7 +278,7 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
         keys, use_hints = [Path(key).as_posix() for key in only], False
         for key in keys:
             if os.path.isabs(key) or ".." in Path(key).parts:
-                raise UsageError(f"{key}: --only takes paths inside the input folder")
+                raise UsageError(f"{key}: only paths inside the input folder can be named")
     else:
         keys, use_hints = _walk(root, skip), True
     for key in keys:
@@ -348,8 +348,6 @@ def _plan_material(root, output_root, key, options, jobs, problems) -> bool:
     material loading has not landed in this checkout.
     """
     import tomllib
-
-    from surfmaps import materials
 
     path = os.path.join(root, key)
     load_material = getattr(materials, "load_material", None)

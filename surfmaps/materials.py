@@ -19,7 +19,7 @@ Methods (methods.md section numbers):
 ``method = "auto"`` (AUTO) is not a method: with ``error_budget`` (texels, at the grazing
 elevation ``budget_elevation_deg``) the baker replaces it by the cheapest concrete method and
 parameters that meet the budget on the material's own height map
-(``surfmaps.study.budget.resolve_material``) before anything is planned.
+(``surfmaps.select.budget.resolve_material``) before anything is planned.
 """
 
 from __future__ import annotations
@@ -31,6 +31,7 @@ import tomllib
 from dataclasses import dataclass, field, fields
 
 from surfmaps.errors import MaterialError
+from surfmaps.primitives import NAMES as primitive_names
 
 METHODS = ("phong", "blinn_phong", "normal", "parallax", "offset_limited", "iterative", "steep",
            "pom", "relief", "maxmip")
@@ -58,8 +59,8 @@ MAX_STEPS_BOUND = 256
 #: square cells that fit beside the edge are 1 texel wide); 512 left 12–25 % of those rays
 #: short. Rays that hit the surface sooner exit the loop sooner, so the bound costs nothing else.
 MAXMIP_ITERATIONS = 2048
-#: Built-in mesh sources a scene may name instead of a file.
-PRIMITIVES = ("quad", "cube", "cylinder", "sphere")
+#: Built-in mesh sources a scene may name instead of a file (surfmaps.primitives.NAMES).
+PRIMITIVES = primitive_names
 #: Normal-map gradient filters and edge modes (kept equal to surfmaps.normals' lists by a test;
 #: not imported from there so that loading a material does not import OpenCV).
 FILTERS = ("central", "sobel3", "scharr", "sobel5")

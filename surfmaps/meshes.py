@@ -22,7 +22,9 @@ from pathlib import Path
 
 import numpy as np
 
+from surfmaps import __version__
 from surfmaps.errors import MeshError, UsageError
+from surfmaps.io import atomic_path
 
 
 @dataclass
@@ -137,6 +139,19 @@ def _checked(mesh: Mesh, path: str) -> Mesh:
     return Mesh(positions=np.ascontiguousarray(positions), normals=np.ascontiguousarray(normals),
                 uvs=np.ascontiguousarray(uvs), faces=np.ascontiguousarray(faces, dtype=np.int32),
                 name=mesh.name, material=mesh.material, tangents=tangents, notes=notes)
+
+
+def binormals(normals: np.ndarray, tangents: np.ndarray, dtype=np.float32) -> np.ndarray:
+    """Bitangents (binormals) for formats that store them: ``B = w·cross(N, T.xyz)``.
+
+    normals (V,3), tangents (V,4) with w = ±1. Returns (V,3) of ``dtype`` (computed in it),
+    unit where N and T are unit and orthogonal. B points along ∂P/∂v (v up), the direction the
+    normal map's green channel encodes in the OpenGL convention. The one definition: the
+    shaders rebuild the same B, the OSG writer and .npz export store it.
+    """
+    normals = np.asarray(normals, dtype=dtype)
+    tangents = np.asarray(tangents, dtype=dtype)
+    return (np.cross(normals, tangents[:, :3]) * tangents[:, 3:4]).astype(dtype)
 
 
 def area_weighted_normals(positions: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -385,8 +400,6 @@ def save(meshes: list[Mesh] | Mesh, path: str | os.PathLike) -> None:
     pK_binormals (w·cross(N, T)) when present, pK_name, pK_material.
     Raises UsageError for another ending.
     """
-    from surfmaps.io import atomic_path
-
     meshes = [meshes] if isinstance(meshes, Mesh) else list(meshes)
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower()
@@ -410,8 +423,7 @@ def _save_npz(meshes: list[Mesh], path: str) -> None:
         if mesh.tangents is not None:
             tangents = np.asarray(mesh.tangents, np.float32)
             arrays[f"p{k}_tangents"] = tangents
-            arrays[f"p{k}_binormals"] = (np.cross(np.asarray(mesh.normals, np.float32),
-                                                  tangents[:, :3]) * tangents[:, 3:4]).astype(np.float32)
+            arrays[f"p{k}_binormals"] = binormals(mesh.normals, tangents)
     with open(path, "wb") as handle:
         np.savez(handle, **arrays)
 
@@ -450,8 +462,6 @@ def _save_obj(meshes: list[Mesh], path: str) -> None:
 
 def _save_glb(meshes: list[Mesh], path: str) -> None:
     import pygltflib as g
-
-    from surfmaps import __version__
 
     blob = bytearray()
     doc = g.GLTF2(asset=g.Asset(version="2.0", generator=f"surfmaps {__version__}"),

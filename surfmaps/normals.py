@@ -24,6 +24,7 @@ import cv2
 import numpy as np
 
 from surfmaps.errors import UsageError
+from surfmaps.io import quantize
 
 FILTERS = ("central", "sobel3", "scharr", "sobel5")
 EDGES = ("wrap", "clamp")
@@ -222,8 +223,6 @@ def encode(normal: np.ndarray, bits: int = 8) -> np.ndarray:
         flat = normal.reshape(normal.shape[0], -1) if normal.ndim > 1 else normal[:, None]
         codes = cv2.convertScaleAbs(np.clip(flat, -1.0, 1.0), alpha=127.5, beta=127.5)
         return codes.reshape(normal.shape)
-    from surfmaps.io import quantize
-
     return quantize(normal * np.float32(0.5) + np.float32(0.5), bits)
 
 
@@ -250,5 +249,5 @@ def banding_warning(image_bits: int, is_float: bool, filter_name: str) -> str | 
         return None
     if filter_name in ("central", "sobel3", "scharr"):
         return ("8-bit height map: its 1/255 steps will show as bands in the normal map; "
-                "a 16-bit source, or --filter sobel5 to smooth them, is better")
+                "a 16-bit source, or the sobel5 filter to smooth them, is better")
     return None

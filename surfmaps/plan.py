@@ -21,6 +21,7 @@ Names (the shader contract):
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 
 from surfmaps.errors import UsageError
@@ -158,7 +159,7 @@ def needs(material: Material, light_count: int = 1, *, lighting: str | None = No
     method = material.method
     if method == "auto":
         raise UsageError(f"{material.name}: method auto must be resolved to a concrete method "
-                         f"before planning (surfmaps.study.budget.resolve_material; the baker "
+                         f"before planning (surfmaps.select.budget.resolve_material; the baker "
                          f"does this)")
     if method not in METHODS:
         raise UsageError(f"{material.name}: unknown method {method!r}")
@@ -274,8 +275,6 @@ class TextureSource:
     @property
     def stem(self) -> str:
         """A file-name stem that says what the texture is."""
-        import os
-
         source = self.height_map or self.normal_map or self.base_color_map or self.kind
         stem = os.path.splitext(os.path.basename(source))[0]
         if stem.endswith("_height"):

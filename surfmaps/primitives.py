@@ -150,3 +150,22 @@ def uv_sphere(rings: int = 32, segments: int = 64) -> Mesh:
     middle = cells[1:-1].reshape(-1, 3)
     faces = np.vstack([top, middle, bottom])
     return _mesh(positions, normals, uvs, faces, f"uv_sphere{rings}x{segments}")
+
+
+#: The built-in meshes by the name a scene (or ``--mesh``) gives them: the one list of
+#: primitive names (surfmaps.materials.PRIMITIVES is this tuple).
+BUILDERS = {"quad": quad, "cube": cube, "cylinder": cylinder, "sphere": uv_sphere}
+NAMES = tuple(BUILDERS)
+
+
+def flat_quad(half_size: float = 1.0) -> Mesh:
+    """The preview/validation quad: z = 0, x, y in [-half_size, half_size], uv in [0, 1]²
+    (u along +x, v along +y, v up), normal +z, tangent (1, 0, 0, w = +1). Two triangles."""
+    s = float(half_size)
+    positions = np.array([[-s, -s, 0], [s, -s, 0], [s, s, 0], [-s, s, 0]], dtype=np.float32)
+    uvs = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=np.float32)
+    normals = np.tile(np.float32([0, 0, 1]), (4, 1))
+    tangents = np.tile(np.float32([1, 0, 0, 1]), (4, 1))
+    faces = np.array([[0, 1, 2], [0, 2, 3]], dtype=np.int32)
+    return Mesh(positions=positions, normals=normals, uvs=uvs, faces=faces, name="flat_quad",
+                tangents=tangents)

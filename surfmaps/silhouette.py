@@ -18,8 +18,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from surfmaps.errors import MeshError
+from surfmaps.errors import MeshError, UsageError
 from surfmaps.meshes import Mesh
+from surfmaps.tangents import weld_ids
 
 #: UVs within this distance outside [0, 1] still count as inside (float noise at the borders).
 UNIT_TOLERANCE = 1e-6
@@ -138,8 +139,6 @@ def island_labels(mesh: Mesh) -> tuple[np.ndarray, int]:
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 
-    from surfmaps.tangents import weld_ids
-
     faces = np.asarray(mesh.faces, dtype=np.int64)
     face_count = len(faces)
     welded, count = weld_ids(mesh.positions, mesh.uvs)
@@ -187,6 +186,4 @@ def bounds(meshes: list[Mesh], per: str = "mesh") -> list[UVBounds]:
         return material_bounds(meshes)
     if per == "island":
         return [b for mesh in meshes for b in island_bounds(mesh)]
-    from surfmaps.errors import UsageError
-
-    raise UsageError(f"--per: expected mesh, material or island, not {per!r}")
+    raise UsageError(f"per: expected mesh, material or island, not {per!r}")

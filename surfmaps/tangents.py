@@ -67,6 +67,7 @@ import numpy as np
 
 from surfmaps.errors import MeshError, UsageError
 from surfmaps.meshes import Mesh, area_weighted_normals
+from surfmaps.meshes import binormals  # noqa: F401  (B = w·cross(N, T), re-exported)
 
 MODES = ("robust", "compat")
 
@@ -91,7 +92,8 @@ class TangentOptions:
 
     def __post_init__(self):
         if self.mode not in MODES:
-            raise UsageError(f"--mode: expected one of {', '.join(MODES)}, not {self.mode!r}")
+            raise UsageError(f"tangent mode: expected one of {', '.join(MODES)}, not "
+                             f"{self.mode!r}")
 
 
 @dataclass
@@ -668,18 +670,6 @@ def weld(mesh: Mesh, corner_tangents: np.ndarray) -> Mesh:
         tangents=tangents,
         notes=notes,
     )
-
-
-def binormals(normals: np.ndarray, tangents: np.ndarray) -> np.ndarray:
-    """Bitangents (binormals) for formats that store them: ``B = w·cross(N, T.xyz)``.
-
-    normals (V,3), tangents (V,4) with w = ±1. Returns (V,3) float32, unit where N and T are unit
-    and orthogonal. B points along ∂P/∂v (v up), the direction the normal map's green channel
-    encodes in the OpenGL convention.
-    """
-    normals = np.asarray(normals, dtype=np.float32)
-    tangents = np.asarray(tangents, dtype=np.float32)
-    return (np.cross(normals, tangents[:, :3]) * tangents[:, 3:4]).astype(np.float32)
 
 
 def with_tangents(mesh: Mesh, options: TangentOptions = TangentOptions()) -> tuple[Mesh, TangentReport]:

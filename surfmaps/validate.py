@@ -23,13 +23,22 @@ Tolerances (defaults, and why):
 
 from __future__ import annotations
 
+import os
 import time
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from surfmaps import io, reference
 from surfmaps.errors import ShaderCompileError, UsageError, ValidationFailedError
 from surfmaps.materials import METHODS, Material, PointLight
+from surfmaps.render import camera as camera_module
+from surfmaps.render import preview
+from surfmaps.render.context import get_context, renderer_name
+from surfmaps.surface import (  # noqa: F401  (re-exported: callers have found them here)
+    as_float_map,
+    surface_map_for_material,
+)
 
 #: The light validation uses when none is given: oblique, from the left and below (-x, -y),
 #: so relief shading and self-shadowing show in every view.
@@ -119,40 +128,6 @@ class ValidationReport:
         return "\n".join(lines)
 
 
-def as_float_map(pixels: np.ndarray) -> np.ndarray:
-    """Texels as float32 in [0, 1]: integer codes divide by their type's maximum."""
-    pixels = np.asarray(pixels)
-    if pixels.dtype.kind == "u":
-        return (pixels.astype(np.float64) / np.iinfo(pixels.dtype).max).astype(np.float32)
-    return pixels.astype(np.float32)
-
-
-def surface_map_for_material(material: Material) -> np.ndarray | None:
-    """The float (H, W, 3|4) surface map of ``material`` from its files, or None when the
-    method reads none: the normal from ``normal_map`` or from ``height_map`` (``scale``,
-    ``filter``, ``edges``), the height from ``height_map`` in A for parallax methods."""
-    from surfmaps import io
-    from surfmaps.materials import NORMAL_MAPPED_METHODS, PARALLAX_METHODS
-    from surfmaps.render.preview import surface_map_from_height
-
-    if material.method not in NORMAL_MAPPED_METHODS:
-        return None
-    height = None
-    if material.height_map:
-        height, _ = io.read_height(material.height_map)
-    if material.normal_map:
-        rgb = io.read_image(material.normal_map).pixels[..., :3]
-        if height is not None:
-            return np.concatenate([rgb, height[..., None]], axis=2).astype(np.float32)
-        if material.method in PARALLAX_METHODS:
-            raise UsageError(f"{material.name}: method {material.method} needs a height_map")
-        return rgb.astype(np.float32)
-    if height is None:
-        raise UsageError(f"{material.name}: method {material.method} needs a height_map")
-    return surface_map_from_height(height, material.scale, filter=material.filter,
-                                   edges=getattr(material, "edges", "wrap"))
-
-
 def _percentile(values: np.ndarray, q: float) -> float:
     return float(np.percentile(values, q)) if values.size else 0.0
 
@@ -221,11 +196,6 @@ def validate_material(material: Material, surface_map: np.ndarray | None = None,
     Returns a ValidationReport (it never raises on a failed comparison: see ``check``).
     Raises RenderUnavailableError when no OpenGL context can be made.
     """
-    from surfmaps.reference import render_reference
-    from surfmaps.render import camera as camera_module
-    from surfmaps.render import preview
-    from surfmaps.render.context import get_context, renderer_name
-
     if material.method not in METHODS:
         raise UsageError(f"{material.name}: unknown method {material.method!r}")
     started = time.perf_counter()
@@ -260,15 +230,17 @@ def validate_material(material: Material, surface_map: np.ndarray | None = None,
         report.defines = color.defines
         ref_options = dict(surface_map=surface_map, size=size, base_color_map=base_color_map,
                            bounds=preview.uv_bounds(mesh))
-        reference = render_reference(material, lights, camera, **ref_options)
-        reference_study = render_reference(material, lights, camera, study=True, **ref_options)
-        stats = compare_view(color.image, study.image, reference.image, reference_study.image,
+        # through the package attribute: a test swaps in a skewed reference there
+        cpu = reference.render_reference(material, lights, camera, **ref_options)
+        cpu_study = reference.render_reference(material, lights, camera, study=True,
+                                               **ref_options)
+        stats = compare_view(color.image, study.image, cpu.image, cpu_study.image,
                              texture_size, tolerances)
         report.views.append(ViewReport(elevation_deg=float(elevation), azimuth_deg=float(azimuth),
                                        frame_ms=color.frame_ms, **stats))
         if keep_images:
             report.images[(elevation, azimuth)] = {"gpu": color.image, "reference":
-                                                   reference.image, "study": study.image}
+                                                   cpu.image, "study": study.image}
     report.passed = not report.failures and all(view.passed for view in report.views)
     report.elapsed_s = time.perf_counter() - started
     return report
@@ -290,16 +262,11 @@ def write_previews(report: ValidationReport, folder, stem: str | None = None) ->
     """Write the GPU picture of every view of a ``validate_material(..., keep_images=True)``
     report as ``{stem}_preview_{elevation}_{azimuth}.png`` (8-bit, linear values clamped) into
     ``folder``; returns the paths written (none when the report kept no images)."""
-    import os
-
-    from surfmaps import io
-    from surfmaps.render.preview import to_display
-
     stem = stem or report.material
     paths = []
     for (elevation, azimuth), images in report.images.items():
         path = os.path.join(os.fspath(folder),
                             f"{stem}_preview_{elevation:g}_{azimuth:g}.png")
-        io.write_image(path, to_display(images["gpu"]), bits=8)
+        io.write_image(path, preview.to_display(images["gpu"]), bits=8)
         paths.append(path)
     return paths

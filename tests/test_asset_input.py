@@ -10,7 +10,7 @@ from click.testing import CliRunner
 
 from conftest import SAMPLES
 from surfmaps import io
-from surfmaps.bake import gltf_read
+from surfmaps import gltf_read
 from surfmaps.bake.scene import bake_scene, load_bake_input
 from surfmaps.cli.main import cli
 from surfmaps.errors import InputError

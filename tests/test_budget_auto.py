@@ -14,7 +14,8 @@ from surfmaps import plan
 from surfmaps.bake.scene import bake_scene, load_bake_input
 from surfmaps.errors import MaterialError, UsageError
 from surfmaps.materials import AUTO, METHODS, Material, load_material, load_scene
-from surfmaps.study import budget, runner
+from surfmaps.select import budget
+from surfmaps.study import runner
 
 from conftest import SAMPLES, error_of, write
 
@@ -243,7 +244,7 @@ def test_bake_cli_logs_the_choice(tmp_path):
 
 
 def test_preview_and_validate_inputs_resolve_auto_too(tmp_path):
-    from surfmaps.render.preview import load_input
+    from surfmaps.select.budget import load_input
 
     material = tmp_path / "wood.toml"
     material.write_text(f'method = "auto"\nheight_map = "'

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from surfmaps.study import fields
-from surfmaps.study import ground_truth as gt
+from surfmaps.select import ground_truth as gt
 
 
 def view_vector(elevation_deg, azimuth_deg=0.0):

@@ -23,7 +23,7 @@ from surfmaps.materials import Material, PointLight, Scene, SceneMesh, load_mate
 from surfmaps.reference import parallax
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.study import fields, runner
-from surfmaps.study import ground_truth as gt
+from surfmaps.select import ground_truth as gt
 
 from conftest import error_of, write
 
@@ -211,7 +211,8 @@ def test_plan_compiles_only_the_pyramid_shadow_for_maxmip():
 
 
 def test_bake_round_trip(tmp_path):
-    from surfmaps.bake import gltf_read, osg
+    from surfmaps import gltf_read
+    from surfmaps.bake import osg
     from surfmaps.bake.scene import bake_scene
 
     folder = str(tmp_path)

@@ -354,7 +354,8 @@ def test_glsl_stays_finite_at_extreme_views():
 
 def test_bake_carries_the_tolerance_and_reads_it_back(tmp_path):
     from surfmaps import io
-    from surfmaps.bake import gltf_read, osg
+    from surfmaps import gltf_read
+    from surfmaps.bake import osg
     from surfmaps.bake.scene import bake_scene
     from surfmaps.materials import PointLight, Scene, SceneMesh
 
@@ -416,7 +417,8 @@ def test_full_grid_has_tolerance_configurations_and_quick_does_not():
 
 
 def test_auto_keeps_tolerance_candidates_and_bakes_the_measured_tolerance():
-    from surfmaps.study import budget, fields, runner
+    from surfmaps.select import budget
+    from surfmaps.study import fields, runner
 
     base = Material(name="a", method="auto", height_map=None, scale=0.05, error_budget=0.5,
                     budget_elevation_deg=10.0)

@@ -11,8 +11,9 @@ import pytest
 from click.testing import CliRunner
 
 from surfmaps.reference.sampling import SurfaceSampler
-from surfmaps.study import fields, metrics, report, runner
-from surfmaps.study import ground_truth as gt
+from surfmaps.select import metrics
+from surfmaps.study import fields, report, runner
+from surfmaps.select import ground_truth as gt
 
 
 QUICK_OPTIONS = runner.quick_options
@@ -244,7 +245,7 @@ def _row(label, method, elevation, p95, cost, azimuth=0.0):
 
 
 def test_budget_picks_the_cheapest_configuration_meeting_it_at_and_above_the_elevation():
-    from surfmaps.study import budget
+    from surfmaps.select import budget
 
     rows = [_row("cheap", "pom", 10.0, 0.2, 5), _row("cheap", "pom", 45.0, 0.9, 5),  # fails above
             _row("mid", "pom", 10.0, 0.4, 9), _row("mid", "pom", 45.0, 0.1, 9),
@@ -399,7 +400,7 @@ def test_gpu_coordinates_round_the_texel_coordinate_as_float32():
 
 
 def test_choose_for_height_meets_the_budget_and_undercuts_pom32_when_it_can():
-    from surfmaps.study import budget
+    from surfmaps.select import budget
 
     height = fields.load_sample("bricks", 64)
     configs = (runner.fixed_steps("pom", 8), runner.fixed_steps("pom", 32),

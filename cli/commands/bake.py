@@ -2,8 +2,11 @@
 
 import click
 
+from surfmaps import inputs
 from surfmaps.bake import scene as bake
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
+from surfmaps.errors import UsageError
+from surfmaps.materials import PRIMITIVES
 
 _FORMAT_CHOICES = bake.FORMATS + ("all",)
 
@@ -33,6 +36,12 @@ _FORMAT_CHOICES = bake.FORMATS + ("all",)
 @reports_errors
 def command(source, output, formats, mesh, no_validate, previews, as_json, quiet):
     formats = bake.FORMATS if "all" in formats else (tuple(formats) or bake.DEFAULT_FORMATS)
+    is_scene = inputs.toml_is_scene(source)  # the library's rule; the flags are ours to name
+    if is_scene and mesh is not None:
+        raise UsageError(f"{source}: --mesh goes with a material file, not a scene")
+    if is_scene is False and mesh is None:
+        raise UsageError(f"{source}: a material file needs --mesh MESH (a mesh file or one of "
+                         f"{', '.join(PRIMITIVES)})")
     scene = bake.load_bake_input(source, mesh)
     result = bake.bake_scene(scene, output, formats, validate=not no_validate,
                              previews=previews)

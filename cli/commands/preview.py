@@ -6,9 +6,16 @@ import os
 
 import click
 
-from surfmaps.materials import METHODS, PYRAMID_METHODS
-from surfmaps.errors import UsageError
+from dataclasses import replace
+
+from surfmaps import io
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
+from surfmaps.errors import UsageError
+from surfmaps.materials import METHODS, PRIMITIVES, PYRAMID_METHODS
+from surfmaps.render import camera as cameras
+from surfmaps.render import preview
+from surfmaps.select.budget import load_input
+from surfmaps.surface import surface_map_for_material
 
 
 def parse_size(value: str) -> tuple[int, int]:
@@ -64,7 +71,7 @@ def _output_for(output: str, name: str, count: int) -> str:
                    "along +v). [default: the scene's camera, else 45,30]")
 @click.option("--lights", "light_count", type=click.IntRange(1, 8), default=None,
               help="N white lights around the surface instead of the scene's (default 1).")
-@click.option("--mesh", type=click.Choice(["quad", "cube", "cylinder", "sphere"]),
+@click.option("--mesh", type=click.Choice(PRIMITIVES),
               default="quad", show_default=True,
               help="Mesh to render each material on (a scene without --sheet is rendered "
                    "with its own meshes unless a mesh other than quad is named).")
@@ -74,12 +81,8 @@ def _output_for(output: str, name: str, count: int) -> str:
 @reports_errors
 def command(input_path, output, method, scale, size, view, light_count, mesh, sheet, as_json,
             quiet):
-    from surfmaps import io, validate
-    from surfmaps.render import camera as cameras
-    from surfmaps.render import preview
-
     width, height = parse_size(size)
-    loaded = preview.load_input(input_path, method=method, scale=scale)
+    loaded = load_input(input_path, method=method, scale=scale)
     lights = (preview.ring_lights(light_count) if light_count
               else loaded.lights or preview.ring_lights(1))
     camera = cameras.camera_for_view(*parse_view(view or "45,30"))
@@ -105,12 +108,10 @@ def command(input_path, output, method, scale, size, view, light_count, mesh, sh
         sheet_material = material
         if sheet and material.method not in ("parallax", "offset_limited", "iterative", "steep",
                                              "pom", "relief"):
-            from dataclasses import replace
-
             sheet_material = replace(material, method="pom")  # the sheet needs heights
         surface = loaded.surface_maps.get(material.name)
         if surface is None or sheet_material is not material:
-            surface = validate.surface_map_for_material(sheet_material)
+            surface = surface_map_for_material(sheet_material)
         # the pyramid tracers need a tiling map: a clamp-edged decal's sheet leaves them out
         methods = [m for m in METHODS
                    if m not in PYRAMID_METHODS or sheet_material.edges != "clamp"]

@@ -8,6 +8,7 @@ from dataclasses import replace
 import click
 
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
+from surfmaps.render.context import get_context
 from surfmaps.study import report as report_module
 from surfmaps.study import runner
 
@@ -42,8 +43,6 @@ def command(output, quick, size, rays, jobs, no_plots, glsl, as_json, quiet):
     if rays is not None:
         options = replace(options, rays=(rays, rays))
     if glsl:
-        from surfmaps.render.context import get_context
-
         get_context()  # no OpenGL: RenderUnavailableError (exit 3) before the long CPU part
         options = replace(options, glsl=True)
 

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import click
 
+from surfmaps import validate
 from surfmaps.materials import METHODS
+from surfmaps.select.budget import load_input
 from surfmaps.cli.commands.preview import parse_size
 from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, reports_errors
 
@@ -26,11 +28,8 @@ from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, repo
 @quiet_option
 @reports_errors
 def command(input_path, method, scale, size, as_json, quiet):
-    from surfmaps import validate
-    from surfmaps.render import preview
-
     width, height = parse_size(size)
-    loaded = preview.load_input(input_path, method=method, scale=scale)
+    loaded = load_input(input_path, method=method, scale=scale)
     reports = [validate.validate_material(material, loaded.surface_maps.get(material.name),
                                           lights=loaded.lights, size=(width, height),
                                           base_color_map=loaded.base_color_maps.get(

@@ -12,13 +12,11 @@ import numpy as np
 from surfmaps import meshes, primitives, silhouette, tangents
 from surfmaps.meshes import Mesh
 
-_PRIMITIVES = {"quad": primitives.quad, "cube": primitives.cube, "cylinder": primitives.cylinder,
-               "sphere": primitives.uv_sphere}
 
 
 def primitive(name: str) -> Mesh:
     """A built-in mesh: "quad", "cube", "cylinder" or "sphere" (see surfmaps.primitives)."""
-    mesh = _PRIMITIVES[name]()
+    mesh = primitives.BUILDERS[name]()
     mesh.name = mesh.name or name
     return mesh
 
@@ -35,7 +33,7 @@ def with_tangents(mesh: Mesh) -> tuple[Mesh, object]:
 
 def binormals(normals: np.ndarray, tangent_array: np.ndarray) -> np.ndarray:
     """B = w · cross(N, T), (V, 3) float32."""
-    return np.asarray(tangents.binormals(normals, tangent_array), dtype=np.float32)
+    return meshes.binormals(normals, tangent_array)
 
 
 def uv_bounds(mesh: Mesh) -> tuple[float, float, float, float]:

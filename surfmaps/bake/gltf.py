@@ -18,6 +18,7 @@ docs/gltf-extension.md. References: glTF 2.0 specification, sections 3.6 (buffer
 
 from __future__ import annotations
 
+import base64
 import json
 import math
 import os
@@ -27,11 +28,10 @@ import pygltflib as g
 
 from surfmaps import __version__
 from surfmaps.io import atomic_path
-from surfmaps.pyramid import ATLAS_LAYOUT
-from surfmaps.materials import MARCHING_METHODS, PARALLAX_METHODS, Material
+from surfmaps.materials import PARALLAX_METHODS, Material
+from surfmaps.parameters import EXTENSION, gltf_fields
 from surfmaps.plan import Plan
-
-EXTENSION = "SURFMAPS_parallax"
+from surfmaps.pyramid import ATLAS_LAYOUT
 #: glTF sampler enums.
 REPEAT, CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR = 10497, 33071, 9729, 9987
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
@@ -52,8 +52,6 @@ def max_pyramid_entry(relative: str, material: Material, out_dir: str, binary: b
     the file beside it, a .glb embeds it as a data URI (one file)."""
     uri = relative
     if binary:
-        import base64
-
         with open(os.path.join(out_dir, relative), "rb") as handle:
             uri = "data:image/png;base64," + base64.b64encode(handle.read()).decode("ascii")
     return {"uri": uri, "mimeType": "image/png", "layout": ATLAS_LAYOUT,
@@ -61,24 +59,11 @@ def max_pyramid_entry(relative: str, material: Material, out_dir: str, binary: b
 
 
 def parallax_extension(material: Material, plan: Plan, height_texture: int) -> dict:
-    """The material's SURFMAPS_parallax object (docs/gltf-extension.md)."""
+    """The material's SURFMAPS_parallax object (docs/gltf-extension.md): method, height
+    texture, and the parameters its program reads (the table of surfmaps.parameters)."""
     ext = {"method": material.method,
            "heightTexture": {"index": height_texture, "texCoord": 0, "channel": HEIGHT_CHANNEL},
-           "scale": float(material.scale)}
-    if "u_bias" in plan.uniforms:
-        ext["bias"] = float(material.effective_bias)
-    if "u_iterations" in plan.uniforms:
-        ext["iterations"] = int(material.iterations)
-    if material.method in MARCHING_METHODS:
-        ext["minSteps"], ext["maxSteps"] = int(material.min_steps), int(material.max_steps)
-    if "u_refinement_steps" in plan.uniforms:
-        ext["refinementSteps"] = int(material.refinement_steps)
-    if "u_refinement_tolerance" in plan.uniforms:
-        ext["refinementToleranceTexels"] = float(material.refinement_tolerance_texels)
-    if "u_shadow_steps" in plan.uniforms:
-        ext["shadows"] = {"steps": int(material.shadow_steps)}
-        if "u_shadow_radius" in plan.uniforms:
-            ext["shadows"]["radiusDeg"] = float(material.shadow_radius_deg)
+           **gltf_fields(material, plan.uniforms)}
     if plan.needs_uv_bounds:
         ext["silhouettes"] = True
     return ext

@@ -32,7 +32,10 @@ import numpy as np
 from surfmaps import __version__
 from surfmaps.errors import UsageError
 from surfmaps.io import atomic_path
+from surfmaps.meshes import binormals
+from surfmaps.parameters import BY_UNIFORM, LIGHT_UNIFORMS
 from surfmaps.plan import GLSL_TYPES, TEXTURE_UNITS, Plan
+from surfmaps.render import shaders
 
 TANGENT_LOCATION = 6
 BINORMAL_LOCATION = 7
@@ -67,8 +70,6 @@ def osg_shader_sources(plan: Plan) -> tuple[str, str]:
     """(vertex, fragment) GLSL of ``plan`` for OpenSceneGraph: the preview's specialised
     sources with ``#version 330 compatibility`` and the standard attributes and per-frame
     matrices mapped to OSG's built-ins (see the module docstring)."""
-    from surfmaps.render import shaders
-
     sources = shaders.sources_for_plan(plan)
     return _adapt(sources.vertex), _adapt(sources.fragment)
 
@@ -118,31 +119,21 @@ def _quote(text: str) -> str:
 
 
 def uniform_values(name: str, material, scene, mesh=None) -> tuple[str, int, list]:
-    """(OSG type, element count, flat values) of a baked uniform."""
+    """(OSG type, element count, flat values) of a baked uniform: the values of the parameter
+    table (surfmaps.parameters), flattened."""
     glsl = GLSL_TYPES[name]
     lights = scene.lights
-    table = {
-        "u_ambient": material.ambient, "u_diffuse": material.diffuse,
-        "u_specular": material.specular, "u_shininess": [material.shininess],
-        "u_scale": [material.scale], "u_bias": [material.effective_bias],
-        "u_iterations": [material.iterations], "u_min_steps": [material.min_steps],
-        "u_max_steps": [material.max_steps], "u_refinement_steps": [material.refinement_steps],
-        "u_shadow_steps": [material.shadow_steps],
-        "u_shadow_radius": [material.shadow_radius_deg],
-        "u_refinement_tolerance": [material.refinement_tolerance_texels],
-        "u_light_position": [x for light in lights for x in light.position],
-        "u_light_ambient": [x for light in lights for x in light.ambient],
-        "u_light_diffuse": [x for light in lights for x in light.diffuse],
-        "u_light_specular": [x for light in lights for x in light.specular],
-        "u_light_attenuation": [x for light in lights for x in (
-            light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation)],
-    }
     if name in TEXTURE_UNITS:
         return "SAMPLER_2D", 1, [TEXTURE_UNITS[name]]
     if name == "u_uv_bounds":
         return "FLOAT_VEC4", 1, [float(x) for x in mesh.uv_bounds]
+    if name in LIGHT_UNIFORMS:
+        values = [x for light in lights for x in LIGHT_UNIFORMS[name](light)]
+    else:
+        value = BY_UNIFORM[name].value(material)
+        values = value if isinstance(value, tuple) else [value]
     count = len(lights) if glsl.endswith("[]") else 1
-    return OSG_UNIFORM_TYPES[glsl], count, [float(x) for x in table[name]]
+    return OSG_UNIFORM_TYPES[glsl], count, [float(x) for x in values]
 
 
 def _write_uniform(w: _Writer, name: str, osg_type: str, count: int, values: list) -> None:
@@ -316,7 +307,7 @@ def _write_geometry(w: _Writer, item, plan: Plan) -> None:
         tangents[:, 3] = np.where(tangents[:, 3] < 0, -1.0, 1.0)
         arrays = {TANGENT_LOCATION: ("osg::Vec4Array", tangents)}
         if plan.needs_binormals:
-            binormal = tangents[:, 3:4] * np.cross(normals, tangents[:, :3])
+            binormal = binormals(normals, tangents, dtype=np.float64)
             arrays[BINORMAL_LOCATION] = ("osg::Vec3Array", binormal)
         count = max(arrays) + 1
         w.open(f"VertexAttribArrayList {count}")

@@ -16,14 +16,19 @@ from __future__ import annotations
 import json
 import os
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from surfmaps import plan as plan_module
+from surfmaps import validate as validate_module
 from surfmaps.bake import _geometry, textures
-from surfmaps.errors import MaterialError, UsageError
+from surfmaps.bake import gltf as gltf_writer
+from surfmaps.bake import osg as osg_writer
+from surfmaps.errors import RenderUnavailableError, UsageError
+from surfmaps.inputs import load_bake_input  # noqa: F401  (re-exported: the bake's input)
 from surfmaps.io import atomic_path
-from surfmaps.materials import Material, Scene, SceneMesh, load_material, load_scene
+from surfmaps.materials import AUTO, PRIMITIVES, Material, Scene, SceneMesh
 from surfmaps.meshes import Mesh
+from surfmaps.select import budget
 
 #: Output formats: binary glTF, glTF JSON + .bin + textures, OpenSceneGraph ASCII.
 FORMATS = ("glb", "gltf", "osgt")
@@ -70,7 +75,7 @@ class BakeResult:
     validation: dict[str, dict] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
     previews: list[str] = field(default_factory=list)
-    #: material -> what ``method = "auto"`` chose (surfmaps.study.budget.auto_report)
+    #: material -> what ``method = "auto"`` chose (surfmaps.select.budget.auto_report)
     auto: dict[str, dict] = field(default_factory=dict)
 
     def as_dict(self) -> dict:
@@ -87,38 +92,13 @@ def _target(fmt: str) -> str:
     return "osgt" if fmt == "osgt" else "gltf"
 
 
-def load_bake_input(path: str, mesh: str | None = None) -> Scene:
-    """A Scene from a scene TOML, or from a material TOML plus a mesh (file or primitive)."""
-    import tomllib
-
-    try:
-        with open(path, "rb") as handle:
-            data = tomllib.load(handle)
-        is_scene = "meshes" in data or "materials" in data
-    except (OSError, tomllib.TOMLDecodeError):
-        is_scene = mesh is None  # let the loader report the problem
-    if is_scene:
-        if mesh is not None:
-            raise UsageError(f"{path}: --mesh goes with a material file, not a scene")
-        return load_scene(path)
-    if mesh is None:
-        raise UsageError(f"{path}: a material file needs --mesh MESH (a mesh file or one of "
-                         f"quad, cube, cylinder, sphere)")
-    material = load_material(path)
-    from surfmaps.materials import PRIMITIVES
-    if mesh not in PRIMITIVES and not os.path.isfile(mesh):
-        raise MaterialError("no such file", path=mesh)
-    return Scene(materials={material.name: material},
-                 meshes=[SceneMesh(source=mesh, material=material.name)], path=path)
-
-
 def prepare_meshes(scene: Scene, scene_plan: plan_module.ScenePlan, seconds: dict,
                    reports: list) -> list[BakedMesh]:
     """Load/build every scene mesh, add tangents where the plan wants them, and UV bounds."""
     baked = []
     for index, item in enumerate(scene.meshes):
         start = time.perf_counter()
-        loaded = ([_geometry.primitive(item.source)] if item.source in _PRIMITIVE_NAMES
+        loaded = ([_geometry.primitive(item.source)] if item.source in PRIMITIVES
                   else _geometry.load_meshes(item.source))
         seconds["meshes"] = seconds.get("meshes", 0.0) + time.perf_counter() - start
         plan = scene_plan.plans[item.material]
@@ -143,25 +123,16 @@ def prepare_meshes(scene: Scene, scene_plan: plan_module.ScenePlan, seconds: dic
     return baked
 
 
-_PRIMITIVE_NAMES = ("quad", "cube", "cylinder", "sphere")
-
-
 def resolve_auto(scene: Scene, result: BakeResult | None = None) -> Scene:
     """``scene`` with every used ``method = "auto"`` material replaced by the concrete one
-    ``surfmaps.study.budget.resolve_material`` chooses (a copy; the input is not changed).
+    ``surfmaps.select.budget.resolve_material`` chooses (a copy; the input is not changed).
 
     Each choice is recorded in ``result.auto`` (and its time in ``result.seconds["auto"]``).
     Raises MaterialError when no method meets a material's budget."""
-    from dataclasses import replace
-
-    from surfmaps.materials import AUTO
-
     used = [m.material for m in scene.meshes]
     names = [n for n, m in scene.materials.items() if m.method == AUTO and n in used]
     if not names:
         return scene
-    from surfmaps.study import budget
-
     materials = dict(scene.materials)
     for name in names:
         start = time.perf_counter()
@@ -190,9 +161,6 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     Returns a BakeResult; raises SurfmapsError subclasses before writing anything when an input
     is bad.
     """
-    from surfmaps.bake import gltf as gltf_writer
-    from surfmaps.bake import osg as osg_writer
-
     formats = tuple(dict.fromkeys(formats))
     for fmt in formats:
         if fmt not in FORMATS:
@@ -229,8 +197,6 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     start = time.perf_counter()
     result.textures = textures.write_textures(pixels, names, out_dir)
     if validate and previews and reports:
-        from surfmaps import validate as validate_module
-
         os.makedirs(os.path.join(out_dir, "previews"), exist_ok=True)
         for report in reports:
             result.previews.extend(validate_module.write_previews(
@@ -278,13 +244,6 @@ def _validate_materials(scene: Scene, scene_plan, pixels: dict, result: BakeResu
     """surfmaps.validate per used material, on the texels the bake is about to write; returns
     the reports (raises ValidationFailedError on the first failure)."""
     reports = []
-    try:
-        from surfmaps import validate as validate_module
-    except ImportError as error:  # the preview stack is optional for a bake
-        result.warnings.append(f"validation skipped: {error}")
-        return reports
-    from surfmaps.errors import RenderUnavailableError
-
     for name in scene_plan.plans:
         sources = scene_plan.material_textures.get(name, {})
         surface = pixels.get(sources["u_surface_map"]) if "u_surface_map" in sources else None

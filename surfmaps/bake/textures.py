@@ -12,7 +12,7 @@ import os
 
 import numpy as np
 
-from surfmaps import io, normals, packing
+from surfmaps import io, normals, packing, pyramid
 from surfmaps.errors import UsageError
 from surfmaps.plan import TextureSource
 
@@ -54,8 +54,6 @@ def pyramid_pixels(height: np.ndarray, bits: int) -> np.ndarray:
     top, as (rows, cols, 4) ``bits``-bit codes, row 0 = top. Built from the same codes the
     packed map's A channel stores (round(h·(2^bits − 1))), so every bound is exact for the
     texture the shader samples (the maximum of codes needs no rounding)."""
-    from surfmaps import pyramid
-
     codes = io.quantize(np.asarray(height, dtype=np.float32), bits)
     return np.ascontiguousarray(pyramid.atlas(pyramid.build(codes))[::-1])
 

@@ -17,16 +17,25 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from surfmaps import meshes, parameters, pyramid, tangents
 from surfmaps import plan as plan_module
 from surfmaps.errors import UsageError
-from surfmaps.materials import Camera, Material, PointLight
+from surfmaps.materials import MAX_LIGHTS, PRIMITIVES, Camera, Material, PointLight
 from surfmaps.meshes import Mesh
+from surfmaps.primitives import BUILDERS, flat_quad  # noqa: F401  (flat_quad: re-exported)
 from surfmaps.render import camera as camera_module
 from surfmaps.render import shaders
+from surfmaps.render.context import get_context, renderer_name
+from surfmaps.surface import (  # noqa: F401  (re-exported: callers have found them here)
+    as_rgb,
+    base_color_for_material,
+    surface_map_for_material,
+    surface_map_from_height,
+)
 
 #: Clear colour of colour renders (alpha 0 = not covered) and of study renders (fetches -1).
 BACKGROUND = (0.0, 0.0, 0.0, 0.0)
@@ -67,61 +76,6 @@ class RenderResult:
                 "compile_ms": self.compile_ms, "shape": list(self.image.shape)}
 
 
-def flat_quad(half_size: float = 1.0) -> Mesh:
-    """The preview/validation quad: z = 0, x, y in [-half_size, half_size], uv in [0, 1]²
-    (u along +x, v along +y, v up), normal +z, tangent (1, 0, 0, w = +1). Two triangles."""
-    s = float(half_size)
-    positions = np.array([[-s, -s, 0], [s, -s, 0], [s, s, 0], [-s, s, 0]], dtype=np.float32)
-    uvs = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=np.float32)
-    normals = np.tile(np.float32([0, 0, 1]), (4, 1))
-    tangents = np.tile(np.float32([1, 0, 0, 1]), (4, 1))
-    faces = np.array([[0, 1, 2], [0, 2, 3]], dtype=np.int32)
-    return Mesh(positions=positions, normals=normals, uvs=uvs, faces=faces, name="flat_quad",
-                tangents=tangents)
-
-
-def surface_map_from_height(height: np.ndarray, scale: float, *, filter: str = "central",
-                            edges: str = "wrap") -> np.ndarray:
-    """The float RGBA surface map the shaders sample: RGB = n * 0.5 + 0.5, A = height.
-
-    height: (H, W) float in [0, 1], row 0 = top. The normal is ``normals.from_height`` with the
-    same ``scale`` as the parallax (conventions.md), OpenGL convention. Returns (H, W, 4) float32.
-    """
-    from surfmaps import normals
-
-    height = np.asarray(height, dtype=np.float32)
-    if height.ndim != 2:
-        raise UsageError(f"height must be (H, W), got shape {height.shape}")
-    normal = normals.from_height(height, normals.NormalOptions(scale=float(scale), filter=filter,
-                                                               edges=edges))
-    return np.concatenate([normal * 0.5 + 0.5, height[..., None]], axis=2).astype(np.float32)
-
-
-def base_color_for_material(material: Material) -> np.ndarray | None:
-    """The material's base colour map as (H, W, 3) float32 in [0, 1] (grey maps repeated),
-    or None when it has none. Row 0 = top; values are used as stored (linear)."""
-    if not material.base_color_map:
-        return None
-    from surfmaps import io
-
-    pixels = io.read_image(material.base_color_map).pixels
-    return as_rgb(pixels)
-
-
-def as_rgb(pixels: np.ndarray) -> np.ndarray:
-    """(H, W[, C]) texels -> (H, W, 3) float32 in [0, 1] (integer codes divided by their
-    maximum; grey repeated; alpha dropped)."""
-    pixels = np.asarray(pixels)
-    if pixels.dtype.kind == "u":
-        pixels = pixels.astype(np.float64) / np.iinfo(pixels.dtype).max
-    pixels = pixels.astype(np.float32)
-    if pixels.ndim == 2:
-        pixels = pixels[..., None]
-    if pixels.shape[2] < 3:
-        pixels = np.repeat(pixels[..., :1], 3, axis=2)
-    return np.ascontiguousarray(pixels[..., :3])
-
-
 def uv_bounds(mesh: Mesh) -> tuple[float, float, float, float]:
     """(u_min, u_max, v_min, v_max) over all of the mesh's UVs (thesis 3.2: per mesh, not per
     polygon)."""
@@ -143,25 +97,11 @@ def material_uniforms(material: Material, lights, camera: Camera, mesh: Mesh,
         "u_view": camera_module.view_matrix(camera),
         "u_projection": camera_module.projection_matrix(camera.fov_deg, aspect),
         "u_camera_position": tuple(camera.position),
-        "u_ambient": tuple(material.ambient), "u_diffuse": tuple(material.diffuse),
-        "u_specular": tuple(material.specular), "u_shininess": float(material.shininess),
-        "u_light_position": [tuple(light.position) for light in lights],
-        "u_light_ambient": [tuple(light.ambient) for light in lights],
-        "u_light_diffuse": [tuple(light.diffuse) for light in lights],
-        "u_light_specular": [tuple(light.specular) for light in lights],
-        "u_light_attenuation": [(light.constant_attenuation, light.linear_attenuation,
-                                 light.quadratic_attenuation) for light in lights],
-        "u_scale": float(material.scale), "u_bias": float(material.effective_bias),
-        "u_iterations": int(material.iterations), "u_min_steps": int(material.min_steps),
-        "u_max_steps": int(material.max_steps),
-        "u_refinement_steps": int(material.refinement_steps),
-        "u_shadow_steps": int(material.shadow_steps),
-        "u_shadow_radius": float(getattr(material, "shadow_radius_deg", 5.0)),
+        **parameters.uniform_values(material),  # the material -> uniform table
+        **parameters.light_uniform_values(lights),
         "u_uv_bounds": tuple(bounds if bounds is not None else uv_bounds(mesh)),
-        "u_surface_map": 0, "u_base_color_map": 1, "u_height_pyramid": 2,
+        **plan_module.TEXTURE_UNITS,
     }
-    if getattr(material, "refinement_tolerance_texels", None) is not None:
-        values["u_refinement_tolerance"] = float(material.refinement_tolerance_texels)
     return values
 
 
@@ -198,7 +138,7 @@ def _texture(ctx, image: np.ndarray, mipmaps: bool = False, repeat: bool = True,
         texture = ctx.texture((w, h), c, codes.tobytes(), dtype=dtype)
     # GL_REPEAT for tiling maps, GL_CLAMP_TO_EDGE for decals (material.edges)
     texture.repeat_x = texture.repeat_y = bool(repeat)
-    import moderngl
+    import moderngl  # third-party, needs a driver: imported only where GL objects are made
 
     if mipmaps:
         texture.build_mipmaps()
@@ -250,8 +190,6 @@ def _prepare(ctx, mesh: Mesh, material: Material, lights, camera: Camera, *, sur
         resources.append(texture)
         textures.append((texture, 0))
         if "u_height_pyramid" in the_plan.textures:
-            from surfmaps import pyramid
-
             # the atlas of the max pyramid of the heights as uploaded (the same texel format:
             # exact bounds); read with texelFetch, so the filter does not matter; rows flipped
             # back to top-down
@@ -272,8 +210,7 @@ def _prepare(ctx, mesh: Mesh, material: Material, lights, camera: Camera, *, sur
     arrays = {"a_position": mesh.positions, "a_normal": mesh.normals, "a_uv": mesh.uvs,
               "a_tangent": mesh.tangents}
     if mesh.tangents is not None:
-        t = np.asarray(mesh.tangents, dtype=np.float32)
-        arrays["a_binormal"] = t[:, 3:4] * np.cross(np.asarray(mesh.normals), t[:, :3])
+        arrays["a_binormal"] = tangents.binormals(mesh.normals, mesh.tangents)
     formats = {"a_position": "3f", "a_normal": "3f", "a_uv": "2f", "a_tangent": "4f",
                "a_binormal": "3f"}
     active = [name for name in program if name in arrays]
@@ -296,7 +233,7 @@ def _repeats(material: Material) -> bool:
 
 
 def _draw(drawable: _Drawable) -> None:
-    import moderngl
+    import moderngl  # third-party, needs a driver (see _texture)
 
     program = drawable.program
     for name in program:
@@ -311,7 +248,7 @@ def _frames(ctx, drawables, size, study: bool, frames: int, resources: list):
     """Draw ``drawables`` into a fresh RGBA32F + depth target, 1 warm-up + ``frames`` timed
     frames; returns ((H, W, 4) float32 image with row 0 = top, [ms per timed frame], the
     study attachments [(H, W, 4), (H, W, 4)]: ray entry and view; [] without study)."""
-    import moderngl
+    import moderngl  # third-party, needs a driver (see _texture)
 
     width, height = size
     attachments = [ctx.texture((width, height), 4, dtype="f4")
@@ -371,8 +308,6 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
     normalised integer texture as a baked PNG is sampled (values rounded to code/(2^bits−1)).
     Raises RenderUnavailableError (no context), ShaderCompileError, UsageError.
     """
-    from surfmaps.render.context import get_context, renderer_name
-
     lights = list(lights) if lights else [PointLight()]
     camera = camera or camera_module.camera_for_view(90.0)
     width, height = _size(size)
@@ -412,9 +347,6 @@ def render_scene(scene, camera: Camera | None = None, *, lights=None, size=(512,
     (default built from the material's files). ``defines`` of the result is the first mesh's;
     ``frame_ms`` covers all meshes.
     """
-    from surfmaps.render.context import get_context, renderer_name
-    from surfmaps.validate import surface_map_for_material
-
     lights = list(lights) if lights else list(scene.lights)
     camera = camera or scene.camera
     width, height = _size(size)
@@ -449,10 +381,8 @@ def render_scene(scene, camera: Camera | None = None, *, lights=None, size=(512,
 
 
 def _scene_meshes(source: str, the_plan) -> list[Mesh]:
-    if source in ("quad", "cube", "cylinder", "sphere"):
+    if source in PRIMITIVES:
         return [mesh_for(source)]
-    from surfmaps import meshes, tangents
-
     loaded = meshes.load(source)
     if the_plan.needs_tangents:
         loaded = [mesh if mesh.tangents is not None else tangents.with_tangents(mesh)[0]
@@ -475,9 +405,7 @@ def contact_sheet(mesh: Mesh, material: Material, methods, lights=None, camera=N
 
     Returns ((H + label strip, n*W + (n-1)*gap, 4) float32 image, [RenderResult per method]).
     """
-    from dataclasses import replace
-
-    import cv2
+    import cv2  # third-party, heavy: only for the labels of a contact sheet
 
     methods = list(methods)
     results = [render(mesh, replace(material, method=method), lights, camera,
@@ -496,108 +424,11 @@ def contact_sheet(mesh: Mesh, material: Material, methods, lights=None, camera=N
     return sheet, results
 
 
-@dataclass
-class PreviewInput:
-    """What ``surfmaps preview`` / ``validate`` work on: materials, and the scene's lights and
-    camera when the input was a scene (else None: the caller's defaults apply)."""
-
-    materials: list[Material]
-    lights: list[PointLight] | None = None
-    camera: Camera | None = None
-    scene: object | None = None
-    #: Texels by material name, for a baked asset (what the bake wrote; else built from files).
-    surface_maps: dict = field(default_factory=dict)
-    base_color_maps: dict = field(default_factory=dict)
-
-
-#: Method of a material made from a bare height map.
-DEFAULT_METHOD = "pom"
-
-
-def load_input(path, *, method: str | None = None, scale: float | None = None) -> PreviewInput:
-    """Materials to preview from ``path``: a scene TOML (every material a mesh uses, with the
-    scene's lights and camera), a material TOML (``surfmaps.materials.load_material``), a
-    baked .glb/.gltf asset (its materials and the texels it holds,
-    ``surfmaps.bake.gltf_read``), or a height map image (a material of method ``method`` or
-    DEFAULT_METHOD). ``method`` and ``scale`` override the file's values when given; a ``method = "auto"`` material is resolved
-    to its concrete method (surfmaps.study.budget.resolve_material). Raises MaterialError /
-    UsageError."""
-    import os
-    from dataclasses import replace
-
-    from surfmaps import materials as materials_module
-    from surfmaps.materials import METHODS
-
-    if method is not None and method not in METHODS:
-        raise UsageError(f"unknown method {method!r} (one of {', '.join(METHODS)})")
-    path = os.fspath(path)
-    lights = camera = None
-    surface_maps, base_color_maps = {}, {}
-    if path.lower().endswith((".glb", ".gltf")):
-        from surfmaps.bake import gltf_read
-
-        assets = gltf_read.read_materials(path)
-        found = [asset.material for asset in assets]
-        surface_maps = {a.material.name: a.surface_map for a in assets
-                        if a.surface_map is not None}
-        base_color_maps = {a.material.name: a.base_color_map for a in assets
-                           if a.base_color_map is not None}
-    elif path.lower().endswith(".toml"):
-        import tomllib
-
-        try:
-            with open(path, "rb") as handle:
-                is_scene = "materials" in tomllib.load(handle)
-        except (OSError, tomllib.TOMLDecodeError):
-            is_scene = False  # let load_material report the problem with its key path
-        if is_scene:
-            scene = materials_module.load_scene(path)
-            used = []
-            for mesh in scene.meshes:
-                if mesh.material not in used:
-                    used.append(mesh.material)
-            found = [scene.materials[name] for name in used]
-            lights, camera = list(scene.lights), scene.camera
-        else:
-            found = [materials_module.load_material(path)]
-    else:
-        stem = os.path.splitext(os.path.basename(path))[0]
-        if not os.path.isfile(path):
-            from surfmaps.errors import ImageReadError
-
-            raise ImageReadError("no such file", path=path)
-        found = [Material(name=stem[:-len("_height")] if stem.endswith("_height") else stem,
-                          method=method or DEFAULT_METHOD, height_map=path)]
-    changes = {}
-    if method is not None:
-        changes["method"] = method
-    if scale is not None:
-        if not scale >= 0:
-            raise UsageError(f"scale must be >= 0, not {scale}")
-        changes["scale"] = float(scale)
-    found = [replace(m, **changes) for m in found]
-    if any(m.method == materials_module.AUTO for m in found):  # as the baker does
-        from surfmaps.study import budget
-
-        found = [budget.resolve_material(m)[0] for m in found]
-    if is_scene_input := (camera is not None):
-        scene.materials = {**scene.materials, **{m.name: m for m in found}}
-    if changes and surface_maps:
-        # The asset's texels were baked for its own method and scale (an RGB-only normal map
-        # has no heights to march): render the asset as it is.
-        raise UsageError(f"{path}: --method and --scale do not apply to a baked asset")
-    return PreviewInput(materials=found, lights=lights, camera=camera,
-                        scene=scene if is_scene_input else None, surface_maps=surface_maps,
-                        base_color_maps=base_color_maps)
-
-
 def ring_lights(count: int, *, elevation_deg: float = 40.0, distance: float = 3.0,
                 first_azimuth_deg: float = 180.0) -> list[PointLight]:
     """``count`` (1..8) white point lights evenly around the quad at ``elevation_deg``; the
     first from ``first_azimuth_deg`` (180 = from -x, the left of the default views). Diffuse,
     specular and ambient are divided by ``count`` so the total light stays the same."""
-    from surfmaps.materials import MAX_LIGHTS
-
     if not 1 <= count <= MAX_LIGHTS:
         raise UsageError(f"light count must be 1..{MAX_LIGHTS}, not {count}")
     e = math.radians(elevation_deg)
@@ -617,13 +448,9 @@ def mesh_for(name: str | None) -> Mesh:
     "cylinder", "sphere" -> surfmaps.primitives with tangents (surfmaps.tangents)."""
     if name in (None, "quad"):
         return flat_quad()
-    from surfmaps import primitives, tangents
-
-    builders = {"cube": primitives.cube, "cylinder": primitives.cylinder,
-                "sphere": primitives.uv_sphere}
-    if name not in builders:
-        raise UsageError(f"mesh must be one of quad, {', '.join(builders)}, not {name!r}")
-    mesh, _report = tangents.with_tangents(builders[name]())
+    if name not in BUILDERS:
+        raise UsageError(f"mesh must be one of {', '.join(PRIMITIVES)}, not {name!r}")
+    mesh, _report = tangents.with_tangents(BUILDERS[name]())
     return mesh
 
 

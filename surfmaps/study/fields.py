@@ -24,6 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
+from surfmaps import io
+
 #: The synthetic fields, in report order.
 SYNTHETIC_FIELDS = ("smooth", "walls", "steps", "white", "grooves", "const0", "const_half",
                     "const1", "ramp16", "smooth8")
@@ -107,9 +109,7 @@ def sample_names() -> list[str]:
 def load_sample(name: str, size: int) -> np.ndarray:
     """A sample material's height (sample_textures/<name>_height.png) resampled to size² with
     area averaging (cv2.INTER_AREA; cubic when enlarging), clipped to [0, 1]."""
-    import cv2
-
-    from surfmaps import io
+    import cv2  # third-party, heavy: only when a sample map is resampled
 
     height, _image = io.read_height(SAMPLE_DIR / f"{name}_height.png")
     if height.shape != (size, size):

@@ -15,6 +15,9 @@ import time
 
 import numpy as np
 
+from surfmaps import normals
+from surfmaps.select.metrics import summary
+
 #: Periods (texels) of the sinusoids measured.
 PERIODS = (64.0, 16.0, 8.0, 4.0)
 
@@ -41,9 +44,6 @@ def exact_normal(slopes: np.ndarray, scale: float) -> np.ndarray:
 def measure(size: int = 512, scale: float = 0.05, periods=PERIODS, filters=None,
             repeats: int = 3) -> list[dict]:
     """Rows {filter, period_texels, size, scale, angle_deg {mean, p95, max}, mp_per_s}."""
-    from surfmaps import normals
-    from surfmaps.study.metrics import summary
-
     filters = tuple(filters or normals.FILTERS)
     rows = []
     for period in periods:

@@ -28,8 +28,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from surfmaps.study import ground_truth as gt
-from surfmaps.study import metrics
+from surfmaps.reference.quad import quad_view, render_reference, trace_rays
+from surfmaps.render import camera as camera_module
+from surfmaps.render import preview
+from surfmaps.render.context import get_context, renderer_name
+from surfmaps.select import ground_truth as gt
+from surfmaps.select import metrics
+from surfmaps.select.measure import surface_map
 
 
 def pixel_agreement(uv_a, fetches_a, uv_b, fetches_b, shape) -> tuple[np.ndarray, np.ndarray]:
@@ -59,7 +64,7 @@ def nudge_float32(values: np.ndarray, seed: int) -> np.ndarray:
 def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128),
             frames: int = 5, ctx=None, pooled: dict | None = None,
             height_bits: int = 32) -> tuple[str, list[dict]]:
-    """GLSL study-mode rows for ``configs`` (runner.MethodConfig) × ``views`` ((elevation,
+    """GLSL study-mode rows for ``configs`` (surfmaps.select.measure.MethodConfig) × ``views`` ((elevation,
     azimuth) degrees) on ``height`` (H, W) at relief depth ``scale``; image ``size`` (w, h).
 
     Returns (GL_RENDERER, rows); each row: elevation_deg, azimuth_deg, label, method,
@@ -82,12 +87,6 @@ def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128)
     llvmpipe at 8 bits the same-input reference filters as llvmpipe does: its 8.8 fixed-point
     path, ``SurfaceSampler(unorm8_filter=True)``; the closed-form reference stays float).
     """
-    from surfmaps.reference.quad import quad_view, render_reference, trace_rays
-    from surfmaps.render import camera as camera_module
-    from surfmaps.render import preview
-    from surfmaps.render.context import get_context, renderer_name
-    from surfmaps.study.runner import surface_map
-
     ctx = ctx or get_context()
     surface = surface_map(height, scale)
     surface_bits = None

@@ -50,6 +50,8 @@ from collections import defaultdict
 import numpy as np
 
 from surfmaps import io
+from surfmaps.select.measure import worst_over_azimuths  # noqa: F401  (also for callers)
+from surfmaps.study.runner import SCHEMA
 
 #: Elevations shown as columns of the Markdown error tables (those present in the run).
 TABLE_ELEVATIONS = (90.0, 45.0, 20.0, 10.0, 5.0, 2.0, 1.0)
@@ -108,26 +110,6 @@ def _group(rows, *keys):
     for row in rows:
         out[tuple(row[k] for k in keys)].append(row)
     return out
-
-
-def worst_over_azimuths(rows) -> dict:
-    """{(field, scale, label, elevation): merged row} taking, over azimuths, the row with the
-    largest p95 UV error, with its costs over every azimuth: fetches.mean and
-    fetches.group_max_mean the means over azimuths, fetches.max the largest (so two
-    configurations' costs are compared over the same views whichever azimuth is worst)."""
-    merged = {}
-    for key, group in _group(rows, "field", "scale", "label", "elevation_deg").items():
-        worst = max(group, key=lambda r: r["uv_error_texels"]["p95"])
-        row = dict(worst)
-        if "fetches" in worst:
-            row["fetches"] = dict(worst["fetches"])
-            for cost in ("mean", "group_max_mean"):
-                if cost in worst["fetches"]:
-                    row["fetches"][cost] = float(np.mean([r["fetches"][cost] for r in group]))
-            if "max" in worst["fetches"]:
-                row["fetches"]["max"] = max(r["fetches"]["max"] for r in group)
-        merged[key] = row
-    return merged
 
 
 def _fmt(value: float) -> str:
@@ -436,8 +418,6 @@ def pareto_image(rows, field: str, scale: float, *, panel=(360, 260)) -> np.ndar
 
 def load(path: str | os.PathLike) -> dict:
     """Read a report.json; raises ValueError when its schema is not this version's."""
-    from surfmaps.study.runner import SCHEMA
-
     with open(path, encoding="utf-8") as handle:
         report = json.load(handle)
     if report.get("schema") != SCHEMA:

@@ -18,9 +18,10 @@ from surfmaps.materials import Material
 from surfmaps.reference import methods as reference
 from surfmaps.reference import parallax
 from surfmaps.reference.sampling import SurfaceSampler
+from surfmaps.select import ground_truth as gt
+from surfmaps.select import metrics
 from surfmaps.study import fields
-from surfmaps.study import ground_truth as gt
-from surfmaps.study import metrics
+from surfmaps.surface import surface_map_from_height
 
 SIZE = 32
 RAYS = 8  # RAYS × RAYS entry points
@@ -54,8 +55,6 @@ def _material(method, scale=0.05, **params):
 
 
 def _sampler(height, scale=0.05):
-    from surfmaps.render.preview import surface_map_from_height
-
     return SurfaceSampler(surface_map_from_height(height, max(scale, 1e-6)))
 
 

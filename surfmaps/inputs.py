@@ -1,0 +1,135 @@
+"""Reading what the user named: a height map, a material, a scene or a baked asset.
+
+One rule says whether a TOML file is a scene or a material (``toml_is_scene``), and both
+entry points follow it: ``load_input`` (what ``preview`` and ``validate`` work on: materials,
+and a scene's lights and camera) and ``load_bake_input`` (the Scene a bake writes). A
+``method = "auto"`` material comes back as it is; surfmaps.select.budget resolves it.
+Errors are typed (surfmaps.errors) and name the file.
+"""
+
+from __future__ import annotations
+
+import os
+import tomllib
+from dataclasses import dataclass, field, replace
+
+from surfmaps import gltf_read
+from surfmaps.errors import ImageReadError, MaterialError, UsageError
+from surfmaps.materials import (
+    METHODS,
+    PRIMITIVES,
+    Camera,
+    Material,
+    PointLight,
+    Scene,
+    SceneMesh,
+    load_material,
+    load_scene,
+)
+
+#: Method of a material made from a bare height map.
+DEFAULT_METHOD = "pom"
+
+
+def toml_is_scene(path) -> bool | None:
+    """Whether the TOML file at ``path`` is a scene: it has a top-level ``materials`` table or
+    ``[[meshes]]`` (a material file has neither). None when it cannot be read or parsed (the
+    loaders then report why, with the file's name)."""
+    try:
+        with open(path, "rb") as handle:
+            data = tomllib.load(handle)
+    except (OSError, tomllib.TOMLDecodeError):
+        return None
+    return "meshes" in data or "materials" in data
+
+
+@dataclass
+class PreviewInput:
+    """What ``surfmaps preview`` / ``validate`` work on: materials, and the scene's lights and
+    camera when the input was a scene (else None: the caller's defaults apply)."""
+
+    materials: list[Material]
+    lights: list[PointLight] | None = None
+    camera: Camera | None = None
+    scene: object | None = None
+    #: Texels by material name, for a baked asset (what the bake wrote; else built from files).
+    surface_maps: dict = field(default_factory=dict)
+    base_color_maps: dict = field(default_factory=dict)
+
+
+def load_input(path, *, method: str | None = None, scale: float | None = None) -> PreviewInput:
+    """Materials to preview from ``path``: a scene TOML (every material a mesh uses, with the
+    scene's lights and camera), a material TOML (``surfmaps.materials.load_material``), a
+    baked .glb/.gltf asset (its materials and the texels it holds,
+    ``surfmaps.gltf_read``), or a height map image (a material of method ``method`` or
+    DEFAULT_METHOD). ``method`` and ``scale`` override the file's values when given. A
+    ``method = "auto"`` material stays as it is (surfmaps.select.budget.resolve_input resolves
+    it). Raises MaterialError / UsageError."""
+    if method is not None and method not in METHODS:
+        raise UsageError(f"unknown method {method!r} (one of {', '.join(METHODS)})")
+    path = os.fspath(path)
+    lights = camera = None
+    surface_maps, base_color_maps = {}, {}
+    if path.lower().endswith((".glb", ".gltf")):
+        assets = gltf_read.read_materials(path)
+        found = [asset.material for asset in assets]
+        surface_maps = {a.material.name: a.surface_map for a in assets
+                        if a.surface_map is not None}
+        base_color_maps = {a.material.name: a.base_color_map for a in assets
+                           if a.base_color_map is not None}
+    elif path.lower().endswith(".toml"):
+        if toml_is_scene(path):  # unreadable (None): load_material reports the problem
+            scene = load_scene(path)
+            used = []
+            for mesh in scene.meshes:
+                if mesh.material not in used:
+                    used.append(mesh.material)
+            found = [scene.materials[name] for name in used]
+            lights, camera = list(scene.lights), scene.camera
+        else:
+            found = [load_material(path)]
+    else:
+        stem = os.path.splitext(os.path.basename(path))[0]
+        if not os.path.isfile(path):
+            raise ImageReadError("no such file", path=path)
+        found = [Material(name=stem[:-len("_height")] if stem.endswith("_height") else stem,
+                          method=method or DEFAULT_METHOD, height_map=path)]
+    changes = {}
+    if method is not None:
+        changes["method"] = method
+    if scale is not None:
+        if not scale >= 0:
+            raise UsageError(f"scale must be >= 0, not {scale}")
+        changes["scale"] = float(scale)
+    found = [replace(m, **changes) for m in found]
+    if is_scene_input := (camera is not None):
+        scene.materials = {**scene.materials, **{m.name: m for m in found}}
+    if changes and surface_maps:
+        # The asset's texels were baked for its own method and scale (an RGB-only normal map
+        # has no heights to march): render the asset as it is.
+        raise UsageError(f"{path}: a method or scale override does not apply to a baked "
+                         f"asset")
+    return PreviewInput(materials=found, lights=lights, camera=camera,
+                        scene=scene if is_scene_input else None, surface_maps=surface_maps,
+                        base_color_maps=base_color_maps)
+
+
+def load_bake_input(path: str, mesh: str | None = None) -> Scene:
+    """A Scene from a scene TOML, or from a material TOML plus a mesh (a mesh file or one of
+    surfmaps.materials.PRIMITIVES); ``toml_is_scene`` tells which. Raises UsageError when a
+    scene comes with a mesh or a material without one, MaterialError on a bad file."""
+    is_scene = toml_is_scene(path)
+    if is_scene is None:
+        is_scene = mesh is None  # unreadable: let the loader report the problem
+    if is_scene:
+        if mesh is not None:
+            raise UsageError(f"{path}: a mesh goes with a material file, not a scene")
+        return load_scene(path)
+    if mesh is None:
+        raise UsageError(f"{path}: a material file needs a mesh (a mesh file or one of "
+                         f"{', '.join(PRIMITIVES)})")
+    material = load_material(path)
+    if mesh not in PRIMITIVES and not os.path.isfile(mesh):
+        raise MaterialError("no such file", path=mesh)
+    return Scene(materials={material.name: material},
+                 meshes=[SceneMesh(source=mesh, material=material.name)], path=path)

@@ -1,0 +1,265 @@
+"""Choosing the cheapest method that meets an error budget, from the study's measured rows.
+
+This is the selection rule of ``method = "auto"`` (issue 7, item 5c): given a report's rows
+for one height field and scale, an ``error_budget`` in texels and the grazing elevation the
+budget is stated at, keep the configurations whose worst-azimuth p95 UV error is within the
+budget at that elevation and at every measured elevation above it, and pick the one with the
+fewest fetches per pixel at that elevation (the 8×4 group maximum by default: what a GPU pays).
+The baker's side (a Material field, plan.needs, the bake report) belongs to the materials and
+plan modules; this function is what they would call.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from surfmaps import inputs
+from surfmaps.errors import MaterialError
+from surfmaps.materials import AUTO, PYRAMID_METHODS
+from surfmaps.reference.sampling import SurfaceSampler
+from surfmaps.select import measure
+from surfmaps.select.measure import worst_over_azimuths
+from surfmaps.surface import material_height  # noqa: F401  (re-exported: part of the auto API)
+
+
+@dataclass
+class Choice:
+    """label/method/params of the chosen configuration (None when nothing meets the budget),
+    its error (texels) and cost (fetches) at the stated elevation; left_out: [{label, error,
+    cost, reason}] for every other configuration, cheapest first."""
+
+    label: str | None
+    method: str | None
+    params: dict
+    error_texels: float
+    fetches: float
+    left_out: list = field(default_factory=list)
+
+    def as_dict(self) -> dict:
+        return {"label": self.label, "method": self.method, "params": self.params,
+                "error_texels": self.error_texels, "fetches": self.fetches,
+                "left_out": self.left_out}
+
+
+def cheapest(rows, *, field_name: str, scale: float, budget_texels: float,
+             elevation_deg: float, statistic: str = "p95",
+             cost: str = "group_max_mean", methods=None) -> Choice:
+    """The cheapest configuration of ``rows`` (report rows) meeting the budget (module doc).
+
+    field_name, scale: which field's rows; statistic: key of uv_error_texels; cost: key of
+    fetches; methods: restrict to these method names. Raises ValueError when the rows have
+    no data at ``elevation_deg`` for that field and scale."""
+    merged = worst_over_azimuths([r for r in rows if r["field"] == field_name
+                                  and r["scale"] == scale
+                                  and (methods is None or r["method"] in methods)])
+    labels = sorted({k[2] for k in merged})
+    if not any(k[3] == elevation_deg for k in merged):
+        raise ValueError(f"no study rows for {field_name} at scale {scale:g} and "
+                         f"{elevation_deg:g}°")
+    candidates = []
+    for label in labels:
+        at = merged.get((field_name, scale, label, elevation_deg))
+        if at is None:
+            continue
+        above = [r for k, r in merged.items() if k[2] == label and k[3] >= elevation_deg]
+        worst = max(r["uv_error_texels"][statistic] for r in above)
+        spend = at["fetches"].get(cost, at["fetches"]["mean"])
+        candidates.append((spend, worst, label, at))
+    candidates.sort(key=lambda c: (c[0], c[1]))
+    chosen = next((c for c in candidates if c[1] <= budget_texels), None)
+    left_out = []
+    for spend, worst, label, _row in candidates:
+        if chosen is not None and label == chosen[2]:
+            continue
+        reason = (f"{statistic} {worst:.3g} texels > budget {budget_texels:g}"
+                  if worst > budget_texels else "costs more")
+        left_out.append({"label": label, "error": worst, "cost": spend, "reason": reason})
+    if chosen is None:
+        return Choice(None, None, {}, float("nan"), float("nan"), left_out)
+    spend, worst, label, row = chosen
+    return Choice(label, row["method"], dict(row["params"]), worst, spend, left_out)
+
+
+def choose_for_height(height, scale: float, *, budget_texels: float, elevation_deg: float,
+                      configs=None, rays: int = 32, azimuths=(0.0, 45.0),
+                      elevations=None, cost: str = "group_max_mean") -> Choice:
+    """Measure ``configs`` (default: measure.method_grid()) on this height map at the stated
+    elevation and every study elevation above it, then pick with ``cheapest``.
+
+    height (H, W) in [0, 1] (the material's own map; tiling for maxmip, any size),
+    scale its relief depth, rays² entry points per view. About 1–3 s at 256² on one core.
+    This is what a baker would call for ``method = "auto"`` with ``error_budget`` (texels) at
+    ``elevation_deg``; the returned Choice lists what it left out and why."""
+    height = np.asarray(height, dtype=np.float32)
+    configs = tuple(configs or measure.method_grid())
+    if elevations is None:
+        elevations = [e for e in measure.ELEVATIONS_DEG if e >= elevation_deg]
+        if elevation_deg not in elevations:
+            elevations.append(float(elevation_deg))
+    options = measure.MeasureOptions(rays=(rays, rays), methods=configs, soft_samples=1)
+    sampler = SurfaceSampler(measure.surface_map(height, scale))
+    rows = []
+    for elevation in elevations:
+        for azimuth in azimuths:
+            _truth, part = measure.measure_view(height, height, sampler, scale, elevation,
+                                               azimuth, options)
+            rows += [{"field": "material", "scale": scale, "elevation_deg": elevation,
+                      "azimuth_deg": azimuth, **row} for row in part]
+    return cheapest(rows, field_name="material", scale=scale, budget_texels=budget_texels,
+                    elevation_deg=elevation_deg, cost=cost)
+
+
+#: Material fields a study configuration sets (MethodConfig.material); resolve_material copies
+#: exactly these from the measured configuration, so the baked material is the one measured.
+_MEASURED_FIELDS = ("bias", "iterations", "min_steps", "max_steps", "refinement_steps",
+                    "refinement_tolerance_texels")
+
+
+def auto_ladder() -> tuple:
+    """Configurations ``method = "auto"`` measures besides the study grid: the step counts
+    between the grid's (POM 12, 20, 24, 28; relief 16/24 with 2 bisections) and the thesis'
+    N·V mix with a higher floor (POM 12–32, 16–32). The grid's counts double from one to the
+    next; a budget that 16 steps miss and 32 meet is often met by 24 or 28, or by the mix
+    that spends its 32 only at grazing views."""
+    return (tuple(measure.fixed_steps("pom", m) for m in (12, 20, 24, 28))
+            + tuple(measure.fixed_steps("relief", m, refinement_steps=2) for m in (16, 24))
+            + tuple(measure.MethodConfig("pom", f"pom-mix-{low}-32",
+                                        (("max_steps", 32), ("min_steps", low)))
+                    for low in (12, 16)))
+
+
+def auto_configs(material, size: int, configs=None) -> tuple:
+    """The configurations ``method = "auto"`` measures for ``material`` on a size² map.
+
+    configs (default measure.method_grid() + auto_ladder()) with every Λ-rule configuration
+    replaced by the
+    fixed step count it has at the material's budget elevation (a Material holds step counts,
+    not the Λ rule), duplicates dropped; maxmip only with edges = "wrap" (it tiles); "normal"
+    left out when the material asks for shadows or silhouettes (it shifts no UV)."""
+    out, seen = [], set()
+    for config in tuple(configs or measure.method_grid() + auto_ladder()):
+        params = dict(config.params)
+        if "texels_per_step" in params:
+            steps = measure.budget_steps(material.scale, size, material.budget_elevation_deg,
+                                        params.pop("texels_per_step"))
+            config = measure.fixed_steps(config.method, steps, **params)
+        if config.method in PYRAMID_METHODS and material.edges != "wrap":
+            continue
+        if config.method == "normal" and (material.shadows or material.silhouettes):
+            continue
+        key = (config.method, tuple(sorted(config.params)))
+        if key not in seen:
+            seen.add(key)
+            out.append(config)
+    return tuple(out)
+
+
+def resolve_material(material, *, rays: int = 32, confirm_rays: int | None = 64,
+                     azimuths=(0.0, 45.0), configs=None, height=None, batch: int = 4):
+    """(concrete Material, Choice) for a ``method = "auto"`` material.
+
+    Measures ``auto_configs`` on the material's own height map (``material_height``; or
+    ``height`` when given) at ``budget_elevation_deg`` and every study elevation above it
+    with rays² entry points per view (``choose_for_height``) and returns a copy of the
+    material with the chosen method and the chosen configuration's parameters (bias, steps,
+    iterations, refinement steps and texel tolerance as measured), ``error_budget`` kept for
+    the record.
+
+    confirm_rays: the p95 of a regular rays² grid varies with the grid on maps with periodic
+    thin features (bricks' mortar, plank gaps: pom-22 on bricks at 20° is 0.51 texel on 32²,
+    1.18 on 64²), so the candidates within budget on the coarse grid are re-measured, cheapest
+    first and ``batch`` at a time, on the study's confirm_rays² grid, and the first batch with
+    one within budget there gives the choice (its error and fetches are the confirm grid's).
+    None skips this. About 1–5 s at 512² (32² + 64²) on one core. A material whose method is
+    not "auto" comes back unchanged with Choice None. Raises MaterialError when no
+    configuration meets the budget."""
+    if material.method != AUTO:
+        return material, None
+    if material.error_budget is None or not material.error_budget > 0:
+        raise MaterialError(f"{material.name}: error_budget: method = \"auto\" needs a budget "
+                            f"> 0 (texels)", path=material.path)
+    if material.height_map is None and height is None:
+        raise MaterialError(f"{material.name}: height_map: is missing: method auto reads a "
+                            f"height map", path=material.path)
+    if height is None:
+        height = material_height(material)
+    chosen_from = auto_configs(material, height.shape[1], configs)
+    choice = choose_for_height(height, material.scale, budget_texels=material.error_budget,
+                               elevation_deg=material.budget_elevation_deg,
+                               configs=chosen_from, rays=rays, azimuths=azimuths)
+    if choice.method is not None and confirm_rays:
+        choice = _confirm(height, material, choice, chosen_from, confirm_rays, azimuths, batch)
+    if choice.method is None:
+        best = min(choice.left_out, key=lambda c: c["error"], default=None)
+        hint = (f" (most accurate: {best['label']}, p95 {best['error']:.3g} texels)"
+                if best else "")
+        raise MaterialError(f"{material.name}: error_budget: no method meets "
+                            f"{material.error_budget:g} texels at "
+                            f"{material.budget_elevation_deg:g}°{hint}", path=material.path)
+    config = next(c for c in chosen_from if c.label == choice.label)
+    measured = config.material(material.scale)
+    concrete = replace(material, method=choice.method,
+                       **{k: getattr(measured, k) for k in _MEASURED_FIELDS})
+    return concrete, choice
+
+
+def auto_report(material, choice, seconds: float | None = None) -> dict:
+    """The bake report's record of one auto choice (JSON-ready): budget, elevation, what was
+    chosen (label, method, params), its p95 error and fetches (8×4 group maximum, mean over
+    pixels) at that elevation, and every configuration left out with its reason."""
+    return {"material": material.name, "error_budget_texels": material.error_budget,
+            "elevation_deg": material.budget_elevation_deg, "chosen": choice.label,
+            "method": choice.method, "params": choice.params,
+            "error_texels": choice.error_texels, "fetches": choice.fetches,
+            "statistic": "p95 UV error, worst azimuth, at and above the elevation",
+            "cost": "fetches per pixel, mean of 8x4 group maxima",
+            "seconds": seconds, "left_out": choice.left_out}
+
+
+def _confirm(height, material, coarse: Choice, configs, rays: int, azimuths, batch: int
+             ) -> Choice:
+    """Re-measure the coarse grid's within-budget candidates (cheapest first, ``batch`` at a
+    time) on rays² and return the first batch's choice that still meets the budget; the
+    others are left out with the confirm grid's reason. Choice(None) when none does."""
+    by_label = {c.label: c for c in configs}
+    passing = [coarse.label] + [item["label"] for item in coarse.left_out
+                                if item["reason"] == "costs more"]
+    dropped = []
+    for start in range(0, len(passing), batch):
+        labels = passing[start:start + batch]
+        fine = choose_for_height(height, material.scale, budget_texels=material.error_budget,
+                                 elevation_deg=material.budget_elevation_deg,
+                                 configs=[by_label[label] for label in labels], rays=rays,
+                                 azimuths=azimuths)
+        if fine.method is not None:
+            rest = [item for item in coarse.left_out if item["label"] not in labels]
+            fine.left_out = dropped + [dict(item, reason=f"{item['reason']} (on {rays}² rays)")
+                                       for item in fine.left_out] + rest
+            fine.left_out.sort(key=lambda item: item["cost"])
+            return fine
+        dropped += [dict(item, reason=f"{item['reason']} on {rays}² rays (met it on the "
+                                      f"coarser grid)") for item in fine.left_out]
+    left_out = dropped + [item for item in coarse.left_out if item["label"] not in passing]
+    return Choice(None, None, {}, float("nan"), float("nan"), left_out)
+
+
+def resolve_input(loaded: inputs.PreviewInput) -> inputs.PreviewInput:
+    """``loaded`` (surfmaps.inputs.load_input) with every ``method = "auto"`` material resolved
+    to its concrete one (``resolve_material``, as the baker does), in its list and in its
+    scene. Returns ``loaded`` itself when no material is "auto"."""
+    if not any(m.method == AUTO for m in loaded.materials):
+        return loaded
+    found = [resolve_material(m)[0] for m in loaded.materials]
+    scene = loaded.scene
+    if scene is not None:
+        scene.materials = {**scene.materials, **{m.name: m for m in found}}
+    return replace(loaded, materials=found, scene=scene)
+
+
+def load_input(path, *, method: str | None = None, scale: float | None = None
+               ) -> inputs.PreviewInput:
+    """``surfmaps.inputs.load_input`` with ``method = "auto"`` materials resolved
+    (``resolve_input``): what ``surfmaps preview`` and ``validate`` render."""
+    return resolve_input(inputs.load_input(path, method=method, scale=scale))
