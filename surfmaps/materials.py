@@ -33,17 +33,59 @@ from dataclasses import dataclass, field, fields
 from surfmaps.errors import MaterialError
 from surfmaps.primitives import NAMES as primitive_names
 
-METHODS = ("phong", "blinn_phong", "normal", "parallax", "offset_limited", "iterative", "steep",
-           "pom", "relief", "maxmip")
+
+
+@dataclass(frozen=True)
+class Method:
+    """One shading method: what its shader reads and does (the method registry).
+
+    normal_map: reads the normal map (tangents, RGB surface texture, USE_NORMAL_MAP);
+    height: shifts the texture coordinate by the height (RGBA surface texture, USE_HEIGHT,
+    the METHOD_<NAME> define); marching: marches a ray with a step count (MAX_STEPS_BOUND);
+    pyramid: traces the max pyramid of the height (u_height_pyramid, MAXMIP_ITERATIONS);
+    uniforms: the method's own uniforms (surfmaps.plan adds the shared ones). surfmaps.plan
+    turns these into a Plan, surfmaps.reference.methods holds each CPU tracer."""
+
+    name: str
+    normal_map: bool = False
+    height: bool = False
+    marching: bool = False
+    pyramid: bool = False
+    uniforms: tuple[str, ...] = ()
+
+    @property
+    def define(self) -> str:
+        """The #define that selects the method in the shader library."""
+        return f"METHOD_{self.name.upper()}"
+
+
+#: Every method, in the order of the module doc (the one list: the tuples below derive from it).
+METHOD_TABLE = {m.name: m for m in (
+    Method("phong"),
+    Method("blinn_phong"),
+    Method("normal", normal_map=True),
+    Method("parallax", normal_map=True, height=True, uniforms=("u_scale", "u_bias")),
+    Method("offset_limited", normal_map=True, height=True, uniforms=("u_scale", "u_bias")),
+    Method("iterative", normal_map=True, height=True,
+           uniforms=("u_scale", "u_bias", "u_iterations")),
+    Method("steep", normal_map=True, height=True, marching=True,
+           uniforms=("u_scale", "u_min_steps", "u_max_steps")),
+    Method("pom", normal_map=True, height=True, marching=True,
+           uniforms=("u_scale", "u_min_steps", "u_max_steps")),
+    Method("relief", normal_map=True, height=True, marching=True,
+           uniforms=("u_scale", "u_min_steps", "u_max_steps", "u_refinement_steps")),
+    Method("maxmip", normal_map=True, height=True, pyramid=True,
+           uniforms=("u_scale", "u_height_pyramid")),
+)}
+METHODS = tuple(METHOD_TABLE)
 #: Methods that shift the texture coordinate (they read the height map).
-PARALLAX_METHODS = ("parallax", "offset_limited", "iterative", "steep", "pom", "relief",
-                    "maxmip")
+PARALLAX_METHODS = tuple(m.name for m in METHOD_TABLE.values() if m.height)
 #: Methods that trace the max pyramid of the height map (surfmaps.pyramid; docs/maxmip.md).
-PYRAMID_METHODS = ("maxmip",)
+PYRAMID_METHODS = tuple(m.name for m in METHOD_TABLE.values() if m.pyramid)
 #: Methods that march a ray through the height field with a step count.
-MARCHING_METHODS = ("steep", "pom", "relief")
+MARCHING_METHODS = tuple(m.name for m in METHOD_TABLE.values() if m.marching)
 #: Methods that read a normal map.
-NORMAL_MAPPED_METHODS = ("normal",) + PARALLAX_METHODS
+NORMAL_MAPPED_METHODS = tuple(m.name for m in METHOD_TABLE.values() if m.normal_map)
 #: The ``method`` value that asks the baker to choose (needs ``error_budget``).
 AUTO = "auto"
 #: Default grazing elevation (degrees) an ``error_budget`` holds at (and at every view above).

@@ -30,6 +30,7 @@ from surfmaps.materials import (
     MAX_LIGHTS,
     MAX_STEPS_BOUND,
     MAXMIP_ITERATIONS,  # re-exported: the compile-time bound of every sampling loop
+    METHOD_TABLE,
     METHODS,
     NORMAL_MAPPED_METHODS,
     PARALLAX_METHODS,
@@ -49,15 +50,8 @@ UNIFORMS_ALWAYS = ("u_model", "u_view", "u_projection", "u_normal_matrix", "u_ca
                    "u_ambient", "u_diffuse", "u_specular", "u_shininess")
 UNIFORMS_LIGHTS = ("u_light_position", "u_light_ambient", "u_light_diffuse", "u_light_specular",
                    "u_light_attenuation")
-UNIFORMS_BY_METHOD = {
-    "parallax": ("u_scale", "u_bias"),
-    "offset_limited": ("u_scale", "u_bias"),
-    "iterative": ("u_scale", "u_bias", "u_iterations"),
-    "steep": ("u_scale", "u_min_steps", "u_max_steps"),
-    "pom": ("u_scale", "u_min_steps", "u_max_steps"),
-    "relief": ("u_scale", "u_min_steps", "u_max_steps", "u_refinement_steps"),
-    "maxmip": ("u_scale", "u_height_pyramid"),
-}
+#: Each parallax method's own uniforms (surfmaps.materials.METHOD_TABLE, the method registry).
+UNIFORMS_BY_METHOD = {m.name: m.uniforms for m in METHOD_TABLE.values() if m.height}
 #: Channels string of the max pyramid texture: level 0 holds each bilinear cell's four corner
 #: heights (RGBA), levels >= 1 the maxima of each cell's 2 x 2 children
 #: (surfmaps.pyramid.texture_levels).
@@ -192,7 +186,7 @@ def needs(material: Material, light_count: int = 1, *, lighting: str | None = No
                               f"method {method} lights with the mesh normal only"))
     if parallax:
         plan.defines["USE_HEIGHT"] = None
-        plan.defines[f"METHOD_{method.upper()}"] = None
+        plan.defines[METHOD_TABLE[method].define] = None
         plan.uniforms.extend(UNIFORMS_BY_METHOD[method])
         if method in MARCHING_METHODS:
             plan.defines["MAX_STEPS_BOUND"] = MAX_STEPS_BOUND

@@ -126,6 +126,26 @@ def test_the_cpu_registry_has_every_normal_mapped_method_and_nothing_else():
         assert shadow is expected, method
 
 
+def test_every_method_of_the_registry_is_planned_traced_and_compiled():
+    """materials.METHOD_TABLE is the one list: plan compiles each parallax method's define,
+    the CPU reference traces every normal-mapped one, and the GLSL library has its branch."""
+    from surfmaps import plan
+    from surfmaps.materials import METHOD_TABLE, Material
+    from surfmaps.reference import methods
+
+    fragment = (LIBRARY / "render" / "shaders" / "surfmaps.frag.glsl").read_text()
+    for name, method in METHOD_TABLE.items():
+        planned = plan.needs(Material(name="m", method=name, height_map="h.png"))
+        assert planned.needs_tangents == method.normal_map, name
+        assert planned.needs_height == method.height, name
+        assert ("u_height_pyramid" in planned.textures) == method.pyramid, name
+        assert ("MAX_STEPS_BOUND" in planned.defines) == method.marching, name
+        assert set(method.uniforms) <= set(planned.uniforms) | set(planned.textures), name
+        assert (name in methods.METHOD_FUNCTIONS) == method.normal_map, name
+        if method.height:
+            assert method.define in planned.defines and method.define in fragment, name
+
+
 def test_the_parameter_table_names_the_contract_types():
     """Every parameter's uniform is a uniform of the shader contract, of the same GLSL type,
     and every uniform a method reads from the material is in the table."""
