@@ -17,6 +17,14 @@ from surfmaps.errors import UsageError
 from surfmaps.materials import NORMAL_MAPPED_METHODS, PARALLAX_METHODS, Material
 
 
+def normal_options(source) -> normals.NormalOptions:
+    """The options a normal map is baked with from a material (or a plan.TextureSource, or
+    anything with ``scale``, ``filter`` and ``edges``): OpenGL convention, the relief scale
+    that the parallax uses too (conventions.md)."""
+    return normals.NormalOptions(scale=float(source.scale), filter=source.filter,
+                                 edges=source.edges)
+
+
 def surface_map_from_height(height: np.ndarray, scale: float, *, filter: str = "central",
                             edges: str = "wrap") -> np.ndarray:
     """The float RGBA surface map the shaders sample: RGB = n * 0.5 + 0.5, A = height.
@@ -24,11 +32,15 @@ def surface_map_from_height(height: np.ndarray, scale: float, *, filter: str = "
     height: (H, W) float in [0, 1], row 0 = top. The normal is ``normals.from_height`` with the
     same ``scale`` as the parallax (conventions.md), OpenGL convention. Returns (H, W, 4) float32.
     """
+    return _from_height(height, normals.NormalOptions(scale=float(scale), filter=filter,
+                                                      edges=edges))
+
+
+def _from_height(height: np.ndarray, options: normals.NormalOptions) -> np.ndarray:
     height = np.asarray(height, dtype=np.float32)
     if height.ndim != 2:
         raise UsageError(f"height must be (H, W), got shape {height.shape}")
-    normal = normals.from_height(height, normals.NormalOptions(scale=float(scale), filter=filter,
-                                                               edges=edges))
+    normal = normals.from_height(height, options)
     return np.concatenate([normal * 0.5 + 0.5, height[..., None]], axis=2).astype(np.float32)
 
 
@@ -81,8 +93,7 @@ def surface_map_for_material(material: Material) -> np.ndarray | None:
         return rgb.astype(np.float32)
     if height is None:
         raise UsageError(f"{material.name}: method {material.method} needs a height_map")
-    return surface_map_from_height(height, material.scale, filter=material.filter,
-                                   edges=getattr(material, "edges", "wrap"))
+    return _from_height(height, normal_options(material))
 
 
 def material_height(material):

@@ -15,6 +15,7 @@ import numpy as np
 from surfmaps import io, normals, packing, pyramid
 from surfmaps.errors import UsageError
 from surfmaps.plan import TextureSource
+from surfmaps.surface import normal_options
 
 TEXTURE_FOLDER = "textures"
 
@@ -38,9 +39,7 @@ def texture_pixels(source: TextureSource) -> np.ndarray:
                              path=source.normal_map)
         normal = normals.decode(existing.pixels[:, :, :3])
     else:
-        options = normals.NormalOptions(scale=source.scale, filter=source.filter,
-                                        edges=source.edges)
-        normal = normals.from_height(height, options)
+        normal = normals.from_height(height, normal_options(source))
     if source.channels == "RGBA":
         if height.shape != normal.shape[:2]:
             raise UsageError(f"height map {source.height_map} and normal map "
