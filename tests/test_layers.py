@@ -54,9 +54,10 @@ def test_the_layers_contract_is_kept():
     """lint-imports over pyproject's contract: every import of surfmaps points down."""
     if importlib.util.find_spec("importlinter") is None:
         pytest.skip("import-linter is not installed (pip install -e '.[test]')")
-    script = Path(sys.executable).with_name("lint-imports")
-    command = [str(script)] if script.exists() else ["lint-imports"]
-    run = subprocess.run(command + ["--no-cache"], cwd=REPO, capture_output=True, text=True)
+    # the lint-imports console script's entry point, run by the interpreter under test
+    command = [sys.executable, "-c", "import sys; from importlinter.cli import "
+               "lint_imports_command; sys.exit(lint_imports_command())", "--no-cache"]
+    run = subprocess.run(command, cwd=REPO, capture_output=True, text=True)
     assert run.returncode == 0, run.stdout[-4000:] + run.stderr[-2000:]
     assert "1 kept, 0 broken" in run.stdout, run.stdout[-2000:]
 
