@@ -1,17 +1,24 @@
-"""surfmaps info FILE: size, channels, bit depth, value range, whether it tiles."""
+"""surfmaps info FILE: size, channels, bit depth, value range, whether it tiles; with --normal,
+the settings that reproduce a supplied normal map from FILE."""
 
 import click
 
-from surfmaps import info, io
+from surfmaps import info, io, normal_fit, normals
 from surfmaps.cli.output import emit, json_option, reports_errors
 
 
 @click.command(help="Describe an image: size, channels, bit depth, value range and whether it "
-                    "tiles seamlessly.")
+                    "tiles seamlessly. With --normal, fit the scale, invert flag and green "
+                    "convention that best reproduce a normal map shipped with this height or "
+                    "depth map.")
 @click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--normal", "normal_map", type=click.Path(dir_okay=False),
+              help="A normal map shipped with FILE: print the settings that reproduce it.")
+@click.option("--fit-filters", is_flag=True,
+              help="With --normal: also try every gradient filter, not only central.")
 @json_option
 @reports_errors
-def command(file, as_json):
+def command(file, normal_map, fit_filters, as_json):
     description = info.describe(io.read_image(file, nonfinite="clean"))
     lines = [
         f"{description['path']}: {description['width']}x{description['height']}, "
@@ -22,4 +29,28 @@ def command(file, as_json):
         f"(seam ratio h {description['seam_ratio']['horizontal']:.2f}, "
         f"v {description['seam_ratio']['vertical']:.2f})",
     ]
+    if normal_map:
+        edges = "wrap" if description["tiles_seamlessly"] else "clamp"
+        filters = normals.FILTERS if fit_filters else ("central",)
+        fit = normal_fit.fit_normal_map_files(file, normal_map, filters=filters, edges=edges)
+        description["normal_fit"] = {"normal_map": normal_map, "edges": edges, **fit.as_dict()}
+        lines += _fit_lines(normal_map, fit, edges)
     emit(description, as_json=as_json, human="\n".join(lines))
+
+
+def _fit_lines(normal_map, fit, edges):
+    flat = next(c for c in fit.candidates if c.scale == 0.0) if any(
+        c.scale == 0.0 for c in fit.candidates) else None
+    settings = f"--scale {fit.scale:.4g} --convention {fit.convention} --edges {edges}"
+    if fit.filter != "central":
+        settings += f" --filter {fit.filter}"
+    if fit.invert:
+        settings += " --invert"
+    lines = [f"  reproduces {normal_map} with: {settings}",
+             f"    angle to it: mean {fit.mean_deg:.2f}°, p50 {fit.p50_deg:.2f}°, "
+             f"p95 {fit.p95_deg:.2f}°, max {fit.max_deg:.1f}° ({fit.texels} texels)"]
+    if fit.invert:
+        lines.append("    FILE is a depth map (white = deep): height = 1 - depth")
+    if flat is not None:
+        lines.append(f"    (a flat map would be {flat.mean_deg:.2f}° off on average)")
+    return lines
