@@ -133,12 +133,18 @@ def fit_normal_map_files(height_path, normal_path, *, filters: tuple[str, ...] =
     """:func:`fit_normal_settings` on two files: a height (or depth) map and the normal map
     shipped with it (8/16-bit codes or float ``n * 0.5 + 0.5``, as surfmaps writes them)."""
     height, _ = io.read_height(height_path)
-    supplied = io.read_image(normal_path)
+    return fit_normal_settings(height, read_normal_map(normal_path), filters=filters,
+                               edges=edges)
+
+
+def read_normal_map(path) -> np.ndarray:
+    """Decoded (H, W, 3) float32 normals of a normal-map file (8/16-bit codes, or float
+    ``n * 0.5 + 0.5``); InputError naming the file when it has fewer than 3 channels."""
+    supplied = io.read_image(path)
     if supplied.channels < 3:
         raise InputError(f"a normal map needs 3 channels, this one has {supplied.channels}",
-                         path=normal_path)
-    return fit_normal_settings(height, decode(supplied.pixels[..., :3]), filters=filters,
-                               edges=edges)
+                         path=path)
+    return decode(supplied.pixels[..., :3])
 
 
 def _target_normals(supplied: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
@@ -229,3 +235,64 @@ def _candidate(gu, gv, target, invert, convention, filter_name, scale) -> Candid
     angles = _angles_deg(gu, gv, target, _signed_scales(scale, invert, convention))
     return Candidate(invert=invert, convention=convention, filter=filter_name, scale=scale,
                      mean_deg=float(angles.mean()), p95_deg=float(np.percentile(angles, 95)))
+
+
+#: The curl ratio must be this far from 1 (either way) for a verdict: below it the map's relief
+#: is too separable (h(u, v) = f(u) + g(v) has zero curl either way) or too noisy to tell.
+GREEN_VERDICT_RATIO = 2.0
+
+
+@dataclass(frozen=True)
+class GreenCheck:
+    """Which green convention a normal map's own slopes support.
+
+    A height field's slopes (p, q) = (dh/du, dh/dv) have zero curl: dp/dv - dq/du = 0. Read
+    with the wrong green sign, q becomes -q and the curl becomes 2 d²h/dudv. ``ratio`` is
+    Σ(curl read as OpenGL)² / Σ(curl read as DirectX)²: well below 1 for an OpenGL map, well
+    above 1 for a DirectX map. ``convention`` is "opengl", "directx", or None when the ratio
+    is within GREEN_VERDICT_RATIO of 1 (the map cannot tell).
+    """
+
+    ratio: float
+    convention: str | None
+
+    def as_dict(self) -> dict:
+        return {"curl_ratio": self.ratio, "convention": self.convention}
+
+
+def check_green_convention(normal: np.ndarray) -> GreenCheck:
+    """Tell from a decoded normal map (H, W, 3 float, OpenGL reading: +Y = toward the top row)
+    whether its green channel is OpenGL or DirectX, by the curl of the slopes it implies.
+
+    Slopes are p = -x/z, q = -y/z (texels with z <= 0.2 are left out: their slopes are not
+    trustworthy), differentiated with wrapped central differences. A flat or separable map gives
+    a ratio near 1 and no verdict. Never NaN: an empty sum counts as 0, and 0/0 as ratio 1.
+    """
+    unit = _target_normals(normal, np.asarray(normal).shape[:2])
+    trusted = unit[..., 2] > _MIN_Z_FOR_SLOPES
+    z = np.where(trusted, unit[..., 2], 1.0).astype(np.float64)
+    p = np.where(trusted, -unit[..., 0] / z, 0.0)
+    q = np.where(trusted, -unit[..., 1] / z, 0.0)
+    # v points up and rows go down: d/dv = -d/drow (per texel; the texel size cancels in ratio).
+    dp_dv = -(np.roll(p, -1, axis=0) - np.roll(p, 1, axis=0)) / 2.0
+    dq_du = (np.roll(q, -1, axis=1) - np.roll(q, 1, axis=1)) / 2.0
+    usable = trusted & np.roll(trusted, 1, 0) & np.roll(trusted, -1, 0) \
+        & np.roll(trusted, 1, 1) & np.roll(trusted, -1, 1)
+    as_opengl = float(np.sum((dp_dv - dq_du)[usable] ** 2))
+    as_directx = float(np.sum((dp_dv + dq_du)[usable] ** 2))
+    if as_opengl == as_directx:
+        ratio = 1.0
+    elif as_directx == 0.0:
+        ratio = float(np.finfo(np.float64).max)
+    else:
+        ratio = as_opengl / as_directx
+    if ratio * GREEN_VERDICT_RATIO <= 1.0:
+        return GreenCheck(ratio, "opengl")
+    if ratio >= GREEN_VERDICT_RATIO:
+        return GreenCheck(ratio, "directx")
+    return GreenCheck(ratio, None)
+
+
+def check_green_convention_file(path) -> GreenCheck:
+    """:func:`check_green_convention` of a normal-map file."""
+    return check_green_convention(read_normal_map(path))

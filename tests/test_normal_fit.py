@@ -133,3 +133,48 @@ def test_info_normal_names_a_one_channel_normal_map(tmp_path):
                                       str(tmp_path / "h.png")])
     assert result.exit_code == 1
     assert "h.png: a normal map needs 3 channels" in result.output
+
+
+def non_separable_normals(size=128, convention="opengl"):
+    """Exact normals of h = 0.1 sin(2πu) sin(2πv) + 0.05 sin(4πu + 2πv): d²h/dudv ≠ 0."""
+    u = (np.arange(size) + 0.5) / size
+    v = 1.0 - (np.arange(size) + 0.5) / size
+    uu, vv = np.meshgrid(u, v)
+    tau = 2 * np.pi
+    dh_du = 0.1 * tau * np.cos(tau * uu) * np.sin(tau * vv) \
+        + 0.05 * 2 * tau * np.cos(2 * tau * uu + tau * vv)
+    dh_dv = 0.1 * tau * np.sin(tau * uu) * np.cos(tau * vv) \
+        + 0.05 * tau * np.cos(2 * tau * uu + tau * vv)
+    return shipped_normal_map(dh_du, dh_dv, 1.0, convention)
+
+
+@pytest.mark.parametrize("convention", ["opengl", "directx"])
+def test_green_check_tells_the_convention_of_a_non_separable_map(convention):
+    from surfmaps.normal_fit import check_green_convention
+
+    check = check_green_convention(non_separable_normals(convention=convention))
+    assert check.convention == convention
+    # The right reading's curl is only the 8-bit rounding noise: orders below the wrong one's.
+    assert (check.ratio < 0.05) if convention == "opengl" else (check.ratio > 20)
+
+
+def test_green_check_gives_no_verdict_on_flat_or_separable_maps():
+    from surfmaps.normal_fit import check_green_convention
+
+    flat = np.zeros((32, 32, 3), np.float32)
+    flat[..., 2] = 1
+    assert check_green_convention(flat) == check_green_convention(flat)
+    assert check_green_convention(flat).convention is None
+    assert check_green_convention(flat).ratio == 1.0
+    _, dh_du, dh_dv = analytic_field(128)   # f(u) + g(v): zero curl under either reading
+    separable = shipped_normal_map(dh_du, dh_dv, 0.05, "opengl")
+    assert check_green_convention(separable).convention is None
+
+
+@pytest.mark.skipif(not PARALLAX_CUBE.is_dir(), reason="peer data ../shared/peer-data absent")
+def test_green_check_reads_bevy_normal_map_as_opengl():
+    from surfmaps.normal_fit import check_green_convention
+
+    shipped = normals.decode(io.read_image(PARALLAX_CUBE / "cube_normal.png").pixels[..., :3])
+    assert check_green_convention(shipped).convention == "opengl"
+    assert check_green_convention(normals.flip_green(shipped)).convention == "directx"

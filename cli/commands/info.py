@@ -33,8 +33,12 @@ def command(file, normal_map, fit_filters, as_json):
         edges = "wrap" if description["tiles_seamlessly"] else "clamp"
         filters = normals.FILTERS if fit_filters else ("central",)
         fit = normal_fit.fit_normal_map_files(file, normal_map, filters=filters, edges=edges)
-        description["normal_fit"] = {"normal_map": normal_map, "edges": edges, **fit.as_dict()}
+        green = normal_fit.check_green_convention_file(normal_map)
+        description["normal_fit"] = {"normal_map": normal_map, "edges": edges, **fit.as_dict(),
+                                     "green_check": green.as_dict()}
         lines += _fit_lines(normal_map, fit, edges)
+        lines.append(f"    its own slopes say: {green.convention or 'cannot tell'} "
+                     f"(curl ratio {green.ratio:.3g})")
     emit(description, as_json=as_json, human="\n".join(lines))
 
 
