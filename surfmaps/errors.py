@@ -74,3 +74,9 @@ class ValidationFailedError(SurfmapsError):
     """A material's preview disagrees with the CPU reference beyond the documented tolerance."""
 
     exit_code = 4
+
+
+class ResourceError(InputError):
+    """A file reference (glTF URI, material or scene path) that the resource policy refuses:
+    outside the root, a URI scheme, not a regular file, missing, or too large
+    (surfmaps/resources.py). The message never says whether a refused outside target exists."""

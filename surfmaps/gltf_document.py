@@ -1,0 +1,682 @@
+"""A glTF 2.0 document that is edited, not rebuilt (issue 13.1, 16.1, 16.5).
+
+``load`` reads a .glb or .gltf into ``GltfDocument``: the JSON exactly as parsed (a plain dict,
+so every property — extras, unknown extensions, key order, values left at their defaults — is
+written back as it was) plus the bytes of every buffer. pygltflib's typed model is not used for
+the document because its round trip is not faithful: it writes defaults the file did not have
+(``texCoord: 0``, ``alphaMode``, ``scale``, factors …) and drops what its classes do not know.
+The GLB container is parsed here, strictly (magic, version, lengths, chunk order).
+
+Every reference goes through ``surfmaps.resources`` (the one resource policy): buffer and image
+URIs must resolve to regular files inside the root; ``data:`` URIs are size-checked before they
+are decoded. Nothing is fetched by pygltflib or any other loader.
+
+The document is checked against the glTF 2.0 rules a reader relies on (``validate``):
+``extensionsRequired`` ⊆ ``SUPPORTED_EXTENSIONS``; Draco and meshopt compression refused (their
+data cannot be edited faithfully); buffer views inside their buffers, byteStride in 4..252, a
+multiple of 4 and ≥ the element it strides over; accessors with a valid componentType/type,
+aligned offsets and every element inside their buffer view; sparse accessors in range; index
+accessors unsigned byte/short/int scalars; the attributes of a primitive of one count.
+Malformed input raises MeshError (or ResourceError for references) naming the file, one line.
+
+Edits: ``read_accessor`` (numpy, sparse applied, normalised integers as float32 on request),
+``add_accessor`` (new data appended to the document's new-data area), ``set_accessor`` (replace
+an accessor in its slot, so every reference to the index stays valid). ``save`` writes .glb or
+.gltf (+ one .bin, external images copied beside it or kept where they are) atomically: every
+file is first written to a temporary file in its target folder, and only when all of them are
+complete are they renamed into place (the .gltf last). All input buffers are merged into one
+output buffer (GLB allows only one binary chunk); bufferView offsets are moved accordingly, and
+image bytes are never re-encoded.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import struct
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from urllib.parse import quote, unquote
+
+import numpy as np
+
+from surfmaps import resources
+from surfmaps.errors import MeshError, ResourceError, UsageError
+
+COMPONENT_DTYPES = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16,
+                    5125: np.uint32, 5126: np.float32}
+COMPONENT_NAMES = {5120: "BYTE", 5121: "UNSIGNED_BYTE", 5122: "SHORT", 5123: "UNSIGNED_SHORT",
+                   5125: "UNSIGNED_INT", 5126: "FLOAT"}
+TYPE_SHAPES = {"SCALAR": (1, 1), "VEC2": (2, 1), "VEC3": (3, 1), "VEC4": (4, 1),
+               "MAT2": (2, 2), "MAT3": (3, 3), "MAT4": (4, 4)}  # (rows, columns)
+INDEX_COMPONENTS = (5121, 5123, 5125)
+FLOAT, UNSIGNED_INT = 5126, 5125
+ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
+MODE_NAMES = {0: "POINTS", 1: "LINES", 2: "LINE_LOOP", 3: "LINE_STRIP", 4: "TRIANGLES",
+              5: "TRIANGLE_STRIP", 6: "TRIANGLE_FAN"}
+
+#: Extensions whose data this layer keeps faithfully when it edits (their JSON is carried
+#: verbatim and none of them changes how vertex data is stored, except KHR_mesh_quantization,
+#: whose integer attributes ``read_accessor`` reads). A file that *requires* anything else is
+#: refused, as the glTF spec asks of a loader.
+SUPPORTED_EXTENSIONS = frozenset({
+    "KHR_texture_transform", "KHR_mesh_quantization", "KHR_texture_basisu", "EXT_texture_webp",
+    "EXT_texture_avif", "KHR_lights_punctual", "KHR_materials_unlit", "KHR_materials_emissive_strength",
+    "KHR_materials_clearcoat", "KHR_materials_ior", "KHR_materials_sheen",
+    "KHR_materials_specular", "KHR_materials_transmission", "KHR_materials_volume",
+    "KHR_materials_iridescence", "KHR_materials_anisotropy", "KHR_materials_dispersion",
+    "KHR_materials_variants", "KHR_xmp_json_ld", "SURFMAPS_parallax",
+})
+#: Compressed geometry: refused wherever it appears (its accessors hold no plain data).
+COMPRESSION_EXTENSIONS = frozenset({"KHR_draco_mesh_compression", "EXT_meshopt_compression",
+                                    "KHR_meshopt_compression"})
+
+_GLB_MAGIC, _JSON_CHUNK, _BIN_CHUNK = 0x46546C67, 0x4E4F534A, 0x004E4942
+_MIME_MAGIC = ((b"\x89PNG\r\n\x1a\n", "image/png"), (b"\xff\xd8\xff", "image/jpeg"),
+               (b"\xabKTX 20\xbb", "image/ktx2"))
+
+
+@dataclass
+class GltfDocument:
+    """One glTF asset in memory. json: the document dict (edit it in place); buffers: the bytes
+    of each buffer (exactly byteLength long); appended: bytes of buffer views added by
+    ``add_accessor``, stored after the input buffers on save; image_files: the resolved
+    external file behind each image with a file URI; path: the named input; policy: the
+    resource policy its references were checked with."""
+
+    path: str
+    json: dict
+    buffers: list[bytes]
+    policy: resources.ResourcePolicy
+    image_files: dict[int, Path] = field(default_factory=dict)
+    appended: bytearray = field(default_factory=bytearray)
+    _appended_views: set = field(default_factory=set)
+
+    def items(self, key: str) -> list:
+        """A top-level array of the document (``[]`` when absent)."""
+        value = self.json.get(key)
+        return value if isinstance(value, list) else []
+
+    def fail(self, message: str) -> MeshError:
+        return MeshError(message, path=self.path)
+
+
+# ------------------------------------------------------------------------------------------
+# loading and checking
+
+
+def load(path: str | os.PathLike, policy: resources.ResourcePolicy | None = None) -> GltfDocument:
+    """Read and check a .glb/.gltf file; references resolved through ``policy`` (default
+    ``resources.policy_for(path)``). Raises MeshError / ResourceError naming the file."""
+    path = os.fspath(path)
+    policy = policy or resources.policy_for(path)
+    data = resources.read_bytes(path)
+    blob = None
+    if data[:4] == b"glTF":
+        text, blob = _parse_glb(data, path)
+    else:
+        text = data
+    try:
+        document = json.loads(text.decode("utf-8"), parse_constant=_no_constant)
+    except (UnicodeDecodeError, ValueError) as error:
+        # The position only: never echo the file's text (it may not be ours to show).
+        where = f" at line {error.lineno} column {error.colno}" if hasattr(error, "lineno") else ""
+        raise MeshError(f"not a glTF file (invalid JSON{where})", path=path) from None
+    if not isinstance(document, dict):
+        raise MeshError("not a glTF file (the JSON is not an object)", path=path)
+    version = str((document.get("asset") or {}).get("version", ""))
+    if not version.startswith("2."):
+        raise MeshError(f"not a glTF 2.0 file (asset.version {version[:10]!r})", path=path)
+    doc = GltfDocument(path=path, json=document, buffers=[], policy=policy)
+    _check_extensions(doc)
+    doc.buffers = [_buffer_bytes(doc, index, entry, blob)
+                   for index, entry in enumerate(doc.items("buffers"))]
+    validate(doc)
+    for index, image in enumerate(doc.items("images")):
+        uri = image.get("uri")
+        if isinstance(uri, str) and uri.startswith("data:"):
+            resources.check_data_uri(uri, referring_file=path, what=f"images[{index}].uri")
+        elif uri is not None:
+            doc.image_files[index] = resources.resolve(policy, path, uri, what=f"images[{index}].uri")
+        elif not isinstance(image.get("bufferView"), int):
+            raise doc.fail(f"images[{index}] has neither a uri nor a bufferView")
+    return doc
+
+
+def _no_constant(name):
+    raise ValueError(f"{name} is not JSON")
+
+
+def _parse_glb(data: bytes, path: str) -> tuple[bytes, bytes | None]:
+    """(JSON chunk, BIN chunk or None) of a GLB container, every length checked."""
+    if len(data) < 20:
+        raise MeshError("truncated GLB (shorter than its header)", path=path)
+    magic, version, length = struct.unpack_from("<III", data, 0)
+    if version != 2:
+        raise MeshError(f"GLB version {version} (only 2 is glTF 2.0)", path=path)
+    if length != len(data):
+        raise MeshError(f"GLB header says {length} bytes, the file has {len(data)}", path=path)
+    offset, chunks = 12, []
+    while offset < length:
+        if offset + 8 > length:
+            raise MeshError("truncated GLB chunk header", path=path)
+        size, kind = struct.unpack_from("<II", data, offset)
+        if offset + 8 + size > length:
+            raise MeshError("a GLB chunk runs past the end of the file", path=path)
+        chunks.append((kind, data[offset + 8:offset + 8 + size]))
+        offset += 8 + size + (-size % 4 if offset + 8 + size < length else 0)
+    if not chunks or chunks[0][0] != _JSON_CHUNK:
+        raise MeshError("GLB does not start with a JSON chunk", path=path)
+    binary = [payload for kind, payload in chunks[1:] if kind == _BIN_CHUNK]
+    if len(binary) > 1 or (binary and chunks[1][0] != _BIN_CHUNK):
+        raise MeshError("GLB must hold at most one BIN chunk, right after the JSON", path=path)
+    return chunks[0][1], (binary[0] if binary else None)
+
+
+def _check_extensions(doc: GltfDocument) -> None:
+    used = doc.json.get("extensionsUsed") or []
+    required = doc.json.get("extensionsRequired") or []
+    if not isinstance(used, list) or not isinstance(required, list):
+        raise doc.fail("extensionsUsed/extensionsRequired must be arrays")
+    compressed = sorted(set(map(str, used)) & COMPRESSION_EXTENSIONS)
+    for mesh in doc.items("meshes"):
+        for prim in (mesh or {}).get("primitives") or []:
+            compressed += sorted(set((prim or {}).get("extensions") or {}) & COMPRESSION_EXTENSIONS)
+    for view in doc.items("bufferViews"):
+        compressed += sorted(set((view or {}).get("extensions") or {}) & COMPRESSION_EXTENSIONS)
+    if compressed:
+        raise doc.fail(f"{compressed[0]} compressed data is not supported: it cannot be edited "
+                       "faithfully (decompress it first, e.g. gltf-transform copy)")
+    unknown = sorted(set(map(str, required)) - SUPPORTED_EXTENSIONS)
+    if unknown:
+        raise doc.fail(f"requires extension {', '.join(unknown)}, which surfmaps does not "
+                       "support (glTF readers must refuse a file whose required extension "
+                       "they do not know)")
+
+
+def _buffer_bytes(doc: GltfDocument, index: int, entry, blob: bytes | None) -> bytes:
+    what = f"buffers[{index}]"
+    if not isinstance(entry, dict):
+        raise doc.fail(f"{what} is not an object")
+    length = entry.get("byteLength")
+    if not _count(length):
+        raise doc.fail(f"{what}.byteLength must be a positive integer")
+    uri = entry.get("uri")
+    if uri is None:
+        if index != 0 or blob is None:
+            raise doc.fail(f"{what} has no uri and is not the GLB's binary chunk")
+        data = blob
+    elif isinstance(uri, str) and uri.startswith("data:"):
+        _, data = resources.check_data_uri(uri, referring_file=doc.path, what=f"{what}.uri")
+    else:
+        resolved = resources.resolve(doc.policy, doc.path, uri, what=f"{what}.uri")
+        data = resources.read_bytes(resolved, name=doc.path)
+    if len(data) < length:
+        raise doc.fail(f"{what} holds {len(data)} bytes, byteLength says {length}")
+    return bytes(data[:length])
+
+
+def _count(value, minimum: int = 1) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool) and value >= minimum
+
+
+def element_size(accessor: dict) -> int:
+    """Bytes of one element, with the column padding glTF requires for 1- and 2-byte matrices."""
+    rows, columns = TYPE_SHAPES[accessor["type"]]
+    size = np.dtype(COMPONENT_DTYPES[accessor["componentType"]]).itemsize
+    column = rows * size
+    if columns > 1:
+        column += -column % 4
+    return column * columns
+
+
+def validate(doc: GltfDocument) -> None:
+    """Check buffer views, accessors and primitives against the glTF 2.0 rules (see module)."""
+    views = doc.items("bufferViews")
+    for index, view in enumerate(views):
+        what = f"bufferViews[{index}]"
+        buffer = view.get("buffer") if isinstance(view, dict) else None
+        if not _count(buffer, 0) or buffer >= len(doc.buffers):
+            raise doc.fail(f"{what}.buffer does not name a buffer")
+        offset, length = view.get("byteOffset", 0), view.get("byteLength")
+        if not _count(offset, 0) or not _count(length):
+            raise doc.fail(f"{what}: byteOffset/byteLength must be non-negative integers")
+        if offset + length > len(doc.buffers[buffer]):
+            raise doc.fail(f"{what} ends at byte {offset + length}, past the end of buffers[{buffer}] "
+                           f"({len(doc.buffers[buffer])} bytes)")
+        stride = view.get("byteStride")
+        if stride is not None and (not _count(stride, 4) or stride > 252 or stride % 4):
+            raise doc.fail(f"{what}.byteStride {stride} must be a multiple of 4 in 4..252")
+    for index in range(len(doc.items("accessors"))):
+        _check_accessor(doc, index)
+    for m, mesh in enumerate(doc.items("meshes")):
+        for p, prim in enumerate((mesh or {}).get("primitives") or []):
+            _check_primitive(doc, f"meshes[{m}].primitives[{p}]", prim)
+
+
+def _check_accessor(doc: GltfDocument, index: int) -> None:
+    what = f"accessors[{index}]"
+    accessor = doc.items("accessors")[index]
+    if not isinstance(accessor, dict):
+        raise doc.fail(f"{what} is not an object")
+    component, kind, count = accessor.get("componentType"), accessor.get("type"), accessor.get("count")
+    if component not in COMPONENT_DTYPES:
+        raise doc.fail(f"{what}.componentType {component!r} is not a glTF component type")
+    if kind not in TYPE_SHAPES:
+        raise doc.fail(f"{what}.type {kind!r} is not a glTF accessor type")
+    if not _count(count):
+        raise doc.fail(f"{what}.count must be a positive integer")
+    if accessor.get("normalized") and component in (FLOAT, UNSIGNED_INT):
+        raise doc.fail(f"{what}: normalized {COMPONENT_NAMES[component]} is not allowed")
+    itemsize = np.dtype(COMPONENT_DTYPES[component]).itemsize
+    size = element_size(accessor)
+    if "bufferView" in accessor:
+        view = _view(doc, accessor["bufferView"], what)
+        offset = accessor.get("byteOffset", 0)
+        if not _count(offset, 0) or (offset + view.get("byteOffset", 0)) % itemsize:
+            raise doc.fail(f"{what}.byteOffset must be a non-negative multiple of {itemsize}")
+        stride = view.get("byteStride") or size
+        if stride < size:
+            raise doc.fail(f"{what}: byteStride {stride} of bufferViews[{accessor['bufferView']}] "
+                           f"is smaller than one {kind} of {COMPONENT_NAMES[component]} ({size} bytes)")
+        end = offset + stride * (count - 1) + size
+        if end > view["byteLength"]:
+            raise doc.fail(f"{what} reads {end} bytes of bufferViews[{accessor['bufferView']}], "
+                           f"which holds {view['byteLength']}")
+    elif "byteOffset" in accessor:
+        raise doc.fail(f"{what} has a byteOffset but no bufferView")
+    sparse = accessor.get("sparse")
+    if sparse is not None:
+        sparse_count = sparse.get("count") if isinstance(sparse, dict) else None
+        if not _count(sparse_count) or sparse_count > count:
+            raise doc.fail(f"{what}.sparse.count must be 1..{count}")
+        for part, part_size in (("indices", None), ("values", size)):
+            block = sparse.get(part)
+            if not isinstance(block, dict):
+                raise doc.fail(f"{what}.sparse.{part} is missing")
+            if part == "indices":
+                if block.get("componentType") not in INDEX_COMPONENTS:
+                    raise doc.fail(f"{what}.sparse.indices.componentType must be unsigned byte, "
+                                   "short or int")
+                part_size = np.dtype(COMPONENT_DTYPES[block["componentType"]]).itemsize
+            view = _view(doc, block.get("bufferView"), f"{what}.sparse.{part}")
+            offset = block.get("byteOffset", 0)
+            if not _count(offset, 0) or offset + part_size * sparse_count > view["byteLength"]:
+                raise doc.fail(f"{what}.sparse.{part} reads past the end of its buffer view")
+
+
+def _view(doc: GltfDocument, index, what: str) -> dict:
+    views = doc.items("bufferViews")
+    if not _count(index, 0) or index >= len(views):
+        raise doc.fail(f"{what}.bufferView does not name a buffer view")
+    return views[index]
+
+
+def _accessor_index(doc: GltfDocument, index, what: str) -> int:
+    if not _count(index, 0) or index >= len(doc.items("accessors")):
+        raise doc.fail(f"{what} does not name an accessor")
+    return index
+
+
+def _check_primitive(doc: GltfDocument, what: str, prim) -> None:
+    if not isinstance(prim, dict) or not isinstance(prim.get("attributes"), dict):
+        raise doc.fail(f"{what} has no attributes")
+    mode = prim.get("mode", 4)
+    if mode not in MODE_NAMES:
+        raise doc.fail(f"{what}.mode {mode!r} is not a glTF primitive mode")
+    counts = {}
+    for name, index in prim["attributes"].items():
+        counts[name] = doc.items("accessors")[_accessor_index(doc, index, f"{what}.attributes.{name}")]["count"]
+    if len(set(counts.values())) > 1:
+        raise doc.fail(f"{what}: its attributes have different counts "
+                       f"({', '.join(f'{k} {v}' for k, v in sorted(counts.items()))})")
+    for t, target in enumerate(prim.get("targets") or []):
+        for name, index in (target or {}).items():
+            _accessor_index(doc, index, f"{what}.targets[{t}].{name}")
+    if "indices" in prim:
+        accessor = doc.items("accessors")[_accessor_index(doc, prim["indices"], f"{what}.indices")]
+        component = accessor["componentType"]
+        if component not in INDEX_COMPONENTS or accessor["type"] != "SCALAR" or accessor.get("normalized"):
+            raise doc.fail(f"{what}.indices: accessors[{prim['indices']}] is "
+                           f"{accessor['type']} {COMPONENT_NAMES.get(component, component)}; indices "
+                           "must be SCALAR UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT")
+    material = prim.get("material")
+    if material is not None and (not _count(material, 0) or material >= len(doc.items("materials"))):
+        raise doc.fail(f"{what}.material does not name a material")
+
+
+# ------------------------------------------------------------------------------------------
+# reading and adding accessors
+
+
+def _view_bytes(doc: GltfDocument, index: int) -> bytes | bytearray:
+    view = doc.items("bufferViews")[index]
+    if index in doc._appended_views:
+        start = view.get("byteOffset", 0) - sum(map(len, doc.buffers))
+        return doc.appended[start:start + view["byteLength"]]
+    data = doc.buffers[view["buffer"]]
+    start = view.get("byteOffset", 0)
+    return data[start:start + view["byteLength"]]
+
+
+def read_accessor(doc: GltfDocument, index: int, *, normalize: bool = True) -> np.ndarray:
+    """Accessor ``index`` as a (count, components) array (matrices flattened column by column).
+
+    Sparse substitutions are applied. normalize=True: normalised integers become float32 in
+    [0, 1] / [-1, 1] (glTF's ``max(c / (2^(b−1) − 1), −1)`` rule for signed ones) and FLOAT is
+    float32; normalize=False: the stored component type (for copying data unchanged).
+    An accessor without a bufferView reads as zeros, as the spec says.
+    """
+    accessor = doc.items("accessors")[index]
+    dtype = np.dtype(COMPONENT_DTYPES[accessor["componentType"]]).newbyteorder("<")
+    rows, columns = TYPE_SHAPES[accessor["type"]]
+    count, size = accessor["count"], element_size(accessor)
+    if "bufferView" in accessor:
+        view = doc.items("bufferViews")[accessor["bufferView"]]
+        data = _view_bytes(doc, accessor["bufferView"])
+        stride = view.get("byteStride") or size
+        column_stride = size // columns
+        array = np.ndarray((count, columns, rows), dtype=dtype, buffer=bytes(data),
+                           offset=accessor.get("byteOffset", 0),
+                           strides=(stride, column_stride, dtype.itemsize)).reshape(count, -1).copy()
+    else:
+        array = np.zeros((count, rows * columns), dtype)
+    sparse = accessor.get("sparse")
+    if sparse is not None:
+        n = sparse["count"]
+        idx_type = np.dtype(COMPONENT_DTYPES[sparse["indices"]["componentType"]]).newbyteorder("<")
+        idx = np.frombuffer(bytes(_view_bytes(doc, sparse["indices"]["bufferView"])), idx_type, n,
+                            sparse["indices"].get("byteOffset", 0)).astype(np.int64)
+        values = np.frombuffer(bytes(_view_bytes(doc, sparse["values"]["bufferView"])), dtype,
+                               n * rows * columns, sparse["values"].get("byteOffset", 0))
+        if idx.max() >= count or np.any(np.diff(idx) <= 0):
+            raise doc.fail(f"accessors[{index}].sparse.indices must increase strictly and stay "
+                           f"below count {count}")
+        array[idx] = values.reshape(n, -1)
+    if not normalize:
+        return array
+    if accessor.get("normalized"):
+        limit = float(np.iinfo(dtype).max)
+        return np.maximum(array.astype(np.float32) / np.float32(limit), np.float32(-1.0))
+    return array.astype(np.float32) if dtype.kind == "f" else array
+
+
+def _append_view(doc: GltfDocument, data: bytes, target: int | None) -> int:
+    doc.appended.extend(b"\0" * (-len(doc.appended) % 4))
+    view = {"buffer": 0, "byteOffset": sum(map(len, doc.buffers)) + len(doc.appended),
+            "byteLength": len(data)}
+    if target is not None:
+        view["target"] = target
+    doc.appended.extend(data)
+    doc.json.setdefault("bufferViews", []).append(view)
+    doc._appended_views.add(len(doc.json["bufferViews"]) - 1)
+    return len(doc.json["bufferViews"]) - 1
+
+
+def make_accessor(doc: GltfDocument, array: np.ndarray, kind: str, component_type: int = FLOAT, *,
+                  normalized: bool = False, target: int | None = ARRAY_BUFFER,
+                  bounds: bool = False) -> dict:
+    """A new tightly packed accessor (dict) over ``array`` (count, components), its data
+    appended as a new buffer view. bounds=True adds min/max (required for POSITION)."""
+    dtype = np.dtype(COMPONENT_DTYPES[component_type]).newbyteorder("<")
+    values = np.ascontiguousarray(np.asarray(array).reshape(len(array), -1), dtype=dtype)
+    if TYPE_SHAPES[kind][1] > 1 and dtype.itemsize < 4:
+        raise UsageError("padded matrix accessors are not written")
+    accessor = {"bufferView": _append_view(doc, values.tobytes(), target),
+                "componentType": component_type, "count": int(len(values)), "type": kind}
+    if normalized:
+        accessor["normalized"] = True
+    if bounds:
+        cast = float if dtype.kind == "f" else int
+        accessor["min"] = [cast(v) for v in values.min(axis=0)]
+        accessor["max"] = [cast(v) for v in values.max(axis=0)]
+    return accessor
+
+
+def add_accessor(doc: GltfDocument, array: np.ndarray, kind: str, component_type: int = FLOAT,
+                 **options) -> int:
+    """Append a new accessor over ``array``; returns its index (see ``make_accessor``)."""
+    doc.json.setdefault("accessors", []).append(make_accessor(doc, array, kind, component_type, **options))
+    return len(doc.json["accessors"]) - 1
+
+
+def set_accessor(doc: GltfDocument, index: int, array: np.ndarray, kind: str,
+                 component_type: int = FLOAT, **options) -> int:
+    """Replace accessor ``index`` in its slot by new data (its name and extras kept), so every
+    reference to it stays valid. The old data stays in the buffer, unreferenced by it."""
+    old = doc.items("accessors")[index]
+    new = make_accessor(doc, array, kind, component_type, **options)
+    for key in ("name", "extras"):
+        if key in old:
+            new[key] = old[key]
+    doc.json["accessors"][index] = new
+    return index
+
+
+def accessor_references(doc: GltfDocument) -> dict[int, int]:
+    """How many places name each accessor: primitive attributes, indices and morph targets,
+    animation samplers, skins and EXT_mesh_gpu_instancing node attributes."""
+    counts: dict[int, int] = {}
+
+    def note(index):
+        if isinstance(index, int):
+            counts[index] = counts.get(index, 0) + 1
+
+    for mesh in doc.items("meshes"):
+        for prim in mesh.get("primitives") or []:
+            for index in list(prim["attributes"].values()) + [prim.get("indices")]:
+                note(index)
+            for target in prim.get("targets") or []:
+                for index in target.values():
+                    note(index)
+    for animation in doc.items("animations"):
+        for sampler in animation.get("samplers") or []:
+            note(sampler.get("input"))
+            note(sampler.get("output"))
+    for skin in doc.items("skins"):
+        note(skin.get("inverseBindMatrices"))
+    for node in doc.items("nodes"):
+        instancing = (node.get("extensions") or {}).get("EXT_mesh_gpu_instancing") or {}
+        for index in (instancing.get("attributes") or {}).values():
+            note(index)
+    return counts
+
+
+# ------------------------------------------------------------------------------------------
+# saving
+
+
+def save(doc: GltfDocument, path: str | os.PathLike) -> list[str]:
+    """Write the document to ``path`` (.glb or .gltf + ``<stem>.bin``); returns the files written.
+
+    .glb: one binary chunk holding every buffer and every external image (embedded with its
+    MIME type, bytes unchanged). .gltf: the buffers in one .bin beside it; external images are
+    kept where they are when the output sits in the input's folder, else copied beside the
+    output (same relative path when it has no ``..``, else the file name). All or none: every
+    file goes to a temporary name first and is renamed into place only when all are written.
+    """
+    path = os.fspath(path)
+    ext = os.path.splitext(path)[1].lower()
+    if ext not in (".glb", ".gltf"):
+        raise UsageError(f"unsupported output format '{ext or path}' (expected .glb or .gltf)",
+                         path=path)
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise UsageError("output folder does not exist", path=path)
+    document = json.loads(json.dumps(doc.json))  # the saved copy; doc itself is not changed
+    merged = bytearray()
+    starts = []
+    for data in doc.buffers:
+        merged.extend(b"\0" * (-len(merged) % 4))
+        starts.append(len(merged))
+        merged.extend(data)
+    input_length = sum(map(len, doc.buffers))
+    for index, view in enumerate(document.get("bufferViews") or []):
+        if index in doc._appended_views:  # offsets counted from the unpadded input length
+            view["byteOffset"] = view["byteOffset"] - input_length + _padded(len(merged))
+        else:
+            view["byteOffset"] = view.get("byteOffset", 0) + starts[view["buffer"]]
+        view["buffer"] = 0
+        if view["byteOffset"] == 0:
+            del view["byteOffset"]
+    if doc.appended:
+        merged.extend(b"\0" * (-len(merged) % 4))
+        merged.extend(doc.appended)
+    files: dict[str, bytes | Path] = {}  # final path -> bytes or a file to copy
+    images = document.get("images") or []
+    for index, source in doc.image_files.items():
+        if ext == ".glb":
+            data = resources.read_bytes(source, name=doc.path)
+            mime = images[index].get("mimeType") or _sniff_mime(data)
+            if mime is None:
+                raise MeshError(f"images[{index}]: unknown image type, cannot embed it in a GLB "
+                                "(write .gltf instead)", path=doc.path)
+            merged.extend(b"\0" * (-len(merged) % 4))
+            document.setdefault("bufferViews", []).append(
+                {"buffer": 0, "byteOffset": len(merged), "byteLength": len(data)})
+            merged.extend(data)
+            images[index].pop("uri")
+            images[index].update(bufferView=len(document["bufferViews"]) - 1, mimeType=mime)
+        else:
+            relative = _relative_target(unquote(images[index]["uri"]))
+            target = os.path.normpath(os.path.join(folder, relative))
+            if os.path.realpath(target) == str(source):
+                continue  # the output sits beside the input: the reference still holds
+            while target in files:
+                stem, suffix = os.path.splitext(relative)
+                relative = f"{stem}_{index}{suffix}"
+                target = os.path.normpath(os.path.join(folder, relative))
+            files[target] = source
+            images[index]["uri"] = quote(relative.replace(os.sep, "/"))
+    buffers = document.get("buffers") or []
+    if merged:
+        first = {k: v for k, v in (buffers[0] if buffers else {}).items() if k not in ("uri", "byteLength")}
+        first["byteLength"] = len(merged)
+        document["buffers"] = [first]
+    else:
+        document.pop("buffers", None)
+    if ext == ".gltf" and merged:
+        bin_name = os.path.splitext(os.path.basename(path))[0] + ".bin"
+        document["buffers"][0]["uri"] = quote(bin_name)
+        files[os.path.join(folder, bin_name)] = bytes(merged)
+    if ext == ".glb":
+        files[os.path.abspath(path)] = _glb_bytes(document, bytes(merged))
+    else:
+        files[os.path.abspath(path)] = (json.dumps(document, indent=2, ensure_ascii=False) + "\n").encode()
+    _write_all(files, doc.path)
+    return list(files)
+
+
+def _padded(length: int) -> int:
+    return length + (-length % 4)
+
+
+def _relative_target(decoded: str) -> str:
+    parts = decoded.replace("\\", "/").split("/")
+    if decoded.startswith("/") or ".." in parts or not all(parts):
+        return os.path.basename(decoded.replace("\\", "/")) or "image"
+    return os.path.join(*parts)
+
+
+def _sniff_mime(data: bytes) -> str | None:
+    for magic, mime in _MIME_MAGIC:
+        if data.startswith(magic):
+            return mime
+    if data[:4] == b"RIFF" and data[8:12] == b"WEBP":
+        return "image/webp"
+    return None
+
+
+def _glb_bytes(document: dict, binary: bytes) -> bytes:
+    text = json.dumps(document, separators=(",", ":"), ensure_ascii=False).encode()
+    text += b" " * (-len(text) % 4)
+    chunks = struct.pack("<II", len(text), _JSON_CHUNK) + text
+    if binary:
+        binary += b"\0" * (-len(binary) % 4)
+        chunks += struct.pack("<II", len(binary), _BIN_CHUNK) + binary
+    return struct.pack("<III", _GLB_MAGIC, 2, 12 + len(chunks)) + chunks
+
+
+def _write_all(files: dict[str, bytes | Path], source_name: str) -> None:
+    """Write every file to a temporary name in its folder, then rename them all in order (the
+    document, inserted last, is renamed last). On failure no temporary file and no newly
+    created output is left behind."""
+    temps: list[tuple[str, str]] = []
+    placed: list[str] = []
+    try:
+        for target, content in files.items():
+            os.makedirs(os.path.dirname(target), exist_ok=True)
+            handle, temp = tempfile.mkstemp(prefix=f".{os.path.basename(target)}.", suffix=".tmp",
+                                            dir=os.path.dirname(target))
+            temps.append((temp, target))
+            with os.fdopen(handle, "wb") as stream:
+                stream.write(content if isinstance(content, bytes)
+                             else resources.read_bytes(content, name=source_name))
+            os.chmod(temp, 0o666 & ~_umask())
+        for temp, target in temps:  # the document (inserted last) is renamed last
+            existed = os.path.exists(target)
+            os.replace(temp, target)
+            if not existed:
+                placed.append(target)
+    except BaseException:
+        for temp, _ in temps:
+            with contextlib.suppress(FileNotFoundError):
+                os.remove(temp)
+        for target in placed:
+            with contextlib.suppress(FileNotFoundError):
+                os.remove(target)
+        raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+# ------------------------------------------------------------------------------------------
+# primitives
+
+
+def primitives(doc: GltfDocument):
+    """Every primitive: yields (mesh index, primitive index, label, primitive dict); the label
+    is ``meshes[m].primitives[p]`` plus the mesh name when it has one."""
+    for m, mesh in enumerate(doc.items("meshes")):
+        for p, prim in enumerate(mesh.get("primitives") or []):
+            name = mesh.get("name")
+            label = f"meshes[{m}].primitives[{p}]" + (f" ({name})" if name else "")
+            yield m, p, label, prim
+
+
+def triangles(indices: np.ndarray, mode: int) -> np.ndarray:
+    """(F,3) int64 triangles from a glTF index list: TRIANGLES, TRIANGLE_STRIP (every other
+    triangle flipped to keep the winding) or TRIANGLE_FAN; a trailing partial triangle is dropped."""
+    indices = np.asarray(indices, np.int64)
+    if mode == 4:
+        usable = len(indices) - len(indices) % 3
+        return indices[:usable].reshape(-1, 3)
+    if len(indices) < 3:
+        return np.zeros((0, 3), np.int64)
+    k = np.arange(len(indices) - 2)
+    if mode == 5:
+        even = k % 2 == 0
+        b = np.where(even, indices[k + 1], indices[k + 2])
+        c = np.where(even, indices[k + 2], indices[k + 1])
+        return np.stack([indices[k], b, c], -1)
+    return np.stack([np.full(len(k), indices[0]), indices[k + 1], indices[k + 2]], -1)
+
+
+def primitive_faces(doc: GltfDocument, prim: dict, label: str) -> np.ndarray:
+    """The (F,3) int64 triangles of a triangle-mode primitive, every index checked against the
+    vertex count (MeshError naming the primitive otherwise)."""
+    count = doc.items("accessors")[prim["attributes"]["POSITION"]]["count"]
+    if "indices" in prim:
+        indices = read_accessor(doc, prim["indices"]).ravel().astype(np.int64)
+        if indices.size and indices.max() >= count:
+            raise doc.fail(f"{label}: index {int(indices.max())} out of range (its attributes "
+                           f"hold {count} vertices)")
+    else:
+        indices = np.arange(count, dtype=np.int64)
+    return triangles(indices, prim.get("mode", 4))
