@@ -56,3 +56,20 @@ def bits_option(default=8):
 
 def parse_bits(value: str):
     return int(value) if value in ("8", "16") else value
+
+
+def resource_options(function):
+    """--root DIR and --allow-outside-root: the resource policy (surfmaps.resources) for the
+    files an input refers to. Passes ``root`` and ``allow_outside_root``."""
+    decorators = [
+        click.option("--root", type=click.Path(file_okay=False), default=None,
+                     help="Folder every file an input refers to (glTF buffers and images) must "
+                          "lie in. [default: the current folder when the input is inside it, "
+                          "else the input's own folder]"),
+        click.option("--allow-outside-root", is_flag=True,
+                     help="Trusted input: follow references outside the root (FIFOs, devices "
+                          "and kernel files are still refused)."),
+    ]
+    for decorator in reversed(decorators):
+        function = decorator(function)
+    return function

@@ -123,7 +123,7 @@ def load(path: str | os.PathLike, policy: resources.ResourcePolicy | None = None
     except (UnicodeDecodeError, ValueError) as error:
         # The position only: never echo the file's text (it may not be ours to show).
         where = f" at line {error.lineno} column {error.colno}" if hasattr(error, "lineno") else ""
-        raise MeshError(f"not a glTF file (invalid JSON{where})", path=path) from None
+        raise MeshError(f"cannot read mesh: not a glTF file (invalid JSON{where})", path=path) from None
     if not isinstance(document, dict):
         raise MeshError("not a glTF file (the JSON is not an object)", path=path)
     version = str((document.get("asset") or {}).get("version", ""))

@@ -1,8 +1,9 @@
 """Meshes: the small ``Mesh`` record every module shares, and loading/saving mesh files.
 
 UVs are stored in the library's v-up convention (conventions.md): glTF's v is flipped on read and
-on write, nowhere else. glTF/GLB is read attribute by attribute with pygltflib (trimesh flips v on
-glTF load and drops UVs in some set-ups); OBJ and PLY go through trimesh with ``process=False``
+on write, nowhere else. glTF/GLB is read attribute by attribute through ``surfmaps.gltf_document``
+(spec checks, the resource policy for buffer URIs; trimesh flips v on glTF load and drops UVs in
+some set-ups); OBJ and PLY go through trimesh with ``process=False``
 (no merging or reordering; OBJ's ``maintain_order`` option loses the UVs of all but one material
 group in trimesh 4.x, so it is not used). OBJ and PLY store v up already.
 
@@ -13,16 +14,13 @@ area-weighted vertex normals, and its ``notes`` say so.
 
 from __future__ import annotations
 
-import base64
 import os
 import re
-from urllib.parse import unquote
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
-from surfmaps.errors import MeshError, UsageError
+from surfmaps.errors import MeshError, SurfmapsError, UsageError
 
 
 @dataclass
@@ -62,7 +60,7 @@ SAVE_FORMATS = (".glb", ".obj", ".npz")
 # loading
 
 
-def load(path: str | os.PathLike) -> list[Mesh]:
+def load(path: str | os.PathLike, *, policy=None) -> list[Mesh]:
     """Every triangle mesh of a file: one Mesh per glTF primitive, per OBJ object/material group
     (in trimesh's order: sorted by name), per PLY file, per primitive of a surfmaps .npz.
 
@@ -70,7 +68,8 @@ def load(path: str | os.PathLike) -> list[Mesh]:
     their own (mesh) space: node transforms are not applied. glTF TANGENT attributes are kept in
     ``Mesh.tangents`` (glTF's w and ours mean the same handedness). Raises MeshError (message
     starting with the file) for a missing, unreadable or unusable file: no triangles, no UVs,
-    NaN/Inf values, indices out of range.
+    NaN/Inf values, indices out of range. policy: the ``surfmaps.resources.ResourcePolicy`` that
+    a glTF's buffer URIs must satisfy (default: ``resources.policy_for(path)``).
     """
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower()
@@ -81,12 +80,12 @@ def load(path: str | os.PathLike) -> list[Mesh]:
         raise MeshError("file not found" if not os.path.exists(path) else "not a file", path=path)
     try:
         if ext in (".glb", ".gltf"):
-            raw = _load_gltf(path)
+            raw = _load_gltf(path, policy)
         elif ext == ".npz":
             raw = _load_npz(path)
         else:
             raw = _load_trimesh(path)
-    except MeshError:
+    except SurfmapsError:
         raise
     except Exception as error:  # a corrupt file: say which, in one line
         reason = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
@@ -163,143 +162,41 @@ def area_weighted_normals(positions: np.ndarray, faces: np.ndarray) -> np.ndarra
 
 # glTF ---------------------------------------------------------------------------------------
 
-_COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
-_DTYPES = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32,
-           5126: np.float32}
-_TRIANGLES, _TRIANGLE_STRIP, _TRIANGLE_FAN = 4, 5, 6
-#: Compression extensions whose data pygltflib cannot decode: rejected instead of read as zeros.
-_UNSUPPORTED_EXTENSIONS = {"KHR_draco_mesh_compression", "EXT_meshopt_compression",
-                           "KHR_meshopt_compression"}
 
+def _load_gltf(path: str, policy=None) -> list[Mesh]:
+    """One Mesh per triangle primitive, read through ``surfmaps.gltf_document`` (the resource
+    policy for buffer URIs, the spec checks on accessors, indices and required extensions)."""
+    from surfmaps import gltf_document as gd
 
-def _load_gltf(path: str) -> list[Mesh]:
-    import pygltflib  # lazily: `import surfmaps` stays light
-
-    gltf = pygltflib.GLTF2().load(path)
-    if gltf is None:
-        raise MeshError("not a glTF file", path=path)
-    buffers: dict[int, bytes] = {}
-
-    def buffer_bytes(index: int) -> bytes:
-        if index not in buffers:
-            buffer = gltf.buffers[index]
-            if buffer.uri is None:
-                blob = gltf.binary_blob()
-                if blob is None:
-                    raise MeshError(f"buffer {index} has no data", path=path)
-                buffers[index] = bytes(blob)
-            elif buffer.uri.startswith("data:"):
-                buffers[index] = base64.b64decode(buffer.uri.split(",", 1)[1])
-            else:
-                external = Path(path).parent / unquote(buffer.uri)
-                if not external.is_file():
-                    raise MeshError(f"buffer file {buffer.uri} not found", path=path)
-                buffers[index] = external.read_bytes()
-        return buffers[index]
-
-    def accessor(index: int) -> np.ndarray:
-        return _read_accessor(gltf, index, buffer_bytes, path)
-
+    doc = gd.load(path, policy)
     stem = os.path.basename(path)
+    materials = doc.items("materials")
     meshes = []
-    for mesh_index, gmesh in enumerate(gltf.meshes or []):
-        mesh_name = gmesh.name or f"mesh{mesh_index}"
-        for prim_index, prim in enumerate(gmesh.primitives):
-            mode = _TRIANGLES if prim.mode is None else prim.mode
-            if mode not in (_TRIANGLES, _TRIANGLE_STRIP, _TRIANGLE_FAN):
+    for mesh_index, gmesh in enumerate(doc.items("meshes")):
+        mesh_name = gmesh.get("name") or f"mesh{mesh_index}"
+        count = len(gmesh.get("primitives") or [])
+        for prim_index, prim in enumerate(gmesh.get("primitives") or []):
+            if prim.get("mode", 4) not in (4, 5, 6):
                 continue  # points and lines have no surface to put tangents on
-            name = f"{stem}:{mesh_name}" if len(gmesh.primitives) == 1 \
-                else f"{stem}:{mesh_name}[{prim_index}]"
-            compressed = set(prim.extensions or {}) & _UNSUPPORTED_EXTENSIONS
-            if compressed:
-                raise MeshError(f"{name}: {', '.join(sorted(compressed))} primitives are not "
-                                "supported (decompress first, e.g. gltf-transform copy)", path=path)
-            attributes = prim.attributes
-            if attributes.POSITION is None:
+            name = f"{stem}:{mesh_name}" if count == 1 else f"{stem}:{mesh_name}[{prim_index}]"
+            attributes = prim["attributes"]
+            if "POSITION" not in attributes:
                 raise MeshError(f"{name}: primitive without POSITION", path=path)
-            positions = accessor(attributes.POSITION)
-            if prim.indices is not None:
-                indices = accessor(prim.indices).ravel().astype(np.int64)
-            else:
-                indices = np.arange(len(positions), dtype=np.int64)
-            faces = _triangles(indices, mode)
-            normals = accessor(attributes.NORMAL) if attributes.NORMAL is not None else None
-            uvs = None
-            if attributes.TEXCOORD_0 is not None:
-                uvs = accessor(attributes.TEXCOORD_0).astype(np.float32)
+
+            def read(key):
+                return gd.read_accessor(doc, attributes[key]) if key in attributes else None
+
+            uvs = read("TEXCOORD_0")
+            if uvs is not None:
+                uvs = uvs.astype(np.float32)
                 uvs[:, 1] = 1 - uvs[:, 1]  # glTF v down → library v up
-            tangents = accessor(attributes.TANGENT) if attributes.TANGENT is not None else None
             material = None
-            if prim.material is not None and prim.material < len(gltf.materials or []):
-                material = gltf.materials[prim.material].name or f"material{prim.material}"
-            meshes.append(Mesh(positions=positions, normals=normals, uvs=uvs, faces=faces,
-                               name=name, material=material, tangents=tangents))
+            if prim.get("material") is not None:
+                material = materials[prim["material"]].get("name") or f"material{prim['material']}"
+            meshes.append(Mesh(positions=read("POSITION"), normals=read("NORMAL"), uvs=uvs,
+                               faces=gd.primitive_faces(doc, prim, name), name=name,
+                               material=material, tangents=read("TANGENT")))
     return meshes
-
-
-def _triangles(indices: np.ndarray, mode: int) -> np.ndarray:
-    """(F,3) triangles from glTF index lists: TRIANGLES, TRIANGLE_STRIP or TRIANGLE_FAN."""
-    if mode == _TRIANGLES:
-        usable = len(indices) - len(indices) % 3
-        return indices[:usable].reshape(-1, 3)
-    if len(indices) < 3:
-        return np.zeros((0, 3), np.int64)
-    k = np.arange(len(indices) - 2)
-    if mode == _TRIANGLE_STRIP:  # every other triangle flips to keep the winding
-        even = k % 2 == 0
-        a = indices[k]
-        b = np.where(even, indices[k + 1], indices[k + 2])
-        c = np.where(even, indices[k + 2], indices[k + 1])
-        return np.stack([a, b, c], -1)
-    return np.stack([np.full(len(k), indices[0]), indices[k + 1], indices[k + 2]], -1)
-
-
-def _read_accessor(gltf, index: int, buffer_bytes, path: str) -> np.ndarray:
-    """One accessor as a (count, components) array; normalized integers become float32."""
-    if index >= len(gltf.accessors or []):
-        raise MeshError(f"accessor {index} does not exist", path=path)
-    acc = gltf.accessors[index]
-    components = _COMPONENTS.get(acc.type)
-    dtype = _DTYPES.get(acc.componentType)
-    if components is None or dtype is None:
-        raise MeshError(f"accessor {index}: unsupported type {acc.type}/{acc.componentType}", path=path)
-    dtype = np.dtype(dtype).newbyteorder("<")
-    count = acc.count
-    if acc.bufferView is None:
-        array = np.zeros((count, components), dtype)
-    else:
-        view = gltf.bufferViews[acc.bufferView]
-        compressed = set(view.extensions or {}) & _UNSUPPORTED_EXTENSIONS
-        if compressed:
-            raise MeshError(f"accessor {index}: {', '.join(sorted(compressed))} buffer views are "
-                            "not supported (decompress first)", path=path)
-        data = buffer_bytes(view.buffer)
-        offset = (view.byteOffset or 0) + (acc.byteOffset or 0)
-        element = dtype.itemsize * components
-        stride = view.byteStride or element
-        end = offset + stride * (count - 1) + element if count else offset
-        if end > len(data) or end > (view.byteOffset or 0) + view.byteLength:
-            raise MeshError(f"accessor {index} reads past the end of its buffer", path=path)
-        array = np.ndarray((count, components), dtype=dtype, buffer=data, offset=offset,
-                           strides=(stride, dtype.itemsize)).copy()
-    if acc.sparse is not None:
-        sparse = acc.sparse
-        idx_view = gltf.bufferViews[sparse.indices.bufferView]
-        idx_dtype = np.dtype(_DTYPES[sparse.indices.componentType]).newbyteorder("<")
-        idx = np.frombuffer(buffer_bytes(idx_view.buffer), idx_dtype, sparse.count,
-                            (idx_view.byteOffset or 0) + (sparse.indices.byteOffset or 0))
-        val_view = gltf.bufferViews[sparse.values.bufferView]
-        values = np.frombuffer(buffer_bytes(val_view.buffer), dtype, sparse.count * components,
-                               (val_view.byteOffset or 0) + (sparse.values.byteOffset or 0))
-        if idx.size and idx.max() >= count:
-            raise MeshError(f"accessor {index}: sparse index out of range", path=path)
-        array[idx.astype(np.int64)] = values.reshape(-1, components)
-    if acc.normalized and dtype.kind in "iu":
-        limit = float(np.iinfo(dtype).max)
-        array = np.maximum(array.astype(np.float32) / limit, -1.0).astype(np.float32)
-    elif dtype.kind == "f":
-        array = array.astype(np.float32)
-    return array
 
 
 # OBJ / PLY (trimesh) --------------------------------------------------------------------------
@@ -488,7 +385,7 @@ def _save_glb(meshes: list[Mesh], path: str) -> None:
                                      g.ARRAY_BUFFER)
         indices = add(np.asarray(mesh.faces, np.uint32).ravel(), "SCALAR", g.UNSIGNED_INT,
                       g.ELEMENT_ARRAY_BUFFER)
-        primitive = g.Primitive(attributes=attributes, indices=indices, mode=_TRIANGLES)
+        primitive = g.Primitive(attributes=attributes, indices=indices, mode=4)
         if mesh.material:
             if mesh.material not in material_index:
                 material_index[mesh.material] = len(doc.materials)

@@ -26,7 +26,9 @@ def sphere_glb(tmp_path):
 @pytest.mark.parametrize("ext", ["glb", "obj", "npz"])
 def test_tangents_writes_the_mesh_with_tangents(tmp_path, sphere_glb, ext):
     out = tmp_path / f"out.{ext}"
-    result = run("tangents", sphere_glb, "-o", out, "--json")
+    # glTF → glTF edits the document and skips primitives without a normal texture (issue 13):
+    # the sphere has no material, so --all asks for its tangents.
+    result = run("tangents", sphere_glb, "-o", out, "--json", *(["--all"] if ext == "glb" else []))
     assert result.exit_code == 0, result.output
     report = json.loads(result.stdout)
     assert report["mode"] == "robust" and report["meshes"][0]["triangles"] == 2 * 12 * 7
@@ -37,7 +39,7 @@ def test_tangents_writes_the_mesh_with_tangents(tmp_path, sphere_glb, ext):
 
 
 def test_tangents_human_output_and_compat_mode(tmp_path, sphere_glb):
-    result = run("tangents", sphere_glb, "-o", tmp_path / "o.glb", "--mode", "compat")
+    result = run("tangents", sphere_glb, "-o", tmp_path / "o.glb", "--mode", "compat", "--all")
     assert result.exit_code == 0
     assert "0 mirrored" in result.stderr and "→" in result.stderr
 

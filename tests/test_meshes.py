@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from surfmaps import meshes, primitives, tangents
+from surfmaps import gltf_document, meshes, primitives, tangents
 from surfmaps.errors import MeshError, UsageError
 from surfmaps.meshes import Mesh
 
@@ -150,9 +150,9 @@ def test_gltf_with_external_buffer(tmp_path):
 
 
 def test_triangle_strips_and_fans():
-    strip = meshes._triangles(np.arange(5), 5)
+    strip = gltf_document.triangles(np.arange(5), 5)
     np.testing.assert_array_equal(strip, [[0, 1, 2], [1, 3, 2], [2, 3, 4]])
-    fan = meshes._triangles(np.arange(5), 6)
+    fan = gltf_document.triangles(np.arange(5), 6)
     np.testing.assert_array_equal(fan, [[0, 1, 2], [0, 2, 3], [0, 3, 4]])
 
 

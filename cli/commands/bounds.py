@@ -2,7 +2,8 @@
 
 import click
 
-from surfmaps import meshes, silhouette
+from surfmaps import meshes, resources, silhouette
+from surfmaps.cli.options import resource_options
 from surfmaps.cli.output import emit, json_option, reports_errors
 
 
@@ -14,10 +15,12 @@ from surfmaps.cli.output import emit, json_option, reports_errors
 @click.argument("mesh", type=click.Path(dir_okay=False))
 @click.option("--per", type=click.Choice(["mesh", "material", "island"]), default="mesh",
               show_default=True, help="What each bounds rectangle covers.")
+@resource_options
 @json_option
 @reports_errors
-def command(mesh, per, as_json):
-    found = silhouette.bounds(meshes.load(mesh), per=per)
+def command(mesh, per, root, allow_outside_root, as_json):
+    policy = resources.policy_for(mesh, root, allow_outside_root)
+    found = silhouette.bounds(meshes.load(mesh, policy=policy), per=per)
     lines = [f"{b.name}: u {b.umin:.6g}..{b.umax:.6g}  v {b.vmin:.6g}..{b.vmax:.6g}"
              f"  ({b.triangle_count} triangles)" + ("  [leaves 0..1: tiling]" if b.outside_unit else "")
              for b in found]
