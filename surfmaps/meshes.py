@@ -77,7 +77,7 @@ def load(path: str | os.PathLike, *, policy=None) -> list[Mesh]:
         raise MeshError(f"unsupported mesh format '{ext or path}' (expected one of "
                         f"{', '.join(LOAD_FORMATS)})", path=path)
     if not os.path.isfile(path):
-        raise MeshError("file not found" if not os.path.exists(path) else "not a file", path=path)
+        raise MeshError("file not found" if not os.path.exists(path) else "not a regular file", path=path)
     try:
         if ext in (".glb", ".gltf"):
             raw = _load_gltf(path, policy)
