@@ -29,7 +29,8 @@ def grid(n: int = 3, size: float = 2.0):
 
 def build(primitives, *, materials=None, extra=None):
     """A glTF document and its one buffer. primitives: list of dicts with ``attributes``
-    (name -> array), optional ``indices`` (array), ``material`` (int), ``mode``. Returns
+    (name -> array), optional ``indices`` (array), ``targets`` (list of name -> array),
+    ``material`` (int), ``mode``. Returns
     (document dict, bytes); buffers[0] has no uri yet."""
     blob = bytearray()
     doc = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
@@ -56,6 +57,8 @@ def build(primitives, *, materials=None, extra=None):
         out = {"attributes": {k: accessor(v, 34962) for k, v in prim["attributes"].items()}}
         if "indices" in prim:
             out["indices"] = accessor(prim["indices"], 34963)
+        if "targets" in prim:
+            out["targets"] = [{k: accessor(v, 34962) for k, v in t.items()} for t in prim["targets"]]
         for key in ("material", "mode"):
             if key in prim:
                 out[key] = prim[key]
