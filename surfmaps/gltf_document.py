@@ -113,29 +113,40 @@ def load(path: str | os.PathLike, policy: resources.ResourcePolicy | None = None
         text = data
     try:
         document = json.loads(text.decode("utf-8"), parse_constant=_no_constant)
-    except (UnicodeDecodeError, ValueError) as error:
+    except (UnicodeDecodeError, ValueError, RecursionError) as error:
         # The position only: never echo the file's text (it may not be ours to show).
         where = f" at line {error.lineno} column {error.colno}" if hasattr(error, "lineno") else ""
         raise MeshError(f"cannot read mesh: not a glTF file (invalid JSON{where})", path=path) from None
     if not isinstance(document, dict):
         raise MeshError("not a glTF file (the JSON is not an object)", path=path)
-    version = str((document.get("asset") or {}).get("version", ""))
+    asset = document.get("asset")
+    version = str(asset.get("version", "")) if isinstance(asset, dict) else ""
     if not version.startswith("2."):
         raise MeshError(f"not a glTF 2.0 file (asset.version {version[:10]!r})", path=path)
     doc = GltfDocument(path=path, json=document, buffers=[], policy=policy)
-    _check_extensions(doc)
-    doc.buffers = [_buffer_bytes(doc, index, entry, blob)
-                   for index, entry in enumerate(doc.items("buffers"))]
-    validate(doc)
+    try:
+        _check_extensions(doc)
+        doc.buffers = [_buffer_bytes(doc, index, entry, blob)
+                       for index, entry in enumerate(doc.items("buffers"))]
+        validate(doc)
+        _check_images(doc)
+    except (TypeError, AttributeError, KeyError, IndexError, ValueError) as error:
+        # A property of the wrong JSON type somewhere the checks above did not expect it.
+        raise MeshError(f"malformed glTF document ({type(error).__name__} while checking it)",
+                        path=path) from None
+    return doc
+
+
+def _check_images(doc: GltfDocument) -> None:
+    path, policy = doc.path, doc.policy
     for index, image in enumerate(doc.items("images")):
         uri = image.get("uri")
         if isinstance(uri, str) and uri.startswith("data:"):
             resources.check_data_uri(uri, referring_file=path, what=f"images[{index}].uri")
         elif uri is not None:
             doc.image_files[index] = resources.resolve(policy, path, uri, what=f"images[{index}].uri")
-        elif not isinstance(image.get("bufferView"), int):
-            raise doc.fail(f"images[{index}] has neither a uri nor a bufferView")
-    return doc
+        else:
+            _view(doc, image.get("bufferView"), f"images[{index}]")
 
 
 def _no_constant(name):
@@ -244,8 +255,15 @@ def validate(doc: GltfDocument) -> None:
             raise doc.fail(f"{what}.byteStride {stride} must be a multiple of 4 in 4..252")
     for index in range(len(doc.items("accessors"))):
         _check_accessor(doc, index)
+    for key in ("meshes", "nodes", "materials", "textures", "images", "animations", "skins"):
+        if key in doc.json and (not isinstance(doc.json[key], list)
+                                or len(_entries(doc.json[key])) != len(doc.json[key])):
+            raise doc.fail(f"{key} must be an array of objects")
     for m, mesh in enumerate(doc.items("meshes")):
-        for p, prim in enumerate((mesh or {}).get("primitives") or []):
+        prims = mesh.get("primitives")
+        if not isinstance(prims, list) or not prims:
+            raise doc.fail(f"meshes[{m}].primitives must be a non-empty array")
+        for p, prim in enumerate(prims):
             _check_primitive(doc, f"meshes[{m}].primitives[{p}]", prim)
 
 
@@ -462,6 +480,11 @@ def set_accessor(doc: GltfDocument, index: int, array: np.ndarray, kind: str,
     return index
 
 
+def _entries(value) -> list[dict]:
+    """The object entries of a JSON array (anything else yields nothing)."""
+    return [v for v in value if isinstance(v, dict)] if isinstance(value, list) else []
+
+
 def accessor_references(doc: GltfDocument) -> dict[int, int]:
     """How many places name each accessor: primitive attributes, indices and morph targets,
     animation samplers, skins and EXT_mesh_gpu_instancing node attributes."""
@@ -471,22 +494,24 @@ def accessor_references(doc: GltfDocument) -> dict[int, int]:
         if isinstance(index, int):
             counts[index] = counts.get(index, 0) + 1
 
-    for mesh in doc.items("meshes"):
-        for prim in mesh.get("primitives") or []:
+    for mesh in _entries(doc.items("meshes")):
+        for prim in _entries(mesh.get("primitives")):
             for index in list(prim["attributes"].values()) + [prim.get("indices")]:
                 note(index)
-            for target in prim.get("targets") or []:
+            for target in _entries(prim.get("targets")):
                 for index in target.values():
                     note(index)
-    for animation in doc.items("animations"):
-        for sampler in animation.get("samplers") or []:
+    for animation in _entries(doc.items("animations")):
+        for sampler in _entries(animation.get("samplers")):
             note(sampler.get("input"))
             note(sampler.get("output"))
-    for skin in doc.items("skins"):
+    for skin in _entries(doc.items("skins")):
         note(skin.get("inverseBindMatrices"))
-    for node in doc.items("nodes"):
-        instancing = (node.get("extensions") or {}).get("EXT_mesh_gpu_instancing") or {}
-        for index in (instancing.get("attributes") or {}).values():
+    for node in _entries(doc.items("nodes")):
+        extensions = node.get("extensions")
+        instancing = extensions.get("EXT_mesh_gpu_instancing") if isinstance(extensions, dict) else None
+        attributes = instancing.get("attributes") if isinstance(instancing, dict) else None
+        for index in (attributes.values() if isinstance(attributes, dict) else ()):
             note(index)
     return counts
 

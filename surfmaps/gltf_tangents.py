@@ -151,8 +151,15 @@ def add_tangents(doc: gd.GltfDocument, options: tangents.TangentOptions = tangen
     """Add (or, with ``overwrite``, replace) TANGENT on every primitive that needs it, editing
     ``doc`` in place; one PrimitiveTangents per primitive, in document order (see module)."""
     references = gd.accessor_references(doc)
-    return [_primitive(doc, label, prim, options, all_primitives, overwrite, references)
-            for _, _, label, prim in gd.primitives(doc)]
+    results = []
+    for _, _, label, prim in gd.primitives(doc):
+        try:
+            results.append(_primitive(doc, label, prim, options, all_primitives, overwrite, references))
+        except (TypeError, ValueError, KeyError, AttributeError, IndexError) as error:
+            # e.g. a KHR_texture_transform rotation that is not a number
+            raise MeshError(f"{label}: malformed ({type(error).__name__} while reading it)",
+                            path=doc.path) from None
+    return results
 
 
 def _attribute(doc, prim, name, kind, label):
