@@ -304,3 +304,47 @@ def test_failed_multi_file_write_leaves_nothing(tmp_path, monkeypatch):
     with pytest.raises(OSError):
         gd.save(loaded, tmp_path / "out" / "q.gltf")
     assert list((tmp_path / "out").iterdir()) == []
+
+
+def test_randomly_mistyped_documents_fail_with_one_clean_error(tmp_path):
+    """Any property replaced by a value of another JSON type: either the file still works or a
+    SurfmapsError (one line naming the file) comes out, never another exception."""
+    import copy
+    import random
+
+    from surfmaps import gltf_tangents, meshes
+    from surfmaps.errors import SurfmapsError
+    from gltf_fixtures import normal_material
+
+    positions, normals, uvs, indices = grid(2)
+    materials, extra = normal_material(transform={"rotation": 0.3})
+    doc, blob = build([{"attributes": {"POSITION": positions, "NORMAL": normals, "TEXCOORD_0": uvs},
+                        "indices": indices, "material": 0}], materials=materials, extra=extra)
+    values = [None, -1, 0, 3, 10**9, "x", [], {}, [1], 1.5, True, "../x", {"a": 1}]
+
+    def paths(node, prefix=()):
+        yield prefix
+        items = node.items() if isinstance(node, dict) else enumerate(node) if isinstance(node, list) else ()
+        for key, value in items:
+            yield from paths(value, prefix + (key,))
+
+    every = list(paths(doc))[1:]
+    rng = random.Random(0)
+    for _ in range(300):
+        mutated = copy.deepcopy(doc)
+        for _ in range(rng.randint(1, 2)):
+            where, target = rng.choice(every), mutated
+            try:
+                for key in where[:-1]:
+                    target = target[key]
+                target[where[-1]] = copy.deepcopy(rng.choice(values))
+            except (KeyError, IndexError, TypeError):
+                pass  # the path vanished under the first mutation
+        path = write_glb(tmp_path / "m.glb", mutated, blob)
+        try:
+            loaded = gd.load(path)
+            gltf_tangents.add_tangents(loaded, all_primitives=True)
+            gd.save(loaded, tmp_path / "o.glb")
+            meshes.load(path)
+        except SurfmapsError as error:
+            assert str(error).startswith(str(path)) and "\n" not in str(error)
