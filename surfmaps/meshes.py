@@ -53,7 +53,7 @@ class Mesh:
 
 #: File endings ``load`` reads and ``save`` writes.
 LOAD_FORMATS = (".glb", ".gltf", ".obj", ".ply", ".npz")
-SAVE_FORMATS = (".glb", ".obj", ".npz")
+SAVE_FORMATS = (".glb", ".gltf", ".obj", ".npz")
 
 
 # ------------------------------------------------------------------------------------------
@@ -271,9 +271,9 @@ def _load_npz(path: str) -> list[Mesh]:
 
 
 def save(meshes: list[Mesh] | Mesh, path: str | os.PathLike) -> None:
-    """Write meshes to .glb, .obj or .npz, atomically (temporary file, then rename).
+    """Write meshes to .glb, .gltf (+ .bin), .obj or .npz, atomically (temporary file, then rename).
 
-    .glb: one glTF mesh and node per Mesh, POSITION (with min/max), NORMAL, TEXCOORD_0 (v flipped
+    .glb (.gltf the same, its buffer in ``<stem>.bin``): one glTF mesh and node per Mesh, POSITION (with min/max), NORMAL, TEXCOORD_0 (v flipped
     back to glTF's v down), TANGENT when present, uint32 indices, one material per distinct name.
     .obj: ``o``/``usemtl`` groups with v/vt/vn/f; OBJ has no tangent attribute, so tangents are
     written as ``#tangent x y z w`` comment lines that other readers ignore (the split vertices
@@ -288,9 +288,20 @@ def save(meshes: list[Mesh] | Mesh, path: str | os.PathLike) -> None:
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower()
     writers = {".glb": _save_glb, ".obj": _save_obj, ".npz": _save_npz}
-    if ext not in writers:
+    if ext not in writers and ext != ".gltf":
         raise UsageError(f"unsupported output format '{ext or path}' (expected one of "
                          f"{', '.join(SAVE_FORMATS)})", path=path)
+    if ext == ".gltf":  # the .glb writer's document, written as .gltf + .bin (all or none)
+        import tempfile
+
+        from surfmaps import gltf_document, resources
+
+        with tempfile.TemporaryDirectory() as folder:
+            staged = os.path.join(folder, "mesh.glb")
+            _save_glb(meshes, staged)
+            document = gltf_document.load(staged, resources.policy_for(staged, root=folder))
+        gltf_document.save(document, path)
+        return
     with atomic_path(path) as temp:
         writers[ext](meshes, temp)
 

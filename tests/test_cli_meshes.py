@@ -105,3 +105,14 @@ def test_unsupported_output_is_a_usage_error(tmp_path, sphere_glb):
     result = run("tangents", sphere_glb, "-o", tmp_path / "out.fbx")
     assert result.exit_code == 2 and "unsupported output format" in result.stderr
     assert not (tmp_path / "out.fbx").exists()
+
+
+def test_tangents_writes_gltf_from_any_input(tmp_path):
+    source = tmp_path / "quad.obj"
+    source.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                      "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\nvn 0 0 1\nf 1/1/1 2/2/2 3/3/3\nf 1/1/1 3/3/3 4/4/4\n")
+    result = run("tangents", source, "-o", tmp_path / "quad.gltf")
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "quad.bin").is_file()
+    (mesh,) = meshes.load(tmp_path / "quad.gltf")
+    np.testing.assert_allclose(mesh.tangents, [[1, 0, 0, 1]] * 4, atol=1e-6)

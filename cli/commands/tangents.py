@@ -68,9 +68,6 @@ def command(mesh, output, mode, all_primitives, overwrite, root, allow_outside_r
         emit({"input": mesh, "output": output, "mode": mode,
               "meshes": [r.as_dict() for r in results]}, as_json=as_json)
         return
-    if out_ext == ".gltf":
-        raise UsageError("a .gltf output needs a .glb or .gltf input (write .glb instead)",
-                         path=output)
     loaded = meshes.load(mesh, policy=policy)
     results = [tangents.with_tangents(item, options) for item in loaded]
     meshes.save([result[0] for result in results], output)
