@@ -219,3 +219,21 @@ def test_mirror_line_split_copies_every_attribute(tmp_path):
         # The input warns that tangents are missing (MESH_PRIMITIVE_GENERATED_TANGENT_SPACE); the
         # output only keeps the fixture's own embedded data: image warning.
         assert codes[1] == {"DATA_URI_GLB"} and codes[1] <= codes[0]
+
+
+def test_texture_transform_matrix_and_uvs():
+    np.testing.assert_allclose(gt.texture_transform_matrix({"rotation": np.pi / 2}), [[0, 1], [-1, 0]],
+                               atol=1e-15)
+    assert gt.texture_transform_matrix(None) is None
+    uv = gt.tangent_uvs(np.float32([[0.25, 0.0]]), np.array([[0.0, 1.0], [-1.0, 0.0]]))
+    np.testing.assert_allclose(uv, [[0.0, 1.25]])  # (0.25, 0) → (0, −0.25), then v → 1 − v
+
+
+def test_compare_tangents_hand_computed():
+    faces = np.array([[0, 1, 2]])
+    authored = np.float32([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 0, 1]])  # the last is unusable
+    corners = np.float32([[[1, 0, 0, 1], [1, 0, 0, -1], [1, 0, 0, 1]]])
+    result = gt.compare_tangents(authored, corners, faces)
+    assert result["corners"] == 2 and result["unusable"] == 1
+    assert result["angle_deg"]["max"] == pytest.approx(90) and result["angle_deg"]["p50"] == pytest.approx(45)
+    assert result["handedness_agreement"] == 0.5
