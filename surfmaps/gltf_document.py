@@ -480,6 +480,52 @@ def set_accessor(doc: GltfDocument, index: int, array: np.ndarray, kind: str,
     return index
 
 
+def add_image(doc: GltfDocument, data: bytes, mime_type: str, *, name: str | None = None) -> int:
+    """Embed encoded image bytes (PNG, JPEG …, stored unchanged) as a new image in a buffer
+    view; returns its index. A .gltf output keeps it in its .bin."""
+    image = {"bufferView": _append_view(doc, bytes(data), None), "mimeType": mime_type}
+    if name:
+        image["name"] = name
+    doc.json.setdefault("images", []).append(image)
+    return len(doc.json["images"]) - 1
+
+
+def add_texture(doc: GltfDocument, image: int, sampler: dict | None = None) -> int:
+    """A new texture of ``image``, with a new sampler when ``sampler`` (a glTF sampler dict) is
+    given; returns the texture index."""
+    texture = {"source": image}
+    if sampler is not None:
+        doc.json.setdefault("samplers", []).append(dict(sampler))
+        texture["sampler"] = len(doc.json["samplers"]) - 1
+    doc.json.setdefault("textures", []).append(texture)
+    return len(doc.json["textures"]) - 1
+
+
+def set_normal_texture(doc: GltfDocument, material: int, texture: int, *, tex_coord: int = 0,
+                       scale: float | None = None) -> None:
+    """Add or replace ``materials[material].normalTexture``; every other property of the
+    material stays as it was. The replaced texture, if any, is left in the document."""
+    info = {"index": texture}
+    if tex_coord:
+        info["texCoord"] = tex_coord
+    if scale is not None:
+        info["scale"] = float(scale)
+    doc.json["materials"][material]["normalTexture"] = info
+
+
+def set_extension(doc: GltfDocument, owner: dict, name: str, value: dict, *,
+                  required: bool = False) -> None:
+    """Add or replace extension ``name`` on ``owner`` (a material, texture info, node … dict of
+    ``doc``) and list it in ``extensionsUsed`` (and ``extensionsRequired`` if ``required``)."""
+    extensions = owner.get("extensions")
+    if not isinstance(extensions, dict):
+        extensions = owner["extensions"] = {}
+    extensions[name] = value
+    for key, wanted in (("extensionsUsed", True), ("extensionsRequired", required)):
+        if wanted and name not in doc.json.setdefault(key, []):
+            doc.json[key].append(name)
+
+
 def _entries(value) -> list[dict]:
     """The object entries of a JSON array (anything else yields nothing)."""
     return [v for v in value if isinstance(v, dict)] if isinstance(value, list) else []

@@ -348,3 +348,37 @@ def test_randomly_mistyped_documents_fail_with_one_clean_error(tmp_path):
             meshes.load(path)
         except SurfmapsError as error:
             assert str(error).startswith(str(path)) and "\n" not in str(error)
+
+
+def test_material_edits_touch_only_the_material(tmp_path):
+    """add or replace normalTexture / our extension on one material of a real model."""
+    source = PEER_DATA / "khronos" / "BoxTextured" / "BoxTextured.glb"
+    doc = gd.load(source)
+    png = (PEER_DATA / "khronos" / "Lantern" / "Lantern_baseColor.png").read_bytes()
+    image = gd.add_image(doc, png, "image/png", name="surface")
+    texture = gd.add_texture(doc, image, {"wrapS": 10497, "wrapT": 10497})
+    gd.set_normal_texture(doc, 0, texture, scale=0.5)
+    gd.set_extension(doc, doc.json["materials"][0], "SURFMAPS_parallax", {"scale": 0.05})
+    from surfmaps import gltf_tangents
+
+    # The material now has a normal map, so its primitive needs tangents (else the validator
+    # warns MESH_PRIMITIVE_GENERATED_TANGENT_SPACE).
+    assert [r.status for r in gltf_tangents.add_tangents(doc)] == ["computed"]
+    before = gd.load(source)
+    for ext in (".glb", ".gltf"):
+        out = tmp_path / f"edited{ext}"
+        gd.save(doc, out)
+        after = gd.load(out)
+        for key in ("nodes", "scenes", "animations", "skins", "asset"):
+            assert after.json.get(key) == before.json.get(key), key
+        material, old = after.json["materials"][0], before.json["materials"][0]
+        assert {k: v for k, v in material.items() if k not in ("normalTexture", "extensions")} == old
+        assert material["normalTexture"] == {"index": texture, "scale": 0.5}
+        assert material["extensions"] == {"SURFMAPS_parallax": {"scale": 0.05}}
+        assert after.json["extensionsUsed"] == ["SURFMAPS_parallax"]
+        assert gd.image_bytes(after, image) == png
+        assert gd.image_bytes(after, 0) == gd.image_bytes(before, 0)
+        if shutil.which("node") and VALIDATOR.is_dir():
+            (report,) = validate(out)
+            errors, warnings, codes = problems(report)
+            assert errors == 0 and codes <= {"IMAGE_FEATURES_UNSUPPORTED"}, codes  # BoxTextured's own
