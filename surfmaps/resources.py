@@ -84,25 +84,26 @@ def _printable(uri: str, limit: int = 60) -> str:
 
 
 def resolve(policy: ResourcePolicy, referring_file: str | os.PathLike, uri: str,
-            *, what: str = "reference") -> Path:
+            *, what: str = "reference", is_uri: bool = True) -> Path:
     """The regular file a relative reference names, or ResourceError (one line, naming
     ``referring_file`` and ``what``, e.g. ``buffers[0].uri``).
 
-    uri: a relative URI reference (percent-encoded, '/'-separated, as glTF stores it) or a
-    plain relative path (material/scene files; ``%`` is then decoded too, which glTF requires
-    and which is harmless for real file names). Resolved against the folder of
-    ``referring_file``. Does not open the file.
+    uri: with ``is_uri`` (glTF), a relative URI reference: percent-decoded, any scheme but
+    ``data:`` refused. Without (paths in material, scene and batch files), a plain path, taken
+    literally (``a%20b.png`` is that file), where only ``file:`` and ``scheme://`` forms are
+    refused. Resolved against the folder of ``referring_file`` (symlinks resolved); absolute
+    paths are checked like any other. Does not open the file.
     """
     where = f"{what} {_printable(uri)}"
     if not isinstance(uri, str) or not uri:
         raise ResourceError(f"{what}: empty or not a string", path=referring_file)
     if uri.startswith("data:"):
         raise ResourceError(f"{what}: a data: URI is not a file", path=referring_file)
-    if _SCHEME.match(uri):
+    if (_SCHEME.match(uri) if is_uri else (uri.lower().startswith("file:") or "://" in uri)):
         raise ResourceError(f"{where}: URI schemes other than data: are not read "
                             "(file:, http: …); use a relative path", path=referring_file)
     try:
-        decoded = unquote_to_bytes(uri).decode("utf-8")
+        decoded = unquote_to_bytes(uri).decode("utf-8") if is_uri else uri
     except UnicodeDecodeError:
         raise ResourceError(f"{where}: not valid UTF-8 after percent-decoding",
                             path=referring_file) from None

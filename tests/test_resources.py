@@ -220,3 +220,16 @@ def test_write_gltf_fixture_round_trips(tree):
     root, doc, blob = tree
     path = write_gltf(root, "plain.gltf", doc, blob)
     assert run("bounds", path).exit_code == 0
+
+
+def test_plain_paths_are_taken_literally(tmp_path):
+    """Material/scene/batch paths (is_uri=False): no percent-decoding, same escape rules."""
+    (tmp_path / "a%20b.png").write_bytes(b"x")
+    policy = resources.ResourcePolicy(tmp_path.resolve())
+    material = tmp_path / "m.toml"
+    assert resources.resolve(policy, material, "a%20b.png", is_uri=False).name == "a%20b.png"
+    with pytest.raises(ResourceError, match="not found"):
+        resources.resolve(policy, material, "a%20b.png")  # as a URI it names "a b.png"
+    for hostile in ("../x.png", "/etc/passwd", "file:///etc/passwd", "sub/../../x.png"):
+        with pytest.raises(ResourceError, match="outside the root|schemes"):
+            resources.resolve(policy, material, hostile, is_uri=False)
