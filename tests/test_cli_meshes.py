@@ -26,7 +26,9 @@ def sphere_glb(tmp_path):
 @pytest.mark.parametrize("ext", ["glb", "obj", "npz"])
 def test_tangents_writes_the_mesh_with_tangents(tmp_path, sphere_glb, ext):
     out = tmp_path / f"out.{ext}"
-    result = run("tangents", sphere_glb, "-o", out, "--json")
+    # glTF → glTF edits the document and skips primitives without a normal texture (issue 13):
+    # the sphere has no material, so --all asks for its tangents.
+    result = run("tangents", sphere_glb, "-o", out, "--json", *(["--all"] if ext == "glb" else []))
     assert result.exit_code == 0, result.output
     report = json.loads(result.stdout)
     assert report["mode"] == "robust" and report["meshes"][0]["triangles"] == 2 * 12 * 7
@@ -37,7 +39,7 @@ def test_tangents_writes_the_mesh_with_tangents(tmp_path, sphere_glb, ext):
 
 
 def test_tangents_human_output_and_compat_mode(tmp_path, sphere_glb):
-    result = run("tangents", sphere_glb, "-o", tmp_path / "o.glb", "--mode", "compat")
+    result = run("tangents", sphere_glb, "-o", tmp_path / "o.glb", "--mode", "compat", "--all")
     assert result.exit_code == 0
     assert "0 mirrored" in result.stderr and "→" in result.stderr
 
@@ -103,3 +105,14 @@ def test_unsupported_output_is_a_usage_error(tmp_path, sphere_glb):
     result = run("tangents", sphere_glb, "-o", tmp_path / "out.fbx")
     assert result.exit_code == 2 and "unsupported output format" in result.stderr
     assert not (tmp_path / "out.fbx").exists()
+
+
+def test_tangents_writes_gltf_from_any_input(tmp_path):
+    source = tmp_path / "quad.obj"
+    source.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                      "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\nvn 0 0 1\nf 1/1/1 2/2/2 3/3/3\nf 1/1/1 3/3/3 4/4/4\n")
+    result = run("tangents", source, "-o", tmp_path / "quad.gltf")
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "quad.bin").is_file()
+    (mesh,) = meshes.load(tmp_path / "quad.gltf")
+    np.testing.assert_allclose(mesh.tangents, [[1, 0, 0, 1]] * 4, atol=1e-6)
