@@ -48,6 +48,11 @@ def build_normal_options(filter_name, scale, depth, texture_size, edges, convent
                                  convention=convention)
 
 
+invert_option = click.option(
+    "--invert", is_flag=True,
+    help="The input is a depth map (white = deep): height = 1 - value.")
+
+
 def bits_option(default=8):
     return click.option("--bits", type=click.Choice(["8", "16", "half", "float"]),
                         default=str(default), show_default=True,

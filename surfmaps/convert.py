@@ -44,11 +44,14 @@ def height_to_maps(
     existing_normal_path: str | os.PathLike | None = None,
     nonfinite: str = "reject",
     measure_error: bool = False,
+    invert: bool = False,
 ) -> ConvertResult:
     """Read a height map, compute its normal map, write an RGB normal and/or an RGBA packed map.
 
     bits: 8 or 16 for PNG/TIFF outputs, "half"/"float" for EXR. existing_normal_path: take the
-    normal map from this file instead of computing it (packing only). Nothing is written when
+    normal map from this file instead of computing it (packing only). invert: the file is a
+    depth map (white = deep): height = 1 - value, for the normals and the packed A channel
+    alike (docs/conventions.md, "Height, depth and scale"). Nothing is written when
     anything fails; each output is written atomically. measure_error: also decode what was
     encoded and report the quantisation error (costs about one more pass over the map).
     """
@@ -57,6 +60,8 @@ def height_to_maps(
     timings = {}
     start = time.perf_counter()
     height, image = io.read_height(height_path, nonfinite=nonfinite)
+    if invert:
+        height = np.float32(1.0) - height
     existing = None
     if existing_normal_path is not None:
         existing = io.read_image(existing_normal_path)
@@ -119,6 +124,7 @@ def height_to_maps(
             warnings.append(f"{image.path}: {warning}")
     return ConvertResult(
         input=image.path, outputs=written, width=image.width, height=image.height, bits=bits,
-        options=dict(options.__dict__), quantization=quantization, warnings=warnings,
+        options={**options.__dict__, "invert": invert}, quantization=quantization,
+        warnings=warnings,
         seconds=timings,
     )

@@ -37,16 +37,16 @@ RENDER_LIGHT = np.array([np.cos(np.radians(45)) * np.cos(np.radians(135)),
 @dataclass(frozen=True)
 class EncodingCost:
     """The error and size of one bit depth. Angles in degrees; height errors in height units
-    (the map's [0, 1] range); bytes of the PNG file; seconds to encode it; ssim of the lit
-    rendering (1 = identical)."""
+    (the map's [0, 1] range); bytes of the PNG file and seconds to encode it (None when not
+    written); ssim of the lit rendering (1 = identical)."""
 
     bits: int
     mean_normal_error_deg: float
     p95_normal_error_deg: float
     max_normal_error_deg: float
     max_height_error: float | None
-    file_bytes: int
-    encode_seconds: float
+    file_bytes: int | None
+    encode_seconds: float | None
     ssim: float
 
     def as_dict(self) -> dict:
@@ -59,12 +59,14 @@ def lambert_render(normal: np.ndarray) -> np.ndarray:
 
 
 def measure_encodings(normal: np.ndarray, height: np.ndarray | None = None, *,
-                      bit_depths: tuple[int, ...] = BIT_DEPTHS) -> list[EncodingCost]:
+                      bit_depths: tuple[int, ...] = BIT_DEPTHS,
+                      write_files: bool = True) -> list[EncodingCost]:
     """Cost of packing ``normal`` (+ ``height``) at each of ``bit_depths``.
 
-    normal: (H, W, 3) float32 unit normals; height: (H, W) float32 in [0, 1] or None. The PNG is
-    written to a temporary folder with surfmaps' own writer (so sizes and times are what a bake
-    gets) and removed. Returns one EncodingCost per depth, in the order given.
+    normal: (H, W, 3) float32 unit normals; height: (H, W) float32 in [0, 1] or None. With
+    write_files, the PNG is written to a temporary folder with surfmaps' own writer (so sizes
+    and times are what a bake gets) and removed; without, file_bytes and encode_seconds are
+    None. Returns one EncodingCost per depth, in the order given.
     """
     reference = lambert_render(normal)
     costs = []
@@ -78,17 +80,20 @@ def measure_encodings(normal: np.ndarray, height: np.ndarray | None = None, *,
             height_error = None
             if height is not None:
                 height_error = float(np.abs(decoded_height.astype(np.float64) - height).max())
-            path = os.path.join(scratch, f"packed{bits}.png")
-            start = time.perf_counter()
-            io.write_image(path, packed, bits=bits)
-            seconds = time.perf_counter() - start
+            size = seconds = None
+            if write_files:
+                path = os.path.join(scratch, f"packed{bits}.png")
+                start = time.perf_counter()
+                io.write_image(path, packed, bits=bits)
+                seconds = time.perf_counter() - start
+                size = os.path.getsize(path)
             ssim = structural_similarity(reference, lambert_render(decoded_normal),
                                          data_range=1.0)
             costs.append(EncodingCost(
                 bits=bits, mean_normal_error_deg=float(angle.mean()),
                 p95_normal_error_deg=float(np.percentile(angle, 95)),
                 max_normal_error_deg=float(angle.max()), max_height_error=height_error,
-                file_bytes=os.path.getsize(path), encode_seconds=seconds,
+                file_bytes=size, encode_seconds=seconds,
                 ssim=float(ssim) if np.isfinite(ssim) else 1.0))
     return costs
 

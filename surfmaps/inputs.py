@@ -57,12 +57,14 @@ class PreviewInput:
     base_color_maps: dict = field(default_factory=dict)
 
 
-def load_input(path, *, method: str | None = None, scale: float | None = None) -> PreviewInput:
+def load_input(path, *, method: str | None = None, scale: float | None = None,
+               invert: bool | None = None) -> PreviewInput:
     """Materials to preview from ``path``: a scene TOML (every material a mesh uses, with the
     scene's lights and camera), a material TOML (``surfmaps.materials.load_material``), a
     baked .glb/.gltf asset (its materials and the texels it holds,
     ``surfmaps.gltf_read``), or a height map image (a material of method ``method`` or
-    DEFAULT_METHOD). ``method`` and ``scale`` override the file's values when given. A
+    DEFAULT_METHOD). ``method``, ``scale`` and ``invert`` (the height map is a depth map)
+    override the file's values when given. A
     ``method = "auto"`` material stays as it is (surfmaps.select.budget.resolve_input resolves
     it). Raises MaterialError / UsageError."""
     if method is not None and method not in METHODS:
@@ -101,14 +103,16 @@ def load_input(path, *, method: str | None = None, scale: float | None = None) -
         if not scale >= 0:
             raise UsageError(f"scale must be >= 0, not {scale}")
         changes["scale"] = float(scale)
+    if invert is not None:
+        changes["invert"] = bool(invert)
     found = [replace(m, **changes) for m in found]
     if is_scene_input := (camera is not None):
         scene.materials = {**scene.materials, **{m.name: m for m in found}}
     if changes and surface_maps:
         # The asset's texels were baked for its own method and scale (an RGB-only normal map
         # has no heights to march): render the asset as it is.
-        raise UsageError(f"{path}: a method or scale override does not apply to a baked "
-                         f"asset")
+        raise UsageError(f"{path}: a method, scale or invert override does not apply to a "
+                         f"baked asset")
     return PreviewInput(materials=found, lights=lights, camera=camera,
                         scene=scene if is_scene_input else None, surface_maps=surface_maps,
                         base_color_maps=base_color_maps)

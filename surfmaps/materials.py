@@ -31,6 +31,7 @@ import tomllib
 from dataclasses import dataclass, field, fields
 
 from surfmaps.errors import MaterialError
+from surfmaps.normals import CONVENTIONS
 from surfmaps.primitives import NAMES as primitive_names
 
 
@@ -90,6 +91,12 @@ NORMAL_MAPPED_METHODS = tuple(m.name for m in METHOD_TABLE.values() if m.normal_
 AUTO = "auto"
 #: Default grazing elevation (degrees) an ``error_budget`` holds at (and at every view above).
 DEFAULT_BUDGET_ELEVATION_DEG = 10.0
+#: ``bits = "auto"``: choose 8 or 16 bits per material by the encoding error.
+AUTO_BITS = "auto"
+#: The p95 angle (degrees) between a normal and its encoded code that ``bits = "auto"``
+#: accepts by default: 8-bit codes give about 0.2-0.3° (half a code per component), well below
+#: what a lit surface shows; a tolerance under ~0.2° asks for 16 bits.
+DEFAULT_BITS_TOLERANCE_DEG = 0.5
 MAX_LIGHTS = 8
 #: Half-angle (degrees) of maxmip's disc light (``shadow_radius_deg``), the study's soft-shadow
 #: truth's default (surfmaps.study.runner.StudyOptions.soft_radius_deg).
@@ -129,7 +136,11 @@ class Material:
     error_budget: with method "auto", the p95 UV error in texels the chosen method may have at
     ``budget_elevation_deg`` (degrees above the surface, in (0, 90]) and every view above it.
     filter, edges, bits: how the normal/height maps are baked (edges "wrap" for tiling
-    textures, "clamp" for decals). Colours are linear RGB in [0, 1]. Map paths are as given in
+    textures, "clamp" for decals). bits: 8, 16, or "auto": the smallest depth whose p95 normal
+    encoding error is at most ``bits_tolerance_deg`` degrees (surfmaps.encoding_choice).
+    invert: the height map is a depth map (white = deep): height = 1 - value.
+    normal_convention: green convention of a supplied ``normal_map`` ("opengl" or "directx");
+    a DirectX map is flipped to OpenGL (glTF's convention) when it is read. Colours are linear RGB in [0, 1]. Map paths are as given in
     code, or resolved against the folder of the TOML file they were read from.
     """
 
@@ -151,7 +162,10 @@ class Material:
     silhouettes: bool = False
     filter: str = "central"
     edges: str = "wrap"
-    bits: int = 16
+    bits: int | str = 16
+    bits_tolerance_deg: float = DEFAULT_BITS_TOLERANCE_DEG
+    invert: bool = False
+    normal_convention: str = "opengl"
     shininess: float = 32.0
     ambient: tuple[float, float, float] = (0.1, 0.1, 0.1)
     diffuse: tuple[float, float, float] = (0.8, 0.8, 0.8)
@@ -219,7 +233,8 @@ _COLOR_KEYS = ("ambient", "diffuse", "specular")
 _MATERIAL_KEYS = ("name", "method", "height_map", "base_color_map", "normal_map", "scale",
                   "depth", "texture_size", "bias", "iterations", "min_steps", "max_steps",
                   "refinement_steps", "refinement_tolerance_texels", "shadows", "shadow_steps",
-                  "shadow_radius_deg", "silhouettes", "filter", "edges", "bits", "shininess",
+                  "shadow_radius_deg", "silhouettes", "filter", "edges", "bits", "bits_tolerance_deg",
+                  "invert", "normal_convention", "shininess",
                   "error_budget", "budget_elevation_deg") + _COLOR_KEYS
 _LIGHT_KEYS = ("position", "ambient", "diffuse", "specular", "constant_attenuation",
                "linear_attenuation", "quadratic_attenuation")
@@ -417,9 +432,19 @@ def _material_from(table: _Table, default_name: str, base: Material | None = Non
     silhouettes = table.boolean("silhouettes", m.silhouettes)
     filter_name = table.string("filter", m.filter, FILTERS)
     edges = table.string("edges", m.edges, EDGES)
-    bits = table.integer("bits", m.bits, 8, 16)
-    if bits not in (8, 16):
-        raise table.error("bits", f"must be 8 or 16, not {bits}")
+    if table.has("bits") and table.data["bits"] == AUTO_BITS:
+        bits = AUTO_BITS
+    else:
+        bits = m.bits if m.bits == AUTO_BITS and not table.has("bits") else \
+            table.integer("bits", m.bits, 8, 16)
+        if bits not in (8, 16, AUTO_BITS):
+            raise table.error("bits", f'must be 8 or 16, not {bits}')
+    bits_tolerance = table.number("bits_tolerance_deg", m.bits_tolerance_deg, low=0.0,
+                                  low_open=True, high=90.0)
+    if table.has("bits_tolerance_deg") and bits != AUTO_BITS:
+        raise table.error("bits_tolerance_deg", f'goes with bits = "auto", not bits = {bits}')
+    invert = table.boolean("invert", m.invert)
+    normal_convention = table.string("normal_convention", m.normal_convention, CONVENTIONS)
     shininess = table.number("shininess", m.shininess, low=0.0, low_open=True, high=10000.0)
     colors = {key: table.vec3(key, getattr(m, key), low=0.0, high=1.0) for key in _COLOR_KEYS}
     height_map = table.file("height_map") or m.height_map
@@ -449,7 +474,8 @@ def _material_from(table: _Table, default_name: str, base: Material | None = Non
                     refinement_tolerance_texels=refinement_tolerance, shadows=shadows,
                     shadow_steps=shadow_steps, shadow_radius_deg=shadow_radius,
                     silhouettes=silhouettes, filter=filter_name,
-                    edges=edges, bits=bits, shininess=shininess, error_budget=error_budget,
+                    edges=edges, bits=bits, bits_tolerance_deg=bits_tolerance, invert=invert,
+                    normal_convention=normal_convention, shininess=shininess, error_budget=error_budget,
                     budget_elevation_deg=budget_elevation, path=table.path, **colors)
 
 

@@ -25,6 +25,7 @@ import os
 from dataclasses import dataclass, field
 
 from surfmaps.errors import UsageError
+from surfmaps.surface import concrete_bits
 from surfmaps.materials import (
     MARCHING_METHODS,
     MAX_LIGHTS,
@@ -265,6 +266,8 @@ class TextureSource:
     filter: str = "central"
     edges: str = "wrap"
     bits: int = 8
+    invert: bool = False
+    normal_convention: str = "opengl"
 
     @property
     def stem(self) -> str:
@@ -293,11 +296,14 @@ def texture_sources(material: Material, plan: Plan) -> dict[str, TextureSource]:
                 # scale and filter decide the texels only when the normal comes from heights
                 scale=float(material.scale) if from_height else 0.0,
                 filter=material.filter if from_height else "",
-                edges=material.edges, bits=material.bits)
+                edges=material.edges, bits=concrete_bits(material),
+                invert=material.invert if material.height_map else False,
+                normal_convention="opengl" if from_height else material.normal_convention)
         elif name == "u_height_pyramid":
             sources[name] = TextureSource(kind="pyramid", channels=channels,
                                           height_map=material.height_map, filter="",
-                                          edges=material.edges, bits=material.bits)
+                                          edges=material.edges, bits=concrete_bits(material),
+                                          invert=material.invert)
         elif name == "u_base_color_map":
             sources[name] = TextureSource(kind="base_color", channels=channels,
                                           base_color_map=material.base_color_map, filter="",

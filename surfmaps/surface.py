@@ -10,11 +10,14 @@ Maps are linear data, row 0 = top (conventions.md).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
-from surfmaps import io, normals
+from surfmaps import encoding_choice, io, normals
 from surfmaps.errors import UsageError
-from surfmaps.materials import NORMAL_MAPPED_METHODS, PARALLAX_METHODS, Material
+from surfmaps.materials import (AUTO, AUTO_BITS, NORMAL_MAPPED_METHODS, PARALLAX_METHODS,
+                                Material)
 
 
 def normal_options(source) -> normals.NormalOptions:
@@ -42,6 +45,72 @@ def _from_height(height: np.ndarray, options: normals.NormalOptions) -> np.ndarr
         raise UsageError(f"height must be (H, W), got shape {height.shape}")
     normal = normals.from_height(height, options)
     return np.concatenate([normal * 0.5 + 0.5, height[..., None]], axis=2).astype(np.float32)
+
+
+def read_source_height(path, *, invert: bool = False) -> np.ndarray:
+    """(H, W) float32 heights of a height map file; ``invert`` reads a depth map (white =
+    deep) as height = 1 - value (docs/conventions.md, "Height, depth and scale")."""
+    height, _ = io.read_height(path)
+    return (np.float32(1.0) - height) if invert else height
+
+
+def read_supplied_rgb(path, convention: str = "opengl") -> np.ndarray:
+    """(H, W, 3) float32 encoded texels (n · 0.5 + 0.5) of a supplied normal map, in the OpenGL
+    convention the shaders and glTF use: a DirectX map's green is flipped (g -> 1 - g, which
+    negates n.y and nothing else). UsageError naming the file for fewer than 3 channels."""
+    image = io.read_image(path)
+    if image.channels < 3:
+        raise UsageError(f"a normal map needs 3 channels, has {image.channels}", path=path)
+    rgb = np.array(image.pixels[..., :3], dtype=np.float32)
+    if convention == "directx":
+        rgb[..., 1] = np.float32(1.0) - rgb[..., 1]
+    elif convention != "opengl":
+        raise UsageError(f"normal_convention must be opengl or directx, not {convention!r}")
+    return rgb
+
+
+def material_floats(source) -> tuple[np.ndarray, np.ndarray | None]:
+    """The float (H, W, 3) unit normals and (H, W) heights (or None) a material (or a
+    plan.TextureSource) bakes: the normal from its supplied ``normal_map`` (its
+    ``normal_convention``) or from its height map (``scale``, ``filter``, ``edges``)."""
+    height = None
+    if source.height_map:
+        height = read_source_height(source.height_map, invert=source.invert)
+    if source.normal_map:
+        normal = normals.decode(read_supplied_rgb(source.normal_map, source.normal_convention))
+        if height is not None and height.shape != normal.shape[:2]:
+            raise UsageError(f"height map {source.height_map} and normal map "
+                             f"{source.normal_map} differ in size")
+        return normal, height
+    if height is None:
+        raise UsageError(f"{getattr(source, 'name', source.kind)}: needs a height_map")
+    return normals.from_height(height, normal_options(source)), height
+
+
+def resolve_material_bits(material: Material) -> tuple[Material, dict | None]:
+    """``material`` with ``bits = "auto"`` replaced by the smallest bit depth whose p95 normal
+    encoding error is within ``bits_tolerance_deg`` (a copy), and a report of the choice with
+    every depth's measured cost (surfmaps.encoding_choice); ``(material, None)`` when its bits
+    are already concrete. A method that reads no normal map gets 8 (nothing is encoded)."""
+    if material.bits != AUTO_BITS:
+        return material, None
+    costs = []
+    bits = 8
+    if material.method in NORMAL_MAPPED_METHODS or material.method == AUTO:
+        normal, height = material_floats(material)
+        with_height = material.method in PARALLAX_METHODS or material.method == AUTO
+        costs = encoding_choice.measure_encodings(normal, height if with_height else None)
+        bits = encoding_choice.choose_bits(costs, material.bits_tolerance_deg).bits
+    report = {"bits": bits, "tolerance_deg": material.bits_tolerance_deg,
+              "costs": [cost.as_dict() for cost in costs]}
+    return replace(material, bits=bits), report
+
+
+def concrete_bits(material: Material) -> int:
+    """``material.bits`` once ``bits = "auto"`` has been resolved (ValueError before)."""
+    if material.bits == AUTO_BITS:
+        raise ValueError(f"{material.name}: bits = \"auto\" has not been resolved")
+    return int(material.bits)
 
 
 def base_color_for_material(material: Material) -> np.ndarray | None:
@@ -83,9 +152,9 @@ def surface_map_for_material(material: Material) -> np.ndarray | None:
         return None
     height = None
     if material.height_map:
-        height, _ = io.read_height(material.height_map)
+        height = read_source_height(material.height_map, invert=material.invert)
     if material.normal_map:
-        rgb = io.read_image(material.normal_map).pixels[..., :3]
+        rgb = read_supplied_rgb(material.normal_map, material.normal_convention)
         if height is not None:
             return np.concatenate([rgb, height[..., None]], axis=2).astype(np.float32)
         if material.method in PARALLAX_METHODS:
@@ -99,7 +168,7 @@ def surface_map_for_material(material: Material) -> np.ndarray | None:
 def material_height(material):
     """The height the shader samples for ``material``: its height map quantised to its
     ``bits`` (the packed texture's A channel), as float32 in [0, 1], row 0 = top."""
-    height, _image = io.read_height(material.height_map)
-    top = float(2 ** material.bits - 1)
-    return (io.quantize(np.asarray(height, dtype=np.float32), material.bits) / top
-            ).astype(np.float32)
+    height = read_source_height(material.height_map, invert=material.invert)
+    bits = concrete_bits(material)
+    top = float(2 ** bits - 1)
+    return (io.quantize(np.asarray(height, dtype=np.float32), bits) / top).astype(np.float32)

@@ -49,7 +49,7 @@ def test_bake_one_material_on_a_primitive_as_json(folder):
 
 def test_sample_scene_bakes_in_every_format_and_validates(tmp_path):
     run = surfmaps("bake", SAMPLES / "scenes" / "sample.toml", "-o", tmp_path / "sample",
-                   "--format", "all", "--previews")
+                   "--format", "all", "--previews", "-v")
     assert run.returncode == 0, run.stderr
     for name in ("sample.glb", "sample.gltf", "sample.bin", "sample.osgt"):
         assert (tmp_path / "sample" / name).is_file()
@@ -167,3 +167,23 @@ def test_bake_writes_previews_and_validation_report_next_to_the_asset(tmp_path):
     assert report and all(entry["passed"] for entry in report.values())
     previews = sorted((tmp_path / "out" / "previews").glob("*.png"))
     assert len(previews) >= len(report)
+
+
+def test_default_bake_output_is_one_line_per_material(tmp_path):
+    run = surfmaps("bake", SAMPLES / "scenes" / "sample.toml", "-o", tmp_path / "sample",
+                   "--no-validate")
+    assert run.returncode == 0, run.stderr
+    lines = run.stderr.strip().splitlines()
+    names = ["bricks", "cobblestones", "wood_planks", "rock", "bump_chart"]
+    assert [line.split(":")[0] for line in lines[:-1]] == names
+    assert lines[-1].startswith(str(SAMPLES / "scenes" / "sample.toml"))
+    bricks = lines[0]
+    # the depth written and what the other depth would cost, measured
+    assert "bricks_normal_height.png 16-bit" in bricks and "(8-bit: normals p95 " in bricks
+    assert "left out" not in " ".join(lines[:-1]).replace("items left out", "")
+    verbose = surfmaps("bake", SAMPLES / "scenes" / "sample.toml", "-o", tmp_path / "v",
+                       "--no-validate", "-v")
+    assert "left out (gltf) bump_chart: height channel" in verbose.stderr
+    quiet = surfmaps("bake", SAMPLES / "scenes" / "sample.toml", "-o", tmp_path / "q",
+                     "--no-validate", "-q")
+    assert quiet.stderr == ""

@@ -235,7 +235,7 @@ def test_bake_cli_logs_the_choice(tmp_path):
         budget_elevation_deg = {ELEVATION}
     """))
     run = subprocess.run([sys.executable, "-m", "surfmaps.cli.main", "bake", str(material),
-                          "--mesh", "quad", "-o", str(tmp_path / "out"), "--no-validate"],
+                          "--mesh", "quad", "-o", str(tmp_path / "out"), "--no-validate", "-v"],
                          capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
     assert "auto wood: " in run.stderr and f"≤ budget {BUDGET:g} at ≥ {ELEVATION:g}°" in \

@@ -3,7 +3,8 @@
 import click
 
 from surfmaps import convert
-from surfmaps.cli.options import bits_option, build_normal_options, normal_map_options, parse_bits
+from surfmaps.cli.options import (bits_option, build_normal_options, invert_option,
+                                   normal_map_options, parse_bits)
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 
 
@@ -12,6 +13,7 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
 @click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
               help="Normal map to write (.png, .tif, .exr).")
 @normal_map_options
+@invert_option
 @bits_option()
 @click.option("--clean-nonfinite", is_flag=True,
               help="Replace NaN/Inf texels of float inputs instead of rejecting the file.")
@@ -20,11 +22,12 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
 @json_option
 @quiet_option
 @reports_errors
-def command(height, output, filter_name, scale, depth, texture_size, edges, convention, bits,
-            clean_nonfinite, report_error, as_json, quiet):
+def command(height, output, filter_name, scale, depth, texture_size, edges, convention, invert,
+            bits, clean_nonfinite, report_error, as_json, quiet):
     options = build_normal_options(filter_name, scale, depth, texture_size, edges, convention)
     result = convert.height_to_maps(height, normal_path=output, options=options,
                                     bits=parse_bits(bits), measure_error=report_error,
+                                    invert=invert,
                                     nonfinite="clean" if clean_nonfinite else "reject")
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet or as_json)

@@ -9,6 +9,7 @@ import click
 from dataclasses import replace
 
 from surfmaps import io
+from surfmaps.cli.options import invert_option
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
 from surfmaps.materials import METHODS, PRIMITIVES, PYRAMID_METHODS
@@ -65,6 +66,7 @@ def _output_for(output: str, name: str, count: int) -> str:
               help="Override the material's method (a bare height map defaults to pom).")
 @click.option("--scale", type=float, default=None,
               help="Override the relief depth in UV units (drives normals and parallax).")
+@invert_option
 @click.option("--size", default="512x512", show_default=True, help="Picture size WxH.")
 @click.option("--view", default=None,
               help="Camera ELEVATION,AZIMUTH in degrees (90 = straight down; 0 azimuth looks "
@@ -79,10 +81,10 @@ def _output_for(output: str, name: str, count: int) -> str:
 @json_option
 @quiet_option
 @reports_errors
-def command(input_path, output, method, scale, size, view, light_count, mesh, sheet, as_json,
-            quiet):
+def command(input_path, output, method, scale, invert, size, view, light_count, mesh, sheet,
+            as_json, quiet):
     width, height = parse_size(size)
-    loaded = load_input(input_path, method=method, scale=scale)
+    loaded = load_input(input_path, method=method, scale=scale, invert=invert or None)
     lights = (preview.ring_lights(light_count) if light_count
               else loaded.lights or preview.ring_lights(1))
     camera = cameras.camera_for_view(*parse_view(view or "45,30"))

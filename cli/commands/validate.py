@@ -8,6 +8,7 @@ from surfmaps import validate
 from surfmaps.materials import METHODS
 from surfmaps.select.budget import load_input
 from surfmaps.cli.commands.preview import parse_size
+from surfmaps.cli.options import invert_option
 from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, reports_errors
 
 
@@ -22,14 +23,15 @@ from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, repo
 @click.option("--method", type=click.Choice(METHODS), default=None,
               help="Override the material's method (a bare height map defaults to pom).")
 @click.option("--scale", type=float, default=None, help="Override the relief depth (UV units).")
+@invert_option
 @click.option("--size", default="128x128", show_default=True,
               help="Render size WxH of each view.")
 @json_option
 @quiet_option
 @reports_errors
-def command(input_path, method, scale, size, as_json, quiet):
+def command(input_path, method, scale, invert, size, as_json, quiet):
     width, height = parse_size(size)
-    loaded = load_input(input_path, method=method, scale=scale)
+    loaded = load_input(input_path, method=method, scale=scale, invert=invert or None)
     reports = [validate.validate_material(material, loaded.surface_maps.get(material.name),
                                           lights=loaded.lights, size=(width, height),
                                           base_color_map=loaded.base_color_maps.get(

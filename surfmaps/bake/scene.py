@@ -26,9 +26,10 @@ from surfmaps.bake import osg as osg_writer
 from surfmaps.errors import RenderUnavailableError, UsageError
 from surfmaps.inputs import load_bake_input  # noqa: F401  (re-exported: the bake's input)
 from surfmaps.io import atomic_path
-from surfmaps.materials import AUTO, PRIMITIVES, Material, Scene, SceneMesh
+from surfmaps.materials import AUTO, AUTO_BITS, PRIMITIVES, Material, Scene, SceneMesh
 from surfmaps.meshes import Mesh
 from surfmaps.select import budget
+from surfmaps.surface import resolve_material_bits
 
 #: Output formats: binary glTF, glTF JSON + .bin + textures, OpenSceneGraph ASCII.
 FORMATS = ("glb", "gltf", "osgt")
@@ -77,6 +78,12 @@ class BakeResult:
     previews: list[str] = field(default_factory=list)
     #: material -> what ``method = "auto"`` chose (surfmaps.select.budget.auto_report)
     auto: dict[str, dict] = field(default_factory=dict)
+    #: material -> ``bits = "auto"``'s choice and every depth's cost (surfmaps.encoding_choice)
+    bits: dict[str, dict] = field(default_factory=dict)
+    #: texture file (relative) -> bits written and what 8 / 16 bits cost (error, SSIM)
+    encodings: dict[str, dict] = field(default_factory=dict)
+    #: material -> its method and the texture files (relative) it reads
+    materials: dict[str, dict] = field(default_factory=dict)
 
     def as_dict(self) -> dict:
         return {
@@ -84,8 +91,34 @@ class BakeResult:
             "plans": {target: p.as_dict() for target, p in self.plans.items()},
             "left_out": [{"format": t, "what": w, "why": y} for t, w, y in self.left_out],
             "seconds": self.seconds, "validation": self.validation, "warnings": self.warnings,
-            "previews": self.previews, "auto": self.auto,
+            "previews": self.previews, "auto": self.auto, "bits": self.bits,
+            "encodings": self.encodings, "materials": self.materials,
         }
+
+    def material_summaries(self) -> list[dict]:
+        """One record per baked material, for a one-line report: name, method, textures
+        (file, bits, and what the other depth would cost), validation (True / False / None when
+        not run), how many items each format left out, and the auto choices."""
+        summaries = []
+        for name, info in self.materials.items():
+            textures = []
+            for file in info["textures"]:
+                entry = self.encodings.get(file)
+                if entry is None:
+                    textures.append({"file": file})
+                    continue
+                costs = {cost["bits"]: cost for cost in entry["costs"]}
+                other = costs.get(8 if entry["bits"] == 16 else 16)
+                textures.append({"file": file, "bits": entry["bits"],
+                                 "file_bytes": entry.get("file_bytes"), "other": other})
+            validation = self.validation.get(name)
+            summaries.append({
+                "name": name, "method": info["method"], "textures": textures,
+                "validated": None if validation is None else bool(validation.get("passed")),
+                "left_out": len({(what, why) for _, what, why in self.left_out
+                                 if what.startswith(f"{name}: ")}),
+                "auto": self.auto.get(name), "bits_auto": self.bits.get(name)})
+        return summaries
 
 
 def _target(fmt: str) -> str:
@@ -144,6 +177,24 @@ def resolve_auto(scene: Scene, result: BakeResult | None = None) -> Scene:
     return replace(scene, materials=materials)
 
 
+def resolve_bits(scene: Scene, result: BakeResult | None = None) -> Scene:
+    """``scene`` with every used ``bits = "auto"`` material given the smallest bit depth whose
+    p95 normal encoding error is within its ``bits_tolerance_deg`` (a copy). Each choice and
+    the measured cost of every depth go to ``result.bits``."""
+    used = [m.material for m in scene.meshes]
+    names = [n for n, m in scene.materials.items() if m.bits == AUTO_BITS and n in used]
+    if not names:
+        return scene
+    materials = dict(scene.materials)
+    for name in names:
+        start = time.perf_counter()
+        materials[name], report = resolve_material_bits(scene.materials[name])
+        if result is not None:
+            result.bits[name] = report
+            result.seconds["bits"] = result.seconds.get("bits", 0.0) + time.perf_counter() - start
+    return replace(scene, materials=materials)
+
+
 def bake_scene(scene: Scene, out_dir: str | os.PathLike,
                formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True,
                previews: bool = True) -> BakeResult:
@@ -167,7 +218,10 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
             raise UsageError(f"unknown format {fmt!r} (one of {', '.join(FORMATS)})")
     out_dir = os.fspath(out_dir)
     result = BakeResult()
-    scene = resolve_auto(scene, result)  # plan, shaders and writers see concrete methods only
+    # Plan, shaders and writers see concrete bit depths and methods only (bits first: the
+    # method choice measures the height as the texture will store it).
+    scene = resolve_bits(scene, result)
+    scene = resolve_auto(scene, result)
     for fmt in formats:
         target = _target(fmt)
         if target not in result.plans:
@@ -183,8 +237,19 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     for scene_plan in result.plans.values():
         sources.extend(s for s in scene_plan.textures if s not in sources)
     names = textures.texture_file_names(sources)
+    for name, material_plan in any_plan.plans.items():
+        result.materials[name] = {
+            "method": scene.materials[name].method,
+            "textures": [names[source] for source in
+                         any_plan.material_textures.get(name, {}).values()]}
     pixels = {source: textures.texture_pixels(source) for source in sources}
     seconds["maps"] = time.perf_counter() - start
+    start = time.perf_counter()
+    for source in sources:
+        costs = textures.encoding_report(source)
+        if costs is not None:
+            result.encodings[names[source]] = {"bits": source.bits, "costs": costs}
+    seconds["encodings"] = time.perf_counter() - start
 
     if validate:
         start = time.perf_counter()
@@ -196,6 +261,10 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     os.makedirs(out_dir, exist_ok=True)
     start = time.perf_counter()
     result.textures = textures.write_textures(pixels, names, out_dir)
+    for source in sources:
+        if names[source] in result.encodings:
+            result.encodings[names[source]]["file_bytes"] = os.path.getsize(
+                os.path.join(out_dir, names[source]))
     if validate and previews and reports:
         os.makedirs(os.path.join(out_dir, "previews"), exist_ok=True)
         for report in reports:

@@ -12,10 +12,9 @@ import os
 
 import numpy as np
 
-from surfmaps import io, normals, packing, pyramid
-from surfmaps.errors import UsageError
+from surfmaps import encoding_choice, io, packing, pyramid
 from surfmaps.plan import TextureSource
-from surfmaps.surface import normal_options
+from surfmaps.surface import material_floats, read_source_height
 
 TEXTURE_FOLDER = "textures"
 
@@ -27,25 +26,23 @@ def texture_pixels(source: TextureSource) -> np.ndarray:
         rgb = image.pixels[:, :, :3] if image.channels >= 3 else np.repeat(image.pixels[:, :, :1],
                                                                           3, axis=2)
         return io.quantize(rgb, 8)
-    height = None
-    if source.height_map is not None:
-        height, _ = io.read_height(source.height_map)
     if source.kind == "pyramid":
-        return pyramid_pixels(height, source.bits)
-    if source.normal_map is not None:
-        existing = io.read_image(source.normal_map)
-        if existing.channels < 3:
-            raise UsageError(f"a normal map needs 3 channels, has {existing.channels}",
-                             path=source.normal_map)
-        normal = normals.decode(existing.pixels[:, :, :3])
-    else:
-        normal = normals.from_height(height, normal_options(source))
-    if source.channels == "RGBA":
-        if height.shape != normal.shape[:2]:
-            raise UsageError(f"height map {source.height_map} and normal map "
-                             f"{source.normal_map} differ in size")
-        return packing.pack(normal, height, bits=source.bits)
-    return packing.pack(normal, None, bits=source.bits)
+        return pyramid_pixels(read_source_height(source.height_map, invert=source.invert),
+                              source.bits)
+    normal, height = material_floats(source)
+    return packing.pack(normal, height if source.channels == "RGBA" else None, bits=source.bits)
+
+
+def encoding_report(source: TextureSource) -> list[dict] | None:
+    """What 8 and 16 bits cost for a surface texture (surfmaps.encoding_choice: normal angle
+    mean/p95/max, height error, SSIM of a lit rendering), without writing files; None for
+    other kinds."""
+    if source.kind != "surface":
+        return None
+    normal, height = material_floats(source)
+    costs = encoding_choice.measure_encodings(
+        normal, height if source.channels == "RGBA" else None, write_files=False)
+    return [cost.as_dict() for cost in costs]
 
 
 def pyramid_pixels(height: np.ndarray, bits: int) -> np.ndarray:

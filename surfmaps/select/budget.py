@@ -17,11 +17,12 @@ import numpy as np
 
 from surfmaps import inputs
 from surfmaps.errors import MaterialError
-from surfmaps.materials import AUTO, PYRAMID_METHODS
+from surfmaps.materials import AUTO, AUTO_BITS, PYRAMID_METHODS
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import measure
 from surfmaps.select.measure import worst_over_azimuths
 from surfmaps.surface import material_height  # noqa: F401  (re-exported: part of the auto API)
+from surfmaps.surface import resolve_material_bits
 
 
 @dataclass
@@ -249,6 +250,7 @@ def resolve_input(loaded: inputs.PreviewInput) -> inputs.PreviewInput:
     """``loaded`` (surfmaps.inputs.load_input) with every ``method = "auto"`` material resolved
     to its concrete one (``resolve_material``, as the baker does), in its list and in its
     scene. Returns ``loaded`` itself when no material is "auto"."""
+    loaded = _resolve_input_bits(loaded)
     if not any(m.method == AUTO for m in loaded.materials):
         return loaded
     found = [resolve_material(m)[0] for m in loaded.materials]
@@ -258,8 +260,19 @@ def resolve_input(loaded: inputs.PreviewInput) -> inputs.PreviewInput:
     return replace(loaded, materials=found, scene=scene)
 
 
-def load_input(path, *, method: str | None = None, scale: float | None = None
-               ) -> inputs.PreviewInput:
+def _resolve_input_bits(loaded: inputs.PreviewInput) -> inputs.PreviewInput:
+    """``loaded`` with every ``bits = "auto"`` material given its concrete depth."""
+    if not any(m.bits == AUTO_BITS for m in loaded.materials):
+        return loaded
+    found = [resolve_material_bits(m)[0] for m in loaded.materials]
+    scene = loaded.scene
+    if scene is not None:
+        scene.materials = {**scene.materials, **{m.name: m for m in found}}
+    return replace(loaded, materials=found, scene=scene)
+
+
+def load_input(path, *, method: str | None = None, scale: float | None = None,
+               invert: bool | None = None) -> inputs.PreviewInput:
     """``surfmaps.inputs.load_input`` with ``method = "auto"`` materials resolved
     (``resolve_input``): what ``surfmaps preview`` and ``validate`` render."""
-    return resolve_input(inputs.load_input(path, method=method, scale=scale))
+    return resolve_input(inputs.load_input(path, method=method, scale=scale, invert=invert))
