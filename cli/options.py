@@ -4,7 +4,45 @@ from __future__ import annotations
 
 import click
 
-from surfmaps import normals
+from surfmaps import io, normals
+
+#: The type of every input-file argument: click checks nothing, so a folder, a missing or an
+#: unreadable file is reported by the library (one line naming it, exit 1), not as a usage
+#: error (exit 2, which is for malformed options only).
+INPUT_FILE = click.Path()
+#: The type of every output-file option: io.check_output checks it before any long computation.
+OUTPUT_FILE = click.Path()
+
+
+class PixelCount(click.ParamType):
+    """A pixel limit: N (pixels), WxH (their product) or "none" (no limit)."""
+
+    name = "PIXELS"
+
+    def convert(self, value, param, ctx):
+        if value is None or isinstance(value, int):
+            return value
+        text = str(value).strip().lower()
+        if text == "none":
+            return None
+        try:
+            parts = [int(p) for p in text.split("x")]
+        except ValueError:
+            parts = []
+        if len(parts) not in (1, 2) or min(parts) < 1:
+            self.fail(f"expected a pixel count N, WxH or 'none', not {value!r}", param, ctx)
+        return parts[0] * (parts[1] if len(parts) == 2 else 1)
+
+
+def max_pixels_option(function):
+    """--max-pixels: the largest input image (width x height) decoded, checked from its header."""
+    return click.option(
+        "--max-pixels", type=PixelCount(), default=str(io.DEFAULT_MAX_PIXELS),
+        show_default="268435456 = 16384x16384",
+        help="Refuse input images with more pixels than this (N, WxH or 'none'), checked from "
+             "the file's header before decoding, so a small file that decodes to gigabytes "
+             "fails at once instead of exhausting memory. A fixed number, not one derived from "
+             "free memory, so the same files pass on every machine.")(function)
 
 _DEFAULTS = normals.NormalOptions()
 

@@ -5,7 +5,9 @@ from __future__ import annotations
 
 import functools
 import json
+import os
 import sys
+import warnings
 
 import click
 
@@ -43,14 +45,42 @@ def fail(message: str, code: int) -> None:
     sys.exit(code)
 
 
+def _first_argument() -> str | None:
+    """The command's first positional argument (its input file), to name in a last-resort
+    error line."""
+    context = click.get_current_context(silent=True)
+    if context is None:
+        return None
+    for parameter in context.command.params:
+        if isinstance(parameter, click.Argument):
+            value = context.params.get(parameter.name)
+            if isinstance(value, (list, tuple)):
+                value = value[0] if value else None
+            return None if value is None else os.fspath(value)
+    return None
+
+
 def reports_errors(function):
-    """Turn a SurfmapsError into one line on stderr and its exit code."""
+    """Turn a SurfmapsError into one line on stderr and its exit code; so too running out of
+    memory and an operating-system error that no library check caught (exit 1, naming the
+    command's input). Python warnings (numpy's RuntimeWarnings) never reach stderr: the one
+    line is the whole report."""
 
     @functools.wraps(function)
     def wrapper(*args, **kwargs):
         try:
-            return function(*args, **kwargs)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                return function(*args, **kwargs)
         except SurfmapsError as error:
             fail(str(error).replace("\n", " "), error.exit_code)
+        except MemoryError:
+            subject = _first_argument()
+            fail(f"{subject + ': ' if subject else ''}out of memory (the input is too large "
+                 f"for the memory available)", 1)
+        except OSError as error:
+            subject = error.filename or _first_argument()
+            reason = error.strerror or str(error)
+            fail(f"{os.fspath(subject) + ': ' if subject else ''}{reason}", 1)
 
     return wrapper

@@ -6,6 +6,7 @@ record with what was written and how long each stage took (decode, compute, enco
 
 from __future__ import annotations
 
+import contextlib
 import os
 import time
 from dataclasses import dataclass, field
@@ -13,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from surfmaps import io, normals, packing
-from surfmaps.errors import UsageError
+from surfmaps.errors import ImageFormatError, ImageWriteError, InputError, UsageError
 
 
 @dataclass
@@ -44,6 +45,7 @@ def height_to_maps(
     existing_normal_path: str | os.PathLike | None = None,
     nonfinite: str = "reject",
     measure_error: bool = False,
+    max_pixels: int | None = io.DEFAULT_MAX_PIXELS,
 ) -> ConvertResult:
     """Read a height map, compute its normal map, write an RGB normal and/or an RGBA packed map.
 
@@ -51,24 +53,49 @@ def height_to_maps(
     normal map from this file instead of computing it (packing only). Nothing is written when
     anything fails; each output is written atomically. measure_error: also decode what was
     encoded and report the quantisation error (costs about one more pass over the map).
+    max_pixels: the pixel limit of the inputs, checked from their headers before decoding.
+
+    Before anything is decoded, every output is checked to be writable and to be none of the
+    inputs (InputError: writing it would destroy the source). Errors name the file they are
+    about; a scale too large for the map names the height map.
     """
     if normal_path is None and packed_path is None:
         raise UsageError("nothing to write: give a normal and/or a packed output path")
+    outputs = [os.fspath(p) for p in (normal_path, packed_path) if p is not None]
+    inputs = [os.fspath(p) for p in (height_path, existing_normal_path) if p is not None]
+    if len(outputs) == 2 and (outputs[0] == outputs[1] or io.same_file(*outputs)):
+        raise UsageError(f"{outputs[0]}: the normal and the packed map cannot be the same file")
+    for output in outputs:
+        for source in inputs:
+            if io.same_file(output, source):
+                raise InputError("is also an input: writing it would destroy the source",
+                                 path=output)
+        io.check_output(output)
     timings = {}
     start = time.perf_counter()
-    height, image = io.read_height(height_path, nonfinite=nonfinite)
+    height, image = io.read_height(height_path, nonfinite=nonfinite, max_pixels=max_pixels)
     existing = None
     if existing_normal_path is not None:
-        existing = io.read_image(existing_normal_path)
+        existing = io.read_image(existing_normal_path, max_pixels=max_pixels)
         if existing.channels < 3:
-            raise UsageError(f"{existing.path}: a normal map needs 3 channels, has {existing.channels}")
+            raise ImageFormatError(f"a normal map needs 3 channels, this has {existing.channels}",
+                                   path=existing.path)
         if existing.pixels.shape[:2] != height.shape:
-            raise UsageError(
-                f"{existing.path}: size {existing.width}x{existing.height} differs from the "
-                f"height map's {height.shape[1]}x{height.shape[0]}"
-            )
+            raise ImageFormatError(
+                f"size {existing.width}x{existing.height} differs from the height map's "
+                f"{height.shape[1]}x{height.shape[0]}", path=existing.path)
     timings["decode"] = time.perf_counter() - start
+    try:
+        return _convert(height, image, existing, normal_path, packed_path, options, bits,
+                        measure_error, timings)
+    except InputError as error:
+        if error.path is None:  # a problem of the height map itself (its scale or range)
+            raise type(error)(error.reason, path=image.path) from None
+        raise
 
+
+def _convert(height, image, existing, normal_path, packed_path, options, bits, measure_error,
+             timings) -> ConvertResult:
     start = time.perf_counter()
     integer_bits = bits if bits in (8, 16) else None
     normal = None
@@ -88,7 +115,10 @@ def height_to_maps(
         rgb = packed[:, :, :3]
     else:
         normal = normals.from_height(height, options) if normal is None else normal
-        rgb = normal * np.float32(0.5) + np.float32(0.5)
+        rgb = normal  # encoded in place: no second full-size float map
+        rgb *= np.float32(0.5)
+        rgb += np.float32(0.5)
+        normal = None
         packed = np.dstack([rgb, height]) if packed_path is not None else rgb
     if normal_path is not None:
         arrays[os.fspath(normal_path)] = rgb
@@ -102,14 +132,7 @@ def height_to_maps(
     timings["compute"] = time.perf_counter() - start
 
     start = time.perf_counter()
-    written = []
-    try:
-        for path, array in arrays.items():
-            written.append(io.write_image(path, array, bits=bits))
-    except BaseException:
-        for path in written:  # all outputs or none
-            os.remove(path)
-        raise
+    written = io.write_images([(path, array, bits) for path, array in arrays.items()])
     timings["encode"] = time.perf_counter() - start
 
     warnings = []
@@ -122,3 +145,53 @@ def height_to_maps(
         options=dict(options.__dict__), quantization=quantization, warnings=warnings,
         seconds=timings,
     )
+
+
+def packed_to_maps(packed_path: str | os.PathLike, folder: str | os.PathLike, *,
+                   max_pixels: int | None = io.DEFAULT_MAX_PIXELS) -> list[str]:
+    """Split a packed RGBA file into ``FOLDER/STEM_normal.EXT`` (RGB) and ``STEM_height.EXT`` (A).
+
+    The codes are copied as stored (no decode and re-encode, so unpacking is lossless), at the
+    packed file's sample type; EXT is the packed file's own ending when surfmaps writes it at
+    that type, else .png (8/16-bit) or .exr (half/float). The folder is created if missing.
+    Both files are written or neither (``io.write_images``); a folder this call created is
+    removed again when the writes fail. Returns [normal path, height path].
+    """
+    packed_path, folder = os.fspath(packed_path), os.fspath(folder)
+    if os.path.exists(folder) and not os.path.isdir(folder):
+        raise ImageWriteError("exists and is not a folder", path=folder)
+    image = io.read_image(packed_path, max_pixels=max_pixels)
+    if image.channels != 4:
+        raise ImageFormatError(f"a packed map has 4 channels (RGBA), this has {image.channels}",
+                               path=packed_path)
+    if image.sample_type in ("uint8", "uint16"):
+        bits, fallback = image.bits, ".png"
+    elif image.sample_type == "uint32":
+        raise ImageFormatError("32-bit integer samples cannot be unpacked losslessly",
+                               path=packed_path)
+    else:
+        bits, fallback = image.sample_type, ".exr"
+    stem, ext = os.path.splitext(os.path.basename(packed_path))
+    sample_type = {8: "uint8", 16: "uint16"}.get(bits, bits)
+    if sample_type not in io.WRITE_FORMATS.get(ext.lower(), ()):
+        ext = fallback
+    outputs = [os.path.join(folder, f"{stem}_normal{ext}"),
+               os.path.join(folder, f"{stem}_height{ext}")]
+    created = not os.path.isdir(folder)
+    try:
+        os.makedirs(folder, exist_ok=True)
+    except OSError as error:
+        raise ImageWriteError(f"cannot create the folder: {error.strerror or error}",
+                              path=folder) from None
+    try:
+        for output in outputs:
+            if io.same_file(output, packed_path):
+                raise InputError("is also the input: writing it would destroy the source",
+                                 path=output)
+        return io.write_images([(outputs[0], image.pixels[:, :, :3], bits),
+                                (outputs[1], image.pixels[:, :, 3], bits)])
+    except BaseException:
+        if created:
+            with contextlib.suppress(OSError):
+                os.rmdir(folder)
+        raise

@@ -74,3 +74,7 @@ class ValidationFailedError(SurfmapsError):
     """A material's preview disagrees with the CPU reference beyond the documented tolerance."""
 
     exit_code = 4
+
+
+class ImageTooLargeError(ImageFormatError):
+    """An image whose header declares more pixels than the pixel limit (checked before decoding)."""

@@ -25,6 +25,7 @@ from surfmaps import _png
 from surfmaps.errors import (
     ImageFormatError,
     ImageReadError,
+    ImageTooLargeError,
     ImageWriteError,
     NonFiniteError,
     UsageError,
@@ -40,7 +41,7 @@ WRITE_FORMATS = {
 #: File endings we read (anything OpenImageIO decodes works; these are the tested ones).
 READ_FORMATS = (".png", ".tif", ".tiff", ".exr", ".tga", ".jpg", ".jpeg")
 
-_NONFINITE_POLICIES = ("reject", "clean")
+_NONFINITE_POLICIES = ("reject", "clean", "keep")
 
 
 @dataclass(frozen=True)
@@ -94,46 +95,152 @@ _BASETYPE_NAMES = {
 }
 
 
-def read_image(path: str | os.PathLike, *, nonfinite: str = "reject") -> Image:
+#: The default pixel limit (width x height) of every image surfmaps reads: 2^28 = 16384^2. A fixed
+#: number, not one derived from free memory, so a file that converts on one machine converts on
+#: every machine with the same settings; it is checked from the file's header before any pixel is
+#: decoded. At the limit a height map is 1 GiB of float32 and its float normal map 3 GiB.
+DEFAULT_MAX_PIXELS = 1 << 28
+
+
+@dataclass(frozen=True)
+class ImageHeader:
+    """What an image file's header declares, read without decoding a pixel.
+
+    width, height, channels as stored; sample_type and bits as in ``Image``; path as given.
+    """
+
+    width: int
+    height: int
+    channels: int
+    sample_type: str
+    bits: int
+    path: str
+
+    @property
+    def pixels(self) -> int:
+        return self.width * self.height
+
+
+def check_pixel_limit(width: int, height: int, *, max_pixels: int | None = DEFAULT_MAX_PIXELS,
+                      path: str | os.PathLike | None = None) -> None:
+    """Raise ImageTooLargeError when width x height exceeds max_pixels (None: no limit).
+
+    The message names the file, its size and the limit. Callers check a header with this before
+    allocating or decoding anything.
+    """
+    if max_pixels is not None and int(width) * int(height) > int(max_pixels):
+        raise ImageTooLargeError(
+            f"{width}x{height} = {int(width) * int(height)} pixels is over the limit of "
+            f"{int(max_pixels)} pixels (raise the pixel limit to read it)", path=path)
+
+
+def _open_input(path: str):
+    """An open OIIO ImageInput for ``path`` (after the file checks); ImageReadError otherwise."""
+    oiio = _oiio()
+    if not os.path.exists(path):
+        raise ImageReadError("no such file", path=path)
+    if os.path.isdir(path):
+        raise ImageReadError("is a folder, not an image file", path=path)
+    if not os.path.isfile(path):
+        raise ImageReadError("not a regular file", path=path)
+    if not os.access(path, os.R_OK):
+        raise ImageReadError("permission denied", path=path)
+    try:
+        with open(path, "rb") as stream:  # os.access says yes to root on any file: really try
+            first = stream.read(1)
+    except OSError as error:
+        raise ImageReadError(f"cannot open: {error.strerror or error}", path=path) from None
+    if not first:
+        raise ImageReadError("empty file (0 bytes)", path=path)
+    config = oiio.ImageSpec()
+    config.attribute("oiio:UnassociatedAlpha", 1)
+    with _quiet_native_stderr():
+        image_input = oiio.ImageInput.open(path, config)
+    if image_input is None:
+        raise ImageReadError(f"cannot decode: {_first_line(oiio.geterror())}", path=path)
+    return image_input
+
+
+def _header_of(image_input, path: str, max_pixels: int | None) -> ImageHeader:
+    spec = image_input.spec()
+    width, height, channels = spec.width, spec.height, spec.nchannels
+    if width <= 0 or height <= 0:
+        raise ImageFormatError(f"zero-size image ({width}x{height})", path=path)
+    check_pixel_limit(width, height, max_pixels=max_pixels, path=path)
+    if not 1 <= channels <= 4:
+        raise ImageFormatError(
+            f"unsupported channel count {channels} (1 to 4 accepted)", path=path
+        )
+    sample_type, bits = _BASETYPE_NAMES.get(str(spec.format.basetype).split(".")[-1], (None, 0))
+    if sample_type is None:
+        raise ImageFormatError(f"unsupported sample type {spec.format}", path=path)
+    return ImageHeader(width, height, channels, sample_type, bits, path)
+
+
+def read_header(path: str | os.PathLike, *,
+                max_pixels: int | None = DEFAULT_MAX_PIXELS) -> ImageHeader:
+    """Size, channels and sample type of an image file, from its header alone (no decode).
+
+    Raises what ``read_image`` raises before decoding: ImageReadError (missing, folder,
+    unreadable, empty, undecodable), ImageFormatError (zero size, channels), ImageTooLargeError
+    (over max_pixels).
+    """
+    path = os.fspath(path)
+    image_input = _open_input(path)
+    try:
+        return _header_of(image_input, path, max_pixels)
+    finally:
+        image_input.close()
+
+
+def read_header_bytes(data: bytes, *, suffix: str, name: str,
+                      max_pixels: int | None = DEFAULT_MAX_PIXELS) -> ImageHeader:
+    """``read_header`` for an image held in memory (a glTF ``data:`` URI, a .glb buffer view).
+
+    suffix: the format's file ending (".png", ".jpg"); name: what error messages call it. Only
+    the header is parsed, so a decompression bomb costs its compressed size and nothing more.
+    """
+    handle, temp = tempfile.mkstemp(suffix=suffix)
+    try:
+        with os.fdopen(handle, "wb") as stream:
+            stream.write(data)
+        header = read_header(temp, max_pixels=max_pixels)
+    except (ImageReadError, ImageFormatError) as error:
+        raise type(error)(error.reason, path=name) from None
+    finally:
+        os.remove(temp)
+    return ImageHeader(header.width, header.height, header.channels, header.sample_type,
+                       header.bits, name)
+
+
+def read_image(path: str | os.PathLike, *, nonfinite: str = "reject",
+               max_pixels: int | None = DEFAULT_MAX_PIXELS) -> Image:
     """Read an image file into float32 (H, W, C).
 
     Integer files map to [0, 1] by code / (2^bits - 1); half/float files keep their values.
     nonfinite: "reject" raises NonFiniteError naming the count and the first bad texel (row, col);
-    "clean" replaces NaN by 0 and +/-Inf by the largest/smallest finite value of the image.
-    Raises ImageReadError (missing, unreadable, corrupt, truncated), ImageFormatError (zero size,
-    more than 4 channels). Every message starts with the file's path.
+    "clean" replaces NaN by 0 and +/-Inf by the largest/smallest finite value of the image;
+    "keep" returns them as they are (for describing a file, never for computing with it).
+    max_pixels: the pixel limit, checked from the header before any pixel is decoded (None: no
+    limit). Raises ImageReadError (missing, a folder, unreadable, corrupt, truncated, not enough
+    memory), ImageFormatError (zero size, more than 4 channels), ImageTooLargeError (over the
+    limit). Every message starts with the file's path.
     """
     if nonfinite not in _NONFINITE_POLICIES:
         raise UsageError(f"nonfinite must be one of {_NONFINITE_POLICIES}, not {nonfinite!r}")
     oiio = _oiio()
     path = os.fspath(path)
-    if not os.path.exists(path):
-        raise ImageReadError("no such file", path=path)
-    if os.path.isdir(path):
-        raise ImageReadError("is a folder, not an image file", path=path)
-    if not os.access(path, os.R_OK):
-        raise ImageReadError("permission denied", path=path)
-    if os.path.getsize(path) == 0:
-        raise ImageReadError("empty file (0 bytes)", path=path)
-    config = oiio.ImageSpec()
-    config.attribute("oiio:UnassociatedAlpha", 1)
-    image_input = oiio.ImageInput.open(path, config)
-    if image_input is None:
-        raise ImageReadError(f"cannot decode: {_first_line(oiio.geterror())}", path=path)
+    image_input = _open_input(path)
     try:
-        spec = image_input.spec()
-        width, height, channels = spec.width, spec.height, spec.nchannels
-        if width <= 0 or height <= 0:
-            raise ImageFormatError(f"zero-size image ({width}x{height})", path=path)
-        if not 1 <= channels <= 4:
-            raise ImageFormatError(
-                f"unsupported channel count {channels} (1 to 4 accepted)", path=path
-            )
-        sample_type, bits = _BASETYPE_NAMES.get(str(spec.format.basetype).split(".")[-1], (None, 0))
-        if sample_type is None:
-            raise ImageFormatError(f"unsupported sample type {spec.format}", path=path)
-        with _quiet_native_stderr():
-            native = image_input.read_image(0, 0, 0, channels, oiio.UNKNOWN)
+        header = _header_of(image_input, path, max_pixels)
+        sample_type, bits, channels = header.sample_type, header.bits, header.channels
+        try:
+            with _quiet_native_stderr():
+                native = image_input.read_image(0, 0, 0, channels, oiio.UNKNOWN)
+        except MemoryError:
+            raise ImageReadError(
+                f"not enough memory to decode {header.width}x{header.height}x{channels}",
+                path=path) from None
         if native is None:
             raise ImageReadError(
                 f"corrupt or truncated: {_first_line(image_input.geterror())}", path=path
@@ -144,7 +251,7 @@ def read_image(path: str | os.PathLike, *, nonfinite: str = "reject") -> Image:
     if native.ndim == 2:
         native = native[:, :, None]
     pixels = _to_float32(native)
-    if sample_type in ("half", "float"):
+    if sample_type in ("half", "float") and nonfinite != "keep":
         pixels = _check_finite(pixels, path, nonfinite)
     return Image(pixels=pixels, sample_type=sample_type, bits=bits, path=path)
 
@@ -209,18 +316,19 @@ def _check_finite(pixels: np.ndarray, path: str, policy: str) -> np.ndarray:
     return cleaned
 
 
-def read_image_bytes(data: bytes, *, suffix: str, name: str,
-                     nonfinite: str = "reject") -> Image:
+def read_image_bytes(data: bytes, *, suffix: str, name: str, nonfinite: str = "reject",
+                     max_pixels: int | None = DEFAULT_MAX_PIXELS) -> Image:
     """Decode an image held in memory (e.g. embedded in a .glb) like ``read_image``.
 
     suffix: the format's file ending (".png"); name: what error messages call it (the asset and
-    the image's name). The bytes go through a temporary file, removed again.
+    the image's name). The bytes go through a temporary file, removed again. max_pixels is
+    checked from the header before decoding, as in ``read_image``.
     """
     handle, temp = tempfile.mkstemp(suffix=suffix)
     try:
         with os.fdopen(handle, "wb") as stream:
             stream.write(data)
-        image = read_image(temp, nonfinite=nonfinite)
+        image = read_image(temp, nonfinite=nonfinite, max_pixels=max_pixels)
     except (ImageReadError, ImageFormatError, NonFiniteError) as error:
         raise type(error)(error.reason, path=name) from None
     finally:
@@ -244,9 +352,10 @@ def to_height(image: Image) -> np.ndarray:
     return np.ascontiguousarray(rgb @ weights)
 
 
-def read_height(path: str | os.PathLike, *, nonfinite: str = "reject") -> tuple[np.ndarray, Image]:
+def read_height(path: str | os.PathLike, *, nonfinite: str = "reject",
+                max_pixels: int | None = DEFAULT_MAX_PIXELS) -> tuple[np.ndarray, Image]:
     """Read a height map: returns ((H, W) float32 heights, the Image it came from)."""
-    image = read_image(path, nonfinite=nonfinite)
+    image = read_image(path, nonfinite=nonfinite, max_pixels=max_pixels)
     return to_height(image), image
 
 
@@ -283,29 +392,122 @@ def _current_umask() -> int:
     return mask
 
 
-@contextlib.contextmanager
-def atomic_path(target: str | os.PathLike):
-    """Yield a temporary path beside ``target`` (same ending); rename it over ``target`` on success.
+#: Longest file name most file systems take (NAME_MAX); temporary names are kept within it.
+_NAME_MAX = 255
+#: mkstemp's random part: 8 characters.
+_RANDOM_CHARS = 8
 
-    On any exception the temporary file is removed and ``target`` is left untouched, so a reader
-    never sees a half-written file.
+
+def temporary_affixes(target: str | os.PathLike) -> tuple[str, str]:
+    """(prefix, suffix) of the temporary names ``atomic_path`` makes for ``target``: the name is
+    prefix + 8 random characters + suffix, in target's folder, ``.STEM.XXXXXXXX.tmpEXT``.
+
+    The stem is shortened (from its end) when the whole name would pass the file system's name
+    limit, so an output whose own name fits always gets a temporary that fits. A batch that
+    sweeps up a killed run's leftovers matches exactly these.
     """
-    target = os.fspath(target)
+    name = os.path.basename(os.fspath(target))
+    stem, ext = os.path.splitext(name)
+    suffix = f".tmp{ext}"
+    room = _NAME_MAX - len(suffix.encode()) - _RANDOM_CHARS - 2  # the two dots around the stem
+    encoded = stem.encode()
+    if len(encoded) > room:
+        stem = encoded[:max(room, 0)].decode("utf-8", "ignore")
+    return f".{stem}.", suffix
+
+
+@contextlib.contextmanager
+def _temporary_beside(target: str):
+    """A fresh temporary file path in target's folder (same ending), removed on exit unless it
+    was renamed away."""
     folder = os.path.dirname(os.path.abspath(target))
     if not os.path.isdir(folder):
         raise ImageWriteError("output folder does not exist", path=target)
-    stem, ext = os.path.splitext(os.path.basename(target))
-    handle, temp = tempfile.mkstemp(prefix=f".{stem}.", suffix=f".tmp{ext}", dir=folder)
+    prefix, suffix = temporary_affixes(target)
+    try:
+        handle, temp = tempfile.mkstemp(prefix=prefix, suffix=suffix, dir=folder)
+    except OSError as error:
+        raise ImageWriteError(f"cannot write into its folder: {error.strerror or error}",
+                              path=target) from None
     os.close(handle)
     try:
         # mkstemp makes the file 0600; give it the mode a plain open() would (0666 & ~umask).
         os.chmod(temp, 0o666 & ~_current_umask())
         yield temp
-        os.replace(temp, target)
-    except BaseException:
+    finally:
         with contextlib.suppress(FileNotFoundError):
             os.remove(temp)
-        raise
+
+
+def _replace(temp: str, target: str) -> None:
+    try:
+        os.replace(temp, target)
+    except OSError as error:
+        reason = "is a folder" if os.path.isdir(target) else (error.strerror or str(error))
+        raise ImageWriteError(f"cannot write: {reason}", path=target) from None
+
+
+@contextlib.contextmanager
+def atomic_path(target: str | os.PathLike):
+    """Yield a temporary path beside ``target`` (same ending); rename it over ``target`` on success.
+
+    On any exception the temporary file is removed and ``target`` is left untouched, so a reader
+    never sees a half-written file. Temporary names follow ``temporary_affixes``.
+    """
+    target = os.fspath(target)
+    with _temporary_beside(target) as temp:
+        yield temp
+        _replace(temp, target)
+
+
+def check_output(path: str | os.PathLike) -> str:
+    """Check, before any long computation, that ``path`` can be written: its folder exists and
+    takes a new file (tried for real: a temporary file is made and removed), and path is not a
+    folder. Returns the path; raises ImageWriteError naming it otherwise.
+    """
+    path = os.fspath(path)
+    if os.path.isdir(path):
+        raise ImageWriteError("is a folder, not a file name", path=path)
+    with _temporary_beside(path):
+        pass
+    return path
+
+
+def same_file(first: str | os.PathLike, second: str | os.PathLike) -> bool:
+    """Whether two paths name the same existing file (links and ``..`` resolved)."""
+    try:
+        return os.path.samefile(first, second)
+    except OSError:
+        return False
+
+
+def _prepare(path: str, pixels: np.ndarray, bits: int | str,
+             allow_nonfinite: bool = False) -> tuple[np.ndarray, str]:
+    """Checked, encoded samples for write_image: (data (H, W, C), sample type)."""
+    sample_type = _sample_type_for(path, bits)
+    array = np.asarray(pixels)
+    if array.ndim == 2:
+        array = array[:, :, None]  # OIIO misreads 2-D arrays (peers.md): add the channel axis
+    if array.ndim != 3 or not 1 <= array.shape[2] <= 4 or 0 in array.shape:
+        raise ImageFormatError(f"cannot write an array of shape {np.shape(pixels)}", path=path)
+    floats_out = sample_type in ("half", "float")
+    if array.dtype.kind == "f" and not (allow_nonfinite and floats_out):
+        _check_finite_output(array, path)
+    data = _encode_samples(array, sample_type)
+    if data is not array and data.dtype.kind == "f" and not allow_nonfinite:
+        _check_finite_output(data, path, "the half-float range (|v| <= 65504)")
+    return data, sample_type
+
+
+def _check_finite_output(array: np.ndarray, path: str, where: str = "") -> None:
+    """ImageWriteError when an array about to be written holds NaN or Inf (two reductions, no
+    temporary array: min/max are NaN when any sample is, +/-Inf when one is)."""
+    low, high = float(array.min()), float(array.max())
+    if not (np.isfinite(low) and np.isfinite(high)):
+        count = int(array.size - np.count_nonzero(np.isfinite(array)))
+        beyond = f" (values beyond {where})" if where else ""
+        raise ImageWriteError(f"refusing to write {count} non-finite sample(s){beyond}",
+                              path=path)
 
 
 def write_image(
@@ -314,6 +516,7 @@ def write_image(
     *,
     bits: int | str = 8,
     png_compression: int = 1,
+    allow_nonfinite: bool = False,
 ) -> str:
     """Write (H, W) or (H, W, C) pixels atomically; returns the path written.
 
@@ -321,26 +524,53 @@ def write_image(
     uint16 arrays of the matching depth are written as they are. bits: 8 or 16 (PNG, TIFF),
     "half" or "float" (EXR, TIFF). Linear data: no colour-space conversion, unassociated alpha.
     PNG goes through a two-core band encoder at zlib level ``png_compression`` (standard PNG;
-    see surfmaps/_png.py); other formats through OpenImageIO.
+    see surfmaps/_png.py); other formats through OpenImageIO. Float data holding NaN/Inf (or
+    values that overflow half) is refused with ImageWriteError before anything is written,
+    unless allow_nonfinite (float files only: for making test fixtures of broken files). Every
+    write error names ``path``, never the temporary file.
     """
     path = os.fspath(path)
-    sample_type = _sample_type_for(path, bits)
-    array = np.asarray(pixels)
-    if array.ndim == 2:
-        array = array[:, :, None]  # OIIO misreads 2-D arrays (peers.md): add the channel axis
-    if array.ndim != 3 or not 1 <= array.shape[2] <= 4 or 0 in array.shape:
-        raise ImageFormatError(f"cannot write an array of shape {np.shape(pixels)}", path=path)
-    data = _encode_samples(array, sample_type)
-    ext = Path(path).suffix.lower()
-    try:
-        with atomic_path(path) as temp:
-            if ext == ".png":
-                _png.write_png(temp, data, level=png_compression)
-            else:
-                _write_with_oiio(temp, data, sample_type)
-    except (OSError, RuntimeError) as error:
-        raise ImageWriteError(str(error), path=path) from error
+    data, sample_type = _prepare(path, pixels, bits, allow_nonfinite)
+    with atomic_path(path) as temp:
+        _write_file(path, temp, data, sample_type, png_compression)
     return path
+
+
+def write_images(items, *, png_compression: int = 1) -> list[str]:
+    """Write several images all or none: items are (path, pixels, bits) as for ``write_image``.
+
+    Every array is checked and encoded, every file written to its temporary, and only then are
+    the temporaries renamed over their targets; a failure anywhere before the renames leaves
+    every target as it was. Returns the paths written.
+    """
+    prepared = [(os.fspath(path), *_prepare(os.fspath(path), pixels, bits))
+                for path, pixels, bits in items]
+    with contextlib.ExitStack() as stack:
+        temps = []
+        for path, data, sample_type in prepared:
+            temp = stack.enter_context(_temporary_beside(path))
+            _write_file(path, temp, data, sample_type, png_compression)
+            temps.append(temp)
+        for (path, _, _), temp in zip(prepared, temps):
+            _replace(temp, path)
+    return [path for path, _, _ in prepared]
+
+
+def _write_file(path: str, temp: str, data: np.ndarray, sample_type: str,
+                png_compression: int) -> None:
+    """Encode ``data`` into the file ``temp``; errors name ``path`` (the real output)."""
+    try:
+        if Path(path).suffix.lower() == ".png":
+            _png.write_png(temp, data, level=png_compression)
+        else:
+            with _quiet_native_stderr():
+                _write_with_oiio(temp, data, sample_type)
+    except MemoryError:
+        raise ImageWriteError("not enough memory to encode it", path=path) from None
+    except (OSError, RuntimeError, ImageWriteError) as error:
+        reason = getattr(error, "reason", None) or getattr(error, "strerror", None) or str(error)
+        raise ImageWriteError(f"cannot write: {reason.replace(temp, path)}",
+                              path=path) from None
 
 
 def _encode_samples(array: np.ndarray, sample_type: str) -> np.ndarray:
@@ -350,7 +580,7 @@ def _encode_samples(array: np.ndarray, sample_type: str) -> np.ndarray:
         return array if array.dtype == np.uint16 else quantize(array, 16)
     if sample_type == "half":
         return array.astype(np.float16)
-    return array.astype(np.float32)
+    return array.astype(np.float32, copy=False)  # a float32 map is written as it is, no copy
 
 
 def _write_with_oiio(path: str, data: np.ndarray, sample_type: str) -> None:
@@ -365,10 +595,10 @@ def _write_with_oiio(path: str, data: np.ndarray, sample_type: str) -> None:
         spec.attribute("compression", "zip")
     output = oiio.ImageOutput.create(path)
     if output is None:
-        raise ImageWriteError(_first_line(oiio.geterror()), path=path)
+        raise RuntimeError(_first_line(oiio.geterror()))
     if not output.open(path, spec):
-        raise ImageWriteError(_first_line(output.geterror()), path=path)
+        raise RuntimeError(_first_line(output.geterror()))
     ok = output.write_image(np.ascontiguousarray(data))
-    output.close()
+    ok = output.close() and ok
     if not ok:
-        raise ImageWriteError(_first_line(output.geterror()), path=path)
+        raise RuntimeError(_first_line(output.geterror()))

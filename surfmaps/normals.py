@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from surfmaps.errors import UsageError
+from surfmaps.errors import InputError, UsageError
 
 FILTERS = ("central", "sobel3", "scharr", "sobel5")
 EDGES = ("wrap", "clamp")
@@ -111,14 +111,50 @@ def _band_slopes(height: np.ndarray, first_row: int, end_row: int, filter_name: 
 #: that Python's per-band overhead is negligible.
 _BAND_TEXELS = 1 << 18
 
+#: The largest float32. scale x map size must stay below it: it is the per-texel slope factor.
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+#: The float32 formula is exact enough and cannot overflow while every |scale * size * slope|
+#: stays below this: x^2 + y^2 + 1 <= 2e36 + 1, far below FLOAT32_MAX (3.4e38). Above it (a map
+#: with heights of 1e30, a texel of 3e38, scale 1e30) the bands are computed in float64, where
+#: (3.4e38 * 3.4e38)^2 = 1.4e154 is still finite, so no normal ever overflows to NaN or zero.
+_FLOAT32_SLOPE_LIMIT = 1e18
 
-def band_normals(height: np.ndarray, first_row: int, end_row: int, options: NormalOptions):
+
+def prepare_height(height: np.ndarray, options: NormalOptions) -> tuple[np.ndarray, tuple[float, float], bool]:
+    """Check a height map against ``options`` before computing its normals.
+
+    Returns (height as contiguous (H, W) float32, (lowest, highest) height, wide) where wide
+    says the normal formula must run in float64 (see ``band_normals``). Raises UsageError for a
+    bad shape or NaN/Inf heights (as ``as_height``), InputError when scale x max(H, W) is not a
+    finite float32 (the slope factor itself would overflow: no normal map can be computed).
+    The slope bound used: every filter's derivative kernel has positive weights summing to at
+    most 1/2 and its smoothing kernel sums to 1, so |dh/dtexel| <= highest - lowest.
+    """
+    height, low, high = _height_and_range(height)
+    rows, cols = height.shape
+    factor = float(options.scale) * max(rows, cols)
+    if factor > FLOAT32_MAX:
+        raise InputError(
+            f"scale {options.scale:g} is too large for a {cols}x{rows} map: scale x size = "
+            f"{factor:.3g} overflows float32 (the largest usable scale here is "
+            f"{FLOAT32_MAX / max(rows, cols):.3g})")
+    wide = (high - low) * factor > _FLOAT32_SLOPE_LIMIT
+    return height, (low, high), wide
+
+
+def band_normals(height: np.ndarray, first_row: int, end_row: int, options: NormalOptions,
+                 *, wide: bool = False):
     """Unit normal components (nx, ny, nz), each (rows, W) float32, of rows first..end-1.
 
     The one place the normal formula is evaluated: n = (-s W dh/dcol, s H dh/drow, 1) / |...|.
+    wide: evaluate it in float64 (``prepare_height`` says when the float32 squares could
+    overflow); the result is float32 unit vectors either way, z >= 0 (z underflows to 0 only
+    where the slope passes 1e38, and the vector is then (x, y, 0) of unit length).
     """
     rows, cols = height.shape
     dh_dcol, dh_drow = _band_slopes(height, first_row, end_row, options.filter, options.edges)
+    if wide:
+        return _wide_band_normals(dh_dcol, dh_drow, options, rows, cols)
     x = np.multiply(dh_dcol, np.float32(-options.scale * cols))
     y = np.multiply(dh_drow, np.float32(options.scale * rows))
     inverse = x * x
@@ -131,6 +167,19 @@ def band_normals(height: np.ndarray, first_row: int, end_row: int, options: Norm
     if options.convention == "directx":
         np.negative(y, out=y)
     return x, y, inverse
+
+
+def _wide_band_normals(dh_dcol, dh_drow, options: NormalOptions, rows: int, cols: int):
+    """band_normals' formula in float64: |x| <= 3.4e38 * 3.4e38, so x^2 + y^2 stays finite."""
+    x = dh_dcol.astype(np.float64) * (-float(options.scale) * cols)
+    y = dh_drow.astype(np.float64) * (float(options.scale) * rows)
+    length = np.sqrt(x * x + y * y + 1.0)
+    x /= length
+    y /= length
+    if options.convention == "directx":
+        np.negative(y, out=y)
+    return (x.astype(np.float32), y.astype(np.float32),
+            np.divide(1.0, length, out=length).astype(np.float32))
 
 
 def for_each_band(height: np.ndarray, work, *, threads: int | None = None) -> None:
@@ -153,15 +202,16 @@ def from_height(height: np.ndarray, options: NormalOptions = NormalOptions()) ->
     """Tangent-space unit normals of a height map.
 
     height: (H, W) float32 (other float/int dtypes are converted), values in [0, 1] by convention
-    (any finite value works). Returns (H, W, 3) float32 unit vectors, z > 0, in the convention
-    of ``options``. A constant map gives exactly (0, 0, 1); never NaN. Runs in row bands on all
-    cores.
+    (any finite value works, up to +/-3.4e38). Returns (H, W, 3) float32 unit vectors, z >= 0,
+    in the convention of ``options``. A constant map gives exactly (0, 0, 1); never NaN, never a
+    zero vector. InputError when scale x size overflows float32 (see ``prepare_height``). Runs
+    in row bands on all cores.
     """
-    height = as_height(height)
+    height, _, wide = prepare_height(height, options)
     normal = np.empty(height.shape + (3,), np.float32)
 
     def work(first_row, end_row):
-        nx, ny, nz = band_normals(height, first_row, end_row, options)
+        nx, ny, nz = band_normals(height, first_row, end_row, options, wide=wide)
         band = normal[first_row:end_row]
         band[:, :, 0] = nx
         band[:, :, 1] = ny
@@ -174,6 +224,12 @@ def from_height(height: np.ndarray, options: NormalOptions = NormalOptions()) ->
 def as_height(height: np.ndarray) -> np.ndarray:
     """``height`` as a contiguous (H, W) float32 array; UsageError for another shape, an empty
     map or NaN/Inf values."""
+    return _height_and_range(height)[0]
+
+
+def _height_and_range(height: np.ndarray) -> tuple[np.ndarray, float, float]:
+    """as_height, and the lowest and highest value (min and max are NaN when any value is NaN
+    and +/-Inf when one is, so the two reductions are also the finiteness check)."""
     height = np.asarray(height)
     if height.ndim == 3 and height.shape[2] == 1:
         height = height[:, :, 0]
@@ -182,9 +238,10 @@ def as_height(height: np.ndarray) -> np.ndarray:
     if 0 in height.shape:
         raise UsageError("height is empty (zero rows or columns)")
     height = np.ascontiguousarray(height, dtype=np.float32)
-    if not np.isfinite(height).all():
+    low, high = float(height.min()), float(height.max())
+    if not (np.isfinite(low) and np.isfinite(high)):
         raise UsageError("height holds NaN or Inf values")
-    return height
+    return height, low, high
 
 
 def normalize(vectors: np.ndarray, *, out: np.ndarray | None = None) -> np.ndarray:

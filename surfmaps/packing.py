@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from surfmaps import normals as normals_module
-from surfmaps.errors import UsageError
+from surfmaps.errors import InputError, UsageError
 from surfmaps.io import quantize
 
 
@@ -34,11 +34,28 @@ class QuantizationReport:
         }
 
 
+def check_height_range(low: float, high: float, bits: int) -> None:
+    """InputError unless heights in [low, high] fit a ``bits``-bit height channel.
+
+    An integer channel holds [0, 1]; values within half a code of it round into range exactly as
+    they would have. Anything further out would be clipped flat (heights -5..-4 would become an
+    all-zero alpha), so it is refused, never silently clipped: rescale the map to [0, 1] or
+    keep it in a float file.
+    """
+    slack = 0.5 / ((1 << bits) - 1)
+    if not (low >= -slack and high <= 1.0 + slack):
+        raise InputError(
+            f"heights span [{low:.6g}, {high:.6g}], outside [0, 1], all that an integer "
+            f"({bits}-bit) height channel holds: they would be clipped; rescale them to [0, 1] "
+            f"or write a float file")
+
+
 def pack(normal: np.ndarray, height: np.ndarray | None = None, *, bits: int = 8) -> np.ndarray:
     """Encode (H, W, 3) unit normals and optional (H, W) heights in [0, 1] as integer texels.
 
     Returns (H, W, 4) RGBA, or (H, W, 3) RGB when height is None (a method that needs no height
-    gets no height channel). dtype uint8 for bits=8, uint16 for bits=16.
+    gets no height channel). dtype uint8 for bits=8, uint16 for bits=16. Heights outside
+    [0, 1] are refused (``check_height_range``), never clipped.
     """
     normal = np.asarray(normal, dtype=np.float32)
     if normal.ndim != 3 or normal.shape[2] != 3:
@@ -55,6 +72,10 @@ def pack(normal: np.ndarray, height: np.ndarray | None = None, *, bits: int = 8)
             raise UsageError(
                 f"height shape {height.shape} does not match normal shape {normal.shape[:2]}"
             )
+        low, high = float(height.min()), float(height.max())
+        if not (np.isfinite(low) and np.isfinite(high)):
+            raise UsageError("height holds NaN or Inf values")
+        check_height_range(low, high, bits)
         packed[:, :, 3] = quantize(height, bits)
     return packed
 
@@ -65,18 +86,21 @@ def height_to_packed(height: np.ndarray, options: normals_module.NormalOptions =
     """Height map straight to packed texels: the same codes as
     ``pack(normals.from_height(height, options), height, bits=bits)``, without the float normal
     map in memory: each row band is filtered, normalised and encoded while it is in cache, on
-    all cores. Returns (H, W, 4) (or (H, W, 3) without height) uint8/uint16.
+    all cores. Returns (H, W, 4) (or (H, W, 3) without height) uint8/uint16. Raises as
+    ``normals.prepare_height`` does, and for heights outside [0, 1] when they are packed.
     """
     if bits not in (8, 16):
         raise UsageError(f"bits must be 8 or 16, not {bits}")
-    height = normals_module.as_height(height)
+    height, (low, high), wide = normals_module.prepare_height(height, options)
+    if include_height:
+        check_height_range(low, high, bits)
     channels = 4 if include_height else 3
     packed = np.empty(height.shape + (channels,), dtype=np.uint8 if bits == 8 else np.uint16)
 
     def work(first_row, end_row):
         band = packed[first_row:end_row]
         for channel, component in enumerate(
-                normals_module.band_normals(height, first_row, end_row, options)):
+                normals_module.band_normals(height, first_row, end_row, options, wide=wide)):
             band[:, :, channel] = normals_module.encode(component, bits)
         if include_height:
             band[:, :, 3] = quantize(height[first_row:end_row], bits)

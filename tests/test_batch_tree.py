@@ -96,7 +96,7 @@ def make_tree(root: Path, *, locked: bool = True) -> Tree:
     (broken / "x_height.png").write_text("this is a text file, not a PNG\n")
     nan = height_field(7, 32, 32)
     nan[5, 9] = np.nan
-    io.write_image(broken / "nan_height.exr", nan, bits="float")
+    io.write_image(broken / "nan_height.exr", nan, bits="float", allow_nonfinite=True)
     os.symlink("loop_height.png", broken / "loop_height.png")
     tree.bad.update(BAD_REASONS)
     if locked:

@@ -105,7 +105,7 @@ def _bad_inputs(folder):
     (folder / "cut_height.png").write_bytes(data[: len(data) // 3])
     nan = np.zeros((4, 4), np.float32)
     nan[1, 2] = np.nan
-    io.write_image(folder / "nan_height.exr", nan, bits="float")
+    io.write_image(folder / "nan_height.exr", nan, bits="float", allow_nonfinite=True)
     import OpenImageIO as oiio
 
     five = str(folder / "five_height.exr")
@@ -152,7 +152,7 @@ def test_usage_errors_exit_2(height_file, tmp_path):
 def test_clean_nonfinite_flag(tmp_path):
     values = np.full((4, 4), 0.5, np.float32)
     values[0, 0] = np.inf
-    io.write_image(tmp_path / "h.exr", values, bits="float")
+    io.write_image(tmp_path / "h.exr", values, bits="float", allow_nonfinite=True)
     result = run("normal", tmp_path / "h.exr", "-o", tmp_path / "n.exr", "--bits", "float",
                  "--clean-nonfinite")
     assert result.exit_code == 0, result.output

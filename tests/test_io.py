@@ -162,7 +162,7 @@ def test_nan_inf_rejected_with_count_and_first_position(tmp_path):
     values = np.zeros((6, 7), np.float32)
     values[2, 3] = np.nan
     values[4, 1] = np.inf
-    io.write_image(tmp_path / "bad.exr", values, bits="float")
+    io.write_image(tmp_path / "bad.exr", values, bits="float", allow_nonfinite=True)
     with pytest.raises(NonFiniteError, match=r"bad\.exr: 2 non-finite .* row 2, column 3"):
         io.read_image(tmp_path / "bad.exr")
     cleaned = io.read_image(tmp_path / "bad.exr", nonfinite="clean").pixels[..., 0]

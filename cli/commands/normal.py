@@ -3,13 +3,14 @@
 import click
 
 from surfmaps import convert
-from surfmaps.cli.options import bits_option, build_normal_options, normal_map_options, parse_bits
+from surfmaps.cli.options import (INPUT_FILE, OUTPUT_FILE, bits_option, build_normal_options,
+                                  max_pixels_option, normal_map_options, parse_bits)
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 
 
 @click.command(help="Turn a height map into a tangent-space normal map (RGB).")
-@click.argument("height", type=click.Path(dir_okay=False))
-@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
+@click.argument("height", type=INPUT_FILE)
+@click.option("-o", "--output", required=True, type=OUTPUT_FILE,
               help="Normal map to write (.png, .tif, .exr).")
 @normal_map_options
 @bits_option()
@@ -17,14 +18,15 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
               help="Replace NaN/Inf texels of float inputs instead of rejecting the file.")
 @click.option("--report-error", is_flag=True,
               help="Decode what was written and report the quantisation error.")
+@max_pixels_option
 @json_option
 @quiet_option
 @reports_errors
 def command(height, output, filter_name, scale, depth, texture_size, edges, convention, bits,
-            clean_nonfinite, report_error, as_json, quiet):
+            clean_nonfinite, report_error, max_pixels, as_json, quiet):
     options = build_normal_options(filter_name, scale, depth, texture_size, edges, convention)
     result = convert.height_to_maps(height, normal_path=output, options=options,
-                                    bits=parse_bits(bits), measure_error=report_error,
+                                    bits=parse_bits(bits), measure_error=report_error, max_pixels=max_pixels,
                                     nonfinite="clean" if clean_nonfinite else "reject")
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet or as_json)

@@ -3,29 +3,34 @@
 import click
 
 from surfmaps import convert
-from surfmaps.cli.options import bits_option, build_normal_options, normal_map_options, parse_bits
+from surfmaps.cli.options import (INPUT_FILE, OUTPUT_FILE, bits_option, build_normal_options,
+                                  max_pixels_option, normal_map_options, parse_bits)
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 
 
 @click.command(help="Pack the normal map (RGB, computed from HEIGHT or given with --normal) and "
-                    "the height (A) into one RGBA texture.")
-@click.argument("height", type=click.Path(dir_okay=False))
-@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
+                    "the height (A) into one RGBA texture. An 8/16-bit height channel holds "
+                    "[0, 1]: heights outside it are refused, never clipped (use --bits "
+                    "half/float to keep them).")
+@click.argument("height", type=INPUT_FILE)
+@click.option("-o", "--output", required=True, type=OUTPUT_FILE,
               help="Packed RGBA map to write (.png, .tif, .exr).")
-@click.option("--normal", "normal_file", type=click.Path(dir_okay=False), default=None,
+@click.option("--normal", "normal_file", type=INPUT_FILE, default=None,
               help="Use this normal map instead of computing one from HEIGHT.")
 @normal_map_options
 @bits_option()
 @click.option("--report-error", is_flag=True,
               help="Decode what was written and report the quantisation error.")
+@max_pixels_option
 @json_option
 @quiet_option
 @reports_errors
 def command(height, output, normal_file, filter_name, scale, depth, texture_size, edges,
-            convention, bits, report_error, as_json, quiet):
+            convention, bits, report_error, max_pixels, as_json, quiet):
     options = build_normal_options(filter_name, scale, depth, texture_size, edges, convention)
     result = convert.height_to_maps(height, packed_path=output, options=options,
-                                    bits=parse_bits(bits), measure_error=report_error, existing_normal_path=normal_file)
+                                    bits=parse_bits(bits), measure_error=report_error,
+                                    max_pixels=max_pixels, existing_normal_path=normal_file)
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet or as_json)
     log(f"{height} → {output}", quiet=quiet or as_json)
