@@ -485,6 +485,8 @@ def _prepare(path: str, pixels: np.ndarray, bits: int | str,
              allow_nonfinite: bool = False) -> tuple[np.ndarray, str]:
     """Checked, encoded samples for write_image: (data (H, W, C), sample type)."""
     sample_type = _sample_type_for(path, bits)
+    if os.path.isdir(path):  # found before any file is written, so write_images stays all-or-none
+        raise ImageWriteError("cannot write: is a folder", path=path)
     array = np.asarray(pixels)
     if array.ndim == 2:
         array = array[:, :, None]  # OIIO misreads 2-D arrays (peers.md): add the channel axis
@@ -579,7 +581,8 @@ def _encode_samples(array: np.ndarray, sample_type: str) -> np.ndarray:
     if sample_type == "uint16":
         return array if array.dtype == np.uint16 else quantize(array, 16)
     if sample_type == "half":
-        return array.astype(np.float16)
+        with np.errstate(over="ignore"):  # beyond 65504 becomes Inf, which _prepare refuses
+            return array.astype(np.float16)
     return array.astype(np.float32, copy=False)  # a float32 map is written as it is, no copy
 
 

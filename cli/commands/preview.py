@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 
 import click
@@ -11,8 +12,15 @@ from surfmaps.errors import UsageError
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 
 
+#: The largest render (width x height) preview and validate make: 2^24 = 4096x4096. A render
+#: holds its framebuffers, the read-back and the CPU reference, about 75 bytes per pixel for a
+#: preview and 135 for a validation (measured at 8192x8192: 5 GB and over 9 GB), so this keeps
+#: one render near 1.2 GB / 2.3 GB.
+MAX_RENDER_PIXELS = 1 << 24
+
+
 def parse_size(value: str) -> tuple[int, int]:
-    """'512' or '640x480' -> (width, height)."""
+    """'512' or '640x480' -> (width, height); each side 1..8192, W x H <= MAX_RENDER_PIXELS."""
     try:
         parts = [int(p) for p in value.lower().split("x")]
     except ValueError:
@@ -21,6 +29,10 @@ def parse_size(value: str) -> tuple[int, int]:
         parts *= 2
     if len(parts) != 2 or min(parts) < 1 or max(parts) > 8192:
         raise click.BadParameter(f"expected WxH (1..8192), not {value!r}")
+    if parts[0] * parts[1] > MAX_RENDER_PIXELS:
+        raise click.BadParameter(
+            f"{parts[0]}x{parts[1]} = {parts[0] * parts[1]} pixels is over the render limit of "
+            f"{MAX_RENDER_PIXELS} (4096x4096)")
     return parts[0], parts[1]
 
 
@@ -32,7 +44,9 @@ def parse_view(value: str) -> tuple[float, float]:
         parts = []
     if len(parts) == 1:
         parts.append(0.0)
-    if len(parts) != 2 or not -90 <= parts[0] <= 90:
+    # NaN fails every comparison, so `-90 <= nan <= 90` is False; an infinite or NaN azimuth
+    # is refused too (it would give the camera a NaN position).
+    if len(parts) != 2 or not -90 <= parts[0] <= 90 or not math.isfinite(parts[1]):
         raise click.BadParameter(f"expected ELEVATION[,AZIMUTH] in degrees, not {value!r}")
     return parts[0], parts[1]
 
@@ -51,14 +65,15 @@ def _output_for(output: str, name: str, count: int) -> str:
                     "every method side by side on the same maps, like the thesis' figures "
                     "2.12-2.29, to see what each method buys. Exit code 3 when no OpenGL "
                     "context can be made.")
-@click.argument("input_path", metavar="INPUT", type=click.Path(dir_okay=False))
+@click.argument("input_path", metavar="INPUT", type=click.Path())
 @click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
               help="Picture to write (.png, 8-bit, linear values clamped to [0, 1]).")
 @click.option("--method", type=click.Choice(METHODS), default=None,
               help="Override the material's method (a bare height map defaults to pom).")
 @click.option("--scale", type=float, default=None,
               help="Override the relief depth in UV units (drives normals and parallax).")
-@click.option("--size", default="512x512", show_default=True, help="Picture size WxH.")
+@click.option("--size", default="512x512", show_default=True,
+              help="Picture size WxH (each side up to 8192, at most 4096x4096 pixels).")
 @click.option("--view", default=None,
               help="Camera ELEVATION,AZIMUTH in degrees (90 = straight down; 0 azimuth looks "
                    "along +v). [default: the scene's camera, else 45,30]")

@@ -16,12 +16,13 @@ from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, repo
                     "NaN/Inf count, frame time. Catches driver and shader bugs before an asset "
                     "ships. Exit code 4 when a material fails its tolerances (documented in "
                     "surfmaps.validate), 3 when no OpenGL context can be made.")
-@click.argument("input_path", metavar="INPUT", type=click.Path(dir_okay=False))
+@click.argument("input_path", metavar="INPUT", type=click.Path())
 @click.option("--method", type=click.Choice(METHODS), default=None,
               help="Override the material's method (a bare height map defaults to pom).")
 @click.option("--scale", type=float, default=None, help="Override the relief depth (UV units).")
 @click.option("--size", default="128x128", show_default=True,
-              help="Render size WxH of each view.")
+              help="Render size WxH of each view (each side up to 8192, at most 4096x4096 "
+                   "pixels).")
 @json_option
 @quiet_option
 @reports_errors
