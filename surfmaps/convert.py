@@ -160,23 +160,29 @@ def packed_to_maps(packed_path: str | os.PathLike, folder: str | os.PathLike, *,
     packed_path, folder = os.fspath(packed_path), os.fspath(folder)
     if os.path.exists(folder) and not os.path.isdir(folder):
         raise ImageWriteError("exists and is not a folder", path=folder)
-    image = io.read_image(packed_path, max_pixels=max_pixels)
-    if image.channels != 4:
-        raise ImageFormatError(f"a packed map has 4 channels (RGBA), this has {image.channels}",
+    header = io.read_header(packed_path, max_pixels=max_pixels)
+    if header.channels != 4:
+        raise ImageFormatError(f"a packed map has 4 channels (RGBA), this has {header.channels}",
                                path=packed_path)
-    if image.sample_type in ("uint8", "uint16"):
-        bits, fallback = image.bits, ".png"
-    elif image.sample_type == "uint32":
+    if header.sample_type in ("uint8", "uint16"):
+        bits, fallback = header.bits, ".png"
+    elif header.sample_type == "uint32":
         raise ImageFormatError("32-bit integer samples cannot be unpacked losslessly",
                                path=packed_path)
     else:
-        bits, fallback = image.sample_type, ".exr"
+        bits, fallback = header.sample_type, ".exr"
     stem, ext = os.path.splitext(os.path.basename(packed_path))
     sample_type = {8: "uint8", 16: "uint16"}.get(bits, bits)
     if sample_type not in io.WRITE_FORMATS.get(ext.lower(), ()):
         ext = fallback
     outputs = [os.path.join(folder, f"{stem}_normal{ext}"),
                os.path.join(folder, f"{stem}_height{ext}")]
+    for output in outputs:
+        if io.same_file(output, packed_path):
+            raise InputError("is also the input: writing it would destroy the source",
+                             path=output)
+        if os.path.isdir(folder):
+            io.check_output(output)  # before decoding (a missing folder is made below)
     created = not os.path.isdir(folder)
     try:
         os.makedirs(folder, exist_ok=True)
@@ -184,10 +190,7 @@ def packed_to_maps(packed_path: str | os.PathLike, folder: str | os.PathLike, *,
         raise ImageWriteError(f"cannot create the folder: {error.strerror or error}",
                               path=folder) from None
     try:
-        for output in outputs:
-            if io.same_file(output, packed_path):
-                raise InputError("is also the input: writing it would destroy the source",
-                                 path=output)
+        image = io.read_image(packed_path, max_pixels=max_pixels)
         return io.write_images([(outputs[0], image.pixels[:, :, :3], bits),
                                 (outputs[1], image.pixels[:, :, 3], bits)])
     except BaseException:

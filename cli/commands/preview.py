@@ -66,7 +66,7 @@ def _output_for(output: str, name: str, count: int) -> str:
                     "2.12-2.29, to see what each method buys. Exit code 3 when no OpenGL "
                     "context can be made.")
 @click.argument("input_path", metavar="INPUT", type=click.Path())
-@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
+@click.option("-o", "--output", required=True, type=click.Path(),
               help="Picture to write (.png, 8-bit, linear values clamped to [0, 1]).")
 @click.option("--method", type=click.Choice(METHODS), default=None,
               help="Override the material's method (a bare height map defaults to pom).")
@@ -94,6 +94,7 @@ def command(input_path, output, method, scale, size, view, light_count, mesh, sh
     from surfmaps.render import preview
 
     width, height = parse_size(size)
+    io.check_output(output)  # a missing or read-only folder fails before any render
     loaded = preview.load_input(input_path, method=method, scale=scale)
     lights = (preview.ring_lights(light_count) if light_count
               else loaded.lights or preview.ring_lights(1))
