@@ -412,7 +412,7 @@ def test_a_memory_error_is_one_line_naming_the_input(maps, monkeypatch):
 
 @pytest.mark.parametrize("command,option,value", [
     ("preview", "--size", "8192x8192"), ("preview", "--size", "4097x4096"),
-    ("validate", "--size", "8192x8192"), ("validate", "--size", "4097x4096"),
+    ("validate", "--size", "8192x8192"), ("validate", "--size", "2049x2048"),
     ("preview", "--view", "nan"), ("preview", "--view", "30,inf"),  # validate's views are fixed
 ])
 def test_render_sizes_and_views_are_bounded(maps, command, option, value):

@@ -12,15 +12,18 @@ from surfmaps.errors import UsageError
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 
 
-#: The largest render (width x height) preview and validate make: 2^24 = 4096x4096. A render
-#: holds its framebuffers, the read-back and the CPU reference, about 75 bytes per pixel for a
-#: preview and 135 for a validation (measured at 8192x8192: 5 GB and over 9 GB), so this keeps
-#: one render near 1.2 GB / 2.3 GB.
-MAX_RENDER_PIXELS = 1 << 24
+#: The largest picture (width x height) preview renders: 2^24 = 4096x4096. Measured peak RSS
+#: (bricks, pom, llvmpipe): 0.51 GB at 2048^2, 1.44 GB at 4096^2 (about 86 bytes per pixel:
+#: framebuffers, read-back, display copy); the issue measured 5 GB at 8192^2.
+MAX_PREVIEW_PIXELS = 1 << 24
+#: The largest view validate renders: 2^22 = 2048x2048. Each view also holds the CPU reference
+#: and its per-pixel comparisons: 3.07 GB peak RSS measured at 2048^2 (about 730 bytes per
+#: pixel), so 4096^2 would need about 12 GB.
+MAX_VALIDATE_PIXELS = 1 << 22
 
 
-def parse_size(value: str) -> tuple[int, int]:
-    """'512' or '640x480' -> (width, height); each side 1..8192, W x H <= MAX_RENDER_PIXELS."""
+def parse_size(value: str, max_pixels: int = MAX_PREVIEW_PIXELS) -> tuple[int, int]:
+    """'512' or '640x480' -> (width, height); each side 1..8192, W x H <= max_pixels."""
     try:
         parts = [int(p) for p in value.lower().split("x")]
     except ValueError:
@@ -29,10 +32,11 @@ def parse_size(value: str) -> tuple[int, int]:
         parts *= 2
     if len(parts) != 2 or min(parts) < 1 or max(parts) > 8192:
         raise click.BadParameter(f"expected WxH (1..8192), not {value!r}")
-    if parts[0] * parts[1] > MAX_RENDER_PIXELS:
+    if parts[0] * parts[1] > max_pixels:
+        side = int(max_pixels ** 0.5)
         raise click.BadParameter(
             f"{parts[0]}x{parts[1]} = {parts[0] * parts[1]} pixels is over the render limit of "
-            f"{MAX_RENDER_PIXELS} (4096x4096)")
+            f"{max_pixels} ({side}x{side})")
     return parts[0], parts[1]
 
 
@@ -73,7 +77,8 @@ def _output_for(output: str, name: str, count: int) -> str:
 @click.option("--scale", type=float, default=None,
               help="Override the relief depth in UV units (drives normals and parallax).")
 @click.option("--size", default="512x512", show_default=True,
-              help="Picture size WxH (each side up to 8192, at most 4096x4096 pixels).")
+              help="Picture size WxH (each side up to 8192, at most 4096x4096 pixels: "
+                   "about 86 bytes of memory per pixel).")
 @click.option("--view", default=None,
               help="Camera ELEVATION,AZIMUTH in degrees (90 = straight down; 0 azimuth looks "
                    "along +v). [default: the scene's camera, else 45,30]")

@@ -27,7 +27,8 @@ from surfmaps.study import runner
 @click.option("--rays", type=click.IntRange(8, 1024), default=None,
               help="Entry grid side (rays per view = rays²); default 64, or 32 with --quick.")
 @click.option("-j", "--jobs", type=click.IntRange(1, 64), default=1, show_default=True,
-              help="Worker processes (one (field, scale) task each).")
+              help="Worker processes (one (field, scale) task each); capped at the number of "
+                   "tasks and of cores.")
 @click.option("--no-plots", is_flag=True, help="Skip the PNG Pareto plots.")
 @click.option("--glsl", is_flag=True,
               help="Also run the shaders' study mode (OpenGL 3.3 needed; exit 3 without) and "
@@ -50,6 +51,8 @@ def command(output, quick, size, rays, jobs, no_plots, glsl, as_json, quiet):
     def progress(done, total, name):
         log(f"[{done}/{total}] {name}", quiet=quiet or as_json)
 
+    # never more workers than tasks or cores: -j 64 on 2 cores would only add memory and startup
+    jobs = min(jobs, len(runner.tasks(options)), os.cpu_count() or 1)
     if jobs > 1:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
             result = runner.run(options, executor=pool, progress=progress)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import click
 
 from surfmaps.materials import METHODS
-from surfmaps.cli.commands.preview import parse_size
+from surfmaps.cli.commands.preview import MAX_VALIDATE_PIXELS, parse_size
 from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, reports_errors
 
 
@@ -21,8 +21,8 @@ from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, repo
               help="Override the material's method (a bare height map defaults to pom).")
 @click.option("--scale", type=float, default=None, help="Override the relief depth (UV units).")
 @click.option("--size", default="128x128", show_default=True,
-              help="Render size WxH of each view (each side up to 8192, at most 4096x4096 "
-                   "pixels).")
+              help="Render size WxH of each view (each side up to 8192, at most 2048x2048 "
+                   "pixels: a view and its CPU reference take about 730 bytes per pixel).")
 @json_option
 @quiet_option
 @reports_errors
@@ -30,7 +30,7 @@ def command(input_path, method, scale, size, as_json, quiet):
     from surfmaps import validate
     from surfmaps.render import preview
 
-    width, height = parse_size(size)
+    width, height = parse_size(size, MAX_VALIDATE_PIXELS)
     loaded = preview.load_input(input_path, method=method, scale=scale)
     reports = [validate.validate_material(material, loaded.surface_maps.get(material.name),
                                           lights=loaded.lights, size=(width, height),
