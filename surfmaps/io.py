@@ -497,7 +497,7 @@ def _prepare(path: str, pixels: np.ndarray, bits: int | str,
         _check_finite_output(array, path)
     data = _encode_samples(array, sample_type)
     if data is not array and data.dtype.kind == "f" and not allow_nonfinite:
-        _check_finite_output(data, path, "the half-float range (|v| <= 65504)")
+        _check_finite_output(data, path, "the half-float range, |v| <= 65504")
     return data, sample_type
 
 

@@ -269,19 +269,36 @@ def _height_and_range(height: np.ndarray) -> tuple[np.ndarray, float, float]:
 
 
 def normalize(vectors: np.ndarray, *, out: np.ndarray | None = None) -> np.ndarray:
-    """Unit vectors along the last axis of (..., 3) float32; zero vectors become (0, 0, 1)."""
+    """Unit vectors along the last axis of (..., 3) float32; zero vectors become (0, 0, 1).
+
+    Never NaN: vectors with a NaN component also become (0, 0, 1); vectors whose squared length
+    overflows float32 (components beyond 1.8e19, or infinite) are scaled by their largest
+    component first, in float64, an infinite component counting as +/-1 and the finite ones
+    beside it as 0.
+    """
     vectors = np.asarray(vectors, dtype=np.float32)
     if out is None:
         out = np.empty_like(vectors)
-    length_sq = np.einsum("...i,...i->...", vectors, vectors)
-    degenerate = ~(length_sq > 1e-30)
+    with np.errstate(over="ignore", invalid="ignore"):
+        length_sq = np.einsum("...i,...i->...", vectors, vectors)
+    degenerate = ~(length_sq > 1e-30)  # also NaN
+    overflow = np.isposinf(length_sq)
     inverse = np.empty_like(length_sq)
-    np.sqrt(length_sq, out=inverse)
+    np.sqrt(length_sq, out=inverse, where=~degenerate)
     np.divide(1.0, inverse, out=inverse, where=~degenerate)
     inverse[degenerate] = 0.0
-    np.multiply(vectors, inverse[..., None], out=out)
+    with np.errstate(invalid="ignore"):  # inf * 0 where overflowed: replaced just below
+        np.multiply(vectors, inverse[..., None], out=out)
     if degenerate.any():
         out[degenerate] = (0.0, 0.0, 1.0)
+    if overflow.any():
+        wide = vectors[overflow].astype(np.float64)
+        infinite = np.isinf(wide)
+        rows = infinite.any(axis=-1)
+        wide[rows] = np.where(infinite[rows], np.sign(wide[rows]), 0.0)
+        wide /= np.abs(wide).max(axis=-1, keepdims=True)
+        wide /= np.linalg.norm(wide, axis=-1, keepdims=True)
+        out[overflow] = wide.astype(np.float32)
     return out
 
 

@@ -139,6 +139,16 @@ def test_ordinary_maps_stay_on_the_float32_path():
     assert wide
 
 
+def test_normalize_never_returns_nan_or_a_zero_vector():
+    vectors = np.array([[1e20, 0, 0], [np.inf, 0, 0], [-np.inf, np.inf, 5], [np.nan, 1, 0],
+                        [3e38, 3e38, 3e38], [0, 0, 0], [0, 3, 4]], np.float32)
+    unit = normals.normalize(vectors)
+    s = 0.5 ** 0.5
+    expected = [[1, 0, 0], [1, 0, 0], [-s, s, 0], [0, 0, 1], [3 ** -0.5] * 3, [0, 0, 1],
+                [0, 0.6, 0.8]]
+    np.testing.assert_allclose(unit, expected, rtol=0, atol=1e-7)  # float32 rounding
+
+
 # ---- integer height channels: refused, never clipped -------------------------------------------
 
 @pytest.mark.parametrize("low,high", [(-5.0, -4.0), (0.0, 1.01), (-0.01, 1.0), (2.0, 3.0)])
