@@ -90,21 +90,13 @@ def gradients(height: np.ndarray, filter_name: str = "central", edges: str = "wr
     return _band_slopes(height, 0, height.shape[0], filter_name, edges)
 
 
-def _band_slopes(height: np.ndarray, first_row: int, end_row: int, filter_name: str, edges: str,
-                 *, unit: float = 1.0):
-    """Slopes of rows first_row..end_row-1, reading the rows around them (wrapped or clamped).
-
-    unit: a power of two the band is multiplied by before filtering (exact: only the exponent
-    changes), so heights near the float32 limit cannot overflow inside cv2's sums; the slopes
-    returned are then in units of 1/unit.
-    """
+def _band_slopes(height: np.ndarray, first_row: int, end_row: int, filter_name: str, edges: str):
+    """Slopes of rows first_row..end_row-1, reading the rows around them (wrapped or clamped)."""
     derivative, smoothing = _kernels(filter_name)
     radius = max(len(derivative), len(smoothing)) // 2
     rows = np.arange(first_row - radius, end_row + radius)
     rows = rows % height.shape[0] if edges == "wrap" else np.clip(rows, 0, height.shape[0] - 1)
     band = height[rows]
-    if unit != 1.0:
-        band *= np.float32(unit)
     border = cv2.BORDER_WRAP if edges == "wrap" else cv2.BORDER_REPLICATE
     padded = cv2.copyMakeBorder(band, 0, 0, radius, radius, border)
     # cv2.sepFilter2D correlates: out[x] = sum_i k[i] src[x + i - r], so [-1/2, 0, 1/2] is the
@@ -126,10 +118,12 @@ FLOAT32_MAX = float(np.finfo(np.float32).max)
 #: with heights of 1e30, a texel of 3e38, scale 1e30) the bands are computed in float64, where
 #: (3.4e38 * 3.4e38)^2 = 1.4e154 is still finite, so no normal ever overflows to NaN or zero.
 _FLOAT32_SLOPE_LIMIT = 1e18
-#: Heights beyond this in magnitude also take the float64 path, whose bands are first scaled by
-#: a power of two to |h| <= 1: cv2's filter sums overflow near the float32 limit (a 1-row map of
-#: 1.7e38 gave NaN slopes with sobel3).
+#: Heights beyond this in magnitude also take the float64 path: cv2's float32 filter sums
+#: overflow near the float32 limit (a 1-row map of 1.7e38 gave NaN slopes with sobel3).
 _FLOAT32_HEIGHT_LIMIT = 1e30
+#: So does a slope factor scale x size beyond this: float32 slopes below 1.2e-38 are subnormal
+#: or lost, which is harmless only while the factor cannot make them matter (x < 1e-20).
+_FLOAT32_FACTOR_LIMIT = 1e18
 
 
 def prepare_height(height: np.ndarray, options: NormalOptions) -> tuple[np.ndarray, tuple[float, float], bool]:
@@ -151,7 +145,8 @@ def prepare_height(height: np.ndarray, options: NormalOptions) -> tuple[np.ndarr
             f"{factor:.3g} overflows float32 (the largest usable scale here is "
             f"{FLOAT32_MAX / max(rows, cols):.3g})")
     wide = ((high - low) * factor > _FLOAT32_SLOPE_LIMIT
-            or max(abs(low), abs(high)) > _FLOAT32_HEIGHT_LIMIT)
+            or max(abs(low), abs(high)) > _FLOAT32_HEIGHT_LIMIT
+            or factor > _FLOAT32_FACTOR_LIMIT)
     return height, (low, high), wide
 
 
@@ -183,20 +178,14 @@ def band_normals(height: np.ndarray, first_row: int, end_row: int, options: Norm
 
 
 def _wide_band_normals(height: np.ndarray, first_row: int, end_row: int, options: NormalOptions):
-    """band_normals' formula in float64, on slopes of the band scaled to |h| <= 1 by a power of
-    two 2^-e (exact); the factor 2^e goes into the float64 product, where |x| <= 3.4e38 * 3.4e38
-    and x^2 + y^2 stays finite."""
+    """band_normals' formula in float64, slopes included (``_wide_band_slopes``): no sum can
+    overflow, no slope is lost to float32 underflow, and |x| <= 3.4e38 * 3.4e38 keeps
+    x^2 + y^2 finite."""
     rows, cols = height.shape
-    lo, hi = first_row - 2, end_row + 2  # the rows the widest kernel reads (wrap or clamp)
-    reach = height[np.arange(lo, hi) % rows] if options.edges == "wrap" else \
-        height[max(lo, 0):min(hi, rows)]
-    magnitude = float(np.abs(reach).max())
-    exponent = int(np.frexp(magnitude)[1]) if magnitude > 1.0 else 0
-    dh_dcol, dh_drow = _band_slopes(height, first_row, end_row, options.filter, options.edges,
-                                    unit=float(np.ldexp(1.0, -exponent)))
-    unit = float(np.ldexp(1.0, exponent))
-    x = dh_dcol.astype(np.float64) * (-float(options.scale) * cols * unit)
-    y = dh_drow.astype(np.float64) * (float(options.scale) * rows * unit)
+    dh_dcol, dh_drow = _wide_band_slopes(height, first_row, end_row, options.filter,
+                                         options.edges)
+    x = dh_dcol * (-float(options.scale) * cols)
+    y = dh_drow * (float(options.scale) * rows)
     length = np.sqrt(x * x + y * y + 1.0)
     x /= length
     y /= length
@@ -204,6 +193,39 @@ def _wide_band_normals(height: np.ndarray, first_row: int, end_row: int, options
         np.negative(y, out=y)
     return (x.astype(np.float32), y.astype(np.float32),
             np.divide(1.0, length, out=length).astype(np.float32))
+
+
+def _wide_band_slopes(height: np.ndarray, first_row: int, end_row: int, filter_name: str,
+                      edges: str):
+    """``_band_slopes`` in float64 with numpy: the same separable correlation
+    out[x] = sum_i k[i] src[x + i - r], the same wrapped or clamped rows and columns."""
+    derivative, smoothing = (k.astype(np.float64) for k in _kernels(filter_name))
+    radius = max(len(derivative), len(smoothing)) // 2
+    total_rows, cols = height.shape
+    rows = np.arange(first_row - radius, end_row + radius)
+    rows = rows % total_rows if edges == "wrap" else np.clip(rows, 0, total_rows - 1)
+    band = np.pad(height[rows].astype(np.float64), ((0, 0), (radius, radius)),
+                  mode="wrap" if edges == "wrap" else "edge")
+    count = end_row - first_row
+
+    def along_columns(data, kernel):
+        start = radius - len(kernel) // 2
+        out = np.zeros((data.shape[0], cols))
+        for i, weight in enumerate(kernel):
+            if weight:
+                out += weight * data[:, start + i:start + i + cols]
+        return out
+
+    def along_rows(data, kernel):
+        start = radius - len(kernel) // 2
+        out = np.zeros((count, cols))
+        for i, weight in enumerate(kernel):
+            if weight:
+                out += weight * data[start + i:start + i + count]
+        return out
+
+    return (along_rows(along_columns(band, derivative), smoothing),
+            along_rows(along_columns(band, smoothing), derivative))
 
 
 def for_each_band(height: np.ndarray, work, *, threads: int | None = None) -> None:

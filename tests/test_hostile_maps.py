@@ -70,7 +70,7 @@ heights = hnp.arrays(
 scales = st.one_of(st.just(0.0), st.floats(1e-30, 1e38), st.sampled_from([1e38, 1e30, 1e18, 0.05]))
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=500, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(height=heights, scale=scales, filter_name=st.sampled_from(normals.FILTERS),
        edges=st.sampled_from(normals.EDGES), convention=st.sampled_from(normals.CONVENTIONS),
        bits=st.sampled_from([8, 16]))
@@ -128,6 +128,19 @@ def test_the_largest_usable_scale_works_and_the_next_is_refused():
         <= UNIT_TOLERANCE
     with pytest.raises(InputError, match="too large for a 8x8 map"):
         normals.from_height(height, normals.NormalOptions(scale=largest * 1.01))
+
+
+@pytest.mark.parametrize("shape", [(7, 11), (5, 3)])
+@pytest.mark.parametrize("filter_name", normals.FILTERS)
+@pytest.mark.parametrize("edges", normals.EDGES)
+def test_the_float64_slopes_equal_cv2s(shape, filter_name, edges):
+    # two implementations of one correlation (cv2 float32, numpy float64) on values in [0, 1]:
+    # they differ by float32 rounding only, below one ulp of 1 (1.2e-7)
+    height = np.random.default_rng(9).random(shape).astype(np.float32)
+    fast = normals._band_slopes(height, 1, shape[0] - 1, filter_name, edges)
+    wide = normals._wide_band_slopes(height, 1, shape[0] - 1, filter_name, edges)
+    for a, b in zip(fast, wide):
+        np.testing.assert_allclose(a, b, rtol=0, atol=1.2e-7)
 
 
 def test_ordinary_maps_stay_on_the_float32_path():
