@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 
 import click
@@ -19,8 +20,18 @@ from surfmaps.select.budget import load_input
 from surfmaps.surface import surface_map_for_material
 
 
-def parse_size(value: str) -> tuple[int, int]:
-    """'512' or '640x480' -> (width, height)."""
+#: The largest picture (width x height) preview renders: 2^24 = 4096x4096. Measured peak RSS
+#: (bricks, pom, llvmpipe): 0.51 GB at 2048^2, 1.44 GB at 4096^2 (about 86 bytes per pixel:
+#: framebuffers, read-back, display copy); the issue measured 5 GB at 8192^2.
+MAX_PREVIEW_PIXELS = 1 << 24
+#: The largest view validate renders: 2^22 = 2048x2048. Each view also holds the CPU reference
+#: and its per-pixel comparisons: 3.07 GB peak RSS measured at 2048^2 (about 730 bytes per
+#: pixel), so 4096^2 would need about 12 GB.
+MAX_VALIDATE_PIXELS = 1 << 22
+
+
+def parse_size(value: str, max_pixels: int = MAX_PREVIEW_PIXELS) -> tuple[int, int]:
+    """'512' or '640x480' -> (width, height); each side 1..8192, W x H <= max_pixels."""
     try:
         parts = [int(p) for p in value.lower().split("x")]
     except ValueError:
@@ -29,6 +40,11 @@ def parse_size(value: str) -> tuple[int, int]:
         parts *= 2
     if len(parts) != 2 or min(parts) < 1 or max(parts) > 8192:
         raise click.BadParameter(f"expected WxH (1..8192), not {value!r}")
+    if parts[0] * parts[1] > max_pixels:
+        side = int(max_pixels ** 0.5)
+        raise click.BadParameter(
+            f"{parts[0]}x{parts[1]} = {parts[0] * parts[1]} pixels is over the render limit of "
+            f"{max_pixels} ({side}x{side})")
     return parts[0], parts[1]
 
 
@@ -40,7 +56,9 @@ def parse_view(value: str) -> tuple[float, float]:
         parts = []
     if len(parts) == 1:
         parts.append(0.0)
-    if len(parts) != 2 or not -90 <= parts[0] <= 90:
+    # NaN fails every comparison, so `-90 <= nan <= 90` is False; an infinite or NaN azimuth
+    # is refused too (it would give the camera a NaN position).
+    if len(parts) != 2 or not -90 <= parts[0] <= 90 or not math.isfinite(parts[1]):
         raise click.BadParameter(f"expected ELEVATION[,AZIMUTH] in degrees, not {value!r}")
     return parts[0], parts[1]
 
@@ -59,15 +77,17 @@ def _output_for(output: str, name: str, count: int) -> str:
                     "every method side by side on the same maps, like the thesis' figures "
                     "2.12-2.29, to see what each method buys. Exit code 3 when no OpenGL "
                     "context can be made.")
-@click.argument("input_path", metavar="INPUT", type=click.Path(dir_okay=False))
-@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
+@click.argument("input_path", metavar="INPUT", type=click.Path())
+@click.option("-o", "--output", required=True, type=click.Path(),
               help="Picture to write (.png, 8-bit, linear values clamped to [0, 1]).")
 @click.option("--method", type=click.Choice(METHODS), default=None,
               help="Override the material's method (a bare height map defaults to pom).")
 @click.option("--scale", type=float, default=None,
               help="Override the relief depth in UV units (drives normals and parallax).")
 @invert_option
-@click.option("--size", default="512x512", show_default=True, help="Picture size WxH.")
+@click.option("--size", default="512x512", show_default=True,
+              help="Picture size WxH (each side up to 8192, at most 4096x4096 pixels: "
+                   "about 86 bytes of memory per pixel).")
 @click.option("--view", default=None,
               help="Camera ELEVATION,AZIMUTH in degrees (90 = straight down; 0 azimuth looks "
                    "along +v). [default: the scene's camera, else 45,30]")
@@ -84,6 +104,7 @@ def _output_for(output: str, name: str, count: int) -> str:
 def command(input_path, output, method, scale, invert, size, view, light_count, mesh, sheet,
             as_json, quiet):
     width, height = parse_size(size)
+    io.check_output(output)  # a missing or read-only folder fails before any render
     loaded = load_input(input_path, method=method, scale=scale, invert=invert or None)
     lights = (preview.ring_lights(light_count) if light_count
               else loaded.lights or preview.ring_lights(1))

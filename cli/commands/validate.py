@@ -7,7 +7,7 @@ import click
 from surfmaps import validate
 from surfmaps.materials import METHODS
 from surfmaps.select.budget import load_input
-from surfmaps.cli.commands.preview import parse_size
+from surfmaps.cli.commands.preview import MAX_VALIDATE_PIXELS, parse_size
 from surfmaps.cli.options import invert_option
 from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, reports_errors
 
@@ -19,18 +19,19 @@ from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, repo
                     "NaN/Inf count, frame time. Catches driver and shader bugs before an asset "
                     "ships. Exit code 4 when a material fails its tolerances (documented in "
                     "surfmaps.validate), 3 when no OpenGL context can be made.")
-@click.argument("input_path", metavar="INPUT", type=click.Path(dir_okay=False))
+@click.argument("input_path", metavar="INPUT", type=click.Path())
 @click.option("--method", type=click.Choice(METHODS), default=None,
               help="Override the material's method (a bare height map defaults to pom).")
 @click.option("--scale", type=float, default=None, help="Override the relief depth (UV units).")
 @invert_option
 @click.option("--size", default="128x128", show_default=True,
-              help="Render size WxH of each view.")
+              help="Render size WxH of each view (each side up to 8192, at most 2048x2048 "
+                   "pixels: a view and its CPU reference take about 730 bytes per pixel).")
 @json_option
 @quiet_option
 @reports_errors
 def command(input_path, method, scale, invert, size, as_json, quiet):
-    width, height = parse_size(size)
+    width, height = parse_size(size, MAX_VALIDATE_PIXELS)
     loaded = load_input(input_path, method=method, scale=scale, invert=invert or None)
     reports = [validate.validate_material(material, loaded.surface_maps.get(material.name),
                                           lights=loaded.lights, size=(width, height),
