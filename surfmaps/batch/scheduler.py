@@ -1,0 +1,297 @@
+"""Running a plan: ``run(plan, executor=...)`` runs ``execute(job)`` once per job and returns a
+``Summary``. The scheduling loop is a small state machine (``_Run``): submit, collect, recover
+(a worker died), drain; see ``_Run``'s docstring.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import contextlib
+import os
+import time
+from collections import deque
+from dataclasses import dataclass, field
+
+from surfmaps.batch.jobs import (CANCELLED, DONE, FAILED, UP_TO_DATE, Job, JobResult, one_line,
+                                 relative)
+from surfmaps.batch.manifest import Manifest
+from surfmaps.batch.planning import BatchPlan
+from surfmaps.batch.worker import execute, init_worker
+from surfmaps.errors import UsageError
+
+
+@dataclass
+class Summary:
+    """The outcome of a batch: counts, failures with reasons, bytes, seconds.
+
+    seconds: wall time of the run; stage_seconds: the jobs' summed hash/decode/compute/encode.
+    interrupted: stopped by Ctrl-C; stopped: "fail-fast" when --fail-fast stopped it.
+    """
+
+    planned: int = 0
+    done: int = 0
+    up_to_date: int = 0
+    failed: int = 0
+    cancelled: int = 0
+    failures: list[dict] = field(default_factory=list)
+    bytes: int = 0
+    seconds: float = 0.0
+    stage_seconds: dict = field(default_factory=dict)
+    interrupted: bool = False
+    stopped: str | None = None
+
+    @property
+    def exit_code(self) -> int:
+        """0 all good, 1 any job failed, 130 interrupted."""
+        if self.interrupted:
+            return 130
+        return 1 if self.failed else 0
+
+    def as_dict(self) -> dict:
+        """JSON-ready form (the last line of ``--json`` output)."""
+        return {"type": "summary", **self.__dict__, "exit_code": self.exit_code}
+
+
+def default_workers(jobs: int = 0) -> int:
+    """Worker count for ``-j``: 0 means every core this process may run on."""
+    if jobs < 0:
+        raise UsageError(f"jobs must be >= 0 (0 = all cores), not {jobs}")
+    if jobs:
+        return jobs
+    if hasattr(os, "sched_getaffinity"):  # the cores of this container / taskset, not the host's
+        return len(os.sched_getaffinity(0)) or 1
+    return os.cpu_count() or 1
+
+
+def run(plan: BatchPlan, *, executor: cf.Executor | None = None, jobs: int = 0,
+        update: bool = False, fail_fast: bool = False, on_result=None,
+        max_in_flight: int | None = None, compact: bool = True) -> Summary:
+    """Run a plan; returns its Summary (plan problems count as failures).
+
+    executor: any concurrent.futures.Executor whose workers can import surfmaps (it is not shut
+    down here); None: a process pool of ``default_workers(jobs)`` processes, replaced if a worker
+    dies (the jobs it held are retried one at a time; one that kills a worker again fails).
+    update: skip jobs whose manifest entry says they are done (see ``Manifest.check``).
+    fail_fast: stop submitting after the first failure. on_result: called in this process
+    with each JobResult as it finishes (up-to-date skips included). Ctrl-C cancels what has not
+    started, lets running jobs finish, and returns with ``interrupted`` set.
+    compact: fold the journals into the manifest before and after (False for the many small
+    ``--only`` runs of a render farm, which would otherwise each rewrite the whole manifest;
+    their journal entries count all the same and the next full run folds them in).
+    """
+    started = time.perf_counter()
+    state = _Run(plan, executor=executor, jobs=jobs, update=update, fail_fast=fail_fast,
+                 on_result=on_result, max_in_flight=max_in_flight, compact=compact)
+    state.run()
+    summary = state.summary
+    for result in sorted(state.results, key=lambda result: result.key):
+        if result.status == DONE:
+            summary.done += 1
+        elif result.status == UP_TO_DATE:
+            summary.up_to_date += 1
+        elif result.status == CANCELLED:
+            summary.cancelled += 1
+        else:
+            summary.failed += 1
+            summary.failures.append({"input": result.input, "reason": result.reason})
+        summary.bytes += result.bytes
+        for stage, seconds in result.seconds.items():
+            summary.stage_seconds[stage] = summary.stage_seconds.get(stage, 0.0) + seconds
+    summary.seconds = time.perf_counter() - started
+    return summary
+
+
+# An item of the queue: (job, expected sha256 or None, manifest check state).
+_Item = tuple[Job, "str | None", str]
+
+
+class _Run:
+    """One run of a plan, as named states. Each state method returns the next state (or None).
+
+    - ``start``: plan problems become failures, the manifest is compacted and checked, stale
+      temporaries are removed; jobs not already done go to ``queue``.
+    - ``submit``: fill the window of jobs in flight from ``queue`` (or, after a worker died,
+      run the next of ``suspects`` alone, so the job that kills a worker is found).
+    - ``collect``: wait for the first finished job(s) and record them.
+    - ``recover``: our own pool broke (a worker died): every job it still held becomes a
+      suspect; a fresh pool is started.
+    - ``drain`` (always, also after Ctrl-C): cancel what has not started, wait for running
+      jobs, count the rest as cancelled, shut our pool down, compact the manifest.
+    """
+
+    def __init__(self, plan: BatchPlan, *, executor, jobs, update, fail_fast, on_result,
+                 max_in_flight, compact):
+        self.plan, self.update, self.fail_fast = plan, update, fail_fast
+        self.on_result, self.compact = on_result, compact
+        self.summary = Summary(planned=len(plan.jobs) + len(plan.problems))
+        self.results: list[JobResult] = []
+        self.queue: deque[_Item] = deque()
+        self.suspects: deque[_Item] = deque()  # jobs that were in a pool when a worker died
+        self.in_flight: dict[cf.Future, tuple[_Item, bool]] = {}  # -> (item, run alone)
+        self.own_pool = executor is None
+        self.workers = default_workers(jobs) if self.own_pool else None
+        self.window = max_in_flight or (2 * self.workers if self.own_pool else 256)
+        self.executor = executor
+        self.pool = None
+        self.stop = False
+
+    def run(self) -> None:
+        """Go through the states until none is left; ``drain`` runs whatever happens."""
+        try:
+            state = self.start
+            while state is not None:
+                state = state()
+        except KeyboardInterrupt:
+            self.summary.interrupted = True
+        finally:
+            self.drain()
+
+    def finish(self, result: JobResult) -> None:
+        """Record one result and hand it to ``on_result``."""
+        self.results.append(result)
+        if self.on_result is not None:
+            self.on_result(result)
+
+    def next_state(self):
+        """``submit`` while there is work and nothing stopped the run, else None."""
+        if (self.queue or self.suspects or self.in_flight) and not self.stop:
+            return self.submit
+        if self.stop and self.fail_fast and self.summary.stopped is None:
+            self.summary.stopped = "fail-fast"
+        return None
+
+    # -- states ----------------------------------------------------------------------------
+
+    def start(self):
+        plan = self.plan
+        for problem in plan.problems:
+            self.finish(JobResult(input=problem.path, key=relative(problem.path, plan.root),
+                                  status=FAILED, error="PlanError",
+                                  reason=one_line(f"{problem.path}: {problem.reason}")))
+        manifest = Manifest.load(plan.output_root)
+        os.makedirs(plan.output_root, exist_ok=True)
+        if self.compact and manifest.journals:
+            manifest.compact()  # fold in what an interrupted run finished
+        _remove_stale_temporaries(plan.jobs)
+        for job in plan.jobs:
+            state, expected = manifest.check(job) if self.update else ("forced", None)
+            if state == "current":
+                self.finish(JobResult(input=job.input, key=job.key, status=UP_TO_DATE,
+                                      outputs=list(job.outputs), check=state))
+            else:
+                self.queue.append((job, expected if state == "verify" else None, state))
+        self.pool = _new_pool(self.workers) if self.own_pool and self.queue else self.executor
+        self.stop = self.fail_fast and any(r.status == FAILED for r in self.results)
+        return self.next_state()
+
+    def submit(self):
+        if self.suspects:
+            if not self.in_flight:
+                item = self.suspects.popleft()
+                self.in_flight[self._submit(item)] = (item, True)
+        else:
+            while self.queue and len(self.in_flight) < self.window:
+                item = self.queue.popleft()
+                self.in_flight[self._submit(item)] = (item, False)
+        return self.collect
+
+    def collect(self):
+        done, _ = cf.wait(self.in_flight, return_when=cf.FIRST_COMPLETED)
+        broken = False
+        for future in sorted(done, key=lambda f: self.in_flight[f][0][0].key):
+            (job, expected, state), isolated = self.in_flight.pop(future)
+            try:
+                result = future.result()
+            except cf.BrokenExecutor:
+                broken = True
+                if self.own_pool and not isolated:
+                    self.suspects.append((job, expected, state))
+                    continue
+                result = JobResult(input=job.input, key=job.key, status=FAILED,
+                                   error="WorkerDied", reason=f"{job.input}: the worker "
+                                   "process died (killed, or out of memory) converting it")
+            except cf.CancelledError:
+                result = JobResult(input=job.input, key=job.key, status=CANCELLED)
+            except Exception as error:  # noqa: BLE001 - executor/transport failures
+                result = JobResult(input=job.input, key=job.key, status=FAILED,
+                                   error=type(error).__name__,
+                                   reason=one_line(f"{job.input}: {type(error).__name__}: "
+                                                   f"{error}"))
+            result.check = state
+            self.finish(result)
+            if result.status == FAILED and self.fail_fast:
+                self.stop = True
+        if broken and self.own_pool:
+            return self.recover
+        if broken:
+            self.stop = True
+            self.summary.stopped = "executor broken"
+        return self.next_state()
+
+    def recover(self):
+        # Every job still in the dead pool fails with it: collect them, start afresh.
+        for future, (item, isolated) in list(self.in_flight.items()):
+            with contextlib.suppress(Exception):
+                self.finish(_checked(future.result(), item[2]))
+                continue
+            if isolated:
+                continue
+            self.suspects.append(item)
+        self.in_flight.clear()
+        self.pool.shutdown(wait=False, cancel_futures=True)
+        self.pool = _new_pool(self.workers)
+        return self.next_state()
+
+    def drain(self) -> None:
+        for future in self.in_flight:
+            future.cancel()
+        for future, (item, _) in self.in_flight.items():
+            try:  # running jobs finish (workers ignore Ctrl-C); a second Ctrl-C gets out now
+                self.finish(_checked(future.result(), item[2]))
+            except (cf.CancelledError, Exception):
+                self.finish(JobResult(input=item[0].input, key=item[0].key, status=CANCELLED))
+        for job, _, _ in list(self.queue) + list(self.suspects):
+            self.finish(JobResult(input=job.input, key=job.key, status=CANCELLED))
+        if self.own_pool and self.pool is not None:
+            self.pool.shutdown(wait=True, cancel_futures=True)
+        if self.compact:
+            with contextlib.suppress(OSError):
+                Manifest.load(self.plan.output_root).compact()
+
+    def _submit(self, item: _Item) -> cf.Future:
+        job, expected, _ = item
+        return self.pool.submit(execute, job, output_root=self.plan.output_root,
+                                expected_sha256=expected)
+
+
+def _checked(result: JobResult, state: str) -> JobResult:
+    result.check = state
+    return result
+
+
+def _new_pool(workers: int) -> cf.ProcessPoolExecutor:
+    return cf.ProcessPoolExecutor(max_workers=workers, initializer=init_worker,
+                                  initargs=(workers,))
+
+
+def _remove_stale_temporaries(jobs) -> None:
+    """Delete temporary files (``io.atomic_path``'s ``.STEM.*.tmpEXT``) that a killed run left."""
+    by_folder: dict[str, list[tuple[str, str]]] = {}
+    for job in jobs:
+        for path in job.outputs:
+            stem, ext = os.path.splitext(os.path.basename(path))
+            by_folder.setdefault(os.path.dirname(path), []).append((f".{stem}.", f".tmp{ext}"))
+    for folder, patterns in by_folder.items():
+        try:
+            names = [name for name in os.listdir(folder) if name.startswith(".")]
+        except OSError:
+            continue
+        wanted = set(patterns)
+        for name in names:
+            for prefix, suffix in wanted:
+                middle = name[len(prefix):len(name) - len(suffix)]
+                # mkstemp's random part: 8 characters, no dot (so .a.v2.* is not .a.*'s)
+                if name.startswith(prefix) and name.endswith(suffix) and len(middle) == 8 \
+                        and "." not in middle:
+                    with contextlib.suppress(OSError):
+                        os.remove(os.path.join(folder, name))
