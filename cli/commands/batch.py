@@ -44,7 +44,8 @@ from surfmaps.cli.output import json_option, log, quiet_option, reports_errors
 @click.option("--clean-nonfinite", is_flag=True,
               help="Replace NaN/Inf texels of float inputs instead of failing the file.")
 @click.option("-j", "--jobs", type=click.IntRange(min=0), default=0, show_default=True,
-              help="Worker processes; 0 = all cores.")
+              help="Worker processes; 0 = all cores. Never more than the cores, nor than the "
+                   "files to convert.")
 @click.option("--executor", default=None, metavar="URL",
               help="dask://HOST:PORT: run on a Dask cluster (pip install 'surfmaps[distributed]'); "
                    "workers must see INPUT and OUTPUT at the same paths.")
@@ -99,7 +100,8 @@ def command(input_path, output, template, no_normal, packed_template, include, e
 
     try:
         summary = batch.run(plan, executor=pool, jobs=jobs, update=update, fail_fast=fail_fast,
-                            on_result=on_result, compact=not only)
+                            on_result=on_result, compact=not only,
+                            lock="shared" if only else "exclusive")
     finally:
         progress.clear()
         if client is not None:

@@ -21,7 +21,8 @@ Three steps, each a function:
 Distributed runs use the same ``execute``: any executor whose workers can import surfmaps and
 reach the input and output paths (shared storage) works, e.g. ``dask.distributed``'s
 ``Client.get_executor()``; see ``executor_from_url`` (``executors``). ``emit_commands``
-(``farm``) gives one shell command per job for render farms. ``jobs`` holds the records.
+(``farm``) gives one shell command per job for render farms. ``jobs`` holds the records;
+``inputs`` the rules for untrusted input folders (symbolic links out, FIFOs and devices).
 """
 
 from __future__ import annotations
@@ -32,15 +33,17 @@ from surfmaps import __version__, convert
 from surfmaps.batch.executors import executor_from_url
 from surfmaps.batch.farm import emit_commands
 from surfmaps.batch.jobs import CANCELLED, DONE, FAILED, UP_TO_DATE, Job, JobResult, Problem
-from surfmaps.batch.manifest import JOURNAL_NAME, MANIFEST_NAME, Manifest, file_sha256
+from surfmaps.batch.manifest import (JOURNAL_NAME, MANIFEST_NAME, RUN_LOCK_NAME, BatchLockedError,
+                                     Manifest, file_sha256)
 from surfmaps.batch.planning import (DEFAULT_TEMPLATE, HEIGHT_HINTS, TEMPLATE_FIELDS,
                                      BatchOptions, BatchPlan, height_hint, plan)
-from surfmaps.batch.scheduler import Summary, default_workers, run
+from surfmaps.batch.scheduler import Summary, Terminated, default_workers, run
 from surfmaps.batch.worker import execute
 
 __all__ = [
     "CANCELLED", "DEFAULT_TEMPLATE", "DONE", "FAILED", "HEIGHT_HINTS", "JOURNAL_NAME",
-    "MANIFEST_NAME", "TEMPLATE_FIELDS", "UP_TO_DATE", "BatchOptions", "BatchPlan", "Job",
-    "JobResult", "Manifest", "Problem", "Summary", "__version__", "convert", "default_workers",
-    "emit_commands", "execute", "executor_from_url", "file_sha256", "height_hint", "plan", "run",
+    "MANIFEST_NAME", "RUN_LOCK_NAME", "TEMPLATE_FIELDS", "UP_TO_DATE", "BatchLockedError",
+    "BatchOptions", "BatchPlan", "Job", "JobResult", "Manifest", "Problem", "Summary",
+    "Terminated", "__version__", "convert", "default_workers", "emit_commands", "execute",
+    "executor_from_url", "file_sha256", "height_hint", "plan", "run",
 ]

@@ -1,5 +1,6 @@
 """Commands for render farms: ``emit_commands(plan)`` gives one self-contained shell command per
-job (``surfmaps batch ROOT -o OUT --only KEY ...``)."""
+job (``surfmaps batch ROOT -o OUT --only KEY ...``), one line each whatever the file names hold
+(``shell_quote``)."""
 
 from __future__ import annotations
 
@@ -41,8 +42,37 @@ def emit_commands(plan: BatchPlan, *, update: bool = False) -> list[str]:
         if update:
             args.append("-u")
         args.append("-q")
-        lines.append(shlex.join(args))
+        lines.append(" ".join(shell_quote(arg) for arg in args))
     return lines
+
+
+def _needs_escape(char: str) -> bool:
+    # C0 and C1 controls, DEL, what str.splitlines also breaks at (U+2028/9), and the bytes of
+    # a file name that is not valid UTF-8 (held as surrogate escapes, PEP 383)
+    code = ord(char)
+    return code < 0x20 or 0x7F <= code <= 0x9F or code in (0x2028, 0x2029) or \
+        0xDC80 <= code <= 0xDCFF
+
+
+def shell_quote(word: str) -> str:
+    """``word`` as one shell word, on one line, that bash reads back as exactly ``word``.
+
+    ``shlex.quote`` when the word has no control characters; otherwise ANSI-C quoting
+    (``$'...'``: bash, zsh, ksh), with backslash and quote escaped and every control character,
+    line separator or undecodable byte written as ``\\ooo`` octal escapes of its bytes (UTF-8,
+    or the original byte), so a file name holding a newline does not split the command in two.
+    """
+    if not any(_needs_escape(char) for char in word):
+        return shlex.quote(word)
+    parts = []
+    for char in word:
+        if char in "\\'":
+            parts.append("\\" + char)
+        elif _needs_escape(char):
+            parts.extend(f"\\{byte:03o}" for byte in os.fsencode(char))
+        else:
+            parts.append(char)
+    return "$'" + "".join(parts) + "'"
 
 
 def _literal(name: str) -> str:

@@ -32,7 +32,9 @@ class Job:
 
     input: absolute path. key: the input relative to the batch's input folder, '/'-separated
     (how reports and the manifest name it). normal_path / packed_path: absolute output paths (or
-    None). material: the TOML the job came from, if any.
+    None). material: the TOML the job came from, if any. root: the input folder with symbolic
+    links resolved; the worker refuses an input that no longer resolves inside it (None: not
+    checked; see ``surfmaps.batch.inputs``).
     """
 
     input: str
@@ -43,6 +45,7 @@ class Job:
     bits: int | str
     nonfinite: str = "reject"
     material: str | None = None
+    root: str | None = None
 
     @property
     def outputs(self) -> tuple[str, ...]:

@@ -17,11 +17,19 @@ import threading
 
 from surfmaps import __version__
 from surfmaps.batch.jobs import Job, relative
+from surfmaps.errors import SurfmapsError
+
+
+class BatchLockedError(SurfmapsError):
+    """Another batch holds the output folder's run lock (exit code 1)."""
 
 #: The manifest file and the journal folder, both in the output folder.
 MANIFEST_NAME = ".surfmaps-batch.json"
 JOURNAL_NAME = ".surfmaps-batch.journal"
 _LOCK_NAME = ".surfmaps-batch.lock"
+#: Held for the whole of a run (see ``run_lock``); a different file from the compaction lock,
+#: which a run takes and releases while it holds this one.
+RUN_LOCK_NAME = ".surfmaps-batch.run.lock"
 #: An input stamp (size, mtime) is trusted only if the file was last modified this long before it
 #: was hashed; otherwise a same-size rewrite within the timestamp granularity could go unseen
 #: (git's "racy clean" problem), so the content is hashed again.
@@ -140,10 +148,15 @@ class Manifest:
             document = {"tool": "surfmaps", "version": __version__,
                         "entries": dict(sorted(self.entries.items()))}
             temp = f"{self.path}.{os.getpid()}.tmp"
-            with open(temp, "w", encoding="utf-8") as handle:
-                json.dump(document, handle, indent=1, sort_keys=True)
-                handle.write("\n")
-            os.replace(temp, self.path)
+            try:
+                with open(temp, "w", encoding="utf-8") as handle:
+                    json.dump(document, handle, indent=1, sort_keys=True)
+                    handle.write("\n")
+                os.replace(temp, self.path)
+            except BaseException:  # a signal or a full disk: no temporary is left behind
+                with contextlib.suppress(OSError):
+                    os.remove(temp)
+                raise
             for journal_file in current.journals:
                 with contextlib.suppress(OSError):
                     os.remove(journal_file)
@@ -161,6 +174,33 @@ def _locked(path: str):
             yield
         finally:
             fcntl.flock(handle, fcntl.LOCK_UN)
+
+
+@contextlib.contextmanager
+def run_lock(output_root: str, *, shared: bool = False):
+    """Hold the output folder's run lock (``RUN_LOCK_NAME``, ``flock``) for one run.
+
+    A whole batch takes it exclusively; farm tasks (``--only`` runs, many at once by design)
+    take it shared. A run that cannot have it at once raises BatchLockedError: it neither waits
+    nor touches anything (two batches into one folder would delete each other's temporary
+    files). The lock goes with the process (and the pool workers it forked), so a killed batch
+    never leaves a stale lock; the file itself stays. Creates the output folder.
+    """
+    import fcntl
+
+    os.makedirs(output_root, exist_ok=True)
+    handle = os.open(os.path.join(output_root, RUN_LOCK_NAME),
+                     os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+    try:
+        try:
+            fcntl.flock(handle, (fcntl.LOCK_SH if shared else fcntl.LOCK_EX) | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise BatchLockedError("another batch is running into this output folder (it holds "
+                                   f"{RUN_LOCK_NAME}); wait for it to end",
+                                   path=output_root) from None
+        yield
+    finally:
+        os.close(handle)
 
 
 def append_journal(journal_dir: str, record: dict) -> None:

@@ -12,8 +12,9 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from surfmaps import io, materials, normals
+from surfmaps.batch.inputs import open_regular, real_root, refusal
 from surfmaps.batch.jobs import Job, Problem, one_line, relative
-from surfmaps.errors import SurfmapsError, UsageError
+from surfmaps.errors import InputError, SurfmapsError, UsageError
 
 #: Name endings (of the file name without its extension, case-insensitive) that mark height maps.
 HEIGHT_HINTS = ("_height", "_disp", "_displacement", "_bump", "_h")
@@ -165,8 +166,9 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
     only: relative paths (as in ``Job.key``) to plan by themselves, without walking the folder
     or looking at name hints (what ``emit_commands`` lines use).
     Raises UsageError for a missing input folder; inputs that cannot become jobs (bad material
-    TOMLs, two inputs claiming one output, an output that would overwrite its input) are listed
-    in ``BatchPlan.problems``.
+    TOMLs, two inputs claiming one output, an output that would overwrite its input, entries
+    refused by ``inputs.refusal``: resolving outside the input folder, not regular files) are
+    listed in ``BatchPlan.problems``.
     """
     root = os.path.abspath(os.fspath(input_path))
     output_root = os.path.abspath(os.fspath(output_root))
@@ -175,6 +177,7 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
     if os.path.isfile(root):
         root, only = os.path.dirname(root), (os.path.basename(root),)
     skip = output_root if output_root != root else None
+    resolved_root = real_root(root)
 
     candidates: list[tuple[str, str | None]] = []  # (key, hint)
     material_files: list[str] = []
@@ -210,13 +213,17 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
     jobs: dict[str, Job] = {}  # input path -> job
     problems: list[Problem] = []
     for key, hint in candidates:
+        path = os.path.join(root, key)
+        reason = refusal(path, resolved_root)
+        if reason is not None:
+            problems.append(Problem(path, reason))
+            continue
         normal_path, packed_path = _outputs_for(key, options, hint, output_root)
-        jobs[os.path.join(root, key)] = Job(
-            input=os.path.join(root, key), key=key, normal_path=normal_path,
-            packed_path=packed_path, options=options.normal, bits=options.bits,
-            nonfinite=options.nonfinite)
+        jobs[path] = Job(input=path, key=key, normal_path=normal_path, packed_path=packed_path,
+                         options=options.normal, bits=options.bits,
+                         nonfinite=options.nonfinite, root=resolved_root)
     for key in material_files:
-        if not _plan_material(root, output_root, key, options, jobs, problems):
+        if not _plan_material(root, resolved_root, output_root, key, options, jobs, problems):
             ignored += 1
 
     # An output that is another job's input means an earlier run's output is being re-read.
@@ -242,21 +249,27 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
             planned.append(job)
     problems.sort(key=lambda problem: problem.path)
     return BatchPlan(root=root, output_root=output_root, jobs=planned, problems=problems,
-                ignored=ignored)
+                     ignored=ignored)
 
 
-def _plan_material(root, output_root, key, options, jobs, problems) -> bool:
+def _plan_material(root, resolved_root, output_root, key, options, jobs, problems) -> bool:
     """Add the job a material TOML asks for (its height map, its scale/filter/bits).
 
     Only TOMLs with a top-level ``height_map`` are materials to bake; others (scenes, which
-    name material files, or unrelated TOMLs) are not used: returns False for them.
+    name material files, or unrelated TOMLs) are not used: returns False for them. The TOML and
+    its height map are entries like any other (``inputs.refusal``); a TOML that cannot be read
+    (not UTF-8, invalid, refused) is a problem of that TOML only.
     """
     path = os.path.join(root, key)
     try:
-        with open(path, "rb") as handle:
-            if "height_map" not in tomllib.load(handle):
+        handle = open_regular(path, resolved_root)
+        with os.fdopen(handle, "rb") as stream:
+            if "height_map" not in tomllib.loads(stream.read().decode("utf-8")):
                 return False
-    except (OSError, tomllib.TOMLDecodeError) as error:
+    except InputError as error:
+        problems.append(Problem(path, error.reason))
+        return True
+    except (OSError, ValueError) as error:  # ValueError: TOMLDecodeError, UnicodeDecodeError
         problems.append(Problem(path, f"cannot read TOML: {one_line(str(error))}"))
         return True
     try:
@@ -270,9 +283,13 @@ def _plan_material(root, output_root, key, options, jobs, problems) -> bool:
     if not getattr(material, "height_map", None):
         return False
     height = os.path.normpath(os.path.join(os.path.dirname(path), material.height_map))
+    reason = refusal(height, resolved_root)
+    if reason is not None:
+        problems.append(Problem(path, f"height_map {height}: {reason}"))
+        return True
     inside = os.path.commonpath([root, height]) == root
     height_key = relative(height, root) if inside else \
-        Path(os.path.dirname(key), os.path.basename(height)).as_posix()
+        relative(os.path.realpath(height), resolved_root)
     stem = os.path.splitext(os.path.basename(height))[0]
     hint = height_hint(stem, options.hints or HEIGHT_HINTS)
     try:
@@ -286,7 +303,8 @@ def _plan_material(root, output_root, key, options, jobs, problems) -> bool:
         return True
     normal_path, packed_path = _outputs_for(height_key, batch_options, hint, output_root)
     job = Job(input=height, key=height_key, normal_path=normal_path, packed_path=packed_path,
-              options=normal_options, bits=bits, nonfinite=options.nonfinite, material=path)
+              options=normal_options, bits=bits, nonfinite=options.nonfinite, material=path,
+              root=resolved_root)
     earlier = jobs.get(height)
     if earlier is not None and earlier.material is not None and \
             (earlier.options, earlier.bits) != (job.options, job.bits):

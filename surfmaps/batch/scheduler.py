@@ -8,13 +8,15 @@ from __future__ import annotations
 import concurrent.futures as cf
 import contextlib
 import os
+import signal
+import threading
 import time
 from collections import deque
 from dataclasses import dataclass, field
 
 from surfmaps.batch.jobs import (CANCELLED, DONE, FAILED, UP_TO_DATE, Job, JobResult, one_line,
                                  relative)
-from surfmaps.batch.manifest import Manifest
+from surfmaps.batch.manifest import Manifest, run_lock
 from surfmaps.batch.planning import BatchPlan
 from surfmaps.batch.worker import execute, init_worker
 from surfmaps.errors import UsageError
@@ -25,7 +27,8 @@ class Summary:
     """The outcome of a batch: counts, failures with reasons, bytes, seconds.
 
     seconds: wall time of the run; stage_seconds: the jobs' summed hash/decode/compute/encode.
-    interrupted: stopped by Ctrl-C; stopped: "fail-fast" when --fail-fast stopped it.
+    interrupted: stopped by Ctrl-C or SIGTERM (signal: "SIGINT" or "SIGTERM"); stopped:
+    "fail-fast" when --fail-fast stopped it.
     """
 
     planned: int = 0
@@ -39,12 +42,13 @@ class Summary:
     stage_seconds: dict = field(default_factory=dict)
     interrupted: bool = False
     stopped: str | None = None
+    signal: str | None = None
 
     @property
     def exit_code(self) -> int:
-        """0 all good, 1 any job failed, 130 interrupted."""
+        """0 all good, 1 any job failed, 130 interrupted by Ctrl-C, 143 by SIGTERM."""
         if self.interrupted:
-            return 130
+            return 143 if self.signal == "SIGTERM" else 130
         return 1 if self.failed else 0
 
     def as_dict(self) -> dict:
@@ -52,37 +56,52 @@ class Summary:
         return {"type": "summary", **self.__dict__, "exit_code": self.exit_code}
 
 
-def default_workers(jobs: int = 0) -> int:
-    """Worker count for ``-j``: 0 means every core this process may run on."""
+def default_workers(jobs: int = 0, pending: int | None = None) -> int:
+    """Worker count for ``-j``: ``jobs`` (0 = every core this process may run on), but never
+    more than those cores, nor than ``pending`` (the jobs to run), nor less than 1."""
     if jobs < 0:
         raise UsageError(f"jobs must be >= 0 (0 = all cores), not {jobs}")
-    if jobs:
-        return jobs
     if hasattr(os, "sched_getaffinity"):  # the cores of this container / taskset, not the host's
-        return len(os.sched_getaffinity(0)) or 1
-    return os.cpu_count() or 1
+        cores = len(os.sched_getaffinity(0)) or 1
+    else:
+        cores = os.cpu_count() or 1
+    workers = min(jobs, cores) if jobs else cores
+    if pending is not None:
+        workers = min(workers, pending)
+    return max(workers, 1)
 
 
 def run(plan: BatchPlan, *, executor: cf.Executor | None = None, jobs: int = 0,
         update: bool = False, fail_fast: bool = False, on_result=None,
-        max_in_flight: int | None = None, compact: bool = True) -> Summary:
+        max_in_flight: int | None = None, compact: bool = True,
+        lock: str | None = "exclusive") -> Summary:
     """Run a plan; returns its Summary (plan problems count as failures).
 
     executor: any concurrent.futures.Executor whose workers can import surfmaps (it is not shut
-    down here); None: a process pool of ``default_workers(jobs)`` processes, replaced if a worker
-    dies (the jobs it held are retried one at a time; one that kills a worker again fails).
+    down here); None: a process pool of ``default_workers(jobs, jobs to run)`` processes (never
+    more than the cores or the jobs), replaced if a worker dies (the jobs it held are retried
+    one at a time; one that kills a worker again fails). The pool's workers die with this
+    process and do not hold its stdout/stderr (``worker.init_worker``).
     update: skip jobs whose manifest entry says they are done (see ``Manifest.check``).
     fail_fast: stop submitting after the first failure. on_result: called in this process
-    with each JobResult as it finishes (up-to-date skips included). Ctrl-C cancels what has not
-    started, lets running jobs finish, and returns with ``interrupted`` set.
+    with each JobResult as it finishes (up-to-date skips included). Ctrl-C, and SIGTERM when
+    run on the main thread with SIGTERM's default handler in place, cancel what has not
+    started, let running jobs finish, remove temporaries and return with ``interrupted`` set.
     compact: fold the journals into the manifest before and after (False for the many small
     ``--only`` runs of a render farm, which would otherwise each rewrite the whole manifest;
     their journal entries count all the same and the next full run folds them in).
+    lock: "exclusive" (a whole batch), "shared" (a farm task: many may run at once) or None
+    (the caller keeps other runs out); see ``manifest.run_lock``. A run that cannot take it
+    raises BatchLockedError before doing anything.
     """
+    if lock not in ("exclusive", "shared", None):
+        raise UsageError(f"lock must be 'exclusive', 'shared' or None, not {lock!r}")
     started = time.perf_counter()
     state = _Run(plan, executor=executor, jobs=jobs, update=update, fail_fast=fail_fast,
                  on_result=on_result, max_in_flight=max_in_flight, compact=compact)
-    state.run()
+    held = run_lock(plan.output_root, shared=lock == "shared") if lock else contextlib.nullcontext()
+    with held, _sigterm_interrupts():
+        state.run()
     summary = state.summary
     for result in sorted(state.results, key=lambda result: result.key):
         if result.status == DONE:
@@ -129,8 +148,9 @@ class _Run:
         self.suspects: deque[_Item] = deque()  # jobs that were in a pool when a worker died
         self.in_flight: dict[cf.Future, tuple[_Item, bool]] = {}  # -> (item, run alone)
         self.own_pool = executor is None
-        self.workers = default_workers(jobs) if self.own_pool else None
-        self.window = max_in_flight or (2 * self.workers if self.own_pool else 256)
+        self.jobs, self.max_in_flight = jobs, max_in_flight
+        self.workers = default_workers(jobs) if self.own_pool else None  # capped in ``start``
+        self.window = max_in_flight or 256
         self.executor = executor
         self.pool = None
         self.stop = False
@@ -141,8 +161,9 @@ class _Run:
             state = self.start
             while state is not None:
                 state = state()
-        except KeyboardInterrupt:
+        except KeyboardInterrupt as interruption:
             self.summary.interrupted = True
+            self.summary.signal = "SIGTERM" if isinstance(interruption, Terminated) else "SIGINT"
         finally:
             self.drain()
 
@@ -180,6 +201,9 @@ class _Run:
                                       outputs=list(job.outputs), check=state))
             else:
                 self.queue.append((job, expected if state == "verify" else None, state))
+        if self.own_pool:
+            self.workers = default_workers(self.jobs, len(self.queue))
+            self.window = self.max_in_flight or 2 * self.workers
         self.pool = _new_pool(self.workers) if self.own_pool and self.queue else self.executor
         self.stop = self.fail_fast and any(r.status == FAILED for r in self.results)
         return self.next_state()
@@ -254,6 +278,8 @@ class _Run:
             self.finish(JobResult(input=job.input, key=job.key, status=CANCELLED))
         if self.own_pool and self.pool is not None:
             self.pool.shutdown(wait=True, cancel_futures=True)
+        if self.summary.interrupted:  # what a worker killed along with us left (SIGTERM, ...)
+            _remove_stale_temporaries(self.plan.jobs)
         if self.compact:
             with contextlib.suppress(OSError):
                 Manifest.load(self.plan.output_root).compact()
@@ -271,7 +297,30 @@ def _checked(result: JobResult, state: str) -> JobResult:
 
 def _new_pool(workers: int) -> cf.ProcessPoolExecutor:
     return cf.ProcessPoolExecutor(max_workers=workers, initializer=init_worker,
-                                  initargs=(workers,))
+                                  initargs=(workers, os.getpid()))
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where the run is, so that it stops as after Ctrl-C (``run``)."""
+
+
+def _raise_terminated(signum, frame):
+    raise Terminated()
+
+
+@contextlib.contextmanager
+def _sigterm_interrupts():
+    """While the run lasts, SIGTERM raises Terminated (on the main thread, and only where no one
+    else has installed a SIGTERM handler); the previous handler is restored after."""
+    if threading.current_thread() is not threading.main_thread() or \
+            signal.getsignal(signal.SIGTERM) is not signal.SIG_DFL:
+        yield
+        return
+    signal.signal(signal.SIGTERM, _raise_terminated)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
 def _remove_stale_temporaries(jobs) -> None:

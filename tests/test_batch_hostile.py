@@ -1,0 +1,380 @@
+"""Batches over folders users uploaded (issue 16): symbolic links out of the input folder,
+FIFOs and devices, a non-UTF-8 material TOML, file names with control characters in farm
+commands, two batches into one output folder, -j far above the file count, and process hygiene
+when the batch is killed (SIGKILL) or terminated (SIGTERM). Hostile files are made in tmp_path."""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import contextlib
+import json
+import os
+import select
+import signal
+import stat
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from surfmaps import batch, io
+from test_batch import write_heights
+from test_batch_tree import height_field
+
+SURFMAPS = [sys.executable, "-m", "surfmaps.cli.main"]
+
+
+def surfmaps(*args, **kwargs) -> subprocess.CompletedProcess:
+    # A timeout: a batch that hangs on a FIFO fails the test instead of hanging the suite.
+    return subprocess.run(SURFMAPS + [str(arg) for arg in args], capture_output=True, text=True,
+                          timeout=120, **kwargs)
+
+
+def error_lines(stderr: str) -> list[str]:
+    return [line for line in stderr.splitlines() if line.startswith("surfmaps: ")]
+
+
+def visible(folder: Path) -> set[str]:
+    keys = (p.relative_to(folder) for p in folder.rglob("*") if p.is_file())
+    return {key.as_posix() for key in keys if not any(part.startswith(".") for part in key.parts)}
+
+
+# --- symbolic links out of the input folder --------------------------------------------------
+
+def test_symlinks_out_of_the_input_folder_are_refused_one_line_each(tmp_path):
+    lib, outside = tmp_path / "lib", tmp_path / "outside"
+    write_heights(lib, 2)
+    write_heights(outside, 1, prefix="secret")
+    (lib / "sub").mkdir()
+    os.symlink(outside / "secret00_height.png", lib / "abs_height.png")  # absolute, out
+    os.symlink("../../outside/secret00_height.png", lib / "sub/rel_height.png")  # relative, out
+    os.symlink("../m00_height.png", lib / "sub/inside_height.png")  # stays inside: a job
+    os.symlink(outside, lib / "linked_dir")  # a folder link: not walked (os.walk default)
+    (lib / "mat.toml").write_text('height_map = "../outside/secret00_height.png"\nscale = 0.1\n')
+    os.symlink(outside / "evil.toml", lib / "evil.toml")
+    (outside / "evil.toml").write_text('height_map = "secret00_height.png"\n')
+
+    plan = batch.plan(lib, tmp_path / "out")
+    assert {job.key for job in plan.jobs} == {"m00_height.png", "m01_height.png",
+                                              "sub/inside_height.png"}
+    refused = {Path(p.path).name: p.reason for p in plan.problems}
+    assert set(refused) == {"abs_height.png", "rel_height.png", "mat.toml", "evil.toml"}
+    assert all("outside the input folder" in reason for reason in refused.values()), refused
+
+    run = surfmaps("batch", lib, "-o", tmp_path / "out")
+    assert run.returncode == 1
+    errors = error_lines(run.stderr)
+    assert len(errors) == 4 and all("outside the input folder" in line for line in errors)
+    assert {line.split(": ")[1] for line in errors} == {
+        str(lib / "abs_height.png"), str(lib / "sub/rel_height.png"), str(lib / "mat.toml"),
+        str(lib / "evil.toml")}
+    assert visible(tmp_path / "out") == {"m00_height_normal.png", "m01_height_normal.png",
+                                         "sub/inside_height_normal.png"}
+    assert run.stderr.splitlines()[-1].startswith("3 converted, 0 up to date, 4 failed")
+
+
+def test_a_link_swapped_in_after_planning_is_refused_by_the_worker(tmp_path):
+    lib = tmp_path / "lib"
+    (good,) = write_heights(lib, 1)
+    write_heights(tmp_path / "outside", 1, prefix="secret")
+    (job,) = batch.plan(lib, tmp_path / "out").jobs
+    good.unlink()
+    os.symlink(tmp_path / "outside/secret00_height.png", good)
+    result = batch.execute(job, output_root=str(tmp_path / "out"))
+    assert result.status == batch.FAILED and "outside the input folder" in result.reason
+    assert result.reason.startswith(str(good)) and not (tmp_path / "out").exists()
+
+
+# --- FIFOs and devices --------------------------------------------------------------------
+
+def test_fifos_are_refused_without_opening_them(tmp_path):
+    lib = tmp_path / "lib"
+    write_heights(lib, 2)
+    os.mkfifo(lib / "pipe_height.png")
+    os.mkfifo(lib / "pipe.toml")
+    run = surfmaps("batch", lib, "-o", tmp_path / "out")  # hung forever before (timeout: 120 s)
+    assert run.returncode == 1
+    errors = error_lines(run.stderr)
+    assert sorted(errors) == [f"surfmaps: {lib / name}: not a regular file (a FIFO): refused"
+                              for name in ("pipe.toml", "pipe_height.png")]
+    assert visible(tmp_path / "out") == {"m00_height_normal.png", "m01_height_normal.png"}
+
+
+def test_a_fifo_swapped_in_after_planning_fails_its_job_at_once(tmp_path):
+    lib = tmp_path / "lib"
+    (good,) = write_heights(lib, 1)
+    (job,) = batch.plan(lib, tmp_path / "out").jobs
+    good.unlink()
+    os.mkfifo(good)
+    results = []
+    worker = threading.Thread(target=lambda: results.append(
+        batch.execute(job, output_root=str(tmp_path / "out"))), daemon=True)
+    worker.start()
+    worker.join(30)
+    if worker.is_alive():  # it opened the FIFO and blocks: unblock it, then fail
+        with open(good, "wb"):
+            pass
+        worker.join(30)
+        pytest.fail("execute opened the FIFO and blocked")
+    (result,) = results
+    assert result.status == batch.FAILED and "not a regular file (a FIFO)" in result.reason
+
+
+def test_devices_are_refused(tmp_path):
+    lib = tmp_path / "lib"
+    write_heights(lib, 1)
+    try:  # /dev/null's numbers; needs CAP_MKNOD
+        os.mknod(lib / "dev_height.png", stat.S_IFCHR | 0o600, os.makedev(1, 3))
+    except (PermissionError, OSError) as error:
+        pytest.skip(f"cannot make a device node here: {error}")
+    plan = batch.plan(lib, tmp_path / "out")
+    (problem,) = plan.problems
+    assert problem.path.endswith("dev_height.png")
+    assert problem.reason == "not a regular file (a character device): refused"
+    assert [job.key for job in plan.jobs] == ["m00_height.png"]
+
+
+# --- a bad material TOML is one failed entry ---------------------------------------------
+
+def test_a_non_utf8_material_toml_fails_alone(tmp_path):
+    lib = tmp_path / "lib"
+    write_heights(lib, 3)
+    (lib / "latin1.toml").write_bytes('height_map = "m00_height.png"\nname = "pierre à"\n'
+                                      .encode("latin-1"))
+    plan = batch.plan(lib, tmp_path / "out")  # raised UnicodeDecodeError before
+    (problem,) = plan.problems
+    assert problem.path == str(lib / "latin1.toml") and "cannot read TOML" in problem.reason
+    assert "utf-8" in problem.reason and "\n" not in problem.reason
+    run = surfmaps("batch", lib, "-o", tmp_path / "out")
+    assert run.returncode == 1
+    (line,) = error_lines(run.stderr)
+    assert line.startswith(f"surfmaps: {lib / 'latin1.toml'}: cannot read TOML")
+    assert run.stderr.splitlines()[-1].startswith("3 converted, 0 up to date, 1 failed")
+
+
+# --- farm commands with control characters in names ---------------------------------------
+
+NAMES = ["new\nline_height.png", "tab\there_height.png", "it's a \\ back_height.png",
+         "esc\x1b[0m_height.png", "cr\rnext_height.png", "dollar $HOME `id`_height.png"]
+
+
+def test_emitted_commands_stay_one_line_and_bash_reads_the_exact_names(tmp_path):
+    lib = tmp_path / "lib"
+    lib.mkdir()
+    for i, name in enumerate(NAMES):
+        io.write_image(lib / name, height_field(i, 16, 16))
+    emitted = surfmaps("batch", lib, "-o", tmp_path / "out", "--emit-commands")
+    assert emitted.returncode == 0, emitted.stderr
+    lines = emitted.stdout.splitlines()  # Python's splitlines also breaks at \r, \x1c, U+2028
+    assert len(lines) == len(NAMES) and all(line.startswith("surfmaps batch ") for line in lines)
+    seen = {}
+    for line in lines:
+        # A shell function named surfmaps prints the words bash made of the line, NUL-separated.
+        probe = subprocess.run(["bash", "-c", "surfmaps() { printf '%s\\0' \"$@\"; }\n" + line],
+                               capture_output=True, timeout=30)
+        assert probe.returncode == 0, probe.stderr
+        words = probe.stdout.split(b"\0")[:-1]
+        assert words[:2] == [b"batch", os.fsencode(lib)]
+        key = os.fsdecode(words[words.index(b"--only") + 1])
+        template = os.fsdecode(words[words.index(b"--template") + 1])
+        assert template == key[:-4] + "_normal.png"
+        seen[key] = line
+    assert set(seen) == set(NAMES)
+    # And for real: the line of the name with a newline converts exactly that file.
+    env = dict(os.environ, PATH=f"{Path(sys.executable).parent}:{os.environ['PATH']}")
+    done = subprocess.run(["bash", "-c", seen[NAMES[0]]], env=env, capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert visible(tmp_path / "out") == {"new\nline_height_normal.png"}
+
+
+def test_shell_quote_round_trips_through_bash():
+    words = ["plain", "a b", "x\ny", "it's", "\\", "\t\x01\x7f\x85", "ç日本", "ls\u2028ep",
+             os.fsdecode(b"lat\xe9"), "$(id) `id` ${x}", ""]
+    for word in words:
+        quoted = batch.farm.shell_quote(word)
+        assert "\n" not in quoted and len(quoted.splitlines()) == 1
+        out = subprocess.run(["bash", "-c", f"printf '%s' {quoted}"], capture_output=True,
+                             timeout=30).stdout
+        assert out == os.fsencode(word), (word, quoted)
+
+
+# --- -j is capped -------------------------------------------------------------------------
+
+def test_jobs_are_capped_at_the_cores_and_the_files(tmp_path, monkeypatch):
+    cores = len(os.sched_getaffinity(0))
+    assert batch.default_workers(1000) == cores
+    assert batch.default_workers(1000, pending=3) == min(3, cores)
+    assert batch.default_workers(0, pending=1) == 1
+    assert batch.default_workers(0, pending=0) == 1
+    made = []
+
+    class Recording(cf.ProcessPoolExecutor):
+        def __init__(self, max_workers=None, **kwargs):
+            made.append(max_workers)
+            super().__init__(max_workers=max_workers, **kwargs)
+
+    monkeypatch.setattr(cf, "ProcessPoolExecutor", Recording)
+    write_heights(tmp_path / "lib", 3)
+    summary = batch.run(batch.plan(tmp_path / "lib", tmp_path / "out"), jobs=1000)
+    assert summary.done == 3 and made == [min(3, cores)]
+    help_text = surfmaps("batch", "--help").stdout
+    assert "Never more than the cores" in " ".join(help_text.split())
+
+
+# --- two batches into one output folder ---------------------------------------------------
+
+def test_a_second_batch_into_the_same_folder_is_refused_at_once(tmp_path):
+    write_heights(tmp_path / "lib", 2)
+    out = tmp_path / "out"
+    plan = batch.plan(tmp_path / "lib", out)
+    other = batch.plan(tmp_path / "lib", out, batch.BatchOptions(template="{name}_n.png"))
+    seen = {}
+
+    def during_the_first(result):
+        if seen:
+            return
+        before = {p.name: p.stat().st_mtime_ns for p in out.iterdir()}
+        started = time.monotonic()
+        seen["cli"] = surfmaps("batch", tmp_path / "lib", "-o", out)
+        seen["seconds"] = time.monotonic() - started
+        for lock in ("exclusive", "shared"):
+            with pytest.raises(batch.BatchLockedError, match="another batch") as error:
+                batch.run(other, jobs=1, lock=lock)
+            seen[lock] = error.value.exit_code
+        seen["untouched"] = before == {p.name: p.stat().st_mtime_ns for p in out.iterdir()}
+
+    summary = batch.run(plan, jobs=1, max_in_flight=1, on_result=during_the_first)
+    assert summary.done == 2
+    cli = seen["cli"]
+    assert cli.returncode == 1 and cli.stdout == ""
+    assert cli.stderr == (f"surfmaps: {out}: another batch is running into this output folder "
+                          f"(it holds {batch.RUN_LOCK_NAME}); wait for it to end\n")
+    assert seen["exclusive"] == seen["shared"] == 1 and seen["untouched"]
+    assert seen["seconds"] < 60  # refused, not waiting for the first batch
+    assert batch.run(other, jobs=1).done == 2  # the lock went with the first batch
+
+
+def test_farm_tasks_share_the_folder(tmp_path):
+    write_heights(tmp_path / "lib", 2)
+    out = tmp_path / "out"
+    first, second = (batch.plan(tmp_path / "lib", out, only=(f"m0{i}_height.png",))
+                     for i in range(2))
+    inner = []
+
+    def start_the_other(result):
+        if not inner:
+            inner.append(batch.run(second, jobs=1, compact=False, lock="shared"))
+            with pytest.raises(batch.BatchLockedError):  # a whole batch waits for the tasks
+                batch.run(batch.plan(tmp_path / "lib", out), jobs=1)
+
+    summary = batch.run(first, jobs=1, compact=False, lock="shared", on_result=start_the_other)
+    assert summary.done == 1 and inner[0].done == 1
+    assert visible(out) == {"m00_height_normal.png", "m01_height_normal.png"}
+
+
+# --- killed or terminated parents ---------------------------------------------------------
+
+def _slow_library(root: Path, count: int = 30, size: int = 384) -> None:
+    root.mkdir()
+    for i in range(count):
+        io.write_image(root / f"s{i:02d}_height.png", height_field(i, size, size), bits=16)
+
+
+def _start(lib: Path, out: Path) -> subprocess.Popen:
+    process = subprocess.Popen(SURFMAPS + ["batch", str(lib), "-o", str(out), "-j", "2",
+                                           "--bits", "16", "--json"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               start_new_session=True)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        if len(list(out.glob("*_normal.png"))) >= 2:
+            return process
+        if process.poll() is not None:
+            pytest.fail(f"batch ended before the test could stop it: {process.stderr.read()}")
+        time.sleep(0.01)
+    process.kill()
+    pytest.fail("no outputs appeared")
+
+
+def _group(pgid: int) -> set[int]:
+    """Live (not zombie) processes of a process group, from /proc."""
+    members = set()
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        with contextlib.suppress(OSError):
+            text = Path(f"/proc/{entry}/stat").read_text()
+            fields = text[text.rindex(")") + 2:].split()  # after "pid (comm) "
+            if int(fields[2]) == pgid and fields[0] != "Z":
+                members.add(int(entry))
+    return members
+
+
+def _read_to_eof(streams, deadline: float) -> bool:
+    """Read the pipes until every one is at EOF (True) or the deadline passes (False)."""
+    open_streams = {stream.fileno(): stream for stream in streams}
+    while open_streams:
+        left = deadline - time.monotonic()
+        if left <= 0:
+            return False
+        ready, _, _ = select.select(list(open_streams), [], [], left)
+        for fd in ready:
+            if not os.read(fd, 65536):
+                del open_streams[fd]
+    return True
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_workers_die_with_a_killed_parent_and_let_go_of_its_pipes(tmp_path):
+    lib, out = tmp_path / "lib", tmp_path / "out"
+    _slow_library(lib)
+    process = _start(lib, out)
+    try:
+        workers = _group(process.pid) - {process.pid}
+        assert workers, "no pool workers found"
+        os.kill(process.pid, signal.SIGKILL)  # the parent only, as the OOM killer does
+        process.wait(timeout=10)
+        deadline = time.monotonic() + 5
+        assert _read_to_eof([process.stdout, process.stderr], deadline), \
+            "stdout/stderr still open 5 s after the parent was killed"
+        while _group(process.pid) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not _group(process.pid), f"workers outlived their parent: {_group(process.pid)}"
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)
+        process.stdout.close()
+        process.stderr.close()
+
+
+@pytest.mark.parametrize("to_group", [True, False], ids=["group", "parent"])
+def test_sigterm_stops_like_ctrl_c_leaves_no_temporary_and_exits_143(tmp_path, to_group):
+    lib, out = tmp_path / "lib", tmp_path / "out"
+    _slow_library(lib)
+    process = _start(lib, out)
+    try:
+        if to_group:  # a CI timeout: the whole group, workers mid-write included
+            os.killpg(process.pid, signal.SIGTERM)
+        else:  # Kubernetes: the container's main process
+            os.kill(process.pid, signal.SIGTERM)
+        stdout, _ = process.communicate(timeout=60)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)
+    assert process.returncode == 143
+    summary = [json.loads(line) for line in stdout.splitlines()][-1]
+    assert summary["interrupted"] is True and summary["signal"] == "SIGTERM"
+    assert summary["exit_code"] == 143
+    assert not [p.name for p in out.iterdir() if ".tmp" in p.name]
+    present = list(out.glob("*_normal.png"))
+    assert 0 < len(present) < 30 and summary["done"] == len(present)
+    for path in present:  # complete files only
+        assert io.read_image(path).pixels.shape == (384, 384, 3)
+    assert not _group(process.pid)  # the workers went with it
+    again = surfmaps("batch", lib, "-o", out, "-u", "--bits", "16", "--json")
+    assert again.returncode == 0
+    assert json.loads(again.stdout.splitlines()[-1])["done"] == 30 - len(present)
