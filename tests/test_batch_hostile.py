@@ -378,3 +378,23 @@ def test_sigterm_stops_like_ctrl_c_leaves_no_temporary_and_exits_143(tmp_path, t
     again = surfmaps("batch", lib, "-o", out, "-u", "--bits", "16", "--json")
     assert again.returncode == 0
     assert json.loads(again.stdout.splitlines()[-1])["done"] == 30 - len(present)
+
+
+def test_an_interrupted_manifest_compaction_leaves_no_temporary(tmp_path, monkeypatch):
+    write_heights(tmp_path / "lib", 1)
+    out = tmp_path / "out"
+    (job,) = batch.plan(tmp_path / "lib", out).jobs
+    batch.execute(job, output_root=str(out))  # journaled, not compacted yet
+
+    def interrupted(*args, **kwargs):
+        raise batch.Terminated()  # SIGTERM in the middle of writing the manifest
+
+    monkeypatch.setattr(batch.manifest.json, "dump", interrupted)
+    with pytest.raises(batch.Terminated):
+        batch.Manifest.load(out).compact()
+    assert sorted(p.name for p in out.iterdir()) == [".surfmaps-batch.journal",
+                                                     ".surfmaps-batch.lock",
+                                                     "m00_height_normal.png"]
+    monkeypatch.undo()
+    batch.Manifest.load(out).compact()  # the journal was kept: nothing is lost
+    assert "m00_height_normal.png" in batch.Manifest.load(out).entries
