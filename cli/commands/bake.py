@@ -4,6 +4,7 @@ import click
 
 from surfmaps import inputs
 from surfmaps.bake import scene as bake
+from surfmaps.cli.options import INPUT_FILE
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
 from surfmaps.materials import PRIMITIVES
@@ -16,7 +17,7 @@ _FORMAT_CHOICES = bake.FORMATS + ("all",)
                     "and each material's shader inputs. glb/gltf carry the parallax data in the "
                     "SURFMAPS_parallax extension (viewers without it still show the normal map); "
                     "osgt embeds the GLSL program and its uniforms for OpenSceneGraph.")
-@click.argument("source", type=click.Path(dir_okay=False))
+@click.argument("source", type=INPUT_FILE)
 @click.option("-o", "--output", required=True, type=click.Path(file_okay=False),
               help="Folder to write the assets and their textures/ into.")
 @click.option("--format", "formats", multiple=True, type=click.Choice(_FORMAT_CHOICES),

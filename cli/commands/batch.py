@@ -9,7 +9,8 @@ import time
 import click
 
 from surfmaps import batch
-from surfmaps.cli.options import bits_option, build_normal_options, normal_map_options, parse_bits
+from surfmaps.cli.options import (INPUT_FILE, bits_option, build_normal_options,
+                                   normal_map_options, parse_bits)
 from surfmaps.cli.output import json_option, log, quiet_option, reports_errors
 
 
@@ -18,7 +19,7 @@ from surfmaps.cli.output import json_option, log, quiet_option, reports_errors
                     f"name ({', '.join(batch.HEIGHT_HINTS)}, optionally followed by a size such "
                     "as _2k) or through material TOMLs. A bad file is reported and the batch goes "
                     "on; the exit code is 1 if any file failed.")
-@click.argument("input_path", metavar="INPUT", type=click.Path(exists=True))
+@click.argument("input_path", metavar="INPUT", type=INPUT_FILE)
 @click.option("-o", "--output", required=True, type=click.Path(file_okay=False),
               help="Output folder (sub-folders of INPUT are mirrored; the manifest lives here).")
 @click.option("--template", default=batch.DEFAULT_TEMPLATE, show_default=True,

@@ -3,7 +3,7 @@
 import click
 
 from surfmaps import meshes, resources, silhouette
-from surfmaps.cli.options import resource_options
+from surfmaps.cli.options import INPUT_FILE, resource_options
 from surfmaps.cli.output import emit, json_option, reports_errors
 
 
@@ -12,7 +12,7 @@ from surfmaps.cli.output import emit, json_option, reports_errors
     "silhouettes uses to discard fragments whose shifted UV leaves the surface. Per mesh "
     "(glTF primitive / OBJ group), per material, or per connected UV island (tighter when one "
     "mesh holds several charts). UVs outside [0, 1] (tiling) are reported."))
-@click.argument("mesh", type=click.Path(dir_okay=False))
+@click.argument("mesh", type=INPUT_FILE)
 @click.option("--per", type=click.Choice(["mesh", "material", "island"]), default="mesh",
               show_default=True, help="What each bounds rectangle covers.")
 @resource_options

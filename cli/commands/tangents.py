@@ -9,7 +9,7 @@ import os
 import click
 
 from surfmaps import gltf_document, gltf_save, gltf_tangents, meshes, resources, tangents
-from surfmaps.cli.options import resource_options
+from surfmaps.cli.options import INPUT_FILE, OUTPUT_FILE, resource_options
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
 
@@ -25,8 +25,8 @@ _OUTPUTS = (".glb", ".gltf", ".obj", ".npz")
     "handedness. glTF to glTF keeps everything else in the file (materials, textures, nodes, "
     "skins, animations, extensions); each primitive's tangents follow the UV set (and "
     "KHR_texture_transform) its normal texture uses."))
-@click.argument("mesh", type=click.Path(dir_okay=False))
-@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
+@click.argument("mesh", type=INPUT_FILE)
+@click.option("-o", "--output", required=True, type=OUTPUT_FILE,
               help="Mesh to write: .glb, .gltf (+ .bin), .obj (tangents as '#tangent' comments) "
                    "or .npz.")
 @click.option("--mode", type=click.Choice(tangents.MODES), default=tangents.TangentOptions().mode,

@@ -173,7 +173,7 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
     root = os.path.abspath(os.fspath(input_path))
     output_root = os.path.abspath(os.fspath(output_root))
     if not os.path.exists(root):
-        raise UsageError(f"{root}: no such file or folder")
+        raise InputError("no such file or folder", path=root)
     if os.path.isfile(root):
         root, only = os.path.dirname(root), (os.path.basename(root),)
     skip = output_root if output_root != root else None
