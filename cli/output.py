@@ -10,6 +10,7 @@ import sys
 import click
 
 from surfmaps.errors import SurfmapsError
+from surfmaps.outputs import finite_json
 
 json_option = click.option("--json", "as_json", is_flag=True,
                            help="Print a machine-readable JSON result on stdout.")
@@ -23,9 +24,12 @@ def log(message: str, *, quiet: bool = False) -> None:
 
 
 def emit(result, *, as_json: bool, human: str | None = None, quiet: bool = False) -> None:
-    """The command's result: JSON on stdout with --json, else ``human`` on stdout."""
+    """The command's result: JSON on stdout with --json, else ``human`` on stdout. The JSON is
+    always valid: NaN/Infinity become null, flagged in ``nonfinite_fields``
+    (surfmaps.outputs.finite_json)."""
     if as_json:
-        click.echo(json.dumps(result, indent=2, default=_jsonable))
+        plain = json.loads(json.dumps(result, default=_jsonable))
+        click.echo(json.dumps(finite_json(plain), indent=2, allow_nan=False))
     elif human is not None and not quiet:
         click.echo(human)
 

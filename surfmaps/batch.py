@@ -38,7 +38,7 @@ from collections import deque
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from surfmaps import __version__, convert, io, materials, normals
+from surfmaps import __version__, convert, io, materials, normals, resources
 from surfmaps.errors import SurfmapsError, UsageError
 
 #: Name endings (of the file name without its extension, case-insensitive) that mark height maps.
@@ -361,7 +361,7 @@ def _plan_material(root, output_root, key, options, jobs, problems) -> bool:
         problems.append(Problem(path, f"cannot read TOML: {_one_line(str(error))}"))
         return True
     try:
-        material = load_material(path)
+        material = load_material(path, resources.policy_for(path, root))  # root: the input folder
     except SurfmapsError as error:
         problems.append(Problem(path, error.reason if error.path else str(error)))
         return True

@@ -30,6 +30,7 @@ import os
 import tomllib
 from dataclasses import dataclass, field, fields
 
+from surfmaps import resources
 from surfmaps.errors import MaterialError
 from surfmaps.primitives import NAMES as primitive_names
 
@@ -231,8 +232,10 @@ _SCENE_KEYS = ("materials", "meshes", "lights", "camera")
 class _Table:
     """A TOML table being read: typed getters that name the file and key path on error."""
 
-    def __init__(self, data: dict, path: str, key_path: str, known: tuple[str, ...]):
+    def __init__(self, data: dict, path: str, key_path: str, known: tuple[str, ...],
+                 policy: resources.ResourcePolicy | None = None):
         self.data, self.path, self.key_path = data, path, key_path
+        self.policy = policy or resources.policy_for(path)
         for key in data:
             if key not in known:
                 close = difflib.get_close_matches(key, known, n=1)
@@ -304,13 +307,19 @@ class _Table:
         return tuple(numbers)
 
     def file(self, key: str) -> str | None:
+        """The regular file a path value names, through the resource policy (surfmaps.resources:
+        inside the root after ``..`` and symlinks; refusals name the key, one line, and do not
+        tell whether an outside target exists). A missing file inside the root is
+        "no such file"."""
         value = self.string(key)
         if value is None:
             return None
-        resolved = os.path.normpath(os.path.join(os.path.dirname(self.path), value))
-        if not os.path.isfile(resolved):
-            raise self.error(key, f"no such file: {value} (looked for {resolved})")
-        return resolved
+        try:
+            return os.fspath(resources.resolve(self.policy, self.path, value,
+                                               what=self.key(key), is_uri=False))
+        except resources.ReferenceNotFoundError:
+            resolved = os.path.normpath(os.path.join(os.path.dirname(self.path), value))
+            raise self.error(key, f"no such file: {value} (looked for {resolved})") from None
 
     def table(self, key: str, known, *, required=False) -> _Table | None:
         if key not in self.data:
@@ -320,7 +329,7 @@ class _Table:
         value = self.data[key]
         if not isinstance(value, dict):
             raise self.error(key, f"must be a table, not {_type_name(value)}")
-        return _Table(value, self.path, self.key(key), known)
+        return _Table(value, self.path, self.key(key), known, self.policy)
 
     def table_list(self, key: str, known) -> list[_Table] | None:
         if key not in self.data:
@@ -329,7 +338,8 @@ class _Table:
         if not isinstance(value, list) or not all(isinstance(v, dict) for v in value):
             raise self.error(key, f"must be an array of tables ([[{key}]]), not "
                                   f"{_type_name(value)}")
-        return [_Table(v, self.path, f"{self.key(key)}[{i}]", known) for i, v in enumerate(value)]
+        return [_Table(v, self.path, f"{self.key(key)}[{i}]", known, self.policy)
+                for i, v in enumerate(value)]
 
 
 def _as_number(value):
@@ -355,9 +365,8 @@ def _read_toml(path: str | os.PathLike) -> tuple[dict, str]:
         raise MaterialError("no such file", path=path)
     if os.path.isdir(path):
         raise MaterialError("is a folder, not a TOML file", path=path)
-    try:
-        with open(path, "rb") as handle:
-            return tomllib.load(handle), path
+    try:  # bounded, never blocks on a FIFO (surfmaps.resources.read_bytes)
+        return tomllib.loads(resources.read_bytes(path, name=path).decode("utf-8")), path
     except tomllib.TOMLDecodeError as error:
         raise MaterialError(f"invalid TOML: {error}", path=path) from None
     except (OSError, UnicodeDecodeError) as error:
@@ -453,29 +462,35 @@ def _material_from(table: _Table, default_name: str, base: Material | None = Non
                     budget_elevation_deg=budget_elevation, path=table.path, **colors)
 
 
-def load_material(path: str | os.PathLike) -> Material:
+def load_material(path: str | os.PathLike,
+                  policy: resources.ResourcePolicy | None = None) -> Material:
     """Read one material TOML file (keys: see docs/materials.md).
 
-    Map paths are resolved against the file's folder and must exist. The name defaults to the
-    file's stem. Raises MaterialError "FILE: KEY: problem" on unknown keys, wrong types,
-    out-of-range values, missing files or invalid TOML.
+    Map paths are resolved against the file's folder through ``policy`` (surfmaps.resources;
+    default ``resources.policy_for(path)``): each must be a regular file inside the root.
+    The name defaults to the file's stem. Raises MaterialError "FILE: KEY: problem" on unknown
+    keys, wrong types, out-of-range values, missing files or invalid TOML, ResourceError
+    "FILE: KEY 'value': problem" on a path the policy refuses.
     """
     data, path = _read_toml(path)
     stem = os.path.splitext(os.path.basename(path))[0]
-    return _material_from(_Table(data, path, "", _MATERIAL_KEYS), stem)
+    return _material_from(_Table(data, path, "", _MATERIAL_KEYS, policy), stem)
 
 
-def load_scene(path: str | os.PathLike) -> Scene:
+def load_scene(path: str | os.PathLike, policy: resources.ResourcePolicy | None = None) -> Scene:
     """Read a scene TOML file: [materials.NAME] tables, [[meshes]], up to 8 [[lights]], [camera].
 
     A material table either holds the material's keys, or ``file = "x.toml"`` naming a material
     file (resolved against the scene's folder) whose values the table's other keys override.
     Meshes name a built-in primitive (quad, cube, cylinder, sphere) or a mesh file, and a
     material of the scene. Raises MaterialError naming the file and the key path, e.g.
-    ``scene.toml: materials.bricks.max_steps: must be ≥ min_steps``.
+    ``scene.toml: materials.bricks.max_steps: must be ≥ min_steps``. Every path (maps, mesh
+    sources, material files and the paths inside those) goes through ``policy``
+    (surfmaps.resources; default ``resources.policy_for(path)``), one policy for the scene.
     """
     data, path = _read_toml(path)
-    top = _Table(data, path, "", _SCENE_KEYS)
+    policy = policy or resources.policy_for(path)
+    top = _Table(data, path, "", _SCENE_KEYS, policy)
     if not isinstance(data.get("materials", {}), dict):
         raise top.error("materials", f"must be a table, not {_type_name(data['materials'])}")
     if not data.get("materials"):
@@ -485,10 +500,10 @@ def load_scene(path: str | os.PathLike) -> Scene:
         key_path = f"materials.{name}"
         if not isinstance(value, dict):
             raise MaterialError(f"{key_path}: must be a table, not {_type_name(value)}", path=path)
-        table = _Table(value, path, key_path, _MATERIAL_KEYS + ("file",))
+        table = _Table(value, path, key_path, _MATERIAL_KEYS + ("file",), policy)
         base = None
         if table.has("file"):
-            base = load_material(table.file("file"))
+            base = load_material(table.file("file"), policy)
             base.name = name
             table.data = {k: v for k, v in value.items() if k != "file"}
         material = _material_from(table, name, base)

@@ -45,6 +45,11 @@ _SCHEME = re.compile(r"^[A-Za-z][A-Za-z0-9+.\-]*:")
 _OUTSIDE = "refers outside the root (a file outside the input's folder tree is not read)"
 
 
+class ReferenceNotFoundError(ResourceError):
+    """A reference inside the root (or allowed outside it) whose target does not exist: only
+    raised where existence is the user's own business, so callers may word it their way."""
+
+
 @dataclass(frozen=True)
 class ResourcePolicy:
     """Where references may point. root: an absolute, symlink-resolved folder; allow_outside:
@@ -119,7 +124,7 @@ def resolve(policy: ResourcePolicy, referring_file: str | os.PathLike, uri: str,
     try:
         info = os.stat(real)
     except FileNotFoundError:
-        raise ResourceError(f"{where}: not found", path=referring_file) from None
+        raise ReferenceNotFoundError(f"{where}: not found", path=referring_file) from None
     except OSError as error:
         raise ResourceError(f"{where}: cannot be read ({error.strerror})",
                             path=referring_file) from None

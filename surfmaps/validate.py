@@ -177,6 +177,12 @@ def compare_view(gpu_color, gpu_study, reference_color, reference_study, texture
                         f"{100 * tolerances.fetch_agreement:g} %")
     if stats["coverage_mismatch"] > tolerances.coverage_mismatch:
         failures.append(f"coverage differs on {100 * stats['coverage_mismatch']:.2f} % of pixels")
+    # A NaN statistic compares False with every tolerance: it must fail, never pass silently
+    # (a NaN in the reference, or fetch counts that are not numbers).
+    undefined = [key for key, value in stats.items()
+                 if isinstance(value, float) and not np.isfinite(value)]
+    if undefined:
+        failures.append(f"non-finite statistics: {', '.join(undefined)}")
     stats["failures"] = failures
     stats["passed"] = not failures
     return stats

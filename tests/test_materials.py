@@ -6,7 +6,7 @@ import os
 
 import pytest
 
-from surfmaps import materials, normals
+from surfmaps import materials, normals, resources
 from surfmaps.materials import Material, load_material, load_scene
 
 from conftest import SAMPLES, error_of, write
@@ -47,7 +47,10 @@ def test_material_defaults_and_name_from_file_stem(folder):
 def test_map_paths_resolve_against_the_toml_folder(folder):
     os.makedirs(os.path.join(folder, "sub"))
     path = write(folder, "sub/m.toml", 'method = "pom"\nheight_map = "../h.png"\n')
-    assert os.path.samefile(load_material(path).height_map, os.path.join(folder, "h.png"))
+    # ../ leaves the material's own folder: the resource policy needs the root widened to
+    # ``folder`` (the CLI's --root) for it (tests/test_input_policy.py tests the refusal).
+    policy = resources.policy_for(path, root=folder)
+    assert os.path.samefile(load_material(path, policy).height_map, os.path.join(folder, "h.png"))
 
 
 def test_scene_material_file_with_overrides(folder):

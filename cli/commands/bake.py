@@ -2,8 +2,9 @@
 
 import click
 
-from surfmaps import inputs
+from surfmaps import inputs, resources
 from surfmaps.bake import scene as bake
+from surfmaps.cli.options import resource_options
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
 from surfmaps.materials import PRIMITIVES
@@ -31,10 +32,12 @@ _FORMAT_CHOICES = bake.FORMATS + ("all",)
 @click.option("--previews/--no-previews", default=True, show_default=True,
               help="Write the validated views' GPU pictures to OUT/previews/ (the validation "
                    "report SCENE_validation.json is written whenever validation runs).")
+@resource_options
 @json_option
 @quiet_option
 @reports_errors
-def command(source, output, formats, mesh, no_validate, previews, as_json, quiet):
+def command(source, output, formats, mesh, no_validate, previews, root, allow_outside_root,
+            as_json, quiet):
     formats = bake.FORMATS if "all" in formats else (tuple(formats) or bake.DEFAULT_FORMATS)
     is_scene = inputs.toml_is_scene(source)  # the library's rule; the flags are ours to name
     if is_scene and mesh is not None:
@@ -42,9 +45,10 @@ def command(source, output, formats, mesh, no_validate, previews, as_json, quiet
     if is_scene is False and mesh is None:
         raise UsageError(f"{source}: a material file needs --mesh MESH (a mesh file or one of "
                          f"{', '.join(PRIMITIVES)})")
-    scene = bake.load_bake_input(source, mesh)
+    policy = resources.policy_for(source, root, allow_outside_root)
+    scene = bake.load_bake_input(source, mesh, policy)
     result = bake.bake_scene(scene, output, formats, validate=not no_validate,
-                             previews=previews)
+                             previews=previews, policy=policy)
     quiet = quiet or as_json
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet)

@@ -8,7 +8,8 @@ import click
 
 from dataclasses import replace
 
-from surfmaps import io
+from surfmaps import io, resources
+from surfmaps.cli.options import resource_options
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
 from surfmaps.materials import METHODS, PRIMITIVES, PYRAMID_METHODS
@@ -76,13 +77,15 @@ def _output_for(output: str, name: str, count: int) -> str:
               help="Mesh to render each material on (a scene without --sheet is rendered "
                    "with its own meshes unless a mesh other than quad is named).")
 @click.option("--sheet", is_flag=True, help="One cell per method, side by side.")
+@resource_options
 @json_option
 @quiet_option
 @reports_errors
-def command(input_path, output, method, scale, size, view, light_count, mesh, sheet, as_json,
-            quiet):
+def command(input_path, output, method, scale, size, view, light_count, mesh, sheet, root,
+            allow_outside_root, as_json, quiet):
     width, height = parse_size(size)
-    loaded = load_input(input_path, method=method, scale=scale)
+    loaded = load_input(input_path, method=method, scale=scale,
+                        policy=resources.policy_for(input_path, root, allow_outside_root))
     lights = (preview.ring_lights(light_count) if light_count
               else loaded.lights or preview.ring_lights(1))
     camera = cameras.camera_for_view(*parse_view(view or "45,30"))

@@ -7,6 +7,7 @@ from dataclasses import replace
 
 import click
 
+from surfmaps import outputs
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.render.context import get_context
 from surfmaps.study import report as report_module
@@ -37,6 +38,7 @@ from surfmaps.study import runner
 @quiet_option
 @reports_errors
 def command(output, quick, size, rays, jobs, no_plots, glsl, as_json, quiet):
+    outputs.check_output_folder(output)  # before minutes of computing, not after
     options = runner.quick_options() if quick else runner.full_options()
     if size is not None:
         options = replace(options, size=size)

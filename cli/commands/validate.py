@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import click
 
-from surfmaps import validate
+from surfmaps import resources, validate
 from surfmaps.materials import METHODS
 from surfmaps.select.budget import load_input
 from surfmaps.cli.commands.preview import parse_size
+from surfmaps.cli.options import resource_options
 from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, reports_errors
 
 
@@ -24,12 +25,14 @@ from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, repo
 @click.option("--scale", type=float, default=None, help="Override the relief depth (UV units).")
 @click.option("--size", default="128x128", show_default=True,
               help="Render size WxH of each view.")
+@resource_options
 @json_option
 @quiet_option
 @reports_errors
-def command(input_path, method, scale, size, as_json, quiet):
+def command(input_path, method, scale, size, root, allow_outside_root, as_json, quiet):
     width, height = parse_size(size)
-    loaded = load_input(input_path, method=method, scale=scale)
+    loaded = load_input(input_path, method=method, scale=scale,
+                        policy=resources.policy_for(input_path, root, allow_outside_root))
     reports = [validate.validate_material(material, loaded.surface_maps.get(material.name),
                                           lights=loaded.lights, size=(width, height),
                                           base_color_map=loaded.base_color_maps.get(

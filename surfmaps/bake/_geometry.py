@@ -21,9 +21,10 @@ def primitive(name: str) -> Mesh:
     return mesh
 
 
-def load_meshes(path: str) -> list[Mesh]:
-    """Every triangle mesh of a mesh file (surfmaps.meshes.load)."""
-    return list(meshes.load(path))
+def load_meshes(path: str, policy=None) -> list[Mesh]:
+    """Every triangle mesh of a mesh file (surfmaps.meshes.load; policy: the
+    surfmaps.resources.ResourcePolicy its glTF buffers must satisfy, default from ``path``)."""
+    return list(meshes.load(path, policy=policy))
 
 
 def with_tangents(mesh: Mesh) -> tuple[Mesh, object]:

@@ -8,7 +8,10 @@ material reads a normal map), ``gltf`` and ``osgt`` (the writers). What a format
 why comes from ``plan.scene_plan`` and is listed in ``BakeResult.left_out``.
 
 Nothing is written when the scene is invalid: materials, meshes and map files are all checked
-before the first byte goes out, and every file is written atomically.
+before the first byte goes out, and the output folder is checked for writability before any
+computation. The outputs are written all or none (surfmaps.outputs.StagedFolder): staged in a
+hidden folder inside the output folder, then renamed into place; when a rename fails, what was
+there before is restored.
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ import os
 import time
 from dataclasses import dataclass, field, replace
 
+from surfmaps import outputs
 from surfmaps import plan as plan_module
 from surfmaps import validate as validate_module
 from surfmaps.bake import _geometry, textures
@@ -25,7 +29,6 @@ from surfmaps.bake import gltf as gltf_writer
 from surfmaps.bake import osg as osg_writer
 from surfmaps.errors import RenderUnavailableError, UsageError
 from surfmaps.inputs import load_bake_input  # noqa: F401  (re-exported: the bake's input)
-from surfmaps.io import atomic_path
 from surfmaps.materials import AUTO, PRIMITIVES, Material, Scene, SceneMesh
 from surfmaps.meshes import Mesh
 from surfmaps.select import budget
@@ -93,13 +96,14 @@ def _target(fmt: str) -> str:
 
 
 def prepare_meshes(scene: Scene, scene_plan: plan_module.ScenePlan, seconds: dict,
-                   reports: list) -> list[BakedMesh]:
-    """Load/build every scene mesh, add tangents where the plan wants them, and UV bounds."""
+                   reports: list, policy=None) -> list[BakedMesh]:
+    """Load/build every scene mesh, add tangents where the plan wants them, and UV bounds.
+    policy: the surfmaps.resources.ResourcePolicy a mesh file's buffers must satisfy."""
     baked = []
     for index, item in enumerate(scene.meshes):
         start = time.perf_counter()
         loaded = ([_geometry.primitive(item.source)] if item.source in PRIMITIVES
-                  else _geometry.load_meshes(item.source))
+                  else _geometry.load_meshes(item.source, policy))
         seconds["meshes"] = seconds.get("meshes", 0.0) + time.perf_counter() - start
         plan = scene_plan.plans[item.material]
         for part, mesh in enumerate(loaded):
@@ -146,7 +150,7 @@ def resolve_auto(scene: Scene, result: BakeResult | None = None) -> Scene:
 
 def bake_scene(scene: Scene, out_dir: str | os.PathLike,
                formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True,
-               previews: bool = True) -> BakeResult:
+               previews: bool = True, policy=None) -> BakeResult:
     """Bake ``scene`` into ``out_dir`` in each of ``formats`` (see FORMATS).
 
     Textures are written once under ``out_dir/textures/`` and shared by every format (a .glb
@@ -158,14 +162,19 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     renderer) as ``out_dir/<scene>_validation.json``.
     A ``method = "auto"`` material is first resolved to the cheapest method meeting its
     ``error_budget`` (``resolve_auto``; the choice is in ``BakeResult.auto``).
+    policy: the surfmaps.resources.ResourcePolicy mesh files' buffers must satisfy (the one
+    the scene was loaded with; default: each mesh file's own).
     Returns a BakeResult; raises SurfmapsError subclasses before writing anything when an input
-    is bad.
+    is bad, OutputError (surfmaps.outputs) before any computation when ``out_dir`` cannot be
+    written. The outputs are written all or none: a failure while writing leaves ``out_dir``
+    as it was.
     """
     formats = tuple(dict.fromkeys(formats))
     for fmt in formats:
         if fmt not in FORMATS:
             raise UsageError(f"unknown format {fmt!r} (one of {', '.join(FORMATS)})")
     out_dir = os.fspath(out_dir)
+    outputs.check_output_folder(out_dir)  # before minutes of auto, maps and validation
     result = BakeResult()
     scene = resolve_auto(scene, result)  # plan, shaders and writers see concrete methods only
     for fmt in formats:
@@ -176,7 +185,7 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     seconds = result.seconds
 
     # Everything that can fail on input is done before the first write.
-    meshes = prepare_meshes(scene, any_plan, seconds, result.tangent_reports)
+    meshes = prepare_meshes(scene, any_plan, seconds, result.tangent_reports, policy)
 
     start = time.perf_counter()
     sources = []
@@ -191,42 +200,54 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
         reports = _validate_materials(scene, any_plan, pixels, result, keep_images=previews)
         seconds["validate"] = time.perf_counter() - start
 
-    if os.path.exists(out_dir) and not os.path.isdir(out_dir):
-        raise UsageError("output exists and is not a folder", path=out_dir)
-    os.makedirs(out_dir, exist_ok=True)
+    try:
+        with outputs.StagedFolder(out_dir, prefix=".bake-") as staged:
+            _write_outputs(staged, scene, formats, meshes, pixels, names,
+                           reports if validate else [], validate and previews, result)
+            staged.commit()
+    except OSError as error:  # a full disk or a folder made read-only meanwhile
+        raise outputs.OutputError(f"cannot write ({error.strerror or error}); nothing was "
+                                  f"written", path=out_dir) from None
+    for target, scene_plan in result.plans.items():
+        result.left_out.extend((target, what, why) for what, why in scene_plan.left_out)
+    return result
+
+
+def _write_outputs(staged: outputs.StagedFolder, scene: Scene, formats, meshes, pixels: dict,
+                   names: dict, reports: list, previews: bool, result: BakeResult) -> None:
+    """Write every output of the bake into ``staged``'s staging folder; ``result`` lists the
+    final paths (what ``staged.commit`` moves them to)."""
+    stage = staged.stage
+    seconds = result.seconds
     start = time.perf_counter()
-    result.textures = textures.write_textures(pixels, names, out_dir)
-    if validate and previews and reports:
-        os.makedirs(os.path.join(out_dir, "previews"), exist_ok=True)
+    result.textures = [staged.final(p) for p in textures.write_textures(pixels, names, stage)]
+    if previews and reports:
+        folder = os.path.dirname(staged.path(os.path.join("previews", "x")))
         for report in reports:
-            result.previews.extend(validate_module.write_previews(
-                report, os.path.join(out_dir, "previews")))
+            result.previews.extend(staged.final(p) for p in
+                                   validate_module.write_previews(report, folder))
     seconds["maps"] += time.perf_counter() - start
 
     stem = os.path.splitext(os.path.basename(scene.path or "scene"))[0]
-    if validate and result.validation:
-        report_path = os.path.join(out_dir, f"{stem}_validation.json")
-        with atomic_path(report_path) as temp:
-            with open(temp, "w", encoding="utf-8") as handle:
-                json.dump(result.validation, handle, indent=2, default=str)
-        result.outputs.append(report_path)
+    if reports and result.validation:
+        report_path = staged.path(f"{stem}_validation.json")
+        with open(report_path, "w", encoding="utf-8") as handle:
+            # NaN/Infinity as null plus a flag: the report stays valid JSON
+            json.dump(outputs.finite_json(json.loads(json.dumps(result.validation, default=str))),
+                      handle, indent=2, allow_nan=False)
+        result.outputs.append(staged.final(report_path))
     for fmt in formats:
         target = _target(fmt)
         scene_plan = result.plans[target]
         texture_files = {material: {name: names[source] for name, source in by_name.items()}
                          for material, by_name in scene_plan.material_textures.items()}
         baked = BakedScene(scene=scene, plan=scene_plan, meshes=meshes,
-                           texture_files=texture_files, out_dir=out_dir)
+                           texture_files=texture_files, out_dir=stage)
         start = time.perf_counter()
-        path = os.path.join(out_dir, f"{stem}.{fmt}")
-        if fmt == "osgt":
-            result.outputs.extend(osg_writer.write(baked, path))
-        else:
-            result.outputs.extend(gltf_writer.write(baked, path))
+        path = staged.path(f"{stem}.{fmt}")
+        writer = osg_writer if fmt == "osgt" else gltf_writer
+        result.outputs.extend(staged.final(p) for p in writer.write(baked, path))
         seconds[target] = seconds.get(target, 0.0) + time.perf_counter() - start
-    for target, scene_plan in result.plans.items():
-        result.left_out.extend((target, what, why) for what, why in scene_plan.left_out)
-    return result
 
 
 def bake_material(material: Material, mesh: str, out_dir: str | os.PathLike,

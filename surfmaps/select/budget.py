@@ -258,8 +258,9 @@ def resolve_input(loaded: inputs.PreviewInput) -> inputs.PreviewInput:
     return replace(loaded, materials=found, scene=scene)
 
 
-def load_input(path, *, method: str | None = None, scale: float | None = None
-               ) -> inputs.PreviewInput:
+def load_input(path, *, method: str | None = None, scale: float | None = None,
+               policy=None) -> inputs.PreviewInput:
     """``surfmaps.inputs.load_input`` with ``method = "auto"`` materials resolved
-    (``resolve_input``): what ``surfmaps preview`` and ``validate`` render."""
-    return resolve_input(inputs.load_input(path, method=method, scale=scale))
+    (``resolve_input``): what ``surfmaps preview`` and ``validate`` render. policy: the
+    surfmaps.resources.ResourcePolicy of the input's references (default: from ``path``)."""
+    return resolve_input(inputs.load_input(path, method=method, scale=scale, policy=policy))

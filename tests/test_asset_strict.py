@@ -1,0 +1,293 @@
+"""A baked surfmaps asset read back strictly (issue 16 items 1, 4, 6): every malformed
+property, index, image or extension value is one line, never a traceback; ``validate`` fails on
+NaN statistics and prints valid JSON; a bake writes its outputs all or none."""
+
+from __future__ import annotations
+
+import base64
+import copy
+import json
+import os
+import random
+import struct
+import zlib
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from surfmaps import gltf_read, inputs, io, outputs, validate
+from surfmaps.bake import scene as bake
+from surfmaps.bake import textures
+from surfmaps.cli.main import cli
+from surfmaps.errors import InputError, SurfmapsError
+from surfmaps.materials import Material, Scene, SceneMesh
+
+
+def _bake(folder, formats=("gltf",), method="pom", **material):
+    heights = np.linspace(0, 1, 256, dtype=np.float32).reshape(16, 16)
+    io.write_image(folder / "h.png", heights, bits=8)
+    scene = Scene(materials={"m": Material(name="m", method=method, height_map=str(folder / "h.png"),
+                                           shadows=True, **material)},
+                  meshes=[SceneMesh(source="quad", material="m")], path=str(folder / "s.toml"))
+    return bake.bake_scene(scene, folder / "out", formats, validate=False)
+
+
+@pytest.fixture(scope="module")
+def baked(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("asset")
+    _bake(folder)
+    return folder / "out"
+
+
+def _write(baked, document, name="m.gltf"):
+    path = baked / name
+    path.write_text(json.dumps(document).replace('"__1e400__"', "1e400"))
+    return path
+
+
+def test_the_baked_asset_reads_back(baked):
+    (asset,) = gltf_read.read_materials(baked / "s.gltf")
+    assert asset.material.method == "pom" and asset.material.shadows
+    assert asset.surface_map.shape == (16, 16, 4)
+
+
+def test_randomly_mistyped_assets_fail_with_one_clean_error(baked):
+    """Any property of the baked document replaced by a value of another type or an
+    out-of-range index: either it still reads or one SurfmapsError line naming the file comes
+    out (what validate and preview print), never another exception."""
+    document = json.loads((baked / "s.gltf").read_text())
+    values = [None, -1, 0, 3, 10**9, 1e300, -1e9, "x", [], {}, [1], 1.5, True, "../x", {"a": 1},
+              "data:image/png;base64,AAAA", "/etc/passwd"]
+
+    def paths(node, prefix=()):
+        yield prefix
+        items = node.items() if isinstance(node, dict) else \
+            enumerate(node) if isinstance(node, list) else ()
+        for key, value in items:
+            yield from paths(value, prefix + (key,))
+
+    every = [p for p in paths(document) if p][:]
+    # weigh the parts the asset reader itself reads (materials, textures, images, samplers)
+    ours = [p for p in every if p[0] in ("materials", "textures", "images", "samplers")]
+    rng = random.Random(1)
+    outcomes = {"read": 0, "refused": 0}
+    for _ in range(300):
+        mutated = copy.deepcopy(document)
+        for _ in range(rng.randint(1, 2)):
+            where, target = rng.choice(ours if rng.random() < 0.8 else every), mutated
+            try:
+                for key in where[:-1]:
+                    target = target[key]
+                target[where[-1]] = copy.deepcopy(rng.choice(values))
+            except (KeyError, IndexError, TypeError):
+                pass
+        path = _write(baked, mutated)
+        try:
+            inputs.load_input(path)
+            outcomes["read"] += 1
+        except SurfmapsError as error:
+            assert str(error).startswith(str(path)) and "\n" not in str(error), error
+            outcomes["refused"] += 1
+    assert outcomes["refused"] > 100 and outcomes["read"] > 0, outcomes  # both paths ran
+
+
+def _extension(document):
+    return document["materials"][0]["extensions"]["SURFMAPS_parallax"]
+
+
+@pytest.mark.parametrize("edit, key", [
+    (lambda e: e.update(maxSteps=10**9), "maxSteps"),
+    (lambda e: e.update(minSteps=0), "minSteps"),
+    (lambda e: e.update(minSteps=40, maxSteps=8), "minSteps"),
+    (lambda e: e.update(scale=-1), "scale"),
+    (lambda e: e.update(scale="0.05"), "scale"),
+    (lambda e: e.update(maxSteps=7.5), "maxSteps"),
+    (lambda e: e.update(maxSteps=True), "maxSteps"),
+    (lambda e: e["shadows"].update(steps=10**9), "shadows.steps"),
+    (lambda e: e["shadows"].update(steps=0), "shadows.steps"),
+    (lambda e: e.update(scale="__1e400__"), "scale"),  # a literal json.loads reads as inf
+    (lambda e: e.update(shadows=3), "shadows"),
+    (lambda e: e.update(silhouettes="yes"), "silhouettes"),
+])
+def test_extension_values_outside_the_documented_ranges_are_refused(baked, edit, key):
+    document = json.loads((baked / "s.gltf").read_text())
+    edit(_extension(document))
+    path = _write(baked, document)
+    with pytest.raises(InputError) as caught:
+        gltf_read.read_materials(path)
+    message = str(caught.value)
+    assert f"SURFMAPS_parallax.{key}" in message and "\n" not in message, message
+    # and the command: one line, exit 1, before any rendering
+    result = CliRunner().invoke(cli, ["validate", str(path)])
+    assert result.exit_code == 1 and result.stderr.count("\n") == 1, result.stderr
+
+
+@pytest.mark.parametrize("edit, words", [
+    (lambda d: d["materials"][0]["normalTexture"].update(index=7), "normalTexture.index"),
+    (lambda d: d["materials"][0]["normalTexture"].update(index="0"), "normalTexture.index"),
+    (lambda d: d["textures"][0].pop("source"), "has no image"),
+    (lambda d: d["textures"][0].update(source=5), "source"),
+    (lambda d: d["textures"][0].update(sampler=9), "sampler"),
+    (lambda d: d["images"][0].update(uri="missing.png"), "no such file|not found"),
+    (lambda d: d["images"][0].update(uri="../../x.png"), "refers outside the root"),
+    (lambda d: d["materials"][0]["pbrMetallicRoughness"].update(baseColorFactor=[1, 2, 1, 1]),
+     "baseColorFactor"),
+    (lambda d: d["materials"][0]["extras"]["surfmaps"].update(shininess=-1), "shininess"),
+    (lambda d: d["materials"][0]["extras"]["surfmaps"].update(ambient="red"), "ambient"),
+])
+def test_wrong_types_indices_and_missing_images_are_one_line(baked, edit, words):
+    document = json.loads((baked / "s.gltf").read_text())
+    edit(document)
+    path = _write(baked, document)
+    with pytest.raises(SurfmapsError, match=words) as caught:
+        gltf_read.read_materials(path)
+    assert "\n" not in str(caught.value)
+
+
+def _png_header_only(width, height):
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(
+            ">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6,
+                                                              0, 0, 0))
+            + chunk(b"IDAT", zlib.compress(b"")) + chunk(b"IEND", b""))
+
+
+def test_image_bomb_in_a_data_uri_is_refused_from_its_header(baked):
+    """A data: PNG that claims 20000² RGBA texels (6.4 GB as float32) is refused before any
+    decoding: the header says so."""
+    document = json.loads((baked / "s.gltf").read_text())
+    bomb = base64.b64encode(_png_header_only(20000, 20000)).decode()
+    document["images"][0] = {"uri": "data:image/png;base64," + bomb, "mimeType": "image/png"}
+    path = _write(baked, document)
+    with pytest.raises(InputError, match="20000x20000 pixels, more than"):
+        gltf_read.read_materials(path)
+
+
+def test_image_header_check_reads_png_and_jpeg_sizes():
+    import cv2
+
+    assert gltf_read.check_image_header(_png_header_only(3, 5), name="x") == ".png"
+    ok, jpeg = cv2.imencode(".jpg", np.zeros((7, 9), np.uint8))
+    assert gltf_read.check_image_header(jpeg.tobytes(), name="x", max_pixels=63) == ".jpg"
+    with pytest.raises(InputError, match="9x7 pixels"):
+        gltf_read.check_image_header(jpeg.tobytes(), name="x", max_pixels=62)
+    with pytest.raises(InputError, match="not a PNG or JPEG"):
+        gltf_read.check_image_header(b"GIF89a....", name="x")
+
+
+def test_fifo_image_uri_does_not_hang(baked):
+    document = json.loads((baked / "s.gltf").read_text())
+    fifo = baked / "pipe.png"
+    if not fifo.exists():
+        os.mkfifo(fifo)
+    document["images"][0]["uri"] = "pipe.png"
+    with pytest.raises(SurfmapsError, match="not a regular file"):
+        gltf_read.read_materials(_write(baked, document))
+
+
+# -- validate: NaN statistics fail, JSON stays JSON --------------------------------------------
+
+def test_a_nan_statistic_fails_the_view():
+    """A NaN in the reference makes every colour statistic NaN; NaN > tolerance is False, so
+    before this check such a view passed."""
+    gpu = np.ones((4, 4, 4), np.float32)
+    cpu = gpu.copy()
+    cpu[..., 0] = np.nan
+    study = np.zeros((4, 4, 4), np.float32)
+    stats = validate.compare_view(gpu, study, cpu, study, (4, 4))
+    assert not stats["passed"]
+    assert any("non-finite statistics" in f and "color_p99" in f for f in stats["failures"])
+    clean = validate.compare_view(gpu, study, gpu.copy(), study, (4, 4))
+    assert clean["passed"], clean["failures"]
+
+
+def _strict_loads(text):
+    def refuse(name):
+        raise ValueError(f"bare {name} in JSON")
+    return json.loads(text, parse_constant=refuse)
+
+
+def test_json_output_has_no_bare_nan(capsys):
+    from surfmaps.cli.output import emit
+
+    emit([{"color_p99": float("nan"), "uv": [1.0, float("inf")], "ok": 1.5,
+           "nested": {"x": float("-inf")}}], as_json=True)
+    parsed = _strict_loads(capsys.readouterr().out)
+    assert parsed[0]["color_p99"] is None and parsed[0]["uv"] == [1.0, None]
+    assert parsed[0]["nonfinite_fields"] == {"color_p99": "NaN", "uv[1]": "Infinity"}
+    assert parsed[0]["nested"] == {"x": None, "nonfinite_fields": {"x": "-Infinity"}}
+    assert parsed[0]["ok"] == 1.5
+
+
+# -- bake: writable output checked first, outputs all or none -----------------------------------
+
+def test_unwritable_output_is_refused_before_any_computation(tmp_path, monkeypatch):
+    (tmp_path / "file").write_text("x")
+
+    def never(*args, **kwargs):
+        raise AssertionError("computed before the output folder was checked")
+
+    monkeypatch.setattr(textures, "texture_pixels", never)
+    monkeypatch.setattr(bake, "resolve_auto", never)
+    scene = Scene(materials={"m": Material(name="m", method="phong")},
+                  meshes=[SceneMesh(source="quad", material="m")])
+    for out in (tmp_path / "file", tmp_path / "file" / "below"):
+        with pytest.raises(outputs.OutputError, match="not a folder"):
+            bake.bake_scene(scene, out, ("glb",), validate=False)
+    result = CliRunner().invoke(cli, ["study", "-o", str(tmp_path / "file" / "below"), "--quick"])
+    assert result.exit_code == 1 and "not a folder" in result.stderr
+    assert result.stderr.count("\n") == 1
+
+
+def _snapshot(folder):
+    return {p.relative_to(folder).as_posix(): p.read_bytes()
+            for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def test_a_failed_move_restores_what_was_there(tmp_path, monkeypatch):
+    """Bake once, then bake again with the third move into place failing: the folder holds
+    exactly the first bake's bytes, and no staging folder is left."""
+    _bake(tmp_path, ("gltf", "osgt"))
+    before = _snapshot(tmp_path / "out")
+    real_replace, calls = os.replace, []
+
+    def flaky(source, target):
+        calls.append(target)
+        if ".bake-" in os.fspath(source) and "/.previous/" not in os.fspath(target) \
+                and len([c for c in calls if "/.previous/" not in os.fspath(c)]) == 3:
+            raise OSError(28, "No space left on device")
+        return real_replace(source, target)
+
+    monkeypatch.setattr(os, "replace", flaky)
+    with pytest.raises(outputs.OutputError, match="No space left on device") as caught:
+        _bake(tmp_path, ("gltf", "osgt"), scale=0.08)  # different bytes from the first bake
+    assert "\n" not in str(caught.value)
+    monkeypatch.setattr(os, "replace", real_replace)
+    assert _snapshot(tmp_path / "out") == before
+    assert not [p for p in (tmp_path / "out").iterdir() if p.name.startswith(".")]
+
+
+def test_a_full_disk_while_writing_leaves_nothing(tmp_path, monkeypatch):
+    real_write = io.write_image
+
+    def full(path, *args, **kwargs):
+        if ".bake-" in os.fspath(path):  # the bake's staged outputs, not the test's input
+            raise OSError(28, "No space left on device")
+        return real_write(path, *args, **kwargs)
+
+    monkeypatch.setattr(io, "write_image", full)
+    with pytest.raises(outputs.OutputError, match="No space left"):
+        _bake(tmp_path)
+    assert not (tmp_path / "out").exists()  # made by the bake, removed again
+
+
+def test_a_successful_rebake_replaces_every_output(tmp_path):
+    _bake(tmp_path, ("gltf",))
+    first = _snapshot(tmp_path / "out")
+    result = _bake(tmp_path, ("gltf",), scale=0.08)
+    second = _snapshot(tmp_path / "out")
+    assert set(second) == set(first) and second["s.gltf"] != first["s.gltf"]
+    assert all(os.path.isfile(p) for p in result.outputs + result.textures)
+    assert not [p for p in (tmp_path / "out").iterdir() if p.name.startswith(".")]
