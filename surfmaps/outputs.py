@@ -88,7 +88,7 @@ class StagedFolder:
         """Move every staged file into place; returns the final paths. All or none: on a
         failed move the moved files are removed, the previous ones restored, OutputError."""
         backup = os.path.join(self.stage, ".previous")
-        relatives = [r for r in self._staged_files()]
+        relatives = self._staged_files()
         moved, saved, made = [], [], []
         try:
             for relative in relatives:
@@ -157,10 +157,10 @@ class _quiet:
 
 def finite_json(value):
     """``value`` (plain JSON data: dicts, lists, numbers, strings) with every NaN/±Infinity
-    float replaced by None, and in each dict holding one a ``"nonfinite"`` … flag: the key
-    ``nonfinite_fields`` maps each replaced key (``key`` or ``key[i]`` inside a list) to
+    float replaced by None, flagged in the dict that held it: its key ``nonfinite_fields``
+    maps each replaced key (``key``, or ``key[i]`` for an element of a list value) to
     ``"NaN"``, ``"Infinity"`` or ``"-Infinity"``. The result always passes
-    ``json.dumps(..., allow_nan=False)``."""
+    ``json.dumps(..., allow_nan=False)`` (RFC 8259 has no NaN)."""
     if isinstance(value, dict):
         out, flags = {}, {}
         for key, item in value.items():

@@ -213,3 +213,22 @@ def test_fifo_named_as_the_input_does_not_hang(tree):
     assert inputs.toml_is_scene(root / "pipe.toml") is None
     with pytest.raises(SurfmapsError, match="not a regular file"):
         inputs.load_bake_input(str(root / "pipe.toml"))
+
+
+def test_a_mesh_named_on_the_command_line_keeps_its_own_buffers(tree):
+    """``bake mat.toml --mesh /elsewhere/m.gltf``: the named mesh is the user's choice, so its
+    .bin beside it is read (its own folder is its root), while a scene inside the root still
+    cannot reach it."""
+    from surfmaps import meshes, primitives
+
+    root, outside = tree
+    meshes.save([primitives.BUILDERS["quad"]()], outside / "m.gltf")
+    assert (outside / "m.bin").is_file()
+    material = _write_input(root, "base_color_map", "c.png")
+    shutil.copy(outside / "secret_color.png", root / "c.png")
+    result = _run(["bake", material.name, "--mesh", str(outside / "m.gltf"), "-o", "out",
+                   "--no-validate"])
+    assert result.exit_code == 0, result.stderr
+    assert (root / "out" / "material.glb").is_file()
+    scene = _write_input(root, "source", str(outside / "m.gltf"))
+    assert "refers outside the root" in _one_line(_run(_argv("bake", scene, "source")))

@@ -21,7 +21,7 @@ import os
 import time
 from dataclasses import dataclass, field, replace
 
-from surfmaps import outputs
+from surfmaps import outputs, resources
 from surfmaps import plan as plan_module
 from surfmaps import validate as validate_module
 from surfmaps.bake import _geometry, textures
@@ -103,7 +103,7 @@ def prepare_meshes(scene: Scene, scene_plan: plan_module.ScenePlan, seconds: dic
     for index, item in enumerate(scene.meshes):
         start = time.perf_counter()
         loaded = ([_geometry.primitive(item.source)] if item.source in PRIMITIVES
-                  else _geometry.load_meshes(item.source, policy))
+                  else _geometry.load_meshes(item.source, _mesh_policy(item.source, policy)))
         seconds["meshes"] = seconds.get("meshes", 0.0) + time.perf_counter() - start
         plan = scene_plan.plans[item.material]
         for part, mesh in enumerate(loaded):
@@ -125,6 +125,15 @@ def prepare_meshes(scene: Scene, scene_plan: plan_module.ScenePlan, seconds: dic
         if names.count(mesh.name) > 1:
             mesh.name = f"{mesh.name}_{i}"
     return baked
+
+
+def _mesh_policy(source: str, policy):
+    """The policy for a mesh file's buffers: the scene's, for a mesh inside its root (every mesh
+    a scene names is); a mesh named by the user outside it (``--mesh``) gets its own
+    (``resources.policy_for(source)``, with the same trust)."""
+    if policy is None or policy.inside(os.path.dirname(os.path.realpath(source))):
+        return policy
+    return resources.policy_for(source, allow_outside=policy.allow_outside)
 
 
 def resolve_auto(scene: Scene, result: BakeResult | None = None) -> Scene:
