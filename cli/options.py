@@ -64,8 +64,8 @@ def resource_options(function):
     decorators = [
         click.option("--root", type=click.Path(file_okay=False), default=None,
                      help="Folder every file an input refers to (glTF buffers and images, "
-                          "paths in materials and scenes) must lie in. [default: the current folder when the input is inside it, "
-                          "else the input's own folder]"),
+                          "paths in materials and scenes) must lie in. [default: the current "
+                          "folder when the input is inside it, else the input's own folder]"),
         click.option("--allow-outside-root", is_flag=True,
                      help="Trusted input: follow references outside the root (FIFOs, devices "
                           "and kernel files are still refused)."),

@@ -27,8 +27,9 @@ from surfmaps.materials import Material, Scene, SceneMesh
 def _bake(folder, formats=("gltf",), method="pom", **material):
     heights = np.linspace(0, 1, 256, dtype=np.float32).reshape(16, 16)
     io.write_image(folder / "h.png", heights, bits=8)
-    scene = Scene(materials={"m": Material(name="m", method=method, height_map=str(folder / "h.png"),
-                                           shadows=True, **material)},
+    material = Material(name="m", method=method, height_map=str(folder / "h.png"), shadows=True,
+                        **material)
+    scene = Scene(materials={"m": material},
                   meshes=[SceneMesh(source="quad", material="m")], path=str(folder / "s.toml"))
     return bake.bake_scene(scene, folder / "out", formats, validate=False)
 

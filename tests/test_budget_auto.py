@@ -10,7 +10,7 @@ from dataclasses import replace
 
 import pytest
 
-from surfmaps import plan
+from surfmaps import plan, resources
 from surfmaps.bake.scene import bake_scene, load_bake_input
 from surfmaps.errors import MaterialError, UsageError
 from surfmaps.materials import AUTO, METHODS, Material, load_material, load_scene
@@ -206,7 +206,9 @@ def test_bake_resolves_auto_before_planning_and_reports_it(tmp_path):
         source = "cube"
         material = "chart"
     """))
-    scene = load_bake_input(str(scene_path))
+    # the material files are the repo's, outside the scene's folder: trusted input
+    scene = load_bake_input(str(scene_path),
+                            policy=resources.policy_for(scene_path, allow_outside=True))
     result = bake_scene(scene, tmp_path / "out", ("glb", "osgt"), validate=False)
     assert scene.materials["wood"].method == "auto"  # the input is not changed
     auto = result.auto["wood"]
@@ -235,7 +237,8 @@ def test_bake_cli_logs_the_choice(tmp_path):
         budget_elevation_deg = {ELEVATION}
     """))
     run = subprocess.run([sys.executable, "-m", "surfmaps.cli.main", "bake", str(material),
-                          "--mesh", "quad", "-o", str(tmp_path / "out"), "--no-validate"],
+                          "--mesh", "quad", "-o", str(tmp_path / "out"), "--no-validate",
+                          "--allow-outside-root"],  # the height map is the repo's sample
                          capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
     assert "auto wood: " in run.stderr and f"≤ budget {BUDGET:g} at ≥ {ELEVATION:g}°" in \
@@ -250,5 +253,6 @@ def test_preview_and_validate_inputs_resolve_auto_too(tmp_path):
     material.write_text(f'method = "auto"\nheight_map = "'
                         f'{(SAMPLES / "wood_planks_height.png").as_posix()}"\nscale = 0.02\n'
                         f'error_budget = {BUDGET}\nbudget_elevation_deg = {ELEVATION}\n')
-    (loaded,) = load_input(material).materials
+    trusted = resources.policy_for(material, allow_outside=True)  # the repo's sample map
+    (loaded,) = load_input(material, policy=trusted).materials
     assert loaded.method in METHODS
