@@ -93,6 +93,41 @@ def test_randomly_mistyped_assets_fail_with_one_clean_error(baked):
     assert outcomes["refused"] > 100 and outcomes["read"] > 0, outcomes  # both paths ran
 
 
+@pytest.mark.parametrize("command", ["validate", "preview"])
+def test_mutated_assets_through_validate_and_preview_are_one_line(baked, command, tmp_path):
+    """The commands themselves on mutated assets (tiny renders): exit 0, 4 (a failed
+    comparison) or 3 (no OpenGL), else exactly one ``surfmaps:`` line and exit 1; never an
+    exception out of the command."""
+    document = json.loads((baked / "s.gltf").read_text())
+    material = document["materials"][0]
+    extension = material["extensions"]["SURFMAPS_parallax"]
+    edits = [lambda: extension.update(maxSteps=10**9), lambda: extension.update(scale=-1),
+             lambda: material["normalTexture"].update(index=3),
+             lambda: document["textures"][0].update(source="0"),
+             lambda: document["images"][0].update(uri="pipe.png"),
+             lambda: document["images"][0].update(uri="/etc/passwd"),
+             lambda: material.update(extras=[]), lambda: document.update(materials={}),
+             lambda: None]
+    if not (baked / "pipe.png").exists():
+        os.mkfifo(baked / "pipe.png")
+    for edit in edits:
+        document = json.loads((baked / "s.gltf").read_text())
+        material = document["materials"][0]
+        extension = material["extensions"]["SURFMAPS_parallax"]
+        edit()
+        path = _write(baked, document)
+        argv = [command, str(path), "--size", "16x16"]
+        if command == "preview":
+            argv += ["-o", str(tmp_path / "p.png")]
+        result = CliRunner().invoke(cli, argv)
+        assert isinstance(result.exception, (SystemExit, type(None))), result.exception
+        if result.exit_code == 1:
+            lines = [line for line in result.stderr.splitlines() if line.strip()]
+            assert len(lines) == 1 and lines[0].startswith("surfmaps: "), result.stderr
+        else:
+            assert result.exit_code in (0, 3, 4), (result.exit_code, result.stderr)
+
+
 def _extension(document):
     return document["materials"][0]["extensions"]["SURFMAPS_parallax"]
 
