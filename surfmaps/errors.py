@@ -55,6 +55,13 @@ class UsageError(SurfmapsError):
     exit_code = 2
 
 
+class MissingInputError(InputError, UsageError):
+    """A named input (file or folder) that does not exist. Bad input, so exit code 1 like
+    every other input problem; also a UsageError for callers that catch those."""
+
+    exit_code = 1
+
+
 class RenderUnavailableError(SurfmapsError):
     """No OpenGL 3.3 context could be created (no EGL, no driver)."""
 

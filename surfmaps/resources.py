@@ -42,7 +42,12 @@ MAX_RESOURCE_BYTES = 2 * 1024**3
 #: Kernel pseudo-filesystems: their files claim S_ISREG (``/proc/self/environ``) but are not data.
 _PSEUDO_ROOTS = ("/proc", "/sys", "/dev")
 _SCHEME = re.compile(r"^[A-Za-z][A-Za-z0-9+.\-]*:")
-_OUTSIDE = "refers outside the root (a file outside the input's folder tree is not read)"
+_OUTSIDE = "refers outside the root (nothing outside the input folder is read)"
+
+
+class ReferenceNotFoundError(ResourceError):
+    """A reference inside the root (or allowed outside it) whose target does not exist: only
+    raised where existence is the user's own business, so callers may word it their way."""
 
 
 @dataclass(frozen=True)
@@ -119,7 +124,7 @@ def resolve(policy: ResourcePolicy, referring_file: str | os.PathLike, uri: str,
     try:
         info = os.stat(real)
     except FileNotFoundError:
-        raise ResourceError(f"{where}: not found", path=referring_file) from None
+        raise ReferenceNotFoundError(f"{where}: not found", path=referring_file) from None
     except OSError as error:
         raise ResourceError(f"{where}: cannot be read ({error.strerror})",
                             path=referring_file) from None

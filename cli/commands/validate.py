@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import click
 
-from surfmaps import validate
+from surfmaps import resources, validate
 from surfmaps.materials import METHODS
 from surfmaps.select.budget import load_input
 from surfmaps.cli.commands.preview import MAX_VALIDATE_PIXELS, parse_size
-from surfmaps.cli.options import invert_option
+from surfmaps.cli.options import invert_option, resource_options
 from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, reports_errors
 
 
@@ -27,12 +27,14 @@ from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, repo
 @click.option("--size", default="128x128", show_default=True,
               help="Render size WxH of each view (each side up to 8192, at most 2048x2048 "
                    "pixels: a view and its CPU reference take about 730 bytes per pixel).")
+@resource_options
 @json_option
 @quiet_option
 @reports_errors
-def command(input_path, method, scale, invert, size, as_json, quiet):
+def command(input_path, method, scale, invert, size, root, allow_outside_root, as_json, quiet):
     width, height = parse_size(size, MAX_VALIDATE_PIXELS)
-    loaded = load_input(input_path, method=method, scale=scale, invert=invert or None)
+    loaded = load_input(input_path, method=method, scale=scale, invert=invert or None,
+                        policy=resources.policy_for(input_path, root, allow_outside_root))
     reports = [validate.validate_material(material, loaded.surface_maps.get(material.name),
                                           lights=loaded.lights, size=(width, height),
                                           base_color_map=loaded.base_color_maps.get(

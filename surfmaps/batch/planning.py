@@ -11,10 +11,10 @@ import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from surfmaps import io, materials, normals
+from surfmaps import io, materials, normals, resources
 from surfmaps.batch.inputs import open_regular, real_root, refusal
 from surfmaps.batch.jobs import Job, Problem, one_line, relative
-from surfmaps.errors import InputError, SurfmapsError, UsageError
+from surfmaps.errors import InputError, MissingInputError, SurfmapsError, UsageError
 
 #: Name endings (of the file name without its extension, case-insensitive) that mark height maps.
 HEIGHT_HINTS = ("_height", "_disp", "_displacement", "_bump", "_h")
@@ -173,7 +173,7 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
     root = os.path.abspath(os.fspath(input_path))
     output_root = os.path.abspath(os.fspath(output_root))
     if not os.path.exists(root):
-        raise InputError("no such file or folder", path=root)
+        raise MissingInputError("no such file or folder", path=root)
     if os.path.isfile(root):
         root, only = os.path.dirname(root), (os.path.basename(root),)
     skip = output_root if output_root != root else None
@@ -273,7 +273,7 @@ def _plan_material(root, resolved_root, output_root, key, options, jobs, problem
         problems.append(Problem(path, f"cannot read TOML: {one_line(str(error))}"))
         return True
     try:
-        material = materials.load_material(path)
+        material = materials.load_material(path, resources.policy_for(path, resolved_root))
     except SurfmapsError as error:
         problems.append(Problem(path, error.reason if error.path else str(error)))
         return True

@@ -272,7 +272,9 @@ def _resolve_input_bits(loaded: inputs.PreviewInput) -> inputs.PreviewInput:
 
 
 def load_input(path, *, method: str | None = None, scale: float | None = None,
-               invert: bool | None = None) -> inputs.PreviewInput:
-    """``surfmaps.inputs.load_input`` with ``method = "auto"`` materials resolved
-    (``resolve_input``): what ``surfmaps preview`` and ``validate`` render."""
-    return resolve_input(inputs.load_input(path, method=method, scale=scale, invert=invert))
+               invert: bool | None = None, policy=None) -> inputs.PreviewInput:
+    """``surfmaps.inputs.load_input`` with ``method = "auto"`` and ``bits = "auto"`` materials
+    resolved (``resolve_input``): what ``surfmaps preview`` and ``validate`` render. policy:
+    the surfmaps.resources.ResourcePolicy of the input's references (default: from ``path``)."""
+    return resolve_input(inputs.load_input(path, method=method, scale=scale, invert=invert,
+                                           policy=policy))
