@@ -216,9 +216,40 @@ def _load_gltf(path: str, policy=None) -> list[Mesh]:
 # OBJ / PLY (trimesh) --------------------------------------------------------------------------
 
 
+#: An OBJ face corner "v", "v/vt", "v//vn" or "v/vt/vn" (indices 1-based, negative = relative).
+_OBJ_CORNER = re.compile(r"(-?\d+)(?:/(-?\d*))?(?:/(-?\d*))?")
+
+
+def check_obj_indices(text: str, path: str) -> None:
+    """Refuse an OBJ whose face indices are not valid references (MeshError naming the file):
+    OBJ indices start at 1 (0 is no vertex), a positive index must not pass the number of
+    ``v``/``vt``/``vn`` lines, a negative one must not reach before the first. Checked over
+    the whole text with regular expressions and numpy (no per-face Python loop)."""
+    counts = {kind: len(re.findall(rf"(?m)^{kind}[ \t]", text)) for kind in ("v", "vt", "vn")}
+    corners = _OBJ_CORNER.findall(" ".join(re.findall(r"(?m)^f[ \t]+([^\r\n#]*)", text)))
+    if not corners:
+        return
+    columns = np.array(corners)
+    for column, kind in enumerate(("v", "vt", "vn")):
+        present = (columns[:, column] != "") & (columns[:, column] != "-")
+        if not present.any():
+            continue
+        indices = columns[present, column].astype(np.int64)
+        if (indices == 0).any():
+            raise MeshError(f"face index 0 in the {kind} column: OBJ indices start at 1",
+                            path=path)
+        bad = (indices > counts[kind]) | (indices < -counts[kind])
+        if bad.any():
+            raise MeshError(f"face index {int(indices[bad][0])} refers past the "
+                            f"{counts[kind]} '{kind}' lines of the file", path=path)
+
+
 def _load_trimesh(path: str) -> list[Mesh]:
     import trimesh  # lazily
 
+    if path.lower().endswith(".obj"):
+        with open(path, "rb") as handle:
+            check_obj_indices(handle.read().decode("utf-8", "replace"), path)
     # split_objects: one mesh per OBJ object (trimesh merges objects otherwise); trimesh
     # returns groups sorted by name, not in file order.
     options = {"split_objects": True} if path.lower().endswith(".obj") else {}
