@@ -30,6 +30,7 @@ import os
 import tomllib
 from dataclasses import dataclass, field, fields
 
+from surfmaps import scene_graph
 from surfmaps.errors import MaterialError
 from surfmaps.primitives import NAMES as primitive_names
 
@@ -192,12 +193,26 @@ class Camera:
 @dataclass
 class SceneMesh:
     """A mesh in a scene: a file path or a built-in primitive ("quad", "cube", "cylinder",
-    "sphere"), the name of its material, and a translation."""
+    "sphere"), the name of its material, and its placement: translation, rotation as a unit
+    quaternion [x, y, z, w] (a TOML ``rotation`` of 3 numbers is Euler degrees about the fixed
+    X, then Y, then Z axes, turned into this quaternion on load) and per-axis scale. A mesh
+    file's own node transforms apply first (surfmaps.scene_graph)."""
 
     source: str
     material: str
     translation: tuple[float, float, float] = (0.0, 0.0, 0.0)
     name: str | None = None
+    rotation: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+    scale: tuple[float, float, float] = (1.0, 1.0, 1.0)
+
+    def matrix(self):
+        """(4, 4) float64 placement ``T · R · S`` (scene_graph.trs_matrix)."""
+        return scene_graph.trs_matrix(self.translation, self.rotation, self.scale)
+
+    @property
+    def placed(self) -> bool:
+        """Whether the placement is more than a translation."""
+        return tuple(self.rotation) != (0.0, 0.0, 0.0, 1.0) or tuple(self.scale) != (1.0,) * 3
 
 
 @dataclass
@@ -224,7 +239,7 @@ _MATERIAL_KEYS = ("name", "method", "height_map", "base_color_map", "normal_map"
 _LIGHT_KEYS = ("position", "ambient", "diffuse", "specular", "constant_attenuation",
                "linear_attenuation", "quadratic_attenuation")
 _CAMERA_KEYS = ("position", "target", "up", "fov_deg")
-_MESH_KEYS = ("source", "material", "translation", "name")
+_MESH_KEYS = ("source", "material", "translation", "rotation", "scale", "name")
 _SCENE_KEYS = ("materials", "meshes", "lights", "camera")
 
 
@@ -302,6 +317,19 @@ class _Table:
                 bounds = f"in [{low}, {high}]" if high is not None else f"≥ {low}"
                 raise self.error(key, f"components must be {bounds}, not {value}")
         return tuple(numbers)
+
+    def numbers(self, key: str, counts: tuple[int, ...]):
+        """A list of finite numbers of one of the lengths ``counts``, or None when absent."""
+        if key not in self.data:
+            return None
+        value = self.data[key]
+        numbers = [_as_number(v) for v in value] if isinstance(value, list) else None
+        if numbers is None or len(numbers) not in counts or any(n is None for n in numbers):
+            raise self.error(key, f"must be a list of {' or '.join(map(str, counts))} numbers, "
+                                  f"not {_describe(value)}")
+        if not all(math.isfinite(n) for n in numbers):
+            raise self.error(key, "must be finite")
+        return numbers
 
     def file(self, key: str) -> str | None:
         value = self.string(key)
@@ -516,7 +544,8 @@ def load_scene(path: str | os.PathLike) -> Scene:
                                           f"(materials: {', '.join(materials)})")
         meshes.append(SceneMesh(source=source, material=material,
                                 translation=table.vec3("translation", (0.0, 0.0, 0.0)),
-                                name=table.string("name")))
+                                name=table.string("name"), rotation=_rotation(table),
+                                scale=_scale(table)))
 
     light_tables = top.table_list("lights", _LIGHT_KEYS)
     if light_tables is None:
@@ -570,3 +599,30 @@ def as_dict(record) -> dict:
     if isinstance(record, dict):
         return {k: as_dict(v) for k, v in record.items()}
     return record
+
+
+def _rotation(table: _Table) -> tuple[float, float, float, float]:
+    """A mesh's ``rotation``: 4 numbers = quaternion [x, y, z, w] (normalised; not zero),
+    3 numbers = Euler degrees [x, y, z] about the fixed X, then Y, then Z axes."""
+    numbers = table.numbers("rotation", (3, 4))
+    if numbers is None:
+        return (0.0, 0.0, 0.0, 1.0)
+    if len(numbers) == 3:
+        q = scene_graph.euler_quaternion(numbers)
+    else:
+        norm = math.sqrt(sum(n * n for n in numbers))
+        if norm < 1e-12:
+            raise table.error("rotation", "the quaternion [x, y, z, w] must not be zero")
+        q = [n / norm for n in numbers]
+    return tuple(float(x) for x in q)
+
+
+def _scale(table: _Table) -> tuple[float, float, float]:
+    """A mesh's ``scale``: one number (uniform) or three, each non-zero."""
+    if table.has("scale") and _as_number(table.data["scale"]) is not None:
+        value = (table.number("scale", 1.0),) * 3
+    else:
+        value = tuple(table.numbers("scale", (3,)) or (1.0, 1.0, 1.0))
+    if any(v == 0 for v in value):
+        raise table.error("scale", f"must be non-zero on every axis, not {list(value)}")
+    return tuple(float(v) for v in value)

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from surfmaps import __version__, gltf_document, gltf_save, resources
+from surfmaps import __version__, gltf_document, gltf_save, resources, scene_graph
 from surfmaps.errors import MeshError, SurfmapsError, UsageError
 from surfmaps.io import atomic_path
 
@@ -183,12 +183,20 @@ def _load_gltf(path: str, policy=None) -> list[Mesh]:
     """One Mesh per triangle primitive, read through ``surfmaps.gltf_document`` (the resource
     policy for buffer URIs, the spec checks on accessors, indices and required extensions)."""
     doc = gltf_document.load(path, policy)
+    return [mesh for prims in _gltf_primitive_meshes(doc, path).values()
+            for _index, _material, mesh in prims]
+
+
+def _gltf_primitive_meshes(doc, path: str) -> dict[int, list[tuple[int, int | None, Mesh]]]:
+    """glTF mesh index -> [(primitive index, material index or None, unchecked Mesh)] for its
+    triangle primitives, in file order."""
     stem = os.path.basename(path)
     materials = doc.items("materials")
-    meshes = []
+    found = {}
     for mesh_index, gmesh in enumerate(doc.items("meshes")):
         mesh_name = gmesh.get("name") or f"mesh{mesh_index}"
         count = len(gmesh.get("primitives") or [])
+        found[mesh_index] = prims = []
         for prim_index, prim in enumerate(gmesh.get("primitives") or []):
             if prim.get("mode", 4) not in (4, 5, 6):
                 continue  # points and lines have no surface to put tangents on
@@ -207,10 +215,63 @@ def _load_gltf(path: str, policy=None) -> list[Mesh]:
             material = None
             if prim.get("material") is not None:
                 material = materials[prim["material"]].get("name") or f"material{prim['material']}"
-            meshes.append(Mesh(positions=read("POSITION"), normals=read("NORMAL"), uvs=uvs,
-                               faces=gltf_document.primitive_faces(doc, prim, name), name=name,
-                               material=material, tangents=read("TANGENT")))
-    return meshes
+            prims.append((prim_index, prim.get("material"), Mesh(
+                positions=read("POSITION"), normals=read("NORMAL"), uvs=uvs,
+                faces=gltf_document.primitive_faces(doc, prim, name), name=name,
+                material=material, tangents=read("TANGENT"))))
+    return found
+
+
+@dataclass
+class PlacedMesh:
+    """One drawn copy of a mesh: the Mesh in its own space, its world matrix (4, 4) float64
+    (``surfmaps.scene_graph``), and for glTF the node, mesh, primitive and material indices and
+    whether the node is skinned (placed in its bind pose: no joint matrices)."""
+
+    mesh: Mesh
+    matrix: np.ndarray
+    node: int | None = None
+    mesh_index: int | None = None
+    primitive: int | None = None
+    material_index: int | None = None
+    skinned: bool = False
+
+
+def load_placed(path: str | os.PathLike, *, policy=None, doc=None) -> list[PlacedMesh]:
+    """Every mesh of a file placed as its file places it: for glTF one PlacedMesh per
+    (mesh node of the default scene, triangle primitive), with the node's world matrix from the
+    node hierarchy (``scene_graph.mesh_instances``); a glTF whose nodes place no mesh, and every
+    OBJ/PLY/.npz mesh, comes at the identity. Meshes are checked as ``load`` checks them (one
+    check per primitive, shared by its instances). doc: an already loaded
+    ``gltf_document.GltfDocument`` of ``path``. Raises MeshError like ``load``."""
+    path = os.fspath(path)
+    ext = os.path.splitext(path)[1].lower()
+    if ext not in (".glb", ".gltf"):
+        return [PlacedMesh(mesh=mesh, matrix=np.eye(4)) for mesh in load(path, policy=policy)]
+    if doc is None:
+        if not os.path.isfile(path):
+            raise MeshError("file not found" if not os.path.exists(path) else
+                            "not a regular file", path=path)
+        doc = gltf_document.load(path, policy)
+    prims = {index: [(p, m, _checked(mesh, path)) for p, m, mesh in found]
+             for index, found in _gltf_primitive_meshes(doc, path).items()}
+    if not any(prims.values()):
+        raise MeshError("no triangle meshes in the file", path=path)
+    instances = scene_graph.mesh_instances(doc.json, path=path)
+    placed = []
+    for instance in instances:
+        if instance.mesh not in prims:
+            raise MeshError(f"nodes[{instance.node}].mesh {instance.mesh} does not exist",
+                            path=path)
+        for prim_index, material_index, mesh in prims[instance.mesh]:
+            placed.append(PlacedMesh(mesh=mesh, matrix=instance.matrix, node=instance.node,
+                                     mesh_index=instance.mesh, primitive=prim_index,
+                                     material_index=material_index, skinned=instance.skinned))
+    if not placed:  # meshes that no node of the scene places: at the origin
+        placed = [PlacedMesh(mesh=mesh, matrix=np.eye(4), mesh_index=index, primitive=p,
+                             material_index=m)
+                  for index, found in prims.items() for p, m, mesh in found]
+    return placed
 
 
 # OBJ / PLY (trimesh) --------------------------------------------------------------------------

@@ -15,6 +15,7 @@ from surfmaps.bake.scene import bake_scene, load_bake_input
 from surfmaps.cli.main import cli
 from surfmaps.errors import InputError
 from surfmaps.materials import PARALLAX_METHODS
+from surfmaps.render import asset_preview
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +52,7 @@ def test_materials_read_back_as_baked(baked, ending):
 
 def test_validate_and_preview_take_the_asset(baked, tmp_path):
     pytest.importorskip("moderngl")
-    _, out = baked
+    scene, out = baked
     runner = CliRunner()
     result = runner.invoke(cli, ["validate", str(out / "sample.glb"), "--size", "48x48", "--json"])
     if result.exit_code == 3:
@@ -62,9 +63,20 @@ def test_validate_and_preview_take_the_asset(baked, tmp_path):
                                                  "bump_chart"}
     assert all(r["passed"] for r in reports)
     result = runner.invoke(cli, ["preview", str(out / "sample.glb"), "-o",
-                                 str(tmp_path / "p.png"), "--size", "32x32", "-q"])
+                                 str(tmp_path / "p.png"), "--size", "32x32", "-q",
+                                 "--per-material"])
     assert result.exit_code == 0, result.output
     assert len(list(tmp_path.glob("p_*.png"))) == 5
+    # without --per-material: the whole asset, each mesh with its baked method, one picture
+    result = runner.invoke(cli, ["preview", str(out / "sample.glb"), "-o",
+                                 str(tmp_path / "whole.png"), "--size", "48x32", "--json"])
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.stdout)[0]["meshes"] == len(scene.meshes)
+    assert io.read_image(tmp_path / "whole.png").pixels.max() > 0
+    asset = asset_preview.load_gltf_asset(out / "sample.glb")
+    baked_methods = {m.name: m.method for m in scene.materials.values()}
+    assert {p.material.name: p.material.method for p in asset.parts} == {
+        m: baked_methods[m] for m in {p.material.name for p in asset.parts}}
 
 
 def test_asset_refuses_overrides_and_foreign_files(baked, tmp_path):

@@ -13,7 +13,7 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
 from surfmaps.errors import UsageError
 from surfmaps.materials import METHODS, PRIMITIVES, PYRAMID_METHODS
 from surfmaps.render import camera as cameras
-from surfmaps.render import preview
+from surfmaps.render import asset_preview, preview
 from surfmaps.select.budget import load_input
 from surfmaps.surface import surface_map_for_material
 
@@ -51,13 +51,18 @@ def _output_for(output: str, name: str, count: int) -> str:
     return f"{stem}_{name}{ext}"
 
 
-@click.command(help="Render a material headlessly with the bundled GLSL shaders (OpenGL 3.3 "
-                    "through EGL; llvmpipe works) and write the picture. INPUT is a height map "
-                    "(previewed with --method, default pom), a material TOML or a scene TOML "
-                    "(one picture per material, with the scene's lights). --sheet renders "
-                    "every method side by side on the same maps, like the thesis' figures "
-                    "2.12-2.29, to see what each method buys. Exit code 3 when no OpenGL "
-                    "context can be made.")
+@click.command(help="Render headlessly with the bundled GLSL shaders (OpenGL 3.3 through "
+                    "EGL; llvmpipe works) and write the picture. INPUT is a height map "
+                    "(previewed with --method, default pom), a material TOML, a scene TOML or "
+                    "a glTF model (.glb/.gltf). A scene or model is rendered whole: its meshes "
+                    "placed by their nodes, each with its material and method (a model's "
+                    "other materials normal-mapped from their own normalTexture; skinned "
+                    "meshes in their bind pose), lit by the scene's lights or a default rig, "
+                    "from the scene's camera or one framing the asset (--view orbits it). "
+                    "--per-material renders each material on a quad instead, one picture per "
+                    "material. --sheet renders every method side by side on the same maps, "
+                    "like the thesis' figures 2.12-2.29. Exit code 3 when no OpenGL context "
+                    "can be made.")
 @click.argument("input_path", metavar="INPUT", type=click.Path(dir_okay=False))
 @click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
               help="Picture to write (.png, 8-bit, linear values clamped to [0, 1]).")
@@ -68,33 +73,42 @@ def _output_for(output: str, name: str, count: int) -> str:
 @click.option("--size", default="512x512", show_default=True, help="Picture size WxH.")
 @click.option("--view", default=None,
               help="Camera ELEVATION,AZIMUTH in degrees (90 = straight down; 0 azimuth looks "
-                   "along +v). [default: the scene's camera, else 45,30]")
+                   "along +v, or at a model's front). A whole asset is framed from there. "
+                   "[default: the scene's camera; a model 20,30; else 45,30]")
 @click.option("--lights", "light_count", type=click.IntRange(1, 8), default=None,
-              help="N white lights around the surface instead of the scene's (default 1).")
+              help="N white lights around the surface instead of the scene's (default 1; a "
+                   "model: a three-light rig).")
 @click.option("--mesh", type=click.Choice(PRIMITIVES),
               default="quad", show_default=True,
-              help="Mesh to render each material on (a scene without --sheet is rendered "
-                   "with its own meshes unless a mesh other than quad is named).")
+              help="Mesh to render each material on (a scene or model without --sheet is "
+                   "rendered whole unless a mesh other than quad is named).")
+@click.option("--per-material", is_flag=True,
+              help="A scene or model: one picture per material on --mesh, not the whole asset.")
 @click.option("--sheet", is_flag=True, help="One cell per method, side by side.")
 @json_option
 @quiet_option
 @reports_errors
-def command(input_path, output, method, scale, size, view, light_count, mesh, sheet, as_json,
-            quiet):
+def command(input_path, output, method, scale, size, view, light_count, mesh, per_material,
+            sheet, as_json, quiet):
     width, height = parse_size(size)
+    is_model = input_path.lower().endswith((".glb", ".gltf"))
+    whole = not (sheet or per_material or mesh != "quad")
+    if whole and is_model:
+        if method is not None or scale is not None:
+            raise UsageError(f"{input_path}: --method and --scale do not apply to a whole "
+                             f"model (a baked asset or anyone's); add --per-material for a "
+                             f"surfmaps-baked asset's materials")
+        _whole_asset(input_path, asset_preview.load_gltf_asset(input_path), output, view,
+                     light_count, (width, height), as_json, quiet)
+        return
     loaded = load_input(input_path, method=method, scale=scale)
     lights = (preview.ring_lights(light_count) if light_count
               else loaded.lights or preview.ring_lights(1))
     camera = cameras.camera_for_view(*parse_view(view or "45,30"))
-    if loaded.scene is not None and not sheet and mesh == "quad":
+    if loaded.scene is not None and whole:
         # a scene: all its meshes in one picture, from its camera unless --view is given
-        result = preview.render_scene(loaded.scene, camera if view else None, lights=lights,
-                                      size=(width, height))
-        io.write_image(output, preview.to_display(result.image), bits=8)
-        log(f"{input_path} → {output} ({len(loaded.scene.meshes)} meshes, "
-            f"{result.frame_ms:.1f} ms; {result.renderer})", quiet=quiet or as_json)
-        emit([{"scene": input_path, "output": output, "renderer": result.renderer,
-               "frame_ms": result.frame_ms}], as_json=as_json, human=output, quiet=quiet)
+        _whole_asset(input_path, asset_preview.load_scene_asset(loaded.scene), output, view,
+                     light_count, (width, height), as_json, quiet)
         return
     geometry = preview.mesh_for(mesh)
     if sheet:  # checked before any picture is written
@@ -132,3 +146,22 @@ def command(input_path, output, method, scale, size, view, light_count, mesh, sh
         log(f"{input_path} [{material.name}] → {path} ({timing}; {entry['renderer']})",
             quiet=quiet or as_json)
     emit(results, as_json=as_json, human="\n".join(r["output"] for r in results), quiet=quiet)
+
+
+def _whole_asset(input_path, asset, output, view, light_count, size, as_json, quiet) -> None:
+    """Render a whole scene or model into ``output`` and report it."""
+    lights = None
+    if light_count:
+        lights = preview.ring_lights(light_count)
+    result, camera = asset_preview.render_asset(
+        asset, view=parse_view(view) if view else None, lights=lights, size=size)
+    io.write_image(output, preview.to_display(result.image), bits=8)
+    for note in asset.notes:
+        log(f"{input_path}: {note}", quiet=quiet or as_json)
+    log(f"{input_path} → {output} ({len(asset.parts)} meshes, {result.frame_ms:.1f} ms; "
+        f"{result.renderer})", quiet=quiet or as_json)
+    emit([{"scene": input_path, "output": output, "renderer": result.renderer,
+           "frame_ms": result.frame_ms, "meshes": len(asset.parts), "notes": asset.notes,
+           "camera": {"position": list(camera.position), "target": list(camera.target),
+                      "fov_deg": camera.fov_deg}}],
+         as_json=as_json, human=output, quiet=quiet)

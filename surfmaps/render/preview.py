@@ -380,6 +380,39 @@ def render_scene(scene, camera: Camera | None = None, *, lights=None, size=(512,
             resource.release()
 
 
+def render_parts(parts, camera: Camera, lights, *, size=(512, 512), frames: int = 1,
+                 mipmaps: bool = True, ctx=None) -> RenderResult:
+    """Render several meshes in one picture, each with its own material, model matrix and maps.
+
+    parts: iterable of (Mesh, Material, model (4, 4) float64 or None, surface map (H, W, 3|4)
+    or None, base colour map (H, W, C) or None); maps as in ``render``. lights: up to 8
+    PointLight. ``defines`` of the result is the first part's; ``frame_ms`` covers all parts.
+    """
+    lights = list(lights) if lights else [PointLight()]
+    width, height = _size(size)
+    ctx = ctx or get_context()
+    resources = []
+    try:
+        drawables = [_prepare(ctx, mesh, material, lights, camera, surface_map=surface,
+                              base_color_map=base, bounds=None, aspect=width / height,
+                              study=False, lighting=None, normal_convention="opengl",
+                              mipmaps=mipmaps, resources=resources, model=model)
+                     for mesh, material, model, surface, base in parts]
+        if not drawables:
+            raise UsageError("nothing to draw")
+        image, times, _rays = _frames(ctx, drawables, (width, height), False, frames, resources)
+        first = drawables[0]
+        return RenderResult(image=image, frame_ms=float(np.median(times)),
+                            renderer=renderer_name(ctx), defines=program_defines(first.plan),
+                            uniforms=[n for n in first.program if not n.startswith("a_")],
+                            attributes=first.attributes,
+                            compile_ms=sum(d.compile_ms for d in drawables),
+                            frame_times_ms=times)
+    finally:
+        for resource in reversed(resources):
+            resource.release()
+
+
 def _scene_meshes(source: str, the_plan) -> list[Mesh]:
     if source in PRIMITIVES:
         return [mesh_for(source)]
