@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from surfmaps import meshes, primitives, silhouette, tangents
+from surfmaps import meshes, primitives, scene_graph, silhouette, tangents
 from surfmaps.meshes import Mesh
 
 
@@ -24,6 +24,32 @@ def primitive(name: str) -> Mesh:
 def load_meshes(path: str) -> list[Mesh]:
     """Every triangle mesh of a mesh file (surfmaps.meshes.load)."""
     return list(meshes.load(path))
+
+
+def load_placed(path: str) -> list[meshes.PlacedMesh]:
+    """Every mesh of a mesh file with its world matrix from the file's node hierarchy
+    (surfmaps.meshes.load_placed)."""
+    return meshes.load_placed(path)
+
+
+def placed(mesh: Mesh, matrix: np.ndarray) -> Mesh:
+    """``mesh`` with its vertices moved by the (4, 4) affine ``matrix``: positions by it,
+    normals by its inverse transpose (re-normalised; surfmaps.scene_graph), file tangents
+    dropped (the bake recomputes them on the placed geometry); a mirroring matrix (det < 0)
+    reverses the winding so front faces stay counter-clockwise. The identity returns
+    ``mesh`` itself. A singular matrix (a zero scale) is refused by the scene loader."""
+    matrix = np.asarray(matrix, dtype=np.float64)
+    if np.array_equal(matrix, np.eye(4)):
+        return mesh
+    faces = np.asarray(mesh.faces)
+    if np.linalg.det(matrix[:3, :3]) < 0:
+        faces = faces[:, ::-1]
+    return Mesh(positions=scene_graph.transform_points(matrix, mesh.positions).astype(np.float32),
+                normals=scene_graph.transform_directions(matrix, mesh.normals, normals=True
+                                                         ).astype(np.float32),
+                uvs=mesh.uvs, faces=np.ascontiguousarray(faces, dtype=np.int32), name=mesh.name,
+                material=mesh.material, tangents=None,
+                notes=[*mesh.notes, "placed by its node transforms"])
 
 
 def with_tangents(mesh: Mesh) -> tuple[Mesh, object]:

@@ -98,8 +98,15 @@ def prepare_meshes(scene: Scene, scene_plan: plan_module.ScenePlan, seconds: dic
     baked = []
     for index, item in enumerate(scene.meshes):
         start = time.perf_counter()
-        loaded = ([_geometry.primitive(item.source)] if item.source in PRIMITIVES
-                  else _geometry.load_meshes(item.source))
+        # a mesh file's node world matrices, then the entry's rotation and scale (its
+        # translation stays the writers' node translation)
+        rotate_scale = item.matrix()
+        rotate_scale[:3, 3] = 0.0
+        if item.source in PRIMITIVES:
+            loaded = [_geometry.placed(_geometry.primitive(item.source), rotate_scale)]
+        else:
+            loaded = [_geometry.placed(p.mesh, rotate_scale @ p.matrix)
+                      for p in _geometry.load_placed(item.source)]
         seconds["meshes"] = seconds.get("meshes", 0.0) + time.perf_counter() - start
         plan = scene_plan.plans[item.material]
         for part, mesh in enumerate(loaded):
