@@ -147,12 +147,17 @@ def normal_uv_set(doc: gd.GltfDocument, prim: dict) -> tuple[int | None, dict | 
 
 
 def add_tangents(doc: gd.GltfDocument, options: tangents.TangentOptions = tangents.TangentOptions(),
-                 *, all_primitives: bool = False, overwrite: bool = False) -> list[PrimitiveTangents]:
+                 *, all_primitives: bool = False, overwrite: bool = False,
+                 materials=None) -> list[PrimitiveTangents]:
     """Add (or, with ``overwrite``, replace) TANGENT on every primitive that needs it, editing
-    ``doc`` in place; one PrimitiveTangents per primitive, in document order (see module)."""
+    ``doc`` in place; one PrimitiveTangents per primitive, in document order (see module).
+    materials: material indices; when given, primitives of other materials are skipped."""
     references = gd.accessor_references(doc)
     results = []
     for _, _, label, prim in gd.primitives(doc):
+        if materials is not None and prim.get("material") not in materials:
+            results.append(PrimitiveTangents(label, "skipped", "not a material asked for"))
+            continue
         try:
             results.append(_primitive(doc, label, prim, options, all_primitives, overwrite, references))
         except (TypeError, ValueError, KeyError, AttributeError, IndexError) as error:

@@ -6,13 +6,17 @@ import click
 
 from surfmaps import validate
 from surfmaps.materials import METHODS
+from surfmaps.render import asset_preview
 from surfmaps.select.budget import load_input
 from surfmaps.cli.commands.preview import parse_size
 from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, reports_errors
 
 
 @click.command(help="Render each material of INPUT (a height map, a material TOML, a scene "
-                    "TOML or a baked .glb/.gltf asset, with the texels it holds) on the flat preview quad at 90°, 45° and 10° elevation and compare "
+                    "TOML or a .glb/.gltf model: a baked asset with the texels it holds, or "
+                    "anyone's model, whose other materials are checked normal-mapped from "
+                    "their own normalTexture) on the flat preview quad at 90°, 45° and 10° "
+                    "elevation and compare "
                     "every pixel with the independent numpy reference of the same method: "
                     "colour and uv error, texture-fetch counts, coverage (silhouettes), "
                     "NaN/Inf count, frame time. Catches driver and shader bugs before an asset "
@@ -29,12 +33,22 @@ from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, repo
 @reports_errors
 def command(input_path, method, scale, size, as_json, quiet):
     width, height = parse_size(size)
-    loaded = load_input(input_path, method=method, scale=scale)
-    reports = [validate.validate_material(material, loaded.surface_maps.get(material.name),
-                                          lights=loaded.lights, size=(width, height),
-                                          base_color_map=loaded.base_color_maps.get(
-                                              material.name))
-               for material in loaded.materials]
+    if input_path.lower().endswith((".glb", ".gltf")) and method is None and scale is None:
+        # any glTF model: each material with its own maps (a surfmaps method, else normal
+        # mapping from its normalTexture), per material on the quad
+        found, notes = asset_preview.gltf_materials(input_path)
+        for note in notes:
+            log(f"{input_path}: {note}", quiet=quiet or as_json)
+        reports = [validate.validate_material(material, surface, size=(width, height),
+                                              base_color_map=base)
+                   for material, surface, base in found]
+    else:
+        loaded = load_input(input_path, method=method, scale=scale)
+        reports = [validate.validate_material(material, loaded.surface_maps.get(material.name),
+                                              lights=loaded.lights, size=(width, height),
+                                              base_color_map=loaded.base_color_maps.get(
+                                                  material.name))
+                   for material in loaded.materials]
     emit(reports, as_json=as_json, human="\n".join(r.summary() for r in reports), quiet=quiet)
     failed = [r.material for r in reports if not r.passed]
     if failed:

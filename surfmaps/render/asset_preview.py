@@ -231,6 +231,21 @@ def gltf_material(doc, index: int | None, cache: dict, notes: list
     return material, surface, base
 
 
+def gltf_materials(path, *, policy=None) -> tuple[list[tuple[Material, np.ndarray | None,
+                                                             np.ndarray | None]], list[str]]:
+    """Every material of a glTF model as ``gltf_material`` reads it, in index order:
+    ([(Material, surface map, base colour map)], notes). Raises InputError for a model
+    without materials."""
+    doc = gltf_document.load(os.fspath(path), policy)
+    notes: list[str] = []
+    cache: dict = {}
+    found = [gltf_material(doc, index, cache, notes)
+             for index in range(len(doc.items("materials")))]
+    if not found:
+        raise InputError("the model has no materials", path=doc.path)
+    return found, list(dict.fromkeys(notes))
+
+
 def load_gltf_asset(path, *, policy=None) -> Asset:
     """The parts of a glTF model (see the module doc), in the preview world (z-up, inside the
     unit sphere). Raises MeshError / InputError naming the file."""
