@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from surfmaps import validate
+from surfmaps import asset_validate, validate
 from surfmaps.materials import METHODS
 from surfmaps.render import asset_preview
 from surfmaps.select.budget import load_input
@@ -42,6 +42,9 @@ def command(input_path, method, scale, size, as_json, quiet):
         reports = [validate.validate_material(material, surface, size=(width, height),
                                               base_color_map=base)
                    for material, surface, base in found]
+        # and the whole model as placed: each traceable part against the reference
+        reports += asset_validate.validate_asset(asset_preview.load_gltf_asset(input_path),
+                                                 size=(width, height))
     else:
         loaded = load_input(input_path, method=method, scale=scale)
         reports = [validate.validate_material(material, loaded.surface_maps.get(material.name),
@@ -49,8 +52,20 @@ def command(input_path, method, scale, size, as_json, quiet):
                                               base_color_map=loaded.base_color_maps.get(
                                                   material.name))
                    for material in loaded.materials]
-    emit(reports, as_json=as_json, human="\n".join(r.summary() for r in reports), quiet=quiet)
-    failed = [r.material for r in reports if not r.passed]
+    emit(reports, as_json=as_json, human="\n".join(_summary(r) for r in reports), quiet=quiet)
+    failed = list(dict.fromkeys(r.material for r in reports if not r.passed))
     if failed:
         fail(f"{input_path}: validation failed for {', '.join(failed)}", 4)
-    log(f"{input_path}: {len(reports)} material(s) passed", quiet=quiet or as_json)
+    parts = sum(isinstance(r, asset_validate.PartReport) for r in reports)
+    log(f"{input_path}: {len(reports) - parts} material(s) passed"
+        + (f", and {parts} part view(s) of the whole model" if parts else ""),
+        quiet=quiet or as_json)
+
+
+def _summary(report) -> str:
+    if not isinstance(report, asset_validate.PartReport):
+        return report.summary()
+    return (f"{report.mesh} [{report.material}] ({report.method}) placed, view "
+            f"{report.view[0]:g}°/{report.view[1]:g}°: {report.pixels} pixels, fetches equal "
+            f"{100 * report.fetch_agreement:.2f} %, uv p99 {report.uv_p99_texels:.2e} texel: "
+            + ("PASS" if report.passed else "FAIL: " + "; ".join(report.failures)))

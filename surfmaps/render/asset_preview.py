@@ -331,11 +331,7 @@ def render_asset(asset: Asset, *, view: tuple[float, float] | None = None, light
     if width < 1 or height < 1:
         raise UsageError(f"size must be positive, not {size}")
     points = world_points(asset)
-    if view is None and asset.camera is not None:
-        camera = asset.camera
-    else:
-        elevation, azimuth = view if view is not None else DEFAULT_VIEW
-        camera = frame_camera(points, elevation, azimuth, aspect=width / height)
+    camera = asset_camera(asset, view, (width, height))
     if not lights:
         if asset.lights:
             lights = asset.lights
@@ -347,6 +343,16 @@ def render_asset(asset: Asset, *, view: tuple[float, float] | None = None, light
         [(p.mesh, p.material, p.model, p.surface_map, p.base_color_map) for p in asset.parts],
         camera, lights, size=(width, height), frames=frames, mipmaps=mipmaps, ctx=ctx)
     return result, camera
+
+
+def asset_camera(asset: Asset, view: tuple[float, float] | None, size) -> Camera:
+    """The camera ``render_asset`` uses: ``view`` (elevation, azimuth) framed on the asset,
+    else the asset's camera, else DEFAULT_VIEW framed. size: (width, height) pixels."""
+    if view is None and asset.camera is not None:
+        return asset.camera
+    elevation, azimuth = view if view is not None else DEFAULT_VIEW
+    return frame_camera(world_points(asset), elevation, azimuth,
+                        aspect=int(size[0]) / int(size[1]))
 
 
 def _moved(light, centre: np.ndarray, radius: float):

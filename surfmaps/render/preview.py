@@ -381,12 +381,13 @@ def render_scene(scene, camera: Camera | None = None, *, lights=None, size=(512,
 
 
 def render_parts(parts, camera: Camera, lights, *, size=(512, 512), frames: int = 1,
-                 mipmaps: bool = True, ctx=None) -> RenderResult:
+                 mipmaps: bool = True, study: bool = False, ctx=None) -> RenderResult:
     """Render several meshes in one picture, each with its own material, model matrix and maps.
 
     parts: iterable of (Mesh, Material, model (4, 4) float64 or None, surface map (H, W, 3|4)
     or None, base colour map (H, W, C) or None); maps as in ``render``. lights: up to 8
-    PointLight. ``defines`` of the result is the first part's; ``frame_ms`` covers all parts.
+    PointLight. study: STUDY_MODE output with the ray inputs, as ``render``. ``defines`` of the
+    result is the first part's; ``frame_ms`` covers all parts.
     """
     lights = list(lights) if lights else [PointLight()]
     width, height = _size(size)
@@ -395,19 +396,22 @@ def render_parts(parts, camera: Camera, lights, *, size=(512, 512), frames: int 
     try:
         drawables = [_prepare(ctx, mesh, material, lights, camera, surface_map=surface,
                               base_color_map=base, bounds=None, aspect=width / height,
-                              study=False, lighting=None, normal_convention="opengl",
+                              study=study, lighting=None, normal_convention="opengl",
                               mipmaps=mipmaps, resources=resources, model=model)
                      for mesh, material, model, surface, base in parts]
         if not drawables:
             raise UsageError("nothing to draw")
-        image, times, _rays = _frames(ctx, drawables, (width, height), False, frames, resources)
+        image, times, rays = _frames(ctx, drawables, (width, height), study, frames, resources)
         first = drawables[0]
         return RenderResult(image=image, frame_ms=float(np.median(times)),
-                            renderer=renderer_name(ctx), defines=program_defines(first.plan),
+                            renderer=renderer_name(ctx),
+                            defines=program_defines(first.plan, study),
                             uniforms=[n for n in first.program if not n.startswith("a_")],
                             attributes=first.attributes,
                             compile_ms=sum(d.compile_ms for d in drawables),
-                            frame_times_ms=times)
+                            frame_times_ms=times,
+                            study_entry_uv=rays[0][..., :2] if rays else None,
+                            study_view=rays[1][..., :3] if rays else None)
     finally:
         for resource in reversed(resources):
             resource.release()
