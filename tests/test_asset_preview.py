@@ -145,3 +145,12 @@ def test_cli_previews_the_whole_model(tmp_path):
     result = CliRunner().invoke(cli, ["preview", f"{KHRONOS}/Lantern/Lantern.gltf", "-o",
                                       str(out), "--scale", "0.1"])
     assert result.exit_code == 2 and "--scale" in result.stderr
+    # --per-material on anyone's model: its material on the quad, normal-mapped from its own
+    # normalTexture (one material: the picture is the named file)
+    quad = tmp_path / "quad.png"
+    result = CliRunner().invoke(cli, ["preview", f"{KHRONOS}/Lantern/Lantern.gltf", "-o",
+                                      str(quad), "--size", "32", "--per-material", "--json"])
+    assert result.exit_code == 0, result.output
+    (entry,) = json.loads(result.stdout)
+    assert entry["material"] == "LanternPost_Mat" and entry["frames"][0]["method"] == "normal"
+    assert io.read_image(quad).pixels.max() > 0

@@ -101,7 +101,10 @@ def command(input_path, output, method, scale, size, view, light_count, mesh, pe
         _whole_asset(input_path, asset_preview.load_gltf_asset(input_path), output, view,
                      light_count, (width, height), as_json, quiet)
         return
-    loaded = load_input(input_path, method=method, scale=scale)
+    if is_model and method is None and scale is None:
+        loaded = asset_preview.model_input(input_path)  # any model, its own maps
+    else:
+        loaded = load_input(input_path, method=method, scale=scale)
     lights = (preview.ring_lights(light_count) if light_count
               else loaded.lights or preview.ring_lights(1))
     camera = cameras.camera_for_view(*parse_view(view or "45,30"))
@@ -129,13 +132,15 @@ def command(input_path, output, method, scale, size, view, light_count, mesh, pe
         # the pyramid tracers need a tiling map: a clamp-edged decal's sheet leaves them out
         methods = [m for m in METHODS
                    if m not in PYRAMID_METHODS or sheet_material.edges != "clamp"]
+        base = loaded.base_color_maps.get(material.name)
         if sheet:
             image, renders = preview.contact_sheet(geometry, sheet_material, methods, lights,
                                                    camera, surface_map=surface,
-                                                   size=(width, height), mipmaps=True)
+                                                   size=(width, height), mipmaps=True,
+                                                   base_color_map=base)
         else:
             render = preview.render(geometry, material, lights, camera, surface_map=surface,
-                                    size=(width, height), mipmaps=True)
+                                    size=(width, height), mipmaps=True, base_color_map=base)
             image, renders = render.image, [render]
         io.write_image(path, preview.to_display(image), bits=8)
         entry = {"material": material.name, "output": path, "renderer": renders[0].renderer,

@@ -26,6 +26,7 @@ import numpy as np
 from surfmaps import gltf_document, io, meshes, parameters, scene_graph, tangents
 from surfmaps import plan as plan_module
 from surfmaps.errors import InputError, UsageError
+from surfmaps.inputs import PreviewInput
 from surfmaps.materials import (
     METHODS,
     NORMAL_MAPPED_METHODS,
@@ -244,6 +245,24 @@ def gltf_materials(path, *, policy=None) -> tuple[list[tuple[Material, np.ndarra
     if not found:
         raise InputError("the model has no materials", path=doc.path)
     return found, list(dict.fromkeys(notes))
+
+
+def model_input(path, *, policy=None) -> PreviewInput:
+    """A glTF model's materials as ``surfmaps.inputs.PreviewInput`` (what the per-material
+    preview and validation take): ``gltf_materials``' materials, surface and base colour
+    maps by material name (a surfmaps material's as baked, anyone's from its own textures)."""
+    found, _notes = gltf_materials(path, policy=policy)
+    materials, surface_maps, base_color_maps = [], {}, {}
+    for material, surface, base in found:
+        if material.name in surface_maps or any(m.name == material.name for m in materials):
+            continue  # two materials of one name: the first is shown
+        materials.append(material)
+        if surface is not None:
+            surface_maps[material.name] = surface
+        if base is not None:
+            base_color_maps[material.name] = base
+    return PreviewInput(materials=materials, surface_maps=surface_maps,
+                        base_color_maps=base_color_maps)
 
 
 def load_gltf_asset(path, *, policy=None) -> Asset:
