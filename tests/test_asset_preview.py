@@ -17,10 +17,14 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
+from conftest import SAMPLES
 from surfmaps import io, meshes
+from surfmaps.bake import osg_read
+from surfmaps.bake.scene import bake_scene
 from surfmaps.cli.main import cli
 from surfmaps.errors import RenderUnavailableError
-from surfmaps.materials import load_scene
+from surfmaps.inputs import load_bake_input
+from surfmaps.materials import PARALLAX_METHODS, load_scene
 from surfmaps.render import asset_preview
 
 KHRONOS = "/work/shared/peer-data/khronos"
@@ -154,3 +158,31 @@ def test_cli_previews_the_whole_model(tmp_path):
     (entry,) = json.loads(result.stdout)
     assert entry["material"] == "LanternPost_Mat" and entry["frames"][0]["method"] == "normal"
     assert io.read_image(quad).pixels.max() > 0
+
+
+def test_baked_osgt_previews_as_its_scene(tmp_path):
+    """The .osgt read back (bake.osg_read) draws what the scene it was baked from draws: the
+    same methods and parameters, and the same picture up to the 16-bit texture codes
+    (1/65535 of a normal or height component moves a colour by far less than 1e-4)."""
+    scene = load_bake_input(str(SAMPLES / "scenes" / "sample.toml"))
+    bake_scene(scene, tmp_path, ("osgt",), validate=False)
+    asset = osg_read.load_osgt_asset(tmp_path / "sample.osgt")
+    expected = [scene.materials[m.material] for m in scene.meshes]
+    assert [p.material.method for p in asset.parts] == [m.method for m in expected]
+    for part, material in zip(asset.parts, expected):
+        if material.method in PARALLAX_METHODS:  # the others bake the scale into the normals
+            assert part.material.scale == pytest.approx(material.scale, rel=1e-6)  # float32
+        assert (part.material.min_steps, part.material.max_steps, part.material.shadows,
+                part.material.silhouettes) == (material.min_steps, material.max_steps,
+                                               material.shadows, material.silhouettes)
+    assert len(asset.lights) == len(scene.lights)
+    ours, _ = _render(asset, view=(30.0, 20.0), size=(96, 64))
+    theirs, _ = _render(asset_preview.load_scene_asset(scene), view=(30.0, 20.0), size=(96, 64))
+    assert np.percentile(np.abs(ours.image - theirs.image), 99) < 1e-4
+    assert (ours.image[..., 3] > 0.5).mean() > 0.05
+    result = CliRunner().invoke(cli, ["preview", str(tmp_path / "sample.osgt"), "-o",
+                                      str(tmp_path / "o.png"), "--size", "32", "-q"])
+    assert result.exit_code == 0, result.output
+    result = CliRunner().invoke(cli, ["preview", str(tmp_path / "sample.osgt"), "-o",
+                                      str(tmp_path / "o.png"), "--per-material"])
+    assert result.exit_code == 2

@@ -9,6 +9,7 @@ import click
 from dataclasses import replace
 
 from surfmaps import io
+from surfmaps.bake import osg_read
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
 from surfmaps.materials import METHODS, PRIMITIVES, PYRAMID_METHODS
@@ -53,9 +54,9 @@ def _output_for(output: str, name: str, count: int) -> str:
 
 @click.command(help="Render headlessly with the bundled GLSL shaders (OpenGL 3.3 through "
                     "EGL; llvmpipe works) and write the picture. INPUT is a height map "
-                    "(previewed with --method, default pom), a material TOML, a scene TOML or "
-                    "a glTF model (.glb/.gltf). A scene or model is rendered whole: its meshes "
-                    "placed by their nodes, each with its material and method (a model's "
+                    "(previewed with --method, default pom), a material TOML, a scene TOML, "
+                    "a glTF model (.glb/.gltf) or a baked .osgt. A scene or model is rendered "
+                    "whole: its meshes placed by their nodes, each with its material and method (a model's "
                     "other materials normal-mapped from their own normalTexture; skinned "
                     "meshes in their bind pose), lit by the scene's lights or a default rig, "
                     "from the scene's camera or one framing the asset (--view orbits it). "
@@ -93,6 +94,13 @@ def command(input_path, output, method, scale, size, view, light_count, mesh, pe
     width, height = parse_size(size)
     is_model = input_path.lower().endswith((".glb", ".gltf"))
     whole = not (sheet or per_material or mesh != "quad")
+    if input_path.lower().endswith(".osgt"):
+        if not whole or method is not None or scale is not None:
+            raise UsageError(f"{input_path}: an .osgt asset is previewed whole, as baked "
+                             f"(no --per-material, --sheet, --mesh, --method or --scale)")
+        _whole_asset(input_path, osg_read.load_osgt_asset(input_path), output, view,
+                     light_count, (width, height), as_json, quiet)
+        return
     if whole and is_model:
         if method is not None or scale is not None:
             raise UsageError(f"{input_path}: --method and --scale do not apply to a whole "

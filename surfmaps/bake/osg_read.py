@@ -1,0 +1,168 @@
+"""Read back an OpenSceneGraph .osgt that ``surfmaps.bake.osg`` wrote, as a whole asset to
+preview (``surfmaps.render.asset_preview.Asset``).
+
+Per Geode (``osg.summary``): the geometry (VertexArray: positions with the scene translation
+already applied, NormalArray, TexCoordArrayList[0]: uv v up, the tangent at generic location 6,
+DrawElementsUInt TRIANGLES), the method from the fragment program's ``METHOD_<NAME>`` define
+(else ``normal`` by USE_NORMAL_MAP, else ``blinn_phong`` / ``phong`` by SPECULAR_BLINN), the flags SOFT_SHADOWS and
+SILHOUETTES, every material parameter from its osg::Uniform through ``surfmaps.parameters``,
+the edges from the surface texture's WRAP_S, the surface map (unit 0) and base colour map
+(unit 1) from their files beside the .osgt, and the lights from the ``u_light_*`` uniforms.
+The file holds no camera: the preview frames the asset. Only files this writer made are
+understood; anything else is an InputError naming the file.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from surfmaps import io, resources
+from surfmaps.bake import osg
+from surfmaps.errors import InputError, SurfmapsError
+from surfmaps.materials import METHODS, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, Material
+from surfmaps.materials import PointLight
+from surfmaps.meshes import Mesh
+from surfmaps.parameters import BY_UNIFORM
+from surfmaps.render.asset_preview import Asset, AssetPart
+from surfmaps.surface import as_float_map, as_rgb
+
+#: Generic vertex attribute location of the tangent (the writer's AttribBinding).
+TANGENT_LOCATION = 6
+
+
+def _numbers(values, path, what) -> np.ndarray:
+    try:
+        array = np.asarray(values, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise InputError(f"{what}: values are not numbers", path=path) from None
+    if not np.all(np.isfinite(array)):
+        raise InputError(f"{what}: values hold NaN or Inf", path=path)
+    return array
+
+
+def _array(entry, key, index, width, path, name):
+    arrays = entry["arrays"].get(key) or []
+    if index >= len(arrays) or arrays[index] is None:
+        return None
+    return _numbers(arrays[index]["values"], path, f"{name}.{key}").reshape(-1, width)
+
+
+def _method(defines: set[str]) -> str:
+    for method in METHODS:
+        if f"METHOD_{method.upper()}" in defines:
+            return method
+    if "USE_NORMAL_MAP" in defines:
+        return "normal"
+    return "blinn_phong" if "SPECULAR_BLINN" in defines else "phong"
+
+
+def _material(name: str, entry: dict, path: str) -> Material:
+    lines = (entry.get("program") or {}).get("shaders", {}).get("FRAGMENT", [])
+    defines = {line.split()[1] for line in lines if line.startswith("#define ")
+               and len(line.split()) > 1}
+    material = Material(name=name, method=_method(defines))
+    material.shadows = "SOFT_SHADOWS" in defines
+    material.silhouettes = "SILHOUETTES" in defines
+    for uniform, data in entry["uniforms"].items():
+        parameter = BY_UNIFORM.get(uniform)
+        if parameter is None:
+            continue
+        values = _numbers(data["values"], path, f"{name}.{uniform}")
+        if parameter.glsl == "vec3":
+            value = tuple(float(v) for v in values[:3])
+        elif parameter.glsl == "int":
+            value = int(round(float(values[0])))
+        else:
+            value = float(values[0])
+        setattr(material, parameter.target, value)
+    surface = entry["textures"].get(0) or {}
+    material.edges = "wrap" if surface.get("WRAP_S") in (None, "REPEAT") else "clamp"
+    return material
+
+
+def _lights(entry: dict, path: str) -> list[PointLight] | None:
+    uniforms = entry["uniforms"]
+    if "u_light_position" not in uniforms:
+        return None
+    count = len(_numbers(uniforms["u_light_position"]["values"], path, "lights")) // 3
+
+    def get(key, default):
+        if key not in uniforms:
+            return np.tile(default, (count, 1))
+        return _numbers(uniforms[key]["values"], path, key).reshape(-1, 3)[:count]
+
+    position = get("u_light_position", None)
+    ambient = get("u_light_ambient", (0.1, 0.1, 0.1))
+    diffuse = get("u_light_diffuse", (1.0, 1.0, 1.0))
+    specular = get("u_light_specular", (1.0, 1.0, 1.0))
+    attenuation = get("u_light_attenuation", (1.0, 0.0, 0.0))
+    return [PointLight(position=tuple(position[i]), ambient=tuple(ambient[i]),
+                       diffuse=tuple(diffuse[i]), specular=tuple(specular[i]),
+                       constant_attenuation=float(attenuation[i][0]),
+                       linear_attenuation=float(attenuation[i][1]),
+                       quadratic_attenuation=float(attenuation[i][2]))
+            for i in range(count)]
+
+
+def load_osgt_asset(path: str | os.PathLike) -> Asset:
+    """The parts of a surfmaps .osgt (see the module doc), in scene coordinates, with the
+    file's lights and no camera. Raises InputError naming the file."""
+    path = os.fspath(path)
+    try:
+        text = resources.read_bytes(path, name=path).decode("utf-8")
+        geodes = osg.summary(text)
+    except SurfmapsError:
+        raise
+    except (UnicodeDecodeError, ValueError, KeyError, IndexError, TypeError) as error:
+        raise InputError(f"cannot read .osgt: {type(error).__name__}: {error}",
+                         path=path) from None
+    folder = os.path.dirname(os.path.abspath(path))
+    parts, lights, maps = [], None, {}
+    for name, entry in geodes.items():
+        positions = _array(entry, "VertexArray", 0, 3, path, name)
+        if positions is None or not entry.get("primitives"):
+            continue
+        faces = np.concatenate([_numbers(p["indices"], path, f"{name}.indices")
+                                for p in entry["primitives"] if p["mode"] == "TRIANGLES"]
+                               ).reshape(-1, 3).astype(np.int32)
+        if len(faces) and (faces.min() < 0 or faces.max() >= len(positions)):
+            raise InputError(f"{name}: triangle indices out of range", path=path)
+        tangents = _array(entry, "VertexAttribArrayList", TANGENT_LOCATION, 4, path, name)
+        normals = _array(entry, "NormalArray", 0, 3, path, name)
+        uvs = _array(entry, "TexCoordArrayList", 0, 2, path, name)
+        for what, array, width in (("normals", normals, 3), ("uvs", uvs, 2),
+                                   ("tangents", tangents, 4)):
+            if (array is None and what != "tangents") or (
+                    array is not None and array.shape != (len(positions), width)):
+                raise InputError(f"{name}: {what} missing or not one per vertex", path=path)
+        mesh = Mesh(positions=positions.astype(np.float32), normals=normals.astype(np.float32),
+                    uvs=uvs.astype(np.float32),
+                    faces=faces, name=f"{os.path.basename(path)}:{name}",
+                    tangents=None if tangents is None else tangents.astype(np.float32))
+        material = _material(name, entry, path)
+        surface = base = None
+        for unit, texture in entry["textures"].items():
+            file = texture.get("file")
+            if file is None:
+                continue
+            resolved = os.path.join(folder, file.strip('"'))
+            if resolved not in maps:
+                maps[resolved] = io.read_image(resolved).pixels
+            if unit == 0 and material.method in NORMAL_MAPPED_METHODS:
+                surface = as_float_map(maps[resolved])
+                if material.method not in PARALLAX_METHODS:
+                    surface = np.ascontiguousarray(surface[..., :3])
+            elif unit == 1:
+                base = as_rgb(maps[resolved])
+                material.base_color_map = resolved
+        if material.method in NORMAL_MAPPED_METHODS and (surface is None or tangents is None):
+            raise InputError(f"{name}: method {material.method} without its surface texture or "
+                             f"tangents", path=path)
+        lights = lights or _lights(entry, path)
+        parts.append(AssetPart(mesh=mesh, material=material, model=np.eye(4),
+                               surface_map=surface, base_color_map=base))
+    if not parts:
+        raise InputError("no surfmaps geometry in the file", path=path)
+    return Asset(path=path, parts=parts, lights=lights, camera=None)
