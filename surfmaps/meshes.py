@@ -98,8 +98,9 @@ def load(path: str | os.PathLike, *, policy=None) -> list[Mesh]:
     return [_checked(mesh, path) for mesh in raw]
 
 
-def _checked(mesh: Mesh, path: str) -> Mesh:
-    """Validate one loaded mesh and fill in missing normals (area-weighted)."""
+def _checked(mesh: Mesh, path: str, require_uvs: bool = True) -> Mesh:
+    """Validate one loaded mesh and fill in missing normals (area-weighted); without
+    ``require_uvs`` a mesh without UVs gets zero UVs and a note saying so."""
     where = f"{mesh.name}: " if mesh.name else ""
     positions = np.asarray(mesh.positions, dtype=np.float32).reshape(-1, 3)
     faces = np.asarray(mesh.faces)
@@ -112,6 +113,9 @@ def _checked(mesh: Mesh, path: str) -> Mesh:
                         f"found {int(faces.min())}..{int(faces.max())})", path=path)
     if not np.all(np.isfinite(positions)):
         raise MeshError(f"{where}positions hold NaN or Inf", path=path)
+    if (mesh.uvs is None or len(mesh.uvs) == 0) and not require_uvs:
+        mesh.uvs = np.zeros((len(positions), 2), np.float32)
+        mesh.notes = [*mesh.notes, "no texture coordinates (UVs): drawn without textures"]
     if mesh.uvs is None or len(mesh.uvs) == 0:
         raise MeshError(f"{where}no texture coordinates (UVs): tangents and UV bounds need them",
                         path=path)
@@ -237,13 +241,16 @@ class PlacedMesh:
     skinned: bool = False
 
 
-def load_placed(path: str | os.PathLike, *, policy=None, doc=None) -> list[PlacedMesh]:
+def load_placed(path: str | os.PathLike, *, policy=None, doc=None,
+                require_uvs: bool = True) -> list[PlacedMesh]:
     """Every mesh of a file placed as its file places it: for glTF one PlacedMesh per
     (mesh node of the default scene, triangle primitive), with the node's world matrix from the
     node hierarchy (``scene_graph.mesh_instances``); a glTF whose nodes place no mesh, and every
     OBJ/PLY/.npz mesh, comes at the identity. Meshes are checked as ``load`` checks them (one
     check per primitive, shared by its instances). doc: an already loaded
-    ``gltf_document.GltfDocument`` of ``path``. Raises MeshError like ``load``."""
+    ``gltf_document.GltfDocument`` of ``path``. require_uvs: False lets a glTF mesh without
+    TEXCOORD_0 through with zero UVs and a note (a preview draws it untextured). Raises
+    MeshError like ``load``."""
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower()
     if ext not in (".glb", ".gltf"):
@@ -253,7 +260,7 @@ def load_placed(path: str | os.PathLike, *, policy=None, doc=None) -> list[Place
             raise MeshError("file not found" if not os.path.exists(path) else
                             "not a regular file", path=path)
         doc = gltf_document.load(path, policy)
-    prims = {index: [(p, m, _checked(mesh, path)) for p, m, mesh in found]
+    prims = {index: [(p, m, _checked(mesh, path, require_uvs)) for p, m, mesh in found]
              for index, found in _gltf_primitive_meshes(doc, path).items()}
     if not any(prims.values()):
         raise MeshError("no triangle meshes in the file", path=path)

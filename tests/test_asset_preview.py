@@ -18,11 +18,11 @@ import pytest
 from click.testing import CliRunner
 
 from conftest import SAMPLES
-from surfmaps import io, meshes
+from surfmaps import gltf_document, gltf_save, io, meshes
 from surfmaps.bake import osg_read
 from surfmaps.bake.scene import bake_scene
 from surfmaps.cli.main import cli
-from surfmaps.errors import RenderUnavailableError
+from surfmaps.errors import MeshError, RenderUnavailableError
 from surfmaps.inputs import load_bake_input
 from surfmaps.materials import PARALLAX_METHODS, load_scene
 from surfmaps.render import asset_preview
@@ -186,3 +186,18 @@ def test_baked_osgt_previews_as_its_scene(tmp_path):
     result = CliRunner().invoke(cli, ["preview", str(tmp_path / "sample.osgt"), "-o",
                                       str(tmp_path / "o.png"), "--per-material"])
     assert result.exit_code == 2
+
+
+def test_a_model_without_uvs_is_drawn_untextured(tmp_path):
+    doc = gltf_document.load(f"{KHRONOS}/BoxTextured/BoxTextured.glb")
+    del doc.json["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"]
+    gltf_save.save(doc, tmp_path / "bare.glb")
+    asset = asset_preview.load_gltf_asset(tmp_path / "bare.glb")
+    assert [p.material.method for p in asset.parts] == ["blinn_phong"]
+    assert asset.parts[0].base_color_map is None
+    assert any("no texture coordinates" in note for note in asset.notes)
+    result, camera = _render(asset, size=(64, 64))
+    assert np.all(np.isfinite(result.image))
+    _assert_box_matches(result.image, asset_preview.world_points(asset), camera)
+    with pytest.raises(MeshError, match="no texture coordinates"):
+        meshes.load_placed(tmp_path / "bare.glb")  # the bake still needs them

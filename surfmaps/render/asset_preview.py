@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -270,7 +270,7 @@ def load_gltf_asset(path, *, policy=None) -> Asset:
     unit sphere). Raises MeshError / InputError naming the file."""
     path = os.fspath(path)
     doc = gltf_document.load(path, policy)
-    placed = meshes.load_placed(path, doc=doc)
+    placed = meshes.load_placed(path, doc=doc, require_uvs=False)
     notes: list[str] = []
     cache: dict = {}
     materials: dict = {}
@@ -282,6 +282,12 @@ def load_gltf_asset(path, *, policy=None) -> Asset:
                                                            notes)
         material, surface, base = materials[item.material_index]
         mesh = item.mesh
+        notes.extend(f"{mesh.name}: {note}" for note in mesh.notes)
+        if any("no texture coordinates" in note for note in mesh.notes) and (
+                surface is not None or base is not None):
+            # nothing to sample the maps with: lit with the material's colours only
+            material, surface, base = replace(material, method="blinn_phong",
+                                              base_color_map=None), None, None
         if material.method in NORMAL_MAPPED_METHODS and mesh.tangents is None:
             if id(mesh) not in with_tangents:  # one MikkTSpace run per primitive
                 with_tangents[id(mesh)] = tangents.with_tangents(mesh)[0]

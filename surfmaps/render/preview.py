@@ -341,7 +341,8 @@ def render_scene(scene, camera: Camera | None = None, *, lights=None, size=(512,
     """Render every mesh of a ``surfmaps.materials.Scene`` with its material in one picture.
 
     Meshes are primitives ("quad", "cube", "cylinder", "sphere") or files (every primitive of
-    the file), moved by their translation; tangents are computed (surfmaps.tangents) where a
+    the file, placed by the file's node hierarchy), placed by the entry's translation, rotation
+    and scale; tangents are computed (surfmaps.tangents) where a
     material normal-maps and the file has none; silhouette bounds are per mesh. camera:
     default the scene's; lights: default the scene's. surface_maps: material name -> map
     (default built from the material's files). ``defines`` of the result is the first mesh's;
@@ -359,14 +360,14 @@ def render_scene(scene, camera: Camera | None = None, *, lights=None, size=(512,
             material = scene.materials[entry.material]
             if material.name not in maps:
                 maps[material.name] = surface_map_for_material(material)
-            model = np.eye(4)
-            model[:3, 3] = entry.translation
-            for mesh in _scene_meshes(entry.source, plan_module.needs(material, len(lights))):
+            placement = entry.matrix()
+            for mesh, matrix in _scene_meshes(entry.source,
+                                              plan_module.needs(material, len(lights))):
                 drawables.append(_prepare(
                     ctx, mesh, material, lights, camera, surface_map=maps[material.name],
                     base_color_map=None, bounds=None, aspect=width / height, study=False,
                     lighting=None, normal_convention="opengl", mipmaps=mipmaps,
-                    resources=resources, model=model))
+                    resources=resources, model=placement @ matrix))
         image, times, _rays = _frames(ctx, drawables, (width, height), False, frames, resources)
         first = drawables[0]
         return RenderResult(image=image, frame_ms=float(np.median(times)),
@@ -417,13 +418,14 @@ def render_parts(parts, camera: Camera, lights, *, size=(512, 512), frames: int 
             resource.release()
 
 
-def _scene_meshes(source: str, the_plan) -> list[Mesh]:
+def _scene_meshes(source: str, the_plan) -> list[tuple[Mesh, np.ndarray]]:
+    """(mesh, world matrix from the file's nodes) of a scene entry's source."""
     if source in PRIMITIVES:
-        return [mesh_for(source)]
-    loaded = meshes.load(source)
+        return [(mesh_for(source), np.eye(4))]
+    loaded = [(p.mesh, p.matrix) for p in meshes.load_placed(source)]
     if the_plan.needs_tangents:
-        loaded = [mesh if mesh.tangents is not None else tangents.with_tangents(mesh)[0]
-                  for mesh in loaded]
+        loaded = [(mesh if mesh.tangents is not None else tangents.with_tangents(mesh)[0], m)
+                  for mesh, m in loaded]
     return loaded
 
 
