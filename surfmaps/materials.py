@@ -216,14 +216,26 @@ class SceneMesh:
 
 
 @dataclass
+class SceneModel:
+    """A user's glTF model (``[[models]]``) and which of its materials get which of the
+    scene's materials: glTF material name (or ``materials[N]``) -> scene material name. The
+    bake writes the model with those materials applied (surfmaps.bake.apply)."""
+
+    source: str
+    apply: dict[str, str] = field(default_factory=dict)
+
+
+@dataclass
 class Scene:
-    """Materials by name, meshes that use them, up to MAX_LIGHTS point lights and a camera."""
+    """Materials by name, meshes that use them, up to MAX_LIGHTS point lights and a camera;
+    models: glTF models whose materials get scene materials applied."""
 
     materials: dict[str, Material] = field(default_factory=dict)
     meshes: list[SceneMesh] = field(default_factory=list)
     lights: list[PointLight] = field(default_factory=lambda: [PointLight()])
     camera: Camera = field(default_factory=Camera)
     path: str | None = None
+    models: list[SceneModel] = field(default_factory=list)
 
 
 # --------------------------------------------------------------------------------------------
@@ -240,7 +252,8 @@ _LIGHT_KEYS = ("position", "ambient", "diffuse", "specular", "constant_attenuati
                "linear_attenuation", "quadratic_attenuation")
 _CAMERA_KEYS = ("position", "target", "up", "fov_deg")
 _MESH_KEYS = ("source", "material", "translation", "rotation", "scale", "name")
-_SCENE_KEYS = ("materials", "meshes", "lights", "camera")
+_SCENE_KEYS = ("materials", "meshes", "models", "lights", "camera")
+_MODEL_KEYS = ("source", "apply")
 
 
 class _Table:
@@ -525,11 +538,29 @@ def load_scene(path: str | os.PathLike) -> Scene:
         material.name = name
         materials[name] = material
 
+    models = []
+    for table in top.table_list("models", _MODEL_KEYS) or []:
+        if table.string("source") is None:
+            raise table.error("source", "is missing: a glTF model (.glb or .gltf)")
+        source = table.file("source")
+        if not source.lower().endswith((".glb", ".gltf")):
+            raise table.error("source", f"must be a glTF model (.glb or .gltf), not {source}")
+        assignments = table.data.get("apply")
+        if not isinstance(assignments, dict) or not assignments:
+            raise table.error("apply", "must be a table naming at least one of the model's "
+                                       "materials = a material of this scene")
+        for gltf_name, name in assignments.items():
+            if not isinstance(name, str) or name not in materials:
+                raise table.error("apply", f"{gltf_name} = {name!r} names no material of this "
+                                           f"scene (materials: {', '.join(materials)})")
+        models.append(SceneModel(source=source, apply=dict(assignments)))
+
     mesh_tables = top.table_list("meshes", _MESH_KEYS)
-    if not mesh_tables:
-        raise top.error("meshes", "is missing: a scene needs at least one [[meshes]]")
+    if not mesh_tables and not models:
+        raise top.error("meshes", "is missing: a scene needs at least one [[meshes]] (or "
+                                  "[[models]])")
     meshes = []
-    for table in mesh_tables:
+    for table in mesh_tables or []:
         source = table.string("source")
         if source is None:
             raise table.error("source", f"is missing: a mesh file or one of "
@@ -557,7 +588,8 @@ def load_scene(path: str | os.PathLike) -> Scene:
 
     camera_table = top.table("camera", _CAMERA_KEYS)
     camera = Camera() if camera_table is None else _camera_from(camera_table)
-    return Scene(materials=materials, meshes=meshes, lights=lights, camera=camera, path=path)
+    return Scene(materials=materials, meshes=meshes, lights=lights, camera=camera, path=path,
+                 models=models)
 
 
 def _light_from(table: _Table) -> PointLight:

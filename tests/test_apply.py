@@ -149,3 +149,34 @@ def test_bad_assignments_write_nothing(tmp_path):
     result = CliRunner().invoke(cli, ["apply", str(BOX), "-m", "Texture", "-o", str(out)])
     assert result.exit_code == 2
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_scene_applies_its_materials_to_a_model(tmp_path):
+    scene = tmp_path / "scene.toml"
+    scene.write_text(f'[materials.bricks]\nfile = "{BRICKS}"\n'
+                     f'[[meshes]]\nsource = "quad"\nmaterial = "bricks"\n'
+                     f'[[models]]\nsource = "{BOX}"\napply = {{ Texture = "bricks" }}\n')
+    out = tmp_path / "out"
+    result = CliRunner().invoke(cli, ["bake", str(scene), "-o", str(out), "--format", "glb",
+                                      "--format", "osgt", "--no-validate", "--json"])
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    assert str(out / "BoxTextured.glb") in report["outputs"]
+    assert {"scene.glb", "scene.osgt", "BoxTextured.glb"} <= {p.name for p in out.iterdir()}
+    assert any("model" in item["what"] for item in report["left_out"])
+    written = gd.load(out / "BoxTextured.glb")
+    assert written.items("materials")[0]["extensions"][EXTENSION]["method"] == "pom"
+    _assert_kept(gd.load(BOX), written, {0})
+    # a scene of models only; and a model material naming no scene material
+    only = tmp_path / "only.toml"
+    only.write_text(f'[materials.bricks]\nfile = "{BRICKS}"\n'
+                    f'[[models]]\nsource = "{BOX}"\napply = {{ Texture = "bricks" }}\n')
+    result = CliRunner().invoke(cli, ["bake", str(only), "-o", str(tmp_path / "o2"),
+                                      "--no-validate", "-q"])
+    assert result.exit_code == 0, result.output
+    assert [p.name for p in (tmp_path / "o2").iterdir()] == ["BoxTextured.glb"]
+    only.write_text(f'[materials.bricks]\nfile = "{BRICKS}"\n'
+                    f'[[models]]\nsource = "{BOX}"\napply = {{ Texture = "brick" }}\n')
+    result = CliRunner().invoke(cli, ["bake", str(only), "-o", str(tmp_path / "o3")])
+    assert result.exit_code == 1 and "models[0].apply" in result.stderr
+    assert not (tmp_path / "o3").exists()

@@ -3,6 +3,7 @@
 import click
 
 from surfmaps import inputs
+from surfmaps.bake import apply
 from surfmaps.bake import scene as bake
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
@@ -43,8 +44,8 @@ def command(source, output, formats, mesh, no_validate, previews, as_json, quiet
         raise UsageError(f"{source}: a material file needs --mesh MESH (a mesh file or one of "
                          f"{', '.join(PRIMITIVES)})")
     scene = bake.load_bake_input(source, mesh)
-    result = bake.bake_scene(scene, output, formats, validate=not no_validate,
-                             previews=previews)
+    result = apply.bake_with_models(scene, output, formats, validate=not no_validate,
+                                    previews=previews)
     quiet = quiet or as_json
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet)

@@ -31,9 +31,10 @@ from surfmaps import validate as validate_module
 from surfmaps.bake import textures
 from surfmaps.bake.gltf import CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR, REPEAT
 from surfmaps.bake.gltf import parallax_extension
+from surfmaps.bake.scene import DEFAULT_FORMATS, BakeResult, bake_scene
 from surfmaps.errors import RenderUnavailableError, UsageError
 from surfmaps.materials import AUTO, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PYRAMID_METHODS
-from surfmaps.materials import Material
+from surfmaps.materials import Material, Scene
 from surfmaps.parameters import EXTENSION
 from surfmaps.select import budget
 
@@ -116,6 +117,14 @@ def _png_bytes(texels) -> bytes:
             return handle.read()
 
 
+@dataclass
+class PreparedModel:
+    """A model with materials applied in memory, checked and validated, not yet written."""
+
+    doc: object
+    result: ApplyResult
+
+
 def apply_materials(model: str | os.PathLike, assignments: dict[str, Material],
                     output: str | os.PathLike, *, validate: bool = True, policy=None
                     ) -> ApplyResult:
@@ -125,6 +134,24 @@ def apply_materials(model: str | os.PathLike, assignments: dict[str, Material],
     Raises UsageError (unknown material, a method with nothing to apply), MeshError /
     InputError (the model), ValidationFailedError (a preview disagrees with the reference;
     nothing is written). Without an OpenGL context validation is skipped with a warning."""
+    prepared = prepare(model, assignments, validate=validate, policy=policy)
+    return write(prepared, output)
+
+
+def write(prepared: PreparedModel, output: str | os.PathLike) -> ApplyResult:
+    """Save a prepared model (atomically, ``gltf_save.save``); returns its ApplyResult with
+    the files written added to ``outputs``."""
+    start = time.perf_counter()
+    prepared.result.outputs.extend(gltf_save.save(prepared.doc, output))
+    prepared.result.seconds["write"] = prepared.result.seconds.get("write", 0.0) + \
+        time.perf_counter() - start
+    return prepared.result
+
+
+def prepare(model: str | os.PathLike, assignments: dict[str, Material], *,
+            validate: bool = True, policy=None) -> PreparedModel:
+    """Everything ``apply_materials`` does but the write: load, check, bake the textures,
+    validate, edit the document in memory."""
     started = time.perf_counter()
     result = ApplyResult()
     doc = gltf_document.load(model, policy)
@@ -187,6 +214,43 @@ def apply_materials(model: str | os.PathLike, assignments: dict[str, Material],
         if report.status == "skipped" and report.reason != "not a material asked for":
             result.warnings.append(f"{report.label}: no tangents: {report.reason}")
     result.seconds["tangents"] = time.perf_counter() - start
-    result.outputs = gltf_save.save(doc, output)
-    result.seconds["total"] = time.perf_counter() - started
+    result.seconds["prepare"] = time.perf_counter() - started
+    return PreparedModel(doc=doc, result=result)
+
+
+# scenes with [[models]] -------------------------------------------------------------------
+
+
+def bake_with_models(scene: Scene, out_dir: str | os.PathLike,
+                     formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True,
+                     previews: bool = True) -> BakeResult:
+    """``bake_scene`` for a scene that may also name ``[[models]]``: every model is loaded,
+    checked, applied and validated first, then the scene's meshes are baked (when it has any)
+    and each model is written as ``out_dir/<model stem>.<glb|gltf>`` for each glTF format
+    (``<stem>_model`` when that is the scene's own name); an .osgt is never made from a user's
+    model (listed in ``left_out``). Returns the BakeResult with the models' files, validation
+    and warnings added."""
+    prepared = [(model, prepare(model.source,
+                                {gltf: scene.materials[name] for gltf, name in
+                                 model.apply.items()}, validate=validate))
+                for model in scene.models]
+    result = bake_scene(scene, out_dir, formats, validate=validate, previews=previews) \
+        if scene.meshes else BakeResult()
+    out_dir = os.fspath(out_dir)
+    os.makedirs(out_dir, exist_ok=True)
+    scene_stem = os.path.splitext(os.path.basename(scene.path or "scene"))[0]
+    for model, ready in prepared:
+        stem = os.path.splitext(os.path.basename(model.source))[0]
+        if stem == scene_stem and scene.meshes:
+            stem = f"{stem}_model"
+        for fmt in dict.fromkeys(formats):
+            if fmt == "osgt":
+                result.left_out.append(("osgt", f"model {model.source}",
+                                        "a user's glTF model is written as glTF only"))
+                continue
+            write(ready, os.path.join(out_dir, f"{stem}.{fmt}"))
+        result.outputs.extend(ready.result.outputs)
+        result.warnings.extend(f"{model.source}: {w}" for w in ready.result.warnings)
+        for key, report in ready.result.validation.items():
+            result.validation[f"{stem}:{key}"] = report
     return result
