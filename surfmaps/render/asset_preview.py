@@ -82,10 +82,8 @@ def world_points(asset: Asset) -> np.ndarray:
 
 def _normalising(points: np.ndarray) -> np.ndarray:
     """(4, 4) uniform scale + translation taking ``points`` into the unit sphere at the origin
-    (centre: the middle of their bounding box; radius: the farthest point from it). A single
-    point (zero radius) is only moved."""
-    centre = (points.min(axis=0) + points.max(axis=0)) / 2
-    radius = float(np.max(np.linalg.norm(points - centre, axis=1)))
+    (``bounding_sphere``). A single point (zero radius) is only moved."""
+    centre, radius = bounding_sphere(points)
     s = 1.0 / radius if radius > 0 and math.isfinite(radius) else 1.0
     m = np.eye(4) * s
     m[3, 3] = 1.0
