@@ -13,11 +13,11 @@ the model's real geometry, not on the preview quad. The parts are drawn without 
 and colour is not compared here (the CPU shading reference is the quad's);
 ``surfmaps.validate`` checks both per material.
 
-Pass: no NaN/Inf (a part too small to cover a pixel at that view has nothing to compare), fetch counts equal on ``Tolerances.fetch_agreement`` of the covered pixels,
+Pass: no NaN/Inf, fetch counts equal on ``Tolerances.fetch_agreement`` of the covered pixels,
 uv p99 ≤ ``Tolerances.uv_p99_texels`` (surfmaps.validate gives the reasons), and every
 fragment the GPU kept kept by the reference's silhouette test (within the coverage
-tolerance). Parts whose method the reference cannot trace are listed for per-material
-validation.
+tolerance). A part too small to cover a pixel at a view has nothing to compare there. Parts
+whose method the reference cannot trace are left to the per-material validation.
 """
 
 from __future__ import annotations

@@ -28,7 +28,7 @@ def test_rotated_scaled_quad_is_baked_in_place(tmp_path):
         ''')
     bake_scene(load_bake_input(scene), tmp_path / "out", ("glb",), validate=False)
     (mesh,) = meshes.load(tmp_path / "out" / "scene.glb")
-    # by hand: corners (±1, ±1, 0) scaled to (±2, ±2, 0), turned about x (y -> z): (±2, 0, ±2);
+    # by hand: corners (±1, ±1, 0) scaled to (±2, ±2, 0), turned about x (y -> z): (±2, 0, ±2)
     # the translation stays the node's. float32 positions of exact values: 1e-6.
     assert np.allclose(np.abs(mesh.positions), [2, 0, 2], atol=1e-6)
     assert np.allclose(mesh.normals, [0, -1, 0], atol=1e-6)  # +z turned to -y

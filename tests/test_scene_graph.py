@@ -113,10 +113,11 @@ def test_scene_meshes_take_rotation_and_scale(tmp_path):
     assert np.allclose(second.matrix() @ [0, 1, 0, 1], [-2, 0, 0, 1], atol=EXACT)
     bad = tmp_path / "bad.toml"
     for value, problem in (("[1, 2]", "3 or 4 numbers"), ("[0, 0, 0, 0]", "must not be zero")):
-        bad.write_text(f'[materials.m]\nmethod = "phong"\n[[meshes]]\nsource = "quad"\nmaterial = "m"\n'
-                       f'rotation = {value}\n')
+        bad.write_text(f'[materials.m]\nmethod = "phong"\n[[meshes]]\nsource = "quad"\n'
+                       f'material = "m"\nrotation = {value}\n')
         with pytest.raises(MaterialError, match=problem):
             load_scene(bad)
-    bad.write_text('[materials.m]\nmethod = "phong"\n[[meshes]]\nsource = "quad"\nmaterial = "m"\nscale = 0\n')
+    bad.write_text('[materials.m]\nmethod = "phong"\n[[meshes]]\nsource = "quad"\n'
+                   'material = "m"\nscale = 0\n')
     with pytest.raises(MaterialError, match="non-zero"):
         load_scene(bad)

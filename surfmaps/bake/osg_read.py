@@ -4,8 +4,8 @@ preview (``surfmaps.render.asset_preview.Asset``).
 Per Geode (``osg.summary``): the geometry (VertexArray: positions with the scene translation
 already applied, NormalArray, TexCoordArrayList[0]: uv v up, the tangent at generic location 6,
 DrawElementsUInt TRIANGLES), the method from the fragment program's ``METHOD_<NAME>`` define
-(else ``normal`` by USE_NORMAL_MAP, else ``blinn_phong`` / ``phong`` by SPECULAR_BLINN), the flags SOFT_SHADOWS and
-SILHOUETTES, every material parameter from its osg::Uniform through ``surfmaps.parameters``,
+(else ``normal`` by USE_NORMAL_MAP, else ``blinn_phong`` / ``phong`` by SPECULAR_BLINN), the
+flags SOFT_SHADOWS and SILHOUETTES, every material parameter from its osg::Uniform through ``surfmaps.parameters``,
 the edges from the surface texture's WRAP_S, the surface map (unit 0) and base colour map
 (unit 1) from their files beside the .osgt, and the lights from the ``u_light_*`` uniforms.
 The file holds no camera: the preview frames the asset. Only files this writer made are
