@@ -67,7 +67,7 @@ def read_materials(path: str | os.PathLike,
         raise InputError("materials: must be an array", path=path)
     found = []
     for index, entry in enumerate(entries):
-        found.append(_read_material(document, index, entry))
+        found.append(read_material(document, index, entry))
     if not found:
         raise InputError("the asset has no materials", path=path)
     return found
@@ -94,7 +94,9 @@ def _numbers(value, count: int, what: str, path: str, *, low: float, high: float
     return numbers
 
 
-def _read_material(document, index: int, entry) -> AssetMaterial:
+def read_material(document, index: int, entry) -> AssetMaterial:
+    """Material ``index`` (its JSON ``entry``) of a loaded surfmaps asset, read strictly (see
+    the module doc); InputError naming the file and the property otherwise."""
     path = document.path
     where = f"materials[{index}]"
     entry = _object(entry, where, path)
@@ -134,7 +136,7 @@ def _read_material(document, index: int, entry) -> AssetMaterial:
     surface = base = None
     if "normalTexture" in entry:
         info = _object(entry["normalTexture"], f"{where}.normalTexture", path)
-        surface, repeat = _texture_pixels(document, info, f"{where}.normalTexture")
+        surface, repeat = texture_pixels(document, info, f"{where}.normalTexture")
         material.edges = "wrap" if repeat else "clamp"
         channels = 4 if method in PARALLAX_METHODS else 3
         if surface.shape[2] < channels:
@@ -146,12 +148,17 @@ def _read_material(document, index: int, entry) -> AssetMaterial:
     if "baseColorTexture" in pbr:
         info = _object(pbr["baseColorTexture"], f"{where}.pbrMetallicRoughness.baseColorTexture",
                        path)
-        base, _ = _texture_pixels(document, info,
+        base, _ = texture_pixels(document, info,
                                   f"{where}.pbrMetallicRoughness.baseColorTexture")
         if base.shape[2] < 3:
             raise InputError(f"{where}.pbrMetallicRoughness.baseColorTexture: an image of "
                              f"{base.shape[2]} channel(s), not RGB(A)", path=path)
     return AssetMaterial(material, surface, base)
+
+
+def colour_factor(value, what: str, path: str) -> tuple[float, float, float]:
+    """The RGB of a glTF colour factor (RGBA, finite, in [0, 1]); InputError otherwise."""
+    return _numbers(value, 4, what, path, low=0.0, high=1.0)[:3]
 
 
 def _index(value, array: list, what: str, path: str) -> int:
@@ -167,7 +174,11 @@ def _shown(value) -> str:
     return text if len(text) <= 30 else text[:30] + "…"
 
 
-def _texture_pixels(document, info: dict, what: str) -> tuple[np.ndarray, bool]:
+def texture_pixels(document, info: dict, what: str, *, cache: dict | None = None
+                   ) -> tuple[np.ndarray, bool]:
+    """(texels as stored, float32 (H, W, C) in [0, 1]; whether the sampler repeats) of a
+    textureInfo ``info``: every index checked against its array and the image's header
+    dimensions before it is decoded. cache: image index -> texels, shared between calls."""
     path = document.path
     textures = document.items("textures")
     texture_index = _index(info.get("index"), textures, f"{what}.index", path)
@@ -177,9 +188,14 @@ def _texture_pixels(document, info: dict, what: str) -> tuple[np.ndarray, bool]:
     images = document.items("images")
     image_index = _index(texture["source"], images, f"textures[{texture_index}].source", path)
     label = f"{path}#images[{image_index}]"
-    data = gltf_document.image_bytes(document, image_index)
-    suffix = check_image_header(data, name=label)
-    pixels = io.read_image_bytes(data, suffix=suffix, name=label).pixels
+    if cache is not None and image_index in cache:
+        pixels = cache[image_index]
+    else:
+        data = gltf_document.image_bytes(document, image_index)
+        suffix = check_image_header(data, name=label)
+        pixels = io.read_image_bytes(data, suffix=suffix, name=label).pixels
+        if cache is not None:
+            cache[image_index] = pixels
     repeat = True
     if "sampler" in texture:
         samplers = document.items("samplers")

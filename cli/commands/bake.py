@@ -3,6 +3,7 @@
 import click
 
 from surfmaps import inputs, resources
+from surfmaps.bake import apply
 from surfmaps.bake import scene as bake
 from surfmaps.cli.options import INPUT_FILE, resource_options
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
@@ -50,8 +51,8 @@ def command(source, output, formats, mesh, no_validate, previews, verbose, root,
                          f"{', '.join(PRIMITIVES)})")
     policy = resources.policy_for(source, root, allow_outside_root)
     scene = bake.load_bake_input(source, mesh, policy)
-    result = bake.bake_scene(scene, output, formats, validate=not no_validate,
-                             previews=previews, policy=policy)
+    result = apply.bake_with_models(scene, output, formats, validate=not no_validate,
+                                    previews=previews, policy=policy)
     quiet = quiet or as_json
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet)

@@ -1,0 +1,107 @@
+"""Every hostile or broken input through the real CLI (a subprocess, as a build service runs it).
+
+The contract (docs/hostile-input.md): the command returns within HANG_SECONDS; a refusal is one
+stderr line ``surfmaps: …`` and exit 1 (2 for options), with no traceback; nothing under the
+output folder holds bytes of a file outside the root; no hidden temporary is left behind; and
+when an extreme-value case succeeds, the normals it wrote are finite and unit length.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import hostile_corpus
+from hostile_corpus import CANARY
+
+#: A command that has not answered by then is taken as hanging (the slowest honest refusal
+#: here, the PNG bomb, reads only the header: well under a second).
+HANG_SECONDS = 60
+
+
+@pytest.fixture(scope="module")
+def corpus(tmp_path_factory):
+    base = tmp_path_factory.mktemp("hostile")
+    return base, {case.name: case for case in hostile_corpus.build_cases(base)}
+
+
+def case_names():
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as scratch:
+        return [case.name for case in hostile_corpus.build_cases(Path(scratch))]
+
+
+def run_cli(argv, cwd):
+    environment = dict(os.environ, PYTHONUNBUFFERED="1")
+    command = [sys.executable, "-c", "from surfmaps.cli.main import main; main()", *argv]
+    return subprocess.run(command, cwd=cwd, capture_output=True, timeout=HANG_SECONDS,
+                          stdin=subprocess.DEVNULL, env=environment)
+
+
+def files_under(folder: Path):
+    return [path for path in folder.rglob("*") if path.is_file() and not path.is_symlink()]
+
+
+@pytest.mark.parametrize("name", case_names())
+def test_hostile_input_is_refused_cleanly(corpus, name):
+    base, cases = corpus
+    case = cases[name]
+    root = base / "root"
+    try:
+        result = run_cli(case.argv, root)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"{name}: no answer within {HANG_SECONDS} s (hang)")
+    stderr = result.stderr.decode("utf-8", "replace")
+    assert result.returncode in case.exit_codes, (name, result.returncode, stderr)
+    assert "Traceback" not in stderr, stderr
+    if result.returncode != 0:
+        lines = [line for line in stderr.splitlines() if line.strip()]
+        if case.batch:  # one line per refused entry, the good entries converted, a summary
+            refusals = [line for line in lines if line.startswith("surfmaps: ")]
+            assert len(refusals) == 1 and len(lines) == 2 and "1 converted" in lines[-1], lines
+        else:
+            assert len(lines) == 1 and lines[0].startswith("surfmaps: "), lines
+        for output in case.outputs:
+            target = root / output
+            assert not target.is_file() and not (target.is_dir() and files_under(target)), \
+                f"{name}: refused but wrote {output}"
+    for path in files_under(root / "out"):
+        assert CANARY not in path.read_bytes(), f"{name}: {path} holds bytes from outside the root"
+        assert not (path.name.startswith(".") and ".tmp" in path.name), \
+            f"{name}: temporary {path} left behind"
+    for word in ("SURFMAPS-CANARY",):
+        assert word not in stderr + result.stdout.decode("utf-8", "replace")
+    if result.returncode == 0 and case.check_normals:
+        from surfmaps import io
+
+        written = io.read_image(root / case.check_normals, nonfinite="clean").pixels
+        assert np.isfinite(written).all()
+        vectors = written[..., :3].astype(np.float64) * 2 - 1
+        lengths = np.linalg.norm(vectors, axis=-1)
+        # 8-bit codes move each component by up to 1/255: |n| within 1 ± 0.007; float exact.
+        tolerance = 1e-5 if written.dtype == np.float32 and case.check_normals.endswith(".exr") \
+            else 0.007
+        assert np.abs(lengths - 1).max() <= tolerance, f"{name}: non-unit normals written"
+
+
+def test_refusals_do_not_tell_whether_an_outside_file_exists(corpus):
+    """An escape to a file that exists and one that does not get the same message."""
+    base, _ = corpus
+    root = base / "root"
+    length = len(hostile_corpus.triangle_blob()) + len(CANARY)
+    hostile_corpus.triangle_gltf(root / "probe_present.gltf",
+                                 buffer_uri="../outside/secret.bin", byte_length=length)
+    hostile_corpus.triangle_gltf(root / "probe_absent.gltf",
+                                 buffer_uri="../outside/no_such_file.bin", byte_length=length)
+    present = run_cli(["bounds", "probe_present.gltf"], root)
+    absent = run_cli(["bounds", "probe_absent.gltf"], root)
+    assert present.returncode == absent.returncode == 1
+    normalise = lambda run: run.stderr.decode().replace("present", "X").replace(  # noqa: E731
+        "absent", "X").replace("secret.bin", "F").replace("no_such_file.bin", "F")
+    assert normalise(present) == normalise(absent)
