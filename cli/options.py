@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from surfmaps import normals
+from surfmaps import io, normals
 
 _DEFAULTS = normals.NormalOptions()
 
@@ -56,3 +56,12 @@ def bits_option(default=8):
 
 def parse_bits(value: str):
     return int(value) if value in ("8", "16") else value
+
+
+def png_level_option(function):
+    """--png-level: the PNG compression level of PNG outputs."""
+    return click.option(
+        "--png-level", type=click.IntRange(min(io.PNG_LEVELS), max(io.PNG_LEVELS)),
+        default=io.PNG_DEFAULT_LEVEL, show_default=True,
+        help="PNG compression: 0 stores, 1-3 deflate with ISA-L (fast), 4-9 with zlib "
+             "(smaller on very smooth maps, about 10x slower; 6 is libpng's default).")(function)

@@ -1,12 +1,23 @@
-"""A fast writer of standard PNG files that compresses row bands on all cores.
+"""A fast writer of standard PNG files: filtered rows, deflated in bands on all cores.
 
 Private to surfmaps.io. Why it exists: PNG encoding dominates the file-to-file pipeline (peers.md:
-OpenImageIO's default settings take ~16 s for an 8192² RGBA8 map here). The deflate stream of a
-PNG may be built from independently compressed pieces (as pigz does): each band of rows is
-deflated on its own thread (zlib releases the GIL), ended with a sync flush so the pieces
-concatenate into one valid stream, and the zlib Adler-32 of the whole is combined from the bands'.
-The file is an ordinary PNG (filter type 0 on every row, 8 or 16 bits, gray/gray+alpha/RGB/RGBA)
-that every decoder reads bit-exactly; tests read it back through OpenImageIO.
+OpenImageIO's default settings take ~16 s for an 8192² RGBA8 map here). Two things make it fast
+and small:
+
+* Row filters (PNG spec §9). Every row gets one of the five PNG filter types (None, Sub, Up,
+  Average, Paeth), chosen per group of ``_GROUP_ROWS`` rows by libpng's heuristic (the smallest
+  sum of |byte as signed|) measured on one sampled row of the group (on every row at levels ≥ 4),
+  computed with vectorised OpenCV/numpy passes over cache-sized tiles.
+* The deflate engine. Levels 1-3 use Intel ISA-L (``isal.isal_zlib``, levels 1-3), ~10× faster
+  than zlib level 1 at a ratio near zlib level 6; levels 4-9 use the standard library's zlib at
+  that level (slower, smaller on very smooth maps); level 0 stores the rows uncompressed.
+
+The deflate stream of a PNG may be built from independently compressed pieces (as pigz does):
+each band of rows is filtered and deflated on its own thread (ISA-L, zlib and OpenCV release the
+GIL), ended with a sync flush so the pieces concatenate into one valid stream, and the zlib
+Adler-32 of the whole is combined from the bands'. The file is an ordinary PNG (8 or 16 bits,
+gray/gray+alpha/RGB/RGBA, no interlace) that every decoder reads bit-exactly; tests read it back
+through OpenImageIO (libpng), the zlib module and OpenCV's own libpng.
 """
 
 from __future__ import annotations
@@ -16,17 +27,33 @@ import struct
 import zlib
 from concurrent.futures import ThreadPoolExecutor
 
+import cv2
 import numpy as np
+from isal import isal_zlib
 
 _SIGNATURE = b"\x89PNG\r\n\x1a\n"
 _COLOR_TYPES = {1: 0, 2: 4, 3: 2, 4: 6}  # channels -> PNG colour type
 _BAND_BYTES = 8 << 20  # rows per band chosen so a band holds about this many bytes
+_TILE_BYTES = 64 << 10  # filters run on tiles of about this size (they stay in the L2 cache)
+_GROUP_ROWS = 16  # rows that share one filter type, chosen on one sampled row at levels 1-3
 _ADLER_BASE = 65521
 
+#: Filter type codes of the PNG specification, §9.2.
+NONE, SUB, UP, AVERAGE, PAETH = range(5)
+FILTER_NAMES = ("none", "sub", "up", "average", "paeth")
+LEVELS = range(10)
+DEFAULT_LEVEL = 2
 
-def _chunk(kind: bytes, payload: bytes) -> bytes:
-    crc = zlib.crc32(payload, zlib.crc32(kind))
-    return struct.pack(">I", len(payload)) + kind + payload + struct.pack(">I", crc)
+
+def _crc(kind: bytes, payload: bytes) -> int:
+    return isal_zlib.crc32(payload, isal_zlib.crc32(kind))
+
+
+def _write_chunk(handle, kind: bytes, payload: bytes, crc: int | None = None) -> None:
+    """One PNG chunk: length, type, data, CRC-32 of type + data (PNG spec §5.3)."""
+    handle.write(struct.pack(">I", len(payload)) + kind)
+    handle.write(payload)
+    handle.write(struct.pack(">I", _crc(kind, payload) if crc is None else crc))
 
 
 def adler32_combine(adler1: int, adler2: int, length2: int) -> int:
@@ -41,48 +68,198 @@ def adler32_combine(adler1: int, adler2: int, length2: int) -> int:
     return sum1 | (sum2 << 16)
 
 
-def _compress_band(raw: np.ndarray, level: int, last: bool) -> tuple[bytes, int, int]:
-    data = memoryview(np.ascontiguousarray(raw)).cast("B")
-    compressor = zlib.compressobj(level, zlib.DEFLATED, -15)
-    body = compressor.compress(data) + compressor.flush(zlib.Z_FINISH if last else zlib.Z_SYNC_FLUSH)
-    return body, zlib.adler32(data), len(data)
+def filter_tile(kind: int, cur: np.ndarray, left: np.ndarray, up: np.ndarray,
+                upleft: np.ndarray, out: np.ndarray) -> None:
+    """Apply PNG filter ``kind`` to a tile of row bytes (PNG spec §9.2), writing ``out``.
+
+    All arguments are (n, w) uint8 views of the same shape: ``cur`` the bytes x being filtered,
+    ``left`` the byte one pixel to the left (a), ``up`` the byte above (b), ``upleft`` (c);
+    bytes outside the image are 0. Arithmetic is modulo 256 as the spec requires:
+    Sub x - a, Up x - b, Average x - floor((a + b) / 2), Paeth x - PaethPredictor(a, b, c).
+    """
+    if kind == NONE:
+        np.copyto(out, cur)
+    elif kind == SUB:
+        np.subtract(cur, left, out=out)
+    elif kind == UP:
+        np.subtract(cur, up, out=out)
+    elif kind == AVERAGE:
+        # floor((a + b) / 2) without overflow: (a & b) + ((a ^ b) >> 1).
+        mean = np.bitwise_xor(left, up)
+        mean >>= 1
+        mean += np.bitwise_and(left, up)
+        np.subtract(cur, mean, out=out)
+    else:
+        np.subtract(cur, _paeth_predictor(left, up, upleft), out=out)
 
 
-def write_png(path: str, samples: np.ndarray, *, level: int = 1, workers: int | None = None) -> None:
+def _paeth_predictor(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """PaethPredictor(a, b, c) of PNG spec §9.4 in 8-bit arithmetic, bit-exact.
+
+    With p = a + b - c the spec compares pa = |p - a| = |b - c|, pb = |p - b| = |a - c| and
+    pc = |p - c| = |(a - c) + (b - c)|, and picks a if pa <= pb and pa <= pc, else b if
+    pb <= pc, else c. When a - c and b - c have the same sign, pc = pa + pb is never the
+    smallest, so pa <= pc and pb <= pc hold; otherwise pc = |pa - pb|, which fits in 8 bits.
+    """
+    pa = cv2.absdiff(b, c)
+    pb = cv2.absdiff(a, c)
+    pc = cv2.absdiff(pa, pb)
+    same_sign = cv2.bitwise_not(cv2.bitwise_xor(cv2.compare(a, c, cv2.CMP_GE),
+                                                cv2.compare(b, c, cv2.CMP_GE)))
+    take_a = cv2.bitwise_and(cv2.compare(pa, pb, cv2.CMP_LE),
+                             cv2.bitwise_or(same_sign, cv2.compare(pa, pc, cv2.CMP_LE)))
+    take_b = cv2.bitwise_or(same_sign, cv2.compare(pb, pc, cv2.CMP_LE))
+    # Select by the 0/255 masks: b where take_b else c, then a where take_a.
+    pred = cv2.bitwise_or(cv2.bitwise_and(b, take_b), cv2.bitwise_and(c, cv2.bitwise_not(take_b)))
+    return cv2.bitwise_or(cv2.bitwise_and(a, take_a),
+                          cv2.bitwise_and(pred, cv2.bitwise_not(take_a)))
+
+
+class _Rows:
+    """The image's row bytes with a zero row above and ``bpp`` zero bytes on the left, so that
+    the left, up and up-left neighbours of any tile are plain views (no edge cases)."""
+
+    def __init__(self, samples: np.ndarray):
+        height, width, channels = samples.shape
+        self.bpp = channels * samples.dtype.itemsize
+        self.row_bytes = width * self.bpp
+        self.height = height
+        self.padded = np.zeros((height + 1, self.bpp + self.row_bytes), np.uint8)
+
+    def fill(self, samples: np.ndarray, start: int, stop: int) -> None:
+        """Copy rows start..stop of the samples in (big-endian for 16 bits, PNG spec §7.1)."""
+        target = self.padded[1 + start:1 + stop, self.bpp:]
+        if samples.dtype == np.uint8:
+            np.copyto(target, samples[start:stop].reshape(stop - start, self.row_bytes))
+        else:
+            view = target.view(">u2").reshape(samples[start:stop].shape)
+            np.copyto(view, samples[start:stop])
+
+    def tiles(self, start: int, stop: int):
+        """(row0, row1, col0, col1) tiles of about _TILE_BYTES covering rows start..stop."""
+        rows = max(1, _TILE_BYTES // self.row_bytes)
+        cols = self.row_bytes if rows > 1 else _TILE_BYTES
+        for row0 in range(start, stop, rows):
+            row1 = min(stop, row0 + rows)
+            for col0 in range(0, self.row_bytes, cols):
+                yield row0, row1, col0, min(self.row_bytes, col0 + cols)
+
+    def views(self, row0: int, row1: int, col0: int, col1: int):
+        """cur, left, up, upleft views of the tile (rows row0..row1, byte columns col0..col1)."""
+        p, bpp = self.padded, self.bpp
+        return (p[1 + row0:1 + row1, bpp + col0:bpp + col1], p[1 + row0:1 + row1, col0:col1],
+                p[row0:row1, bpp + col0:bpp + col1], p[row0:row1, col0:col1])
+
+
+def _cost(filtered: np.ndarray) -> float:
+    """libpng's filter heuristic: the sum of |byte read as a signed 8-bit number|."""
+    return cv2.norm(filtered.view(np.int8), cv2.NORM_L1)
+
+
+def choose_filters(rows: _Rows, start: int, stop: int, every_row: bool) -> np.ndarray:
+    """Filter type per row of rows start..stop, (stop - start,) uint8.
+
+    Rows are taken in groups of _GROUP_ROWS; each group gets the type whose output has the
+    smallest _cost on one sampled row of it (its middle row), or, with every_row, each row its
+    own best type (libpng's adaptive filtering).
+    """
+    count = stop - start
+    group = 1 if every_row else _GROUP_ROWS
+    choice = np.empty(count, np.uint8)
+    scratch = np.empty(_TILE_BYTES, np.uint8)
+    cols = min(rows.row_bytes, _TILE_BYTES)
+    for first in range(0, count, group):
+        sample = start + min(count - 1, first + group // 2)
+        costs = [0.0] * 5
+        for col0 in range(0, rows.row_bytes, cols):
+            col1 = min(rows.row_bytes, col0 + cols)
+            views = rows.views(sample, sample + 1, col0, col1)
+            out = scratch[:col1 - col0].reshape(1, -1)
+            for kind in range(5):
+                filter_tile(kind, *views, out)
+                costs[kind] += _cost(out)
+        choice[first:first + group] = int(np.argmin(costs))
+    return choice
+
+
+def _deflater(level: int):
+    if level == 0:
+        return zlib.compressobj(0, zlib.DEFLATED, -15), zlib.Z_SYNC_FLUSH, zlib.Z_FINISH
+    if level <= 3:
+        return (isal_zlib.compressobj(level, isal_zlib.DEFLATED, -15), isal_zlib.Z_SYNC_FLUSH,
+                isal_zlib.Z_FINISH)
+    return zlib.compressobj(level, zlib.DEFLATED, -15), zlib.Z_SYNC_FLUSH, zlib.Z_FINISH
+
+
+def _encode_band(rows: _Rows, start: int, stop: int, level: int,
+                 last: bool) -> tuple[bytes, int, int, int]:
+    """Filter and deflate rows start..stop: (deflate piece, CRC-32 of it as an IDAT chunk,
+    Adler-32 of the filtered bytes, their count)."""
+    band = np.empty((stop - start, 1 + rows.row_bytes), np.uint8)
+    if level == 0:
+        band[:, 0] = NONE
+        band[:, 1:] = rows.padded[1 + start:1 + stop, rows.bpp:]
+    else:
+        kinds = choose_filters(rows, start, stop, every_row=level >= 4)
+        band[:, 0] = kinds
+        # Runs of rows that share a type: the one-pass types filter a run at once, Average and
+        # Paeth (several passes each) go tile by tile so their temporaries stay in cache.
+        edges = [0, *(np.flatnonzero(np.diff(kinds)) + 1).tolist(), len(kinds)]
+        for first, end in zip(edges[:-1], edges[1:]):
+            kind = int(kinds[first])
+            tiles = ([(start + first, start + end, 0, rows.row_bytes)] if kind <= UP
+                     else rows.tiles(start + first, start + end))
+            for row0, row1, col0, col1 in tiles:
+                filter_tile(kind, *rows.views(row0, row1, col0, col1),
+                            band[row0 - start:row1 - start, 1 + col0:1 + col1])
+    data = memoryview(band).cast("B")
+    compressor, sync, finish = _deflater(level)
+    body = compressor.compress(data) + compressor.flush(finish if last else sync)
+    return body, _crc(b"IDAT", body), isal_zlib.adler32(data), len(data)
+
+
+def write_png(path: str, samples: np.ndarray, *, level: int = DEFAULT_LEVEL,
+              workers: int | None = None) -> None:
     """Write (H, W, C) uint8 or uint16 samples as a PNG file at ``path`` (not atomic by itself).
 
-    level: zlib compression level 0..9. workers: threads (default: all cores).
+    level: 0 (stored) .. 9; 1-3 deflate with ISA-L, 4-9 with zlib (see the module docstring).
+    workers: threads (default: all cores).
     """
     if samples.dtype not in (np.uint8, np.uint16) or samples.ndim != 3:
         raise ValueError(f"PNG takes (H, W, C) uint8/uint16, not {samples.dtype} {samples.shape}")
+    if level not in LEVELS:
+        raise ValueError(f"PNG level must be 0..9, not {level!r}")
     height, width, channels = samples.shape
     bit_depth = 8 if samples.dtype == np.uint8 else 16
-    row_bytes = width * channels * (bit_depth // 8)
-    # Each row is a filter-type byte (0 = None) followed by the big-endian samples.
-    rows = np.zeros((height, 1 + row_bytes), dtype=np.uint8)
-    if bit_depth == 8:
-        rows[:, 1:] = samples.reshape(height, row_bytes)
-    else:
-        rows[:, 1:] = samples.astype(">u2").view(np.uint8).reshape(height, row_bytes)
-    rows_per_band = max(1, _BAND_BYTES // (1 + row_bytes))
+    rows = _Rows(samples)
+    rows_per_band = max(1, _BAND_BYTES // (1 + rows.row_bytes))
     starts = list(range(0, height, rows_per_band))
+    bands = [(start, min(height, start + rows_per_band)) for start in starts]
     workers = workers or os.cpu_count() or 1
     with ThreadPoolExecutor(max_workers=workers) as pool:
+        # All rows are in place before any band is filtered: a band reads the row above it.
+        list(pool.map(lambda band: rows.fill(samples, *band), bands))
         pieces = list(pool.map(
-            lambda start: _compress_band(rows[start:start + rows_per_band], level,
-                                         start == starts[-1]),
-            starts,
-        ))
+            lambda band: _encode_band(rows, band[0], band[1], level, band[1] == height), bands))
     adler = 1
-    for _, band_adler, band_length in pieces:
+    for _, _, band_adler, band_length in pieces:
         adler = adler32_combine(adler, band_adler, band_length)
     header = struct.pack(">IIBBBBB", width, height, bit_depth, _COLOR_TYPES[channels], 0, 0, 0)
     with open(path, "wb") as handle:
         handle.write(_SIGNATURE)
-        handle.write(_chunk(b"IHDR", header))
-        # zlib header: deflate, 32 KiB window, "fastest" flag; checked with FCHECK.
-        handle.write(_chunk(b"IDAT", b"\x78\x01"))
-        for body, _, _ in pieces:
-            handle.write(_chunk(b"IDAT", body))
-        handle.write(_chunk(b"IDAT", struct.pack(">I", adler)))
-        handle.write(_chunk(b"IEND", b""))
+        _write_chunk(handle, b"IHDR", header)
+        _write_chunk(handle, b"IDAT", _zlib_header(level))
+        for body, crc, _, _ in pieces:
+            _write_chunk(handle, b"IDAT", body, crc)
+        _write_chunk(handle, b"IDAT", struct.pack(">I", adler))
+        _write_chunk(handle, b"IEND", b"")
+
+
+def _zlib_header(level: int) -> bytes:
+    """CMF/FLG of RFC 1950: deflate with a 32 KiB window; FLEVEL says fastest/fast/default/best
+    (informative only); FCHECK makes the 16-bit value a multiple of 31."""
+    flevel = 0 if level <= 1 else 1 if level <= 5 else 2 if level == 6 else 3
+    cmf = 0x78
+    flg = flevel << 6
+    flg += (31 - ((cmf << 8) + flg) % 31) % 31
+    return bytes((cmf, flg))

@@ -44,6 +44,7 @@ def height_to_maps(
     existing_normal_path: str | os.PathLike | None = None,
     nonfinite: str = "reject",
     measure_error: bool = False,
+    png_compression: int = io.PNG_DEFAULT_LEVEL,
 ) -> ConvertResult:
     """Read a height map, compute its normal map, write an RGB normal and/or an RGBA packed map.
 
@@ -51,6 +52,7 @@ def height_to_maps(
     normal map from this file instead of computing it (packing only). Nothing is written when
     anything fails; each output is written atomically. measure_error: also decode what was
     encoded and report the quantisation error (costs about one more pass over the map).
+    png_compression: the PNG level of PNG outputs (``io.write_image``).
     """
     if normal_path is None and packed_path is None:
         raise UsageError("nothing to write: give a normal and/or a packed output path")
@@ -105,7 +107,8 @@ def height_to_maps(
     written = []
     try:
         for path, array in arrays.items():
-            written.append(io.write_image(path, array, bits=bits))
+            written.append(io.write_image(path, array, bits=bits,
+                                            png_compression=png_compression))
     except BaseException:
         for path in written:  # all outputs or none
             os.remove(path)

@@ -42,6 +42,11 @@ READ_FORMATS = (".png", ".tif", ".tiff", ".exr", ".tga", ".jpg", ".jpeg")
 
 _NONFINITE_POLICIES = ("reject", "clean")
 
+#: PNG compression levels: 0 stores, 1-3 deflate with ISA-L (fast), 4-9 with zlib (smallest,
+#: slow); see surfmaps/_png.py. The default is fast and no larger than OpenImageIO's default PNG.
+PNG_LEVELS = tuple(_png.LEVELS)
+PNG_DEFAULT_LEVEL = _png.DEFAULT_LEVEL
+
 
 @dataclass(frozen=True)
 class Image:
@@ -313,17 +318,20 @@ def write_image(
     pixels: np.ndarray,
     *,
     bits: int | str = 8,
-    png_compression: int = 1,
+    png_compression: int = PNG_DEFAULT_LEVEL,
 ) -> str:
     """Write (H, W) or (H, W, C) pixels atomically; returns the path written.
 
     pixels: float arrays in [0, 1] are quantised for 8/16-bit output (see ``quantize``); uint8 /
     uint16 arrays of the matching depth are written as they are. bits: 8 or 16 (PNG, TIFF),
     "half" or "float" (EXR, TIFF). Linear data: no colour-space conversion, unassociated alpha.
-    PNG goes through a two-core band encoder at zlib level ``png_compression`` (standard PNG;
-    see surfmaps/_png.py); other formats through OpenImageIO.
+    PNG goes through a band-parallel encoder (standard PNG, see surfmaps/_png.py) at level
+    ``png_compression`` (one of PNG_LEVELS: 0 stored, 1-3 ISA-L deflate, 4-9 zlib; higher is
+    smaller and slower); other formats through OpenImageIO.
     """
     path = os.fspath(path)
+    if png_compression not in PNG_LEVELS:
+        raise UsageError(f"PNG compression level must be 0 to 9, not {png_compression!r}")
     sample_type = _sample_type_for(path, bits)
     array = np.asarray(pixels)
     if array.ndim == 2:

@@ -3,7 +3,8 @@
 import click
 
 from surfmaps import convert
-from surfmaps.cli.options import bits_option, build_normal_options, normal_map_options, parse_bits
+from surfmaps.cli.options import (bits_option, build_normal_options, normal_map_options,
+                                   parse_bits, png_level_option)
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 
 
@@ -13,6 +14,7 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
               help="Normal map to write (.png, .tif, .exr).")
 @normal_map_options
 @bits_option()
+@png_level_option
 @click.option("--clean-nonfinite", is_flag=True,
               help="Replace NaN/Inf texels of float inputs instead of rejecting the file.")
 @click.option("--report-error", is_flag=True,
@@ -21,10 +23,11 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
 @quiet_option
 @reports_errors
 def command(height, output, filter_name, scale, depth, texture_size, edges, convention, bits,
-            clean_nonfinite, report_error, as_json, quiet):
+            png_level, clean_nonfinite, report_error, as_json, quiet):
     options = build_normal_options(filter_name, scale, depth, texture_size, edges, convention)
     result = convert.height_to_maps(height, normal_path=output, options=options,
                                     bits=parse_bits(bits), measure_error=report_error,
+                                    png_compression=png_level,
                                     nonfinite="clean" if clean_nonfinite else "reject")
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet or as_json)

@@ -3,7 +3,8 @@
 import click
 
 from surfmaps import convert
-from surfmaps.cli.options import bits_option, build_normal_options, normal_map_options, parse_bits
+from surfmaps.cli.options import (bits_option, build_normal_options, normal_map_options,
+                                   parse_bits, png_level_option)
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 
 
@@ -16,16 +17,18 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
               help="Use this normal map instead of computing one from HEIGHT.")
 @normal_map_options
 @bits_option()
+@png_level_option
 @click.option("--report-error", is_flag=True,
               help="Decode what was written and report the quantisation error.")
 @json_option
 @quiet_option
 @reports_errors
 def command(height, output, normal_file, filter_name, scale, depth, texture_size, edges,
-            convention, bits, report_error, as_json, quiet):
+            convention, bits, png_level, report_error, as_json, quiet):
     options = build_normal_options(filter_name, scale, depth, texture_size, edges, convention)
     result = convert.height_to_maps(height, packed_path=output, options=options,
-                                    bits=parse_bits(bits), measure_error=report_error, existing_normal_path=normal_file)
+                                    bits=parse_bits(bits), measure_error=report_error,
+                                    existing_normal_path=normal_file, png_compression=png_level)
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet or as_json)
     log(f"{height} → {output}", quiet=quiet or as_json)
