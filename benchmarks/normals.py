@@ -7,10 +7,14 @@ Prints one table. For each size (default 2048² and 8192²):
     on an analytic field (h = 0.5 + 0.4 sin(2πx/8) sin(2πy/8), scale 0.02 at 256²: an 8-texel
     period, the finest detail where the filters differ) against its exact normals;
   * file to file (16-bit PNG height in -> 8-bit RGBA PNG out), split into decode, compute and
-    encode, as `surfmaps pack` runs it;
+    encode, as `surfmaps pack` runs it (default PNG level), and the output's size;
   * baselines in the same run: the same RGBA arrays written with OpenImageIO's default PNG
-    settings, and NVIDIA Texture Tools' `nvcompress -tonormal` (clamp and -repeat) on the same
-    input when it is installed (Debian libnvtt-bin).
+    settings (libpng: adaptive filters, zlib level 6) and with the writer surfmaps had before
+    ISA-L (band-parallel zlib level 1, no row filters), their sizes, whether OpenImageIO, OpenCV
+    (its own libpng) and Pillow (zlib + its own unfiltering) all decode our output bit-exactly,
+    the same input decoded by OpenCV and Pillow next to OpenImageIO, and NVIDIA Texture Tools'
+    `nvcompress -tonormal` (clamp and -repeat) on the same input when it is installed (Debian
+    libnvtt-bin).
 Usage: python benchmarks/normals.py [--sizes 2048,8192] [--repeats 3] [--no-baselines]
 Scratch files go to a temporary folder (or --workdir), never into the repository.
 """
@@ -20,10 +24,13 @@ from __future__ import annotations
 import argparse
 import os
 import shutil
+import struct
 import subprocess
 import sys
 import tempfile
 import time
+import zlib
+from concurrent.futures import ThreadPoolExecutor
 
 import cv2
 import numpy as np
@@ -108,18 +115,38 @@ def main(argv=None) -> None:
             result = convert.height_to_maps(source, packed_path=target, bits=8)
             stage_runs.append((time.perf_counter() - start, result.seconds))
         total, stages = min(stage_runs, key=lambda run: run[0])
+        ours = os.path.getsize(target)
         for stage in ("decode", "compute", "encode"):
+            goal = "; goal ≤ 0.6 s at 8192²" if stage == "encode" and size == 8192 else ""
             rows.append((size, f"file to file: {stage}", stages[stage],
-                         f"{100 * stages[stage] / total:.0f}% of total"))
+                         f"{100 * stages[stage] / total:.0f}% of total{goal}"))
         rows.append((size, "file to file: total (surfmaps pack)", total,
-                     "goal < 6 s at 8192²" if size == 8192 else ""))
+                     f"output {ours / 1e6:.1f} MB (PNG level {io.PNG_DEFAULT_LEVEL})"
+                     + ("; goal ≤ 2.0 s at 8192²" if size == 8192 else "")))
 
         if not args.no_baselines:
-            packed = packing.height_to_packed(height, normals.NormalOptions(), bits=8)
-            seconds, _ = best_of(1, lambda: _oiio_default_png(os.path.join(workdir, "oiio.png"),
-                                                              packed))
+            # The pixels surfmaps pack wrote: from the 16-bit height as decoded from the file.
+            decoded_height, _ = io.read_height(source)
+            packed = packing.height_to_packed(decoded_height, normals.NormalOptions(), bits=8)
+            readers = _decoders_agree(target, packed)
+            rows.append((size, "check: decoders read our output", float("nan"), readers))
+            oiio_png = os.path.join(workdir, "oiio.png")
+            seconds, _ = best_of(1, lambda: _oiio_default_png(oiio_png, packed))
             rows.append((size, "baseline: OIIO default PNG encode", seconds,
-                         f"{seconds / stages['encode']:.1f}x our encode"))
+                         f"{seconds / stages['encode']:.1f}x our encode; ours is "
+                         f"{ours / os.path.getsize(oiio_png):.3f}x its size"))
+            old_png = os.path.join(workdir, "old.png")
+            seconds, _ = best_of(1, lambda: _unfiltered_zlib1_png(old_png, packed))
+            rows.append((size, "baseline: previous writer (zlib 1, no filter)", seconds,
+                         f"{seconds / stages['encode']:.1f}x our encode; ours is "
+                         f"{ours / os.path.getsize(old_png):.3f}x its size"))
+            for name, decode in (("OIIO", _decode_oiio), ("OpenCV", _decode_opencv),
+                                 ("Pillow", _decode_pillow)):
+                seconds, _ = best_of(args.repeats, lambda: decode(source))
+                rows.append((size, f"decode 16-bit source: {name}", seconds,
+                             "raw samples, no float conversion"))
+            for path in (oiio_png, old_png):
+                os.remove(path)
             nvcompress = shutil.which("nvcompress")
             if nvcompress:
                 for flag in ([], ["-repeat"]):
@@ -135,14 +162,90 @@ def main(argv=None) -> None:
         for path in (source, target):
             os.remove(path)
 
-    print(f"height -> packed RGBA8 normal map ({os.cpu_count()} cores, best of {args.repeats})")
-    print(f"| {'size':>5} | {'case':<40} | {'seconds':>8} | {'MP/s':>7} | note |")
-    print(f"|{'-' * 7}|{'-' * 42}|{'-' * 10}|{'-' * 9}|------|")
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(f"height -> packed RGBA8 normal map ({os.cpu_count()} cores, load average "
+          f"{load:.1f} at the end, best of {args.repeats}; baselines one run)")
+    print(f"| {'size':>5} | {'case':<46} | {'seconds':>8} | {'MP/s':>7} | note |")
+    print(f"|{'-' * 7}|{'-' * 48}|{'-' * 10}|{'-' * 9}|------|")
     for size, case, seconds, note in rows:
         rate = size * size / 1e6 / seconds if seconds == seconds and seconds > 0 else float("nan")
-        print(f"| {size:>5} | {case:<40} | {seconds:>8.3f} | {rate:>7.1f} | {note} |")
+        print(f"| {size:>5} | {case:<46} | {seconds:>8.3f} | {rate:>7.1f} | {note} |")
     if not args.workdir:
         shutil.rmtree(workdir, ignore_errors=True)
+
+
+def _decoders_agree(path: str, packed: np.ndarray) -> str:
+    """Which of OpenImageIO, OpenCV and Pillow decode the PNG at path to exactly ``packed``."""
+    results = []
+    for name, decode in (("OIIO", _decode_oiio), ("OpenCV", _decode_opencv),
+                         ("Pillow", _decode_pillow)):
+        decoded = decode(path)
+        if name == "OpenCV":
+            decoded = decoded[..., [2, 1, 0, 3]]  # BGRA
+        exact = decoded.shape == packed.shape and np.array_equal(decoded, packed)
+        results.append(f"{name} {'bit-exact' if exact else 'DIFFERS'}")
+    return ", ".join(results)
+
+
+def _decode_oiio(path: str) -> np.ndarray:
+    import OpenImageIO as oiio
+
+    config = oiio.ImageSpec()
+    config.attribute("oiio:UnassociatedAlpha", 1)
+    image = oiio.ImageInput.open(path, config)
+    pixels = image.read_image(0, 0, 0, image.spec().nchannels, oiio.UNKNOWN)
+    image.close()
+    return np.asarray(pixels)
+
+
+def _decode_opencv(path: str) -> np.ndarray:
+    return cv2.imread(path, cv2.IMREAD_UNCHANGED)
+
+
+def _decode_pillow(path: str) -> np.ndarray:
+    from PIL import Image
+
+    with Image.open(path) as image:
+        return np.asarray(image)
+
+
+def _unfiltered_zlib1_png(path: str, packed: np.ndarray) -> None:
+    """The PNG writer surfmaps had before ISA-L: filter None on every row, bands of ~8 MB
+    deflated by zlib level 1 on all cores and joined by sync flushes (the same scheme as today's
+    surfmaps/_png.py, which supplies the Adler-32 combination)."""
+    from surfmaps import _png
+
+    height, width, channels = packed.shape
+    rows = np.zeros((height, 1 + width * channels), np.uint8)
+    rows[:, 1:] = packed.reshape(height, -1)
+    per_band = max(1, (8 << 20) // rows.shape[1])
+    starts = list(range(0, height, per_band))
+
+    def band(start):
+        data = memoryview(np.ascontiguousarray(rows[start:start + per_band])).cast("B")
+        deflate = zlib.compressobj(1, zlib.DEFLATED, -15)
+        last = start == starts[-1]
+        body = deflate.compress(data) + deflate.flush(zlib.Z_FINISH if last else zlib.Z_SYNC_FLUSH)
+        return body, zlib.adler32(data), len(data)
+
+    with ThreadPoolExecutor(os.cpu_count()) as pool:
+        pieces = list(pool.map(band, starts))
+    adler = 1
+    for _, piece_adler, length in pieces:
+        adler = _png.adler32_combine(adler, piece_adler, length)
+
+    def chunk(kind, payload):
+        crc = zlib.crc32(payload, zlib.crc32(kind))
+        return struct.pack(">I", len(payload)) + kind + payload + struct.pack(">I", crc)
+
+    with open(path, "wb") as handle:
+        handle.write(b"\x89PNG\r\n\x1a\n")
+        handle.write(chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)))
+        handle.write(chunk(b"IDAT", b"\x78\x01"))
+        for body, _, _ in pieces:
+            handle.write(chunk(b"IDAT", body))
+        handle.write(chunk(b"IDAT", struct.pack(">I", adler)))
+        handle.write(chunk(b"IEND", b""))
 
 
 def _oiio_default_png(path: str, packed: np.ndarray) -> None:
