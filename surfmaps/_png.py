@@ -1,23 +1,26 @@
 """A fast writer of standard PNG files: filtered rows, deflated in bands on all cores.
 
-Private to surfmaps.io. Why it exists: PNG encoding dominates the file-to-file pipeline (peers.md:
-OpenImageIO's default settings take ~16 s for an 8192² RGBA8 map here). Two things make it fast
-and small:
+Private to surfmaps.io. Why it exists: PNG encoding dominated the file-to-file pipeline
+(OpenImageIO's default settings and the zlib writer before this one: docs/architecture.md).
+Two things make it fast and small:
 
 * Row filters (PNG spec §9). Every row gets one of the five PNG filter types (None, Sub, Up,
   Average, Paeth), chosen per group of ``_GROUP_ROWS`` rows by libpng's heuristic (the smallest
   sum of |byte as signed|) measured on one sampled row of the group (on every row at levels ≥ 4),
   computed with vectorised OpenCV/numpy passes over cache-sized tiles.
 * The deflate engine. Levels 1-3 use Intel ISA-L (``isal.isal_zlib``, levels 1-3), ~10× faster
-  than zlib level 1 at a ratio near zlib level 6; levels 4-9 use the standard library's zlib at
-  that level (slower, smaller on very smooth maps); level 0 stores the rows uncompressed.
+  than zlib level 1 at a ratio near zlib level 6 (level 1, the default, and 2 compress alike
+  here; 3 is about 2× slower and seldom smaller); levels 4-9 use the standard library's zlib at
+  that level with every row's filter chosen on the row itself, as libpng does (level 6 gives
+  libpng's size; 9 the smallest, on very smooth maps ~5 % under it, ~10× slower than level 1);
+  level 0 stores the rows uncompressed.
 
 The deflate stream of a PNG may be built from independently compressed pieces (as pigz does):
 each band of rows is filtered and deflated on its own thread (ISA-L, zlib and OpenCV release the
 GIL), ended with a sync flush so the pieces concatenate into one valid stream, and the zlib
 Adler-32 of the whole is combined from the bands'. The file is an ordinary PNG (8 or 16 bits,
 gray/gray+alpha/RGB/RGBA, no interlace) that every decoder reads bit-exactly; tests read it back
-through OpenImageIO (libpng), the zlib module and OpenCV's own libpng.
+through OpenImageIO (libpng), OpenCV's own libpng, Pillow and an independent unfilter.
 """
 
 from __future__ import annotations
@@ -42,7 +45,7 @@ _ADLER_BASE = 65521
 NONE, SUB, UP, AVERAGE, PAETH = range(5)
 FILTER_NAMES = ("none", "sub", "up", "average", "paeth")
 LEVELS = range(10)
-DEFAULT_LEVEL = 2
+DEFAULT_LEVEL = 1
 
 
 def _crc(kind: bytes, payload: bytes) -> int:
@@ -151,35 +154,36 @@ class _Rows:
                 p[row0:row1, bpp + col0:bpp + col1], p[row0:row1, col0:col1])
 
 
-def _cost(filtered: np.ndarray) -> float:
-    """libpng's filter heuristic: the sum of |byte read as a signed 8-bit number|."""
-    return cv2.norm(filtered.view(np.int8), cv2.NORM_L1)
-
-
 def choose_filters(rows: _Rows, start: int, stop: int, every_row: bool) -> np.ndarray:
     """Filter type per row of rows start..stop, (stop - start,) uint8.
 
     Rows are taken in groups of _GROUP_ROWS; each group gets the type whose output has the
-    smallest _cost on one sampled row of it (its middle row), or, with every_row, each row its
-    own best type (libpng's adaptive filtering).
+    smallest cost on one sampled row of it (its middle row), or, with every_row, each row its
+    own best type (libpng's adaptive filtering). The cost is libpng's heuristic: the sum of
+    |byte read as a signed 8-bit number| = min(v, 256 - v). Ties go to the lower type number.
     """
     count = stop - start
     group = 1 if every_row else _GROUP_ROWS
-    choice = np.empty(count, np.uint8)
-    scratch = np.empty(_TILE_BYTES, np.uint8)
+    firsts = np.arange(0, count, group)
+    samples = start + np.minimum(count - 1, firsts + group // 2)
+    costs = np.zeros((5, len(samples)), np.uint64)
+    per_block = max(1, _TILE_BYTES // rows.row_bytes)
     cols = min(rows.row_bytes, _TILE_BYTES)
-    for first in range(0, count, group):
-        sample = start + min(count - 1, first + group // 2)
-        costs = [0.0] * 5
+    padded, bpp = rows.padded, rows.bpp
+    for first in range(0, len(samples), per_block):
+        picked = samples[first:first + per_block]
         for col0 in range(0, rows.row_bytes, cols):
             col1 = min(rows.row_bytes, col0 + cols)
-            views = rows.views(sample, sample + 1, col0, col1)
-            out = scratch[:col1 - col0].reshape(1, -1)
+            # Copies of the sampled rows' tile and its neighbours (fancy indexing).
+            views = (padded[1 + picked, bpp + col0:bpp + col1], padded[1 + picked, col0:col1],
+                     padded[picked, bpp + col0:bpp + col1], padded[picked, col0:col1])
+            out = np.empty_like(views[0])
             for kind in range(5):
                 filter_tile(kind, *views, out)
-                costs[kind] += _cost(out)
-        choice[first:first + group] = int(np.argmin(costs))
-    return choice
+                magnitude = np.minimum(out, np.negative(out))  # |v as int8|, 0..128
+                costs[kind, first:first + len(picked)] += magnitude.sum(axis=1, dtype=np.uint64)
+    best = np.argmin(costs, axis=0).astype(np.uint8)  # argmin takes the first of equal costs
+    return np.repeat(best, group)[:count]
 
 
 def _deflater(level: int):
