@@ -9,8 +9,15 @@ from surfmaps import io, normals
 _DEFAULTS = normals.NormalOptions()
 
 
-def normal_map_options(function):
-    """--filter, --scale / --depth + --texture-size, --edges, --convention."""
+def normal_map_options(function=None, *, edges_default: str = _DEFAULTS.edges):
+    """--filter, --scale / --depth + --texture-size, --edges, --convention.
+
+    edges_default: the --edges default (``normal`` and ``pack`` use
+    normals.FILE_EDGES_DEFAULT, "auto"). Use as @normal_map_options or
+    @normal_map_options(edges_default=...).
+    """
+    if function is None:
+        return lambda inner: normal_map_options(inner, edges_default=edges_default)
     decorators = [
         click.option("--filter", "filter_name", type=click.Choice(normals.FILTERS),
                      default=_DEFAULTS.filter, show_default=True,
@@ -23,8 +30,10 @@ def normal_map_options(function):
                      help="Relief depth in world units (needs --texture-size)."),
         click.option("--texture-size", type=float, default=None,
                      help="World width covered by the texture, in the units of --depth."),
-        click.option("--edges", type=click.Choice(normals.EDGES), default=_DEFAULTS.edges,
-                     show_default=True, help="wrap: seamless tiling; clamp: decals."),
+        click.option("--edges", type=click.Choice(normals.EDGE_MODES),
+                     default=edges_default, show_default=True,
+                     help="wrap: seamless tiling; clamp: decals; auto: wrap when the map tiles "
+                          "(surfmaps info's seam test), else clamp, with a warning."),
         click.option("--convention", type=click.Choice(normals.CONVENTIONS),
                      default=_DEFAULTS.convention, show_default=True,
                      help="Green channel: opengl (+Y up) or directx (-Y)."),

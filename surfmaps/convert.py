@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from surfmaps import io, normals, packing
+from surfmaps import info, io, normals, packing
 from surfmaps.errors import UsageError
 
 
@@ -72,6 +72,15 @@ def height_to_maps(
     timings["decode"] = time.perf_counter() - start
 
     start = time.perf_counter()
+    warnings = []
+    if existing is None and options.edges == "auto":
+        options = normals.resolve_edges(height, options)
+        if options.edges == "clamp":
+            horizontal, vertical = info.seam_ratio(height)
+            warnings.append(
+                f"{image.path}: the map does not tile (seam ratio h {horizontal:.1f}, "
+                f"v {vertical:.1f}; at most {info.SEAM_TOLERANCE:g} tiles): edges clamped, "
+                f"choose wrap edges to tile it anyway")
     integer_bits = bits if bits in (8, 16) else None
     normal = None
     if existing is not None:
@@ -115,7 +124,6 @@ def height_to_maps(
         raise
     timings["encode"] = time.perf_counter() - start
 
-    warnings = []
     if existing is None:
         warning = normals.banding_warning(image.bits, image.is_float, options.filter)
         if warning:

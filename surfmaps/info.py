@@ -33,6 +33,13 @@ def seam_ratio(pixels: np.ndarray) -> tuple[float, float]:
     return ratio(1), ratio(0)
 
 
+def tiles(pixels: np.ndarray) -> bool:
+    """Whether an (H, W) or (H, W, C) array tiles without a visible seam: both seam ratios at
+    most SEAM_TOLERANCE."""
+    horizontal, vertical = seam_ratio(pixels)
+    return horizontal <= SEAM_TOLERANCE and vertical <= SEAM_TOLERANCE
+
+
 def describe(image: Image) -> dict:
     """A plain dict describing ``image`` (JSON-ready)."""
     pixels = image.pixels

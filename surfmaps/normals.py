@@ -16,6 +16,7 @@ Jähne, Digital Image Processing, ch. 12 (normalised derivative filters).
 
 from __future__ import annotations
 
+import dataclasses
 import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -27,6 +28,11 @@ from surfmaps.errors import UsageError
 
 FILTERS = ("central", "sobel3", "scharr", "sobel5")
 EDGES = ("wrap", "clamp")
+#: What NormalOptions.edges accepts: EDGES, or "auto" = wrap when the map tiles, clamp when it
+#: does not (resolve_edges).
+EDGE_MODES = ("auto", *EDGES)
+#: The edges of file-to-file conversions (normal, pack, batch) when none are given.
+FILE_EDGES_DEFAULT = "auto"
 CONVENTIONS = ("opengl", "directx")
 
 
@@ -35,7 +41,8 @@ class NormalOptions:
     """How to turn heights into normals.
 
     scale: relief depth in UV units (z = scale * h); must be >= 0. 0 gives a flat map.
-    filter: one of FILTERS. edges: "wrap" (tiling, the default) or "clamp" (decals).
+    filter: one of FILTERS. edges: "wrap" (tiling, the default), "clamp" (decals) or "auto"
+    (wrap when the map tiles, else clamp; see resolve_edges).
     convention: "opengl" (+Y up, the default) or "directx" (green negated).
     """
 
@@ -49,12 +56,26 @@ class NormalOptions:
             raise UsageError(f"scale must be a finite number >= 0, not {self.scale}")
         if self.filter not in FILTERS:
             raise UsageError(f"filter must be one of {', '.join(FILTERS)}, not {self.filter!r}")
-        if self.edges not in EDGES:
-            raise UsageError(f"edges must be one of {', '.join(EDGES)}, not {self.edges!r}")
+        if self.edges not in EDGE_MODES:
+            raise UsageError(f"edges must be one of {', '.join(EDGE_MODES)}, not {self.edges!r}")
         if self.convention not in CONVENTIONS:
             raise UsageError(
                 f"convention must be one of {', '.join(CONVENTIONS)}, not {self.convention!r}"
             )
+
+
+def resolve_edges(height: np.ndarray, options: NormalOptions) -> NormalOptions:
+    """``options`` with edges "auto" replaced by "wrap" when the (H, W) height map tiles and by
+    "clamp" when it does not (the seam test of ``surfmaps.info.tiles``); other edges unchanged.
+
+    Why: wrapping a map that does not tile differentiates across the jump from its last column
+    to its first, which tilts every border texel (26.9° against 12.1° inside on a measured map).
+    """
+    if options.edges != "auto":
+        return options
+    from surfmaps import info  # the seam test lives with the other image statistics
+
+    return dataclasses.replace(options, edges="wrap" if info.tiles(height) else "clamp")
 
 
 def scale_from_depth(depth: float, texture_size: float) -> float:
@@ -87,11 +108,14 @@ def gradients(height: np.ndarray, filter_name: str = "central", edges: str = "wr
     Returns two (H, W) float32 arrays.
     """
     height = as_height(height)
+    edges = resolve_edges(height, NormalOptions(filter=filter_name, edges=edges)).edges
     return _band_slopes(height, 0, height.shape[0], filter_name, edges)
 
 
 def _band_slopes(height: np.ndarray, first_row: int, end_row: int, filter_name: str, edges: str):
     """Slopes of rows first_row..end_row-1, reading the rows around them (wrapped or clamped)."""
+    if edges not in EDGES:
+        raise UsageError(f"edges {edges!r} must be resolved to one of {', '.join(EDGES)} first")
     derivative, smoothing = _kernels(filter_name)
     radius = max(len(derivative), len(smoothing)) // 2
     rows = np.arange(first_row - radius, end_row + radius)
@@ -158,6 +182,7 @@ def from_height(height: np.ndarray, options: NormalOptions = NormalOptions()) ->
     cores.
     """
     height = as_height(height)
+    options = resolve_edges(height, options)
     normal = np.empty(height.shape + (3,), np.float32)
 
     def work(first_row, end_row):

@@ -70,6 +70,7 @@ def height_to_packed(height: np.ndarray, options: normals_module.NormalOptions =
     if bits not in (8, 16):
         raise UsageError(f"bits must be 8 or 16, not {bits}")
     height = normals_module.as_height(height)
+    options = normals_module.resolve_edges(height, options)
     channels = 4 if include_height else 3
     packed = np.empty(height.shape + (channels,), dtype=np.uint8 if bits == 8 else np.uint16)
 

@@ -2,7 +2,7 @@
 
 import click
 
-from surfmaps import convert
+from surfmaps import convert, normals
 from surfmaps.cli.options import (bits_option, build_normal_options, normal_map_options,
                                    parse_bits, png_level_option)
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
@@ -12,7 +12,7 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
 @click.argument("height", type=click.Path(dir_okay=False))
 @click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
               help="Normal map to write (.png, .tif, .exr).")
-@normal_map_options
+@normal_map_options(edges_default=normals.FILE_EDGES_DEFAULT)
 @bits_option()
 @png_level_option
 @click.option("--clean-nonfinite", is_flag=True,

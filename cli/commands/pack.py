@@ -2,7 +2,7 @@
 
 import click
 
-from surfmaps import convert
+from surfmaps import convert, normals
 from surfmaps.cli.options import (bits_option, build_normal_options, normal_map_options,
                                    parse_bits, png_level_option)
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
@@ -15,7 +15,7 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
               help="Packed RGBA map to write (.png, .tif, .exr).")
 @click.option("--normal", "normal_file", type=click.Path(dir_okay=False), default=None,
               help="Use this normal map instead of computing one from HEIGHT.")
-@normal_map_options
+@normal_map_options(edges_default=normals.FILE_EDGES_DEFAULT)
 @bits_option()
 @png_level_option
 @click.option("--report-error", is_flag=True,
