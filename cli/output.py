@@ -30,6 +30,20 @@ def emit(result, *, as_json: bool, human: str | None = None, quiet: bool = False
         click.echo(human)
 
 
+def quantization_table(quantization: dict | None) -> str:
+    """The quantisation report of a conversion (``--report-error``) as a short table."""
+    if quantization is None:
+        return "quantisation error: none (float output keeps the computed values)"
+    bits = quantization["bits"]
+    lines = [f"quantisation error ({bits}-bit codes)",
+             f"  normal angle  max {quantization['max_normal_error_deg']:.4g}°  "
+             f"mean {quantization['mean_normal_error_deg']:.4g}°"]
+    height = quantization.get("max_height_error")
+    if height is not None:
+        lines.append(f"  height        max {height:.3g}  ({height * ((1 << bits) - 1):.2f} codes)")
+    return "\n".join(lines)
+
+
 def _jsonable(value):
     if hasattr(value, "as_dict"):
         return value.as_dict()

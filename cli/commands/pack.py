@@ -5,7 +5,8 @@ import click
 from surfmaps import convert, normals
 from surfmaps.cli.options import (bits_option, build_normal_options, normal_map_options,
                                    parse_bits, png_level_option)
-from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
+from surfmaps.cli.output import (emit, json_option, log, quantization_table, quiet_option,
+                                  reports_errors)
 
 
 @click.command(help="Pack the normal map (RGB, computed from HEIGHT or given with --normal) and "
@@ -32,4 +33,5 @@ def command(height, output, normal_file, filter_name, scale, depth, texture_size
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet or as_json)
     log(f"{height} → {output}", quiet=quiet or as_json)
-    emit(result, as_json=as_json)
+    emit(result, as_json=as_json,
+         human=quantization_table(result.quantization) if report_error else None)
