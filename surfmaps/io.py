@@ -139,7 +139,9 @@ def read_image(path: str | os.PathLike, *, nonfinite: str = "reject") -> Image:
             raise ImageFormatError(f"unsupported sample type {spec.format}", path=path)
         with _quiet_native_stderr():
             native = image_input.read_image(0, 0, 0, channels, oiio.UNKNOWN)
-        if native is None:
+        # A truncated JPEG still returns pixels (libjpeg pads the rest with grey and warns):
+        # OIIO then flags the error on the input, so the flag counts as much as a None.
+        if native is None or image_input.has_error:
             raise ImageReadError(
                 f"corrupt or truncated: {_first_line(image_input.geterror())}", path=path
             )
