@@ -16,6 +16,7 @@ Prints one table. For each size (default 2048² and 8192²):
     `nvcompress -tonormal` (clamp and -repeat) on the same input when it is installed (Debian
     libnvtt-bin).
 Usage: python benchmarks/normals.py [--sizes 2048,8192] [--repeats 3] [--no-baselines]
+       [--no-nvcompress]
 Scratch files go to a temporary folder (or --workdir), never into the repository.
 """
 
@@ -85,6 +86,8 @@ def main(argv=None) -> None:
     parser.add_argument("--sizes", default="2048,8192")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--no-baselines", action="store_true")
+    parser.add_argument("--no-nvcompress", action="store_true",
+                        help="skip nvcompress (minutes at 8192²), keep the other baselines")
     parser.add_argument("--workdir", default=None, help="scratch folder (default: a temp folder)")
     args = parser.parse_args(argv)
     sizes = [int(s) for s in args.sizes.split(",")]
@@ -148,7 +151,9 @@ def main(argv=None) -> None:
             for path in (oiio_png, old_png):
                 os.remove(path)
             nvcompress = shutil.which("nvcompress")
-            if nvcompress:
+            if args.no_nvcompress:
+                pass
+            elif nvcompress:
                 for flag in ([], ["-repeat"]):
                     seconds, ok = best_of(1, lambda: subprocess.run(
                         [nvcompress, "-tonormal", *flag, source, os.path.join(workdir, "nv.dds")],

@@ -7,7 +7,7 @@ Two things make it fast and small:
 * Row filters (PNG spec §9). Every row gets one of the five PNG filter types (None, Sub, Up,
   Average, Paeth), chosen per group of ``_GROUP_ROWS`` rows by libpng's heuristic (the smallest
   sum of |byte as signed|) measured on one sampled row of the group (on every row at levels ≥ 4),
-  computed with vectorised OpenCV/numpy passes over cache-sized tiles.
+  computed with vectorised numpy passes over cache-sized tiles.
 * The deflate engine. Levels 1-3 use Intel ISA-L (``isal.isal_zlib``, levels 1-3), ~10× faster
   than zlib level 1 at a ratio near zlib level 6 (level 1, the default, and 2 compress alike
   here; 3 is about 2× slower and seldom smaller); levels 4-9 use the standard library's zlib at
@@ -16,7 +16,7 @@ Two things make it fast and small:
   level 0 stores the rows uncompressed.
 
 The deflate stream of a PNG may be built from independently compressed pieces (as pigz does):
-each band of rows is filtered and deflated on its own thread (ISA-L, zlib and OpenCV release the
+each band of rows is filtered and deflated on its own thread (ISA-L, zlib and numpy release the
 GIL), ended with a sync flush so the pieces concatenate into one valid stream, and the zlib
 Adler-32 of the whole is combined from the bands'. The file is an ordinary PNG (8 or 16 bits,
 gray/gray+alpha/RGB/RGBA, no interlace) that every decoder reads bit-exactly; tests read it back
@@ -30,7 +30,6 @@ import struct
 import zlib
 from concurrent.futures import ThreadPoolExecutor
 
-import cv2
 import numpy as np
 from isal import isal_zlib
 
@@ -104,18 +103,21 @@ def _paeth_predictor(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     pb <= pc, else c. When a - c and b - c have the same sign, pc = pa + pb is never the
     smallest, so pa <= pc and pb <= pc hold; otherwise pc = |pa - pb|, which fits in 8 bits.
     """
-    pa = cv2.absdiff(b, c)
-    pb = cv2.absdiff(a, c)
-    pc = cv2.absdiff(pa, pb)
-    same_sign = cv2.bitwise_not(cv2.bitwise_xor(cv2.compare(a, c, cv2.CMP_GE),
-                                                cv2.compare(b, c, cv2.CMP_GE)))
-    take_a = cv2.bitwise_and(cv2.compare(pa, pb, cv2.CMP_LE),
-                             cv2.bitwise_or(same_sign, cv2.compare(pa, pc, cv2.CMP_LE)))
-    take_b = cv2.bitwise_or(same_sign, cv2.compare(pb, pc, cv2.CMP_LE))
-    # Select by the 0/255 masks: b where take_b else c, then a where take_a.
-    pred = cv2.bitwise_or(cv2.bitwise_and(b, take_b), cv2.bitwise_and(c, cv2.bitwise_not(take_b)))
-    return cv2.bitwise_or(cv2.bitwise_and(a, take_a),
-                          cv2.bitwise_and(pred, cv2.bitwise_not(take_a)))
+    pa = np.maximum(b, c)
+    pa -= np.minimum(b, c)
+    pb = np.maximum(a, c)
+    pb -= np.minimum(a, c)
+    pc = np.maximum(pa, pb)
+    pc -= np.minimum(pa, pb)
+    same_sign = np.greater_equal(a, c) == np.greater_equal(b, c)
+    take_b = np.less_equal(pb, pc)
+    take_b |= same_sign
+    take_a = np.less_equal(pa, pc)
+    take_a |= same_sign
+    take_a &= np.less_equal(pa, pb)
+    predicted = np.where(take_b, b, c)
+    np.copyto(predicted, a, where=take_a)
+    return predicted
 
 
 class _Rows:
