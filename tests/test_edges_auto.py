@@ -41,7 +41,8 @@ def test_library_entry_points_resolve_auto_and_bands_refuse_it():
     clamp = normals.NormalOptions(edges="clamp")
     ramp = _ramp()
     assert np.array_equal(normals.from_height(ramp, auto), normals.from_height(ramp, clamp))
-    assert np.array_equal(packing.height_to_packed(ramp, auto), packing.height_to_packed(ramp, clamp))
+    assert np.array_equal(packing.height_to_packed(ramp, auto),
+                          packing.height_to_packed(ramp, clamp))
     with pytest.raises(UsageError, match="resolved"):
         normals.band_normals(ramp, 0, 4, auto)
 
