@@ -242,21 +242,19 @@ def write_png(path: str, samples: np.ndarray, *, level: int = DEFAULT_LEVEL,
     starts = list(range(0, height, rows_per_band))
     bands = [(start, min(height, start + rows_per_band)) for start in starts]
     workers = workers or os.cpu_count() or 1
-    with ThreadPoolExecutor(max_workers=workers) as pool:
+    header = struct.pack(">IIBBBBB", width, height, bit_depth, _COLOR_TYPES[channels], 0, 0, 0)
+    with ThreadPoolExecutor(max_workers=workers) as pool, open(path, "wb") as handle:
         # All rows are in place before any band is filtered: a band reads the row above it.
         list(pool.map(lambda band: rows.fill(samples, *band), bands))
-        pieces = list(pool.map(
-            lambda band: _encode_band(rows, band[0], band[1], level, band[1] == height), bands))
-    adler = 1
-    for _, _, band_adler, band_length in pieces:
-        adler = adler32_combine(adler, band_adler, band_length)
-    header = struct.pack(">IIBBBBB", width, height, bit_depth, _COLOR_TYPES[channels], 0, 0, 0)
-    with open(path, "wb") as handle:
+        pieces = pool.map(
+            lambda band: _encode_band(rows, band[0], band[1], level, band[1] == height), bands)
         handle.write(_SIGNATURE)
         _write_chunk(handle, b"IHDR", header)
         _write_chunk(handle, b"IDAT", _zlib_header(level))
-        for body, crc, _, _ in pieces:
+        adler = 1
+        for body, crc, band_adler, band_length in pieces:  # in order, while later bands deflate
             _write_chunk(handle, b"IDAT", body, crc)
+            adler = adler32_combine(adler, band_adler, band_length)
         _write_chunk(handle, b"IDAT", struct.pack(">I", adler))
         _write_chunk(handle, b"IEND", b"")
 
