@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from surfmaps import io, normals, packing
+from surfmaps import io, normals, packing, seams
 from surfmaps.errors import ImageFormatError, ImageWriteError, InputError, UsageError
 
 
@@ -47,6 +47,7 @@ def height_to_maps(
     measure_error: bool = False,
     max_pixels: int | None = io.DEFAULT_MAX_PIXELS,
     invert: bool = False,
+    png_compression: int = io.PNG_DEFAULT_LEVEL,
 ) -> ConvertResult:
     """Read a height map, compute its normal map, write an RGB normal and/or an RGBA packed map.
 
@@ -57,6 +58,7 @@ def height_to_maps(
     anything fails; each output is written atomically. measure_error: also decode what was
     encoded and report the quantisation error (costs about one more pass over the map).
     max_pixels: the pixel limit of the inputs, checked from their headers before decoding.
+    png_compression: the PNG level of PNG outputs (``io.write_image``).
 
     Before anything is decoded, every output is checked to be writable and to be none of the
     inputs (InputError: writing it would destroy the source). Errors name the file they are
@@ -92,7 +94,7 @@ def height_to_maps(
     timings["decode"] = time.perf_counter() - start
     try:
         result = _convert(height, image, existing, normal_path, packed_path, options, bits,
-                          measure_error, timings)
+                          measure_error, timings, png_compression)
     except InputError as error:
         if error.path is None:  # a problem of the height map itself (its scale or range)
             raise type(error)(error.reason, path=image.path) from None
@@ -102,8 +104,17 @@ def height_to_maps(
 
 
 def _convert(height, image, existing, normal_path, packed_path, options, bits, measure_error,
-             timings) -> ConvertResult:
+             timings, png_compression) -> ConvertResult:
     start = time.perf_counter()
+    warnings = []
+    if existing is None and options.edges == "auto":
+        options = normals.resolve_edges(height, options)
+        if options.edges == "clamp":
+            horizontal, vertical = seams.seam_ratio(height)
+            warnings.append(
+                f"{image.path}: the map does not tile (seam ratio h {horizontal:.1f}, "
+                f"v {vertical:.1f}; at most {seams.SEAM_TOLERANCE:g} tiles): edges clamped, "
+                f"choose wrap edges to tile it anyway")
     integer_bits = bits if bits in (8, 16) else None
     normal = None
     if existing is not None:
@@ -139,10 +150,10 @@ def _convert(height, image, existing, normal_path, packed_path, options, bits, m
     timings["compute"] = time.perf_counter() - start
 
     start = time.perf_counter()
-    written = io.write_images([(path, array, bits) for path, array in arrays.items()])
+    written = io.write_images([(path, array, bits) for path, array in arrays.items()],
+                              png_compression=png_compression)
     timings["encode"] = time.perf_counter() - start
 
-    warnings = []
     if existing is None:
         warning = normals.banding_warning(image.bits, image.is_float, options.filter)
         if warning:
@@ -155,14 +166,16 @@ def _convert(height, image, existing, normal_path, packed_path, options, bits, m
 
 
 def packed_to_maps(packed_path: str | os.PathLike, folder: str | os.PathLike, *,
-                   max_pixels: int | None = io.DEFAULT_MAX_PIXELS) -> list[str]:
+                   max_pixels: int | None = io.DEFAULT_MAX_PIXELS,
+                   png_compression: int = io.PNG_DEFAULT_LEVEL) -> list[str]:
     """Split a packed RGBA file into ``FOLDER/STEM_normal.EXT`` (RGB) and ``STEM_height.EXT`` (A).
 
     The codes are copied as stored (no decode and re-encode, so unpacking is lossless), at the
     packed file's sample type; EXT is the packed file's own ending when surfmaps writes it at
     that type, else .png (8/16-bit) or .exr (half/float). The folder is created if missing.
     Both files are written or neither (``io.write_images``); a folder this call created is
-    removed again when the writes fail. Returns [normal path, height path].
+    removed again when the writes fail. png_compression: the level of PNG outputs
+    (io.PNG_LEVELS). Returns [normal path, height path].
     """
     packed_path, folder = os.fspath(packed_path), os.fspath(folder)
     if os.path.exists(folder) and not os.path.isdir(folder):
@@ -199,7 +212,8 @@ def packed_to_maps(packed_path: str | os.PathLike, folder: str | os.PathLike, *,
     try:
         image = io.read_image(packed_path, max_pixels=max_pixels)
         return io.write_images([(outputs[0], image.pixels[:, :, :3], bits),
-                                (outputs[1], image.pixels[:, :, 3], bits)])
+                                (outputs[1], image.pixels[:, :, 3], bits)],
+                               png_compression=png_compression)
     except BaseException:
         if created:
             with contextlib.suppress(OSError):

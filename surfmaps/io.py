@@ -43,6 +43,11 @@ READ_FORMATS = (".png", ".tif", ".tiff", ".exr", ".tga", ".jpg", ".jpeg")
 
 _NONFINITE_POLICIES = ("reject", "clean", "keep")
 
+#: PNG compression levels: 0 stores, 1-3 deflate with ISA-L (fast), 4-9 with zlib (smallest,
+#: slow); see surfmaps/_png.py. The default is fast and no larger than OpenImageIO's default PNG.
+PNG_LEVELS = tuple(_png.LEVELS)
+PNG_DEFAULT_LEVEL = _png.DEFAULT_LEVEL
+
 
 @dataclass(frozen=True)
 class Image:
@@ -241,7 +246,9 @@ def read_image(path: str | os.PathLike, *, nonfinite: str = "reject",
             raise ImageReadError(
                 f"not enough memory to decode {header.width}x{header.height}x{channels}",
                 path=path) from None
-        if native is None:
+        # A truncated JPEG still returns pixels (libjpeg pads the rest with grey and warns):
+        # OIIO then flags the error on the input, so the flag counts as much as a None.
+        if native is None or image_input.has_error:
             raise ImageReadError(
                 f"corrupt or truncated: {_first_line(image_input.geterror())}", path=path
             )
@@ -517,7 +524,7 @@ def write_image(
     pixels: np.ndarray,
     *,
     bits: int | str = 8,
-    png_compression: int = 1,
+    png_compression: int = PNG_DEFAULT_LEVEL,
     allow_nonfinite: bool = False,
 ) -> str:
     """Write (H, W) or (H, W, C) pixels atomically; returns the path written.
@@ -525,26 +532,34 @@ def write_image(
     pixels: float arrays in [0, 1] are quantised for 8/16-bit output (see ``quantize``); uint8 /
     uint16 arrays of the matching depth are written as they are. bits: 8 or 16 (PNG, TIFF),
     "half" or "float" (EXR, TIFF). Linear data: no colour-space conversion, unassociated alpha.
-    PNG goes through a two-core band encoder at zlib level ``png_compression`` (standard PNG;
-    see surfmaps/_png.py); other formats through OpenImageIO. Float data holding NaN/Inf (or
+    PNG goes through a band-parallel encoder (standard PNG, see surfmaps/_png.py) at level
+    ``png_compression`` (one of PNG_LEVELS: 0 stored, 1-3 ISA-L deflate, 4-9 zlib; higher is
+    smaller and slower); other formats through OpenImageIO. Float data holding NaN/Inf (or
     values that overflow half) is refused with ImageWriteError before anything is written,
     unless allow_nonfinite (float files only: for making test fixtures of broken files). Every
     write error names ``path``, never the temporary file.
     """
     path = os.fspath(path)
+    _check_png_level(png_compression)
     data, sample_type = _prepare(path, pixels, bits, allow_nonfinite)
     with atomic_path(path) as temp:
         _write_file(path, temp, data, sample_type, png_compression)
     return path
 
 
-def write_images(items, *, png_compression: int = 1) -> list[str]:
+def _check_png_level(level) -> None:
+    if level not in PNG_LEVELS:
+        raise UsageError(f"PNG compression level must be 0 to 9, not {level!r}")
+
+
+def write_images(items, *, png_compression: int = PNG_DEFAULT_LEVEL) -> list[str]:
     """Write several images all or none: items are (path, pixels, bits) as for ``write_image``.
 
     Every array is checked and encoded, every file written to its temporary, and only then are
     the temporaries renamed over their targets; a failure anywhere before the renames leaves
     every target as it was. Returns the paths written.
     """
+    _check_png_level(png_compression)
     prepared = [(os.fspath(path), *_prepare(os.fspath(path), pixels, bits))
                 for path, pixels, bits in items]
     with contextlib.ExitStack() as stack:

@@ -92,6 +92,7 @@ def height_to_packed(height: np.ndarray, options: normals_module.NormalOptions =
     if bits not in (8, 16):
         raise UsageError(f"bits must be 8 or 16, not {bits}")
     height, (low, high), wide = normals_module.prepare_height(height, options)
+    options = normals_module.resolve_edges(height, options)
     if include_height:
         check_height_range(low, high, bits)
     channels = 4 if include_height else 3

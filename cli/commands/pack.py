@@ -2,11 +2,12 @@
 
 import click
 
-from surfmaps import convert
+from surfmaps import convert, normals
 from surfmaps.cli.options import (INPUT_FILE, OUTPUT_FILE, bits_option, build_normal_options,
                                   invert_option, max_pixels_option, normal_map_options,
-                                  parse_bits)
-from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
+                                  parse_bits, png_level_option)
+from surfmaps.cli.output import (emit, json_option, log, quantization_table, quiet_option,
+                                 reports_errors)
 
 
 @click.command(help="Pack the normal map (RGB, computed from HEIGHT or given with --normal) and "
@@ -18,9 +19,10 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
               help="Packed RGBA map to write (.png, .tif, .exr).")
 @click.option("--normal", "normal_file", type=INPUT_FILE, default=None,
               help="Use this normal map instead of computing one from HEIGHT.")
-@normal_map_options
+@normal_map_options(edges_default=normals.FILE_EDGES_DEFAULT)
 @invert_option
 @bits_option()
+@png_level_option
 @click.option("--report-error", is_flag=True,
               help="Decode what was written and report the quantisation error.")
 @max_pixels_option
@@ -28,13 +30,14 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
 @quiet_option
 @reports_errors
 def command(height, output, normal_file, filter_name, scale, depth, texture_size, edges,
-            convention, invert, bits, report_error, max_pixels, as_json, quiet):
+            convention, invert, bits, png_level, report_error, max_pixels, as_json, quiet):
     options = build_normal_options(filter_name, scale, depth, texture_size, edges, convention)
     result = convert.height_to_maps(height, packed_path=output, options=options,
                                     bits=parse_bits(bits), measure_error=report_error,
                                     max_pixels=max_pixels, existing_normal_path=normal_file,
-                                    invert=invert)
+                                    invert=invert, png_compression=png_level)
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet or as_json)
     log(f"{height} → {output}", quiet=quiet or as_json)
-    emit(result, as_json=as_json)
+    emit(result, as_json=as_json,
+         human=quantization_table(result.quantization) if report_error else None)

@@ -3,7 +3,7 @@
 import click
 
 from surfmaps import convert
-from surfmaps.cli.options import INPUT_FILE, max_pixels_option
+from surfmaps.cli.options import INPUT_FILE, max_pixels_option, png_level_option
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 
 
@@ -14,10 +14,12 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
 @click.option("-o", "--output", required=True, type=click.Path(),
               help="Folder to write into (created if missing).")
 @max_pixels_option
+@png_level_option
 @json_option
 @quiet_option
 @reports_errors
-def command(packed, output, max_pixels, as_json, quiet):
-    normal_path, height_path = convert.packed_to_maps(packed, output, max_pixels=max_pixels)
+def command(packed, output, max_pixels, png_level, as_json, quiet):
+    normal_path, height_path = convert.packed_to_maps(packed, output, max_pixels=max_pixels,
+                                                      png_compression=png_level)
     log(f"{packed} → {normal_path}, {height_path}", quiet=quiet or as_json)
     emit({"input": packed, "outputs": [normal_path, height_path]}, as_json=as_json)
