@@ -123,7 +123,7 @@ def test_collinear_uv_triangle_contributes_nothing():
     extra = with_extra(quad, [[1.0, 0.0, 1.0]], [[1.0, 0.5]], [[-3, -2, 0]])
     extra.faces[-1] = [1, 2, 4]
     extra.normals[4] = [1, 0, 0]
-    for mode in tangents.MODES:
+    for mode in ("robust",):  # MikkTSpace's answer here: test_mikktspace_rules_match_npm
         r = tangents.compute(extra, TangentOptions(mode))
         np.testing.assert_array_equal(r.corner_tangents[:2],
                                       tangents.compute(quad, TangentOptions(mode)).corner_tangents)
@@ -137,11 +137,12 @@ def test_zero_area_triangle_is_degenerate_in_robust_mode():
     # Collinear positions on the quad's bottom edge, with a proper UV footprint.
     m = with_extra(quad, [[0.0, -1.0, 0.0]], [[0.2, 0.3]], [[0, 0, 0]])
     m.faces[-1] = [0, 1, 4]
-    r = tangents.compute(m)
+    robust = TangentOptions("robust")
+    r = tangents.compute(m, robust)
     assert r.report.degenerate_triangles.tolist() == [2]
     assert r.report.degenerate_reasons == {"repeated_vertex": 0, "zero_position_area": 1,
                                            "zero_uv_area": 0}
-    np.testing.assert_array_equal(r.corner_tangents[:2], tangents.compute(quad).corner_tangents)
+    np.testing.assert_array_equal(r.corner_tangents[:2], tangents.compute(quad, robust).corner_tangents)
     # Vertex 4 has no valid triangle: a fallback tangent ⟂ N (+Z) = +X, w = +1.
     np.testing.assert_allclose(r.corner_tangents[2, 2], [1, 0, 0, 1], atol=1e-7)
     assert r.report.fallback_vertices.tolist() == [4]
@@ -154,7 +155,7 @@ def test_repeated_vertex_and_vertex_only_used_by_degenerate_triangles():
     m = with_extra(quad, [[3, 3, 0]], [[0.2, 0.2]], [[0, 0, 0]])
     m.faces[-1] = [4, 4, 2]
     m.normals[4] = [0, 1, 0]
-    r = tangents.compute(m)
+    r = tangents.compute(m, TangentOptions("robust"))  # MikkTSpace's: test_mikktspace_rules_match_npm
     assert r.report.degenerate_reasons["repeated_vertex"] == 1
     assert r.report.fallback_vertices.tolist() == [4]
     t = r.corner_tangents[2, 0]
@@ -229,7 +230,8 @@ def test_zero_and_non_unit_normals_are_reported_and_handled():
 def test_modes_and_options():
     with pytest.raises(UsageError):
         TangentOptions(mode="fast")
-    assert TangentOptions().mode == "robust"
+    assert TangentOptions().mode == "mikktspace"  # issue 13: MikkTSpace is the default
+    assert TangentOptions("compat").mode == "mikktspace"  # the old name still works
     sphere = primitives.uv_sphere(8, 12)
     a = tangents.compute(sphere, TangentOptions("robust")).corner_tangents
     b = tangents.compute(sphere, TangentOptions("compat")).corner_tangents
