@@ -1,4 +1,4 @@
-"""Benchmark: surfmaps.tangents.compute against MikkTSpace (npm ``mikktspace``, WebAssembly).
+"""Benchmark: surfmaps.tangents.compute (both modes) against MikkTSpace (npm ``mikktspace``, WebAssembly).
 
 Mesh: ``primitives.uv_sphere(501, 1000)``, exactly 1 000 000 triangles with a u seam and one
 vertex per segment at each pole; the degenerate variant adds 4000 triangles with a repeated
@@ -126,19 +126,19 @@ def main(argv=None) -> None:
     dirty = with_degenerate(clean, DEGENERATE)
     rows = []  # (implementation, mesh, triangles, seconds or text, note)
 
+    default = tangents.TangentOptions()  # MikkTSpace corner for corner
     robust = tangents.TangentOptions("robust")
-    compat = tangents.TangentOptions("compat")
-    t_clean, t_dirty, ratio, clean_result, dirty_result = time_pair(clean, dirty, robust, args.repeats)
-    t_compat, t_compat_dirty, compat_ratio, _, _ = time_pair(clean, dirty, compat, args.repeats)
+    t_clean, t_dirty, ratio, clean_result, dirty_result = time_pair(clean, dirty, default, args.repeats)
+    t_robust, t_robust_dirty, robust_ratio, _, _ = time_pair(clean, dirty, robust, args.repeats)
     t_weld = time_weld(clean, clean_result.corner_tangents, args.repeats)
     reported = dirty_result.report.degenerate_triangle_count
     rows += [
-        ("surfmaps robust", "sphere", clean.triangle_count, t_clean, ""),
-        ("surfmaps robust", f"+{DEGENERATE} degenerate", dirty.triangle_count, t_dirty,
+        ("surfmaps mikktspace (default)", "sphere", clean.triangle_count, t_clean, ""),
+        ("surfmaps mikktspace (default)", f"+{DEGENERATE} degenerate", dirty.triangle_count, t_dirty,
          f"{ratio:.2f}× clean; {reported} reported"),
-        ("surfmaps compat", "sphere", clean.triangle_count, t_compat, ""),
-        ("surfmaps compat", f"+{DEGENERATE} degenerate", dirty.triangle_count, t_compat_dirty,
-         f"{compat_ratio:.2f}× clean"),
+        ("surfmaps robust", "sphere", clean.triangle_count, t_robust, ""),
+        ("surfmaps robust", f"+{DEGENERATE} degenerate", dirty.triangle_count, t_robust_dirty,
+         f"{robust_ratio:.2f}× clean"),
         ("surfmaps weld (per-vertex)", "sphere", clean.triangle_count, t_weld,
          "extra, after compute"),
     ]
@@ -151,7 +151,8 @@ def main(argv=None) -> None:
         note = agreement(clean_result.corner_tangents, mikk) if t_mikk else mikk
         rows.append(("npm mikktspace (WASM)", "sphere", clean.triangle_count, t_mikk, note))
         t_mikk_dirty, mikk_dirty = time_mikktspace(dirty, 1, args.mikktspace_timeout)
-        note = (f"{t_mikk_dirty / t_mikk:.1f}× clean" if t_mikk_dirty and t_mikk
+        note = (f"{t_mikk_dirty / t_mikk:.1f}× clean; "
+                + agreement(dirty_result.corner_tangents, mikk_dirty) if t_mikk_dirty and t_mikk
                 else (mikk_dirty if isinstance(mikk_dirty, str) else ""))
         rows.append(("npm mikktspace (WASM)", f"+{DEGENERATE} degenerate", dirty.triangle_count,
                      t_mikk_dirty, note))

@@ -31,6 +31,7 @@ Quads (four-vertex faces, with the QUAD_ONE_DEGEN_TRI rule) do not occur: input 
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -65,75 +66,89 @@ def _length(x, y, z):
     return np.sqrt(x * x + y * y + z * z)
 
 
-def _not_zero(v):
-    """VNotZero for (..., 3) float32."""
-    return (np.abs(v) > FLT_MIN).any(axis=-1)
+def _normalize_safe(x, y, z):
+    """``if VNotZero(v) v = Normalize(v)`` on component arrays: v·(1/|v|) in float32."""
+    ok = (np.abs(x) > FLT_MIN) | (np.abs(y) > FLT_MIN) | (np.abs(z) > FLT_MIN)
+    length = _length(x, y, z)
+    length[~ok] = 1
+    scale = np.float32(1) / length
+    return x * scale, y * scale, z * scale
 
 
-def _normalize_safe(v):
-    """``if VNotZero(v) v = Normalize(v)``: v·(1/|v|) in float32."""
-    length = _length(v[..., 0], v[..., 1], v[..., 2])
-    ok = _not_zero(v)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        scale = np.where(ok, np.float32(1) / np.where(ok, length, np.float32(1)), np.float32(1))
-    return v * scale[..., None]
+def _project(x, y, z, nx, ny, nz):
+    """``v − (n·v)·n`` with vdot's order of operations (float32 component arrays)."""
+    d = nx * x + ny * y + nz * z
+    return x - d * nx, y - d * ny, z - d * nz
 
 
-def _project(v, n):
-    """``v − (n·v)·n`` with vdot's order of operations (float32)."""
-    d = n[..., 0] * v[..., 0] + n[..., 1] * v[..., 1] + n[..., 2] * v[..., 2]
-    return v - d[..., None] * n
-
-
-def _tri_info(p, t):
-    """InitTriInfo for good triangles: p (G,3,3), t (G,3,2) float32 → os (G,3), orient, gwa."""
-    d1 = p[:, 1] - p[:, 0]
-    d2 = p[:, 2] - p[:, 0]
-    t21x = t[:, 1, 0] - t[:, 0, 0]
-    t21y = t[:, 1, 1] - t[:, 0, 1]
-    t31x = t[:, 2, 0] - t[:, 0, 0]
-    t31y = t[:, 2, 1] - t[:, 0, 1]
+def _tri_info(px, py, pz, tu, tv):
+    """InitTriInfo: corner arrays (3, G) float32 → (os x, y, z (G,), orient (G,), gwa (G,))."""
+    d1 = (px[1] - px[0], py[1] - py[0], pz[1] - pz[0])
+    d2 = (px[2] - px[0], py[2] - py[0], pz[2] - pz[0])
+    t21x, t21y = tu[1] - tu[0], tv[1] - tv[0]
+    t31x, t31y = tu[2] - tu[0], tv[2] - tv[0]
     area = t21x * t31y - t21y * t31x
-    vos = t31y[:, None] * d1 - t21y[:, None] * d2
-    vot = (-t31x)[:, None] * d1 + t21x[:, None] * d2
+    vos = [t31y * a - t21y * b for a, b in zip(d1, d2)]
+    vot = [(-t31x) * a + t21x * b for a, b in zip(d1, d2)]
     orient = area > 0
     has_area = np.abs(area) > FLT_MIN
-    len_os = _length(vos[:, 0], vos[:, 1], vos[:, 2])
-    len_ot = _length(vot[:, 0], vot[:, 1], vot[:, 2])
+    len_os = _length(*vos)
+    len_ot = _length(*vot)
     sign = np.where(orient, np.float32(1), np.float32(-1))
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         use = has_area & (len_os > FLT_MIN)
-        os_ = np.where(use[:, None], vos * (sign / np.where(use, len_os, 1))[:, None], np.float32(0))
+        scale = np.where(use, sign / np.where(use, len_os, np.float32(1)), np.float32(0))
         safe_area = np.where(has_area, np.abs(area), np.float32(1))
-        mag_s = len_os / safe_area
-        mag_t = len_ot / safe_area
-    good = has_area & (mag_s > FLT_MIN) & (mag_t > FLT_MIN)
-    return os_.astype(np.float32, copy=False), orient, ~good
+        good = has_area & (len_os / safe_area > FLT_MIN) & (len_ot / safe_area > FLT_MIN)
+    return vos[0] * scale, vos[1] * scale, vos[2] * scale, orient, ~good
 
 
 def _neighbours(wg, count):
     """BuildNeighborsFast on welded triangles wg (G,3): matched half-edge pairs (a, b), flat
-    indices 3·g + e of edge e (corner e → e+1)."""
+    indices 3·g + e of edge e (corner e → e+1).
+
+    Half-edges of one welded edge pair the k-th of one direction with the k-th of the other in
+    triangle order (what the C code's greedy scan over its sorted edge list does). One sort of
+    the edge keys; runs of two (a manifold edge) pair directly, longer runs by rank.
+    """
     g = len(wg)
+    n = 3 * g
     start, end = wg, wg[:, [1, 2, 0]]
-    key = (np.minimum(start, end) * count + np.maximum(start, end)).ravel()
+    low, high = np.minimum(start, end).ravel(), np.maximum(start, end).ravel()
     forward = (start < end).ravel()
-    order = np.argsort(key, kind="stable")  # by (edge, triangle), as the C sorts them
+    key = low * count + high
+    if count * count * max(n, 1) < 2**62:  # unique keys: an unstable sort keeps triangle order
+        order = np.argsort(key * n + np.arange(n), kind="quicksort")
+    else:
+        order = np.argsort(key, kind="stable")
     sk, sf = key[order], forward[order]
-    new_run = np.empty(len(sk), bool)
+    new_run = np.empty(n, bool)
     new_run[:1] = True
     new_run[1:] = sk[1:] != sk[:-1]
-    run = np.cumsum(new_run) - 1
-    base = np.flatnonzero(new_run)[run]
-    seen_f = np.cumsum(sf) - sf
-    seen_b = np.cumsum(~sf) - ~sf
-    rank = np.where(sf, seen_f - seen_f[base], seen_b - seen_b[base])
-    # The k-th forward half-edge of an edge pairs with its k-th backward one.
-    pair_key = (run * (3 * g + 1) + rank) * 2 + sf
-    pair_order = np.argsort(pair_key, kind="stable")
-    pk = pair_key[pair_order]
-    matched = np.flatnonzero((pk[1:] >> 1) == (pk[:-1] >> 1))
-    return order[pair_order[matched]], order[pair_order[matched + 1]]
+    run_start = np.flatnonzero(new_run)
+    run_length = np.diff(np.append(run_start, n))
+    pairs = run_start[run_length == 2]
+    pairs = pairs[sf[pairs] != sf[pairs + 1]]
+    half_a, half_b = [order[pairs]], [order[pairs + 1]]
+    long_runs = run_start[run_length > 2]
+    if len(long_runs):
+        # Non-manifold edges: the k-th forward half-edge with the k-th backward one.
+        lengths = run_length[run_length > 2]
+        members = np.repeat(long_runs, lengths) + (np.arange(lengths.sum())
+                                                   - np.repeat(np.cumsum(lengths) - lengths, lengths))
+        run = np.repeat(np.arange(len(long_runs)), lengths)
+        f = sf[members]
+        seen_f = np.cumsum(f) - f
+        seen_b = np.cumsum(~f) - ~f
+        base = np.repeat(np.cumsum(lengths) - lengths, lengths)
+        rank = np.where(f, seen_f - seen_f[base], seen_b - seen_b[base])
+        pair_key = (run * (n + 1) + rank) * 2 + f
+        pair_order = np.argsort(pair_key, kind="stable")
+        pk = pair_key[pair_order]
+        matched = np.flatnonzero((pk[1:] >> 1) == (pk[:-1] >> 1))
+        half_a.append(order[members[pair_order[matched]]])
+        half_b.append(order[members[pair_order[matched + 1]]])
+    return np.concatenate(half_a), np.concatenate(half_b)
 
 
 def _replay_groups(wg, orient, gwa, half_a, half_b, vertices):
@@ -177,28 +192,63 @@ def _replay_groups(wg, orient, gwa, half_a, half_b, vertices):
     return labels, orient
 
 
-def _components(wg, orient, gwa, half_a, half_b, skip):
-    """Groups at the vertices without GWA triangles: connected components of corners over
-    neighbour links of equal orientation. Returns labels (G,3) int64 (-1 at ``skip`` corners)
-    and their count. Only vertices whose corners could form several groups are examined;
-    elsewhere the group is the (vertex, orientation) class."""
+def _map(function, items) -> None:
+    """``function`` over ``items`` on up to two threads (numpy releases the GIL in its loops)."""
+    items = list(items)
+    if _THREADS <= 1 or len(items) < 2:
+        for item in items:
+            function(item)
+        return
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=_THREADS) as pool:
+        for _ in pool.map(function, items):
+            pass
+
+
+_THREADS = max(1, min(2, os.cpu_count() or 1))
+
+
+def _components(wg, orient, half_a, half_b):
+    """Groups as connected components of corners over neighbour links of equal orientation.
+
+    Corner (f, i) links to the neighbour across its outgoing edge i ("next") and across its
+    incoming edge i−1; each corner has at most one of each, so the corners of one (vertex,
+    orientation) class form paths and cycles. Pointer doubling (``next`` applied 2^r times,
+    with the running minimum) names each path by its last corner and each cycle by its
+    smallest corner, in ⌈log2(largest class)⌉ rounds, each over the classes still larger than
+    2^r. Returns ids (G·3,) int64 in [0, 3G) per flat corner 3·f + i.
+    """
     g = len(wg)
+    n = 3 * g
+    index = np.int32 if n < 2**31 else np.int64
+    half_a, half_b = half_a.astype(index), half_b.astype(index)
     fa, ea = half_a // 3, half_a % 3
     fb, eb = half_b // 3, half_b % 3
     same = orient[fa] == orient[fb]
     fa, ea, fb, eb = fa[same], ea[same], fb[same], eb[same]
-    # Edge (a → b) of A is (b → a) of B: A's corner e meets B's corner e+1, A's e+1 meets B's e.
-    rows = np.concatenate([3 * fa + ea, 3 * fa + (ea + 1) % 3])
-    cols = np.concatenate([3 * fb + (eb + 1) % 3, 3 * fb + eb])
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
-    n = 3 * g
-    graph = coo_matrix((np.ones(len(rows), np.int8), (rows, cols)), shape=(n, n))
-    count, labels = connected_components(graph, directed=False)
-    labels = labels.astype(np.int64).reshape(g, 3)
-    labels[skip] = -1
-    return labels, count
+    nxt = np.arange(n, dtype=index)
+    nxt[3 * fa + ea] = 3 * fb + (eb + 1) % 3
+    nxt[3 * fb + eb] = 3 * fa + (ea + 1) % 3
+    jump, low = nxt, np.arange(n, dtype=index)
+    key = (wg.astype(np.int64) * 2 + orient[:, None]).ravel()
+    size = np.bincount(key)[key]
+    reach, active = 1, None
+    largest = int(size.max()) if n else 0
+    while reach < largest:
+        if active is None and np.count_nonzero(size > reach) > n // 4:
+            low = np.minimum(low, low[jump])      # whole arrays while most classes are open
+            jump = jump[jump]
+        else:
+            if active is None:
+                active = np.flatnonzero(size > reach).astype(index)
+                jump, low = jump.copy(), low.copy()
+            j = jump[active]
+            low[active] = np.minimum(low[active], low[j])
+            jump[active] = jump[j]
+            active = active[size[active] > 2 * reach]
+        reach *= 2
+    return np.where(nxt[jump] == jump, jump, low)
 
 
 def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners:
@@ -221,59 +271,106 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         welded = np.arange(len(positions), dtype=np.int64)
     w_faces = welded[faces]
 
-    p = positions[faces]
-    degenerate = ((p[:, 0] == p[:, 1]).all(-1) | (p[:, 0] == p[:, 2]).all(-1)
-                  | (p[:, 1] == p[:, 2]).all(-1))
+    corners = faces.T  # (3, F): corner k of every face, as contiguous rows
+    px, py, pz = (np.ascontiguousarray(positions[:, c])[corners] for c in range(3))
+    degenerate = np.zeros(face_count, bool)
+    for a, b in ((0, 1), (0, 2), (1, 2)):
+        degenerate |= (px[a] == px[b]) & (py[a] == py[b]) & (pz[a] == pz[b])
+    all_good = not degenerate.any()
     good = np.flatnonzero(~degenerate)
-    wg = w_faces[good]
-    os_, orient, gwa = _tri_info(p[good], uvs[faces[good]])
+    if not all_good:
+        px, py, pz, corners = px[:, good], py[:, good], pz[:, good], corners[:, good]
+    wg = w_faces if all_good else w_faces[good]
+    tu, tv = (np.ascontiguousarray(uvs[:, c])[corners] for c in range(2))
+    osx, osy, osz, orient, gwa = _tri_info(px, py, pz, tu, tv)
+    del tu, tv
 
     half_a, half_b = _neighbours(wg, count)
-    gwa_vertices = np.unique(wg[gwa]) if gwa.any() else np.zeros(0, np.int64)
-    replayed = None
-    if len(gwa_vertices):
+    if gwa.any():
+        gwa_vertices = np.unique(wg[gwa])
         replayed, orient = _replay_groups(wg, orient, gwa, half_a, half_b, gwa_vertices)
-    at_gwa = np.isin(wg, gwa_vertices) if len(gwa_vertices) else np.zeros(wg.shape, bool)
-    labels, label_count = _components(wg, orient, gwa, half_a, half_b, at_gwa)
-    if replayed is not None:
-        labels = np.where(at_gwa & (replayed >= 0), replayed + label_count, labels)
+        at_gwa = np.isin(wg, gwa_vertices)
+    labels = _components(wg, orient, half_a, half_b).reshape(-1, 3).T  # (3, G)
+    label_count = 3 * len(wg)
+    if gwa.any():
+        replayed = replayed.T
+        at = at_gwa.T
+        labels = np.where(at, np.where(replayed >= 0, replayed + label_count, -1), labels)
         label_count += int(replayed.max()) + 1 if (replayed >= 0).any() else 0
 
-    # EvalTspace contributions of the non-GWA corners (float32, the C's order of operations).
-    gp = p[good]
-    n = normals[faces[good]]                                   # (G,3,3): per corner
-    vos = _normalize_safe(_project(np.repeat(os_[:, None, :], 3, 1), n))
-    prev = gp[:, [2, 0, 1]]
-    nxt = gp[:, [1, 2, 0]]
-    v1 = _normalize_safe(_project(prev - gp, n))
-    v2 = _normalize_safe(_project(nxt - gp, n))
-    cos = np.clip(v1[..., 0] * v2[..., 0] + v1[..., 1] * v2[..., 1] + v1[..., 2] * v2[..., 2],
-                  np.float32(-1), np.float32(1))
-    angle = np.arccos(cos).astype(np.float32)
-    angle[gwa] = 0
-    contribution = (angle[..., None] * vos).reshape(-1, 3)
+    # EvalTspace. Per corner the triangle's vOs projected with the vertex normal n (MikkTSpace's
+    # v − (n·v)n, a projection when |n| = 1) and normalised, times the corner angle between the
+    # edges projected the same way. For unit vOs, |vOs − (n·vOs)n|² = 1 − (n·vOs)²(2 − |n|²);
+    # the map is linear and every corner of a group has the same n, so the sum of s·vOs
+    # (s = angle/|vOs − (n·vOs)n|) is projected once per group. The angle is
+    # atan2(|n·(a×b)|/|n|, a·b − (n·a)(n·b)(2 − |n|²)) for the edges a, b: MikkTSpace's acos
+    # of the normalised projected edges to O((|n|² − 1)²), without acos' loss near 0.
+    normal_columns = [np.ascontiguousarray(normals[:, c]) for c in range(3)]
+    e01 = (px[1] - px[0], py[1] - py[0], pz[1] - pz[0])
+    e02 = (px[2] - px[0], py[2] - py[0], pz[2] - pz[0])
+    e12 = (px[2] - px[1], py[2] - py[1], pz[2] - pz[1])
+    cx = e01[1] * e02[2] - e01[2] * e02[1]
+    cy = e01[2] * e02[0] - e01[0] * e02[2]
+    cz = e01[0] * e02[1] - e01[1] * e02[0]
+    terms = np.empty((3, 3, len(wg)), np.float32)  # (component, corner, triangle)
+    corner_normals = np.empty((3, 3, len(wg)), np.float32)
+    edges = ((e02, 1, e01, 1), (e01, -1, e12, 1), (e12, -1, e02, -1))  # (to previous, to next)
+
+    def corner_terms(k):
+        a, sa, b, sb = edges[k]
+        n = [column[corners[k]] for column in normal_columns]
+        length2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2]
+        q = np.float32(2) - length2
+        na = (n[0] * a[0] + n[1] * a[1] + n[2] * a[2]) * np.float32(sa)
+        nb = (n[0] * b[0] + n[1] * b[1] + n[2] * b[2]) * np.float32(sb)
+        ab = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) * np.float32(sa * sb)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            sine = np.abs(n[0] * cx + n[1] * cy + n[2] * cz) / np.sqrt(length2)
+        angle = np.arctan2(sine, ab - na * nb * q)
+        nt = n[0] * osx + n[1] * osy + n[2] * osz
+        rest = np.float32(1) - nt * nt * q
+        usable = (rest > 0) & ~gwa & (length2 > 0)
+        scale = np.divide(angle, np.sqrt(rest, where=usable, out=np.ones_like(rest)),
+                          out=np.zeros_like(angle), where=usable)
+        terms[0, k], terms[1, k], terms[2, k] = scale * osx, scale * osy, scale * osz
+        corner_normals[:, k] = n
+
+    _map(corner_terms, range(3))
+    nx, ny, nz = corner_normals
     flat_labels = labels.ravel()
-    in_group = flat_labels >= 0
-    sums = np.stack([np.bincount(flat_labels[in_group], contribution[in_group, k],
-                                 minlength=label_count) for k in range(3)], -1).astype(np.float32)
-    group_tangent = _normalize_safe(sums)
-    group_framed = _not_zero(sums)
+    grouped = flat_labels >= 0
+    every = bool(grouped.all())
+    if not every:
+        flat_labels = flat_labels[grouped]
+    sums = [np.bincount(flat_labels, terms[c].ravel() if every else terms[c].ravel()[grouped],
+                        minlength=label_count) for c in range(3)]
+    group_normal = np.zeros((3, label_count), np.float32)
+    for c, component in enumerate((nx, ny, nz)):
+        group_normal[c, flat_labels] = component.ravel() if every else component.ravel()[grouped]
+    d = sums[0] * group_normal[0] + sums[1] * group_normal[1] + sums[2] * group_normal[2]
+    sums = [(sums[c] - d * group_normal[c]).astype(np.float32) for c in range(3)]
+    group_framed = (np.abs(sums[0]) > FLT_MIN) | (np.abs(sums[1]) > FLT_MIN) | (np.abs(sums[2]) > FLT_MIN)
+    gx, gy, gz = _normalize_safe(*sums)
 
-    tangents = np.empty((face_count, 3, 3), np.float32)
-    w = np.empty((face_count, 3), np.float32)
-    framed = np.zeros((face_count, 3), bool)
-    good_t = np.tile(np.float32([1, 0, 0]), (len(good), 3, 1))  # MikkTSpace's initial space
-    good_w = np.full((len(good), 3), np.float32(-1))
-    good_framed = np.zeros((len(good), 3), bool)
-    corner_group = labels >= 0
-    good_t[corner_group] = group_tangent[labels[corner_group]]
-    good_w[corner_group] = np.where(np.repeat(orient[:, None], 3, 1)[corner_group], 1, -1)
-    good_framed[corner_group] = group_framed[labels[corner_group]]
-    tangents[good], w[good], framed[good] = good_t, good_w, good_framed
-
-    bad = np.flatnonzero(degenerate)
-    if len(bad):
+    # Per corner of the good triangles, g-major (G, 3): the group's space, else the initial one.
+    safe = np.where(labels >= 0, labels, 0).T
+    good_t = np.stack([gx[safe], gy[safe], gz[safe]], -1)
+    good_w = np.where(orient, np.float32(1), np.float32(-1))[:, None].repeat(3, 1)
+    good_framed = group_framed[safe]
+    missing = (labels < 0).T
+    if missing.any():
+        good_t[missing] = (1, 0, 0)
+        good_w[missing] = -1
+        good_framed[missing] = False
+    if all_good:
+        tangents, w, framed = good_t, good_w, good_framed
+    else:
+        tangents = np.empty((face_count, 3, 3), np.float32)
+        w = np.empty((face_count, 3), np.float32)
+        framed = np.empty((face_count, 3), bool)
+        tangents[good], w[good], framed[good] = good_t, good_w, good_framed
         # DegenEpilogue: the first good corner (in good-triangle order) of the same welded vertex.
+        bad = np.flatnonzero(degenerate)
         first = np.full(count, -1, np.int64)
         flat_w = wg.ravel()
         first[flat_w[::-1]] = np.arange(len(flat_w) - 1, -1, -1)
