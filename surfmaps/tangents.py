@@ -54,6 +54,10 @@ MODES = ("mikktspace", "robust")
 _ALIASES = {"compat": "mikktspace"}
 #: An input normal is reported as non-unit when its length is off by more than this.
 NORMAL_LENGTH_TOLERANCE = 1e-3
+#: The MikkTSpace mode uses a normal as given (as MikkTSpace does) when its length is within
+#: this of 1 (float32-normalised data: ~1e-7), else normalised; the tangent is then ⟂ the unit
+#: normal to about 2·UNIT_AS_GIVEN, and differs from MikkTSpace's by O(|n|² − 1) elsewhere.
+UNIT_AS_GIVEN = 1e-5
 
 
 @dataclass(frozen=True)
@@ -232,12 +236,17 @@ def compute(mesh: Mesh, options: TangentOptions = TangentOptions(), *, v_down: b
     else:
         # The weld compares the input normals bit for bit, as MikkTSpace does (replaced ones
         # where they were zero); the projections use the unit normals.
+        # Normals within UNIT_AS_GIVEN of unit length are used as given, like MikkTSpace (it
+        # projects with v − (n·v)n, |n| unchecked); the others are normalised first.
         weld_normals = np.array(mesh.normals, dtype=np.float32)
         weld_normals[zero_normals] = normals[zero_normals]
-        raw = mikktspace(positions, normals, uvs, faces, weld_normals=weld_normals)
-        corner_tangents = np.empty((face_count, 3, 4), np.float32)
-        corner_tangents[..., :3] = raw.tangents
-        corner_tangents[..., 3] = -raw.w if v_down else raw.w
+        length = np.sqrt(np.einsum("ij,ij->i", weld_normals.astype(np.float64), weld_normals))
+        as_given = np.abs(length - 1) <= UNIT_AS_GIVEN
+        projection_normals = np.where(as_given[:, None], weld_normals, normals)
+        raw = mikktspace(positions, projection_normals, uvs, faces, weld_normals=weld_normals)
+        corner_tangents = raw.tangents
+        if v_down:
+            corner_tangents[..., 3] *= -1
         fallback = ~raw.framed.ravel()
         if fallback.any():
             corner_tangents.reshape(-1, 4)[fallback, :3] = _fallback_tangents(

@@ -46,15 +46,14 @@ FLT_MIN = np.float32(_FLT_MIN)
 class MikkCorners:
     """Raw MikkTSpace output per corner.
 
-    tangents (F,3,3) float32 exactly as MikkTSpace writes them (zero vectors and the initial +X
-    included); w (F,3) float32 ±1; framed (F,3) bool: False where MikkTSpace had no tangent from
+    tangents (F,3,4) float32 exactly as MikkTSpace writes them: xyz (zero vectors and the
+    initial +X included) and w = ±1 (+1 where ORIENT_PRESERVING); framed (F,3) bool: False where MikkTSpace had no tangent from
     any triangle (the initial +X, or a zero sum); degenerate (F,) bool (MARK_DEGENERATE);
     group_with_any (F,) bool (non-degenerate triangles without a usable UV Jacobian);
     orient (F,) bool (ORIENT_PRESERVING after the GWA rule); welded_count int.
     """
 
     tangents: np.ndarray
-    w: np.ndarray
     framed: np.ndarray
     degenerate: np.ndarray
     group_with_any: np.ndarray
@@ -222,15 +221,17 @@ def _components(wg, orient, half_a, half_b):
     g = len(wg)
     n = 3 * g
     index = np.int32 if n < 2**31 else np.int64
-    half_a, half_b = half_a.astype(index), half_b.astype(index)
-    fa, ea = half_a // 3, half_a % 3
-    fb, eb = half_b // 3, half_b % 3
-    same = orient[fa] == orient[fb]
-    fa, ea, fb, eb = fa[same], ea[same], fb[same], eb[same]
-    nxt = np.arange(n, dtype=index)
-    nxt[3 * fa + ea] = 3 * fb + (eb + 1) % 3
-    nxt[3 * fb + eb] = 3 * fa + (ea + 1) % 3
-    jump, low = nxt, np.arange(n, dtype=index)
+    every = np.arange(n, dtype=index)
+    succ = every.reshape(g, 3)[:, [1, 2, 0]].ravel()  # corner e → corner e+1 of its triangle
+    orient_c = np.repeat(orient, 3)
+    same = orient_c[half_a] == orient_c[half_b]
+    a, b = half_a[same], half_b[same]
+    # Half-edge a (edge e of A) meets b (edge e' of B): A's corner e continues at B's e'+1, B's
+    # corner e' at A's e+1.
+    nxt = every.copy()
+    nxt[a] = succ[b]
+    nxt[b] = succ[a]
+    jump, low = nxt, every
     key = (wg.astype(np.int64) * 2 + orient[:, None]).ravel()
     size = np.bincount(key)[key]
     reach, active = 1, None
@@ -336,39 +337,43 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         corner_normals[:, k] = n
 
     _map(corner_terms, range(3))
-    nx, ny, nz = corner_normals
-    flat_labels = labels.ravel()
+    # A group's id is one of its corners (g-major flat index 3·f + i; replayed groups come after
+    # 3G): its normal and orientation are that corner's.
+    g_count = len(wg)
+    corner_normals = corner_normals.transpose(0, 2, 1).reshape(3, -1)  # g-major
+    group_normal = np.empty((3, label_count), np.float32)
+    group_normal[:, :3 * g_count] = corner_normals
+    group_w = np.empty(label_count + 1, np.float32)
+    group_w[:3 * g_count] = np.repeat(np.where(orient, np.float32(1), np.float32(-1)), 3)
+    flat_labels = labels.T.ravel()  # g-major
+    terms = terms.transpose(0, 2, 1).reshape(3, -1)
     grouped = flat_labels >= 0
     every = bool(grouped.all())
+    if label_count > 3 * g_count:
+        extra = np.flatnonzero(flat_labels >= 3 * g_count)
+        group_normal[:, flat_labels[extra]] = corner_normals[:, extra]
+        group_w[flat_labels[extra]] = np.where(orient[extra // 3], np.float32(1), np.float32(-1))
     if not every:
-        flat_labels = flat_labels[grouped]
-    sums = [np.bincount(flat_labels, terms[c].ravel() if every else terms[c].ravel()[grouped],
-                        minlength=label_count) for c in range(3)]
-    group_normal = np.zeros((3, label_count), np.float32)
-    for c, component in enumerate((nx, ny, nz)):
-        group_normal[c, flat_labels] = component.ravel() if every else component.ravel()[grouped]
+        flat_labels = np.where(grouped, flat_labels, label_count)
+    sums = [np.bincount(flat_labels, terms[c], minlength=label_count + 1)[:label_count]
+            for c in range(3)]
     d = sums[0] * group_normal[0] + sums[1] * group_normal[1] + sums[2] * group_normal[2]
     sums = [(sums[c] - d * group_normal[c]).astype(np.float32) for c in range(3)]
-    group_framed = (np.abs(sums[0]) > FLT_MIN) | (np.abs(sums[1]) > FLT_MIN) | (np.abs(sums[2]) > FLT_MIN)
-    gx, gy, gz = _normalize_safe(*sums)
-
-    # Per corner of the good triangles, g-major (G, 3): the group's space, else the initial one.
-    safe = np.where(labels >= 0, labels, 0).T
-    good_t = np.stack([gx[safe], gy[safe], gz[safe]], -1)
-    good_w = np.where(orient, np.float32(1), np.float32(-1))[:, None].repeat(3, 1)
-    good_framed = group_framed[safe]
-    missing = (labels < 0).T
-    if missing.any():
-        good_t[missing] = (1, 0, 0)
-        good_w[missing] = -1
-        good_framed[missing] = False
+    table = np.empty((label_count + 1, 4), np.float32)
+    table[:label_count, 0], table[:label_count, 1], table[:label_count, 2] = _normalize_safe(*sums)
+    table[:, 3] = group_w
+    table[label_count] = (1, 0, 0, -1)  # MikkTSpace's initial tangent space, for corners in no group
+    group_framed = np.zeros(label_count + 1, bool)
+    group_framed[:label_count] = ((np.abs(sums[0]) > FLT_MIN) | (np.abs(sums[1]) > FLT_MIN)
+                                  | (np.abs(sums[2]) > FLT_MIN))
+    good_t = table[flat_labels].reshape(g_count, 3, 4)
+    good_framed = group_framed[flat_labels].reshape(g_count, 3)
     if all_good:
-        tangents, w, framed = good_t, good_w, good_framed
+        tangents, framed = good_t, good_framed
     else:
-        tangents = np.empty((face_count, 3, 3), np.float32)
-        w = np.empty((face_count, 3), np.float32)
+        tangents = np.empty((face_count, 3, 4), np.float32)
         framed = np.empty((face_count, 3), bool)
-        tangents[good], w[good], framed[good] = good_t, good_w, good_framed
+        tangents[good], framed[good] = good_t, good_framed
         # DegenEpilogue: the first good corner (in good-triangle order) of the same welded vertex.
         bad = np.flatnonzero(degenerate)
         first = np.full(count, -1, np.int64)
@@ -376,17 +381,15 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         first[flat_w[::-1]] = np.arange(len(flat_w) - 1, -1, -1)
         source = first[w_faces[bad]]
         found = source >= 0
-        bt = np.tile(np.float32([1, 0, 0]), (len(bad), 3, 1))
-        bw = np.full((len(bad), 3), np.float32(-1))
+        bt = np.tile(np.float32([1, 0, 0, -1]), (len(bad), 3, 1))
         bf = np.zeros((len(bad), 3), bool)
-        bt[found] = good_t.reshape(-1, 3)[source[found]]
-        bw[found] = good_w.ravel()[source[found]]
+        bt[found] = good_t.reshape(-1, 4)[source[found]]
         bf[found] = good_framed.ravel()[source[found]]
-        tangents[bad], w[bad], framed[bad] = bt, bw, bf
+        tangents[bad], framed[bad] = bt, bf
 
     full_gwa = np.zeros(face_count, bool)
     full_gwa[good] = gwa
     full_orient = np.zeros(face_count, bool)
     full_orient[good] = orient
-    return MikkCorners(tangents=tangents, w=w, framed=framed, degenerate=degenerate,
+    return MikkCorners(tangents=tangents, framed=framed, degenerate=degenerate,
                        group_with_any=full_gwa, orient=full_orient, welded_count=count)
