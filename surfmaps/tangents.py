@@ -17,11 +17,12 @@ Per vertex, two modes (docs/tangents.md):
     Mikkelsen's reference mikktspace.c (what npm ``mikktspace``, Blender, Substance, xNormal and
     glTF tooling run), reproduced rule for rule in ``surfmaps.tangents_mikk``: its weld, its
     degenerate and GROUP_WITH_ANY triangles, its per-vertex groups, its angle weights and its
-    DegenEpilogue. A normal map baked against MikkTSpace tangents shows no seam. Where
-    MikkTSpace has no tangent from any triangle (it writes a zero vector or its initial +X),
-    a defined unit tangent ⟂ N is given instead: +X made ⟂ N (what a shader's Gram–Schmidt
-    makes of MikkTSpace's +X), or the orthonormal basis of Duff et al. 2017 if N ∥ X; w is
-    MikkTSpace's. Those vertices are listed in the report.
+    DegenEpilogue. A normal map baked against MikkTSpace tangents shows no seam. Where no
+    triangle gives MikkTSpace a tangent, it writes its initial space, +X with w = −1 (a corner
+    of a zero-UV-area triangle that no group reaches; a vertex used only by degenerate
+    triangles): kept as it is (unit, the bakers' frame, but not ⟂ N), or a zero vector (a
+    group whose contributions vanish): replaced by +X made ⟂ N, or Duff et al.'s tangent
+    (2017) where N ∥ X, with MikkTSpace's w. Both are listed as fallback vertices.
 ``robust``
     ``surfmaps.tangents_robust``: the same weighting with relative degeneracy thresholds, so
     float32 slivers cannot steer a vertex. For tangents of maps that were not baked against
@@ -248,9 +249,10 @@ def compute(mesh: Mesh, options: TangentOptions = TangentOptions(), *, v_down: b
         if v_down:
             corner_tangents[..., 3] *= -1
         fallback = ~raw.framed.ravel()
-        if fallback.any():
-            corner_tangents.reshape(-1, 4)[fallback, :3] = _fallback_tangents(
-                normals[faces.ravel()[fallback]])
+        flat = corner_tangents.reshape(-1, 4)
+        zero = fallback & (np.einsum("ij,ij->i", flat[:, :3], flat[:, :3]) < 0.25)
+        if zero.any():  # MikkTSpace's zero vectors; its initial +X (w = −1) stays as it is
+            flat[zero, :3] = _fallback_tangents(normals[faces.ravel()[zero]])
         degenerate = raw.degenerate | raw.group_with_any
         reasons = {"repeated_vertex": int(raw.degenerate.sum()), "zero_position_area": 0,
                    "zero_uv_area": int(raw.group_with_any.sum())}

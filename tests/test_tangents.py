@@ -36,6 +36,15 @@ def angle_deg(a, b):
     return np.degrees(np.arctan2(np.linalg.norm(np.cross(a, b), axis=-1), np.sum(a * b, -1)))
 
 
+def mikktspace_initial(result, faces):
+    """Corners left in MikkTSpace's initial space (+X, w = −1: no triangle gave a tangent);
+    the MikkTSpace mode keeps it, so it is ⟂ N only by chance."""
+    if result.report.mode != "mikktspace":
+        return np.zeros(np.shape(faces), bool)
+    return (np.isin(faces, result.report.fallback_vertices)
+            & np.all(result.corner_tangents == np.float32([1, 0, 0, -1]), axis=-1))
+
+
 def assert_valid_frames(result, normals, faces):
     t = result.corner_tangents
     assert t.dtype == np.float32 and t.shape == (len(faces), 3, 4)
@@ -43,7 +52,8 @@ def assert_valid_frames(result, normals, faces):
     np.testing.assert_allclose(np.linalg.norm(t[..., :3], axis=-1), 1.0, atol=1e-5)
     n = np.asarray(normals, np.float64)
     n = n / np.linalg.norm(n, axis=1, keepdims=True)
-    assert np.abs(np.sum(t[..., :3] * n[faces], -1)).max() < 1e-5
+    perpendicular = np.abs(np.sum(t[..., :3] * n[faces], -1))
+    assert perpendicular[~mikktspace_initial(result, faces)].max(initial=0) < 1e-5
     assert set(np.unique(t[..., 3])) <= {-1.0, 1.0}
 
 
@@ -374,7 +384,8 @@ def test_property_frames_are_always_valid(m, mode):
     np.testing.assert_array_equal(out.tangents[out.faces], r.corner_tangents)
     np.testing.assert_array_equal(out.positions[out.faces], m.positions[m.faces])
     b = tangents.binormals(r.normals[m.faces].reshape(-1, 3), r.corner_tangents.reshape(-1, 4))
-    np.testing.assert_allclose(np.linalg.norm(b, axis=1), 1, atol=1e-5)
+    framed = ~mikktspace_initial(r, m.faces).ravel()  # N × (+X) is unit only where N ⟂ X
+    np.testing.assert_allclose(np.linalg.norm(b[framed], axis=1), 1, atol=1e-5)
 
 
 @settings(max_examples=60, deadline=None)

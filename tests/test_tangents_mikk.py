@@ -1,0 +1,288 @@
+"""The default tangent mode against npm ``mikktspace`` (MikkTSpace's reference C, compiled to
+WebAssembly): every corner of every primitive with UVs of the Khronos models, and small meshes
+built for each of MikkTSpace's degenerate-triangle rules.
+
+Tolerances: MikkTSpace works in float32 and we sum in a different order and take the corner
+angle with atan2 instead of acos, so agreement is to float32 rounding: ~1e-5° typically, up to
+~3e-4° at corners whose angle is near 0 or π (where float32 acos loses ~√ε of its argument's
+precision). The issue's gates (p95 < 0.001°, max < 0.01°, handedness 100 %) are asserted as
+they are, on every corner, with no corner left out.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from surfmaps import meshes, primitives, tangents
+from surfmaps.meshes import Mesh
+from surfmaps.tangents import TangentOptions
+
+KHRONOS = Path(__file__).resolve().parents[1].parent / "shared" / "peer-data" / "khronos"
+MIKK = Path(__file__).resolve().parent / "peers" / "mikktspace"
+
+
+def npm(positions, normals, uvs, faces):
+    """Per-corner (F,3,4) tangents of npm mikktspace on the unindexed corners (its own weld)."""
+    if shutil.which("node") is None or not (MIKK / "node_modules" / "mikktspace").is_dir():
+        pytest.skip("npm mikktspace not installed (cd tests/peers/mikktspace && npm ci)")
+    corners = np.asarray(faces).ravel()
+    with tempfile.TemporaryDirectory() as folder:
+        for name, array in (("positions", positions), ("normals", normals), ("uvs", uvs)):
+            np.ascontiguousarray(np.asarray(array)[corners], "<f4").tofile(os.path.join(folder, f"{name}.f32"))
+        subprocess.run(["node", str(MIKK / "bench.js"), folder, "1"], check=True,
+                       capture_output=True, timeout=120)
+        return np.fromfile(os.path.join(folder, "tangents.f32"), "<f4").reshape(-1, 3, 4)
+
+
+def angle_deg(a, b):
+    """Angle between vectors, accurate near 0 (atan2 of |a×b| and a·b, float64)."""
+    a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
+    return np.degrees(np.arctan2(np.linalg.norm(np.cross(a, b), axis=-1), np.sum(a * b, -1)))
+
+
+def assert_matches(ours, reference, normals, faces):
+    """Every corner: the issue's gates where MikkTSpace has a tangent; where it wrote a zero
+    vector, ours is the defined fallback (unit, ⟂ N) with MikkTSpace's w."""
+    ours, reference = np.asarray(ours), np.asarray(reference)
+    assert ours.shape == reference.shape
+    angle = angle_deg(ours[..., :3], reference[..., :3]).ravel()
+    assert np.percentile(angle, 95) < 0.001, np.percentile(angle, 95)
+    assert angle.max() < 0.01, (angle.max(), np.unravel_index(angle.argmax(), ours.shape[:2]))
+    np.testing.assert_array_equal(ours[..., 3], reference[..., 3])
+    assert np.all(np.isfinite(ours))
+    np.testing.assert_allclose(np.linalg.norm(ours[..., :3], axis=-1), 1, atol=1e-5)
+    n = np.asarray(normals, np.float64)[np.asarray(faces)]
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    assert np.abs(np.sum(ours[..., :3] * n, -1)).max() < 1e-4
+
+
+# --- the Khronos models -----------------------------------------------------------------------
+
+def model_files():
+    if not KHRONOS.is_dir():
+        return []
+    return sorted(p for p in KHRONOS.glob("*/*") if p.suffix in (".glb", ".gltf"))
+
+
+def raw_primitives(path):
+    """(name, positions, normals, texcoords as stored (v down), faces) of every triangle
+    primitive with NORMAL and TEXCOORD_0, read without the loader's v flip."""
+    import pygltflib
+
+    gltf = pygltflib.GLTF2().load(str(path))
+    cache = {}
+
+    def buffer_bytes(index):
+        if index not in cache:
+            uri = gltf.buffers[index].uri
+            cache[index] = bytes(gltf.binary_blob()) if uri is None else (path.parent / uri).read_bytes()
+        return cache[index]
+
+    def accessor(index):
+        return meshes._read_accessor(gltf, index, buffer_bytes, str(path))
+
+    for mesh_index, gmesh in enumerate(gltf.meshes or []):
+        for prim_index, prim in enumerate(gmesh.primitives):
+            mode = 4 if prim.mode is None else prim.mode
+            attributes = prim.attributes
+            if mode not in (4, 5, 6) or attributes.NORMAL is None or attributes.TEXCOORD_0 is None:
+                continue
+            positions = accessor(attributes.POSITION).astype(np.float32)
+            indices = (accessor(prim.indices).ravel().astype(np.int64) if prim.indices is not None
+                       else np.arange(len(positions)))
+            yield (f"{path.name}:{mesh_index}[{prim_index}]", positions,
+                   accessor(attributes.NORMAL).astype(np.float32),
+                   accessor(attributes.TEXCOORD_0).astype(np.float32), meshes._triangles(indices, mode))
+
+
+@pytest.mark.parametrize("path", model_files(), ids=lambda p: p.stem)
+def test_every_gltf_primitive_matches_npm_mikktspace(path):
+    # The glTF way (gltf-transform's): MikkTSpace on the texture coordinates as stored, w negated.
+    count = 0
+    for name, positions, normals, texcoords, faces in raw_primitives(path):
+        reference = npm(positions, normals, texcoords, faces)
+        reference[..., 3] *= -1
+        result = tangents.primitive_tangents(positions, normals, texcoords, faces.ravel(), name=name)
+        per_corner = result.tangents[result.indices.reshape(-1, 3)]
+        assert_matches(per_corner, reference, normals, faces)
+        count += 1
+    if count == 0:
+        pytest.skip(f"{path.name}: no triangle primitive with NORMAL and TEXCOORD_0")
+
+
+@pytest.mark.parametrize("path", model_files(), ids=lambda p: p.stem)
+def test_every_loaded_mesh_matches_npm_mikktspace(path):
+    # The library's meshes (v up, generated normals where the file has none) against npm
+    # mikktspace on the same arrays.
+    try:
+        loaded = meshes.load(path)
+    except Exception as error:  # RiggedFigure: no UVs at all
+        pytest.skip(f"{path.name}: {error}")
+    for mesh in loaded:
+        reference = npm(mesh.positions, mesh.normals, mesh.uvs, mesh.faces)
+        result = tangents.compute(mesh)
+        assert_matches(result.corner_tangents, reference, mesh.normals, mesh.faces)
+        out = tangents.weld(mesh, result.corner_tangents)
+        np.testing.assert_array_equal(out.tangents[out.faces], result.corner_tangents)
+
+
+# --- MikkTSpace's rules, one small mesh each ---------------------------------------------------
+
+def strip(uvs, positions=None, faces=None, normal=(0.0, 0.0, 1.0)):
+    """A flat strip of triangles (z = 0 unless positions are given)."""
+    if positions is None:
+        positions = [[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0], [0, 1, 0], [1, 1, 0], [2, 1, 0], [3, 1, 0]]
+    if faces is None:
+        faces = [[0, 1, 5], [0, 5, 4], [1, 2, 6], [1, 6, 5], [2, 3, 7], [2, 7, 6]]
+    positions = np.asarray(positions, np.float32)
+    normals = np.tile(np.asarray(normal, np.float32), (len(positions), 1))
+    return Mesh(positions=positions, normals=normals, uvs=np.asarray(uvs, np.float32),
+                faces=np.asarray(faces, np.int32), name="strip")
+
+
+def sheared_uvs():
+    # Each column of the strip gets a different shear, so a vertex's tangent depends on which
+    # triangles its group holds (a wrong group shows as degrees, not as rounding).
+    return [[0, 0], [1, 0.1], [2, 0.5], [3, 0.6], [0.2, 1], [1.1, 1.3], [2.4, 1.1], [3.0, 1.9]]
+
+
+def check(mesh):
+    reference = npm(mesh.positions, mesh.normals, mesh.uvs, mesh.faces)
+    result = tangents.compute(mesh)
+    angle = angle_deg(result.corner_tangents[..., :3], reference[..., :3])  # 0 against a zero vector
+    assert angle.max() < 0.01
+    np.testing.assert_array_equal(result.corner_tangents[..., 3], reference[..., 3])
+    # Where MikkTSpace wrote a zero tangent, ours is unit and ⟂ N instead; its initial +X stays.
+    t = result.corner_tangents[..., :3]
+    np.testing.assert_allclose(np.linalg.norm(t, axis=-1), 1, atol=1e-5)
+    zero = np.linalg.norm(reference[..., :3], axis=-1) < 0.5
+    n = mesh.normals[mesh.faces]
+    assert np.abs(np.sum(t * n, -1))[zero].max(initial=0) < 1e-5
+    initial = np.all(reference == np.float32([1, 0, 0, -1]), axis=-1)
+    assert np.abs(np.sum(t * n, -1))[~initial].max() < 1e-4
+    return result, reference
+
+
+def test_zero_uv_area_triangle_joins_its_neighbours_groups():
+    # GROUP_WITH_ANY: the middle column's first triangle has collinear UVs; it contributes no
+    # tangent but its corners take the tangent of the groups that reach them.
+    uvs = sheared_uvs()
+    uvs[6] = [2.0, 0.5]   # vertex 6 onto the line of 1 and 2's u… with v of 2: triangle (1, 2, 6)
+    uvs[1], uvs[2] = [1.0, 0.5], [1.5, 0.5]
+    result, reference = check(strip(uvs))
+    assert result.report.degenerate_reasons["zero_uv_area"] == 1
+
+
+def test_zero_uv_area_triangle_takes_the_orientation_of_the_first_group():
+    # A GWA triangle between a normal and a mirrored half: MikkTSpace's one order dependency.
+    uvs = sheared_uvs()
+    for k in (2, 3, 6, 7):
+        uvs[k] = [4 - uvs[k][0], uvs[k][1]]  # the right half mirrored in u
+    uvs[6] = uvs[2]  # the triangle (1, 2, 6) between them loses its UV area (2 == 6)
+    result, reference = check(strip(uvs))
+    assert result.report.degenerate_reasons["zero_uv_area"] >= 1
+
+
+def test_zero_position_area_triangle_counts_like_mikktspace():
+    # Collinear positions with a proper UV footprint: MikkTSpace's tests are on UVs only, so
+    # the sliver contributes with its corner angles (0 and π).
+    quad = primitives.quad()
+    positions = np.vstack([quad.positions, [[0.0, -1.0, 0.0]]])
+    m = Mesh(positions=positions, normals=np.vstack([quad.normals, [[0, 0, 1]]]).astype(np.float32),
+             uvs=np.vstack([quad.uvs, [[0.2, 0.3]]]).astype(np.float32),
+             faces=np.vstack([quad.faces, [[0, 1, 4]]]).astype(np.int32), name="sliver")
+    result, reference = check(m)
+    assert len(result.report.fallback_vertices) >= 1  # where MikkTSpace wrote zero tangents
+
+
+def test_coincident_corners_copy_the_first_good_corner():
+    # MARK_DEGENERATE (two corners at one position) and DegenEpilogue; vertex 8 is used only by
+    # a degenerate triangle: MikkTSpace's initial +X with w = −1, ours +X ⟂ N with w = −1.
+    m = strip(sheared_uvs() + [[0.7, 0.7]],
+              positions=[[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0], [0, 1, 0], [1, 1, 0], [2, 1, 0],
+                         [3, 1, 0], [1, 1, 0]],
+              faces=[[0, 1, 5], [5, 8, 2], [0, 5, 4], [1, 2, 6], [1, 6, 5], [8, 8, 3], [2, 3, 7], [2, 7, 6]])
+    result, reference = check(m)
+    assert result.report.degenerate_reasons["repeated_vertex"] == 2
+    assert 8 in result.report.fallback_vertices
+
+
+def test_mirror_seam_and_opposite_orientations_at_one_vertex():
+    # Vertices shared by triangles of both orientations: one group per orientation and per fan.
+    uvs = sheared_uvs()
+    uvs[2] = [0.5, 0.5]  # the middle column's triangles flip orientation one by one
+    result, reference = check(strip(uvs))
+    assert result.report.mirrored_triangle_count >= 1
+
+
+def test_inconsistent_winding_splits_the_fan():
+    # A flipped triangle shares no edge with its neighbours (edges pair only in opposite
+    # directions), so its corners form their own groups.
+    m = strip(sheared_uvs(), faces=[[0, 1, 5], [0, 5, 4], [1, 6, 2], [1, 6, 5], [2, 3, 7], [2, 7, 6]])
+    check(m)
+
+
+def test_welded_duplicate_vertices_and_unindexed_input():
+    # Separate but identical vertices are welded, as MikkTSpace welds its unindexed input.
+    m = strip(sheared_uvs())
+    corners = m.faces.ravel()
+    soup = Mesh(positions=m.positions[corners], normals=m.normals[corners], uvs=m.uvs[corners],
+                faces=np.arange(len(corners), dtype=np.int32).reshape(-1, 3), name="soup")
+    result, _ = check(soup)
+    np.testing.assert_allclose(result.corner_tangents, tangents.compute(m).corner_tangents, atol=1e-6)
+
+
+def test_partly_mirrored_sphere_with_collapsed_uvs():
+    s = primitives.uv_sphere(10, 14)
+    s.uvs[s.positions[:, 0] > 0.3, 0] *= -1
+    s.uvs[(s.positions[:, 2] > 0.5) & (s.positions[:, 1] > 0)] = (0.25, 0.5)  # a zero-UV cap
+    check(s)
+
+
+# --- the per-primitive API ---------------------------------------------------------------------
+
+def test_primitive_tangents_splits_only_where_needed():
+    m = primitives.uv_sphere(6, 9)
+    flipped = m.uvs.copy()
+    flipped[:, 1] = 1 - flipped[:, 1]  # as a glTF file stores them
+    result = tangents.primitive_tangents(m.positions, m.normals, flipped, m.faces.ravel())
+    assert result.tangents.shape == (m.vertex_count + len(result.copies), 4)
+    assert result.tangents.dtype == np.float32
+    np.testing.assert_array_equal(result.indices.reshape(-1, 3) < m.vertex_count,
+                                  result.indices.reshape(-1, 3) == m.faces)
+    np.testing.assert_array_equal(m.positions[result.copies],
+                                  m.positions[m.faces.ravel()[result.indices >= m.vertex_count]][
+                                      np.unique(result.indices[result.indices >= m.vertex_count],
+                                                return_index=True)[1]])
+    # Same tangents as the library's v-up path (w the glTF way: the same handedness).
+    library = tangents.compute(m).corner_tangents
+    per_corner = result.tangents[result.indices.reshape(-1, 3)]
+    assert angle_deg(per_corner[..., :3], library[..., :3]).max() < 1e-3
+    np.testing.assert_array_equal(per_corner[..., 3], library[..., 3])
+
+
+def test_primitive_tangents_non_indexed_and_bad_input():
+    from surfmaps.errors import MeshError
+
+    m = primitives.quad()
+    corners = m.faces.ravel()
+    result = tangents.primitive_tangents(m.positions[corners], m.normals[corners], m.uvs[corners],
+                                         v_down=False)
+    np.testing.assert_allclose(result.tangents, [[1, 0, 0, 1]] * 6, atol=1e-7)
+    assert len(result.copies) == 0
+    with pytest.raises(MeshError, match="whole number of triangles"):
+        tangents.primitive_tangents(m.positions, m.normals, m.uvs, [0, 1])
+
+
+def test_robust_mode_is_still_there():
+    m = primitives.uv_sphere(8, 12)
+    a = tangents.compute(m, TangentOptions("robust")).corner_tangents
+    b = tangents.compute(m).corner_tangents
+    assert angle_deg(a[..., :3], b[..., :3]).max() < 1e-3  # the same on a clean mesh
