@@ -50,8 +50,9 @@ __all__ = ["MODES", "FLT_MIN", "TangentOptions", "TangentReport", "TangentResult
            "compute", "weld", "binormals", "with_tangents", "primitive_tangents",
            "orthonormal_tangent", "weld_ids"]
 
-MODES = ("mikktspace", "robust")
-#: Old name of the MikkTSpace mode (its FLT_MIN thresholds), still accepted.
+#: The modes; "compat" (the old name of the MikkTSpace mode) is an alias of "mikktspace", kept
+#: so that saved command lines and scripts keep working.
+MODES = ("mikktspace", "robust", "compat")
 _ALIASES = {"compat": "mikktspace"}
 #: An input normal is reported as non-unit when its length is off by more than this.
 NORMAL_LENGTH_TOLERANCE = 1e-3

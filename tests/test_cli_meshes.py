@@ -29,7 +29,8 @@ def test_tangents_writes_the_mesh_with_tangents(tmp_path, sphere_glb, ext):
     result = run("tangents", sphere_glb, "-o", out, "--json")
     assert result.exit_code == 0, result.output
     report = json.loads(result.stdout)
-    assert report["mode"] == "robust" and report["meshes"][0]["triangles"] == 2 * 12 * 7
+    # issue 13: MikkTSpace is the default mode
+    assert report["mode"] == "mikktspace" and report["meshes"][0]["triangles"] == 2 * 12 * 7
     (mesh,) = meshes.load(out)
     if ext != "obj":
         assert mesh.tangents.shape == (mesh.vertex_count, 4)
