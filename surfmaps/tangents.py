@@ -57,9 +57,10 @@ _ALIASES = {"compat": "mikktspace"}
 #: An input normal is reported as non-unit when its length is off by more than this.
 NORMAL_LENGTH_TOLERANCE = 1e-3
 #: The MikkTSpace mode uses a normal as given (as MikkTSpace does) when its length is within
-#: this of 1 (float32-normalised data: ~1e-7), else normalised; the tangent is then ⟂ the unit
-#: normal to about 2·UNIT_AS_GIVEN, and differs from MikkTSpace's by O(|n|² − 1) elsewhere.
-UNIT_AS_GIVEN = 1e-5
+#: this of 1 (float32-normalised data: ~1e-7; NormalTangentMirrorTest: 3.4e-5), else
+#: normalises it (and reports it). MikkTSpace's projection v − (n·v)n leaves a component
+#: (1 − |n|²)(n̂·v) along n̂, so its tangents are ⟂ N only to that order; ours are the same.
+UNIT_AS_GIVEN = NORMAL_LENGTH_TOLERANCE
 
 
 @dataclass(frozen=True)

@@ -51,9 +51,17 @@ def assert_valid_frames(result, normals, faces):
     assert np.all(np.isfinite(t))
     np.testing.assert_allclose(np.linalg.norm(t[..., :3], axis=-1), 1.0, atol=1e-5)
     n = np.asarray(normals, np.float64)
-    n = n / np.linalg.norm(n, axis=1, keepdims=True)
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    n = n / length
     perpendicular = np.abs(np.sum(t[..., :3] * n[faces], -1))
-    assert perpendicular[~mikktspace_initial(result, faces)].max(initial=0) < 1e-5
+    checked = ~mikktspace_initial(result, faces)
+    if result.report.mode == "mikktspace":
+        # MikkTSpace projects with the normal as given (v − (n·v)n), which is a projection
+        # only for |n| = 1; normals within tangents.UNIT_AS_GIVEN of unit are used as given.
+        off = np.abs(length[:, 0] - 1)
+        as_given = (off > 1e-6) & (off <= tangents.UNIT_AS_GIVEN)
+        checked &= ~as_given[faces]
+    assert perpendicular[checked].max(initial=0) < 1e-5
     assert set(np.unique(t[..., 3])) <= {-1.0, 1.0}
 
 
