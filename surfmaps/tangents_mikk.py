@@ -81,7 +81,7 @@ def _project(x, y, z, nx, ny, nz):
 
 
 def _tri_info(px, py, pz, tu, tv):
-    """InitTriInfo: corner arrays (3, G) float32 → (os x, y, z (G,), orient (G,), gwa (G,))."""
+    """InitTriInfo: corner arrays (3, G) float32 → (vOs (G,3), vOt (G,3), orient (G,), gwa (G,))."""
     d1 = (px[1] - px[0], py[1] - py[0], pz[1] - pz[0])
     d2 = (px[2] - px[0], py[2] - py[0], pz[2] - pz[0])
     t21x, t21y = tu[1] - tu[0], tv[1] - tv[0]
@@ -99,7 +99,11 @@ def _tri_info(px, py, pz, tu, tv):
         scale = np.where(use, sign / np.where(use, len_os, np.float32(1)), np.float32(0))
         safe_area = np.where(has_area, np.abs(area), np.float32(1))
         good = has_area & (len_os / safe_area > FLT_MIN) & (len_ot / safe_area > FLT_MIN)
-    return vos[0] * scale, vos[1] * scale, vos[2] * scale, orient, ~good
+        use_t = has_area & (len_ot > FLT_MIN)
+        scale_t = np.where(use_t, sign / np.where(use_t, len_ot, np.float32(1)), np.float32(0))
+    os_ = np.stack([vos[0] * scale, vos[1] * scale, vos[2] * scale], -1)
+    ot_ = np.stack([vot[0] * scale_t, vot[1] * scale_t, vot[2] * scale_t], -1)
+    return os_, ot_, orient, ~good
 
 
 def _neighbours(wg, count):
@@ -252,6 +256,60 @@ def _components(wg, orient, half_a, half_b):
     return np.where(nxt[jump] == jump, jump, low)
 
 
+#: A group whose weighted sum is shorter than this fraction of its angle sum has cancelled to
+#: rounding noise (opposite tangents at one vertex); it is treated as having no tangent.
+CANCELLED = 1e-4
+
+
+def _antiparallel_candidates(sums, weights, labels, count):
+    """Groups that may hold two corners whose projected vOs are opposite (MikkTSpace puts such
+    corners in different sub-groups: fCosS > cos(180°) = −1 fails).
+
+    For unit vectors u with weights α ≥ 0, a pair with u_a ≈ −u_b bounds the group's sum:
+    |Σ α u| ≤ Σα − 2·min(α_a, α_b)(1 − ε). So a group is a candidate only if some corner c has
+    |Σ α u| ≤ Σα − (2 − 1e-3)·α_c (+ rounding). Returns (candidate group ids, kept (n,) bool:
+    the groups whose sum has not cancelled, see CANCELLED)."""
+    alpha = np.bincount(labels, weights, minlength=count + 1)[:count]
+    length = np.sqrt(sums[0] ** 2 + sums[1] ** 2 + sums[2] ** 2)
+    valid = labels < count
+    slack = alpha[np.minimum(labels, count - 1)] - (2 - 1e-3) * weights + 1e-6 * alpha[np.minimum(labels, count - 1)]
+    suspect = valid & (weights > 0) & (length[np.minimum(labels, count - 1)] <= slack)
+    split = np.unique(labels[suspect]) if suspect.any() else np.zeros(0, np.int64)
+    return split, length > CANCELLED * alpha
+
+
+def _sub_groups(groups, labels, terms, os_, ot_, gwa, corner_normals, out, framed):
+    """GenerateTSpaces' sub-groups for the few candidate groups: corner f's tangent is the sum
+    over the group's triangles t with ``GWA(f) or GWA(t) or t == f or (cosS > −1 and cosT > −1)``
+    (the cosines of their vOs and vOt projected with the group's normal, float32). Writes the
+    tangents (xyz) and framed flags of those corners into ``out`` (3G,4) and ``framed`` (3G,)."""
+    order = np.argsort(labels, kind="stable")
+    sorted_labels = labels[order]
+    starts = np.searchsorted(sorted_labels, groups)
+    ends = np.searchsorted(sorted_labels, groups, side="right")
+    minus_one = np.float32(-1)
+    for start, end in zip(starts.tolist(), ends.tolist()):
+        members = order[start:end]
+        if len(members) < 2:
+            continue
+        triangles = members // 3
+        n = corner_normals[members[0]]
+        units = []
+        for v in (os_[triangles], ot_[triangles]):
+            projected = v - (v @ n)[:, None] * n
+            units.append(np.stack(_normalize_safe(*projected.T), -1))
+        cos_s, cos_t = units[0] @ units[0].T, units[1] @ units[1].T
+        anything = gwa[triangles]
+        compatible = (anything[:, None] | anything[None, :] | (triangles[:, None] == triangles[None, :])
+                      | ((cos_s > minus_one) & (cos_t > minus_one)))
+        if compatible.all():
+            continue
+        total = compatible.astype(np.float64) @ terms[:, members].T.astype(np.float64)
+        total = total.astype(np.float32)
+        out[members, 0], out[members, 1], out[members, 2] = _normalize_safe(*total.T)
+        framed[members] = (np.abs(total) > FLT_MIN).any(axis=1)
+
+
 def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners:
     """MikkTSpace tangents per corner of an indexed triangle mesh.
 
@@ -283,7 +341,8 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         px, py, pz, corners = px[:, good], py[:, good], pz[:, good], corners[:, good]
     wg = w_faces if all_good else w_faces[good]
     tu, tv = (np.ascontiguousarray(uvs[:, c])[corners] for c in range(2))
-    osx, osy, osz, orient, gwa = _tri_info(px, py, pz, tu, tv)
+    os_, ot_, orient, gwa = _tri_info(px, py, pz, tu, tv)
+    osx, osy, osz = (np.ascontiguousarray(os_[:, c]) for c in range(3))
     del tu, tv
 
     half_a, half_b = _neighbours(wg, count)
@@ -299,13 +358,11 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         labels = np.where(at, np.where(replayed >= 0, replayed + label_count, -1), labels)
         label_count += int(replayed.max()) + 1 if (replayed >= 0).any() else 0
 
-    # EvalTspace. Per corner the triangle's vOs projected with the vertex normal n (MikkTSpace's
+    # EvalTspace: per corner the triangle's vOs projected with the vertex normal n (MikkTSpace's
     # v − (n·v)n, a projection when |n| = 1) and normalised, times the corner angle between the
-    # edges projected the same way. For unit vOs, |vOs − (n·vOs)n|² = 1 − (n·vOs)²(2 − |n|²);
-    # the map is linear and every corner of a group has the same n, so the sum of s·vOs
-    # (s = angle/|vOs − (n·vOs)n|) is projected once per group. The angle is
-    # atan2(|n·(a×b)|/|n|, a·b − (n·a)(n·b)(2 − |n|²)) for the edges a, b: MikkTSpace's acos
-    # of the normalised projected edges to O((|n|² − 1)²), without acos' loss near 0.
+    # two edges projected the same way; summed per group, then normalised. The angle is
+    # atan2(|n·(a×b)|/|n|, a·b − (n·a)(n·b)(2 − |n|²)) for the edges a, b: MikkTSpace's acos of
+    # the normalised projected edges to O((|n|² − 1)²), without acos' loss near 0 and π.
     normal_columns = [np.ascontiguousarray(normals[:, c]) for c in range(3)]
     e01 = (px[1] - px[0], py[1] - py[0], pz[1] - pz[0])
     e02 = (px[2] - px[0], py[2] - py[0], pz[2] - pz[0])
@@ -314,7 +371,7 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     cy = e01[2] * e02[0] - e01[0] * e02[2]
     cz = e01[0] * e02[1] - e01[1] * e02[0]
     terms = np.empty((3, 3, len(wg)), np.float32)  # (component, corner, triangle)
-    corner_normals = np.empty((3, 3, len(wg)), np.float32)
+    weights = np.empty((3, len(wg)), np.float32)
     edges = ((e02, 1, e01, 1), (e01, -1, e12, 1), (e12, -1, e02, -1))  # (to previous, to next)
 
     def corner_terms(k):
@@ -329,20 +386,17 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
             sine = np.abs(n[0] * cx + n[1] * cy + n[2] * cz) / np.sqrt(length2)
         angle = np.arctan2(sine, ab - na * nb * q)
         nt = n[0] * osx + n[1] * osy + n[2] * osz
-        rest = np.float32(1) - nt * nt * q
-        usable = (rest > 0) & ~gwa & (length2 > 0)
-        scale = np.divide(angle, np.sqrt(rest, where=usable, out=np.ones_like(rest)),
-                          out=np.zeros_like(angle), where=usable)
-        terms[0, k], terms[1, k], terms[2, k] = scale * osx, scale * osy, scale * osz
-        corner_normals[:, k] = n
+        tx, ty, tz = osx - nt * n[0], osy - nt * n[1], osz - nt * n[2]
+        length = np.sqrt(tx * tx + ty * ty + tz * tz)
+        usable = ((np.abs(tx) > FLT_MIN) | (np.abs(ty) > FLT_MIN) | (np.abs(tz) > FLT_MIN)) & ~gwa
+        scale = np.divide(angle, length, out=np.zeros_like(angle), where=usable)
+        terms[0, k], terms[1, k], terms[2, k] = scale * tx, scale * ty, scale * tz
+        weights[k] = np.where(usable, angle, np.float32(0))
 
     _map(corner_terms, range(3))
     # A group's id is one of its corners (g-major flat index 3·f + i; replayed groups come after
-    # 3G): its normal and orientation are that corner's.
+    # 3G): its orientation is that corner's.
     g_count = len(wg)
-    corner_normals = corner_normals.transpose(0, 2, 1).reshape(3, -1)  # g-major
-    group_normal = np.empty((3, label_count), np.float32)
-    group_normal[:, :3 * g_count] = corner_normals
     group_w = np.empty(label_count + 1, np.float32)
     group_w[:3 * g_count] = np.repeat(np.where(orient, np.float32(1), np.float32(-1)), 3)
     flat_labels = labels.T.ravel()  # g-major
@@ -351,23 +405,27 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     every = bool(grouped.all())
     if label_count > 3 * g_count:
         extra = np.flatnonzero(flat_labels >= 3 * g_count)
-        group_normal[:, flat_labels[extra]] = corner_normals[:, extra]
         group_w[flat_labels[extra]] = np.where(orient[extra // 3], np.float32(1), np.float32(-1))
     if not every:
         flat_labels = np.where(grouped, flat_labels, label_count)
     sums = [np.bincount(flat_labels, terms[c], minlength=label_count + 1)[:label_count]
             for c in range(3)]
-    d = sums[0] * group_normal[0] + sums[1] * group_normal[1] + sums[2] * group_normal[2]
-    sums = [(sums[c] - d * group_normal[c]).astype(np.float32) for c in range(3)]
+    weights = weights.T.ravel()
+    split, kept = _antiparallel_candidates(sums, weights, flat_labels, label_count)
+    sums = [component.astype(np.float32) for component in sums]
     table = np.empty((label_count + 1, 4), np.float32)
     table[:label_count, 0], table[:label_count, 1], table[:label_count, 2] = _normalize_safe(*sums)
     table[:, 3] = group_w
     table[label_count] = (1, 0, 0, -1)  # MikkTSpace's initial tangent space, for corners in no group
     group_framed = np.zeros(label_count + 1, bool)
     group_framed[:label_count] = ((np.abs(sums[0]) > FLT_MIN) | (np.abs(sums[1]) > FLT_MIN)
-                                  | (np.abs(sums[2]) > FLT_MIN))
+                                  | (np.abs(sums[2]) > FLT_MIN)) & kept
+    table[:label_count][~kept, :3] = 0  # cancelled: float32 noise in MikkTSpace too
     good_t = table[flat_labels].reshape(g_count, 3, 4)
     good_framed = group_framed[flat_labels].reshape(g_count, 3)
+    if len(split):
+        _sub_groups(split, flat_labels, terms, os_, ot_, gwa, normals[corners.T.ravel()],
+                    good_t.reshape(-1, 4), good_framed.ravel())
     if all_good:
         tangents, framed = good_t, good_framed
     else:

@@ -45,7 +45,8 @@ def mikktspace_initial(result, faces):
             & np.all(result.corner_tangents == np.float32([1, 0, 0, -1]), axis=-1))
 
 
-def assert_valid_frames(result, normals, faces):
+def assert_valid_frames(result, normals, faces, given=None):
+    """given: the input normals, where they may differ from ``normals`` (the unit ones)."""
     t = result.corner_tangents
     assert t.dtype == np.float32 and t.shape == (len(faces), 3, 4)
     assert np.all(np.isfinite(t))
@@ -58,7 +59,8 @@ def assert_valid_frames(result, normals, faces):
     if result.report.mode == "mikktspace":
         # MikkTSpace projects with the normal as given (v − (n·v)n), which is a projection
         # only for |n| = 1; normals within tangents.UNIT_AS_GIVEN of unit are used as given.
-        off = np.abs(length[:, 0] - 1)
+        off = np.abs(np.linalg.norm(np.asarray(normals if given is None else given, np.float64),
+                                    axis=1) - 1)
         as_given = (off > 1e-6) & (off <= tangents.UNIT_AS_GIVEN)
         checked &= ~as_given[faces]
     assert perpendicular[checked].max(initial=0) < 1e-5
@@ -387,7 +389,7 @@ def random_meshes(draw):
 @given(m=random_meshes(), mode=st.sampled_from(tangents.MODES))
 def test_property_frames_are_always_valid(m, mode):
     r = tangents.compute(m, TangentOptions(mode))
-    assert_valid_frames(r, r.normals, m.faces)
+    assert_valid_frames(r, r.normals, m.faces, given=m.normals)
     out = tangents.weld(m, r.corner_tangents)
     np.testing.assert_array_equal(out.tangents[out.faces], r.corner_tangents)
     np.testing.assert_array_equal(out.positions[out.faces], m.positions[m.faces])
