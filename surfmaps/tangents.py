@@ -255,21 +255,20 @@ def compute(mesh: Mesh, options: TangentOptions = TangentOptions(), *, v_down: b
         zero = fallback & (np.einsum("ij,ij->i", flat[:, :3], flat[:, :3]) < 0.25)
         if zero.any():  # MikkTSpace's zero vectors; its initial +X (w = −1) stays as it is
             flat[zero, :3] = _fallback_tangents(normals[faces.ravel()[zero]])
-        # Out of the tangent plane by more than the as-given normal explains: MikkTSpace's
-        # answer on some non-manifold fans; ours is its projection (or the fallback).
-        corner_normal = normals[faces.ravel()]
-        given = projection_normals[faces.ravel()].astype(np.float64)
-        slack = 1e-5 + 4 * np.abs(np.einsum("ij,ij->i", given, given) - 1)
-        off = np.abs(np.einsum("ij,ij->i", flat[:, :3], corner_normal)) > slack
-        off &= ~(fallback & np.all(flat == np.float32([1, 0, 0, -1]), axis=1))
-        if off.any():
-            t = flat[off, :3].astype(np.float64)
-            n = corner_normal[off].astype(np.float64)
-            t -= np.einsum("ij,ij->i", t, n)[:, None] * n
-            unit, length = _unit_rows(t)
-            lost = length < 1e-6
-            unit[lost] = _fallback_tangents(n[lost])
-            flat[off, :3] = unit.astype(np.float32)
+        # A group whose vOs lies along the normal: MikkTSpace normalises rounding noise there and
+        # may leave the tangent plane; ours is then projected into it (or the fallback).
+        check = np.flatnonzero(raw.suspect.ravel())
+        if len(check):
+            n = normals[faces.ravel()[check]].astype(np.float64)
+            t = flat[check, :3].astype(np.float64)
+            off = np.abs(np.einsum("ij,ij->i", t, n)) > 1e-5
+            if off.any():
+                t, n = t[off], n[off]
+                t -= np.einsum("ij,ij->i", t, n)[:, None] * n
+                unit, length = _unit_rows(t)
+                lost = length < 1e-6
+                unit[lost] = _fallback_tangents(n[lost])
+                flat[check[off], :3] = unit.astype(np.float32)
         degenerate = raw.degenerate | raw.group_with_any
         reasons = {"repeated_vertex": int(raw.degenerate.sum()), "zero_position_area": 0,
                    "zero_uv_area": int(raw.group_with_any.sum())}

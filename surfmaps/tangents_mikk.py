@@ -48,13 +48,16 @@ class MikkCorners:
 
     tangents (F,3,4) float32 exactly as MikkTSpace writes them: xyz (zero vectors and the
     initial +X included) and w = ±1 (+1 where ORIENT_PRESERVING); framed (F,3) bool: False where MikkTSpace had no tangent from
-    any triangle (the initial +X, or a zero sum); degenerate (F,) bool (MARK_DEGENERATE);
+    any triangle (the initial +X, or a zero sum); suspect (F,3) bool: corners whose group has a
+    vOs within 1e-3 of the normal (its projected direction is rounding noise in MikkTSpace too,
+    so the result may leave the tangent plane); degenerate (F,) bool (MARK_DEGENERATE);
     group_with_any (F,) bool (non-degenerate triangles without a usable UV Jacobian);
     orient (F,) bool (ORIENT_PRESERVING after the GWA rule); welded_count int.
     """
 
     tangents: np.ndarray
     framed: np.ndarray
+    suspect: np.ndarray
     degenerate: np.ndarray
     group_with_any: np.ndarray
     orient: np.ndarray
@@ -269,11 +272,13 @@ def _antiparallel_candidates(sums, weights, labels, count):
     |Σ α u| ≤ Σα − 2·min(α_a, α_b)(1 − ε). So a group is a candidate only if some corner c has
     |Σ α u| ≤ Σα − (2 − 1e-3)·α_c (+ rounding). Returns (candidate group ids, kept (n,) bool:
     the groups whose sum has not cancelled, see CANCELLED)."""
-    alpha = np.bincount(labels, weights, minlength=count + 1)[:count]
-    length = np.sqrt(sums[0] ** 2 + sums[1] ** 2 + sums[2] ** 2)
-    valid = labels < count
-    slack = alpha[np.minimum(labels, count - 1)] - (2 - 1e-3) * weights + 1e-6 * alpha[np.minimum(labels, count - 1)]
-    suspect = valid & (weights > 0) & (length[np.minimum(labels, count - 1)] <= slack)
+    alpha = np.bincount(labels, weights, minlength=count + 1)
+    length = np.sqrt(sums[0] * sums[0] + sums[1] * sums[1] + sums[2] * sums[2])
+    length = np.append(length, np.inf)  # the slot of corners in no group
+    suspect = length[labels] <= (1 + 1e-6) * alpha[labels] - (2 - 1e-3) * weights
+    suspect &= weights > 0
+    alpha = alpha[:count]
+    length = length[:count]
     split = np.unique(labels[suspect]) if suspect.any() else np.zeros(0, np.int64)
     return split, length > CANCELLED * alpha
 
@@ -372,6 +377,7 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     cz = e01[0] * e02[1] - e01[1] * e02[0]
     terms = np.empty((3, 3, len(wg)), np.float32)  # (component, corner, triangle)
     weights = np.empty((3, len(wg)), np.float32)
+    noisy = np.empty((3, len(wg)), bool)
     edges = ((e02, 1, e01, 1), (e01, -1, e12, 1), (e12, -1, e02, -1))  # (to previous, to next)
 
     def corner_terms(k):
@@ -392,6 +398,7 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         scale = np.divide(angle, length, out=np.zeros_like(angle), where=usable)
         terms[0, k], terms[1, k], terms[2, k] = scale * tx, scale * ty, scale * tz
         weights[k] = np.where(usable, angle, np.float32(0))
+        noisy[k] = usable & (length < np.float32(1e-3))  # vOs ∥ n: the direction is rounding
 
     _map(corner_terms, range(3))
     # A group's id is one of its corners (g-major flat index 3·f + i; replayed groups come after
@@ -423,15 +430,20 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     table[:label_count][~kept, :3] = 0  # cancelled: float32 noise in MikkTSpace too
     good_t = table[flat_labels].reshape(g_count, 3, 4)
     good_framed = group_framed[flat_labels].reshape(g_count, 3)
+    noisy = noisy.T.ravel()
+    good_noisy = np.zeros((g_count, 3), bool)
+    if noisy.any():
+        good_noisy = np.isin(flat_labels, flat_labels[noisy]).reshape(g_count, 3)
     if len(split):
         _sub_groups(split, flat_labels, terms, os_, ot_, gwa, normals[corners.T.ravel()],
                     good_t.reshape(-1, 4), good_framed.ravel())
     if all_good:
-        tangents, framed = good_t, good_framed
+        tangents, framed, suspect = good_t, good_framed, good_noisy
     else:
         tangents = np.empty((face_count, 3, 4), np.float32)
         framed = np.empty((face_count, 3), bool)
-        tangents[good], framed[good] = good_t, good_framed
+        suspect = np.zeros((face_count, 3), bool)
+        tangents[good], framed[good], suspect[good] = good_t, good_framed, good_noisy
         # DegenEpilogue: the first good corner (in good-triangle order) of the same welded vertex.
         bad = np.flatnonzero(degenerate)
         first = np.full(count, -1, np.int64)
@@ -444,10 +456,13 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         bt[found] = good_t.reshape(-1, 4)[source[found]]
         bf[found] = good_framed.ravel()[source[found]]
         tangents[bad], framed[bad] = bt, bf
+        bs = np.zeros((len(bad), 3), bool)
+        bs[found] = good_noisy.ravel()[source[found]]
+        suspect[bad] = bs
 
     full_gwa = np.zeros(face_count, bool)
     full_gwa[good] = gwa
     full_orient = np.zeros(face_count, bool)
     full_orient[good] = orient
-    return MikkCorners(tangents=tangents, framed=framed, degenerate=degenerate,
+    return MikkCorners(tangents=tangents, framed=framed, suspect=suspect, degenerate=degenerate,
                        group_with_any=full_gwa, orient=full_orient, welded_count=count)
