@@ -272,13 +272,11 @@ def _antiparallel_candidates(sums, weights, labels, count):
     |Σ α u| ≤ Σα − 2·min(α_a, α_b)(1 − ε). So a group is a candidate only if some corner c has
     |Σ α u| ≤ Σα − (2 − 1e-3)·α_c (+ rounding). Returns (candidate group ids, kept (n,) bool:
     the groups whose sum has not cancelled, see CANCELLED)."""
-    alpha = np.bincount(labels, weights, minlength=count + 1)
+    alpha = np.bincount(labels, weights, minlength=count + 1)[:count]
     length = np.sqrt(sums[0] * sums[0] + sums[1] * sums[1] + sums[2] * sums[2])
-    length = np.append(length, np.inf)  # the slot of corners in no group
-    suspect = length[labels] <= (1 + 1e-6) * alpha[labels] - (2 - 1e-3) * weights
+    margin = np.append((1 + 1e-6) * alpha - length, -np.inf)  # −inf: the slot of no group
+    suspect = (2 - 1e-3) * weights <= margin[labels]
     suspect &= weights > 0
-    alpha = alpha[:count]
-    length = length[:count]
     split = np.unique(labels[suspect]) if suspect.any() else np.zeros(0, np.int64)
     return split, length > CANCELLED * alpha
 
