@@ -20,13 +20,17 @@ This reproduces the reference algorithm's rules, including its degenerate-triang
    dependency, reproduced by replaying its scan on the few vertices that have GWA triangles).
 6. EvalTspace: a group's tangent is the normalised sum, over its non-GWA triangles, of the
    triangle's vOs projected into the vertex normal's plane and normalised, weighted by the
-   corner angle between the two edges projected into the same plane (acos of the clamped dot).
-   With the default 180° threshold every triangle of a group is in every sub-group.
+   corner angle between the two edges projected into the same plane (acos of the clamped dot;
+   here an atan2 of the same angle). The default 180° threshold (cos = −1) still puts two
+   triangles with exactly opposite projected vOs or vOt in different sub-groups (GenerateTSpaces):
+   resolved on the few groups where a bound on the sum allows it.
 7. Corners with no group keep MikkTSpace's initial tangent space (+X, w = −1); DegenEpilogue:
    each corner of a MARK_DEGENERATE triangle copies the tangent space of the first corner of a
    good triangle with the same welded vertex.
 
 Quads (four-vertex faces, with the QUAD_ONE_DEGEN_TRI rule) do not occur: input is triangles.
+Not reproduced: BuildNeighborsFast leaves the last run of its sorted edge list unsorted, so edges
+there may stay unpaired in MikkTSpace; we pair them (docs/tangents.md, "Where we still differ").
 """
 
 from __future__ import annotations
@@ -316,12 +320,13 @@ def _sub_groups(groups, labels, terms, os_, ot_, gwa, corner_normals, out, frame
 def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners:
     """MikkTSpace tangents per corner of an indexed triangle mesh.
 
-    positions (V,3), normals (V,3) unit (used for the projections), uvs (V,2) float32 (v up as
-    stored; MikkTSpace's w then is glTF's), faces (F,3) int. ``weld_normals`` (V,3): the normals
-    the weld compares (default ``normals``; the caller passes the input normals so that the weld
-    is bit-for-bit MikkTSpace's). See the module docstring for the rules; MikkCorners for the
-    result. Linear in the mesh apart from sorts; a Python loop runs only over the corners at
-    vertices of GROUP_WITH_ANY triangles.
+    positions (V,3), normals (V,3) (used for the projections as given, as MikkTSpace does), uvs
+    (V,2) float32 (w = +1 where the UV map keeps orientation in the given v direction), faces
+    (F,3) int. ``weld_normals`` (V,3): the normals the weld compares (default ``normals``; the
+    caller passes the input normals so that the weld is bit-for-bit MikkTSpace's). See the
+    module docstring for the rules; MikkCorners for the result. Linear in the mesh apart from
+    two sorts; Python loops run only over the corners at vertices of GROUP_WITH_ANY triangles
+    and over the groups that may hold opposite tangents (sub-groups).
     """
     positions = np.asarray(positions, np.float32)
     normals = np.asarray(normals, np.float32)
