@@ -88,7 +88,8 @@ def _project(x, y, z, nx, ny, nz):
 
 
 def _tri_info(px, py, pz, tu, tv):
-    """InitTriInfo: corner arrays (3, G) float32 → (vOs (G,3), vOt (G,3), orient (G,), gwa (G,))."""
+    """InitTriInfo: corner arrays (3, G) float32 → (vOs x, y, z (G,), vOt(rows) → (k,3), orient
+    (G,), gwa (G,))."""
     d1 = (px[1] - px[0], py[1] - py[0], pz[1] - pz[0])
     d2 = (px[2] - px[0], py[2] - py[0], pz[2] - pz[0])
     t21x, t21y = tu[1] - tu[0], tv[1] - tv[0]
@@ -108,9 +109,12 @@ def _tri_info(px, py, pz, tu, tv):
         good = has_area & (len_os / safe_area > FLT_MIN) & (len_ot / safe_area > FLT_MIN)
         use_t = has_area & (len_ot > FLT_MIN)
         scale_t = np.where(use_t, sign / np.where(use_t, len_ot, np.float32(1)), np.float32(0))
-    os_ = np.stack([vos[0] * scale, vos[1] * scale, vos[2] * scale], -1)
-    ot_ = np.stack([vot[0] * scale_t, vot[1] * scale_t, vot[2] * scale_t], -1)
-    return os_, ot_, orient, ~good
+
+    def ot_(rows):
+        """vOt of the triangles ``rows`` (k,3), normalised and signed: needed for sub-groups only."""
+        return np.stack([vot[c][rows] * scale_t[rows] for c in range(3)], -1)
+
+    return (vos[0] * scale, vos[1] * scale, vos[2] * scale), ot_, orient, ~good
 
 
 def _neighbours(wg, count):
@@ -135,7 +139,9 @@ def _neighbours(wg, count):
     new_run[:1] = True
     new_run[1:] = sk[1:] != sk[:-1]
     run_start = np.flatnonzero(new_run)
-    run_length = np.diff(np.append(run_start, n))
+    run_length = np.empty_like(run_start)
+    run_length[:-1] = run_start[1:] - run_start[:-1]
+    run_length[-1:] = n - run_start[-1:]
     pairs = run_start[run_length == 2]
     pairs = pairs[sf[pairs] != sf[pairs + 1]]
     half_a, half_b = [order[pairs]], [order[pairs + 1]]
@@ -277,7 +283,9 @@ def _antiparallel_candidates(sums, weights, labels, count):
     the groups whose sum has not cancelled, see CANCELLED)."""
     alpha = np.bincount(labels, weights, minlength=count + 1)[:count]
     length = np.sqrt(sums[0] * sums[0] + sums[1] * sums[1] + sums[2] * sums[2])
-    margin = np.append((1 + 1e-6) * alpha - length, -np.inf)  # −inf: the slot of no group
+    margin = np.empty(count + 1)
+    margin[:count] = (1 + 1e-6) * alpha - length
+    margin[count] = -np.inf  # the slot of corners in no group
     suspect = (2 - 1e-3) * weights <= margin[labels]
     suspect &= weights > 0
     split = np.unique(labels[suspect]) if suspect.any() else np.zeros(0, np.int64)
@@ -285,6 +293,7 @@ def _antiparallel_candidates(sums, weights, labels, count):
 
 
 def _sub_groups(groups, labels, terms, os_, ot_, gwa, corner_normals, out, framed):
+    # os_: vOs components (x, y, z) per triangle; ot_(rows): vOt of those triangles.
     """GenerateTSpaces' sub-groups for the few candidate groups: corner f's tangent is the sum
     over the group's triangles t with ``GWA(f) or GWA(t) or t == f or (cosS > −1 and cosT > −1)``
     (the cosines of their vOs and vOt projected with the group's normal, float32). Writes the
@@ -301,7 +310,8 @@ def _sub_groups(groups, labels, terms, os_, ot_, gwa, corner_normals, out, frame
         triangles = members // 3
         n = corner_normals[members[0]]
         units = []
-        for v in (os_[triangles], ot_[triangles]):
+        os_rows = np.stack([component[triangles] for component in os_], -1)
+        for v in (os_rows, ot_(triangles)):
             projected = v - (v @ n)[:, None] * n
             units.append(np.stack(_normalize_safe(*projected.T), -1))
         cos_s, cos_t = units[0] @ units[0].T, units[1] @ units[1].T
@@ -348,8 +358,7 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         px, py, pz, corners = px[:, good], py[:, good], pz[:, good], corners[:, good]
     wg = w_faces if all_good else w_faces[good]
     tu, tv = (np.ascontiguousarray(uvs[:, c])[corners] for c in range(2))
-    os_, ot_, orient, gwa = _tri_info(px, py, pz, tu, tv)
-    osx, osy, osz = (np.ascontiguousarray(os_[:, c]) for c in range(3))
+    (osx, osy, osz), ot_, orient, gwa = _tri_info(px, py, pz, tu, tv)
     del tu, tv
 
     half_a, half_b = _neighbours(wg, count)
@@ -437,7 +446,7 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     if noisy.any():
         good_noisy = np.isin(flat_labels, flat_labels[noisy]).reshape(g_count, 3)
     if len(split):
-        _sub_groups(split, flat_labels, terms, os_, ot_, gwa, normals[corners.T.ravel()],
+        _sub_groups(split, flat_labels, terms, (osx, osy, osz), ot_, gwa, normals[corners.T.ravel()],
                     good_t.reshape(-1, 4), good_framed.ravel())
     if all_good:
         tangents, framed, suspect = good_t, good_framed, good_noisy
