@@ -36,14 +36,34 @@ def angle_deg(a, b):
     return np.degrees(np.arctan2(np.linalg.norm(np.cross(a, b), axis=-1), np.sum(a * b, -1)))
 
 
-def assert_valid_frames(result, normals, faces):
+def mikktspace_initial(result, faces):
+    """Corners left in MikkTSpace's initial space (+X, w = −1: no triangle gave a tangent);
+    the MikkTSpace mode keeps it, so it is ⟂ N only by chance."""
+    if result.report.mode != "mikktspace":
+        return np.zeros(np.shape(faces), bool)
+    return (np.isin(faces, result.report.fallback_vertices)
+            & np.all(result.corner_tangents == np.float32([1, 0, 0, -1]), axis=-1))
+
+
+def assert_valid_frames(result, normals, faces, given=None):
+    """given: the input normals, where they may differ from ``normals`` (the unit ones)."""
     t = result.corner_tangents
     assert t.dtype == np.float32 and t.shape == (len(faces), 3, 4)
     assert np.all(np.isfinite(t))
     np.testing.assert_allclose(np.linalg.norm(t[..., :3], axis=-1), 1.0, atol=1e-5)
     n = np.asarray(normals, np.float64)
-    n = n / np.linalg.norm(n, axis=1, keepdims=True)
-    assert np.abs(np.sum(t[..., :3] * n[faces], -1)).max() < 1e-5
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    n = n / length
+    perpendicular = np.abs(np.sum(t[..., :3] * n[faces], -1))
+    checked = ~mikktspace_initial(result, faces)
+    if result.report.mode == "mikktspace":
+        # MikkTSpace projects with the normal as given (v − (n·v)n), which is a projection
+        # only for |n| = 1; normals within tangents.UNIT_AS_GIVEN of unit are used as given.
+        off = np.abs(np.linalg.norm(np.asarray(normals if given is None else given, np.float64),
+                                    axis=1) - 1)
+        as_given = (off > 1e-6) & (off <= tangents.UNIT_AS_GIVEN)
+        checked &= ~as_given[faces]
+    assert perpendicular[checked].max(initial=0) < 1e-5
     assert set(np.unique(t[..., 3])) <= {-1.0, 1.0}
 
 
@@ -123,7 +143,7 @@ def test_collinear_uv_triangle_contributes_nothing():
     extra = with_extra(quad, [[1.0, 0.0, 1.0]], [[1.0, 0.5]], [[-3, -2, 0]])
     extra.faces[-1] = [1, 2, 4]
     extra.normals[4] = [1, 0, 0]
-    for mode in tangents.MODES:
+    for mode in ("robust",):  # MikkTSpace's answer here: test_mikktspace_rules_match_npm
         r = tangents.compute(extra, TangentOptions(mode))
         np.testing.assert_array_equal(r.corner_tangents[:2],
                                       tangents.compute(quad, TangentOptions(mode)).corner_tangents)
@@ -137,11 +157,12 @@ def test_zero_area_triangle_is_degenerate_in_robust_mode():
     # Collinear positions on the quad's bottom edge, with a proper UV footprint.
     m = with_extra(quad, [[0.0, -1.0, 0.0]], [[0.2, 0.3]], [[0, 0, 0]])
     m.faces[-1] = [0, 1, 4]
-    r = tangents.compute(m)
+    robust = TangentOptions("robust")
+    r = tangents.compute(m, robust)
     assert r.report.degenerate_triangles.tolist() == [2]
     assert r.report.degenerate_reasons == {"repeated_vertex": 0, "zero_position_area": 1,
                                            "zero_uv_area": 0}
-    np.testing.assert_array_equal(r.corner_tangents[:2], tangents.compute(quad).corner_tangents)
+    np.testing.assert_array_equal(r.corner_tangents[:2], tangents.compute(quad, robust).corner_tangents)
     # Vertex 4 has no valid triangle: a fallback tangent ⟂ N (+Z) = +X, w = +1.
     np.testing.assert_allclose(r.corner_tangents[2, 2], [1, 0, 0, 1], atol=1e-7)
     assert r.report.fallback_vertices.tolist() == [4]
@@ -154,7 +175,7 @@ def test_repeated_vertex_and_vertex_only_used_by_degenerate_triangles():
     m = with_extra(quad, [[3, 3, 0]], [[0.2, 0.2]], [[0, 0, 0]])
     m.faces[-1] = [4, 4, 2]
     m.normals[4] = [0, 1, 0]
-    r = tangents.compute(m)
+    r = tangents.compute(m, TangentOptions("robust"))  # MikkTSpace's: test_mikktspace_rules_match_npm
     assert r.report.degenerate_reasons["repeated_vertex"] == 1
     assert r.report.fallback_vertices.tolist() == [4]
     t = r.corner_tangents[2, 0]
@@ -229,7 +250,8 @@ def test_zero_and_non_unit_normals_are_reported_and_handled():
 def test_modes_and_options():
     with pytest.raises(UsageError):
         TangentOptions(mode="fast")
-    assert TangentOptions().mode == "robust"
+    assert TangentOptions().mode == "mikktspace"  # issue 13: MikkTSpace is the default
+    assert TangentOptions("compat").mode == "mikktspace"  # the old name still works
     sphere = primitives.uv_sphere(8, 12)
     a = tangents.compute(sphere, TangentOptions("robust")).corner_tangents
     b = tangents.compute(sphere, TangentOptions("compat")).corner_tangents
@@ -367,12 +389,13 @@ def random_meshes(draw):
 @given(m=random_meshes(), mode=st.sampled_from(tangents.MODES))
 def test_property_frames_are_always_valid(m, mode):
     r = tangents.compute(m, TangentOptions(mode))
-    assert_valid_frames(r, r.normals, m.faces)
+    assert_valid_frames(r, r.normals, m.faces, given=m.normals)
     out = tangents.weld(m, r.corner_tangents)
     np.testing.assert_array_equal(out.tangents[out.faces], r.corner_tangents)
     np.testing.assert_array_equal(out.positions[out.faces], m.positions[m.faces])
     b = tangents.binormals(r.normals[m.faces].reshape(-1, 3), r.corner_tangents.reshape(-1, 4))
-    np.testing.assert_allclose(np.linalg.norm(b, axis=1), 1, atol=1e-5)
+    framed = ~mikktspace_initial(r, m.faces).ravel()  # N × (+X) is unit only where N ⟂ X
+    np.testing.assert_allclose(np.linalg.norm(b[framed], axis=1), 1, atol=1e-5)
 
 
 @settings(max_examples=60, deadline=None)

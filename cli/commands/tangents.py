@@ -31,7 +31,9 @@ _OUTPUTS = (".glb", ".gltf", ".obj", ".npz")
                    "or .npz.")
 @click.option("--mode", type=click.Choice(tangents.MODES), default=tangents.TangentOptions().mode,
               show_default=True,
-              help="robust: relative thresholds for degenerate triangles; compat: MikkTSpace's own.")
+              help="mikktspace (default): MikkTSpace rule for rule, what normal maps are baked "
+                   "against; robust: relative degenerate-triangle thresholds, for maps not "
+                   "baked with MikkTSpace; compat: an alias of mikktspace.")
 @click.option("--all", "all_primitives", is_flag=True,
               help="glTF: also give TANGENT to primitives whose material has no normal texture "
                    "(from TEXCOORD_0); by default they get none, since nothing reads it.")
