@@ -5,7 +5,9 @@ height); ``surface_map_for_material`` reads a material's files into it (or the R
 map); ``material_height`` is the height a baked texture stores (quantised to the material's
 bits); ``as_float_map`` / ``as_rgb`` turn integer texels (what a bake writes, what a baked
 asset holds) into float maps, and ``base_color_for_material`` reads a base colour map.
-Maps are linear data, row 0 = top (conventions.md).
+Maps are linear data, row 0 = top (conventions.md); base colour maps are sRGB-encoded (glTF's
+``baseColorTexture``): ``base_color_codes`` gives the 8-bit codes the preview's sRGB texture
+stores and ``base_color_linear`` their decoded linear values (docs/colour.md).
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from surfmaps import encoding_choice, io, normals
+from surfmaps import encoding_choice, io, normals, srgb
 from surfmaps.errors import UsageError
 from surfmaps.materials import (AUTO, AUTO_BITS, NORMAL_MAPPED_METHODS, PARALLAX_METHODS,
                                 Material)
@@ -115,11 +117,31 @@ def concrete_bits(material: Material) -> int:
 
 def base_color_for_material(material: Material) -> np.ndarray | None:
     """The material's base colour map as (H, W, 3) float32 in [0, 1] (grey maps repeated),
-    or None when it has none. Row 0 = top; values are used as stored (linear)."""
+    or None when it has none. Row 0 = top; values as stored: sRGB-encoded, not yet decoded
+    (``base_color_linear`` decodes them)."""
     if not material.base_color_map:
         return None
     pixels = io.read_image(material.base_color_map).pixels
     return as_rgb(pixels)
+
+
+def base_color_codes(pixels: np.ndarray) -> np.ndarray:
+    """Base colour texels (H, W[, C]), integer codes or floats in [0, 1] -> (H, W, 3) uint8: the
+    sRGB-encoded 8-bit codes an sRGB8 texture holds (round(value · 255); grey repeated, alpha
+    dropped; uint8 input is returned unchanged, 16-bit codes are rounded to 8 bits)."""
+    rgb = np.asarray(pixels)
+    if rgb.dtype == np.uint8:
+        rgb = rgb[..., None] if rgb.ndim == 2 else rgb
+        rgb = np.repeat(rgb[..., :1], 3, axis=2) if rgb.shape[2] < 3 else rgb[..., :3]
+        return np.ascontiguousarray(rgb)
+    return io.quantize(np.nan_to_num(as_rgb(rgb), nan=0.0), 8)
+
+
+def base_color_linear(pixels: np.ndarray) -> np.ndarray:
+    """Base colour texels (as ``base_color_codes`` takes them) -> (H, W, 3) float64 linear
+    RGB: the 8-bit codes decoded by the IEC 61966-2-1 transfer function (surfmaps.srgb), i.e.
+    what the preview's GL_SRGB8_ALPHA8 texture returns per texel before filtering."""
+    return srgb.to_linear(base_color_codes(pixels).astype(np.float64) / 255.0)
 
 
 def as_rgb(pixels: np.ndarray) -> np.ndarray:

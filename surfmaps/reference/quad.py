@@ -22,6 +22,7 @@ from surfmaps.reference import methods
 from surfmaps.reference._common import decode_normal
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.reference.shading import shade
+from surfmaps.surface import base_color_linear
 
 #: Background of colour images (alpha 0) and of study images (fetches −1), as the renderer's.
 BACKGROUND = (0.0, 0.0, 0.0, 0.0)
@@ -179,7 +180,9 @@ def render_reference(material: Material, lights=None, camera: Camera | None = No
 
     base = None
     if base_color_map is not None and material.base_color_map:
-        base = SurfaceSampler(np.asarray(base_color_map, dtype=np.float64)[..., :3],
+        # sRGB-decoded per texel, then filtered: what the preview's GL_SRGB8_ALPHA8 texture
+        # does (docs/colour.md)
+        base = SurfaceSampler(base_color_linear(base_color_map),
                               repeat=getattr(material, "edges", "wrap") != "clamp").sample(uv)
     color = shade(hit.position, normal, normal_z, hit.view, material, lights,
                   specular=lighting, base_color=base, shadow=shadow)

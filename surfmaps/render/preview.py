@@ -21,7 +21,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from surfmaps import meshes, parameters, pyramid, tangents
+from surfmaps import meshes, parameters, pyramid, srgb, tangents
 from surfmaps import plan as plan_module
 from surfmaps.errors import UsageError
 from surfmaps.materials import MAX_LIGHTS, PRIMITIVES, Camera, Material, PointLight
@@ -32,6 +32,7 @@ from surfmaps.render import shaders
 from surfmaps.render.context import get_context, renderer_name
 from surfmaps.surface import (  # noqa: F401  (re-exported: callers have found them here)
     as_rgb,
+    base_color_codes,
     base_color_for_material,
     surface_map_for_material,
     surface_map_from_height,
@@ -136,6 +137,11 @@ def _texture(ctx, image: np.ndarray, mipmaps: bool = False, repeat: bool = True,
         top = float(2 ** bits - 1)
         codes = np.rint(np.clip(data, 0.0, 1.0) * top).astype(code_type)
         texture = ctx.texture((w, h), c, codes.tobytes(), dtype=dtype)
+    _set_sampling(texture, mipmaps, repeat)
+    return texture
+
+
+def _set_sampling(texture, mipmaps: bool, repeat: bool) -> None:
     # GL_REPEAT for tiling maps, GL_CLAMP_TO_EDGE for decals (material.edges)
     texture.repeat_x = texture.repeat_y = bool(repeat)
     import moderngl  # third-party, needs a driver: imported only where GL objects are made
@@ -145,6 +151,21 @@ def _texture(ctx, image: np.ndarray, mipmaps: bool = False, repeat: bool = True,
         texture.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
     else:
         texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
+
+
+def _srgb_texture(ctx, codes: np.ndarray, mipmaps: bool = False, repeat: bool = True):
+    """An 8-bit sRGB colour texture (GL_SRGB8_ALPHA8) of (H, W, 3) uint8 codes, row 0 = top.
+
+    The GPU decodes each texel to linear (IEC 61966-2-1) before filtering and before the
+    shader sees it, as glTF viewers sample ``baseColorTexture``; the shader's
+    ``textureGrad`` then returns linear colour with no GLSL change (docs/colour.md). Mipmaps
+    (pictures only: validation renders without) come from the driver's glGenerateMipmap.
+    """
+    h, w, c = codes.shape
+    data = np.ascontiguousarray(codes[::-1], dtype=np.uint8)  # GL's first row is t = 0
+    texture = ctx.texture((w, h), c, data.tobytes(), dtype="f1",
+                          internal_format=srgb.GL_SRGB8_ALPHA8)
+    _set_sampling(texture, mipmaps, repeat)
     return texture
 
 
@@ -200,7 +221,7 @@ def _prepare(ctx, mesh: Mesh, material: Material, lights, camera: Camera, *, sur
     if "u_base_color_map" in the_plan.textures:
         if base_color_map is None:
             base_color_map = base_color_for_material(material)
-        base = _texture(ctx, as_rgb(base_color_map), mipmaps, _repeats(material))
+        base = _srgb_texture(ctx, base_color_codes(base_color_map), mipmaps, _repeats(material))
         resources.append(base)
         textures.append((base, 1))
     if the_plan.needs_tangents and mesh.tangents is None:

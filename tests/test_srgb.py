@@ -1,0 +1,158 @@
+"""Colour correctness (issue 13 item 6): base colour maps are sRGB-decoded (IEC 61966-2-1) by
+the preview's GL_SRGB8_ALPHA8 texture and by the CPU reference; surface maps (normal, height)
+reach the shader as they are."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from surfmaps import srgb
+from surfmaps.materials import Camera, Material, PointLight
+from surfmaps.reference import render_reference
+from surfmaps.render import camera as cameras
+from surfmaps.render import context, preview
+from surfmaps.surface import base_color_codes, base_color_linear
+
+needs_gl = pytest.mark.skipif(not context.available(),
+                              reason="no OpenGL 3.3 context (EGL) on this machine")
+
+#: ((128/255 + 0.055) / 1.055)^2.4, by hand: 128/255 = 0.501961, + 0.055 = 0.556961,
+#: / 1.055 = 0.527925, ln = -0.638800, x 2.4 = -1.533120, exp = 0.215861.
+LINEAR_OF_128 = 0.2158605
+#: A far light straight above the quad: N·L = 1 - O(1e-6) on every pixel (|xy| ≤ 1 at 1e4).
+HEAD_ON = [PointLight(position=(0.0, 0.0, 1.0e4), ambient=(0.0, 0.0, 0.0), specular=(0.0,) * 3)]
+CAMERA = Camera(position=(0.0, 0.0, 2.5))
+SIZE = (32, 32)
+
+
+def test_the_transfer_function_at_hand_computed_points():
+    # 0 -> 0 and 1 -> 1 exactly; the knee 0.04045 lies on the linear segment: 0.04045 / 12.92 =
+    # 0.0031308 (IEC 61966-2-1's linear knee, so both segments meet); 0.5: ((0.5 + 0.055) /
+    # 1.055)^2.4 = 0.526066^2.4 = exp(2.4 · -0.642327) = 0.2140411 (7 digits by hand).
+    values = srgb.to_linear([0.0, srgb.ENCODED_KNEE, 0.5, 1.0, 128 / 255])
+    np.testing.assert_allclose(values, [0.0, 0.0031308, 0.2140411, 1.0, LINEAR_OF_128],
+                               rtol=0, atol=2e-7)
+    assert values[0] == 0.0 and values[3] == 1.0
+    # the power segment continues the linear one at the knee (continuity to 1e-7)
+    power_side = ((srgb.ENCODED_KNEE + 0.055) / 1.055) ** 2.4
+    assert abs(power_side - values[1]) < 1e-7
+    # not gamma 2.2: 0.5^2.2 = 0.2176 differs by 3.6e-3
+    assert abs(values[2] - 0.5 ** 2.2) > 3e-3
+
+
+def test_encode_inverts_decode_and_nothing_nonfinite_leaves():
+    x = np.linspace(0.0, 1.0, 1001)
+    np.testing.assert_allclose(srgb.from_linear(srgb.to_linear(x)), x, atol=1e-12)
+    odd = srgb.to_linear([np.nan, np.inf, -np.inf, -0.5, 2.0])
+    assert np.all(np.isfinite(odd))
+    np.testing.assert_array_equal(odd, [0.0, 1.0, 0.0, 0.0, 1.0])
+
+
+def test_base_color_codes_and_linear_values():
+    grey = np.full((2, 2), 128, np.uint8)
+    codes = base_color_codes(grey)
+    assert codes.shape == (2, 2, 3) and codes.dtype == np.uint8 and np.all(codes == 128)
+    # 16-bit 128·257 and float 128/255 are the same code; alpha is dropped
+    assert np.all(base_color_codes(np.full((1, 1, 4), 128 * 257, np.uint16)) == 128)
+    assert np.all(base_color_codes(np.full((1, 1, 3), 128 / 255, np.float32)) == 128)
+    np.testing.assert_allclose(base_color_linear(grey), LINEAR_OF_128, atol=2e-7)
+
+
+def _flat_colour_material():
+    return Material(name="paint", method="blinn_phong", base_color_map="paint.png",
+                    ambient=(0.0, 0.0, 0.0), diffuse=(1.0, 1.0, 1.0), specular=(0.0, 0.0, 0.0))
+
+
+def test_reference_diffuse_term_holds_the_decoded_base_colour():
+    """Diffuse only, N·L = 1: every covered pixel is M_d · linear(128) = 0.2158605, not the
+    stored 128/255 = 0.502."""
+    texture = np.full((8, 8, 3), 128, np.uint8)
+    ref = render_reference(_flat_colour_material(), HEAD_ON, CAMERA, size=SIZE,
+                           base_color_map=texture)
+    colour = ref.image[..., :3][ref.covered]
+    assert colour.size > 0
+    np.testing.assert_allclose(colour, LINEAR_OF_128, atol=1e-5)  # float32 image, N·L ≥ 1-1e-8
+
+
+@needs_gl
+def test_flat_srgb_base_colour_lit_head_on_matches_the_reference():
+    """The issue's check: within 1/255 of the CPU reference (measured: float32 rounding, the
+    sRGB decode table of the driver is exact to < 1e-6 at 128)."""
+    texture = np.full((8, 8, 3), 128, np.uint8)
+    material = _flat_colour_material()
+    gpu = preview.render(preview.flat_quad(), material, HEAD_ON, CAMERA, size=SIZE,
+                         base_color_map=texture)
+    ref = render_reference(material, HEAD_ON, CAMERA, size=SIZE, base_color_map=texture)
+    both = gpu.coverage & ref.covered
+    assert both.sum() > 0.5 * ref.covered.sum()
+    error = np.abs(gpu.image[..., :3] - ref.image[..., :3])[both]
+    assert error.max() <= 1.0 / 255.0
+    np.testing.assert_allclose(gpu.image[..., :3][both], LINEAR_OF_128, atol=1.0 / 255.0)
+
+
+@needs_gl
+def test_srgb_decode_happens_before_filtering_as_in_the_reference():
+    """A black/white checker, magnified: bilinear between decoded texels (linear 0 and 1) is
+    linear in the weight, while decoding after filtering would give weight^2.4. The two differ
+    by up to 0.21 at weight 0.5; the reference (decode, then filter) agrees to 2/255 (llvmpipe's
+    8-bit filter weights: 1/256 of the 0..1 step, twice for two axes)."""
+    y, x = np.mgrid[0:4, 0:4]
+    checker = np.where((x + y) % 2 == 0, 255, 0).astype(np.uint8)[..., None].repeat(3, axis=2)
+    material = _flat_colour_material()
+    gpu = preview.render(preview.flat_quad(), material, HEAD_ON, CAMERA, size=SIZE,
+                         base_color_map=checker)
+    ref = render_reference(material, HEAD_ON, CAMERA, size=SIZE, base_color_map=checker)
+    both = gpu.coverage & ref.covered
+    error = np.abs(gpu.image[..., :3] - ref.image[..., :3])[both]
+    assert error.max() <= 2.0 / 255.0
+    # the picture really has mid values (the test can tell the two orders apart)
+    assert np.any(np.abs(ref.image[..., 0][both] - 0.5) < 0.1)
+
+
+@needs_gl
+@pytest.mark.parametrize("bits", [None, 8])
+def test_a_normal_map_reaches_the_shader_unchanged(bits):
+    """Normal method, diffuse only, light straight above: the colour is n_z of the decoded
+    normal n = normalize(2·rgb − 1) of the values as given (codes / 255, so the 8-bit upload
+    stores them exactly). An sRGB decode would change n_z by more than 5e-3 (checked below);
+    tolerance 1e-4: float32 shading and N·L ≥ 1 − 1e-8."""
+    rgb = (np.array([204, 128, 224]) / 255).astype(np.float32)
+    surface = np.broadcast_to(rgb, (8, 8, 3)).copy()
+    n = 2.0 * rgb.astype(np.float64) - 1.0
+    expected = n[2] / np.linalg.norm(n)
+    decoded = 2.0 * srgb.to_linear(rgb) - 1.0
+    assert abs(decoded[2] / np.linalg.norm(decoded) - expected) > 5e-3  # an sRGB decode shows
+    material = Material(name="n", method="normal", ambient=(0.0,) * 3, diffuse=(1.0,) * 3,
+                        specular=(0.0,) * 3)
+    gpu = preview.render(preview.flat_quad(), material, HEAD_ON, CAMERA, size=SIZE,
+                         surface_map=surface, surface_bits=bits)
+    colour = gpu.image[..., :3][gpu.coverage]
+    np.testing.assert_allclose(colour, expected, atol=1e-4)
+
+
+@needs_gl
+@pytest.mark.parametrize("bits", [None, 8])
+def test_a_height_reaches_the_shader_unchanged(bits):
+    """Parallax (Kaneko) in study mode: u' = u + V.xy / V.z · (h·scale + bias) with the GPU's
+    own entry uv and view per pixel, for a flat height h = 89/255 = 0.349 (exact in 8 bits;
+    sRGB-decoded it would be 0.1:
+    an offset error of 0.2 · scale · |V.xy / V.z|, above 5e-3 at the 45° view). Tolerance 1e-5
+    uv: float32 arithmetic on offsets ≤ 0.1."""
+    h = np.float32(89 / 255)
+    surface = np.zeros((8, 8, 4), np.float32)
+    surface[..., :3] = (0.5, 0.5, 1.0)
+    surface[..., 3] = h
+    stored = float(h)
+    material = Material(name="h", method="parallax", scale=0.1)
+    gpu = preview.render(preview.flat_quad(), material, HEAD_ON, cameras.camera_for_view(45.0),
+                         size=SIZE, surface_map=surface, surface_bits=bits, study=True)
+    covered = gpu.coverage
+    view = gpu.study_view[covered].astype(np.float64)
+    entry = gpu.study_entry_uv[covered].astype(np.float64)
+    offset = stored * material.scale + material.effective_bias
+    expected = entry + view[:, :2] / view[:, 2:3] * offset
+    np.testing.assert_allclose(gpu.image[covered][:, :2], expected, atol=1e-5)
+    shift = np.abs(view[:, :2] / view[:, 2:3]).max() * material.scale \
+        * (stored - float(srgb.to_linear(stored)))
+    assert shift > 5e-3  # an sRGB-decoded height would fail the comparison above
