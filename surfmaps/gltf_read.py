@@ -104,7 +104,9 @@ def _texture_pixels(document, blob, path, texture_index) -> tuple[np.ndarray, bo
             data = handle.read()
     else:
         raise InputError(f"images[{texture.source}] has neither data nor a URI", path=path)
-    suffix = ".png" if (image.mimeType or "image/png") == "image/png" else ".jpg"
+    # by content: a .gltf's JPEG base colour is a uri without mimeType; texels stay as stored
+    # (a base colour sRGB-encoded: the preview and the reference decode it, docs/colour.md)
+    suffix = ".jpg" if data.startswith(io.JPEG_SIGNATURE) else ".png"
     pixels = io.read_image_bytes(data, suffix=suffix, name=label).pixels
     repeat = True
     if texture.sampler is not None:

@@ -473,6 +473,39 @@ def check_output(path: str | os.PathLike) -> str:
     return path
 
 
+#: The first bytes of every JPEG file (SOI marker, then the first segment's marker).
+JPEG_SIGNATURE = b"\xff\xd8\xff"
+
+
+def is_jpeg(path: str | os.PathLike) -> bool:
+    """Whether the file at ``path`` is a JPEG by its content (JPEG_SIGNATURE), whatever its
+    name; False when it cannot be read (the decoder then reports why)."""
+    try:
+        with open(path, "rb") as handle:
+            return handle.read(len(JPEG_SIGNATURE)) == JPEG_SIGNATURE
+    except OSError:
+        return False
+
+
+def copy_file(source: str | os.PathLike, target: str | os.PathLike) -> str:
+    """Copy ``source``'s bytes unchanged to ``target`` atomically (temporary file beside it,
+    then rename); returns the target path. Raises ImageReadError naming the source when it
+    cannot be read, ImageWriteError naming the target when it cannot be written."""
+    target = os.fspath(target)
+    try:
+        with open(source, "rb") as handle:
+            data = handle.read()
+    except OSError as error:
+        raise ImageReadError(f"cannot read: {error.strerror or error}", path=source) from None
+    try:
+        with atomic_path(target) as temp:
+            with open(temp, "wb") as handle:
+                handle.write(data)
+    except OSError as error:
+        raise ImageWriteError(f"cannot write: {error.strerror or error}", path=target) from None
+    return target
+
+
 def same_file(first: str | os.PathLike, second: str | os.PathLike) -> bool:
     """Whether two paths name the same existing file (links and ``..`` resolved)."""
     try:

@@ -77,8 +77,9 @@ def test_reference_diffuse_term_holds_the_decoded_base_colour():
 
 @needs_gl
 def test_flat_srgb_base_colour_lit_head_on_matches_the_reference():
-    """The issue's check: within 1/255 of the CPU reference (measured: float32 rounding, the
-    sRGB decode table of the driver is exact to < 1e-6 at 128)."""
+    """The issue's check: within 1/255 of the CPU reference. llvmpipe decodes sRGB with an
+    approximation of the curve, not the exact IEC value: measured 7.8e-4 at code 128 (and
+    ≤ 1.2e-3 over all codes, next test), a fifth of the 1/255 = 3.9e-3 bound."""
     texture = np.full((8, 8, 3), 128, np.uint8)
     material = _flat_colour_material()
     gpu = preview.render(preview.flat_quad(), material, HEAD_ON, CAMERA, size=SIZE,
@@ -92,11 +93,26 @@ def test_flat_srgb_base_colour_lit_head_on_matches_the_reference():
 
 
 @needs_gl
+def test_every_srgb_code_decodes_within_one_step_of_the_reference():
+    """A ramp of all 256 codes, one texel each, 2 pixels per texel: GPU and reference agree
+    to 1/255 everywhere (measured max 1.2e-3: llvmpipe's approximate decode)."""
+    ramp = np.arange(256, dtype=np.uint8)[None, :, None].repeat(3, axis=2).repeat(4, axis=0)
+    material = _flat_colour_material()
+    gpu = preview.render(preview.flat_quad(), material, HEAD_ON, CAMERA, size=(512, 16),
+                         base_color_map=ramp)
+    ref = render_reference(material, HEAD_ON, CAMERA, size=(512, 16), base_color_map=ramp)
+    both = gpu.coverage & ref.covered
+    assert np.ptp(ref.image[..., 0][both]) > 0.9  # the whole range was drawn
+    assert np.abs(gpu.image[..., :3] - ref.image[..., :3])[both].max() <= 1.0 / 255.0
+
+
+@needs_gl
 def test_srgb_decode_happens_before_filtering_as_in_the_reference():
     """A black/white checker, magnified: bilinear between decoded texels (linear 0 and 1) is
-    linear in the weight, while decoding after filtering would give weight^2.4. The two differ
-    by up to 0.21 at weight 0.5; the reference (decode, then filter) agrees to 2/255 (llvmpipe's
-    8-bit filter weights: 1/256 of the 0..1 step, twice for two axes)."""
+    linear in the weight, while decoding after filtering would give about weight^2.4 (0.21
+    instead of 0.5 at weight 0.5); the reference (decode, then filter) agrees to 2/255
+    (llvmpipe's 8-bit filter weights: 1/256 of the 0..1 step per axis; measured 4e-7, as codes
+    0 and 255 decode exactly)."""
     y, x = np.mgrid[0:4, 0:4]
     checker = np.where((x + y) % 2 == 0, 255, 0).astype(np.uint8)[..., None].repeat(3, axis=2)
     material = _flat_colour_material()
@@ -136,9 +152,8 @@ def test_a_normal_map_reaches_the_shader_unchanged(bits):
 def test_a_height_reaches_the_shader_unchanged(bits):
     """Parallax (Kaneko) in study mode: u' = u + V.xy / V.z · (h·scale + bias) with the GPU's
     own entry uv and view per pixel, for a flat height h = 89/255 = 0.349 (exact in 8 bits;
-    sRGB-decoded it would be 0.1:
-    an offset error of 0.2 · scale · |V.xy / V.z|, above 5e-3 at the 45° view). Tolerance 1e-5
-    uv: float32 arithmetic on offsets ≤ 0.1."""
+    sRGB-decoded it would be 0.1: an offset error of 0.25 · scale · |V.xy / V.z|, above 5e-3
+    at the 45° view, checked below). Tolerance 1e-5 uv: float32 arithmetic on offsets ≤ 0.1."""
     h = np.float32(89 / 255)
     surface = np.zeros((8, 8, 4), np.float32)
     surface[..., :3] = (0.5, 0.5, 1.0)

@@ -45,6 +45,12 @@ def roughness_from_shininess(shininess: float) -> float:
     return float(min(1.0, max(0.0, math.sqrt(2.0 / (shininess + 2.0)))))
 
 
+def _mime_type(relative: str) -> str:
+    """glTF image mimeType of a texture file we wrote: image/jpeg for a copied JPEG base colour
+    (surfmaps.bake.textures), image/png otherwise."""
+    return "image/jpeg" if relative.lower().endswith(".jpg") else "image/png"
+
+
 def max_pyramid_entry(relative: str, material: Material, out_dir: str, binary: bool) -> dict:
     """The extension's ``maxPyramid`` object (docs/gltf-extension.md): the max-pyramid atlas
     PNG of a maxmip material. Not a glTF texture: only our extension reads it, and the Khronos
@@ -161,7 +167,8 @@ def build(baked, *, binary: bool, bin_name: str | None = None) -> tuple[g.GLTF2,
         name = os.path.splitext(os.path.basename(relative))[0]
         if binary:
             with open(os.path.join(baked.out_dir, relative), "rb") as handle:
-                image = g.Image(name=name, mimeType="image/png", bufferView=view(handle.read()))
+                image = g.Image(name=name, mimeType=_mime_type(relative),
+                                bufferView=view(handle.read()))
         else:
             image = g.Image(name=name, uri=relative)
         doc.images.append(image)

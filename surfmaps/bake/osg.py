@@ -8,7 +8,8 @@ object after an unknown or out-of-order field, peers.md)::
       osg::Geode "mesh"          StateSet = the material (shared by UniqueID between meshes)
         StateSet: osg::Program (AttribBinding a_tangent 6 [a_binormal 7], vertex + fragment
                   osg::Shader), Texture2D per texture unit (image by relative file name,
-                  WriteHint 0 2 = external), osg::Uniform for every parameter the shader reads
+                  WriteHint 0 2 = external; the base colour's InternalFormat GL_SRGB8_ALPHA8),
+                  osg::Uniform for every parameter the shader reads
         osg::Geometry            StateSet with the per-mesh uniform u_uv_bounds (silhouettes)
           DrawElementsUInt TRIANGLES, VertexArray, NormalArray, TexCoordArrayList (uv, v up),
           VertexAttribArrayList: tangent (vec4, w = ±1) at location 6, binormal at 7, NULL pads
@@ -36,6 +37,7 @@ from surfmaps.meshes import binormals
 from surfmaps.parameters import BY_UNIFORM, LIGHT_UNIFORMS
 from surfmaps.plan import GLSL_TYPES, TEXTURE_UNITS, Plan
 from surfmaps.render import shaders
+from surfmaps.srgb import GL_SRGB8_ALPHA8
 
 TANGENT_LOCATION = 6
 BINORMAL_LOCATION = 7
@@ -195,7 +197,13 @@ def _write_program(w: _Writer, name: str, plan: Plan) -> None:
     w.line("Value OFF ")
 
 
-def _write_texture(w: _Writer, relative: str, edges: str, shared: dict) -> None:
+def _write_texture(w: _Writer, relative: str, edges: str, shared: dict,
+                   srgb_encoded: bool = False) -> None:
+    """One Texture2D (or a reference to the one already written for ``relative``). A base
+    colour texture (``srgb_encoded``) gets the user-defined internal format GL_SRGB8_ALPHA8,
+    so OSG uploads it as sRGB and the GPU decodes it before the shader, as in the preview
+    (docs/colour.md). It is written as its number: OSG 3.6's GL enum names have no entry for
+    it (the name reads back as ZERO), the number survives .osgt and .osgb round trips."""
     if relative in shared:  # the same texture object: a reference by UniqueID
         w.open("osg::Texture2D")
         w.line(f"UniqueID {shared[relative]} ")
@@ -211,6 +219,9 @@ def _write_texture(w: _Writer, relative: str, edges: str, shared: dict) -> None:
     w.line(f"WRAP_R {wrap} ")
     w.line("MIN_FILTER LINEAR_MIPMAP_LINEAR ")
     w.line("MAG_FILTER LINEAR ")
+    if srgb_encoded:
+        w.line("InternalFormatMode USE_USER_DEFINED_FORMAT ")
+        w.line(f"InternalFormat {GL_SRGB8_ALPHA8} ")
     w.open("Image TRUE")
     w.line("ClassName osg::Image ")
     w.unique_id()
@@ -249,7 +260,8 @@ def _write_material_stateset(w: _Writer, name: str, baked, shared_textures: dict
         for unit in range(count):
             if unit in by_unit:
                 w.open("Data 1")
-                _write_texture(w, files[by_unit[unit]], material.edges, shared_textures)
+                _write_texture(w, files[by_unit[unit]], material.edges, shared_textures,
+                               srgb_encoded=by_unit[unit] == "u_base_color_map")
                 w.close()
             else:
                 w.line("Data 0 ")
@@ -449,7 +461,8 @@ def _value_list(children: list) -> list[str]:
 def summary(text: str) -> dict:
     """Every field the writer sets, read from .osgt text: per Geode (by name) the material's
     program (attribute bindings, shader sources by type), uniforms (type, count, values),
-    textures (unit -> file name, wrap, filters), and the geometry's arrays and indices.
+    textures (unit -> file name, wrap, filters, internal format), and the geometry's arrays
+    and indices.
     Floats as written (strings), so comparisons see any change of digits."""
     ids: dict = {}
     root = parse(text)
@@ -494,7 +507,8 @@ def _read_stateset(stateset, ids, entry) -> None:
             entry["textures"][unit] = {
                 "file": file_tokens[1] if file_tokens else None,
                 **{key: (_field(texture, key)[0] or [None, None])[1]
-                   for key in ("WRAP_S", "WRAP_T", "MIN_FILTER", "MAG_FILTER")}}
+                   for key in ("WRAP_S", "WRAP_T", "MIN_FILTER", "MAG_FILTER",
+                               "InternalFormatMode", "InternalFormat")}}
     _, uniform_list = _field(stateset, "UniformList")
     for _, uniform in _objects(uniform_list or [], ids):
         name = _field(uniform, "Name")[0]

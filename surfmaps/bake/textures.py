@@ -1,9 +1,11 @@
 """Baking a plan's textures: each distinct TextureSource becomes one PNG, written once.
 
 Surface textures are the normal map (RGB) or the packed normal + height map (RGBA, conventions.md
-"Encodings"), at the material's bit depth; base colour maps are re-encoded as 8-bit RGB PNGs;
-the max pyramid of a maxmip material is its atlas (surfmaps.pyramid.atlas) as an RGBA PNG at the
-material's bit depth.
+"Encodings"), at the material's bit depth; a JPEG base colour map is copied byte for byte
+("textures/STEM.jpg": glTF takes JPEG as it is, and re-encoding it as PNG made a 248 KB file
+1.73 MB), any other base colour map is re-encoded as an 8-bit RGB PNG (sRGB-encoded codes, as
+stored); the max pyramid of a maxmip material is its atlas (surfmaps.pyramid.atlas) as an RGBA
+PNG at the material's bit depth.
 """
 
 from __future__ import annotations
@@ -54,14 +56,22 @@ def pyramid_pixels(height: np.ndarray, bits: int) -> np.ndarray:
     return np.ascontiguousarray(pyramid.atlas(pyramid.build(codes))[::-1])
 
 
+def copies_source_bytes(source: TextureSource) -> bool:
+    """Whether ``source`` is written as its file's own bytes: a base colour map that is a JPEG
+    (by content, surfmaps.io.is_jpeg)."""
+    return source.kind == "base_color" and io.is_jpeg(source.base_color_map)
+
+
 def texture_file_names(sources: list[TextureSource]) -> dict[TextureSource, str]:
-    """A distinct relative file name ("textures/STEM.png") for each source."""
+    """A distinct relative file name ("textures/STEM.png", or "textures/STEM.jpg" for a copied
+    JPEG) for each source."""
     names, taken = {}, set()
     for source in sources:
         stem, index = source.stem, 2
-        name = f"{TEXTURE_FOLDER}/{stem}.png"
+        suffix = ".jpg" if copies_source_bytes(source) else ".png"
+        name = f"{TEXTURE_FOLDER}/{stem}{suffix}"
         while name in taken:
-            name, index = f"{TEXTURE_FOLDER}/{stem}_{index}.png", index + 1
+            name, index = f"{TEXTURE_FOLDER}/{stem}_{index}{suffix}", index + 1
         taken.add(name)
         names[source] = name
     return names
@@ -69,11 +79,16 @@ def texture_file_names(sources: list[TextureSource]) -> dict[TextureSource, str]
 
 def write_textures(pixels: dict[TextureSource, np.ndarray], names: dict[TextureSource, str],
                    out_dir: str) -> list[str]:
-    """Write each source's texels once as ``out_dir/names[source]``; returns the paths."""
+    """Write each source's texels once as ``out_dir/names[source]`` (a ".jpg" name: the
+    source file's bytes, unchanged); returns the paths."""
     written = []
     if pixels:
         os.makedirs(os.path.join(out_dir, TEXTURE_FOLDER), exist_ok=True)
     for source, texels in pixels.items():
+        if names[source].endswith(".jpg"):
+            written.append(io.copy_file(source.base_color_map,
+                                        os.path.join(out_dir, names[source])))
+            continue
         bits = 16 if texels.dtype == np.uint16 else 8
         written.append(io.write_image(os.path.join(out_dir, names[source]), texels, bits=bits))
     return written
