@@ -57,6 +57,9 @@ def test_base_color_codes_and_linear_values():
     assert np.all(base_color_codes(np.full((1, 1, 4), 128 * 257, np.uint16)) == 128)
     assert np.all(base_color_codes(np.full((1, 1, 3), 128 / 255, np.float32)) == 128)
     np.testing.assert_allclose(base_color_linear(grey), LINEAR_OF_128, atol=2e-7)
+    # out of range and NaN: clipped, NaN reads as 0 (never an undefined cast)
+    odd = np.array([[[np.nan, 2.0, -1.0]]], np.float32)
+    np.testing.assert_array_equal(base_color_codes(odd), [[[0, 255, 0]]])
 
 
 def _flat_colour_material():

@@ -143,7 +143,8 @@ def render_reference(material: Material, lights=None, camera: Camera | None = No
     """The picture ``surfmaps.render.preview.render(flat_quad(), ...)`` should produce.
 
     Same arguments as the renderer (surface_map (H, W, 3|4) in [0, 1], row 0 = top, OpenGL
-    convention). lighting: "phong" / "blinn_phong" (default as plan.needs: phong for the
+    convention; base_color_map sRGB-encoded texels, decoded here). lighting: "phong" /
+    "blinn_phong" (default as plan.needs: phong for the
     phong method, else Blinn-Phong). bounds: silhouette (u_min, u_max, v_min, v_max), default
     (0, 1, 0, 1). Returns a ReferenceResult (float64 maths, float32 image).
     """

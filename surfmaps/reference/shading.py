@@ -35,8 +35,8 @@ def shade(position, normal, interpolated_normal, view, material, lights, *, spec
 
     position (n, 3) world; normal (n, 3) unit shading normal; interpolated_normal (n, 3) unit
     mesh normal; view (n, 3) unit toward the eye; material: Material (colours, shininess);
-    lights: PointLight list; specular: "phong" or "blinn_phong"; base_color (n, 3) or None
-    multiplies M_a and M_d; shadow: callable(light_index, L (n, 3), lit_mask) -> (n,) factor,
+    lights: PointLight list; specular: "phong" or "blinn_phong"; base_color (n, 3) linear RGB
+    (an sRGB base colour map already decoded, docs/colour.md) or None multiplies M_a and M_d; shadow: callable(light_index, L (n, 3), lit_mask) -> (n,) factor,
     or None. Returns (n, 3) float64 linear RGB (not clamped).
     """
     position = np.asarray(position, dtype=np.float64)
