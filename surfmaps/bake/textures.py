@@ -1,4 +1,4 @@
-"""Baking a plan's textures: each distinct TextureSource becomes one PNG, written once.
+"""Baking a plan's textures: each distinct TextureSource becomes one file (PNG, or a copied JPEG).
 
 Surface textures are the normal map (RGB) or the packed normal + height map (RGBA, conventions.md
 "Encodings"), at the material's bit depth; a JPEG base colour map is copied byte for byte
