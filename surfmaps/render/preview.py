@@ -320,7 +320,8 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
     ``surface_map_from_height``); required by every normal-mapped method, 4 channels for the
     parallax ones. normal_convention: "opengl" or "directx" (green is negated on upload: the
     shaders use OpenGL's +Y = +v). base_color_map: (H, W, C) sRGB-encoded texels (default: read
-    from ``material.base_color_map``), uploaded as GL_SRGB8_ALPHA8 (docs/colour.md). bounds: silhouette UV bounds (default: the mesh's).
+    from ``material.base_color_map``), uploaded as GL_SRGB8_ALPHA8 (docs/colour.md).
+    bounds: silhouette UV bounds (default: the mesh's).
     size: (width, height) in pixels. study: STUDY_MODE output (see module doc).
     frames: timed frames after the warm-up one (frame_ms is their median).
     mipmaps: trilinear filtering of the maps (less aliasing in pictures; the CPU reference
