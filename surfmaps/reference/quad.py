@@ -22,6 +22,7 @@ from surfmaps.reference import methods
 from surfmaps.reference._common import decode_normal
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.reference.shading import shade
+from surfmaps.surface import base_color_linear
 
 #: Background of colour images (alpha 0) and of study images (fetches −1), as the renderer's.
 BACKGROUND = (0.0, 0.0, 0.0, 0.0)
@@ -142,7 +143,8 @@ def render_reference(material: Material, lights=None, camera: Camera | None = No
     """The picture ``surfmaps.render.preview.render(flat_quad(), ...)`` should produce.
 
     Same arguments as the renderer (surface_map (H, W, 3|4) in [0, 1], row 0 = top, OpenGL
-    convention). lighting: "phong" / "blinn_phong" (default as plan.needs: phong for the
+    convention; base_color_map sRGB-encoded texels, decoded here). lighting: "phong" /
+    "blinn_phong" (default as plan.needs: phong for the
     phong method, else Blinn-Phong). bounds: silhouette (u_min, u_max, v_min, v_max), default
     (0, 1, 0, 1). Returns a ReferenceResult (float64 maths, float32 image).
     """
@@ -179,7 +181,9 @@ def render_reference(material: Material, lights=None, camera: Camera | None = No
 
     base = None
     if base_color_map is not None and material.base_color_map:
-        base = SurfaceSampler(np.asarray(base_color_map, dtype=np.float64)[..., :3],
+        # sRGB-decoded per texel, then filtered: what the preview's GL_SRGB8_ALPHA8 texture
+        # does (docs/colour.md)
+        base = SurfaceSampler(base_color_linear(base_color_map),
                               repeat=getattr(material, "edges", "wrap") != "clamp").sample(uv)
     color = shade(hit.position, normal, normal_z, hit.view, material, lights,
                   specular=lighting, base_color=base, shadow=shadow)
