@@ -53,11 +53,14 @@ MAX_LIGHTS = 8
 DEFAULT_SHADOW_RADIUS_DEG = 5.0
 #: Upper bound of every step or iteration count (the shaders' compile-time loop bound).
 MAX_STEPS_BOUND = 256
-#: Compile-time bound of the maxmip traversal loop (pyramid fetches per pixel; docs/maxmip.md).
-#: The study's worst ray needs 1,332 (terraces at scale 0.2, 1°, running along a plateau edge:
-#: square cells that fit beside the edge are 1 texel wide); 512 left 12–25 % of those rays
-#: short. Rays that hit the surface sooner exit the loop sooner, so the bound costs nothing else.
-MAXMIP_ITERATIONS = 2048
+#: Compile-time cap of the maxmip traversal loop (docs/maxmip.md, "Loop bound"). Each ray is
+#: allowed the iterations it can need, surfmaps.reference.maxmip.iteration_budget (about
+#: 2·Λ + 4·(W + H) cells: a ray grazing a plateau cannot skip cells), at most this; a ray
+#: whose budget is under the cap always finishes (2^17: Λ up to ~40,000 texels on a 256² map,
+#: scale 0.5 down to 0.5° on 512²), one beyond it may stop short and is flagged not converged.
+#: It was 2048 until issue 14, which stopped 6–15 % of plateau-grazing rays short at scale 0.5.
+#: Rays that hit sooner leave the loop sooner: the cap costs nothing else.
+MAXMIP_ITERATIONS = 1 << 17
 #: Built-in mesh sources a scene may name instead of a file.
 PRIMITIVES = ("quad", "cube", "cylinder", "sphere")
 #: Normal-map gradient filters and edge modes (kept equal to surfmaps.normals' lists by a test;

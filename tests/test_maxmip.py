@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from surfmaps.errors import UsageError
-from surfmaps.materials import Material
+from surfmaps.materials import MAXMIP_ITERATIONS, Material
 from surfmaps.reference import parallax
 from surfmaps.reference.maxmip import maxmip
 from surfmaps.reference.sampling import SurfaceSampler
@@ -45,7 +45,7 @@ def test_exact_and_no_tunnelling_down_to_one_degree(field, azimuth):
         assert m["nonfinite"] == 0
         assert m["valid_rays"] == len(uv)
         assert m["uv_error_texels"]["p95"] <= 0.5, (name, elevation)
-        # exact up to the corner rule (CORNER_TEXELS = 1e-3 texel) and rounding
+        # exact up to float rounding (the corner rule is exact since issue 14)
         assert m["uv_error_texels"]["max"] <= 1e-3, (name, elevation)
         assert m["tunnelling_rate"] == 0.0
         if elevation <= 10.0:
@@ -112,6 +112,7 @@ def test_shader_constants_match_the_reference():
     assert define("MAXMIP_START_DROP") == reference.START_LEVEL_DROP
     assert define("MAXMIP_CORNER_TEXELS") == reference.CORNER_TEXELS
     assert define("MAXMIP_ROOT_SLACK") == reference.ROOT_SLACK
+    assert define("MAXMIP_ITERATIONS") == MAXMIP_ITERATIONS
 
 
 def test_fetches_are_pyramid_reads_plus_the_final_fetch(field):

@@ -71,7 +71,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from surfmaps import pyramid as pyramid_module
-from surfmaps.errors import UsageError
+from surfmaps.errors import InputError, UsageError
 from surfmaps.materials import MAXMIP_ITERATIONS
 from surfmaps.reference.parallax import MIN_VZ, ParallaxResult, _finish
 from surfmaps.reference.sampling import SurfaceSampler
@@ -79,27 +79,41 @@ from surfmaps.reference.sampling import SurfaceSampler
 
 @dataclass
 class Traversal:
-    """depth (n,) s of the hit (or of the fallback); found (n,) bool: a hit (or depth 1) was
-    reached within the bound; iterations (n,) int cells visited (the loop bound counts these);
-    fetches (n,) int pyramid texels read (≤ iterations: the texel cache)."""
+    """depth (n,) s of the hit (or of the fallback); converged (n,) bool: the walk finished
+    within its budget, so depth is the exact first hit (or depth 1); False: it ran out and
+    depth is the safe depth reached, above the surface (too shallow, never through it);
+    iterations (n,) int cells visited; budget (n,) int the iterations the ray was allowed
+    (``iteration_budget``, at most the loop bound); fetches (n,) int pyramid texels read
+    (≤ iterations: the texel cache). ``found`` is ``converged`` (its former name)."""
 
     depth: np.ndarray
-    found: np.ndarray
+    converged: np.ndarray
     iterations: np.ndarray
     fetches: np.ndarray
+    budget: np.ndarray
+
+    @property
+    def found(self) -> np.ndarray:
+        return self.converged
 
 
-#: Roots this far outside a cell's segment [0, 1] are accepted (the shader's slack: float32).
+#: Roots up to this far *before* a cell's segment [0, 1] are accepted (at t = 0, float32
+#: rounding of a root at the entry). Never after its end: a root past the exit belongs to the
+#: next cell, whose own patch decides it (issue 14: the extrapolated patch accepted hits the
+#: ray never makes). Before the entry it is harmless: an entry root in [−slack, 0) with
+#: f(0) < 0 needs both roots there (α < 0), so |f(0)| ≤ |α|·slack² ≤ 1e-12 height units.
 ROOT_SLACK = 1e-6
 #: |α| ≤ LINEAR_EPS·(|β| + |γ|) is solved as linear (the shader's threshold; the quadratic's
 #: other root is then far outside the cell, so float64 and float32 agree).
 LINEAR_EPS = 1e-7
 
-#: A ray passing this close to a cell corner (texels) crosses both of its edges at once: the
-#: order of two nearly equal exits is below float32 resolution (a symmetric camera puts whole
-#: pixel diagonals exactly through corners), and the sliver skipped is checked at the next
-#: cell's entry.
-CORNER_TEXELS = 1e-3
+#: Tolerance of the corner rule (texels): a ray crosses both edges of a cell at once only when
+#: its two exits are equal to within this, and a descent picks the far child only once the ray
+#: has crossed the midline to within it. 0: exactly equal only. (It was 1e-3 until issue 14:
+#: stepping diagonally skips the sliver of the side cell the ray really crosses, so a hit
+#: there was missed, or a hit accepted in the diagonal cell at an entry point clipped into
+#: it, where the ray never is: checkerboards at 1–2° came back 1.4–209 texels off.)
+CORNER_TEXELS = 0.0
 
 #: A shadow ray's start counts as on the surface where the height read there and the patch's
 #: value differ by at most this (height units): on a GPU they are two float32 computations of
@@ -153,6 +167,29 @@ def _floor_toward(q: np.ndarray, d: np.ndarray) -> np.ndarray:
     """Index of the cell a ray moving with sign(d) is in at coordinate q (cell units): on a
     boundary, the one it moves into."""
     return np.where(d < 0, np.ceil(q) - 1.0, np.floor(q))
+
+
+def iteration_budget(p: pyramid_module.MaxPyramid, dx, dy, span=1.0, *,
+                     cap: int = MAXMIP_ITERATIONS) -> np.ndarray:
+    """Iterations a walk over ``p`` of the ray (x0 + dx·t, y0 + dy·t), t ∈ [0, span], can need:
+    min(cap, Σ_k c_k^x·(ℓx/W + 2) + Σ_k c_k^y·(ℓy/H + 2) + 2·(top + 2)), ℓx = |dx|·span,
+    ℓy = |dy|·span the texels it crosses sideways (Λ along each axis), c_k the cells per period
+    of level k. Why it is enough: each iteration visits one cell at one level, and never the
+    same (level, cell) twice (the walk is monotone in t, a descent goes to a child, an ascend
+    to the parent of the *next* cell, a top-level leap past the cell's exit), so it visits
+    only level-k cells the segment meets, at most c_k·(ℓ/N + 1) per axis + 1 (a period of N
+    texels holds c_k boundaries). So a ray whose budget is below ``cap`` always finishes
+    (tests/test_maxmip_exact.py checks iterations ≤ budget); one beyond it may run out and
+    is flagged (``Traversal.converged``). (n,) int64."""
+    dx = np.abs(np.asarray(dx, dtype=np.float64)) * np.asarray(span, dtype=np.float64)
+    dy = np.abs(np.asarray(dy, dtype=np.float64)) * np.asarray(span, dtype=np.float64)
+    top = p.top
+    sum_x = float(sum(p.level_shape(k)[1] for k in range(top + 1)))
+    sum_y = float(sum(p.level_shape(k)[0] for k in range(top + 1)))
+    with np.errstate(invalid="ignore", over="ignore"):
+        bound = sum_x * (dx / p.width + 2.0) + sum_y * (dy / p.height + 2.0) + 2.0 * (top + 2)
+    bound = np.where(np.isfinite(bound), np.ceil(bound), float(cap))
+    return np.minimum(bound, float(cap)).astype(np.int64)
 
 
 def start_level(dx, dy, top: int) -> np.ndarray:
@@ -337,6 +374,11 @@ class _Walk:
         self.cached[going_up, -1] = -1
 
 
+def _root_in_segment(t: np.ndarray) -> np.ndarray:
+    """Roots a cell accepts: t in [−ROOT_SLACK, 1] (never past the segment's end)."""
+    return np.isfinite(t) & (t >= -ROOT_SLACK) & (t <= 1.0)
+
+
 def _patch_coefficients(corners, x, y, dx, dy, i, j, a0, b0, height_in, height_change):
     """(α, β, γ) of f(t) = h(P(t)) − R(t) on a level-0 cell's segment [a0, b0] re-parametrised
     by t in [0, 1]: corners (m, 4) the cell's h00, h10, h01, h11 (bilinear patch a + b fx +
@@ -362,17 +404,20 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
              max_iterations: int = MAXMIP_ITERATIONS) -> Traversal:
     """First hit depth of rays (x0 + dx·s, y0 + dy·s) at height 1 − s with the field bounded
     by ``p`` (texel-centre coordinates; module doc for the algorithm and the fetch rule).
-    All (n,) float64."""
+    All (n,) float64. Each ray may take ``iteration_budget(p, dx, dy, cap=max_iterations)``
+    iterations; a ray still walking then keeps the safe depth it reached, converged False."""
     x0, y0, dx, dy = (np.asarray(a, dtype=np.float64) for a in (x0, y0, dx, dy))
     n = len(x0)
     top = p.top
     walk = _Walk(p, x0, y0, dx, dy, start_level(dx, dy, top))
+    budget = iteration_budget(p, dx, dy, cap=int(max_iterations))
     s = np.zeros(n)
     depth = np.zeros(n)
     found = np.zeros(n, dtype=bool)
     iterations = np.zeros(n, dtype=np.int64)
     idx = np.arange(n)
     for _ in range(int(max_iterations)):
+        idx = idx[iterations[idx] < budget[idx]]
         if len(idx) == 0:
             break
         L, i, j, bx, by = walk.exits(idx)
@@ -395,7 +440,7 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
                                                      dy[rows], i[exact], j[exact], a0, b0,
                                                      1.0 - a0, a0 - b0)
             t = entry_root(alpha, beta, gamma)
-            ok = np.isfinite(t) & (t >= -ROOT_SLACK) & (t <= 1.0 + ROOT_SLACK)
+            ok = _root_in_segment(t)
             entry = gamma >= 0.0
             t = np.where(entry, 0.0, np.clip(np.where(ok, t, 0.0), 0.0, 1.0))
             hit[exact] = entry | ok
@@ -431,9 +476,11 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
             s[idx[go]] = so[go]
             walk.leave(idx[go], L[go], i[go], j[go], bx[go], by[go], so[go])
         idx = idx[~hit & ~at_end]
-    # Rays still walking when the bound ran out keep the depth they safely reached.
-    depth[idx] = s[idx]
-    return Traversal(depth=depth, found=found, iterations=iterations, fetches=walk.fetches)
+    # Rays still walking when the budget ran out keep the depth they safely reached.
+    still = ~found
+    depth[still] = s[still]
+    return Traversal(depth=depth, converged=found, iterations=iterations,
+                     fetches=walk.fetches, budget=budget)
 
 
 def maxmip(uv, view, sampler: SurfaceSampler, material, *,
@@ -444,12 +491,17 @@ def maxmip(uv, view, sampler: SurfaceSampler, material, *,
 
     uv (n, 2) v-up entry uvs, view (n, 3) unit tangent-space vectors toward the eye, sampler
     of the RGBA surface map (A = height; any size, wrapping), material.scale the relief
-    depth. max_iterations: the loop bound (default MAXMIP_ITERATIONS, the shader's).
-    Raises UsageError for clamp edges."""
+    depth. max_iterations: the loop cap (default MAXMIP_ITERATIONS, the shader's); each ray
+    gets ``iteration_budget`` iterations under it. ``converged`` (n,) bool: the exact first hit
+    (False: stopped short, above the surface). Raises UsageError for clamp edges."""
     if max_iterations is None:
         max_iterations = MAXMIP_ITERATIONS
     uv = np.asarray(uv, dtype=np.float64)
     view = np.asarray(view, dtype=np.float64)
+    if not (np.isfinite(uv).all() and np.isfinite(view).all()):
+        # a NaN ray has no cell: refuse it here rather than index the pyramid with garbage
+        raise InputError(f"{getattr(material, 'name', 'maxmip')}: entry uv or view vectors "
+                         f"hold NaN or Inf; refused")
     p = pyramid_for(sampler)
     vz = np.maximum(view[:, 2], MIN_VZ)
     pv = view[:, :2] / vz[:, None] * float(material.scale)
@@ -458,7 +510,9 @@ def maxmip(uv, view, sampler: SurfaceSampler, material, *,
     walk = traverse(p, x0, y0, -pv[:, 0] * p.width, -pv[:, 1] * p.height,
                     max_iterations=max_iterations)
     shifted = uv - pv * walk.depth[:, None]
-    return _finish(shifted, walk.depth, walk.fetches.copy(), sampler)
+    result = _finish(shifted, walk.depth, walk.fetches.copy(), sampler)
+    result.converged = walk.converged.copy()
+    return result
 
 
 # --------------------------------------------------------------------------------------------
@@ -497,7 +551,9 @@ def shadow_traverse(p: pyramid_module.MaxPyramid, x0, y0, h0, dx, dy, *,
     bound: rising, it stays above it) or reaches height 1 (the polygon; no height exceeds
     it). Fetches: the texel cache of ``traverse``, fresh per ray.
 
-    Loop bound: a ray still walking after ``max_iterations`` cells counts as blocked
+    Loop bound: each ray may take ``iteration_budget(p, dx, dy, 1 − h0, cap=max_iterations)``
+    cells (enough for any ray whose budget is below the cap); a ray still walking then counts
+    as blocked
     (resolved False), the convention of ground_truth.hard_shadow for an unfinished walk: the
     rays that run out skim a long stretch of relief at a grazing light (where N·L is small
     and most of them are blocked), and no light is let through a stretch that was not
@@ -507,6 +563,7 @@ def shadow_traverse(p: pyramid_module.MaxPyramid, x0, y0, h0, dx, dy, *,
     top = p.top
     t_end = np.maximum(1.0 - h0, 0.0)
     walk = _Walk(p, x0, y0, dx, dy, start_level(dx * t_end, dy * t_end, top))
+    budget = iteration_budget(p, dx, dy, t_end, cap=int(max_iterations))
     t = np.zeros(n)
     first = np.ones(n, dtype=bool)
     visible = np.zeros(n, dtype=bool)
@@ -517,6 +574,7 @@ def shadow_traverse(p: pyramid_module.MaxPyramid, x0, y0, h0, dx, dy, *,
     resolved[above] = True
     idx = np.nonzero(~above)[0]
     for _ in range(int(max_iterations)):
+        idx = idx[iterations[idx] < budget[idx]]
         if len(idx) == 0:
             break
         L, i, j, bx, by = walk.exits(idx)
@@ -538,7 +596,7 @@ def shadow_traverse(p: pyramid_module.MaxPyramid, x0, y0, h0, dx, dy, *,
                                                      dy[rows], i[exact], j[exact], a0, b0,
                                                      hh[exact] + a0, b0 - a0)
             root = entry_root(alpha, beta, gamma)
-            ok = np.isfinite(root) & (root >= -ROOT_SLACK) & (root <= 1.0 + ROOT_SLACK)
+            ok = _root_in_segment(root)
             starting = first[rows]
             entry = ~starting & (gamma >= 0.0)
             # the start root typed by the slope f'(0) = β: a start on the surface (|f| within

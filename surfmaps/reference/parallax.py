@@ -46,12 +46,16 @@ MIN_SEGMENT = 1e-12
 @dataclass
 class ParallaxResult:
     """uv (n, 2) shifted texture coordinate; depth (n,) in height units below the polygon;
-    surface (n, 4) texel sampled at uv; fetches (n,) int texture fetches made."""
+    surface (n, 4) texel sampled at uv; fetches (n,) int texture fetches made; converged (n,)
+    bool for a method that claims the exact first hit (maxmip): True where it is that hit
+    (docs/maxmip.md, "What is guaranteed"), False where the walk stopped short; None for the
+    methods that make no such claim (every marching and one-shot method)."""
 
     uv: np.ndarray
     depth: np.ndarray
     surface: np.ndarray
     fetches: np.ndarray
+    converged: np.ndarray | None = None
 
 
 def decode_normal(texel: np.ndarray) -> np.ndarray:
@@ -301,6 +305,11 @@ def soft_shadow(uv, h0, light, sampler: SurfaceSampler, material, fetches=None,
     uv = np.asarray(uv, dtype=np.float64)
     n_s = int(_clamp_count(material.shadow_steps))
     h0 = np.asarray(h0, dtype=np.float64)
+    if not np.isfinite(np.asarray(light, dtype=np.float64)).all():
+        from surfmaps.errors import InputError
+
+        raise InputError(f"{getattr(material, 'name', 'shadow')}: light vectors hold NaN or "
+                         f"Inf; refused")
     factor = np.ones(len(uv))
     todo = np.nonzero(h0 < 1.0)[0] if n_s >= 1 else np.zeros(0, dtype=np.int64)
     if len(todo) == 0:

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from surfmaps.errors import InputError
 from surfmaps.materials import PARALLAX_METHODS, Camera, Material, PointLight
 from surfmaps.reference import parallax as methods
 from surfmaps.reference.sampling import SurfaceSampler
@@ -48,6 +49,8 @@ class ReferenceResult:
     uv: np.ndarray
     depth: np.ndarray
     fetches: np.ndarray
+    #: (n,) bool per kept pixel: the exact first hit (maxmip); None for the other methods.
+    converged: np.ndarray | None = None
 
 
 def pixel_rays(camera: Camera, size) -> tuple[np.ndarray, np.ndarray]:
@@ -99,6 +102,9 @@ class TracedRays:
     keep: np.ndarray
     surface: np.ndarray
     sampler: SurfaceSampler
+    #: (n,) bool: the exact first hit (ParallaxResult.converged); None for methods that make
+    #: no exactness claim.
+    converged: np.ndarray | None = None
 
 
 def trace_rays(material: Material, uv, view, surface_map: np.ndarray, *,
@@ -111,12 +117,15 @@ def trace_rays(material: Material, uv, view, surface_map: np.ndarray, *,
     The study feeds it the closed-form rays of ``quad_view`` or the GPU's own float32 inputs
     (``RenderResult.study_entry_uv`` / ``study_view``), sampling with float32 texel
     coordinates (``gpu_coordinates``) and, for an 8-bit texture, llvmpipe's fixed-point filter
-    (``unorm8_filter``; surfmaps.reference.sampling). Raises ValueError without a map."""
+    (``unorm8_filter``; surfmaps.reference.sampling). Raises ValueError without a map,
+    InputError for NaN/Inf in uv or view, NonFiniteError for NaN/Inf texels."""
     method = material.method
     if surface_map is None:
         raise ValueError(f"{material.name}: method {method} needs a surface map")
     uv = np.asarray(uv, dtype=np.float64)
     view = np.asarray(view, dtype=np.float64)
+    require_finite(uv, "entry uv", material.name)
+    require_finite(view, "view vectors", material.name)
     repeat = getattr(material, "edges", "wrap") != "clamp"
     sampler = SurfaceSampler(surface_map, repeat=repeat, gpu_coordinates=gpu_coordinates,
                              unorm8_filter=unorm8_filter)
@@ -130,7 +139,17 @@ def trace_rays(material: Material, uv, view, surface_map: np.ndarray, *,
         # A discarded fragment never fetches its final texel.
         fetches = np.where(keep, fetches, fetches - 1)
     return TracedRays(uv=shifted, depth=result.depth, fetches=fetches, keep=keep,
-                      surface=result.surface, sampler=sampler)
+                      surface=result.surface, sampler=sampler, converged=result.converged)
+
+
+def require_finite(values: np.ndarray, what: str, name: str) -> None:
+    """Raise InputError naming ``what`` when ``values`` holds NaN or Inf (a NaN direction has
+    no defined ray: it would index the pyramid or the texture with garbage)."""
+    bad = ~np.isfinite(np.asarray(values, dtype=np.float64))
+    if bad.any():
+        rows = int(bad.reshape(len(bad), -1).any(axis=1).sum()) if bad.ndim else 1
+        raise InputError(f"{name}: {what} hold NaN or Inf ({rows} of {max(len(bad), 1)} "
+                         f"rows); refused")
 
 
 def render_reference(material: Material, lights=None, camera: Camera | None = None, *,
@@ -146,6 +165,9 @@ def render_reference(material: Material, lights=None, camera: Camera | None = No
     (0, 1, 0, 1). Returns a ReferenceResult (float64 maths, float32 image).
     """
     lights = list(lights) if lights else [PointLight()]
+    for light in lights:
+        require_finite(np.asarray(light.position, dtype=np.float64).reshape(1, -1),
+                       "light position", material.name)
     if camera is None:
         camera = Camera(position=(0.0, 0.0, 2.5))
     width, height = int(size[0]), int(size[1])
@@ -154,9 +176,11 @@ def render_reference(material: Material, lights=None, camera: Camera | None = No
     normal_z = np.tile([0.0, 0.0, 1.0], (n, 1))
     method = material.method
     lighting = lighting or ("phong" if method == "phong" else "blinn_phong")
+    converged = None
     if method in methods.METHOD_FUNCTIONS:
         traced = trace_rays(material, hit.uv, hit.view, surface_map, bounds=bounds)
         uv, depth, fetches, keep = traced.uv, traced.depth, traced.fetches, traced.keep
+        converged = traced.converged
         sampler, surface = traced.sampler, traced.surface
         normal = methods.decode_normal(surface)
     else:
@@ -197,4 +221,5 @@ def render_reference(material: Material, lights=None, camera: Camera | None = No
         image[r, c, :3] = color[keep]
         image[r, c, 3] = 1.0
     return ReferenceResult(image=image, covered=covered, uv=uv[keep], depth=depth[keep],
-                           fetches=fetches[keep])
+                           fetches=fetches[keep],
+                           converged=None if converged is None else converged[keep])

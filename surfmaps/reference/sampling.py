@@ -25,6 +25,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from surfmaps.errors import NonFiniteError
+
 
 class SurfaceSampler:
     """Bilinear, repeating sampler of an (H, W, C) texture (row 0 = top) that counts fetches.
@@ -46,6 +48,13 @@ class SurfaceSampler:
             texture = texture[..., None]
         if texture.ndim != 3:
             raise ValueError(f"texture must be (H, W, C), got shape {texture.shape}")
+        bad = ~np.isfinite(texture)
+        if bad.any():
+            # every method samples through here: a NaN texel would leave as a NaN answer
+            row, col = (int(k) for k in np.argwhere(bad)[0][:2])
+            raise NonFiniteError(f"surface map has {int(bad.any(axis=2).sum())} NaN or Inf "
+                                 f"texels (first at row {row}, column {col}); rejected, as "
+                                 f"at import")
         # OpenGL's first row is v = 0, the image's last row.
         self.texels = np.ascontiguousarray(texture[::-1])
         self.height, self.width, self.channels = self.texels.shape

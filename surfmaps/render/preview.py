@@ -56,6 +56,10 @@ class RenderResult:
     #: toward the eye, per pixel as the fragment shader had them (float32); None otherwise.
     study_entry_uv: np.ndarray | None = None
     study_view: np.ndarray | None = None
+    #: Study renders only: (H, W) float32 per pixel, maxmip's flag: 1 the exact first hit, 0
+    #: the walk ran out of its budget (a safe, too-shallow depth), −1 a method that claims no
+    #: exactness (docs/maxmip.md, "What is guaranteed"); None otherwise.
+    study_converged: np.ndarray | None = None
 
     @property
     def coverage(self) -> np.ndarray:
@@ -394,7 +398,8 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
                             attributes=drawable.attributes, compile_ms=drawable.compile_ms,
                             frame_times_ms=times,
                             study_entry_uv=rays[0][..., :2] if rays else None,
-                            study_view=rays[1][..., :3] if rays else None)
+                            study_view=rays[1][..., :3] if rays else None,
+                            study_converged=rays[0][..., 2] if rays else None)
     finally:
         for resource in reversed(resources):
             resource.release()

@@ -102,18 +102,21 @@ uniform float u_refinement_tolerance;
 // One plain 2-D image, so a baked PNG works as written (a PNG holds no mip chain).
 uniform sampler2D u_height_pyramid;
 #ifndef MAXMIP_ITERATIONS
-#define MAXMIP_ITERATIONS 2048
+#define MAXMIP_ITERATIONS 131072
 #endif
 // Levels the texel cache remembers: the current one and the MAXMIP_CACHE_LEVELS - 1 above it
 // (surfmaps.reference.maxmip.CACHE_LEVELS).
 #define MAXMIP_CACHE_LEVELS 4
 // The walk starts this many levels below the level matching the ray's sideways run.
 #define MAXMIP_START_DROP 3.0
-// Roots this far outside the cell's segment [0, 1] are accepted (float rounding at edges).
+// Roots this far before the cell's segment [0, 1] are accepted (float rounding at its entry),
+// none after its end: the next cell's own patch decides those (surfmaps.reference.maxmip.
+// ROOT_SLACK).
 #define MAXMIP_ROOT_SLACK 1e-6
-// Within this many texels of a cell corner both edges are crossed at once (exit order below
-// float resolution; surfmaps.reference.maxmip.CORNER_TEXELS).
-#define MAXMIP_CORNER_TEXELS 1e-3
+// Both edges of a cell are crossed at once only where the two exits are equal to within this
+// many texels: 0, exactly equal (surfmaps.reference.maxmip.CORNER_TEXELS; a tolerance skipped
+// the sliver of the side cell the ray really crosses).
+#define MAXMIP_CORNER_TEXELS 0.0
 // A shadow ray's start is on the surface where the height read there and its patch differ by at
 // most this (surfmaps.reference.maxmip.START_SLACK).
 #define MAXMIP_START_SLACK 1e-4
@@ -132,7 +135,7 @@ uniform vec4 u_uv_bounds;
 
 layout(location = 0) out vec4 o_color;
 #ifdef STUDY_MODE
-layout(location = 1) out vec4 o_study_entry;  // (v_uv, 0, 1)
+layout(location = 1) out vec4 o_study_entry;  // (v_uv, g_converged, 1)
 layout(location = 2) out vec4 o_study_view;   // (tangent-space view toward the eye, 1)
 #endif
 
@@ -140,6 +143,10 @@ layout(location = 2) out vec4 o_study_view;   // (tangent-space view toward the 
 vec3 g_view_t = vec3(0.0, 0.0, 1.0);
 // Texture fetches of u_surface_map made by this fragment (STUDY_MODE writes it out).
 float g_fetches = 0.0;
+// maxmip: 1.0 where the view walk finished (the exact first hit), 0.0 where it ran out of its
+// iteration budget (a safe, too-shallow depth); -1.0 for methods that claim no exactness.
+// STUDY_MODE writes it to o_study_entry.z.
+float g_converged = -1.0;
 vec2 g_duv_dx;
 vec2 g_duv_dy;
 
@@ -349,6 +356,22 @@ void maxmip_begin(vec2 origin, vec2 dir, float span, vec2 map_size, out float to
                  maxmip_start(origin.y, map_size.y, counts.y, nominal, dir.y));
 }
 
+// Iterations a walk of the ray origin + dir * t, t in [0, span], can need (surfmaps.reference.
+// maxmip.iteration_budget): each iteration visits a distinct (level, cell) the segment meets,
+// at most c_k (run / N + 1) + 1 per axis and level; capped at MAXMIP_ITERATIONS.
+float maxmip_budget(vec2 dir, float span, vec2 map_size, float top) {
+    vec2 cells = vec2(0.0);
+    for (int k = 0; k <= 24; ++k) {
+        if (float(k) > top) {
+            break;
+        }
+        cells += maxmip_counts(map_size, float(k));
+    }
+    vec2 run = abs(dir) * span;
+    float bound = ceil(dot(cells, run / map_size + 2.0) + 2.0 * (top + 2.0));
+    return min(bound, float(MAXMIP_ITERATIONS));
+}
+
 // Descend to the child cell holding the ray at parameter s.
 void maxmip_descend(inout vec2 index, inout float level, inout MaxmipCache cache, vec2 period,
                     vec2 i, vec2 map_size, vec2 origin, vec2 dir, float s, float corner) {
@@ -390,17 +413,23 @@ void maxmip_leave(inout vec2 index, inout float level, inout MaxmipCache cache, 
 // is the same walk in numpy): step cell by cell at the current level; the cell's bound (from
 // the cached parent texel, else its own texel); ray above it where it leaves the cell -> next
 // cell (one level up when the parent cell changes); below -> advance to the bound's height and
-// descend; at level 0 intersect the bilinear patch exactly. At MAXMIP_ITERATIONS the depth
-// reached so far is returned (the ray is still above the surface there).
+// descend; at level 0 intersect the bilinear patch exactly. Out of its budget (maxmip_budget)
+// the depth reached so far is returned (the ray is still above the surface there) and
+// g_converged says 0.0; every other return is the exact hit (g_converged 1.0).
 float maxmip_trace(vec2 origin, vec2 dir) {
     vec2 map_size = vec2(textureSize(u_surface_map, 0));
     float top, level, corner;
     vec2 index;
     maxmip_begin(origin, dir, 1.0, map_size, top, level, corner, index);
+    float budget = maxmip_budget(dir, 1.0, map_size, top);
     vec2 counts;
     float s = 0.0;
+    g_converged = 1.0;
     MaxmipCache cache = maxmip_empty_cache();
     for (int iteration = 0; iteration < MAXMIP_ITERATIONS; ++iteration) {
+        if (float(iteration) >= budget) {
+            break;
+        }
         vec2 period, i;
         float bx, by;
         maxmip_cell(origin, dir, index, level, map_size, counts, period, i, bx, by);
@@ -423,7 +452,7 @@ float maxmip_trace(vec2 origin, vec2 dir) {
                 return s_bound;
             }
             float t = maxmip_entry_root(q.x, q.y, q.z);
-            if (t >= -MAXMIP_ROOT_SLACK && t <= 1.0 + MAXMIP_ROOT_SLACK) {
+            if (t >= -MAXMIP_ROOT_SLACK && t <= 1.0) {
                 return s_bound + clamp(t, 0.0, 1.0) * (s_exit - s_bound);
             }
         } else if (below) {
@@ -452,6 +481,7 @@ float maxmip_trace(vec2 origin, vec2 dir) {
         maxmip_leave(index, level, cache, counts, period, i, bx, by, s_exit, dir, corner, top,
                      map_size);
     }
+    g_converged = 0.0;
     return s;
 }
 
@@ -475,11 +505,15 @@ float maxmip_shadow_trace(vec2 origin, float h0, vec2 dir) {
     float top, level, corner;
     vec2 index;
     maxmip_begin(origin, dir, t_end, map_size, top, level, corner, index);
+    float budget = maxmip_budget(dir, t_end, map_size, top);
     vec2 counts;
     float t = 0.0;
     bool first = true;
     MaxmipCache cache = maxmip_empty_cache();
     for (int iteration = 0; iteration < MAXMIP_ITERATIONS; ++iteration) {
+        if (float(iteration) >= budget) {
+            break;
+        }
         vec2 period, i;
         float bx, by;
         maxmip_cell(origin, dir, index, level, map_size, counts, period, i, bx, by);
@@ -506,7 +540,7 @@ float maxmip_shadow_trace(vec2 origin, float h0, vec2 dir) {
                 return 0.0;
             }
             float root = maxmip_entry_root(q.x, q.y, q.z);
-            if (root >= -MAXMIP_ROOT_SLACK && root <= 1.0 + MAXMIP_ROOT_SLACK) {
+            if (root >= -MAXMIP_ROOT_SLACK && root <= 1.0) {
                 return 0.0;
             }
         } else if (below) {
@@ -806,7 +840,7 @@ void main() {
     vec3 color = u_ambient * base_color * ambient_light + lit;
 #ifdef STUDY_MODE
     o_color = vec4(uv, depth, g_fetches);
-    o_study_entry = vec4(v_uv, 0.0, 1.0);
+    o_study_entry = vec4(v_uv, g_converged, 1.0);
     o_study_view = vec4(g_view_t, 1.0);
 #else
     o_color = vec4(color, 1.0);
