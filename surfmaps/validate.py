@@ -19,6 +19,11 @@ Tolerances (defaults, and why):
   coverage mismatch ≤ 0.5 % of the pixels covered by either (edge pixels on the quad border
       and on the silhouette line, where the GPU and reference uv straddle a bound by 1e-7).
   non-finite values: 0, always (conventions.md).
+  rays not converged ≤ 0.1 % of the covered pixels, on the GPU (study-mode flag) and in the
+      reference, for methods that claim the exact first hit (maxmip): a walk that ran out of
+      its iteration budget answers a safe but too-shallow depth (docs/maxmip.md, "What is
+      guaranteed"); measured 0 on the study's fields and on issue 14's (checkerboard,
+      terraces, spikes, fBm) down to 0.5°.
 """
 
 from __future__ import annotations
@@ -51,6 +56,8 @@ class Tolerances:
     uv_p99_texels: float = 1e-2
     fetch_agreement: float = 0.99
     coverage_mismatch: float = 5e-3
+    #: most fraction of covered pixels whose exact walk (maxmip) did not converge
+    nonconverged_max: float = 1e-3
 
 
 @dataclass
@@ -77,6 +84,9 @@ class ViewReport:
     frame_ms: float
     passed: bool
     failures: list[str] = field(default_factory=list)
+    #: share of covered pixels not converged (maxmip; 0 for methods without the claim)
+    nonconverged_gpu: float = 0.0
+    nonconverged_reference: float = 0.0
 
 
 @dataclass
@@ -207,6 +217,28 @@ def compare_view(gpu_color, gpu_study, reference_color, reference_study, texture
     return stats
 
 
+def convergence(gpu_flag, gpu_covered, reference_flag, tolerances: Tolerances,
+                failures: list) -> dict:
+    """Non-converged shares of one view (methods that claim the exact hit: maxmip): gpu_flag
+    (H, W) the study mode's flag (1 converged, 0 not, −1 no claim) over gpu_covered (H, W)
+    bool; reference_flag (n,) bool per kept reference pixel or None. Appends a failure line
+    to ``failures`` for a share above tolerances.nonconverged_max. Returns the ViewReport
+    fields nonconverged_gpu, nonconverged_reference."""
+    out = {"nonconverged_gpu": 0.0, "nonconverged_reference": 0.0}
+    if gpu_flag is not None:
+        claimed = gpu_covered & (gpu_flag >= 0.0)
+        if claimed.any():
+            out["nonconverged_gpu"] = float((gpu_flag[claimed] == 0.0).mean())
+    if reference_flag is not None and len(reference_flag):
+        out["nonconverged_reference"] = float((~np.asarray(reference_flag)).mean())
+    for side in ("gpu", "reference"):
+        share = out[f"nonconverged_{side}"]
+        if share > tolerances.nonconverged_max:
+            failures.append(f"{100 * share:.2f} % of the {side.replace('gpu', 'GPU')}'s rays "
+                            f"did not converge (> {100 * tolerances.nonconverged_max:g} %)")
+    return out
+
+
 def validate_material(material: Material, surface_map: np.ndarray | None = None, *,
                       lights=None, views=None, size=DEFAULT_SIZE,
                       tolerances: Tolerances = Tolerances(), keep_images: bool = False,
@@ -264,6 +296,9 @@ def validate_material(material: Material, surface_map: np.ndarray | None = None,
         reference_study = render_reference(material, lights, camera, study=True, **ref_options)
         stats = compare_view(color.image, study.image, reference.image, reference_study.image,
                              texture_size, tolerances)
+        stats.update(convergence(study.study_converged, study.coverage,
+                                 reference_study.converged, tolerances, stats["failures"]))
+        stats["passed"] = not stats["failures"]
         report.views.append(ViewReport(elevation_deg=float(elevation), azimuth_deg=float(azimuth),
                                        frame_ms=color.frame_ms, **stats))
         if keep_images:

@@ -236,3 +236,27 @@ def test_nan_views_lights_and_texels_are_refused():
         SurfaceSampler(bad)
     with pytest.raises(NonFiniteError):
         trace_rays(Material(name="m", method="maxmip"), uv, np.tile([0, 0, 1.0], (3, 1)), bad)
+
+
+def test_validate_threshold_on_the_flags():
+    """validate.convergence: the share of covered pixels flagged not converged, GPU (study
+    flag: 1, 0, −1 for no claim) and reference, against Tolerances.nonconverged_max."""
+    from surfmaps.validate import Tolerances, convergence
+
+    flag = np.ones((4, 50), np.float32)
+    covered = np.ones((4, 50), bool)
+    covered[0] = False
+    flag[0, :10] = 0.0  # not covered: does not count
+    failures = []
+    assert convergence(flag, covered, np.ones(150, bool), Tolerances(), failures) == {
+        "nonconverged_gpu": 0.0, "nonconverged_reference": 0.0}
+    assert failures == []
+    flag[1, 0] = 0.0
+    reference = np.ones(150, bool)
+    reference[:3] = False
+    out = convergence(flag, covered, reference, Tolerances(), failures)
+    assert out["nonconverged_gpu"] == pytest.approx(1 / 150)
+    assert out["nonconverged_reference"] == pytest.approx(3 / 150)
+    assert len(failures) == 2 and "did not converge" in failures[0]
+    assert convergence(np.full((2, 2), -1.0), np.ones((2, 2), bool), None, Tolerances(),
+                       []) == {"nonconverged_gpu": 0.0, "nonconverged_reference": 0.0}

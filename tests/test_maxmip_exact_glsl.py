@@ -73,3 +73,23 @@ def test_shader_flags_rays_that_run_out(monkeypatch):
     assert (flag == 0.0).any() and (flag == 1.0).any()
     assert ((flag == 1.0) == cpu_flag).mean() >= 0.99
     assert error[flag == 1.0].max() <= 1e-3
+
+
+def test_validate_fails_a_material_whose_rays_run_out(monkeypatch):
+    from surfmaps import plan
+    from surfmaps.reference import maxmip as reference_maxmip
+    from surfmaps.validate import validate_material
+
+    height = terrace(32, 32)
+    material = Material(name="t", method="maxmip", scale=0.2)
+    surface = preview.surface_map_from_height(height, 0.2)
+    views = [(2.0, 0.0)]
+    report = validate_material(material, surface, views=views, size=(32, 32))
+    assert report.views[0].nonconverged_gpu == 0.0
+    assert report.views[0].nonconverged_reference == 0.0
+    monkeypatch.setattr(plan, "MAXMIP_ITERATIONS", 8)
+    monkeypatch.setattr(reference_maxmip, "MAXMIP_ITERATIONS", 8)
+    report = validate_material(material, surface, views=views, size=(32, 32))
+    assert not report.passed
+    assert report.views[0].nonconverged_gpu > 0.01
+    assert any("did not converge" in f for f in report.views[0].failures)

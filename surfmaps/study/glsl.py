@@ -156,6 +156,10 @@ def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128)
                    "pixels": int(both.sum()),
                    "frame_ms": timed.frame_ms,
                    "gl_nonfinite": int((~np.isfinite(gl.image)).sum()),
+                   # maxmip's study-mode flag (−1: a method without an exactness claim)
+                   "gl_nonconverged_rate": (float((gl.study_converged[both] == 0.0).mean())
+                                            if gl.study_converged is not None and both.any()
+                                            else 0.0),
                    "gl": metrics.view_metrics(entry, g[:, :2], g[:, 2], truth, height.shape,
                                               fetches=g[:, 3]),
                    "cpu": metrics.view_metrics(entry, c[:, :2], c[:, 2], truth, height.shape,

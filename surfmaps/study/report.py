@@ -16,13 +16,14 @@ height_bits and the shadow rows' fetches_mean are new)::
                 wrong_hit_rate, tunnelling_rate,
                 silhouette {kept, false_keep, false_discard, discarded},
                 fetches {mean, max, group_max_mean},
+                nonconverged_rate (maxmip only: rays whose walk ran out of its budget),
                 shadow {nonfinite, hard_mean_abs_error, hard_max_abs_error, flipped_rate,
                         soft_mean_abs_error, fetches_mean (shadow fetches per pixel)}
                         (not for "normal"; maxmip: its disc light traced through the
                         pyramid)}]
     glsl      [{field, scale, elevation_deg, azimuth_deg, label, method, height_bits, pixels,
                 frame_ms,
-                gl_nonfinite, gl {view metrics}, cpu {view metrics}, fetch_equal_rate,
+                gl_nonfinite, gl_nonconverged_rate (maxmip's study-mode flag), gl {view metrics}, cpu {view metrics}, fetch_equal_rate,
                 uv_diff_texels {...} (GPU against the reference traced from the GPU's own
                 float32 inputs), reference_sensitivity {fetch_equal_rate, uv_diff_texels},
                 closed_form {fetch_equal_rate, uv_diff_texels, input_uv_diff_texels,
@@ -205,6 +206,7 @@ def markdown(report: dict, plot_names=()) -> str:
                           f"({plot})"]
         lines.append("")
 
+    lines += _convergence_table(rows)
     lines += _glsl_gate_table(report.get("glsl_gates", []))
     lines += _glsl_table(report.get("glsl", []), report.get("renderer"))
     lines += _shadow_table(rows, labels) + _silhouette_table(merged, labels, reference_elevation,
@@ -225,6 +227,25 @@ def markdown(report: dict, plot_names=()) -> str:
                      f"{np.mean([g['ms'] for g in group]):.1f} |")
     lines.append("")
     return "\n".join(lines)
+
+
+def _convergence_table(rows):
+    """Rows of methods that claim the exact hit (maxmip): per field and scale the largest
+    share of rays not converged over the views, and at which view (docs/maxmip.md)."""
+    claimed = [r for r in rows if "nonconverged_rate" in r]
+    if not claimed:
+        return []
+    lines = ["## Exactness: rays not converged", "",
+             "Methods that claim the exact first hit flag each ray whose walk ran out of its "
+             "iteration budget (too shallow, never through the surface); the worst view per "
+             "field and scale.", "", "| field | scale | method | not converged (worst view) | "
+             "view |", "|---|---|---|---|---|"]
+    for key, group in sorted(_group(claimed, "field", "scale", "label").items()):
+        worst = max(group, key=lambda r: r["nonconverged_rate"])
+        lines.append(f"| {key[0]} | {key[1]:g} | {key[2]} | "
+                     f"{100 * worst['nonconverged_rate']:.3g} % | "
+                     f"{worst['elevation_deg']:g}°/{worst['azimuth_deg']:g}° |")
+    return lines + [""]
 
 
 def _filter_table(rows):

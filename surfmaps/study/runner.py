@@ -262,6 +262,9 @@ def measure_view(height: np.ndarray, truth_height: np.ndarray, sampler: SurfaceS
                "cpu_ms": cpu_ms}
         row.update(metrics.view_metrics(uv, result.uv, result.depth, truth, height.shape,
                                         fetches=result.fetches, image_shape=(rows, cols)))
+        if result.converged is not None:
+            # a method claiming the exact hit (maxmip): the share of rays it could not finish
+            row["nonconverged_rate"] = float((~result.converged).mean())
         if config.method != "normal":
             if config.method in PYRAMID_METHODS:
                 # maxmip traces the disc light of the soft truth (same radius and directions)
