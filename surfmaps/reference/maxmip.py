@@ -107,13 +107,21 @@ ROOT_SLACK = 1e-6
 #: other root is then far outside the cell, so float64 and float32 agree).
 LINEAR_EPS = 1e-7
 
-#: Tolerance of the corner rule (texels): a ray crosses both edges of a cell at once only when
-#: its two exits are equal to within this, and a descent picks the far child only once the ray
-#: has crossed the midline to within it. 0: exactly equal only. (It was 1e-3 until issue 14:
-#: stepping diagonally skips the sliver of the side cell the ray really crosses, so a hit
-#: there was missed, or a hit accepted in the diagonal cell at an entry point clipped into
-#: it, where the ray never is: checkerboards at 1–2° came back 1.4–209 texels off.)
-CORNER_TEXELS = 0.0
+#: The corner rule (texels): a ray whose two exits from a cell are this close crosses both
+#: edges at once — the order of two nearly equal exits is below float32 resolution, and a
+#: symmetric camera puts whole pixel diagonals exactly through corners, so without it the
+#: GPU and the reference would take different side cells — but only where that is provably
+#: exact: the ray over the skipped sliver (within 2.5·CORNER_TEXELS of the corner C) stays
+#: CORNER_MARGIN above h(C) (level 0: the corner's texel; above: the cell's bound ≥ h(C)),
+#: and heights in [0, 1] rise at most √2 per texel, so nothing in the sliver can be hit. The
+#: walk then resumes at the diagonal cell's true entry (the later exit), a point the ray
+#: visits. Otherwise the exits are taken in their exact order. (Until issue 14 the rule was
+#: unconditional and resumed at the earlier exit: hits were missed in the sliver, or accepted
+#: in the diagonal cell at an entry point clipped into it where the ray never is —
+#: checkerboards at 1–2° came back 1.4–209 texels off.) A descent picks its child exactly.
+CORNER_TEXELS = 1e-3
+#: Height margin (height units) of the corner rule: 4 · CORNER_TEXELS ≥ √2 · 2.5 · CORNER_TEXELS.
+CORNER_MARGIN = 4.0 * CORNER_TEXELS
 
 #: A shadow ray's start counts as on the surface where the height read there and the patch's
 #: value differ by at most this (height units): on a GPU they are two float32 computations of
@@ -341,21 +349,41 @@ class _Walk:
 
     def descend(self, rows, L, i, j, s):
         """Rays ``rows`` (indices) go down to the child of cell (i, j) at level L holding
-        them at parameter s; the cache slides down (the child level's entry is unknown)."""
-        tie = self.corner[rows]
+        them at parameter s (exactly: no tolerance, the near child's sliver would be skipped);
+        the cache slides down (the child level's entry is unknown)."""
+        tie = np.zeros(len(rows))
         self.ci[rows] = self.ax.child(i, L, self.x0[rows], self.dx[rows], s, tie)
         self.cj[rows] = self.ay.child(j, L, self.y0[rows], self.dy[rows], s, tie)
         self.level[rows] = L - 1
         self.cached[rows, 1:] = self.cached[rows, :-1]
         self.cached[rows, 0] = -1
 
-    def leave(self, rows, L, i, j, bx, by, s_exit):
-        """Rays ``rows`` leave cell (i, j) at s_exit into the neighbour (both neighbours within
-        CORNER_TEXELS of a corner), one level up when that left the parent cell too (Tevs et
-        al.); the cache slides up then (the new top entry is unknown)."""
+    def corner_height(self, own, bound, exact_test, rows):
+        """The height the corner rule compares with: at level 0 where the cell's texel was
+        read (exact_test), its corner C the ray leaves through (channel (dx > 0) + 2·(dy > 0));
+        else the cell's bound (≥ h(C))."""
+        channel = (self.dx[rows] > 0).astype(np.int64) + 2 * (self.dy[rows] > 0)
+        return np.where(exact_test, np.take_along_axis(own, channel[:, None], 1)[:, 0], bound)
+
+    def leave(self, rows, L, i, j, bx, by, s_exit, corner_height, falling=True, h0=None):
+        """Rays ``rows`` leave cell (i, j) at s_exit into the neighbour, one level up when that
+        left the parent cell too (Tevs et al.; the cache slides up then, the new top entry is
+        unknown). Both neighbours at once (the diagonal cell) where the exits are within
+        CORNER_TEXELS and the ray stays CORNER_MARGIN above ``corner_height`` over the sliver
+        (falling: its height 1 − s at the later exit; rising: h0 + s_exit); else the exits in
+        their exact order. Returns the parameter the rays resume at: the later exit after a
+        diagonal step (the diagonal cell's true entry), else s_exit."""
         tie = self.corner[rows]
-        ni = i + np.where(bx <= s_exit + tie, np.sign(self.dx[rows]), 0.0)
-        nj = j + np.where(by <= s_exit + tie, np.sign(self.dy[rows]), 0.0)
+        later = np.maximum(bx, by)
+        lowest = 1.0 - later if falling else h0 + s_exit
+        allowed = (later <= s_exit + tie) & (lowest >= corner_height + CORNER_MARGIN)
+        tie = np.where(allowed, tie, 0.0)
+        step_x = bx <= s_exit + tie
+        step_y = by <= s_exit + tie
+        resume = np.where(step_x & step_y, np.maximum(np.minimum(later, 1.0 if falling else
+                                                                 np.inf), s_exit), s_exit)
+        ni = i + np.where(step_x, np.sign(self.dx[rows]), 0.0)
+        nj = j + np.where(step_y, np.sign(self.dy[rows]), 0.0)
         top = self.top
         up = np.minimum(L + 1, top)
         if top > 0:
@@ -372,6 +400,7 @@ class _Walk:
         going_up = rows[ascend]
         self.cached[going_up, :-1] = self.cached[going_up, 1:]
         self.cached[going_up, -1] = -1
+        return resume
 
 
 def _root_in_segment(t: np.ndarray) -> np.ndarray:
@@ -473,8 +502,10 @@ def traverse(p: pyramid_module.MaxPyramid, x0, y0, dx, dy, *,
             walk.cj[rows] = walk.ay.start(y0[rows] + dy[rows] * sj, L[jump], dy[rows])
         go = np.nonzero(advance & ~at_end & ~leap)[0]
         if len(go):
-            s[idx[go]] = so[go]
-            walk.leave(idx[go], L[go], i[go], j[go], bx[go], by[go], so[go])
+            rows = idx[go]
+            corner_height = walk.corner_height(own[go], bound[go], (below & (L == 0))[go], rows)
+            s[rows] = walk.leave(rows, L[go], i[go], j[go], bx[go], by[go], so[go],
+                                 corner_height)
         idx = idx[~hit & ~at_end]
     # Rays still walking when the budget ran out keep the depth they safely reached.
     still = ~found
@@ -618,9 +649,11 @@ def shadow_traverse(p: pyramid_module.MaxPyramid, x0, y0, h0, dx, dy, *,
         resolved[idx[clear]] = True
         go = np.nonzero(advance & ~clear)[0]
         if len(go):
-            t[idx[go]] = to[go]
-            first[idx[go]] = False
-            walk.leave(idx[go], L[go], i[go], j[go], bx[go], by[go], to[go])
+            rows = idx[go]
+            corner_height = walk.corner_height(own[go], bound[go], (below & (L == 0))[go], rows)
+            t[rows] = walk.leave(rows, L[go], i[go], j[go], bx[go], by[go], to[go],
+                                 corner_height, falling=False, h0=hh[go])
+            first[rows] = False
         idx = idx[~blocked & ~clear]
     # Rays still walking when the bound ran out: blocked (visible stays False), unresolved.
     return ShadowTraversal(visible=visible, resolved=resolved, iterations=iterations,

@@ -113,10 +113,12 @@ uniform sampler2D u_height_pyramid;
 // none after its end: the next cell's own patch decides those (surfmaps.reference.maxmip.
 // ROOT_SLACK).
 #define MAXMIP_ROOT_SLACK 1e-6
-// Both edges of a cell are crossed at once only where the two exits are equal to within this
-// many texels: 0, exactly equal (surfmaps.reference.maxmip.CORNER_TEXELS; a tolerance skipped
-// the sliver of the side cell the ray really crosses).
-#define MAXMIP_CORNER_TEXELS 0.0
+// Within this many texels of a cell corner both edges are crossed at once (exit order below
+// float resolution), but only where the ray stays MAXMIP_CORNER_MARGIN above the corner's
+// height over the skipped sliver, so that nothing there can be hit; the walk resumes at the
+// diagonal cell's true entry (surfmaps.reference.maxmip.CORNER_TEXELS, CORNER_MARGIN).
+#define MAXMIP_CORNER_TEXELS 1e-3
+#define MAXMIP_CORNER_MARGIN (4.0 * MAXMIP_CORNER_TEXELS)
 // A shadow ray's start is on the surface where the height read there and its patch differ by at
 // most this (surfmaps.reference.maxmip.START_SLACK).
 #define MAXMIP_START_SLACK 1e-4
@@ -385,13 +387,33 @@ void maxmip_descend(inout vec2 index, inout float level, inout MaxmipCache cache
                               dir.y, s, corner));
 }
 
-// Leave the cell at s_exit into the neighbour (both within the corner rule), one level up when
-// that left the parent cell too (Tevs et al.).
-void maxmip_leave(inout vec2 index, inout float level, inout MaxmipCache cache, vec2 counts,
-                  vec2 period, vec2 i, float bx, float by, float s_exit, vec2 dir,
-                  float corner, float top, vec2 map_size) {
-    vec2 next = index + vec2(bx <= s_exit + corner ? sign(dir.x) : 0.0,
-                             by <= s_exit + corner ? sign(dir.y) : 0.0);
+// The height the corner rule compares with: at level 0 where the cell's corners were read
+// (exact), the corner the ray leaves through; else the cell's bound.
+float maxmip_corner_height(vec4 value, vec2 dir, bool exact, float bound) {
+    if (!exact) {
+        return bound;
+    }
+    vec2 row = dir.y > 0.0 ? value.zw : value.xy;
+    return dir.x > 0.0 ? row.y : row.x;
+}
+
+// Leave the cell at s_exit into the neighbour, one level up when that left the parent cell too
+// (Tevs et al.). Both neighbours at once (the corner rule) where the exits are within corner
+// and the ray's lowest point over the sliver (falling: 1 - later exit; rising: h_start +
+// s_exit) is MAXMIP_CORNER_MARGIN above corner_height; else the exits in their exact order.
+// Returns the parameter to resume at: the later exit after a diagonal step, else s_exit.
+float maxmip_leave(inout vec2 index, inout float level, inout MaxmipCache cache, vec2 counts,
+                   vec2 period, vec2 i, float bx, float by, float s_exit, vec2 dir,
+                   float corner, float top, vec2 map_size, bool falling, float h_start,
+                   float corner_height) {
+    float later = max(bx, by);
+    float lowest = falling ? 1.0 - later : h_start + s_exit;
+    float tie = (later <= s_exit + corner && lowest >= corner_height + MAXMIP_CORNER_MARGIN)
+                ? corner : 0.0;
+    bool step_x = bx <= s_exit + tie;
+    bool step_y = by <= s_exit + tie;
+    float resume = (step_x && step_y) ? max(falling ? min(later, 1.0) : later, s_exit) : s_exit;
+    vec2 next = index + vec2(step_x ? sign(dir.x) : 0.0, step_y ? sign(dir.y) : 0.0);
     if (level < top) {
         vec2 up_counts = maxmip_counts(map_size, level + 1.0);
         vec2 next_period, next_i;
@@ -402,10 +424,11 @@ void maxmip_leave(inout vec2 index, inout float level, inout MaxmipCache cache, 
             maxmip_cache_up(cache);
             index = parent_new;
             level += 1.0;
-            return;
+            return resume;
         }
     }
     index = next;
+    return resume;
 }
 
 // Depth s in [0, 1] of the first hit of the ray (origin + dir * s, height 1 - s), texel-centre
@@ -458,7 +481,7 @@ float maxmip_trace(vec2 origin, vec2 dir) {
         } else if (below) {
             // Descend to the child cell the ray is in at the bound's height.
             s = s_bound;
-            maxmip_descend(index, level, cache, period, i, map_size, origin, dir, s, corner);
+            maxmip_descend(index, level, cache, period, i, map_size, origin, dir, s, 0.0);
             continue;
         }
         // Every period has the same top-level bound: above it, leap to the depth where the ray
@@ -477,9 +500,9 @@ float maxmip_trace(vec2 origin, vec2 dir) {
         if (s_exit >= 1.0) {
             return 1.0;
         }
-        s = s_exit;
-        maxmip_leave(index, level, cache, counts, period, i, bx, by, s_exit, dir, corner, top,
-                     map_size);
+        s = maxmip_leave(index, level, cache, counts, period, i, bx, by, s_exit, dir, corner,
+                         top, map_size, true, 1.0,
+                         maxmip_corner_height(value, dir, below && level < 0.5, bound));
     }
     g_converged = 0.0;
     return s;
@@ -544,17 +567,17 @@ float maxmip_shadow_trace(vec2 origin, float h0, vec2 dir) {
                 return 0.0;
             }
         } else if (below) {
-            maxmip_descend(index, level, cache, period, i, map_size, origin, dir, t, corner);
+            maxmip_descend(index, level, cache, period, i, map_size, origin, dir, t, 0.0);
             continue;
         }
         // Skipped at the top level (above the global bound, rising) or at height 1: visible.
         if ((!below && level >= top) || t_exit >= t_end) {
             return 1.0;
         }
-        t = t_exit;
+        t = maxmip_leave(index, level, cache, counts, period, i, bx, by, t_exit, dir, corner,
+                         top, map_size, false, h0,
+                         maxmip_corner_height(value, dir, below && level < 0.5, bound));
         first = false;
-        maxmip_leave(index, level, cache, counts, period, i, bx, by, t_exit, dir, corner, top,
-                     map_size);
     }
     return 0.0;
 }
