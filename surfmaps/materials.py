@@ -53,13 +53,13 @@ MAX_LIGHTS = 8
 DEFAULT_SHADOW_RADIUS_DEG = 5.0
 #: Upper bound of every step or iteration count (the shaders' compile-time loop bound).
 MAX_STEPS_BOUND = 256
-#: Compile-time cap of the maxmip traversal loop (docs/maxmip.md, "Loop bound"). Each ray is
-#: allowed the iterations it can need, surfmaps.reference.maxmip.iteration_budget (about
-#: 2·Λ + 4·(W + H) cells: a ray grazing a plateau cannot skip cells), at most this; a ray
-#: whose budget is under the cap always finishes (2^17: Λ up to ~40,000 texels on a 256² map,
-#: scale 0.5 down to 0.5° on 512²), one beyond it may stop short and is flagged not converged.
-#: It was 2048 until issue 14, which stopped 6–15 % of plateau-grazing rays short at scale 0.5.
-#: Rays that hit sooner leave the loop sooner: the cap costs nothing else.
+#: Compile-time cap of the maxmip traversal loop (docs/maxmip.md, "Iteration budget"). Each
+#: ray is allowed the iterations it can need, surfmaps.reference.maxmip.iteration_budget (about
+#: 2·(ℓx + ℓy) + 4·(W + H) cells, ℓ the texels crossed: a ray grazing a plateau cannot skip
+#: cells), at most this; a ray whose budget is under the cap always finishes (2^17: Λ up to
+#: ~45,000 texels along a diagonal at any map size; scale 0.5 at 0.5° is 29,300 on 512²), one
+#: beyond it may stop short and is flagged not converged. It was 2048 until issue 14 (spikes at
+#: scale 0.5 and 0.5°: 20 % of rays short). Rays that hit sooner leave the loop sooner.
 MAXMIP_ITERATIONS = 1 << 17
 #: Built-in mesh sources a scene may name instead of a file.
 PRIMITIVES = ("quad", "cube", "cylinder", "sphere")

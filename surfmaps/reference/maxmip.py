@@ -43,13 +43,14 @@ bounds, hence the walk and its hits, are those of a walk that fetches a bound pe
 the count differs (smooth field, scale 0.2, 1°, azimuth 45°: 38.8 fetches per pixel instead
 of 66.0).
 
-It stops at the first hit, or at depth 1 (the ray reached h = 0: every map is hit there). The
-loop is bounded by ``max_iterations`` cells (the shader's compile-time MAXMIP_ITERATIONS); a
-ray that reaches it returns the depth it has safely reached (the ray is still above the
-surface there: a graceful, too-shallow answer, never a tunnel). Exact up to the bilinear
-model, float rounding and the corner rule: on the study's fields it agrees with
-surfmaps.study.ground_truth.first_hit to about 1e-14 texel at p95 and within 2e-4 texel
-everywhere (the rule's sliver, ≤ 1e-3).
+It stops at the first hit, or at depth 1 (the ray reached h = 0: every map is hit there). Each
+ray may take ``iteration_budget`` cells — a proven bound on what its walk can visit — capped
+by ``max_iterations`` (the shader's compile-time MAXMIP_ITERATIONS); a ray that reaches it
+returns the depth it has safely reached (still above the surface: too shallow, never a
+tunnel) with ``converged`` False. A converged ray is the exact first hit up to float
+rounding (docs/maxmip.md, "What is guaranteed"; the corner rule only steps diagonally where
+that is provably exact): within 3e-13 texel of an independent oracle on checkerboards,
+terraces, spikes and fBm at 60°–0.5° (tests/test_maxmip_exact.py).
 
 Any map size (the last cell of a level is shorter where a size is not a power of two); needs
 wrapping edges (a tiling map; the pyramid bounds the repeated field).

@@ -15,6 +15,15 @@ Each is chosen to stress one weakness of the linear-search methods:
 - ``smooth8``: ``smooth`` quantised to 8 bits (the 8-bit error floor, conventions.md).
 - ``sample:<name>``: a map from sample_textures/ (surfmaps.io.read_height), resampled to N.
 
+Texel-frequency fields of issue 14 (``EXACTNESS_FIELDS``, not in the default grid: they are
+where maxmip's walk is slowest, measured by benchmarks/maxmip_fields.py):
+
+- ``checker``: a 0/1 checkerboard at texel frequency (every cell corner a peak or a pit).
+- ``spikes``: 0 ground with N single-texel spikes of height 1 at random texels.
+- ``fbm``: periodic fractional Brownian noise (amplitude ∝ f^−1.5), normalised.
+- ``terrace8``: a ramp along u over [0, ¼] quantised to 8 bits: 64 plateaus, 4 texels wide
+  at 256² (a ray along v grazes one plateau for its whole run).
+
 Fixed seeds: the same name and size give the same field byte for byte.
 """
 
@@ -27,6 +36,8 @@ import numpy as np
 #: The synthetic fields, in report order.
 SYNTHETIC_FIELDS = ("smooth", "walls", "steps", "white", "grooves", "const0", "const_half",
                     "const1", "ramp16", "smooth8")
+#: Issue 14's texel-frequency fields (module doc); ``make`` builds them at any (rows, cols).
+EXACTNESS_FIELDS = ("checker", "spikes", "fbm", "terrace8")
 #: Where the sample materials live (the repository's sample_textures/).
 SAMPLE_DIR = Path(__file__).resolve().parents[2] / "sample_textures"
 
@@ -90,6 +101,43 @@ def ramp16(size: int) -> np.ndarray:
     return np.tile(h.astype(np.float32), (size, 1))
 
 
+def checker(rows: int, cols: int | None = None) -> np.ndarray:
+    """0/1 checkerboard at texel frequency: h = (row + column) mod 2."""
+    cols = rows if cols is None else cols
+    return ((np.arange(rows)[:, None] + np.arange(cols)[None, :]) % 2).astype(np.float32)
+
+
+def spikes(rows: int, cols: int | None = None, *, seed: int = 3) -> np.ndarray:
+    """0 ground with ``rows`` single-texel spikes of height 1 at random texels."""
+    cols = rows if cols is None else cols
+    rng = np.random.default_rng(seed)
+    h = np.zeros((rows, cols), dtype=np.float32)
+    h[rng.integers(0, rows, rows), rng.integers(0, cols, rows)] = 1.0
+    return h
+
+
+def fbm(rows: int, cols: int | None = None, *, seed: int = 5, beta: float = 1.5) -> np.ndarray:
+    """Periodic fractional Brownian noise: random Fourier phases, amplitude ∝ f^−beta
+    (beta 1.5: a fractal surface), normalised to [0, 1]."""
+    cols = rows if cols is None else cols
+    rng = np.random.default_rng(seed)
+    fy = np.fft.fftfreq(rows)[:, None] * rows
+    fx = np.fft.fftfreq(cols)[None, :] * cols
+    radius = np.hypot(fx, fy)
+    radius[0, 0] = 1.0
+    spectrum = (rng.standard_normal((rows, cols))
+                + 1j * rng.standard_normal((rows, cols))) / radius ** beta
+    spectrum[0, 0] = 0.0
+    return _normalise(np.fft.ifft2(spectrum).real)
+
+
+def terrace8(rows: int, cols: int | None = None, *, top: float = 0.25) -> np.ndarray:
+    """A ramp along u from 0 to ``top`` quantised to 8 bits (plateaus constant along v)."""
+    cols = rows if cols is None else cols
+    ramp = np.arange(cols, dtype=np.float64) / max(cols - 1, 1) * top
+    return np.tile(quantised(ramp, 8), (rows, 1))
+
+
 def quantised(field: np.ndarray, bits: int) -> np.ndarray:
     """round(h·(2^bits − 1))/(2^bits − 1): the map a ``bits``-bit height file holds."""
     top = float(2 ** bits - 1)
@@ -120,7 +168,8 @@ def load_sample(name: str, size: int) -> np.ndarray:
 
 
 def make(name: str, size: int) -> np.ndarray:
-    """The named field (module doc) at size² texels, (size, size) float32 in [0, 1]."""
+    """The named field (module doc) at size² texels, (size, size) float32 in [0, 1] (the
+    EXACTNESS_FIELDS builders also take (rows, cols) directly)."""
     if name.startswith("sample:"):
         return load_sample(name.split(":", 1)[1], size)
     builders = {
@@ -134,6 +183,10 @@ def make(name: str, size: int) -> np.ndarray:
         "const1": lambda: constant(size, 1.0),
         "ramp16": lambda: ramp16(size),
         "smooth8": lambda: quantised(smooth(size), 8),
+        "checker": lambda: checker(size),
+        "spikes": lambda: spikes(size),
+        "fbm": lambda: fbm(size),
+        "terrace8": lambda: terrace8(size),
     }
     if name not in builders:
         raise ValueError(f"unknown field {name!r}; known: {', '.join(SYNTHETIC_FIELDS)}, "
