@@ -22,12 +22,16 @@ HEIGHT = 3
 @dataclass
 class ParallaxResult:
     """uv (n, 2) shifted texture coordinate; depth (n,) in height units below the polygon;
-    surface (n, 4) texel sampled at uv; fetches (n,) int texture fetches made."""
+    surface (n, 4) texel sampled at uv; fetches (n,) int texture fetches made; converged (n,)
+    bool for a method that claims the exact first hit (maxmip): True where it is that hit
+    (docs/maxmip.md, "What is guaranteed"), False where the walk stopped short; None for the
+    methods that make no such claim (every marching and one-shot method)."""
 
     uv: np.ndarray
     depth: np.ndarray
     surface: np.ndarray
     fetches: np.ndarray
+    converged: np.ndarray | None = None
 
 
 def decode_normal(texel: np.ndarray) -> np.ndarray:

@@ -33,6 +33,7 @@ import numpy as np
 
 # The result record, the robust constants and the helpers that the maxmip tracer shares live
 # in surfmaps.reference._common; re-exported here, where callers have always found them.
+from surfmaps.errors import InputError
 from surfmaps.reference._common import (
     HEIGHT,
     MAX_STEPS_BOUND,
@@ -278,6 +279,9 @@ def soft_shadow(uv, h0, light, sampler: SurfaceSampler, material, fetches=None,
     uv = np.asarray(uv, dtype=np.float64)
     n_s = int(_clamp_count(material.shadow_steps))
     h0 = np.asarray(h0, dtype=np.float64)
+    if not np.isfinite(np.asarray(light, dtype=np.float64)).all():
+        raise InputError(f"{getattr(material, 'name', 'shadow')}: light vectors hold NaN or "
+                         f"Inf; refused")
     factor = np.ones(len(uv))
     todo = np.nonzero(h0 < 1.0)[0] if n_s >= 1 else np.zeros(0, dtype=np.int64)
     if len(todo) == 0:

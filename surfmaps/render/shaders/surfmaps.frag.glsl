@@ -102,18 +102,23 @@ uniform float u_refinement_tolerance;
 // One plain 2-D image, so a baked PNG works as written (a PNG holds no mip chain).
 uniform sampler2D u_height_pyramid;
 #ifndef MAXMIP_ITERATIONS
-#define MAXMIP_ITERATIONS 2048
+#define MAXMIP_ITERATIONS 131072
 #endif
 // Levels the texel cache remembers: the current one and the MAXMIP_CACHE_LEVELS - 1 above it
 // (surfmaps.reference.maxmip.CACHE_LEVELS).
 #define MAXMIP_CACHE_LEVELS 4
 // The walk starts this many levels below the level matching the ray's sideways run.
 #define MAXMIP_START_DROP 3.0
-// Roots this far outside the cell's segment [0, 1] are accepted (float rounding at edges).
+// Roots this far before the cell's segment [0, 1] are accepted (float rounding at its entry),
+// none after its end: the next cell's own patch decides those (surfmaps.reference.maxmip.
+// ROOT_SLACK).
 #define MAXMIP_ROOT_SLACK 1e-6
 // Within this many texels of a cell corner both edges are crossed at once (exit order below
-// float resolution; surfmaps.reference.maxmip.CORNER_TEXELS).
+// float resolution), but only where the ray stays MAXMIP_CORNER_MARGIN above the corner's
+// height over the skipped sliver, so that nothing there can be hit; the walk resumes at the
+// diagonal cell's true entry (surfmaps.reference.maxmip.CORNER_TEXELS, CORNER_MARGIN).
 #define MAXMIP_CORNER_TEXELS 1e-3
+#define MAXMIP_CORNER_MARGIN (4.0 * MAXMIP_CORNER_TEXELS)
 // A shadow ray's start is on the surface where the height read there and its patch differ by at
 // most this (surfmaps.reference.maxmip.START_SLACK).
 #define MAXMIP_START_SLACK 1e-4
@@ -132,7 +137,7 @@ uniform vec4 u_uv_bounds;
 
 layout(location = 0) out vec4 o_color;
 #ifdef STUDY_MODE
-layout(location = 1) out vec4 o_study_entry;  // (v_uv, 0, 1)
+layout(location = 1) out vec4 o_study_entry;  // (v_uv, g_converged, 1)
 layout(location = 2) out vec4 o_study_view;   // (tangent-space view toward the eye, 1)
 #endif
 
@@ -140,6 +145,10 @@ layout(location = 2) out vec4 o_study_view;   // (tangent-space view toward the 
 vec3 g_view_t = vec3(0.0, 0.0, 1.0);
 // Texture fetches of u_surface_map made by this fragment (STUDY_MODE writes it out).
 float g_fetches = 0.0;
+// maxmip: 1.0 where the view walk finished (the exact first hit), 0.0 where it ran out of its
+// iteration budget (a safe, too-shallow depth); -1.0 for methods that claim no exactness.
+// STUDY_MODE writes it to o_study_entry.z.
+float g_converged = -1.0;
 vec2 g_duv_dx;
 vec2 g_duv_dy;
 
@@ -349,6 +358,22 @@ void maxmip_begin(vec2 origin, vec2 dir, float span, vec2 map_size, out float to
                  maxmip_start(origin.y, map_size.y, counts.y, nominal, dir.y));
 }
 
+// Iterations a walk of the ray origin + dir * t, t in [0, span], can need (surfmaps.reference.
+// maxmip.iteration_budget): each iteration visits a distinct (level, cell) the segment meets,
+// at most c_k (run / N + 1) + 1 per axis and level; capped at MAXMIP_ITERATIONS.
+float maxmip_budget(vec2 dir, float span, vec2 map_size, float top) {
+    vec2 cells = vec2(0.0);
+    for (int k = 0; k <= 24; ++k) {
+        if (float(k) > top) {
+            break;
+        }
+        cells += maxmip_counts(map_size, float(k));
+    }
+    vec2 run = abs(dir) * span;
+    float bound = ceil(dot(cells, run / map_size + 2.0) + 2.0 * (top + 2.0));
+    return min(bound, float(MAXMIP_ITERATIONS));
+}
+
 // Descend to the child cell holding the ray at parameter s.
 void maxmip_descend(inout vec2 index, inout float level, inout MaxmipCache cache, vec2 period,
                     vec2 i, vec2 map_size, vec2 origin, vec2 dir, float s, float corner) {
@@ -362,13 +387,33 @@ void maxmip_descend(inout vec2 index, inout float level, inout MaxmipCache cache
                               dir.y, s, corner));
 }
 
-// Leave the cell at s_exit into the neighbour (both within the corner rule), one level up when
-// that left the parent cell too (Tevs et al.).
-void maxmip_leave(inout vec2 index, inout float level, inout MaxmipCache cache, vec2 counts,
-                  vec2 period, vec2 i, float bx, float by, float s_exit, vec2 dir,
-                  float corner, float top, vec2 map_size) {
-    vec2 next = index + vec2(bx <= s_exit + corner ? sign(dir.x) : 0.0,
-                             by <= s_exit + corner ? sign(dir.y) : 0.0);
+// The height the corner rule compares with: at level 0 where the cell's corners were read
+// (exact), the corner the ray leaves through; else the cell's bound.
+float maxmip_corner_height(vec4 value, vec2 dir, bool exact, float bound) {
+    if (!exact) {
+        return bound;
+    }
+    vec2 row = dir.y > 0.0 ? value.zw : value.xy;
+    return dir.x > 0.0 ? row.y : row.x;
+}
+
+// Leave the cell at s_exit into the neighbour, one level up when that left the parent cell too
+// (Tevs et al.). Both neighbours at once (the corner rule) where the exits are within corner
+// and the ray's lowest point over the sliver (falling: 1 - later exit; rising: h_start +
+// s_exit) is MAXMIP_CORNER_MARGIN above corner_height; else the exits in their exact order.
+// Returns the parameter to resume at: the later exit after a diagonal step, else s_exit.
+float maxmip_leave(inout vec2 index, inout float level, inout MaxmipCache cache, vec2 counts,
+                   vec2 period, vec2 i, float bx, float by, float s_exit, vec2 dir,
+                   float corner, float top, vec2 map_size, bool falling, float h_start,
+                   float corner_height) {
+    float later = max(bx, by);
+    float lowest = falling ? 1.0 - later : h_start + s_exit;
+    float tie = (later <= s_exit + corner && lowest >= corner_height + MAXMIP_CORNER_MARGIN)
+                ? corner : 0.0;
+    bool step_x = bx <= s_exit + tie;
+    bool step_y = by <= s_exit + tie;
+    float resume = (step_x && step_y) ? max(falling ? min(later, 1.0) : later, s_exit) : s_exit;
+    vec2 next = index + vec2(step_x ? sign(dir.x) : 0.0, step_y ? sign(dir.y) : 0.0);
     if (level < top) {
         vec2 up_counts = maxmip_counts(map_size, level + 1.0);
         vec2 next_period, next_i;
@@ -379,10 +424,11 @@ void maxmip_leave(inout vec2 index, inout float level, inout MaxmipCache cache, 
             maxmip_cache_up(cache);
             index = parent_new;
             level += 1.0;
-            return;
+            return resume;
         }
     }
     index = next;
+    return resume;
 }
 
 // Depth s in [0, 1] of the first hit of the ray (origin + dir * s, height 1 - s), texel-centre
@@ -390,17 +436,23 @@ void maxmip_leave(inout vec2 index, inout float level, inout MaxmipCache cache, 
 // is the same walk in numpy): step cell by cell at the current level; the cell's bound (from
 // the cached parent texel, else its own texel); ray above it where it leaves the cell -> next
 // cell (one level up when the parent cell changes); below -> advance to the bound's height and
-// descend; at level 0 intersect the bilinear patch exactly. At MAXMIP_ITERATIONS the depth
-// reached so far is returned (the ray is still above the surface there).
+// descend; at level 0 intersect the bilinear patch exactly. Out of its budget (maxmip_budget)
+// the depth reached so far is returned (the ray is still above the surface there) and
+// g_converged says 0.0; every other return is the exact hit (g_converged 1.0).
 float maxmip_trace(vec2 origin, vec2 dir) {
     vec2 map_size = vec2(textureSize(u_surface_map, 0));
     float top, level, corner;
     vec2 index;
     maxmip_begin(origin, dir, 1.0, map_size, top, level, corner, index);
+    float budget = maxmip_budget(dir, 1.0, map_size, top);
     vec2 counts;
     float s = 0.0;
+    g_converged = 1.0;
     MaxmipCache cache = maxmip_empty_cache();
     for (int iteration = 0; iteration < MAXMIP_ITERATIONS; ++iteration) {
+        if (float(iteration) >= budget) {
+            break;
+        }
         vec2 period, i;
         float bx, by;
         maxmip_cell(origin, dir, index, level, map_size, counts, period, i, bx, by);
@@ -423,13 +475,13 @@ float maxmip_trace(vec2 origin, vec2 dir) {
                 return s_bound;
             }
             float t = maxmip_entry_root(q.x, q.y, q.z);
-            if (t >= -MAXMIP_ROOT_SLACK && t <= 1.0 + MAXMIP_ROOT_SLACK) {
+            if (t >= -MAXMIP_ROOT_SLACK && t <= 1.0) {
                 return s_bound + clamp(t, 0.0, 1.0) * (s_exit - s_bound);
             }
         } else if (below) {
             // Descend to the child cell the ray is in at the bound's height.
             s = s_bound;
-            maxmip_descend(index, level, cache, period, i, map_size, origin, dir, s, corner);
+            maxmip_descend(index, level, cache, period, i, map_size, origin, dir, s, 0.0);
             continue;
         }
         // Every period has the same top-level bound: above it, leap to the depth where the ray
@@ -448,10 +500,11 @@ float maxmip_trace(vec2 origin, vec2 dir) {
         if (s_exit >= 1.0) {
             return 1.0;
         }
-        s = s_exit;
-        maxmip_leave(index, level, cache, counts, period, i, bx, by, s_exit, dir, corner, top,
-                     map_size);
+        s = maxmip_leave(index, level, cache, counts, period, i, bx, by, s_exit, dir, corner,
+                         top, map_size, true, 1.0,
+                         maxmip_corner_height(value, dir, below && level < 0.5, bound));
     }
+    g_converged = 0.0;
     return s;
 }
 
@@ -475,11 +528,15 @@ float maxmip_shadow_trace(vec2 origin, float h0, vec2 dir) {
     float top, level, corner;
     vec2 index;
     maxmip_begin(origin, dir, t_end, map_size, top, level, corner, index);
+    float budget = maxmip_budget(dir, t_end, map_size, top);
     vec2 counts;
     float t = 0.0;
     bool first = true;
     MaxmipCache cache = maxmip_empty_cache();
     for (int iteration = 0; iteration < MAXMIP_ITERATIONS; ++iteration) {
+        if (float(iteration) >= budget) {
+            break;
+        }
         vec2 period, i;
         float bx, by;
         maxmip_cell(origin, dir, index, level, map_size, counts, period, i, bx, by);
@@ -506,21 +563,21 @@ float maxmip_shadow_trace(vec2 origin, float h0, vec2 dir) {
                 return 0.0;
             }
             float root = maxmip_entry_root(q.x, q.y, q.z);
-            if (root >= -MAXMIP_ROOT_SLACK && root <= 1.0 + MAXMIP_ROOT_SLACK) {
+            if (root >= -MAXMIP_ROOT_SLACK && root <= 1.0) {
                 return 0.0;
             }
         } else if (below) {
-            maxmip_descend(index, level, cache, period, i, map_size, origin, dir, t, corner);
+            maxmip_descend(index, level, cache, period, i, map_size, origin, dir, t, 0.0);
             continue;
         }
         // Skipped at the top level (above the global bound, rising) or at height 1: visible.
         if ((!below && level >= top) || t_exit >= t_end) {
             return 1.0;
         }
-        t = t_exit;
+        t = maxmip_leave(index, level, cache, counts, period, i, bx, by, t_exit, dir, corner,
+                         top, map_size, false, h0,
+                         maxmip_corner_height(value, dir, below && level < 0.5, bound));
         first = false;
-        maxmip_leave(index, level, cache, counts, period, i, bx, by, t_exit, dir, corner, top,
-                     map_size);
     }
     return 0.0;
 }
@@ -806,7 +863,7 @@ void main() {
     vec3 color = u_ambient * base_color * ambient_light + lit;
 #ifdef STUDY_MODE
     o_color = vec4(uv, depth, g_fetches);
-    o_study_entry = vec4(v_uv, 0.0, 1.0);
+    o_study_entry = vec4(v_uv, g_converged, 1.0);
     o_study_view = vec4(g_view_t, 1.0);
 #else
     o_color = vec4(color, 1.0);
