@@ -10,7 +10,8 @@ import click
 
 from surfmaps import batch
 from surfmaps.cli.options import (INPUT_FILE, bits_option, build_normal_options,
-                                   normal_map_options, parse_bits)
+                                   invert_option, normal_map_options, parse_bits,
+                                   png_level_option)
 from surfmaps.cli.output import json_option, log, quiet_option, reports_errors
 
 
@@ -41,7 +42,9 @@ from surfmaps.cli.output import json_option, log, quiet_option, reports_errors
               help="Plan only this file (relative to INPUT), without walking the folder; "
                    "repeatable. What --emit-commands lines use.")
 @normal_map_options
+@invert_option
 @bits_option()
+@png_level_option
 @click.option("--clean-nonfinite", is_flag=True,
               help="Replace NaN/Inf texels of float inputs instead of failing the file.")
 @click.option("-j", "--jobs", type=click.IntRange(min=0), default=0, show_default=True,
@@ -63,8 +66,8 @@ from surfmaps.cli.output import json_option, log, quiet_option, reports_errors
 @reports_errors
 def command(input_path, output, template, no_normal, packed_template, include, exclude, hints,
             all_images, no_materials, only, filter_name, scale, depth, texture_size, edges,
-            convention, bits, clean_nonfinite, jobs, executor, update, fail_fast, dry_run,
-            emit_commands, as_json, quiet):
+            convention, invert, bits, png_level, clean_nonfinite, jobs, executor, update,
+            fail_fast, dry_run, emit_commands, as_json, quiet):
     if all_images and hints:
         raise click.UsageError("give --hint or --all-images, not both")
     options = batch.BatchOptions(
@@ -73,7 +76,8 @@ def command(input_path, output, template, no_normal, packed_template, include, e
         hints=None if all_images else (tuple(hints) or batch.HEIGHT_HINTS),
         materials=not no_materials,
         normal=build_normal_options(filter_name, scale, depth, texture_size, edges, convention),
-        bits=parse_bits(bits), nonfinite="clean" if clean_nonfinite else "reject")
+        bits=parse_bits(bits), nonfinite="clean" if clean_nonfinite else "reject",
+        invert=invert, png_level=png_level)
     plan = batch.plan(input_path, output, options, only=only)
     if emit_commands:
         for line in batch.emit_commands(plan, update=update):

@@ -35,13 +35,13 @@ from surfmaps.batch.farm import emit_commands
 from surfmaps.batch.jobs import CANCELLED, DONE, FAILED, UP_TO_DATE, Job, JobResult, Problem
 from surfmaps.batch.manifest import (JOURNAL_NAME, MANIFEST_NAME, RUN_LOCK_NAME, BatchLockedError,
                                      Manifest, file_sha256)
-from surfmaps.batch.planning import (DEFAULT_TEMPLATE, HEIGHT_HINTS, TEMPLATE_FIELDS,
+from surfmaps.batch.planning import (DEFAULT_TEMPLATE, DEPTH_HINTS, HEIGHT_HINTS, TEMPLATE_FIELDS,
                                      BatchOptions, BatchPlan, height_hint, plan)
 from surfmaps.batch.scheduler import Summary, Terminated, default_workers, run
 from surfmaps.batch.worker import execute
 
 __all__ = [
-    "CANCELLED", "DEFAULT_TEMPLATE", "DONE", "FAILED", "HEIGHT_HINTS", "JOURNAL_NAME",
+    "CANCELLED", "DEFAULT_TEMPLATE", "DEPTH_HINTS", "DONE", "FAILED", "HEIGHT_HINTS", "JOURNAL_NAME",
     "MANIFEST_NAME", "RUN_LOCK_NAME", "TEMPLATE_FIELDS", "UP_TO_DATE", "BatchLockedError",
     "BatchOptions", "BatchPlan", "Job", "JobResult", "Manifest", "Problem", "Summary",
     "Terminated", "__version__", "convert", "default_workers", "emit_commands", "execute",

@@ -7,6 +7,7 @@ from __future__ import annotations
 import os
 import shlex
 
+from surfmaps import io
 from surfmaps.batch.jobs import relative
 from surfmaps.batch.manifest import Manifest
 from surfmaps.batch.planning import BatchPlan
@@ -39,6 +40,10 @@ def emit_commands(plan: BatchPlan, *, update: bool = False) -> list[str]:
                  options.edges, "--convention", options.convention, "--bits", str(job.bits)]
         if job.nonfinite == "clean":
             args.append("--clean-nonfinite")
+        if job.invert:
+            args.append("--invert")
+        if job.png_level != io.PNG_DEFAULT_LEVEL:
+            args += ["--png-level", str(job.png_level)]
         if update:
             args.append("-u")
         args.append("-q")

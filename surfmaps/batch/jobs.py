@@ -10,7 +10,7 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from surfmaps import normals
+from surfmaps import io, normals
 
 # Job statuses.
 DONE, UP_TO_DATE, FAILED, CANCELLED = "done", "up-to-date", "failed", "cancelled"
@@ -34,7 +34,8 @@ class Job:
     (how reports and the manifest name it). normal_path / packed_path: absolute output paths (or
     None). material: the TOML the job came from, if any. root: the input folder with symbolic
     links resolved; the worker refuses an input that no longer resolves inside it (None: not
-    checked; see ``surfmaps.batch.inputs``).
+    checked; see ``surfmaps.batch.inputs``). invert: the input is a depth map (height =
+    1 - value). png_level: the PNG compression level of PNG outputs.
     """
 
     input: str
@@ -46,6 +47,8 @@ class Job:
     nonfinite: str = "reject"
     material: str | None = None
     root: str | None = None
+    invert: bool = False
+    png_level: int = io.PNG_DEFAULT_LEVEL
 
     @property
     def outputs(self) -> tuple[str, ...]:
@@ -59,13 +62,16 @@ class Job:
             "bits": self.bits,
             "nonfinite": self.nonfinite,
             "outputs": [relative(path, output_root) for path in self.outputs],
+            "invert": self.invert,
+            "png_level": self.png_level,
         }
 
     def as_dict(self) -> dict:
         """JSON-ready form."""
         return {"input": self.input, "key": self.key, "outputs": list(self.outputs),
                 "options": dict(self.options.__dict__), "bits": self.bits,
-                "nonfinite": self.nonfinite, "material": self.material}
+                "nonfinite": self.nonfinite, "material": self.material, "invert": self.invert,
+                "png_level": self.png_level}
 
 
 @dataclass(frozen=True)

@@ -12,12 +12,18 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from surfmaps import io, materials, normals, resources
+from surfmaps.materials import AUTO_BITS
+from surfmaps.surface import resolve_material_bits
 from surfmaps.batch.inputs import open_regular, real_root, refusal
 from surfmaps.batch.jobs import Job, Problem, one_line, relative
 from surfmaps.errors import InputError, MissingInputError, SurfmapsError, UsageError
 
 #: Name endings (of the file name without its extension, case-insensitive) that mark height maps.
-HEIGHT_HINTS = ("_height", "_disp", "_displacement", "_bump", "_h")
+HEIGHT_HINTS = ("_height", "_disp", "_displacement", "_bump", "_h", "_depth")
+#: Name endings that mark a depth map (white = deep, as bevy's ``*_depth`` maps): converted as
+#: height = 1 - value without being asked. (``_disp`` stays a height: most sets' displacement
+#: maps are white = high; give ``invert`` for those that are not.)
+DEPTH_HINTS = ("_depth",)
 #: Default output name: ``{stem}`` is the input's name without extension; see ``TEMPLATE_FIELDS``.
 DEFAULT_TEMPLATE = "{stem}_normal.png"
 #: Fields a template may use: stem (``rock_height``), name (stem without its hint: ``rock``),
@@ -38,7 +44,9 @@ class BatchOptions:
     hints: name endings that mark height maps; None = every readable image is a height map.
     materials: also bake the height maps named by material TOMLs (read with
     ``surfmaps.materials.load_material``), with the material's scale, filter and bits.
-    normal, bits, nonfinite: as for ``convert.height_to_maps``.
+    normal, bits, nonfinite, invert: as for ``convert.height_to_maps``; invert makes every
+    height map a depth map (a ``DEPTH_HINTS`` name is one anyway). png_level: the PNG
+    compression level of PNG outputs (io.PNG_LEVELS).
     """
 
     template: str | None = DEFAULT_TEMPLATE
@@ -50,6 +58,8 @@ class BatchOptions:
     normal: normals.NormalOptions = normals.NormalOptions()
     bits: int | str = 8
     nonfinite: str = "reject"
+    invert: bool = False
+    png_level: int = io.PNG_DEFAULT_LEVEL
 
     def __post_init__(self):
         if self.template is None and self.packed_template is None:
@@ -129,6 +139,13 @@ def height_hint(stem: str, hints=HEIGHT_HINTS) -> str | None:
     if match is None or match.start() == 0:
         return None
     return stem[match.start():]
+
+
+def is_depth_hint(hint: str | None) -> bool:
+    """Whether a matched name ending (``height_hint``) marks a depth map (DEPTH_HINTS)."""
+    return hint is not None and re.match(
+        f"(?:{'|'.join(re.escape(h) for h in DEPTH_HINTS)}){_RESOLUTION}$", hint,
+        re.IGNORECASE) is not None
 
 
 def _outputs_for(relative_input: str, options: BatchOptions, hint: str | None,
@@ -221,7 +238,9 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
         normal_path, packed_path = _outputs_for(key, options, hint, output_root)
         jobs[path] = Job(input=path, key=key, normal_path=normal_path, packed_path=packed_path,
                          options=options.normal, bits=options.bits,
-                         nonfinite=options.nonfinite, root=resolved_root)
+                         nonfinite=options.nonfinite, root=resolved_root,
+                         invert=options.invert or is_depth_hint(hint),
+                         png_level=options.png_level)
     for key in material_files:
         if not _plan_material(root, resolved_root, output_root, key, options, jobs, problems):
             ignored += 1
@@ -296,6 +315,8 @@ def _plan_material(root, resolved_root, output_root, key, options, jobs, problem
         normal_options = replace(options.normal, scale=float(material.scale),
                                  filter=getattr(material, "filter", options.normal.filter),
                                  edges=getattr(material, "edges", options.normal.edges))
+        if getattr(material, "bits", None) == AUTO_BITS:
+            material, _ = resolve_material_bits(material)
         bits = getattr(material, "bits", options.bits)
         batch_options = replace(options, normal=normal_options, bits=bits)
     except SurfmapsError as error:
@@ -304,7 +325,8 @@ def _plan_material(root, resolved_root, output_root, key, options, jobs, problem
     normal_path, packed_path = _outputs_for(height_key, batch_options, hint, output_root)
     job = Job(input=height, key=height_key, normal_path=normal_path, packed_path=packed_path,
               options=normal_options, bits=bits, nonfinite=options.nonfinite, material=path,
-              root=resolved_root)
+              root=resolved_root, invert=bool(getattr(material, "invert", False)),
+              png_level=options.png_level)
     earlier = jobs.get(height)
     if earlier is not None and earlier.material is not None and \
             (earlier.options, earlier.bits) != (job.options, job.bits):

@@ -47,7 +47,8 @@ def execute(job: Job, *, output_root: str, expected_sha256: str | None = None,
                 os.makedirs(os.path.dirname(path), exist_ok=True)
             converted = convert.height_to_maps(
                 job.input, normal_path=job.normal_path, packed_path=job.packed_path,
-                options=job.options, bits=job.bits, nonfinite=job.nonfinite)
+                options=job.options, bits=job.bits, nonfinite=job.nonfinite,
+                invert=job.invert, png_compression=job.png_level)
             result.status = DONE
             result.outputs = list(converted.outputs)
             result.width, result.height = converted.width, converted.height
