@@ -80,3 +80,53 @@ def error_of(function, *args) -> str:
 @pytest.fixture
 def sample_heights():
     return sorted(SAMPLES.glob("*_height.png"))
+
+
+# --- Markers: gl, peers, slow (registered in pyproject.toml; CONTRIBUTING.md, "Test lanes") ---
+# A test needs OpenGL or a peer tool when one of its skipif markers (its own or its module's)
+# skips for want of one, or when it carries the marker explicitly (tests that skip from inside
+# their body). `pytest -m "not gl and not peers"` is then the fast lane.
+
+#: Words of a skip reason that name an OpenGL context / an external tool.
+GL_REASON_WORDS = ("opengl",)
+PEER_REASON_WORDS = ("gltf-validator", "osgconv", "osgautocapture", "xvfb", "glslang",
+                     "mikktspace", "nvcompress", "node")
+#: Fixtures that create an OpenGL context.
+GL_FIXTURES = ("ctx", "walls_gate_rows")
+#: What SURFMAPS_GL_BACKEND is set to when a run deselects the gl tests: a moderngl backend
+#: that does not exist, so no test of the fast lane can make a context, even by accident
+#: (surfmaps.render.context then raises RenderUnavailableError, exit code 3).
+NO_GL_BACKEND = "none-fast-lane"
+
+
+def _skip_reasons(item):
+    for mark in item.iter_markers("skipif"):
+        reason = mark.kwargs.get("reason", "")
+        yield str(reason).lower()
+
+
+@pytest.hookimpl(tryfirst=True)  # before -m deselects by marker
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        reasons = list(_skip_reasons(item))
+        fixtures = getattr(item, "fixturenames", ())
+        if any(w in r for r in reasons for w in GL_REASON_WORDS) or \
+                any(f in fixtures for f in GL_FIXTURES):
+            item.add_marker(pytest.mark.gl)
+        if any(w in r for r in reasons for w in PEER_REASON_WORDS):
+            item.add_marker(pytest.mark.peers)
+
+
+def pytest_configure(config):
+    """In a run that deselects ``gl`` (``-m "not gl ..."``), make OpenGL unavailable."""
+    expression = config.getoption("markexpr", "")
+    if not expression:
+        return
+    try:
+        from _pytest.mark.expression import Expression
+
+        keeps_gl = Expression.compile(expression).evaluate(lambda name, **_: name == "gl")
+    except Exception:  # pytest reports a bad -m expression itself
+        return
+    if not keeps_gl:
+        os.environ["SURFMAPS_GL_BACKEND"] = NO_GL_BACKEND

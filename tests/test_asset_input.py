@@ -49,6 +49,7 @@ def test_materials_read_back_as_baked(baked, ending):
     assert assets["bump_chart"].surface_map.shape[2] == 3  # normal method: no height channel
 
 
+@pytest.mark.gl
 def test_validate_and_preview_take_the_asset(baked, tmp_path):
     pytest.importorskip("moderngl")
     _, out = baked

@@ -47,6 +47,7 @@ def test_bake_one_material_on_a_primitive_as_json(folder):
     assert run.stderr == ""  # --json: nothing human on stderr
 
 
+@pytest.mark.gl
 def test_sample_scene_bakes_in_every_format_and_validates(tmp_path):
     run = surfmaps("bake", SAMPLES / "scenes" / "sample.toml", "-o", tmp_path / "sample",
                    "--format", "all", "--previews")
@@ -150,6 +151,7 @@ def test_material_without_mesh_is_a_usage_error(folder):
     assert not (folder / "out").exists()
 
 
+@pytest.mark.gl
 def test_bake_writes_previews_and_validation_report_next_to_the_asset(tmp_path):
     import json as json_module
 

@@ -144,6 +144,7 @@ def as_config(material: Material) -> runner.MethodConfig:
 
 
 @pytest.mark.parametrize("name", SAMPLE_NAMES)
+@pytest.mark.slow
 def test_auto_meets_its_budget_and_costs_less_than_pom32(name):
     material = sample_auto(name)
     height = budget.material_height(material)
@@ -188,6 +189,7 @@ def test_a_concrete_material_passes_through():
 # ------------------------------------------------------------------------------------------
 # The bake
 
+@pytest.mark.slow
 def test_bake_resolves_auto_before_planning_and_reports_it(tmp_path):
     scene_path = tmp_path / "scene.toml"
     scene_path.write_text(textwrap.dedent(f"""
@@ -221,6 +223,7 @@ def test_bake_resolves_auto_before_planning_and_reports_it(tmp_path):
         assert f"METHOD_{auto['method'].upper()}" in handle.read()
 
 
+@pytest.mark.slow
 def test_bake_cli_logs_the_choice(tmp_path):
     import subprocess
     import sys

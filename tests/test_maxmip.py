@@ -151,6 +151,7 @@ def test_constant_maps(value):
     assert np.allclose(result.depth, 1.0 - value)
 
 
+@pytest.mark.slow
 def test_grazing_and_degenerate_views_stay_finite():
     height = fields.make("smooth", 32)
     sampler = SurfaceSampler(surface_map(height, 1.0))

@@ -23,6 +23,7 @@ def test_library_imports_neither_click_nor_moderngl():
     assert run.returncode == 0, run.stdout + run.stderr
 
 
+@pytest.mark.slow
 def test_wheel_holds_every_package_and_the_glsl_sources(tmp_path):
     # Built in pip's isolated build environment: pyproject asks for setuptools >= 77.
     run = subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps",

@@ -267,6 +267,7 @@ def _gl_or_skip():
     return context.get_context()
 
 
+@pytest.mark.gl
 def test_program_declares_exactly_the_plan_uniforms():
     from surfmaps.render import shaders
 
@@ -279,6 +280,7 @@ def test_program_declares_exactly_the_plan_uniforms():
 
 # --- GLSL study mode against the CPU reference ----------------------------------------------------
 
+@pytest.mark.gl
 def test_glsl_study_mode_matches_the_reference_fetch_for_fetch():
     """Fetch counts equal on ≥ 99.9 % of pixels, UV p99 ≤ 1e-3 texel (the study's gates) at
     views down to 5°, and the tolerance saves fetches against the fixed 8 bisections."""
@@ -306,6 +308,7 @@ def test_glsl_study_mode_matches_the_reference_fetch_for_fetch():
         assert tol05 <= tol01 < fixed, view
 
 
+@pytest.mark.gl
 def test_glsl_uses_the_larger_axis_on_a_non_square_map():
     _gl_or_skip()
     from surfmaps.reference.quad import render_reference
@@ -328,6 +331,7 @@ def test_glsl_uses_the_larger_axis_on_a_non_square_map():
         assert np.percentile(diff.max(axis=1), 99) <= 1e-3
 
 
+@pytest.mark.gl
 def test_glsl_stays_finite_at_extreme_views():
     """The tilted-frame views of tests/test_render_stability.py: V.z from 1 down to 0 and
     below, where the bracket is 0 (straight down) or huge (the horizon)."""

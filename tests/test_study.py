@@ -129,6 +129,7 @@ def test_run_covers_the_grid_with_finite_values():
     json.dumps(result, allow_nan=False)
 
 
+@pytest.mark.slow
 def test_run_with_an_executor_gives_the_same_rows():
     from concurrent.futures import ThreadPoolExecutor
 
@@ -292,6 +293,7 @@ def test_filter_errors_grow_as_the_period_shrinks():
 
 # --- GLSL study mode -------------------------------------------------------------------------
 
+@pytest.mark.gl
 def test_glsl_study_mode_matches_the_reference_on_a_smooth_field():
     from surfmaps.render.context import available
 
@@ -470,6 +472,7 @@ def test_unorm8_filter_rounds_weights_and_each_lerp_to_8_bits():
 
 
 @pytest.mark.parametrize("bits", [16, 8])
+@pytest.mark.gl
 def test_glsl_study_mode_with_integer_height_textures(bits):
     """R16 and R8 heights (normalised integer textures, as a baked PNG is sampled): the
     same-input reference meets the gates (on llvmpipe at 8 bits only with its fixed-point

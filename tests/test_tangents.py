@@ -443,6 +443,7 @@ def partly_mirrored_sphere():
 @pytest.mark.parametrize("make", [partly_mirrored_sphere, mirrored_quad, primitives.cube,
                                   lambda: primitives.cylinder(9), alternating_fan],
                          ids=["mirrored-sphere", "mirrored-quad", "cube", "cylinder", "fan"])
+@pytest.mark.peers
 def test_agrees_with_npm_mikktspace(make):
     m = make()
     reference = npm_mikktspace(m)
@@ -452,6 +453,7 @@ def test_agrees_with_npm_mikktspace(make):
         np.testing.assert_array_equal(ours[..., 3], reference[..., 3])
 
 
+@pytest.mark.peers
 def test_where_mikktspace_has_no_frame_we_still_give_one():
     # A zero-area triangle with a valid UV footprint: MikkTSpace writes zero tangents on two of
     # its corners; we give the vertex's tangent (or the fallback), unit and ⟂ N.
