@@ -6,7 +6,7 @@ Renders a relief material (sample_textures/rock_height.png, or a synthetic field
 on a quad that fills the whole picture at 45° elevation, per method and step count, next to a
 plain Phong frame measured in the same run. ms/frame is the median wall clock of draw +
 glFinish over --frames frames after one warm-up (GL timer queries are unreliable on llvmpipe,
-peers.md). Fetches per pixel (min/mean/max of the shader's own study-mode counter) at the
+docs/peers.md). Fetches per pixel (min/mean/max of the shader's own study-mode counter) at the
 first size. Prints ONE table, in Markdown.
 """
 

@@ -1,7 +1,7 @@
 """The surfmaps exception tree. Every error knows the CLI exit code it maps to.
 
 Messages start with the file or key they are about, so the CLI can print them as one line.
-Exit codes (architecture.md): 0 ok, 1 processing error, 2 usage, 3 missing capability,
+Exit codes (ARCHITECTURE.md): 0 ok, 1 processing error, 2 usage, 3 missing capability,
 4 validation failed.
 """
 

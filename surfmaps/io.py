@@ -1,9 +1,9 @@
 """Image file I/O: the only module that touches image files (OpenImageIO).
 
-Every map surfmaps reads or writes is linear data (conventions.md): nothing is sRGB-converted and
+Every map surfmaps reads or writes is linear data (docs/conventions.md): nothing is sRGB-converted and
 alpha is never premultiplied. OpenImageIO needs ``oiio:UnassociatedAlpha = 1`` on BOTH the write
 spec and the read config for that, and ``oiio:ColorSpace = "Raw"`` on write so PNGs carry no
-sRGB/gAMA chunks (peers.md: without them packed RGBA loses up to 61,100 of 65,535 codes).
+sRGB/gAMA chunks (docs/peers.md: without them packed RGBA loses up to 61,100 of 65,535 codes).
 
 Reading returns float32 in [0, 1] for integer files (code / (2^bits - 1)); float files are kept as
 they are. Writing quantises with ``round(value * (2^bits - 1))``. All writes are atomic: a temporary
@@ -369,7 +369,7 @@ def read_height(path: str | os.PathLike, *, nonfinite: str = "reject",
 def quantize(values: np.ndarray, bits: int) -> np.ndarray:
     """Encode [0, 1] floats as unsigned integers: round(value * (2^bits - 1)), clipped.
 
-    Returns uint8 for bits=8, uint16 for bits=16 (conventions.md, Encodings).
+    Returns uint8 for bits=8, uint16 for bits=16 (docs/conventions.md, Encodings).
     """
     if bits not in (8, 16):
         raise UsageError(f"bits must be 8 or 16, not {bits}")
@@ -529,7 +529,7 @@ def _prepare(path: str, pixels: np.ndarray, bits: int | str,
         raise ImageWriteError("cannot write: is a folder", path=path)
     array = np.asarray(pixels)
     if array.ndim == 2:
-        array = array[:, :, None]  # OIIO misreads 2-D arrays (peers.md): add the channel axis
+        array = array[:, :, None]  # OIIO misreads 2-D arrays (docs/peers.md): add the channel axis
     if array.ndim != 3 or not 1 <= array.shape[2] <= 4 or 0 in array.shape:
         raise ImageFormatError(f"cannot write an array of shape {np.shape(pixels)}", path=path)
     floats_out = sample_type in ("half", "float")

@@ -1,10 +1,10 @@
 """Material and Scene records (the contract between materials, plan, bake, render and study).
 
-A material states its relief ``scale`` once (conventions.md): the normal map is baked with it and
+A material states its relief ``scale`` once (docs/conventions.md): the normal map is baked with it and
 the parallax shader runs with it, so both describe the same surface. TOML loading with key paths
 in errors lives beside these records (``load_material``, ``load_scene``).
 
-Methods (methods.md section numbers):
+Methods (docs/methods.md section numbers):
   phong, blinn_phong       2.1  lighting with the mesh normal only
   normal                   2.2  normal mapping
   parallax                 2.3  Kaneko: uv += V.xy / V.z * h'
@@ -104,7 +104,7 @@ MAX_LIGHTS = 8
 DEFAULT_SHADOW_RADIUS_DEG = 5.0
 #: Upper bound of every step or iteration count (the shaders' compile-time loop bound).
 MAX_STEPS_BOUND = 256
-#: Compile-time cap of the maxmip traversal loop (docs/maxmip.md, "Iteration budget"). Each
+#: Compile-time cap of the maxmip traversal loop (docs/maxmip.md, "The traversal": its iteration budget). Each
 #: ray is allowed the iterations it can need, surfmaps.reference.maxmip.iteration_budget (about
 #: 2·(ℓx + ℓy) + 4·(W + H) cells, ℓ the texels crossed: a ray grazing a plateau cannot skip
 #: cells), at most this; a ray whose budget is under the cap always finishes (2^17: Λ up to

@@ -1,6 +1,6 @@
 """Meshes: the small ``Mesh`` record every module shares, and loading/saving mesh files.
 
-UVs are stored in the library's v-up convention (conventions.md): glTF's v is flipped on read and
+UVs are stored in the library's v-up convention (docs/conventions.md): glTF's v is flipped on read and
 on write, nowhere else. glTF/GLB is read attribute by attribute through ``surfmaps.gltf_document``
 (spec checks, the resource policy for buffer URIs; trimesh flips v on glTF load and drops UVs in
 some set-ups); OBJ and PLY go through trimesh with ``process=False``

@@ -1,6 +1,6 @@
 """Height map -> tangent-space normal map through image gradients.
 
-The surface (conventions.md, "Height, depth and scale") is ``z(u, v) = scale * h(u, v)`` over the
+The surface (docs/conventions.md, "Height, depth and scale") is ``z(u, v) = scale * h(u, v)`` over the
 unit UV square, ``scale`` being the relief depth in UV units; the same number later drives
 parallax. Its normal is ``normalize(-scale * dh/du, -scale * dh/dv, 1)`` with
 ``dh/du = W * dh/dcolumn`` and ``dh/dv = -H * dh/drow`` (v points up, rows go down).

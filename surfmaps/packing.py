@@ -1,6 +1,6 @@
 """Pack a normal map (RGB) and a height map (A) into one RGBA texture, and unpack it.
 
-Encodings follow conventions.md: normals ``round((n * 0.5 + 0.5) * (2^bits - 1))``, heights
+Encodings follow docs/conventions.md: normals ``round((n * 0.5 + 0.5) * (2^bits - 1))``, heights
 ``round(h * (2^bits - 1))``. Packed maps are linear data with unassociated alpha.
 """
 

@@ -1,7 +1,7 @@
 """Analytic test meshes: quad, cube, cylinder and UV sphere, built in code.
 
 Every primitive is centred at the origin, about 2 units across, with unit normals and v-up UVs in
-[0, 1] (conventions.md). UV seams are real seams: vertices on a seam are duplicated, one copy per
+[0, 1] (docs/conventions.md). UV seams are real seams: vertices on a seam are duplicated, one copy per
 side, so positions repeat where UVs jump. Triangles wind counter-clockwise seen from outside, and
 the UV mapping preserves orientation, so every tangent frame is right-handed (w = +1): the front
 (+Z side) of each primitive has its tangent along +X and its bitangent along +Y, like the quad.

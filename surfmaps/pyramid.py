@@ -1,7 +1,7 @@
 """Maximum-height mip pyramid of a height map, conservative for GL_LINEAR + GL_REPEAT sampling.
 
 The renderer samples the height bilinearly with texel centres at ((i + ½)/W, (j + ½)/H)
-(conventions.md). In texel-centre coordinates x = u·W − ½, y = v·H − ½ (v up) the sampled
+(docs/conventions.md). In texel-centre coordinates x = u·W − ½, y = v·H − ½ (v up) the sampled
 field is, on the *cell* [i, i+1] × [j, j+1], the bilinear patch of the four texels at its
 corners (i, j), (i+1, j), (i, j+1), (i+1, j+1), indices modulo the size (wrap). A bilinear
 patch takes its maximum at a corner, so the maximum over a cell is the maximum of its four

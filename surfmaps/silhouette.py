@@ -5,7 +5,7 @@ leaves the UV rectangle the surface covers. That rectangle is the min/max of the
 vertices the triangles use, per mesh, per material (union of the primitives that share it) or per
 connected UV island (a tighter test where one mesh holds several charts).
 
-All bounds are in the library's UV space: v up (conventions.md). A glTF writer converts with
+All bounds are in the library's UV space: v up (docs/conventions.md). A glTF writer converts with
 ``as_gltf_vec4`` (v_gltf = 1 − v, so the v range flips and swaps). UVs outside [0, 1] (a tiling
 texture) are kept as they are, unwrapped, and flagged: a shader must then compare the unwrapped,
 un-``fract``-ed UV against them.

@@ -5,7 +5,7 @@ height); ``surface_map_for_material`` reads a material's files into it (or the R
 map); ``material_height`` is the height a baked texture stores (quantised to the material's
 bits); ``as_float_map`` / ``as_rgb`` turn integer texels (what a bake writes, what a baked
 asset holds) into float maps, and ``base_color_for_material`` reads a base colour map.
-Maps are linear data, row 0 = top (conventions.md); base colour maps are sRGB-encoded (glTF's
+Maps are linear data, row 0 = top (docs/conventions.md); base colour maps are sRGB-encoded (glTF's
 ``baseColorTexture``): ``base_color_codes`` gives the 8-bit codes the preview's sRGB texture
 stores and ``base_color_linear`` their decoded linear values (docs/colour.md).
 """
@@ -25,7 +25,7 @@ from surfmaps.materials import (AUTO, AUTO_BITS, NORMAL_MAPPED_METHODS, PARALLAX
 def normal_options(source) -> normals.NormalOptions:
     """The options a normal map is baked with from a material (or a plan.TextureSource, or
     anything with ``scale``, ``filter`` and ``edges``): OpenGL convention, the relief scale
-    that the parallax uses too (conventions.md)."""
+    that the parallax uses too (docs/conventions.md)."""
     return normals.NormalOptions(scale=float(source.scale), filter=source.filter,
                                  edges=source.edges)
 
@@ -35,7 +35,7 @@ def surface_map_from_height(height: np.ndarray, scale: float, *, filter: str = "
     """The float RGBA surface map the shaders sample: RGB = n * 0.5 + 0.5, A = height.
 
     height: (H, W) float in [0, 1], row 0 = top. The normal is ``normals.from_height`` with the
-    same ``scale`` as the parallax (conventions.md), OpenGL convention. Returns (H, W, 4) float32.
+    same ``scale`` as the parallax (docs/conventions.md), OpenGL convention. Returns (H, W, 4) float32.
     """
     return _from_height(height, normals.NormalOptions(scale=float(scale), filter=filter,
                                                       edges=edges))

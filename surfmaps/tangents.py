@@ -7,7 +7,7 @@ Per triangle (thesis §2.2, after Gath 2006 and Stehlík 2007), with ``Δp21 = p
     M = Δu21·Δv31 − Δu31·Δv21
 
 M is the determinant of the UV Jacobian. The thesis prints ``M = Δu21·Δv31 + Δu31·Δv21``; that
-sign is a typo (conventions.md): with ``+`` the tangent points the wrong way on about half the
+sign is a typo (docs/conventions.md): with ``+`` the tangent points the wrong way on about half the
 triangles of a real mesh. ``T = ∂P/∂u`` and ``B = ∂P/∂v`` with v up (the library's UVs); the
 shader rebuilds ``B = w·cross(N, T)`` (glTF's rule), w = sign(M).
 

@@ -18,12 +18,12 @@ Tolerances (defaults, and why):
   fetch counts equal on ≥ 99 % of covered pixels (llvmpipe: 100 %; the study asks ≥ 99.9 %).
   coverage mismatch ≤ 0.5 % of the pixels covered by either (edge pixels on the quad border
       and on the silhouette line, where the GPU and reference uv straddle a bound by 1e-7).
-  non-finite values: 0, always (conventions.md).
+  non-finite values: 0, always (docs/conventions.md).
   rays not converged ≤ 0.1 % of the covered pixels, on the GPU (study-mode flag) and in the
       reference, for methods that claim the exact first hit (maxmip): a walk that ran out of
-      its iteration budget answers a safe but too-shallow depth (docs/maxmip.md, "What is
-      guaranteed"); measured 0 on the study's fields and on issue 14's (checkerboard,
-      terraces, spikes, fBm) down to 0.5°.
+      its iteration budget answers a safe but too-shallow depth
+      (docs/maxmip.md, "What is guaranteed"); measured 0 on the study's fields and on issue
+      14's (checkerboard, terraces, spikes, fBm) down to 0.5°.
 """
 
 from __future__ import annotations

@@ -185,7 +185,7 @@ def test_gltf_vertex_data_follows_the_conventions(baked):
             tangent = accessor_array(doc, blob, attributes["TANGENT"])
             assert set(np.unique(tangent[:, 3])) <= {-1.0, 1.0}
             np.testing.assert_allclose(np.linalg.norm(tangent[:, :3], axis=1), 1.0, atol=1e-6)
-            # the validator does not check T ⟂ N (peers.md): we do
+            # the validator does not check T ⟂ N (docs/peers.md): we do
             assert np.abs(np.sum(tangent[:, :3] * normal, axis=1)).max() < 1e-3
         indices = accessor_array(doc, blob, mesh["primitives"][0]["indices"])
         np.testing.assert_array_equal(indices, source.faces.reshape(-1))

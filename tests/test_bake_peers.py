@@ -70,7 +70,7 @@ def test_sample_scene_passes_the_khronos_validator(sample):
     for report in validate(os.path.join(out, "sample.glb"), os.path.join(out, "sample.gltf")):
         assert_clean(report)
         info = report["info"]
-        # external resources were really loaded and checked (peers.md)
+        # external resources were really loaded and checked (docs/peers.md)
         images = [r for r in info["resources"] if r["pointer"].startswith("/images/")]
         assert len(images) == 5 and all(r.get("mimeType") == "image/png" for r in images)
         assert all("image" in r for r in images)

@@ -23,6 +23,8 @@ from hostile_corpus import CANARY
 #: here, the PNG bomb, reads only the header: well under a second).
 HANG_SECONDS = 60
 
+pytestmark = pytest.mark.slow  # 34 real subprocesses
+
 
 @pytest.fixture(scope="module")
 def corpus(tmp_path_factory):

@@ -44,7 +44,7 @@ def code_tolerance(bits: int) -> float:
 
 
 def central_reference(height, scale):
-    """The conventions.md normal from wrapped central differences, all in float64: an
+    """The docs/conventions.md normal from wrapped central differences, all in float64: an
     independent evaluation of what normals.from_height(filter="central") must give."""
     h = np.asarray(height, np.float64)
     dh_dcol = (np.roll(h, -1, axis=1) - np.roll(h, 1, axis=1)) / 2

@@ -1,4 +1,4 @@
-"""Height -> normal against analytic answers (conventions.md: n = normalize(-s dh/du, -s dh/dv, 1))."""
+"""Height -> normal against analytic answers (docs/conventions.md: n = normalize(-s dh/du, -s dh/dv, 1))."""
 
 from __future__ import annotations
 

@@ -12,7 +12,7 @@ from conftest import REPO
 
 
 def test_library_imports_neither_click_nor_moderngl():
-    # architecture.md: `import surfmaps` (and every non-render module) pulls in neither the CLI
+    # ARCHITECTURE.md: `import surfmaps` (and every non-render module) pulls in neither the CLI
     # toolkit nor the OpenGL binding, so the library works where there is no driver.
     code = ("import sys, surfmaps, surfmaps.io, surfmaps.normals, surfmaps.packing, "
             "surfmaps.convert, surfmaps.batch, surfmaps.materials, surfmaps.plan, "
@@ -23,6 +23,7 @@ def test_library_imports_neither_click_nor_moderngl():
     assert run.returncode == 0, run.stdout + run.stderr
 
 
+@pytest.mark.slow
 def test_wheel_holds_every_package_and_the_glsl_sources(tmp_path):
     # Built in pip's isolated build environment: pyproject asks for setuptools >= 77.
     run = subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps",

@@ -1,5 +1,5 @@
 """Stability: every normal-mapped method renders finite values everywhere (colour and study
-outputs) for extreme views, lights, parameters, maps and tangent frames (conventions.md: no NaN
+outputs) for extreme views, lights, parameters, maps and tangent frames (docs/conventions.md: no NaN
 or Inf may reach the framebuffer).
 
 Views with V.z in {1, 1e-1 ... 1e-7, 0, -1e-3} over the whole picture: the quad faces a distant

@@ -140,7 +140,7 @@ def test_bundled_sources_load_through_importlib_resources():
 
 
 def test_fragment_loops_sample_with_explicit_gradients():
-    """Inside loops only textureGrad/textureLod may sample (conventions.md)."""
+    """Inside loops only textureGrad/textureLod may sample (docs/conventions.md)."""
     text = shaders.load_source(shaders.FRAGMENT_FILE)
     assert "texture(" not in text.replace("textureGrad(", "").replace("textureLod(", "")
 

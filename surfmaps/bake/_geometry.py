@@ -1,7 +1,7 @@
 """Mesh inputs of a bake: primitives, mesh files, tangents and UV bounds, by name.
 
 Thin adapters over surfmaps.primitives, surfmaps.meshes, surfmaps.tangents and
-surfmaps.silhouette (conventions.md: UVs v up, tangent (V, 4) with w = ±1,
+surfmaps.silhouette (docs/conventions.md: UVs v up, tangent (V, 4) with w = ±1,
 bitangent = w·cross(N, T)).
 """
 

@@ -1,7 +1,7 @@
 """glTF 2.0 writer (pygltflib): .glb (one file, textures embedded) or .gltf + .bin + textures.
 
 Per mesh one node (the scene translation) and one primitive with POSITION (with min/max), NORMAL,
-TEXCOORD_0 (v flipped to glTF's v-down, conventions.md) when a texture reads it, TANGENT (VEC4 float, w = ±1) only when
+TEXCOORD_0 (v flipped to glTF's v-down, docs/conventions.md) when a texture reads it, TANGENT (VEC4 float, w = ±1) only when
 the material's Plan reads a normal map, and indices. Every buffer view starts on a 4-byte
 boundary; attributes are not interleaved (no byteStride needed).
 

@@ -2,7 +2,7 @@
 
 Layout written (field names and order follow OSG 3.6's serializers, src/osgWrappers/serializers/
 osg/*.cpp; the .osgt reader matches fields in that order and silently skips the rest of an
-object after an unknown or out-of-order field, peers.md)::
+object after an unknown or out-of-order field, docs/peers.md)::
 
     osg::Group "scene"
       osg::Geode "mesh"          StateSet = the material (shared by UniqueID between meshes)

@@ -1,6 +1,6 @@
 """Baking a plan's textures: each distinct TextureSource becomes one file (PNG, or a copied JPEG).
 
-Surface textures are the normal map (RGB) or the packed normal + height map (RGBA, conventions.md
+Surface textures are the normal map (RGB) or the packed normal + height map (RGBA, docs/conventions.md
 "Encodings"), at the material's bit depth; a JPEG base colour map is copied byte for byte
 ("textures/STEM.jpg": glTF takes JPEG as it is, and re-encoding it as PNG made a 248 KB file
 1.73 MB), any other base colour map is re-encoded as an 8-bit RGB PNG (sRGB-encoded codes, as

@@ -1,6 +1,6 @@
 """CPU (numpy, float64) reference of the maximum-mipmap relief tracer (method ``maxmip``).
 
-The view ray of every other marching method (methods.md): it enters the polygon (h = 1) at uv
+The view ray of every other marching method (docs/methods.md): it enters the polygon (h = 1) at uv
 and is at depth s (height 1 − s) over uv − PV.xy·s, PV.xy = V.xy / max(V.z, MIN_VZ) · scale.
 In texel-centre coordinates x = u·W − ½, y = v·H − ½ it is (x0 + dx·s, y0 + dy·s).
 

@@ -1,4 +1,4 @@
-"""CPU (numpy, float64) versions of every parallax method, written from methods.md.
+"""CPU (numpy, float64) versions of every parallax method, written from docs/methods.md.
 
 All functions take n pixels at once: ``uv`` (n, 2) v-up, ``view`` (n, 3) the unit vector toward
 the eye in tangent space, a ``SurfaceSampler`` of the RGBA surface map (A = height in [0, 1]),
@@ -6,7 +6,7 @@ and return a ``ParallaxResult``: the shifted uv, the ray depth below the polygon
 for the one-shot methods 1 − h(uv')), the surface texel at uv' and the number of texture
 fetches each pixel made (the shader's study-mode counter counts the same fetches).
 
-Geometry (conventions.md): the polygon is at h = 1 and the relief goes down to h = 0 over a
+Geometry (docs/conventions.md): the polygon is at h = 1 and the relief goes down to h = 0 over a
 depth of ``scale`` UV units; a view ray entering at uv is at ray height r over
 uv − PV.xy·(1 − r), PV.xy = V.xy / V.z · scale.
 

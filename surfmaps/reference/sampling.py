@@ -1,7 +1,7 @@
 """Texture sampling as OpenGL does it (GL_LINEAR, GL_REPEAT or GL_CLAMP_TO_EDGE, no mipmaps),
 in float64.
 
-Texel centres sit at ((i + ½)/W, (j + ½)/H) in (u, v) with v up (conventions.md): image row r
+Texel centres sit at ((i + ½)/W, (j + ½)/H) in (u, v) with v up (docs/conventions.md): image row r
 of H holds v = 1 − (r + ½)/H, column c holds u = (c + ½)/W. A sample at (u, v) is the bilinear
 blend of the four texels around x = u·W − ½, y_gl = v·H − ½ (OpenGL 4.5 core spec, 8.14.2),
 indices wrapped modulo the size (repeat) or clamped to [0, size − 1] (clamp to edge).

@@ -6,7 +6,7 @@
     att = 1 / max(k_c + k_l·d + k_q·d², MIN_ATTENUATION)
 
 Ambient is added once, unattenuated and unshadowed: M_a times the sum of the lights' ambient
-colours (methods.md 2.1 leaves the choice open: the thesis' shader adds it per light, its
+colours (docs/methods.md 2.1 leaves the choice open: the thesis' shader adds it per light, its
 formula once; with one light both agree). A light contributes diffuse and specular only where
 the perturbed normal faces it (N·L > 0) AND the interpolated normal does (the back-facing guard
 of thesis 3.1.2: N_interp·L > 0).

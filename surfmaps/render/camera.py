@@ -1,7 +1,7 @@
 """Camera matrices and the standard preview views (pure numpy; no OpenGL).
 
 World space is right-handed with the flat preview quad in the z = 0 plane, u along +x and v
-along +y, its normal +z (conventions.md). Matrices are row-major numpy arrays acting on column
+along +y, its normal +z (docs/conventions.md). Matrices are row-major numpy arrays acting on column
 vectors (``clip = projection @ view @ model @ p``); the renderer transposes them for GLSL.
 """
 

@@ -4,7 +4,7 @@ The program comes from ``surfmaps.plan.needs(material, len(lights))`` and the bu
 (``surfmaps.render.shaders``), so the preview runs exactly what a baked asset embeds. The image
 is read back from an RGBA32F target with row 0 = top (as image files store it). Frame time is
 the wall clock around draw + ``ctx.finish()`` (GL timer queries are unreliable on llvmpipe,
-peers.md), median over ``frames`` timed frames after one warm-up frame.
+docs/peers.md), median over ``frames`` timed frames after one warm-up frame.
 
 ``study=True`` compiles the same program with STUDY_MODE: each covered pixel holds
 (u', v', ray depth, texture fetches) instead of a colour; background pixels hold
@@ -94,7 +94,7 @@ def material_uniforms(material: Material, lights, camera: Camera, mesh: Mesh,
     """Every uniform value a program may read, by name (the program sets those it declares).
 
     Counts (iterations, steps) are ints (plan.GLSL_TYPES); the shader clamps them in float to
-    [0, MAX_STEPS_BOUND] (conventions.md).
+    [0, MAX_STEPS_BOUND] (docs/conventions.md).
     """
     model = np.eye(4) if model is None else np.asarray(model, dtype=np.float64)
     values = {

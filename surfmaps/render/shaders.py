@@ -3,7 +3,7 @@
 The library has one vertex and one fragment source (``shaders/surfmaps.vert.glsl``,
 ``shaders/surfmaps.frag.glsl``, loaded with importlib.resources). A material gets only the code
 paths it uses: ``plan.needs(material).defines`` are inserted right after the ``#version`` line
-(conventions.md, "Shaders"). The same text is what the glTF/OSG writers embed, so a baked asset
+(docs/conventions.md, "Shaders"). The same text is what the glTF/OSG writers embed, so a baked asset
 and the preview run the same program::
 
     from surfmaps import plan

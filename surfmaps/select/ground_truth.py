@@ -1,7 +1,7 @@
 """Exact ray / height-field intersections for the study (float64, vectorised over rays).
 
 The height field is the one the renderer samples: GL_LINEAR + GL_REPEAT, no mipmaps, texel
-centres at ((i + ½)/W, (j + ½)/H) (conventions.md, OpenGL 4.5 core 8.14.2). In texel-centre
+centres at ((i + ½)/W, (j + ½)/H) (docs/conventions.md, OpenGL 4.5 core 8.14.2). In texel-centre
 coordinates x = u·W − ½, y = v·H − ½ (v up, so y indexes the image rows bottom-up) the field
 is, inside the cell [i, i+1] × [j, j+1] with fx = x − i, fy = y − j,
 
@@ -27,7 +27,7 @@ of f' there: for α > 0 the smaller root is an *exit* (f goes from ≥ 0 to < 0,
 the solid) and the larger an *entry*; for α < 0 the other way round; a linear root is an entry
 when β > 0. So a cell has at most one candidate of each kind.
 
-Geometry (conventions.md, methods.md): the polygon is at h = 1, the relief of depth ``scale``
+Geometry (docs/conventions.md, docs/methods.md): the polygon is at h = 1, the relief of depth ``scale``
 UV units lies below it, a view ray enters at uv at height 1 and falls. Its parameter s is the
 depth below the polygon in height units (the reference's ``depth``): P(s) = uv − V.xy/V.z ·
 scale · s, R(s) = 1 − s. A light ray rises from the hit: P(t) = uv + L.xy/L.z · scale · t,
@@ -322,7 +322,7 @@ def first_hit(height: np.ndarray, uv, view, scale: float, *, exits: bool = True,
     height (H, W) in [0, 1], row 0 = top; uv (n, 2) v-up entry points on the polygon (h = 1);
     view (n, 3) unit tangent-space vectors toward the eye (or (3,) for all); scale: relief depth
     in UV units (z = scale·h). The ray is P(s) = uv − V.xy/V.z·scale·s at height 1 − s
-    (methods.md, POM's ray). Returns a ViewHit. Rays with V.z ≤ 0 never enter the relief from
+    (docs/methods.md, POM's ray). Returns a ViewHit. Rays with V.z ≤ 0 never enter the relief from
     above: valid False. scale 0 (a flat polygon): every ray hits at depth 1 − h(uv) straight
     below its entry (the relief has no thickness, so the shift is 0).
     """

@@ -66,7 +66,7 @@ class MethodConfig:
 
 def crossing_texels(scale: float, size: int, elevation_deg: float) -> float:
     """Λ = scale · N · cot(elevation): texels the view ray's footprint crosses sideways while
-    it falls through the whole relief (= |PV.xy|·N, PV the parallax vector of methods.md)."""
+    it falls through the whole relief (= |PV.xy|·N, PV the parallax vector of docs/methods.md)."""
     e = math.radians(elevation_deg)
     if e <= 0:
         return math.inf

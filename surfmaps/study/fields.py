@@ -12,7 +12,7 @@ Each is chosen to stress one weakness of the linear-search methods:
 - ``grooves``: a plateau at 1 cut by 2-texel-wide grooves to 0 every 16 texels.
 - ``const0``, ``const_half``, ``const1``: constant maps (the exact hit is closed-form).
 - ``ramp16``: a sawtooth ramp in u quantised to 16 bits (closed-form hits away from the seam).
-- ``smooth8``: ``smooth`` quantised to 8 bits (the 8-bit error floor, conventions.md).
+- ``smooth8``: ``smooth`` quantised to 8 bits (the 8-bit error floor, docs/conventions.md).
 - ``sample:<name>``: a map from sample_textures/ (surfmaps.io.read_height), resampled to N.
 
 Texel-frequency fields of issue 14 (``EXACTNESS_FIELDS``, not in the default grid: they are

@@ -40,7 +40,7 @@ from surfmaps.study import filters, glsl, stiff
 SCHEMA = "surfmaps.study.report/2"
 SCALES = (0.01, 0.05, 0.1, 0.2)
 #: Fields whose truth is another field: the 8-bit copy is judged against the float surface it
-#: encodes, so its rows show the 8-bit error floor (conventions.md).
+#: encodes, so its rows show the 8-bit error floor (docs/conventions.md).
 TRUTH_OF = {"smooth8": "smooth"}
 
 

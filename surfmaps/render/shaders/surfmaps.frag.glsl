@@ -10,7 +10,7 @@
 //   and the ray's inputs as the fragment computed them (entry uv, tangent-space view) to
 //   attachments 1 and 2, so the CPU reference can trace from the very same float32 inputs.
 //
-// Methods (methods.md; thesis section numbers):
+// Methods (docs/methods.md; thesis section numbers):
 //   2.1  Phong (Phong 1973) / Blinn-Phong (Blinn 1977), point lights with attenuation
 //   2.2  normal mapping, TBN = (T, B = w*cross(N, T), N); back-facing guard (3.1.2)
 //   2.3  parallax (Kaneko et al. 2001), offset limiting (Welsh 2004)
@@ -22,7 +22,7 @@
 //   -    maximum-mipmap relief tracing (Tevs, Ihrke & Seidel 2008; Drobot 2009): exact first
 //        hit with the bilinear height field over a max pyramid (docs/maxmip.md)
 // Every uniform is declared only under the defines of the methods that read it, so the program
-// holds exactly the uniforms the Plan lists. Robust forms (conventions.md): V.z and L.z clamped
+// holds exactly the uniforms the Plan lists. Robust forms (docs/conventions.md): V.z and L.z clamped
 // away from 0 before dividing, N.V clamped before the step mix, step counts clamped in float and
 // looped to compile-time bounds, guarded refinement divisions, textureGrad with derivatives taken
 // before any loop, fallbacks for zero-length vectors and degenerate tangent frames.
@@ -820,7 +820,7 @@ void main() {
     base_color = textureGrad(u_base_color_map, uv, g_duv_dx, g_duv_dy).rgb;
 #endif
     float shininess = max(u_shininess, 1e-3);
-    // Ambient once (methods.md 2.1): M_a * sum of the lights' ambient colours, unattenuated
+    // Ambient once (docs/methods.md 2.1): M_a * sum of the lights' ambient colours, unattenuated
     // and unshadowed (the thesis' shader adds it per light; the sum is the same number).
     vec3 ambient_light = vec3(0.0);
     vec3 lit = vec3(0.0);

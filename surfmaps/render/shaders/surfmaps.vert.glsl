@@ -4,8 +4,8 @@
 //
 // Passes the world position, the mesh normal and (with USE_NORMAL_MAP) the tangent with its
 // handedness w to the fragment shader, which builds TBN = (T, B, N) with B = w * cross(N, T)
-// (conventions.md; the thesis interpolates the TBN matrix rather than 8 tangent-space light
-// vectors, methods.md 2.1). View and light vectors are formed per fragment from the world
+// (docs/conventions.md; the thesis interpolates the TBN matrix rather than 8 tangent-space light
+// vectors, docs/methods.md 2.1). View and light vectors are formed per fragment from the world
 // position, so they are exact for any light count.
 
 in vec3 a_position;
