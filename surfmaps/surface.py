@@ -16,7 +16,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from surfmaps import encoding_choice, io, normals, srgb
+from surfmaps import encoding_choice, io, normal_fit, normals, srgb
 from surfmaps.errors import UsageError
 from surfmaps.materials import (AUTO, AUTO_BITS, NORMAL_MAPPED_METHODS, PARALLAX_METHODS,
                                 Material)
@@ -69,6 +69,24 @@ def read_supplied_rgb(path, convention: str = "opengl") -> np.ndarray:
     elif convention != "opengl":
         raise UsageError(f"normal_convention must be opengl or directx, not {convention!r}")
     return rgb
+
+
+def supplied_normal_warning(material: Material) -> str | None:
+    """A warning when a material's supplied ``normal_map`` looks like the other green
+    convention than its ``normal_convention`` says (normal_fit.check_green_convention: the curl
+    of the slopes it implies, read after the declared conversion), else None (it agrees, or the
+    map cannot tell: flat or separable relief)."""
+    if not material.normal_map:
+        return None
+    normal = normals.decode(read_supplied_rgb(material.normal_map, material.normal_convention))
+    check = normal_fit.check_green_convention(normal)
+    if check.convention != "directx":
+        return None
+    other = "opengl" if material.normal_convention == "directx" else "directx"
+    return (f"{material.normal_map}: its green channel looks inverted for normal_convention = "
+            f"\"{material.normal_convention}\" (the slopes it implies curl {1 / check.ratio:.3g}× "
+            f"less read the other way); if it is a {other} map, say normal_convention = "
+            f"\"{other}\"")
 
 
 def material_floats(source) -> tuple[np.ndarray, np.ndarray | None]:

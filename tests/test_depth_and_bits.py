@@ -106,3 +106,29 @@ def test_normal_and_pack_take_invert(tmp_path):
         a = io.read_image(tmp_path / f"{command}_height.png").pixels
         b = io.read_image(tmp_path / f"{command}_depth.png").pixels
         assert np.abs(a - b).max() <= 1.5 / 255   # one 8-bit code after two roundings
+
+
+def non_separable_normal(size=64):
+    """Exact OpenGL normals of h = 0.1 sin(2πu) sin(2πv) (d²h/dudv ≠ 0: the curl test can tell)."""
+    u = (np.arange(size) + 0.5) / size
+    v = 1.0 - (np.arange(size) + 0.5) / size
+    uu, vv = np.meshgrid(u, v)
+    tau = 2 * np.pi
+    n = np.stack([-0.1 * tau * np.cos(tau * uu) * np.sin(tau * vv),
+                  -0.1 * tau * np.sin(tau * uu) * np.cos(tau * vv), np.ones_like(uu)], -1)
+    return (n / np.linalg.norm(n, axis=-1, keepdims=True)).astype(np.float32)
+
+
+def test_a_normal_map_with_the_wrong_convention_is_flagged_on_bake(tmp_path):
+    normal = non_separable_normal()
+    io.write_image(tmp_path / "dx_normal.png", normals.encode(normals.flip_green(normal), 8),
+                   bits=8)
+    declared_wrong = write_material(tmp_path, "w", 'method = "normal"\n'
+                                                   'normal_map = "dx_normal.png"\n')
+    _, result = baked_texture(tmp_path, declared_wrong)
+    assert any("green channel looks inverted" in w and 'normal_convention = "directx"' in w
+               for w in result.warnings), result.warnings
+    declared_right = write_material(tmp_path, "r", 'method = "normal"\nnormal_map = '
+                                                   '"dx_normal.png"\nnormal_convention = "directx"\n')
+    _, result = baked_texture(tmp_path, declared_right)
+    assert not any("green channel" in w for w in result.warnings)

@@ -32,7 +32,7 @@ from surfmaps.inputs import load_bake_input  # noqa: F401  (re-exported: the bak
 from surfmaps.materials import AUTO, AUTO_BITS, PRIMITIVES, Material, Scene, SceneMesh
 from surfmaps.meshes import Mesh
 from surfmaps.select import budget
-from surfmaps.surface import resolve_material_bits
+from surfmaps.surface import resolve_material_bits, supplied_normal_warning
 
 #: Output formats: binary glTF, glTF JSON + .bin + textures, OpenSceneGraph ASCII.
 FORMATS = ("glb", "gltf", "osgt")
@@ -248,6 +248,11 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     # method choice measures the height as the texture will store it).
     scene = resolve_bits(scene, result)
     scene = resolve_auto(scene, result)
+    used = dict.fromkeys(item.material for item in scene.meshes)
+    for name in used:
+        warning = supplied_normal_warning(scene.materials[name])
+        if warning:
+            result.warnings.append(warning)
     for fmt in formats:
         target = _target(fmt)
         if target not in result.plans:
