@@ -21,7 +21,8 @@ Malformed input raises MeshError (or ResourceError for references) naming the fi
 
 Edits: ``read_accessor`` (numpy, sparse applied, normalised integers as float32 on request),
 ``add_accessor`` (new data appended to the document's new-data area), ``set_accessor`` (replace
-an accessor in its slot, so every reference to the index stays valid). ``save`` (in
+an accessor in its slot, so every reference to the index stays valid) live with the
+``GltfDocument`` record in ``surfmaps.gltf_accessors`` and are re-exported here. ``save`` (in
 ``surfmaps.gltf_save``) writes .glb or .gltf (+ one .bin, external images copied beside it or
 kept where they are) atomically: every file is first written to a temporary file in its target
 folder, and only when all of them are complete are they renamed into place (the .gltf last).
@@ -32,23 +33,30 @@ from __future__ import annotations
 import json
 import os
 import struct
-from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
 from surfmaps import resources
-from surfmaps.errors import MeshError, UsageError
+from surfmaps.errors import MeshError
+from surfmaps.gltf_accessors import (  # noqa: F401 (re-exported: gltf_document's public names)
+    ARRAY_BUFFER,
+    COMPONENT_DTYPES,
+    COMPONENT_NAMES,
+    ELEMENT_ARRAY_BUFFER,
+    FLOAT,
+    INDEX_COMPONENTS,
+    TYPE_SHAPES,
+    UNSIGNED_INT,
+    GltfDocument,
+    _append_view,
+    _view_bytes,
+    add_accessor,
+    element_size,
+    make_accessor,
+    read_accessor,
+    set_accessor,
+)
 
-COMPONENT_DTYPES = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16,
-                    5125: np.uint32, 5126: np.float32}
-COMPONENT_NAMES = {5120: "BYTE", 5121: "UNSIGNED_BYTE", 5122: "SHORT", 5123: "UNSIGNED_SHORT",
-                   5125: "UNSIGNED_INT", 5126: "FLOAT"}
-TYPE_SHAPES = {"SCALAR": (1, 1), "VEC2": (2, 1), "VEC3": (3, 1), "VEC4": (4, 1),
-               "MAT2": (2, 2), "MAT3": (3, 3), "MAT4": (4, 4)}  # (rows, columns)
-INDEX_COMPONENTS = (5121, 5123, 5125)
-FLOAT, UNSIGNED_INT = 5126, 5125
-ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
 MODE_NAMES = {0: "POINTS", 1: "LINES", 2: "LINE_LOOP", 3: "LINE_STRIP", 4: "TRIANGLES",
               5: "TRIANGLE_STRIP", 6: "TRIANGLE_FAN"}
 
@@ -69,31 +77,6 @@ COMPRESSION_EXTENSIONS = frozenset({"KHR_draco_mesh_compression", "EXT_meshopt_c
                                     "KHR_meshopt_compression"})
 
 _JSON_CHUNK, _BIN_CHUNK = 0x4E4F534A, 0x004E4942
-
-
-@dataclass
-class GltfDocument:
-    """One glTF asset in memory. json: the document dict (edit it in place); buffers: the bytes
-    of each buffer (exactly byteLength long); appended: bytes of buffer views added by
-    ``add_accessor``, stored after the input buffers on save; image_files: the resolved
-    external file behind each image with a file URI; path: the named input; policy: the
-    resource policy its references were checked with."""
-
-    path: str
-    json: dict
-    buffers: list[bytes]
-    policy: resources.ResourcePolicy
-    image_files: dict[int, Path] = field(default_factory=dict)
-    appended: bytearray = field(default_factory=bytearray)
-    _appended_views: set = field(default_factory=set)
-
-    def items(self, key: str) -> list:
-        """A top-level array of the document (``[]`` when absent)."""
-        value = self.json.get(key)
-        return value if isinstance(value, list) else []
-
-    def fail(self, message: str) -> MeshError:
-        return MeshError(message, path=self.path)
 
 
 # ------------------------------------------------------------------------------------------
@@ -226,16 +209,6 @@ def _count(value, minimum: int = 1) -> bool:
     return isinstance(value, int) and not isinstance(value, bool) and value >= minimum
 
 
-def element_size(accessor: dict) -> int:
-    """Bytes of one element, with the column padding glTF requires for 1- and 2-byte matrices."""
-    rows, columns = TYPE_SHAPES[accessor["type"]]
-    size = np.dtype(COMPONENT_DTYPES[accessor["componentType"]]).itemsize
-    column = rows * size
-    if columns > 1:
-        column += -column % 4
-    return column * columns
-
-
 def validate(doc: GltfDocument) -> None:
     """Check buffer views, accessors and primitives against the glTF 2.0 rules (see module)."""
     views = doc.items("bufferViews")
@@ -359,59 +332,7 @@ def _check_primitive(doc: GltfDocument, what: str, prim) -> None:
 
 
 # ------------------------------------------------------------------------------------------
-# reading and adding accessors
-
-
-def _view_bytes(doc: GltfDocument, index: int) -> bytes | bytearray:
-    view = doc.items("bufferViews")[index]
-    if index in doc._appended_views:
-        start = view.get("byteOffset", 0) - sum(map(len, doc.buffers))
-        return doc.appended[start:start + view["byteLength"]]
-    data = doc.buffers[view["buffer"]]
-    start = view.get("byteOffset", 0)
-    return data[start:start + view["byteLength"]]
-
-
-def read_accessor(doc: GltfDocument, index: int, *, normalize: bool = True) -> np.ndarray:
-    """Accessor ``index`` as a (count, components) array (matrices flattened column by column).
-
-    Sparse substitutions are applied. normalize=True: normalised integers become float32 in
-    [0, 1] / [-1, 1] (glTF's ``max(c / (2^(b−1) − 1), −1)`` rule for signed ones) and FLOAT is
-    float32; normalize=False: the stored component type (for copying data unchanged).
-    An accessor without a bufferView reads as zeros, as the spec says.
-    """
-    accessor = doc.items("accessors")[index]
-    dtype = np.dtype(COMPONENT_DTYPES[accessor["componentType"]]).newbyteorder("<")
-    rows, columns = TYPE_SHAPES[accessor["type"]]
-    count, size = accessor["count"], element_size(accessor)
-    if "bufferView" in accessor:
-        view = doc.items("bufferViews")[accessor["bufferView"]]
-        data = _view_bytes(doc, accessor["bufferView"])
-        stride = view.get("byteStride") or size
-        column_stride = size // columns
-        array = np.ndarray((count, columns, rows), dtype=dtype, buffer=bytes(data),
-                           offset=accessor.get("byteOffset", 0),
-                           strides=(stride, column_stride, dtype.itemsize)).reshape(count, -1).copy()
-    else:
-        array = np.zeros((count, rows * columns), dtype)
-    sparse = accessor.get("sparse")
-    if sparse is not None:
-        n = sparse["count"]
-        idx_type = np.dtype(COMPONENT_DTYPES[sparse["indices"]["componentType"]]).newbyteorder("<")
-        idx = np.frombuffer(bytes(_view_bytes(doc, sparse["indices"]["bufferView"])), idx_type, n,
-                            sparse["indices"].get("byteOffset", 0)).astype(np.int64)
-        values = np.frombuffer(bytes(_view_bytes(doc, sparse["values"]["bufferView"])), dtype,
-                               n * rows * columns, sparse["values"].get("byteOffset", 0))
-        if idx.max() >= count or np.any(np.diff(idx) <= 0):
-            raise doc.fail(f"accessors[{index}].sparse.indices must increase strictly and stay "
-                           f"below count {count}")
-        array[idx] = values.reshape(n, -1)
-    if not normalize:
-        return array
-    if accessor.get("normalized"):
-        limit = float(np.iinfo(dtype).max)
-        return np.maximum(array.astype(np.float32) / np.float32(limit), np.float32(-1.0))
-    return array.astype(np.float32) if dtype.kind == "f" else array
+# images, textures and extensions (accessors: surfmaps.gltf_accessors)
 
 
 def image_bytes(doc: GltfDocument, index: int) -> bytes:
@@ -426,58 +347,6 @@ def image_bytes(doc: GltfDocument, index: int) -> bytes:
     view = image.get("bufferView")
     _view(doc, view, f"images[{index}]")  # checks the index
     return bytes(_view_bytes(doc, view))
-
-
-def _append_view(doc: GltfDocument, data: bytes, target: int | None) -> int:
-    doc.appended.extend(b"\0" * (-len(doc.appended) % 4))
-    view = {"buffer": 0, "byteOffset": sum(map(len, doc.buffers)) + len(doc.appended),
-            "byteLength": len(data)}
-    if target is not None:
-        view["target"] = target
-    doc.appended.extend(data)
-    doc.json.setdefault("bufferViews", []).append(view)
-    doc._appended_views.add(len(doc.json["bufferViews"]) - 1)
-    return len(doc.json["bufferViews"]) - 1
-
-
-def make_accessor(doc: GltfDocument, array: np.ndarray, kind: str, component_type: int = FLOAT, *,
-                  normalized: bool = False, target: int | None = ARRAY_BUFFER,
-                  bounds: bool = False) -> dict:
-    """A new tightly packed accessor (dict) over ``array`` (count, components), its data
-    appended as a new buffer view. bounds=True adds min/max (required for POSITION)."""
-    dtype = np.dtype(COMPONENT_DTYPES[component_type]).newbyteorder("<")
-    values = np.ascontiguousarray(np.asarray(array).reshape(len(array), -1), dtype=dtype)
-    if TYPE_SHAPES[kind][1] > 1 and dtype.itemsize < 4:
-        raise UsageError("padded matrix accessors are not written")
-    accessor = {"bufferView": _append_view(doc, values.tobytes(), target),
-                "componentType": component_type, "count": int(len(values)), "type": kind}
-    if normalized:
-        accessor["normalized"] = True
-    if bounds:
-        cast = float if dtype.kind == "f" else int
-        accessor["min"] = [cast(v) for v in values.min(axis=0)]
-        accessor["max"] = [cast(v) for v in values.max(axis=0)]
-    return accessor
-
-
-def add_accessor(doc: GltfDocument, array: np.ndarray, kind: str, component_type: int = FLOAT,
-                 **options) -> int:
-    """Append a new accessor over ``array``; returns its index (see ``make_accessor``)."""
-    doc.json.setdefault("accessors", []).append(make_accessor(doc, array, kind, component_type, **options))
-    return len(doc.json["accessors"]) - 1
-
-
-def set_accessor(doc: GltfDocument, index: int, array: np.ndarray, kind: str,
-                 component_type: int = FLOAT, **options) -> int:
-    """Replace accessor ``index`` in its slot by new data (its name and extras kept), so every
-    reference to it stays valid. The old data stays in the buffer, unreferenced by it."""
-    old = doc.items("accessors")[index]
-    new = make_accessor(doc, array, kind, component_type, **options)
-    for key in ("name", "extras"):
-        if key in old:
-            new[key] = old[key]
-    doc.json["accessors"][index] = new
-    return index
 
 
 def add_image(doc: GltfDocument, data: bytes, mime_type: str, *, name: str | None = None) -> int:

@@ -8,6 +8,12 @@ sRGB/gAMA chunks (docs/peers.md: without them packed RGBA loses up to 61,100 of 
 Reading returns float32 in [0, 1] for integer files (code / (2^bits - 1)); float files are kept as
 they are. Writing quantises with ``round(value * (2^bits - 1))``. All writes are atomic: a temporary
 file in the target folder, renamed over the target only when it is complete.
+
+It stays the only module that touches image files: every image read or write goes through
+the functions below, and its two private helpers act only on paths it hands them —
+``surfmaps._png`` encodes pixels into the temporary file ``write_images`` gives it, and
+``surfmaps._io_atomic`` makes, renames and removes that temporary (``atomic_path``,
+``check_output`` and ``temporary_affixes`` live there and are re-exported here).
 """
 
 from __future__ import annotations
@@ -22,6 +28,13 @@ from pathlib import Path
 import numpy as np
 
 from surfmaps import _png
+from surfmaps._io_atomic import (  # noqa: F401 (re-exported: io's public names)
+    _replace,
+    _temporary_beside,
+    atomic_path,
+    check_output,
+    temporary_affixes,
+)
 from surfmaps.errors import (
     ImageFormatError,
     ImageReadError,
@@ -391,93 +404,6 @@ def _sample_type_for(path: str, bits: int | str) -> str:
         allowed = ", ".join(WRITE_FORMATS[ext])
         raise UsageError(f"{path}: '{ext}' files take sample types {allowed}, not {bits!r}")
     return sample_type
-
-
-def _current_umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-#: Longest file name most file systems take (NAME_MAX); temporary names are kept within it.
-_NAME_MAX = 255
-#: mkstemp's random part: 8 characters.
-_RANDOM_CHARS = 8
-
-
-def temporary_affixes(target: str | os.PathLike) -> tuple[str, str]:
-    """(prefix, suffix) of the temporary names ``atomic_path`` makes for ``target``: the name is
-    prefix + 8 random characters + suffix, in target's folder, ``.STEM.XXXXXXXX.tmpEXT``.
-
-    The stem is shortened (from its end) when the whole name would pass the file system's name
-    limit, so an output whose own name fits always gets a temporary that fits. A batch that
-    sweeps up a killed run's leftovers matches exactly these.
-    """
-    name = os.path.basename(os.fspath(target))
-    stem, ext = os.path.splitext(name)
-    suffix = f".tmp{ext}"
-    room = _NAME_MAX - len(suffix.encode()) - _RANDOM_CHARS - 2  # the two dots around the stem
-    encoded = stem.encode()
-    if len(encoded) > room:
-        stem = encoded[:max(room, 0)].decode("utf-8", "ignore")
-    return f".{stem}.", suffix
-
-
-@contextlib.contextmanager
-def _temporary_beside(target: str):
-    """A fresh temporary file path in target's folder (same ending), removed on exit unless it
-    was renamed away."""
-    folder = os.path.dirname(os.path.abspath(target))
-    if not os.path.isdir(folder):
-        raise ImageWriteError("output folder does not exist", path=target)
-    prefix, suffix = temporary_affixes(target)
-    try:
-        handle, temp = tempfile.mkstemp(prefix=prefix, suffix=suffix, dir=folder)
-    except OSError as error:
-        raise ImageWriteError(f"cannot write into its folder: {error.strerror or error}",
-                              path=target) from None
-    os.close(handle)
-    try:
-        # mkstemp makes the file 0600; give it the mode a plain open() would (0666 & ~umask).
-        os.chmod(temp, 0o666 & ~_current_umask())
-        yield temp
-    finally:
-        with contextlib.suppress(FileNotFoundError):
-            os.remove(temp)
-
-
-def _replace(temp: str, target: str) -> None:
-    try:
-        os.replace(temp, target)
-    except OSError as error:
-        reason = "is a folder" if os.path.isdir(target) else (error.strerror or str(error))
-        raise ImageWriteError(f"cannot write: {reason}", path=target) from None
-
-
-@contextlib.contextmanager
-def atomic_path(target: str | os.PathLike):
-    """Yield a temporary path beside ``target`` (same ending); rename it over ``target`` on success.
-
-    On any exception the temporary file is removed and ``target`` is left untouched, so a reader
-    never sees a half-written file. Temporary names follow ``temporary_affixes``.
-    """
-    target = os.fspath(target)
-    with _temporary_beside(target) as temp:
-        yield temp
-        _replace(temp, target)
-
-
-def check_output(path: str | os.PathLike) -> str:
-    """Check, before any long computation, that ``path`` can be written: its folder exists and
-    takes a new file (tried for real: a temporary file is made and removed), and path is not a
-    folder. Returns the path; raises ImageWriteError naming it otherwise.
-    """
-    path = os.fspath(path)
-    if os.path.isdir(path):
-        raise ImageWriteError("is a folder, not a file name", path=path)
-    with _temporary_beside(path):
-        pass
-    return path
 
 
 #: The first bytes of every JPEG file (SOI marker, then the first segment's marker).
