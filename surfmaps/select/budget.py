@@ -5,6 +5,12 @@ for one height field and scale, an ``error_budget`` in texels and the grazing el
 budget is stated at, keep the configurations whose worst-azimuth p95 UV error is within the
 budget at that elevation and at every measured elevation above it, and pick the one with the
 fewest fetches per pixel at that elevation (the 8×4 group maximum by default: what a GPU pays).
+
+``resolve_material`` (what the baker calls) screens every configuration on the point p95 of
+32² stratified-jittered rays per view (surfmaps.select.rays), then accepts a configuration
+only where the 95 % upper confidence bound on its p95 (the distribution-free order-statistic
+bound, surfmaps.select.rays.quantile_upper_bound) is within the budget on a fresh set of 64²
+rays per view, drawn from a seed derived from the first (both seeds are recorded).
 The baker's side (a Material field, plan.needs, the bake report) belongs to the materials and
 plan modules; this function is what they would call.
 """
@@ -20,6 +26,7 @@ from surfmaps.errors import MaterialError
 from surfmaps.materials import AUTO, AUTO_BITS, PYRAMID_METHODS
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import measure
+from surfmaps.select import rays as rays_module
 from surfmaps.select.measure import worst_over_azimuths
 from surfmaps.surface import material_height  # noqa: F401  (re-exported: part of the auto API)
 from surfmaps.surface import resolve_material_bits
@@ -28,8 +35,12 @@ from surfmaps.surface import resolve_material_bits
 @dataclass
 class Choice:
     """label/method/params of the chosen configuration (None when nothing meets the budget),
-    its error (texels) and cost (fetches) at the stated elevation; left_out: [{label, error,
-    cost, reason}] for every other configuration, cheapest first."""
+    its error (texels: the ``statistic`` it was chosen on, worst over the views) and cost
+    (fetches) at the stated elevation; left_out: [{label, error, cost, reason}] for every
+    other configuration, cheapest first (error None where too few valid rays gave no bound);
+    statistic: the key of uv_error_texels compared with the budget; seeds: {pass: seed} of
+    the rays measured, rays: {pass: rays per view}; p95_texels: the point p95 of the pass
+    that chose (worst over the views)."""
 
     label: str | None
     method: str | None
@@ -37,11 +48,16 @@ class Choice:
     error_texels: float
     fetches: float
     left_out: list = field(default_factory=list)
+    statistic: str = "p95"
+    seeds: dict = field(default_factory=dict)
+    rays: dict = field(default_factory=dict)
+    p95_texels: float | None = None
 
     def as_dict(self) -> dict:
         return {"label": self.label, "method": self.method, "params": self.params,
                 "error_texels": self.error_texels, "fetches": self.fetches,
-                "left_out": self.left_out}
+                "left_out": self.left_out, "statistic": self.statistic, "seeds": self.seeds,
+                "rays": self.rays, "p95_texels": self.p95_texels}
 
 
 def cheapest(rows, *, field_name: str, scale: float, budget_texels: float,
@@ -50,7 +66,8 @@ def cheapest(rows, *, field_name: str, scale: float, budget_texels: float,
     """The cheapest configuration of ``rows`` (report rows) meeting the budget (module doc).
 
     field_name, scale: which field's rows; statistic: key of uv_error_texels; cost: key of
-    fetches; methods: restrict to these method names. Raises ValueError when the rows have
+    fetches; methods: restrict to these method names. A missing or None statistic (too few
+    valid rays for a bound) never meets the budget. Raises ValueError when the rows have
     no data at ``elevation_deg`` for that field and scale."""
     merged = worst_over_azimuths([r for r in rows if r["field"] == field_name
                                   and r["scale"] == scale
@@ -65,32 +82,48 @@ def cheapest(rows, *, field_name: str, scale: float, budget_texels: float,
         if at is None:
             continue
         above = [r for k, r in merged.items() if k[2] == label and k[3] >= elevation_deg]
-        worst = max(r["uv_error_texels"][statistic] for r in above)
+        worst = max(_statistic(r, statistic) for r in above)
+        p95 = max(r["uv_error_texels"]["p95"] for r in above)
         spend = at["fetches"].get(cost, at["fetches"]["mean"])
-        candidates.append((spend, worst, label, at))
+        candidates.append((spend, worst, label, at, p95))
     candidates.sort(key=lambda c: (c[0], c[1]))
     chosen = next((c for c in candidates if c[1] <= budget_texels), None)
     left_out = []
-    for spend, worst, label, _row in candidates:
+    for spend, worst, label, _row, _p95 in candidates:
         if chosen is not None and label == chosen[2]:
             continue
-        reason = (f"{statistic} {worst:.3g} texels > budget {budget_texels:g}"
-                  if worst > budget_texels else "costs more")
-        left_out.append({"label": label, "error": worst, "cost": spend, "reason": reason})
+        if worst == float("inf"):
+            reason = f"too few valid rays for a {statistic}"
+        elif worst > budget_texels:
+            reason = f"{statistic} {worst:.3g} texels > budget {budget_texels:g}"
+        else:
+            reason = "costs more"
+        left_out.append({"label": label, "error": worst if worst != float("inf") else None,
+                         "cost": spend, "reason": reason})
     if chosen is None:
-        return Choice(None, None, {}, float("nan"), float("nan"), left_out)
-    spend, worst, label, row = chosen
-    return Choice(label, row["method"], dict(row["params"]), worst, spend, left_out)
+        return Choice(None, None, {}, float("nan"), float("nan"), left_out, statistic)
+    spend, worst, label, row, p95 = chosen
+    return Choice(label, row["method"], dict(row["params"]), worst, spend, left_out, statistic,
+                  p95_texels=p95)
+
+
+def _statistic(row, statistic: str) -> float:
+    """row's uv_error_texels[statistic], +inf where it is missing or None (no bound)."""
+    value = row["uv_error_texels"].get(statistic)
+    return float("inf") if value is None else float(value)
 
 
 def choose_for_height(height, scale: float, *, budget_texels: float, elevation_deg: float,
                       configs=None, rays: int = 32, azimuths=(0.0, 45.0),
-                      elevations=None, cost: str = "group_max_mean") -> Choice:
+                      elevations=None, cost: str = "group_max_mean", seed: int = 0,
+                      statistic: str = "p95") -> Choice:
     """Measure ``configs`` (default: measure.method_grid()) on this height map at the stated
     elevation and every study elevation above it, then pick with ``cheapest``.
 
     height (H, W) in [0, 1] (the material's own map; tiling for maxmip, any size),
-    scale its relief depth, rays² entry points per view. About 1–3 s at 256² on one core.
+    scale its relief depth, rays² stratified-jittered entry points per view from ``seed``
+    (the same for every view); statistic: "p95" (point estimate) or "p95_upper" (its 95 %
+    upper confidence bound). About 1–3 s at 256² on one core.
     This is what a baker would call for ``method = "auto"`` with ``error_budget`` (texels) at
     ``elevation_deg``; the returned Choice lists what it left out and why."""
     height = np.asarray(height, dtype=np.float32)
@@ -99,7 +132,8 @@ def choose_for_height(height, scale: float, *, budget_texels: float, elevation_d
         elevations = [e for e in measure.ELEVATIONS_DEG if e >= elevation_deg]
         if elevation_deg not in elevations:
             elevations.append(float(elevation_deg))
-    options = measure.MeasureOptions(rays=(rays, rays), methods=configs, soft_samples=1)
+    options = measure.MeasureOptions(rays=(rays, rays), methods=configs, soft_samples=1,
+                                     seed=int(seed))
     sampler = SurfaceSampler(measure.surface_map(height, scale))
     rows = []
     for elevation in elevations:
@@ -108,8 +142,10 @@ def choose_for_height(height, scale: float, *, budget_texels: float, elevation_d
                                                azimuth, options)
             rows += [{"field": "material", "scale": scale, "elevation_deg": elevation,
                       "azimuth_deg": azimuth, **row} for row in part]
-    return cheapest(rows, field_name="material", scale=scale, budget_texels=budget_texels,
-                    elevation_deg=elevation_deg, cost=cost)
+    choice = cheapest(rows, field_name="material", scale=scale, budget_texels=budget_texels,
+                      elevation_deg=elevation_deg, cost=cost, statistic=statistic)
+    choice.seeds, choice.rays = {"choose": int(seed)}, {"choose": int(rays) ** 2}
+    return choice
 
 
 #: Material fields a study configuration sets (MethodConfig.material); resolve_material copies
@@ -158,7 +194,8 @@ def auto_configs(material, size: int, configs=None) -> tuple:
 
 
 def resolve_material(material, *, rays: int = 32, confirm_rays: int | None = 64,
-                     azimuths=(0.0, 45.0), configs=None, height=None, batch: int = 4):
+                     azimuths=(0.0, 45.0), configs=None, height=None, batch: int = 4,
+                     seed: int = 0):
     """(concrete Material, Choice) for a ``method = "auto"`` material.
 
     Measures ``auto_configs`` on the material's own height map (``material_height``; or
@@ -168,14 +205,17 @@ def resolve_material(material, *, rays: int = 32, confirm_rays: int | None = 64,
     iterations, refinement steps and texel tolerance as measured), ``error_budget`` kept for
     the record.
 
-    confirm_rays: the p95 of a regular rays² grid varies with the grid on maps with periodic
-    thin features (bricks' mortar, plank gaps: pom-22 on bricks at 20° is 0.51 texel on 32²,
-    1.18 on 64²), so the candidates within budget on the coarse grid are re-measured, cheapest
-    first and ``batch`` at a time, on the study's confirm_rays² grid, and the first batch with
-    one within budget there gives the choice (its error and fetches are the confirm grid's).
-    None skips this. About 1–5 s at 512² (32² + 64²) on one core. A material whose method is
-    not "auto" comes back unchanged with Choice None. Raises MaterialError when no
-    configuration meets the budget."""
+    The rays are stratified-jittered (surfmaps.select.rays) from ``seed``. The rays² pass
+    screens on the point p95; confirm_rays: the candidates whose p95 is within budget there
+    are re-measured, cheapest first and ``batch`` at a time, on confirm_rays² fresh rays
+    (seed ``rays.derived_seed(seed, 1)``), where a candidate is accepted only if the 95 %
+    upper confidence bound on its p95 (``rays.quantile_upper_bound``, worst over the views)
+    is within the budget; the first batch with one accepted gives the choice (its error, the
+    bound, and fetches are the confirm pass's). Each candidate the confirm pass tests whose
+    true p95 exceeds the budget at some view is accepted with probability ≤ 5 %. None skips
+    the confirmation (the choice is then the screen's point p95 alone). About 1–5 s at 512²
+    (32² + 64²) on one core. A material whose method is not "auto" comes back unchanged with
+    Choice None. Raises MaterialError when no configuration meets the budget."""
     if material.method != AUTO:
         return material, None
     if material.error_budget is None or not material.error_budget > 0:
@@ -189,11 +229,13 @@ def resolve_material(material, *, rays: int = 32, confirm_rays: int | None = 64,
     chosen_from = auto_configs(material, height.shape[1], configs)
     choice = choose_for_height(height, material.scale, budget_texels=material.error_budget,
                                elevation_deg=material.budget_elevation_deg,
-                               configs=chosen_from, rays=rays, azimuths=azimuths)
+                               configs=chosen_from, rays=rays, azimuths=azimuths, seed=seed)
     if choice.method is not None and confirm_rays:
-        choice = _confirm(height, material, choice, chosen_from, confirm_rays, azimuths, batch)
+        choice = _confirm(height, material, choice, chosen_from, confirm_rays, azimuths, batch,
+                          rays_module.derived_seed(seed, 1), screen=(seed, rays))
     if choice.method is None:
-        best = min(choice.left_out, key=lambda c: c["error"], default=None)
+        best = min((c for c in choice.left_out if c["error"] is not None),
+                   key=lambda c: c["error"], default=None)
         hint = (f" (most accurate: {best['label']}, p95 {best['error']:.3g} texels)"
                 if best else "")
         raise MaterialError(f"{material.name}: error_budget: no method meets "
@@ -208,22 +250,32 @@ def resolve_material(material, *, rays: int = 32, confirm_rays: int | None = 64,
 
 def auto_report(material, choice, seconds: float | None = None) -> dict:
     """The bake report's record of one auto choice (JSON-ready): budget, elevation, what was
-    chosen (label, method, params), its p95 error and fetches (8×4 group maximum, mean over
-    pixels) at that elevation, and every configuration left out with its reason."""
+    chosen (label, method, params), its error (``statistic``: the 95 % upper bound on the p95
+    after a confirmation pass) and point p95, fetches (8×4 group maximum, mean over pixels)
+    at that elevation, the seeds and rays per view of each pass (stratified-jittered,
+    surfmaps.select.rays), and every configuration left out with its reason."""
+    statistic = {"p95": "p95 UV error",
+                 "p95_upper": "95% upper confidence bound on the p95 UV error (order "
+                              "statistic, binomial)"}.get(choice.statistic, choice.statistic)
     return {"material": material.name, "error_budget_texels": material.error_budget,
             "elevation_deg": material.budget_elevation_deg, "chosen": choice.label,
             "method": choice.method, "params": choice.params,
-            "error_texels": choice.error_texels, "fetches": choice.fetches,
-            "statistic": "p95 UV error, worst azimuth, at and above the elevation",
+            "error_texels": choice.error_texels, "p95_texels": choice.p95_texels,
+            "fetches": choice.fetches,
+            "statistic": f"{statistic}, worst azimuth, at and above the elevation",
             "cost": "fetches per pixel, mean of 8x4 group maxima",
-            "seconds": seconds, "left_out": choice.left_out}
+            "rays": "stratified-jittered entry points", "seeds": choice.seeds,
+            "rays_per_view": choice.rays, "seconds": seconds, "left_out": choice.left_out}
 
 
-def _confirm(height, material, coarse: Choice, configs, rays: int, azimuths, batch: int
-             ) -> Choice:
-    """Re-measure the coarse grid's within-budget candidates (cheapest first, ``batch`` at a
-    time) on rays² and return the first batch's choice that still meets the budget; the
-    others are left out with the confirm grid's reason. Choice(None) when none does."""
+def _confirm(height, material, coarse: Choice, configs, rays: int, azimuths, batch: int,
+             seed: int, screen: tuple) -> Choice:
+    """Re-measure the coarse pass's within-budget candidates (cheapest first, ``batch`` at a
+    time) on rays² fresh rays from ``seed`` and return the first batch's choice whose p95
+    upper bound meets the budget; the others are left out with the confirm pass's reason.
+    Choice(None) when none does. screen: (seed, rays per side) of the coarse pass."""
+    seeds = {"screen": int(screen[0]), "confirm": int(seed)}
+    counts = {"screen": int(screen[1]) ** 2, "confirm": int(rays) ** 2}
     by_label = {c.label: c for c in configs}
     passing = [coarse.label] + [item["label"] for item in coarse.left_out
                                 if item["reason"] == "costs more"]
@@ -233,7 +285,8 @@ def _confirm(height, material, coarse: Choice, configs, rays: int, azimuths, bat
         fine = choose_for_height(height, material.scale, budget_texels=material.error_budget,
                                  elevation_deg=material.budget_elevation_deg,
                                  configs=[by_label[label] for label in labels], rays=rays,
-                                 azimuths=azimuths)
+                                 azimuths=azimuths, seed=seed, statistic="p95_upper")
+        fine.seeds, fine.rays = seeds, counts
         if fine.method is not None:
             rest = [item for item in coarse.left_out if item["label"] not in labels]
             fine.left_out = dropped + [dict(item, reason=f"{item['reason']} (on {rays}² rays)")
@@ -243,7 +296,8 @@ def _confirm(height, material, coarse: Choice, configs, rays: int, azimuths, bat
         dropped += [dict(item, reason=f"{item['reason']} on {rays}² rays (met it on the "
                                       f"coarser grid)") for item in fine.left_out]
     left_out = dropped + [item for item in coarse.left_out if item["label"] not in passing]
-    return Choice(None, None, {}, float("nan"), float("nan"), left_out)
+    return Choice(None, None, {}, float("nan"), float("nan"), left_out, "p95_upper", seeds,
+                  counts)
 
 
 def resolve_input(loaded: inputs.PreviewInput) -> inputs.PreviewInput:

@@ -7,9 +7,10 @@ merge both read their rows through.
 A view is orthographic: every ray of a configuration shares the tangent-space view vector
 V = (sin a·cos e, −cos a·cos e, sin e) of elevation e and azimuth a (the convention of
 surfmaps.render.camera.camera_for_view: azimuth 0 looks from the −v side toward +v), and the
-rays enter the polygon on a regular rows × cols grid of uvs over the unit square (shifted off
-the texel lattice so that no ray runs along a cell edge), stored row-major like an image so
-that the 8×4 pixel-group divergence proxy means what it does on a GPU.
+rays enter the polygon at stratified-jittered uvs (surfmaps.select.rays.stratified: one
+uniform point per cell of a rows × cols grid over the unit square, from the options' seed; a
+regular grid aliases with maps of the same period, issue 14 item 4), stored row-major like an
+image so that the 8×4 pixel-group divergence proxy means what it does on a GPU.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from surfmaps.reference import methods as reference
 from surfmaps.reference import parallax
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import ground_truth as gt
-from surfmaps.select import metrics
+from surfmaps.select import metrics, rays
 from surfmaps.surface import surface_map_from_height
 
 ELEVATIONS_DEG = (90.0, 60.0, 45.0, 30.0, 20.0, 10.0, 5.0, 3.0, 2.0, 1.0)
@@ -144,7 +145,8 @@ class MeasureOptions:
     StudyOptions, which has these fields and more). rays: (rows, cols) entry grid; methods:
     the configurations; light: (elevation, azimuth) degrees of the shadow light; shadow_steps:
     n_s of the thesis' soft shadow; soft_radius_deg / soft_samples: the disc light of the
-    soft-shadow truth; max_cells: ground-truth walk bound."""
+    soft-shadow truth; max_cells: ground-truth walk bound; seed: of the stratified-jittered
+    entry points (surfmaps.select.rays.stratified), the same for every view."""
 
     rays: tuple[int, int] = (64, 64)
     methods: tuple[MethodConfig, ...] = field(default_factory=method_grid)
@@ -153,6 +155,7 @@ class MeasureOptions:
     soft_radius_deg: float = 5.0
     soft_samples: int = 8
     max_cells: int = gt.MAX_CELLS
+    seed: int = 0
 
 
 def view_vector(elevation_deg: float, azimuth_deg: float = 0.0) -> np.ndarray:
@@ -163,11 +166,19 @@ def view_vector(elevation_deg: float, azimuth_deg: float = 0.0) -> np.ndarray:
 
 def entry_grid(rows: int, cols: int) -> np.ndarray:
     """(rows·cols, 2) entry uvs, row-major, row 0 = top (v near 1), cell-centred and shifted
-    by (0.1234, 0.0567) of a grid cell so that rays avoid the texel lattice."""
+    by (0.1234, 0.0567) of a grid cell so that rays avoid the texel lattice. A regular grid:
+    for tests that need fixed, evenly spaced rays; error statistics are measured on
+    ``entry_points`` (it aliases with maps of the grid's period)."""
     u = (np.arange(cols) + 0.5 + 0.1234) / cols
     v = 1.0 - (np.arange(rows) + 0.5 + 0.0567) / rows
     uu, vv = np.meshgrid(u, v)
     return np.stack([uu.ravel(), vv.ravel()], axis=1)
+
+
+def entry_points(rows: int, cols: int, seed: int) -> np.ndarray:
+    """The entry uvs every error measurement uses: surfmaps.select.rays.stratified (rows·cols,
+    2) float64, row-major from the top, one jittered point per grid cell, from ``seed``."""
+    return rays.stratified(rows, cols, seed)
 
 
 def surface_map(height: np.ndarray, scale: float) -> np.ndarray:
@@ -183,9 +194,10 @@ def measure_view(height: np.ndarray, truth_height: np.ndarray, sampler: SurfaceS
     options: a MeasureOptions, or anything with its fields (surfmaps.study.runner's
     StudyOptions).
     height: what the methods sample (through ``sampler``); truth_height: the surface they
-    should find (usually the same array). Returns (truth summary, method rows)."""
+    should find (usually the same array). The rays enter at ``entry_points(*options.rays,
+    options.seed)``. Returns (truth summary, method rows)."""
     rows, cols = options.rays
-    uv = entry_grid(rows, cols)
+    uv = entry_points(rows, cols, options.seed)
     view_one = view_vector(elevation, azimuth)
     view = np.tile(view_one, (len(uv), 1))
     start = time.perf_counter()

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from surfmaps.select import rays
 from surfmaps.select.ground_truth import ViewHit
 
 #: A result further than this from the exact hit (texels) is a wrong hit.
@@ -97,7 +98,9 @@ def view_metrics(uv_entry: np.ndarray, uv_result: np.ndarray, depth_result: np.n
     uv_entry (n, 2) entry uvs; uv_result (n, 2), depth_result (n,) the method's uv' and depth
     (ParallaxResult); truth: ground_truth.first_hit of the same rays; shape (H, W) of the map.
     Returns {rays, valid_rays, nonfinite (count of NaN/Inf in uv' and depth over all rays),
-    uv_error_texels {mean, p50, p95, p99, max}, depth_error {...}, wrong_hit_rate (> 1 texel),
+    uv_error_texels {mean, p50, p95, p99, max, p95_upper (the 95 % upper confidence bound on
+    the p95 over the valid rays, surfmaps.select.rays.quantile_upper_bound; None with fewer
+    than 59)}, depth_error {...}, wrong_hit_rate (> 1 texel),
     tunnelling_rate (wrong hits lying past the ray's first exit from the solid: the search
     stepped through a wall), silhouette {...}, fetches {...}}.
     """
@@ -117,7 +120,8 @@ def view_metrics(uv_entry: np.ndarray, uv_result: np.ndarray, depth_result: np.n
     out = {
         "rays": int(len(uv_result)), "valid_rays": n_valid,
         "invalid_truth": int((~truth.valid).sum()), "nonfinite": nonfinite,
-        "uv_error_texels": summary(error), "depth_error": summary(depth_error),
+        "uv_error_texels": {**summary(error), "p95_upper": rays.quantile_upper_bound(error)},
+        "depth_error": summary(depth_error),
         "wrong_hit_rate": float(wrong.sum() / denominator),
         "tunnelling_rate": float(tunnelled.sum() / denominator),
         "silhouette": silhouette_confusion(uv_result, truth.uv, valid),
