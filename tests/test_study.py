@@ -165,7 +165,11 @@ def test_gate_pom32_smooth_field(elevation):
         for row in rows:
             worst[row["label"]] = max(worst.get(row["label"], 0.0),
                                       row["uv_error_texels"]["p95"])
-            assert row["nonfinite"] == 0 and row["tunnelling_rate"] == 0.0
+            # Restated in issue 14 item 4: the regular 16² and 64² grids measured 0 tunnelling
+            # here; 40k uniform random rays measure 0.06 % (POM-32) and 0.02 % (POM-128) at
+            # 10° (0 at 45°), so a jittered 16² set sees one such ray now and then (1/256 for
+            # seed 0 at 10°, 45°). 1 % is 2.5 rays of 256: a regression still fails.
+            assert row["nonfinite"] == 0 and row["tunnelling_rate"] <= 0.01
     # Gates from the first full run (docs/study.md): 256², 64² rays, worst azimuth, measured
     # p95 0.0018 at 45° and 0.112 at 10°; this 16² subsample of the rays measures about the
     # same (0.121 at 10°), so the gates leave ~30 % headroom and still catch a regression.

@@ -66,7 +66,7 @@ def _summary_line(summary: dict) -> str:
     cost, validation, how many items were left out."""
     parts = [f"{summary['name']}: {summary['method']}"]
     if summary["auto"]:
-        parts[0] += f" (auto: p95 {summary['auto']['error_texels']:.3g} texels)"
+        parts[0] += f" (auto: p95 ≤ {summary['auto']['error_texels']:.3g} texels)"
     for texture in summary["textures"]:
         text = texture["file"]
         if "bits" in texture:
@@ -97,8 +97,8 @@ def _log_details(result, quiet: bool) -> None:
         log(f"left out ({', '.join(targets)}) {what}: {why}", quiet=quiet)
     for name, auto in result.auto.items():
         over = sum(1 for item in auto["left_out"] if item["reason"] != "costs more")
-        log(f"auto {name}: {auto['chosen']} ({auto['method']}) p95 {auto['error_texels']:.3g} "
-            f"texels ≤ budget {auto['error_budget_texels']:g} at ≥ {auto['elevation_deg']:g}°, "
+        log(f"auto {name}: {auto['chosen']} ({auto['method']}) p95 ≤ {auto['error_texels']:.3g} "
+            f"texels (95 % bound) ≤ budget {auto['error_budget_texels']:g} at ≥ {auto['elevation_deg']:g}°, "
             f"{auto['fetches']:.1f} fetches (8×4 group max); left out "
             f"{len(auto['left_out'])}: {over} over budget, "
             f"{len(auto['left_out']) - over} cost more", quiet=quiet)

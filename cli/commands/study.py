@@ -26,7 +26,10 @@ from surfmaps.study import runner
 @click.option("--size", type=click.IntRange(4, 4096), default=None,
               help="Map size N (N×N texels); default 256, or 64 with --quick.")
 @click.option("--rays", type=click.IntRange(8, 1024), default=None,
-              help="Entry grid side (rays per view = rays²); default 64, or 32 with --quick.")
+              help="Entry grid side (rays per view = rays², one jittered ray per grid cell); "
+                   "default 64, or 32 with --quick.")
+@click.option("--seed", type=int, default=None,
+              help="Seed of the jittered entry points (recorded in report.json); default 0.")
 @click.option("-j", "--jobs", type=click.IntRange(1, 64), default=1, show_default=True,
               help="Worker processes (one (field, scale) task each); capped at the number of "
                    "tasks and of cores.")
@@ -37,12 +40,14 @@ from surfmaps.study import runner
 @json_option
 @quiet_option
 @reports_errors
-def command(output, quick, size, rays, jobs, no_plots, glsl, as_json, quiet):
+def command(output, quick, size, rays, seed, jobs, no_plots, glsl, as_json, quiet):
     options = runner.quick_options() if quick else runner.full_options()
     if size is not None:
         options = replace(options, size=size)
     if rays is not None:
         options = replace(options, rays=(rays, rays))
+    if seed is not None:
+        options = replace(options, seed=seed)
     if glsl:
         get_context()  # no OpenGL: RenderUnavailableError (exit 3) before the long CPU part
         options = replace(options, glsl=True)

@@ -49,7 +49,9 @@ class StudyOptions:
     """What ``run`` measures. size: map size N (N × N texels); rays: (rows, cols) entry grid;
     light: (elevation, azimuth) degrees of the shadow light; shadow_steps: n_s of the thesis'
     soft shadow measured for every parallax method; soft_radius_deg / soft_samples: the disc
-    light of the soft-shadow truth; max_cells: ground-truth walk bound."""
+    light of the soft-shadow truth; max_cells: ground-truth walk bound; seed: of the
+    stratified-jittered entry points (surfmaps.select.rays; recorded in the report's
+    options)."""
 
     size: int = 256
     rays: tuple[int, int] = (64, 64)
@@ -64,6 +66,7 @@ class StudyOptions:
     soft_radius_deg: float = 5.0
     soft_samples: int = 8
     max_cells: int = gt.MAX_CELLS
+    seed: int = 0
     #: GLSL study mode (surfmaps.study.glsl) on these fields at glsl_scale, every view.
     glsl: bool = False
     glsl_fields: tuple[str, ...] = ("smooth", "walls")
