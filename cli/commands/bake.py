@@ -98,7 +98,8 @@ def _log_details(result, quiet: bool) -> None:
     for name, auto in result.auto.items():
         over = sum(1 for item in auto["left_out"] if item["reason"] != "costs more")
         log(f"auto {name}: {auto['chosen']} ({auto['method']}) p95 ≤ {auto['error_texels']:.3g} "
-            f"texels (95 % bound) ≤ budget {auto['error_budget_texels']:g} at ≥ {auto['elevation_deg']:g}°, "
+            f"texels (95 % bound) ≤ budget {auto['error_budget_texels']:g} at "
+            f"≥ {auto['elevation_deg']:g}°, "
             f"{auto['fetches']:.1f} fetches (8×4 group max); left out "
             f"{len(auto['left_out'])}: {over} over budget, "
             f"{len(auto['left_out']) - over} cost more", quiet=quiet)
