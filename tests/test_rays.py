@@ -3,6 +3,8 @@ meeting its budget on maps it was never tuned on (issue 14, item 4)."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from scipy.stats import binom
@@ -12,7 +14,7 @@ from surfmaps.reference import methods as reference
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import budget, measure, metrics, rays
 from surfmaps.select import ground_truth as gt
-from surfmaps.study import fields
+from surfmaps.study import fields, runner
 
 
 def checkerboard(size: int, cell: int = 1) -> np.ndarray:
@@ -187,3 +189,16 @@ def test_auto_report_records_the_seeds_and_the_statistic():
     assert report["rays_per_view"] == {"screen": 256, "confirm": 1024}
     assert "upper confidence bound" in report["statistic"]
     assert report["p95_texels"] <= report["error_texels"] <= BUDGET
+
+
+def test_the_study_records_its_seed_and_the_seed_moves_the_rays():
+    options = replace(runner.StudyOptions(), seed=5)
+    assert options.as_dict()["seed"] == 5 and runner.StudyOptions().seed == 0
+    height = fields.make("smooth", 32)
+    sampler = SurfaceSampler(measure.surface_map(height, 0.05))
+    small = replace(options, rays=(8, 8), methods=(measure.fixed_steps("pom", 8),),
+                    soft_samples=1)
+    p95 = [runner.measure_view(height, height, sampler, 0.05, 20.0, 0.0,
+                               replace(small, seed=seed))[1][0]["uv_error_texels"]["p95"]
+           for seed in (5, 5, 6)]
+    assert p95[0] == p95[1] != p95[2]

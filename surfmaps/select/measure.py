@@ -197,7 +197,7 @@ def measure_view(height: np.ndarray, truth_height: np.ndarray, sampler: SurfaceS
     should find (usually the same array). The rays enter at ``entry_points(*options.rays,
     options.seed)``. Returns (truth summary, method rows)."""
     rows, cols = options.rays
-    uv = entry_points(rows, cols, options.seed)
+    uv = entry_points(rows, cols, getattr(options, "seed", 0))  # options without one: seed 0
     view_one = view_vector(elevation, azimuth)
     view = np.tile(view_one, (len(uv), 1))
     start = time.perf_counter()
