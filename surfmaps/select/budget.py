@@ -293,8 +293,8 @@ def _confirm(height, material, coarse: Choice, configs, rays: int, azimuths, bat
                                        for item in fine.left_out] + rest
             fine.left_out.sort(key=lambda item: item["cost"])
             return fine
-        dropped += [dict(item, reason=f"{item['reason']} on {rays}² rays (met it on the "
-                                      f"coarser grid)") for item in fine.left_out]
+        dropped += [dict(item, reason=f"{item['reason']} on {rays}² fresh rays (its p95 met "
+                                      f"it on the screening rays)") for item in fine.left_out]
     left_out = dropped + [item for item in coarse.left_out if item["label"] not in passing]
     return Choice(None, None, {}, float("nan"), float("nan"), left_out, "p95_upper", seeds,
                   counts)
