@@ -61,11 +61,17 @@ def central_reference(height, scale):
 # ---- property: any finite float32 height map, any scale ---------------------------------------
 
 BIG = float(np.float32(3e38))
-EXTREMES = [0.0, 1.0, -1.0, BIG, -BIG, FLOAT32_MAX, -FLOAT32_MAX, 1e30, -1e30, 1e-38, 1e-45]
+# Every value exactly a float32 (hypothesis refuses one that float32 rounds), and the tiny ones
+# the smallest normal float32: a subnormal may be flushed to zero by numpy's build, which
+# hypothesis also refuses.
+TINY = float(np.finfo(np.float32).tiny)
+EXTREMES = [float(np.float32(v)) for v in
+            (0.0, 1.0, -1.0, BIG, -BIG, FLOAT32_MAX, -FLOAT32_MAX, 1e30, -1e30, TINY, -TINY)]
 heights = hnp.arrays(
     np.float32,
     hnp.array_shapes(min_dims=2, max_dims=2, min_side=1, max_side=9),
-    elements=st.one_of(st.floats(-BIG, BIG, width=32), st.sampled_from(EXTREMES)),
+    elements=st.one_of(st.floats(-BIG, BIG, width=32, allow_subnormal=False),
+                       st.sampled_from(EXTREMES)),
 )
 scales = st.one_of(st.just(0.0), st.floats(1e-30, 1e38), st.sampled_from([1e38, 1e30, 1e18, 0.05]))
 

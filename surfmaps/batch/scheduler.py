@@ -223,34 +223,43 @@ class _Run:
         done, _ = cf.wait(self.in_flight, return_when=cf.FIRST_COMPLETED)
         broken = False
         for future in sorted(done, key=lambda f: self.in_flight[f][0][0].key):
-            (job, expected, state), isolated = self.in_flight.pop(future)
-            try:
-                result = future.result()
-            except cf.BrokenExecutor:
-                broken = True
-                if self.own_pool and not isolated:
-                    self.suspects.append((job, expected, state))
-                    continue
-                result = JobResult(input=job.input, key=job.key, status=FAILED,
-                                   error="WorkerDied", reason=f"{job.input}: the worker "
-                                   "process died (killed, or out of memory) converting it")
-            except cf.CancelledError:
-                result = JobResult(input=job.input, key=job.key, status=CANCELLED)
-            except Exception as error:  # noqa: BLE001 - executor/transport failures
-                result = JobResult(input=job.input, key=job.key, status=FAILED,
-                                   error=type(error).__name__,
-                                   reason=one_line(f"{job.input}: {type(error).__name__}: "
-                                                   f"{error}"))
-            result.check = state
-            self.finish(result)
-            if result.status == FAILED and self.fail_fast:
-                self.stop = True
+            # Taken from in_flight and recorded, or neither: a SIGTERM/Ctrl-C in between would
+            # lose a finished job's result (its file written, the summary not counting it).
+            with _signals_held():
+                broken = self._collect_one(future) or broken
         if broken and self.own_pool:
             return self.recover
         if broken:
             self.stop = True
             self.summary.stopped = "executor broken"
         return self.next_state()
+
+    def _collect_one(self, future) -> bool:
+        """Record the result of one finished future; True when its executor broke."""
+        (job, expected, state), isolated = self.in_flight.pop(future)
+        broken = False
+        try:
+            result = future.result()
+        except cf.BrokenExecutor:
+            broken = True
+            if self.own_pool and not isolated:
+                self.suspects.append((job, expected, state))
+                return True
+            result = JobResult(input=job.input, key=job.key, status=FAILED,
+                               error="WorkerDied", reason=f"{job.input}: the worker "
+                               "process died (killed, or out of memory) converting it")
+        except cf.CancelledError:
+            result = JobResult(input=job.input, key=job.key, status=CANCELLED)
+        except Exception as error:  # noqa: BLE001 - executor/transport failures
+            result = JobResult(input=job.input, key=job.key, status=FAILED,
+                               error=type(error).__name__,
+                               reason=one_line(f"{job.input}: {type(error).__name__}: "
+                                               f"{error}"))
+        result.check = state
+        self.finish(result)
+        if result.status == FAILED and self.fail_fast:
+            self.stop = True
+        return broken
 
     def recover(self):
         # Every job still in the dead pool fails with it: collect them, start afresh.
@@ -298,6 +307,18 @@ def _checked(result: JobResult, state: str) -> JobResult:
 def _new_pool(workers: int) -> cf.ProcessPoolExecutor:
     return cf.ProcessPoolExecutor(max_workers=workers, initializer=init_worker,
                                   initargs=(workers, os.getpid()))
+
+
+@contextlib.contextmanager
+def _signals_held():
+    """Hold SIGINT and SIGTERM for a few bookkeeping statements: a signal that arrives meanwhile
+    is delivered (and raises) as soon as they are done, never between them."""
+    held = {signal.SIGINT, signal.SIGTERM}
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 class Terminated(KeyboardInterrupt):
