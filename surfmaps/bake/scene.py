@@ -183,36 +183,37 @@ def resolve_auto(scene: Scene, result: BakeResult | None = None) -> Scene:
 
     Each choice is recorded in ``result.auto`` (and its time in ``result.seconds["auto"]``).
     Raises MaterialError when no method meets a material's budget."""
-    used = [m.material for m in scene.meshes]
-    names = [n for n, m in scene.materials.items() if m.method == AUTO and n in used]
-    if not names:
-        return scene
-    materials = dict(scene.materials)
-    for name in names:
+    def resolve(material):
         start = time.perf_counter()
-        materials[name], choice = budget.resolve_material(scene.materials[name])
-        spent = time.perf_counter() - start
-        if result is not None:
-            result.auto[name] = budget.auto_report(materials[name], choice, spent)
-            result.seconds["auto"] = result.seconds.get("auto", 0.0) + spent
-    return replace(scene, materials=materials)
+        concrete, choice = budget.resolve_material(material)
+        return concrete, budget.auto_report(concrete, choice, time.perf_counter() - start)
+
+    return _resolve_used(scene, lambda m: m.method == AUTO, resolve, result, "auto")
 
 
 def resolve_bits(scene: Scene, result: BakeResult | None = None) -> Scene:
     """``scene`` with every used ``bits = "auto"`` material given the smallest bit depth whose
     p95 normal encoding error is within its ``bits_tolerance_deg`` (a copy). Each choice and
     the measured cost of every depth go to ``result.bits``."""
+    return _resolve_used(scene, lambda m: m.bits == AUTO_BITS, resolve_material_bits, result,
+                         "bits")
+
+
+def _resolve_used(scene: Scene, pending, resolve, result: BakeResult | None, what: str) -> Scene:
+    """``scene`` (a copy) with each material a mesh uses and ``pending(material)`` says is not
+    concrete replaced by ``resolve(material)[0]``; the report ``resolve`` returns beside it goes
+    to ``result.<what>[name]`` and the time to ``result.seconds[what]``."""
     used = [m.material for m in scene.meshes]
-    names = [n for n, m in scene.materials.items() if m.bits == AUTO_BITS and n in used]
+    names = [n for n, m in scene.materials.items() if pending(m) and n in used]
     if not names:
         return scene
     materials = dict(scene.materials)
     for name in names:
         start = time.perf_counter()
-        materials[name], report = resolve_material_bits(scene.materials[name])
+        materials[name], report = resolve(scene.materials[name])
         if result is not None:
-            result.bits[name] = report
-            result.seconds["bits"] = result.seconds.get("bits", 0.0) + time.perf_counter() - start
+            getattr(result, what)[name] = report
+            result.seconds[what] = result.seconds.get(what, 0.0) + time.perf_counter() - start
     return replace(scene, materials=materials)
 
 

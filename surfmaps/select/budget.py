@@ -304,21 +304,16 @@ def resolve_input(loaded: inputs.PreviewInput) -> inputs.PreviewInput:
     """``loaded`` (surfmaps.inputs.load_input) with every ``method = "auto"`` material resolved
     to its concrete one (``resolve_material``, as the baker does), in its list and in its
     scene. Returns ``loaded`` itself when no material is "auto"."""
-    loaded = _resolve_input_bits(loaded)
-    if not any(m.method == AUTO for m in loaded.materials):
-        return loaded
-    found = [resolve_material(m)[0] for m in loaded.materials]
-    scene = loaded.scene
-    if scene is not None:
-        scene.materials = {**scene.materials, **{m.name: m for m in found}}
-    return replace(loaded, materials=found, scene=scene)
+    loaded = _resolve_each(loaded, lambda m: m.bits == AUTO_BITS, resolve_material_bits)
+    return _resolve_each(loaded, lambda m: m.method == AUTO, resolve_material)
 
 
-def _resolve_input_bits(loaded: inputs.PreviewInput) -> inputs.PreviewInput:
-    """``loaded`` with every ``bits = "auto"`` material given its concrete depth."""
-    if not any(m.bits == AUTO_BITS for m in loaded.materials):
+def _resolve_each(loaded: inputs.PreviewInput, pending, resolve) -> inputs.PreviewInput:
+    """``loaded`` with every material (in its list and in its scene) replaced by
+    ``resolve(material)[0]`` when any ``pending(material)``; ``loaded`` itself otherwise."""
+    if not any(pending(m) for m in loaded.materials):
         return loaded
-    found = [resolve_material_bits(m)[0] for m in loaded.materials]
+    found = [resolve(m)[0] for m in loaded.materials]
     scene = loaded.scene
     if scene is not None:
         scene.materials = {**scene.materials, **{m.name: m for m in found}}
