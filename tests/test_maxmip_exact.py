@@ -26,40 +26,16 @@ from surfmaps.materials import MAXMIP_ITERATIONS, Material
 from surfmaps.reference import maxmip as mm
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.study import ground_truth as gt
+from surfmaps.study.fields import checker, fbm, spikes  # the study's own exactness fields
 from surfmaps.study.runner import surface_map
 
 TOLERANCE_TEXELS = 1e-3
-
-
-def checker(rows, cols):
-    return ((np.arange(rows)[:, None] + np.arange(cols)[None, :]) % 2).astype(np.float32)
 
 
 def terrace(rows, cols):
     """An 8-bit quantised ramp along u: plateaus of ~cols/255 texels, constant along v."""
     ramp = np.arange(cols) / (cols - 1) * 0.999
     return np.tile((np.round(ramp * 255.0) / 255.0).astype(np.float32), (rows, 1))
-
-
-def spikes(rows, cols, seed=3):
-    rng = np.random.default_rng(seed)
-    h = np.zeros((rows, cols), np.float32)
-    h[rng.integers(0, rows, rows), rng.integers(0, cols, rows)] = 1.0
-    return h
-
-
-def fbm(rows, cols, seed=5):
-    """Periodic 1/f^1.5 noise (fractional Brownian surface), normalised to [0, 1]."""
-    rng = np.random.default_rng(seed)
-    fy = np.fft.fftfreq(rows)[:, None] * rows
-    fx = np.fft.fftfreq(cols)[None, :] * cols
-    radius = np.hypot(fx, fy)
-    radius[0, 0] = 1.0
-    spectrum = (rng.standard_normal((rows, cols))
-                + 1j * rng.standard_normal((rows, cols))) / radius ** 1.5
-    spectrum[0, 0] = 0.0
-    f = np.fft.ifft2(spectrum).real
-    return ((f - f.min()) / (f.max() - f.min())).astype(np.float32)
 
 
 FIELDS = {"checker": checker, "terrace": terrace, "spikes": spikes, "fbm": fbm}
