@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 
 #: MikkTSpace's NotZero(): |x| > FLT_MIN.
@@ -99,3 +102,20 @@ def _row_ids(bits: np.ndarray) -> tuple[np.ndarray, int, np.ndarray]:
     ids = (np.cumsum(is_first) - 1)[representative]
     return ids, int(is_first.sum()), np.flatnonzero(is_first)
 
+
+
+#: Threads the tangent kernels use: numpy releases the GIL in its loops, two cores pay.
+THREADS = max(1, min(2, os.cpu_count() or 1))
+
+
+def map_on_threads(function, items) -> None:
+    """Call ``function`` on every item, on up to THREADS threads when there are several."""
+    items = list(items)
+    workers = min(len(items), THREADS)
+    if workers <= 1:
+        for item in items:
+            function(item)
+        return
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        for _ in pool.map(function, items):
+            pass

@@ -35,12 +35,11 @@ there may stay unpaired in MikkTSpace; we pair them (docs/tangents.md, "Where we
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 
 import numpy as np
 
-from surfmaps.tangents_common import FLT_MIN as _FLT_MIN, weld_ids
+from surfmaps.tangents_common import FLT_MIN as _FLT_MIN, map_on_threads, weld_ids
 
 #: MikkTSpace's NotZero(): |x| > FLT_MIN (float32).
 FLT_MIN = np.float32(_FLT_MIN)
@@ -207,21 +206,6 @@ def _replay_groups(wg, orient, gwa, half_a, half_b, vertices):
     return labels, orient
 
 
-def _map(function, items) -> None:
-    """``function`` over ``items`` on up to two threads (numpy releases the GIL in its loops)."""
-    items = list(items)
-    if _THREADS <= 1 or len(items) < 2:
-        for item in items:
-            function(item)
-        return
-    from concurrent.futures import ThreadPoolExecutor
-
-    with ThreadPoolExecutor(max_workers=_THREADS) as pool:
-        for _ in pool.map(function, items):
-            pass
-
-
-_THREADS = max(1, min(2, os.cpu_count() or 1))
 
 
 def _components(wg, orient, half_a, half_b):
@@ -411,7 +395,7 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         weights[k] = np.where(usable, angle, np.float32(0))
         noisy[k] = usable & (length < np.float32(1e-3))  # vOs ∥ n: the direction is rounding
 
-    _map(corner_terms, range(3))
+    map_on_threads(corner_terms, range(3))
     # A group's id is one of its corners (g-major flat index 3·f + i; replayed groups come after
     # 3G): its orientation is that corner's.
     g_count = len(wg)

@@ -15,11 +15,11 @@ takes the other handedness' tangent, else the fallback ⟂ N with w = +1.
 
 from __future__ import annotations
 
-import os
 
 import numpy as np
 
-from surfmaps.tangents_common import FLT_MIN, dot as _dot, orthonormal_tangent, unit_rows as _unit_rows, weld_ids
+from surfmaps.tangents_common import (FLT_MIN, dot as _dot, map_on_threads, orthonormal_tangent,
+                                      unit_rows as _unit_rows, weld_ids)
 
 #: Relative thresholds (see the module docstring).
 ROBUST_POSITION_EPS = 1e-6
@@ -126,7 +126,7 @@ def robust_corners(positions, normals, uvs, faces):
         out = _face_kernel(faces[block], repeated[block], *columns)
         terms[:, block], orient[block], zero_position[block], zero_uv[block] = out
 
-    _map_blocks(run, blocks)
+    map_on_threads(run, blocks)
 
     degenerate = repeated | zero_position | zero_uv
 
@@ -209,21 +209,6 @@ _BLOCK = 131072
 _EPS32 = np.float32(np.finfo(np.float32).eps)
 
 
-def _map_blocks(function, blocks) -> None:
-    """Run ``function`` on every block, on up to two threads when there are several blocks."""
-    workers = min(len(blocks), _THREADS)
-    if workers <= 1:
-        for block in blocks:
-            function(block)
-        return
-    from concurrent.futures import ThreadPoolExecutor
-
-    with ThreadPoolExecutor(max_workers=workers) as pool:
-        for _ in pool.map(function, blocks):
-            pass
-
-
-_THREADS = max(1, min(2, os.cpu_count() or 1))
 
 
 def _fan_groups(wf, orient, repeated, degenerate, candidate):
