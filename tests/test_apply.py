@@ -70,7 +70,9 @@ def test_box_gets_bricks_and_keeps_its_base_colour(tmp_path):
     bricks = load_material(BRICKS)
     result = apply.apply_materials(BOX, {"Texture": bricks}, out)
     assert result.outputs == [str(out)] and result.applied == {"Texture": "bricks"}
-    assert result.validation["Texture"]["passed"] or result.warnings
+    # Validated and passed, or (no OpenGL, the fast lane) a warning that says it was skipped.
+    assert result.validation.get("Texture", {}).get("passed") or \
+        any("validation skipped" in warning for warning in result.warnings)
     source, written = gd.load(BOX), gd.load(out)
     _assert_kept(source, written, {0})
     entry = written.items("materials")[0]
