@@ -6,8 +6,11 @@ Prints one table. For each size (default 2048² and 8192²):
   * in-memory height -> packed RGBA8, per filter (MP/s), with each filter's mean angular error
     on an analytic field (h = 0.5 + 0.4 sin(2πx/8) sin(2πy/8), scale 0.02 at 256²: an 8-texel
     period, the finest detail where the filters differ) against its exact normals;
-  * file to file (16-bit PNG height in -> 8-bit RGBA PNG out), split into decode, compute and
-    encode, as `surfmaps pack` runs it (default PNG level), and the output's size;
+  * file to file (16-bit PNG height in -> 8-bit RGBA PNG out) as `surfmaps pack` runs it (its
+    default edges "auto", the default PNG level): overlapped (decode beside compute and encode,
+    surfmaps/streaming.py) against the staged path (one stage after the other) in the same run,
+    each stage's seconds, the output's size, and the decode and the encode alone (io.read_height
+    of the source; io.write_image of the packed array to a new file);
   * baselines in the same run: the same RGBA arrays written with OpenImageIO's default PNG
     settings (libpng: adaptive filters, zlib level 6) and with the writer surfmaps had before
     ISA-L (band-parallel zlib level 1, no row filters), their sizes, whether OpenImageIO, OpenCV
@@ -112,25 +115,58 @@ def main(argv=None) -> None:
         source = os.path.join(workdir, f"height_{size}.png")
         io.write_image(source, height, bits=16, png_compression=6)
         target = os.path.join(workdir, f"packed_{size}.png")
-        stage_runs = []
+        # As `surfmaps pack HEIGHT -o OUT` runs it: the command's default edges ("auto"), the
+        # default PNG level; overlapped (surfmaps/streaming.py) and, as the baseline in the same
+        # run, staged (decode all, compute all, encode all), interleaved.
+        file_options = normals.NormalOptions(edges=normals.FILE_EDGES_DEFAULT)
+        runs = {True: [], False: []}
         for _ in range(args.repeats):
-            start = time.perf_counter()
-            result = convert.height_to_maps(source, packed_path=target, bits=8)
-            stage_runs.append((time.perf_counter() - start, result.seconds))
-        total, stages = min(stage_runs, key=lambda run: run[0])
+            for stream in (False, True):  # the streamed file is the one checked below
+                if os.path.exists(target):
+                    os.remove(target)  # each run writes a new file, as a first conversion does
+                start = time.perf_counter()
+                result = convert.height_to_maps(source, packed_path=target, bits=8,
+                                                options=file_options, stream=stream)
+                runs[stream].append((time.perf_counter() - start, result.seconds))
+        total, stages = min(runs[True], key=lambda run: run[0])
+        staged_total, staged_stages = min(runs[False], key=lambda run: run[0])
         ours = os.path.getsize(target)
         for stage in ("decode", "compute", "encode"):
-            goal = "; goal ≤ 0.6 s at 8192²" if stage == "encode" and size == 8192 else ""
-            rows.append((size, f"file to file: {stage}", stages[stage],
-                         f"{100 * stages[stage] / total:.0f}% of total{goal}"))
+            rows.append((size, f"file to file, staged: {stage}", staged_stages[stage],
+                         f"{100 * staged_stages[stage] / staged_total:.0f}% of the staged total"))
+        rows.append((size, "file to file, staged (baseline)", staged_total,
+                     f"edges {file_options.edges}; decode, compute, encode one after the other"))
+        rows.append((size, "file to file, overlapped: decode (wall)", stages["decode"],
+                     "the decoder's thread; compute and encode run beside it"))
+        for stage in ("compute", "encode"):
+            rows.append((size, f"file to file, overlapped: {stage} (work)", stages[stage],
+                         "summed over the worker threads"))
+        rows.append((size, "file to file, overlapped: write after last band", stages["write"],
+                     f"edges guessed {'wrongly, bands redone' if stages['redone'] else 'right'}"))
         rows.append((size, "file to file: total (surfmaps pack)", total,
-                     f"output {ours / 1e6:.1f} MB (PNG level {io.PNG_DEFAULT_LEVEL})"
+                     f"{staged_total / total:.2f}x faster than staged; output {ours / 1e6:.1f} MB "
+                     f"(PNG level {io.PNG_DEFAULT_LEVEL})"
                      + ("; goal ≤ 2.0 s at 8192²" if size == 8192 else "")))
+        decoded_height, _ = io.read_height(source)
+        packed = packing.height_to_packed(decoded_height, file_options, bits=8)
+        seconds, _ = best_of(args.repeats, lambda: io.read_height(source))
+        rows.append((size, "decode alone: io.read_height", seconds, "16-bit gray PNG to float32"))
+        encode_target = os.path.join(workdir, f"encoded_{size}.png")
+
+        def encode_alone():
+            if os.path.exists(encode_target):
+                os.remove(encode_target)
+            io.write_image(encode_target, packed, bits=8)
+
+        encode_seconds, _ = best_of(args.repeats, encode_alone)
+        rows.append((size, "encode alone: io.write_image RGBA8", encode_seconds,
+                     "the packed map to a new PNG file" + ("; goal ≤ 0.6 s at 8192²"
+                                                           if size == 8192 else "")))
+        os.remove(encode_target)
+        stages = dict(staged_stages, encode=encode_seconds)
 
         if not args.no_baselines:
             # The pixels surfmaps pack wrote: from the 16-bit height as decoded from the file.
-            decoded_height, _ = io.read_height(source)
-            packed = packing.height_to_packed(decoded_height, normals.NormalOptions(), bits=8)
             readers = _decoders_agree(target, packed)
             rows.append((size, "check: decoders read our output", float("nan"), readers))
             oiio_png = os.path.join(workdir, "oiio.png")

@@ -38,6 +38,12 @@ _COLOR_TYPES = {1: 0, 2: 4, 3: 2, 4: 6}  # channels -> PNG colour type
 _BAND_BYTES = 8 << 20  # rows per band chosen so a band holds about this many bytes
 _TILE_BYTES = 64 << 10  # filters run on tiles of about this size (they stay in the L2 cache)
 _GROUP_ROWS = 16  # rows that share one filter type, chosen on one sampled row at levels 1-3
+#: At levels 1-3 a sampled row longer than this is costed on _COST_WINDOWS evenly spaced windows
+#: of these bytes in all (not the whole row): the choice costs a quarter of the time on an 8192²
+#: RGBA8 map, where it was a fifth of the encode, and picks the same types on rows whose
+#: statistics do not change along the row.
+_COST_BYTES = 8 << 10
+_COST_WINDOWS = 4
 _ADLER_BASE = 65521
 
 #: Filter type codes of the PNG specification, §9.2.
@@ -124,8 +130,9 @@ class _Rows:
     """The image's row bytes with a zero row above and ``bpp`` zero bytes on the left, so that
     the left, up and up-left neighbours of any tile are plain views (no edge cases)."""
 
-    def __init__(self, samples: np.ndarray):
+    def __init__(self, samples: np.ndarray, first_row: int = 0):
         height, width, channels = samples.shape
+        self.first_row = first_row  # the image row of row 0 (for tests that follow image rows)
         self.bpp = channels * samples.dtype.itemsize
         self.row_bytes = width * self.bpp
         self.height = height
@@ -139,6 +146,14 @@ class _Rows:
         else:
             view = target.view(">u2").reshape(samples[start:stop].shape)
             np.copyto(view, samples[start:stop])
+
+    def fill_above(self, row: np.ndarray) -> None:
+        """Set the row above the first one (a (W, C) row of samples; zeros by default)."""
+        target = self.padded[0, self.bpp:]
+        if row.dtype == np.uint8:
+            np.copyto(target, row.reshape(-1))
+        else:
+            np.copyto(target.view(">u2").reshape(row.shape), row)
 
     def tiles(self, start: int, stop: int):
         """(row0, row1, col0, col1) tiles of about _TILE_BYTES covering rows start..stop."""
@@ -169,13 +184,12 @@ def choose_filters(rows: _Rows, start: int, stop: int, every_row: bool) -> np.nd
     firsts = np.arange(0, count, group)
     samples = start + np.minimum(count - 1, firsts + group // 2)
     costs = np.zeros((5, len(samples)), np.uint64)
-    per_block = max(1, _TILE_BYTES // rows.row_bytes)
-    cols = min(rows.row_bytes, _TILE_BYTES)
+    windows = _cost_windows(rows.row_bytes, every_row)
+    per_block = max(1, _TILE_BYTES // sum(col1 - col0 for col0, col1 in windows))
     padded, bpp = rows.padded, rows.bpp
     for first in range(0, len(samples), per_block):
         picked = samples[first:first + per_block]
-        for col0 in range(0, rows.row_bytes, cols):
-            col1 = min(rows.row_bytes, col0 + cols)
+        for col0, col1 in windows:
             # Copies of the sampled rows' tile and its neighbours (fancy indexing).
             views = (padded[1 + picked, bpp + col0:bpp + col1], padded[1 + picked, col0:col1],
                      padded[picked, bpp + col0:bpp + col1], padded[picked, col0:col1])
@@ -188,6 +202,18 @@ def choose_filters(rows: _Rows, start: int, stop: int, every_row: bool) -> np.nd
     return np.repeat(best, group)[:count]
 
 
+def _cost_windows(row_bytes: int, every_row: bool) -> list[tuple[int, int]]:
+    """Byte ranges of a sampled row that the filter choice is costed on: the whole row in
+    tiles of at most _TILE_BYTES, or (sampled rows longer than _COST_BYTES) _COST_WINDOWS
+    evenly spaced windows of _COST_BYTES in all."""
+    if every_row or row_bytes <= _COST_BYTES:
+        cols = min(row_bytes, _TILE_BYTES)
+        return [(col0, min(row_bytes, col0 + cols)) for col0 in range(0, row_bytes, cols)]
+    width = _COST_BYTES // _COST_WINDOWS
+    spacing = (row_bytes - width) / (_COST_WINDOWS - 1)
+    return [(round(k * spacing), round(k * spacing) + width) for k in range(_COST_WINDOWS)]
+
+
 def _deflater(level: int):
     if level == 0:
         return zlib.compressobj(0, zlib.DEFLATED, -15), zlib.Z_SYNC_FLUSH, zlib.Z_FINISH
@@ -197,31 +223,71 @@ def _deflater(level: int):
     return zlib.compressobj(level, zlib.DEFLATED, -15), zlib.Z_SYNC_FLUSH, zlib.Z_FINISH
 
 
-def _encode_band(rows: _Rows, start: int, stop: int, level: int,
-                 last: bool) -> tuple[bytes, int, int, int]:
-    """Filter and deflate rows start..stop: (deflate piece, CRC-32 of it as an IDAT chunk,
-    Adler-32 of the filtered bytes, their count)."""
-    band = np.empty((stop - start, 1 + rows.row_bytes), np.uint8)
+def _encode_band(samples: np.ndarray, above: np.ndarray | None, level: int,
+                 last: bool, first_row: int = 0) -> tuple[bytes, int, int, int]:
+    """Filter and deflate one band of rows: (deflate piece, CRC-32 of it as an IDAT chunk,
+    Adler-32 of the filtered bytes, their count).
+
+    samples: (n, W, C) the band's rows; above: the image row just above them, (W, C) (zeros
+    for the image's first row, as the PNG spec defines it), or None when that row is not known
+    yet (a band encoded before the one above it, ``PngBands``): the band's first row then takes
+    filter None or Sub, which do not read the row above. last: the final band (Z_FINISH).
+    first_row: the image row of the band's first row.
+    """
+    rows = _Rows(samples, first_row)
+    rows.fill(samples, 0, len(samples))
+    if above is not None:
+        rows.fill_above(above)
+    count = len(samples)
+    band = np.empty((count, 1 + rows.row_bytes), np.uint8)
     if level == 0:
         band[:, 0] = NONE
-        band[:, 1:] = rows.padded[1 + start:1 + stop, rows.bpp:]
+        band[:, 1:] = rows.padded[1:, rows.bpp:]
     else:
-        kinds = choose_filters(rows, start, stop, every_row=level >= 4)
+        kinds = choose_filters(rows, 0, count, every_row=level >= 4)
+        if above is None and kinds[0] not in (NONE, SUB):
+            kinds[0] = _cheaper_of(rows, 0, (NONE, SUB))
         band[:, 0] = kinds
         # Runs of rows that share a type: the one-pass types filter a run at once, Average and
         # Paeth (several passes each) go tile by tile so their temporaries stay in cache.
         edges = [0, *(np.flatnonzero(np.diff(kinds)) + 1).tolist(), len(kinds)]
         for first, end in zip(edges[:-1], edges[1:]):
             kind = int(kinds[first])
-            tiles = ([(start + first, start + end, 0, rows.row_bytes)] if kind <= UP
-                     else rows.tiles(start + first, start + end))
+            tiles = ([(first, end, 0, rows.row_bytes)] if kind <= UP else rows.tiles(first, end))
             for row0, row1, col0, col1 in tiles:
                 filter_tile(kind, *rows.views(row0, row1, col0, col1),
-                            band[row0 - start:row1 - start, 1 + col0:1 + col1])
+                            band[row0:row1, 1 + col0:1 + col1])
     data = memoryview(band).cast("B")
     compressor, sync, finish = _deflater(level)
     body = compressor.compress(data) + compressor.flush(finish if last else sync)
     return body, _crc(b"IDAT", body), isal_zlib.adler32(data), len(data)
+
+
+def _cheaper_of(rows: "_Rows", row: int, kinds: tuple[int, ...]) -> int:
+    """The filter type among ``kinds`` with the smallest libpng cost on one row."""
+    views = rows.views(row, row + 1, 0, rows.row_bytes)
+    out = np.empty_like(views[0])
+    costs = []
+    for kind in kinds:
+        filter_tile(kind, *views, out)
+        costs.append(int(np.minimum(out, np.negative(out)).sum(dtype=np.uint64)))
+    return kinds[int(np.argmin(costs))]
+
+
+def rows_per_band(width: int, channels: int, dtype) -> int:
+    """Rows in each independently deflated band of a (., width, channels) image: about
+    _BAND_BYTES of row bytes (at least one row)."""
+    return max(1, _BAND_BYTES // (1 + width * channels * np.dtype(dtype).itemsize))
+
+
+def _check_samples(samples: np.ndarray) -> None:
+    if samples.dtype not in (np.uint8, np.uint16) or samples.ndim != 3:
+        raise ValueError(f"PNG takes (H, W, C) uint8/uint16, not {samples.dtype} {samples.shape}")
+
+
+def _check_level(level: int) -> None:
+    if level not in LEVELS:
+        raise ValueError(f"PNG level must be 0..9, not {level!r}")
 
 
 def write_png(path: str, samples: np.ndarray, *, level: int = DEFAULT_LEVEL,
@@ -231,32 +297,81 @@ def write_png(path: str, samples: np.ndarray, *, level: int = DEFAULT_LEVEL,
     level: 0 (stored) .. 9; 1-3 deflate with ISA-L, 4-9 with zlib (see the module docstring).
     workers: threads (default: all cores).
     """
-    if samples.dtype not in (np.uint8, np.uint16) or samples.ndim != 3:
-        raise ValueError(f"PNG takes (H, W, C) uint8/uint16, not {samples.dtype} {samples.shape}")
-    if level not in LEVELS:
-        raise ValueError(f"PNG level must be 0..9, not {level!r}")
+    _check_samples(samples)
+    _check_level(level)
     height, width, channels = samples.shape
-    bit_depth = 8 if samples.dtype == np.uint8 else 16
-    rows = _Rows(samples)
-    rows_per_band = max(1, _BAND_BYTES // (1 + rows.row_bytes))
-    starts = list(range(0, height, rows_per_band))
-    bands = [(start, min(height, start + rows_per_band)) for start in starts]
-    workers = workers or os.cpu_count() or 1
+    step = rows_per_band(width, channels, samples.dtype)
+    bands = [(start, min(height, start + step)) for start in range(0, height, step)]
+    top = np.zeros(samples.shape[1:], samples.dtype)  # the zero row above the image (spec §9.2)
+
+    def encode(band):
+        start, stop = band
+        return _encode_band(samples[start:stop], samples[start - 1] if start else top, level,
+                            stop == height, start)
+
+    with ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1) as pool, \
+            open(path, "wb") as handle:
+        _write_stream(handle, samples.shape, samples.dtype, level, pool.map(encode, bands))
+
+
+def _write_stream(handle, shape, dtype, level: int, pieces) -> None:
+    """Signature, IHDR, the zlib stream from band pieces (in order; an iterator may still be
+    producing later ones while earlier ones are written), its Adler-32, IEND."""
+    height, width, channels = shape
+    bit_depth = 8 if np.dtype(dtype) == np.uint8 else 16
     header = struct.pack(">IIBBBBB", width, height, bit_depth, _COLOR_TYPES[channels], 0, 0, 0)
-    with ThreadPoolExecutor(max_workers=workers) as pool, open(path, "wb") as handle:
-        # All rows are in place before any band is filtered: a band reads the row above it.
-        list(pool.map(lambda band: rows.fill(samples, *band), bands))
-        pieces = pool.map(
-            lambda band: _encode_band(rows, band[0], band[1], level, band[1] == height), bands)
-        handle.write(_SIGNATURE)
-        _write_chunk(handle, b"IHDR", header)
-        _write_chunk(handle, b"IDAT", _zlib_header(level))
-        adler = 1
-        for body, crc, band_adler, band_length in pieces:  # in order, while later bands deflate
-            _write_chunk(handle, b"IDAT", body, crc)
-            adler = adler32_combine(adler, band_adler, band_length)
-        _write_chunk(handle, b"IDAT", struct.pack(">I", adler))
-        _write_chunk(handle, b"IEND", b"")
+    handle.write(_SIGNATURE)
+    _write_chunk(handle, b"IHDR", header)
+    _write_chunk(handle, b"IDAT", _zlib_header(level))
+    adler = 1
+    for body, crc, band_adler, band_length in pieces:
+        _write_chunk(handle, b"IDAT", body, crc)
+        adler = adler32_combine(adler, band_adler, band_length)
+    _write_chunk(handle, b"IDAT", struct.pack(">I", adler))
+    _write_chunk(handle, b"IEND", b"")
+
+
+class PngBands:
+    """A PNG encoded band by band in any order, on any threads, then written in one go.
+
+    For pipelines that produce an image's row bands out of order (a band whose rows need the
+    whole map, such as the first one of a wrapped filter, comes last). ``band_ranges`` are the
+    (start, stop) rows of each band; ``encode(index, samples)`` filters and deflates band
+    ``index`` (samples (stop - start, W, C) of the writer's dtype; safe to call from several
+    threads for different bands); ``write(path)`` writes the file once every band is encoded.
+    Each band's first row takes filter None or Sub (the row above may not exist yet), except
+    the image's first row, so the bytes do not depend on the order bands finish in.
+    """
+
+    def __init__(self, height: int, width: int, channels: int, dtype, *,
+                 level: int = DEFAULT_LEVEL, band_rows: int | None = None):
+        _check_level(level)
+        if channels not in _COLOR_TYPES or np.dtype(dtype) not in (np.uint8, np.uint16):
+            raise ValueError(f"PNG takes 1-4 channels of uint8/uint16, not {channels} {dtype}")
+        self.shape = (height, width, channels)
+        self.dtype = np.dtype(dtype)
+        self.level = level
+        step = band_rows or rows_per_band(width, channels, dtype)
+        self.band_ranges = [(start, min(height, start + step)) for start in range(0, height, step)]
+        self._pieces: list = [None] * len(self.band_ranges)
+
+    def encode(self, index: int, samples: np.ndarray) -> None:
+        start, stop = self.band_ranges[index]
+        expected = (stop - start,) + self.shape[1:]
+        if samples.shape != expected or samples.dtype != self.dtype:
+            raise ValueError(f"band {index} must be {expected} {self.dtype}, not "
+                             f"{samples.shape} {samples.dtype}")
+        above = np.zeros(self.shape[1:], self.dtype) if start == 0 else None
+        self._pieces[index] = _encode_band(samples, above, self.level, stop == self.shape[0],
+                                           start)
+
+    def write(self, path: str) -> None:
+        """Write the PNG file at ``path`` (not atomic by itself); every band must be encoded."""
+        missing = [k for k, piece in enumerate(self._pieces) if piece is None]
+        if missing:
+            raise ValueError(f"bands {missing[:5]} of {len(self._pieces)} are not encoded")
+        with open(path, "wb") as handle:
+            _write_stream(handle, self.shape, self.dtype, self.level, self._pieces)
 
 
 def _zlib_header(level: int) -> bytes:

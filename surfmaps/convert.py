@@ -7,13 +7,14 @@ record with what was written and how long each stage took (decode, compute, enco
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import os
 import time
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from surfmaps import io, normals, packing, seams
+from surfmaps import io, normals, packing, seams, streaming
 from surfmaps.errors import ImageFormatError, ImageWriteError, InputError, UsageError
 
 
@@ -48,6 +49,7 @@ def height_to_maps(
     max_pixels: int | None = io.DEFAULT_MAX_PIXELS,
     invert: bool = False,
     png_compression: int = io.PNG_DEFAULT_LEVEL,
+    stream: bool | None = None,
 ) -> ConvertResult:
     """Read a height map, compute its normal map, write an RGB normal and/or an RGBA packed map.
 
@@ -59,6 +61,9 @@ def height_to_maps(
     encoded and report the quantisation error (costs about one more pass over the map).
     max_pixels: the pixel limit of the inputs, checked from their headers before decoding.
     png_compression: the PNG level of PNG outputs (``io.write_image``).
+    stream: overlap decode, normals and encode (``surfmaps.streaming``: the same pixels, on a
+    large map most of the decode's time saved); None (default) does so for maps of at least
+    ``streaming.MIN_PIXELS`` pixels where it applies, True wherever it applies, False never.
 
     Before anything is decoded, every output is checked to be writable and to be none of the
     inputs (InputError: writing it would destroy the source). Errors name the file they are
@@ -76,6 +81,12 @@ def height_to_maps(
                 raise InputError("is also an input: writing it would destroy the source",
                                  path=output)
         io.check_output(output)
+    if stream is not False and existing_normal_path is None and not measure_error:
+        header = io.read_header(height_path, max_pixels=max_pixels)
+        if streaming.applies(header, options, outputs, bits,
+                             min_pixels=0 if stream else streaming.MIN_PIXELS):
+            return _streamed(header, normal_path, packed_path, options, bits, invert,
+                             png_compression, max_pixels)
     timings = {}
     start = time.perf_counter()
     height, image = io.read_height(height_path, nonfinite=nonfinite, max_pixels=max_pixels)
@@ -103,18 +114,47 @@ def height_to_maps(
     return result
 
 
+def _streamed(header, normal_path, packed_path, options, bits, invert, png_compression,
+              max_pixels) -> ConvertResult:
+    try:
+        streamed = streaming.height_to_pngs(
+            header.path, normal_path=normal_path and os.fspath(normal_path),
+            packed_path=packed_path and os.fspath(packed_path), options=options, bits=bits,
+            invert=invert, png_compression=png_compression, max_pixels=max_pixels)
+    except InputError as error:
+        if error.path is None:
+            raise type(error)(error.reason, path=header.path) from None
+        raise
+    warnings = []
+    if options.edges == "auto" and streamed.options.edges == "clamp":
+        warnings.append(_clamped_warning(header.path, streamed.seam_ratios))
+    warning = normals.banding_warning(header.bits, False, options.filter)
+    if warning:
+        warnings.append(f"{header.path}: {warning}")
+    options_record = dict(streamed.options.__dict__)
+    options_record["invert"] = invert
+    return ConvertResult(
+        input=header.path, outputs=streamed.written, width=header.width, height=header.height,
+        bits=bits, options=options_record, warnings=warnings, seconds=streamed.seconds)
+
+
+def _clamped_warning(path: str, ratios: tuple[float, float]) -> str:
+    horizontal, vertical = ratios
+    return (f"{path}: the map does not tile (seam ratio h {horizontal:.1f}, v {vertical:.1f}; "
+            f"at most {seams.SEAM_TOLERANCE:g} tiles): edges clamped, choose wrap edges to tile "
+            f"it anyway")
+
+
 def _convert(height, image, existing, normal_path, packed_path, options, bits, measure_error,
              timings, png_compression) -> ConvertResult:
     start = time.perf_counter()
     warnings = []
     if existing is None and options.edges == "auto":
-        options = normals.resolve_edges(height, options)
+        ratios = seams.seam_ratio(height)
+        options = dataclasses.replace(options, edges="wrap" if seams.ratios_tile(*ratios)
+                                      else "clamp")
         if options.edges == "clamp":
-            horizontal, vertical = seams.seam_ratio(height)
-            warnings.append(
-                f"{image.path}: the map does not tile (seam ratio h {horizontal:.1f}, "
-                f"v {vertical:.1f}; at most {seams.SEAM_TOLERANCE:g} tiles): edges clamped, "
-                f"choose wrap edges to tile it anyway")
+            warnings.append(_clamped_warning(image.path, ratios))
     integer_bits = bits if bits in (8, 16) else None
     normal = None
     if existing is not None:

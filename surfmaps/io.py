@@ -276,6 +276,53 @@ def read_image(path: str | os.PathLike, *, nonfinite: str = "reject",
     return Image(pixels=pixels, sample_type=sample_type, bits=bits, path=path)
 
 
+class ImageRows:
+    """An image file opened to be read in row bands, top to bottom (a context manager).
+
+    ``header`` is checked as ``read_image`` checks it (pixel limit included) when it opens;
+    ``read(start, stop, channels)`` returns rows start..stop-1 of the first ``channels``
+    channels as (rows, W, channels) float32, converted exactly as ``read_image`` converts
+    them, so the bands of a file put together equal ``read_image(path).pixels``. Raises what
+    read_image raises; a corrupt or truncated file raises ImageReadError at the band that
+    fails. For pipelines that work on the rows a decoder has finished while it goes on
+    (OpenImageIO releases the GIL while it decodes).
+    """
+
+    def __init__(self, path: str | os.PathLike, *, max_pixels: int | None = DEFAULT_MAX_PIXELS):
+        self.path = os.fspath(path)
+        self._input = _open_input(self.path)
+        try:
+            self.header = _header_of(self._input, self.path, max_pixels)
+        except BaseException:
+            self._input.close()
+            raise
+
+    def read(self, start: int, stop: int, channels: int | None = None) -> np.ndarray:
+        oiio = _oiio()
+        channels = channels or self.header.channels
+        try:
+            with _quiet_native_stderr():
+                native = self._input.read_scanlines(0, 0, start, stop, 0, 0, channels,
+                                                    oiio.UNKNOWN)
+        except MemoryError:
+            raise ImageReadError(f"not enough memory to decode rows {start}-{stop - 1}",
+                                 path=self.path) from None
+        if native is None or self._input.has_error:
+            raise ImageReadError(
+                f"corrupt or truncated: {_first_line(self._input.geterror())}", path=self.path)
+        native = np.asarray(native).reshape(stop - start, self.header.width, channels)
+        return _to_float32(native)
+
+    def close(self) -> None:
+        self._input.close()
+
+    def __enter__(self) -> "ImageRows":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
 _STDERR_LOCK = threading.Lock()
 
 
@@ -521,15 +568,40 @@ def write_images(items, *, png_compression: int = PNG_DEFAULT_LEVEL) -> list[str
     _check_png_level(png_compression)
     prepared = [(os.fspath(path), *_prepare(os.fspath(path), pixels, bits))
                 for path, pixels, bits in items]
+    return _all_or_none([
+        (path, lambda temp, path=path, data=data, sample_type=sample_type:
+         _write_file(path, temp, data, sample_type, png_compression))
+        for path, data, sample_type in prepared])
+
+
+def write_png_bands(items) -> list[str]:
+    """Write PNGs encoded band by band (``_png.PngBands``, every band encoded) all or none, as
+    ``write_images`` does: items are (path, bands). Returns the paths written."""
+
+    def write(path, temp, bands):
+        try:
+            bands.write(temp)
+        except OSError as error:
+            raise ImageWriteError(
+                f"cannot write: {(error.strerror or str(error)).replace(temp, path)}",
+                path=path) from None
+
+    return _all_or_none([(os.fspath(path), lambda temp, path=os.fspath(path), bands=bands:
+                          write(path, temp, bands)) for path, bands in items])
+
+
+def _all_or_none(jobs) -> list[str]:
+    """Run each (path, write(temp)) job on a temporary file beside its path, then rename every
+    temporary over its path; nothing is renamed unless every write succeeded."""
     with contextlib.ExitStack() as stack:
         temps = []
-        for path, data, sample_type in prepared:
+        for path, write in jobs:
             temp = stack.enter_context(_temporary_beside(path))
-            _write_file(path, temp, data, sample_type, png_compression)
+            write(temp)
             temps.append(temp)
-        for (path, _, _), temp in zip(prepared, temps):
+        for (path, _), temp in zip(jobs, temps):
             _replace(temp, path)
-    return [path for path, _, _ in prepared]
+    return [path for path, _ in jobs]
 
 
 def _write_file(path: str, temp: str, data: np.ndarray, sample_type: str,

@@ -161,17 +161,31 @@ def prepare_height(height: np.ndarray, options: NormalOptions) -> tuple[np.ndarr
     most 1/2 and its smoothing kernel sums to 1, so |dh/dtexel| <= highest - lowest.
     """
     height, low, high = _height_and_range(height)
-    rows, cols = height.shape
-    factor = float(options.scale) * max(rows, cols)
+    return height, (low, high), needs_float64(low, high, options.scale, *height.shape)
+
+
+def needs_float64(low: float, high: float, scale: float, rows: int, cols: int) -> bool:
+    """Whether the normals of a rows x cols map with heights in [low, high] at ``scale`` must be
+    computed in float64 (``band_normals``' wide); InputError when scale x max(rows, cols) is not
+    a finite float32 (no normal map can be computed). A pipeline that knows only bounds of the
+    heights (an integer file holds [0, 1]) may pass the bounds: True for the bounds covers the
+    true range too."""
+    factor = float(scale) * max(rows, cols)
     if factor > FLOAT32_MAX:
         raise InputError(
-            f"scale {options.scale:g} is too large for a {cols}x{rows} map: scale x size = "
+            f"scale {scale:g} is too large for a {cols}x{rows} map: scale x size = "
             f"{factor:.3g} overflows float32 (the largest usable scale here is "
             f"{FLOAT32_MAX / max(rows, cols):.3g})")
-    wide = ((high - low) * factor > _FLOAT32_SLOPE_LIMIT
+    return ((high - low) * factor > _FLOAT32_SLOPE_LIMIT
             or max(abs(low), abs(high)) > _FLOAT32_HEIGHT_LIMIT
             or factor > _FLOAT32_FACTOR_LIMIT)
-    return height, (low, high), wide
+
+
+def filter_radius(filter_name: str) -> int:
+    """Rows (and columns) on each side of a texel that its slope filter reads: 1, or 2 for
+    sobel5. A band's normals need the rows this far above and below it."""
+    derivative, smoothing = _kernels(filter_name)
+    return max(len(derivative), len(smoothing)) // 2
 
 
 def band_normals(height: np.ndarray, first_row: int, end_row: int, options: NormalOptions,
@@ -252,11 +266,17 @@ def _wide_band_slopes(height: np.ndarray, first_row: int, end_row: int, filter_n
             along_rows(along_columns(band, smoothing), derivative))
 
 
+def cache_band_rows(cols: int) -> int:
+    """Rows of a band of a map ``cols`` wide whose float32 temporaries stay in cache
+    (_BAND_TEXELS texels, at least one row)."""
+    return max(1, _BAND_TEXELS // max(cols, 1))
+
+
 def for_each_band(height: np.ndarray, work, *, threads: int | None = None) -> None:
     """Call work(first_row, end_row) over row bands of height, on all cores (cv2 and numpy
     release the GIL)."""
     rows, cols = height.shape
-    step = max(1, _BAND_TEXELS // max(cols, 1))
+    step = cache_band_rows(cols)
     starts = range(0, rows, step)
     threads = threads or os.cpu_count() or 1
     if threads == 1 or len(starts) == 1:

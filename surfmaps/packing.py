@@ -98,16 +98,28 @@ def height_to_packed(height: np.ndarray, options: normals_module.NormalOptions =
     channels = 4 if include_height else 3
     packed = np.empty(height.shape + (channels,), dtype=np.uint8 if bits == 8 else np.uint16)
 
-    def work(first_row, end_row):
-        band = packed[first_row:end_row]
-        for channel, component in enumerate(
-                normals_module.band_normals(height, first_row, end_row, options, wide=wide)):
-            band[:, :, channel] = normals_module.encode(component, bits)
-        if include_height:
-            band[:, :, 3] = quantize(height[first_row:end_row], bits)
-
-    normals_module.for_each_band(height, work)
+    normals_module.for_each_band(height, lambda first_row, end_row: packed_band(
+        height, first_row, end_row, options, bits, packed[first_row:end_row], wide=wide))
     return packed
+
+
+def packed_band(height: np.ndarray, first_row: int, end_row: int,
+                options: normals_module.NormalOptions, bits: int, out: np.ndarray, *,
+                wide: bool = False) -> None:
+    """Rows first..end-1 of ``height_to_packed``'s result, written into ``out`` ((rows, W, 3)
+    normal codes, or (rows, W, 4) with the height codes in A). height: the whole (H, W) float32
+    map (the band's filter reads the rows around it); options with edges resolved (not
+    "auto"); wide: as ``normals.prepare_height`` says. A long band is done in pieces of
+    ``normals.cache_band_rows`` rows, so that its float32 temporaries stay in cache."""
+    step = normals_module.cache_band_rows(height.shape[1])
+    for start in range(first_row, end_row, step):
+        stop = min(end_row, start + step)
+        piece = out[start - first_row:stop - first_row]
+        for channel, component in enumerate(
+                normals_module.band_normals(height, start, stop, options, wide=wide)):
+            piece[:, :, channel] = normals_module.encode(component, bits)
+        if out.shape[2] == 4:
+            piece[:, :, 3] = quantize(height[start:stop], bits)
 
 
 def unpack(packed: np.ndarray, bits: int | None = None, *, renormalize: bool = True

@@ -103,8 +103,8 @@ def cycling_filters(monkeypatch):
     """Rows take the five filter types in turn (0, 1, 2, 3, 4, 0, ...), tiles are tiny and split
     rows, bands are short: every type, every switch between types, every tile edge is written."""
     monkeypatch.setattr(_png, "choose_filters",
-                        lambda rows, start, stop, every_row: (np.arange(start, stop) % 5)
-                        .astype(np.uint8))
+                        lambda rows, start, stop, every_row:
+                        ((rows.first_row + np.arange(start, stop)) % 5).astype(np.uint8))
     monkeypatch.setattr(_png, "_TILE_BYTES", 40)
     monkeypatch.setattr(_png, "_BAND_BYTES", 700)
 
