@@ -297,7 +297,10 @@ class ImageRows:
             self._input.close()
             raise
 
-    def read(self, start: int, stop: int, channels: int | None = None) -> np.ndarray:
+    def read(self, start: int, stop: int, channels: int | None = None, *,
+             out: np.ndarray | None = None) -> np.ndarray:
+        """Rows start..stop-1, (rows, W, channels) float32; into ``out`` (a float32 array of
+        that shape, such as a view of a whole map) when given, without a temporary copy."""
         oiio = _oiio()
         channels = channels or self.header.channels
         try:
@@ -311,7 +314,13 @@ class ImageRows:
             raise ImageReadError(
                 f"corrupt or truncated: {_first_line(self._input.geterror())}", path=self.path)
         native = np.asarray(native).reshape(stop - start, self.header.width, channels)
-        return _to_float32(native)
+        if out is None:
+            return _to_float32(native)
+        if native.dtype in _UNIT_SCALES:  # what _to_float32 computes, written in place
+            np.multiply(native, _UNIT_SCALES[native.dtype], out=out, dtype=np.float32)
+        else:
+            out[...] = _to_float32(native)
+        return out
 
     def close(self) -> None:
         self._input.close()
@@ -350,11 +359,14 @@ def _first_line(message: str) -> str:
     return lines[0] if lines else "unknown reason"
 
 
+#: Integer codes to [0, 1]: code (as float32) times the float32 of 1 / (2^bits - 1).
+_UNIT_SCALES = {np.dtype(np.uint8): np.float32(1.0 / 255.0),
+                np.dtype(np.uint16): np.float32(1.0 / 65535.0)}
+
+
 def _to_float32(native: np.ndarray) -> np.ndarray:
-    if native.dtype == np.uint8:
-        return native.astype(np.float32) * np.float32(1.0 / 255.0)
-    if native.dtype == np.uint16:
-        return native.astype(np.float32) * np.float32(1.0 / 65535.0)
+    if native.dtype in _UNIT_SCALES:
+        return native.astype(np.float32) * _UNIT_SCALES[native.dtype]
     if native.dtype == np.uint32:
         return (native.astype(np.float64) / 4294967295.0).astype(np.float32)
     return native.astype(np.float32, copy=False)

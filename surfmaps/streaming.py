@@ -148,24 +148,28 @@ def height_to_pngs(path: str, *, normal_path: str | None, packed_path: str | Non
 
         def decode():
             started = time.perf_counter()
-            fed = 0
             try:
                 for start in range(0, rows, READ_ROWS):
                     stop = min(rows, start + READ_ROWS)
-                    band = source.read(start, stop, 1)[:, :, 0]
-                    height[start:stop] = np.float32(1.0) - band if invert else band
-                    if edges.sums is not None:  # whole chunks only (seams.SeamSums.add_chunks)
-                        ready = stop if stop == rows else stop - stop % seams.CHUNK_ROWS
-                        edges.sums.add_chunks(height[fed:ready])
-                        fed = ready
-                        edges.offer(stop)
+                    band = height[start:stop]
+                    source.read(start, stop, 1, out=band[:, :, None])
+                    if invert:
+                        np.subtract(np.float32(1.0), band, out=band)
                     decoded.advance(stop)
             except BaseException as error:  # handed to the caller's thread below
                 decoded.fail(error)
-                edges.offer(rows)
             finally:
                 seconds["decode"] = time.perf_counter() - started
                 decoded.finish()
+
+        def measure_seams():  # beside the decoder, in whole chunks (seams.SeamSums.add_chunks)
+            for start in range(0, rows, seams.CHUNK_ROWS):
+                stop = min(rows, start + seams.CHUNK_ROWS)
+                if not decoded.wait_for(stop):
+                    break
+                edges.sums.add(height[start:stop])
+                edges.offer(stop)
+            edges.offer(rows)  # done, or the decoder failed: nobody waits for a guess forever
 
         lock = threading.Lock()
 
@@ -191,12 +195,17 @@ def height_to_pngs(path: str, *, normal_path: str | None, packed_path: str | Non
                 for _ in pool.map(lambda band: work(band, mode_of()), order):
                     pass
 
-        decoder = threading.Thread(target=decode, name="surfmaps-decode", daemon=True)
-        decoder.start()
+        threads = [threading.Thread(target=decode, name="surfmaps-decode", daemon=True)]
+        if edges.sums is not None:
+            threads.append(threading.Thread(target=measure_seams, name="surfmaps-seams",
+                                            daemon=True))
+        for thread in threads:
+            thread.start()
         try:
             run_all(edges.guess)
         finally:
-            decoder.join()
+            for thread in threads:
+                thread.join()
     if decoded.error is not None:
         raise decoded.error
     ratios = None
@@ -225,9 +234,9 @@ class _Edges:
         if mode != "auto":
             self._made.set()
 
-    def offer(self, decoded_rows: int) -> None:
-        """Called by the decoder after each read: makes the guess once enough rows are in."""
-        if self._made.is_set() or decoded_rows < self._rows_for_guess:
+    def offer(self, measured_rows: int) -> None:
+        """Called as the seam sums take rows: makes the guess once enough rows are in."""
+        if self._made.is_set() or measured_rows < self._rows_for_guess:
             return
         horizontal, _ = self.sums.ratios()
         self.mode = "wrap" if seams.ratios_tile(horizontal, 0.0) else "clamp"
