@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import os
 import struct
+import threading
 import zlib
 from concurrent.futures import ThreadPoolExecutor
 
@@ -317,34 +318,54 @@ def write_png(path: str, samples: np.ndarray, *, level: int = DEFAULT_LEVEL,
 def _write_stream(handle, shape, dtype, level: int, pieces) -> None:
     """Signature, IHDR, the zlib stream from band pieces (in order; an iterator may still be
     producing later ones while earlier ones are written), its Adler-32, IEND."""
+    _write_head(handle, shape, dtype, level)
+    written = []
+    for body, crc, band_adler, band_length in pieces:
+        _write_chunk(handle, b"IDAT", body, crc)
+        written.append((b"", crc, band_adler, band_length))
+    _write_tail(handle, written)
+
+
+def _write_head(handle, shape, dtype, level: int) -> None:
+    """Signature, IHDR and the zlib stream's header (its own IDAT chunk)."""
     height, width, channels = shape
     bit_depth = 8 if np.dtype(dtype) == np.uint8 else 16
     header = struct.pack(">IIBBBBB", width, height, bit_depth, _COLOR_TYPES[channels], 0, 0, 0)
     handle.write(_SIGNATURE)
     _write_chunk(handle, b"IHDR", header)
     _write_chunk(handle, b"IDAT", _zlib_header(level))
+
+
+def _write_tail(handle, pieces) -> None:
+    """The zlib stream's Adler-32 (combined from the pieces' own, in order) and IEND."""
     adler = 1
-    for body, crc, band_adler, band_length in pieces:
-        _write_chunk(handle, b"IDAT", body, crc)
+    for _, _, band_adler, band_length in pieces:
         adler = adler32_combine(adler, band_adler, band_length)
     _write_chunk(handle, b"IDAT", struct.pack(">I", adler))
     _write_chunk(handle, b"IEND", b"")
 
 
 class PngBands:
-    """A PNG encoded band by band in any order, on any threads, then written in one go.
+    """A PNG encoded band by band in any order, on any threads, written as it goes.
 
     For pipelines that produce an image's row bands out of order (a band whose rows need the
     whole map, such as the first one of a wrapped filter, comes last). ``band_ranges`` are the
     (start, stop) rows of each band; ``encode(index, samples)`` filters and deflates band
     ``index`` (samples (stop - start, W, C) of the writer's dtype; safe to call from several
-    threads for different bands); ``write(path)`` writes the file once every band is encoded.
-    Each band's first row takes filter None or Sub (the row above may not exist yet), except
-    the image's first row, so the bytes do not depend on the order bands finish in.
+    threads for different bands). Each band's first row takes filter None or Sub (the row above
+    may not exist yet), except the image's first row, so the bytes do not depend on the order
+    bands finish in.
+
+    Writing: ``write(path)`` once every band is encoded; or ``open(path)`` first, and each band
+    goes to the file as soon as it and the bands before it are encoded, and ``close()`` ends
+    the file. ``lead_rows``: band 0 is the first lead_rows rows alone, stored (deflate's
+    uncompressed blocks, filter None), so its size is known before it is encoded and the file
+    leaves a hole of that size for it: everything after it can be written while it waits
+    (a wrapped filter's first rows read the map's last rows).
     """
 
     def __init__(self, height: int, width: int, channels: int, dtype, *,
-                 level: int = DEFAULT_LEVEL, band_rows: int | None = None):
+                 level: int = DEFAULT_LEVEL, band_rows: int | None = None, lead_rows: int = 0):
         _check_level(level)
         if channels not in _COLOR_TYPES or np.dtype(dtype) not in (np.uint8, np.uint16):
             raise ValueError(f"PNG takes 1-4 channels of uint8/uint16, not {channels} {dtype}")
@@ -352,8 +373,13 @@ class PngBands:
         self.dtype = np.dtype(dtype)
         self.level = level
         step = band_rows or rows_per_band(width, channels, dtype)
-        self.band_ranges = [(start, min(height, start + step)) for start in range(0, height, step)]
+        self._lead = lead_rows if 0 < lead_rows < height else 0
+        starts = ([0] if self._lead else []) + list(range(self._lead, height, step))
+        self.band_ranges = list(zip(starts, starts[1:] + [height]))
         self._pieces: list = [None] * len(self.band_ranges)
+        self._lock = threading.Lock()
+        self._handle = None
+        self._hole = self._body = self._next = 0
 
     def encode(self, index: int, samples: np.ndarray) -> None:
         start, stop = self.band_ranges[index]
@@ -361,17 +387,103 @@ class PngBands:
         if samples.shape != expected or samples.dtype != self.dtype:
             raise ValueError(f"band {index} must be {expected} {self.dtype}, not "
                              f"{samples.shape} {samples.dtype}")
-        above = np.zeros(self.shape[1:], self.dtype) if start == 0 else None
-        self._pieces[index] = _encode_band(samples, above, self.level, stop == self.shape[0],
-                                           start)
+        if index == 0 and self._lead:
+            piece = _stored_band(samples)
+        else:
+            above = np.zeros(self.shape[1:], self.dtype) if start == 0 else None
+            piece = _encode_band(samples, above, self.level, stop == self.shape[0], start)
+        with self._lock:
+            self._pieces[index] = piece
+            self._write_ready()
+
+    def open(self, path: str) -> None:
+        """Start the file at ``path`` (not atomic by itself); bands are written as they come."""
+        self._handle = open(path, "wb")
+        _write_head(self._handle, self.shape, self.dtype, self.level)
+        self._hole = self._handle.tell()
+        if self._lead:
+            lead_bytes = self._lead * (1 + self.shape[1] * self.shape[2] * self.dtype.itemsize)
+            self._handle.seek(self._hole + 12 + _stored_size(lead_bytes))
+        self._body = self._handle.tell()
+        self._next = 1 if self._lead else 0
+        with self._lock:
+            self._write_ready()
+
+    def reset(self) -> None:
+        """Forget every band (to encode them all again): the open file goes back to its head."""
+        with self._lock:
+            self._pieces = [None] * len(self.band_ranges)
+            if self._handle is not None:
+                self._handle.seek(self._body)
+                self._handle.truncate()
+                self._next = 1 if self._lead else 0
+
+    def close(self) -> None:
+        """End the open file: the stored lead band into its hole, the Adler-32, IEND."""
+        handle = self._handle
+        with self._lock:
+            self._write_ready()
+            self._check_complete()
+            if self._lead:
+                handle.seek(self._hole)
+                _write_chunk(handle, b"IDAT", self._pieces[0][0], self._pieces[0][1])
+                handle.seek(0, os.SEEK_END)
+            _write_tail(handle, self._pieces)
+            self._handle = None
+        handle.close()
+
+    def abort(self) -> None:
+        """Close the open file, unfinished (its caller removes it)."""
+        if self._handle is not None:
+            self._handle.close()
+            self._handle = None
 
     def write(self, path: str) -> None:
         """Write the PNG file at ``path`` (not atomic by itself); every band must be encoded."""
+        self._check_complete()
+        self.open(path)
+        self.close()
+
+    def _check_complete(self) -> None:
         missing = [k for k, piece in enumerate(self._pieces) if piece is None]
         if missing:
             raise ValueError(f"bands {missing[:5]} of {len(self._pieces)} are not encoded")
-        with open(path, "wb") as handle:
-            _write_stream(handle, self.shape, self.dtype, self.level, self._pieces)
+
+    def _write_ready(self) -> None:
+        """Write the encoded bands that follow the ones written (the lock is held)."""
+        if self._handle is None:
+            return
+        while self._next < len(self._pieces) and self._pieces[self._next] is not None:
+            body, crc, adler, length = self._pieces[self._next]
+            _write_chunk(self._handle, b"IDAT", body, crc)
+            self._pieces[self._next] = (b"", crc, adler, length)  # the bytes are in the file
+            self._next += 1
+        self._handle.flush()  # to the OS now, not when a buffer fills
+
+
+def _stored_size(length: int) -> int:
+    """Bytes of ``length`` bytes in deflate's stored blocks (RFC 1951 §3.2.4): 5 per block."""
+    return length + 5 * -(-length // _STORED_BLOCK)
+
+
+_STORED_BLOCK = 65535
+
+
+def _stored_band(samples: np.ndarray) -> tuple[bytes, int, int, int]:
+    """A band as _encode_band returns it, in stored (uncompressed, non-final) deflate blocks,
+    filter None on every row: its size depends only on its shape (``_stored_size``)."""
+    rows = _Rows(samples)
+    rows.fill(samples, 0, len(samples))
+    band = np.empty((len(samples), 1 + rows.row_bytes), np.uint8)
+    band[:, 0] = NONE
+    band[:, 1:] = rows.padded[1:, rows.bpp:]
+    data = band.tobytes()
+    blocks = []
+    for start in range(0, len(data), _STORED_BLOCK):
+        block = data[start:start + _STORED_BLOCK]
+        blocks.append(struct.pack("<BHH", 0, len(block), len(block) ^ 0xFFFF) + block)
+    body = b"".join(blocks)
+    return body, _crc(b"IDAT", body), isal_zlib.adler32(data), len(data)
 
 
 def _zlib_header(level: int) -> bytes:

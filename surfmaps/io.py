@@ -586,20 +586,36 @@ def write_images(items, *, png_compression: int = PNG_DEFAULT_LEVEL) -> list[str
         for path, data, sample_type in prepared])
 
 
-def write_png_bands(items) -> list[str]:
-    """Write PNGs encoded band by band (``_png.PngBands``, every band encoded) all or none, as
-    ``write_images`` does: items are (path, bands). Returns the paths written."""
+@contextlib.contextmanager
+def png_band_files(items):
+    """Open PNGs that are written band by band as they are encoded (``_png.PngBands.open``),
+    all or none: items are (path, bands). Inside the block each file grows on a temporary
+    file beside its path; leaving it normally ends every file and renames each over its path;
+    leaving it with an exception removes the temporaries and leaves every path as it was. An
+    OSError while the files are opened or ended is an ImageWriteError naming the path."""
+    items = [(os.fspath(path), bands) for path, bands in items]
+    with contextlib.ExitStack() as stack:
+        temps = []
+        for path, bands in items:
+            temp = stack.enter_context(_temporary_beside(path))
+            stack.callback(bands.abort)
+            _naming(path, temp, lambda bands=bands, temp=temp: bands.open(temp))
+            temps.append(temp)
+        yield
+        for (path, bands), temp in zip(items, temps):
+            _naming(path, temp, bands.close)
+        for (path, _), temp in zip(items, temps):
+            _replace(temp, path)
 
-    def write(path, temp, bands):
-        try:
-            bands.write(temp)
-        except OSError as error:
-            raise ImageWriteError(
-                f"cannot write: {(error.strerror or str(error)).replace(temp, path)}",
-                path=path) from None
 
-    return _all_or_none([(os.fspath(path), lambda temp, path=os.fspath(path), bands=bands:
-                          write(path, temp, bands)) for path, bands in items])
+def _naming(path: str, temp: str, action) -> None:
+    """Run ``action``; an OSError becomes an ImageWriteError naming ``path``, not ``temp``."""
+    try:
+        action()
+    except OSError as error:
+        raise ImageWriteError(
+            f"cannot write: {(error.strerror or str(error)).replace(temp, path)}",
+            path=path) from None
 
 
 def _all_or_none(jobs) -> list[str]:

@@ -21,6 +21,8 @@ redone in the rare case the whole map disagrees (``height_to_pngs``).
 
 from __future__ import annotations
 
+import contextlib
+import os
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -30,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from surfmaps import _png, io, normals, packing, seams
+from surfmaps.errors import ImageWriteError
 
 #: Maps smaller than this (width x height) take the staged path: their stages take a few tens of
 #: milliseconds, and a batch already keeps every core busy with one file per process.
@@ -41,6 +44,17 @@ READ_ROWS = 64
 MIN_BANDS = 32
 #: Threads that compute and encode bands beside the decoder's thread.
 WORKERS = 2
+#: The workers' scheduling niceness above the decoder's (Linux threads have their own): the
+#: decoder is the critical path, the workers have less to do and can wait for a core.
+WORKER_NICENESS = 5
+
+
+def _lower_priority() -> None:
+    """Make the calling thread WORKER_NICENESS nicer (nothing where threads have no niceness)."""
+    with contextlib.suppress(AttributeError, OSError):
+        thread = threading.get_native_id()
+        os.setpriority(os.PRIO_PROCESS, thread,
+                       os.getpriority(os.PRIO_PROCESS, thread) + WORKER_NICENESS)
 
 
 def applies(header: io.ImageHeader, options: normals.NormalOptions, outputs: list[str],
@@ -120,8 +134,9 @@ def height_to_pngs(path: str, *, normal_path: str | None, packed_path: str | Non
     until the last row is in, the bands are computed with a guess from the rows so far (the
     horizontal seam), and all of them again when the guess was wrong. seconds: "decode" the
     decoder's wall time, "compute" and "encode" the bands' work summed over threads (they
-    overlap the decode), "write" the files' write after the last band, "redone" 1.0 when the
-    edge guess was wrong.
+    overlap the decode; each band goes to its file as soon as the bands before it are there),
+    "write" ending and renaming the files after the last band, "redone" 1.0 when the edge guess
+    was wrong.
     """
     seconds = {"compute": 0.0, "encode": 0.0, "redone": 0.0}
     with io.ImageRows(path, max_pixels=max_pixels) as source:
@@ -132,10 +147,14 @@ def height_to_pngs(path: str, *, normal_path: str | None, packed_path: str | Non
                    if target is not None]
         band_rows = min(_png.rows_per_band(cols, max(c for _, c in targets), dtype),
                         max(1, -(-rows // MIN_BANDS)))
-        writers = {target: _png.PngBands(rows, cols, channels, dtype, level=png_compression,
-                                         band_rows=band_rows) for target, channels in targets}
-        ranges = next(iter(writers.values())).band_ranges
         radius = normals.filter_radius(options.filter)
+        # Band 0 is the first `radius` rows alone, stored: with wrap edges they read the map's
+        # last rows, and a hole of known size for them lets every later band go to the file
+        # as soon as it is encoded.
+        writers = {target: _png.PngBands(rows, cols, channels, dtype, level=png_compression,
+                                         band_rows=band_rows, lead_rows=radius)
+                   for target, channels in targets}
+        ranges = next(iter(writers.values())).band_ranges
         decoded = _Rows()
         edges = _Edges(options.edges, rows if options.edges != "auto"
                        else min(rows, 2 * band_rows + radius))
@@ -183,7 +202,11 @@ def height_to_pngs(path: str, *, normal_path: str | None, packed_path: str | Non
             computed = time.perf_counter()
             for target, channels in targets:
                 samples = out if channels == out.shape[2] else np.ascontiguousarray(out[:, :, :3])
-                writers[target].encode(band, samples)
+                try:
+                    writers[target].encode(band, samples)
+                except OSError as error:  # the band went to the file, and the disk said no
+                    raise ImageWriteError(f"cannot write: {error.strerror or error}",
+                                          path=target) from None
             with lock:
                 seconds["compute"] += computed - began
                 seconds["encode"] += time.perf_counter() - computed
@@ -191,7 +214,7 @@ def height_to_pngs(path: str, *, normal_path: str | None, packed_path: str | Non
         def run_all(mode_of):
             # In the order their rows arrive; a wrapped first band comes last.
             order = sorted(range(len(ranges)), key=lambda band: needed(band, "wrap"))
-            with ThreadPoolExecutor(max_workers=WORKERS) as pool:
+            with ThreadPoolExecutor(max_workers=WORKERS, initializer=_lower_priority) as pool:
                 for _ in pool.map(lambda band: work(band, mode_of()), order):
                     pass
 
@@ -199,27 +222,29 @@ def height_to_pngs(path: str, *, normal_path: str | None, packed_path: str | Non
         if edges.sums is not None:
             threads.append(threading.Thread(target=measure_seams, name="surfmaps-seams",
                                             daemon=True))
-        for thread in threads:
-            thread.start()
-        try:
-            run_all(edges.guess)
-        finally:
+        ratios = None
+        with io.png_band_files(writers.items()):
             for thread in threads:
-                thread.join()
-    if decoded.error is not None:
-        raise decoded.error
-    ratios = None
-    if edges.sums is not None:
-        ratios = edges.sums.ratios()
-        final = "wrap" if seams.ratios_tile(*ratios) else "clamp"
-        if final != edges.guess():
-            seconds["redone"] = 1.0
-            run_all(lambda: final)
-        edges.mode = final
-    started = time.perf_counter()
-    written = io.write_png_bands(list(writers.items()))
-    seconds["write"] = time.perf_counter() - started
-    return Streamed(written, replace(options, edges=edges.mode), ratios, seconds)
+                thread.start()
+            try:
+                run_all(edges.guess)
+            finally:
+                for thread in threads:
+                    thread.join()
+            if decoded.error is not None:
+                raise decoded.error
+            if edges.sums is not None:
+                ratios = edges.sums.ratios()
+                final = "wrap" if seams.ratios_tile(*ratios) else "clamp"
+                if final != edges.guess():
+                    seconds["redone"] = 1.0
+                    for writer in writers.values():
+                        writer.reset()
+                    run_all(lambda: final)
+                edges.mode = final
+            started = time.perf_counter()  # until the files are ended and renamed
+        seconds["write"] = time.perf_counter() - started
+    return Streamed(list(writers), replace(options, edges=edges.mode), ratios, seconds)
 
 
 class _Edges:

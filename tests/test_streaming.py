@@ -83,12 +83,15 @@ def test_streamed_png_is_standard_and_deterministic(tmp_path, small_bands):
     codes = io.quantize(io.read_image(staged).pixels, 8)
     for reader, decoded in _decoded_by_every_reader(first, codes.shape):
         assert np.array_equal(decoded, codes), reader
-    # Each band's first row uses a filter that does not read the row above (None or Sub), but
-    # the image's first row, under the zero row the PNG spec puts there.
+    # Row 0 is the stored lead band (filter None: it waits for the map's last rows); every
+    # later band's first row uses a filter that does not read the row above (None or Sub).
     raw = np.frombuffer(zlib.decompress(_idat_stream(first.read_bytes())[1]), np.uint8)
     kinds = raw.reshape(90, -1)[:, 0]
-    step = _png.rows_per_band(61, 4, np.uint8)
-    assert step < 30 and set(kinds[step::step].tolist()) <= {_png.NONE, _png.SUB}
+    step = min(_png.rows_per_band(61, 4, np.uint8), -(-90 // streaming.MIN_BANDS))
+    starts = list(range(1, 90, step))  # after the lead band of filter_radius("central") = 1 row
+    assert kinds[0] == _png.NONE and len(starts) > 5
+    assert set(kinds[starts].tolist()) <= {_png.NONE, _png.SUB}
+    assert len(set(kinds.tolist())) > 2  # other rows choose freely
 
 
 def test_a_truncated_file_writes_nothing(tmp_path, small_bands):
@@ -228,3 +231,29 @@ def test_seam_sums_in_any_chunks_agree_with_seam_ratio():
         sums.add(pixels[start:stop])
     np.testing.assert_allclose(sums.ratios(), expected, rtol=1e-12)
     assert seams_module.seam_ratio(np.zeros((1, 5))) == (0.0, 0.0)  # no pairs: no seam
+
+
+def test_png_bands_written_as_they_come_with_a_stored_lead_band(tmp_path, monkeypatch):
+    monkeypatch.setattr(_png, "_BAND_BYTES", 400)
+    rng = np.random.default_rng(5)
+    codes = rng.integers(0, 256, (57, 31, 4)).astype(np.uint8)
+    codes[20:40] = codes[20:21]  # rows that Up would zero
+    # The lead band is 2 rows, over 65,535 bytes wide in a second case: several stored blocks.
+    for lead, wide in ((2, codes), (1, np.repeat(codes, 530, axis=1))):
+        bands = _png.PngBands(len(wide), wide.shape[1], 4, np.uint8, lead_rows=lead)
+        assert bands.band_ranges[0] == (0, lead)
+        path = tmp_path / f"grown{lead}.png"
+        bands.open(str(path))
+        order = list(range(1, len(bands.band_ranges))) + [0]  # the lead band last
+        for index in order[:3]:
+            start, stop = bands.band_ranges[index]
+            bands.encode(index, np.zeros_like(wide[start:stop]))  # a first try, thrown away
+        bands.reset()
+        for index in order:
+            start, stop = bands.band_ranges[index]
+            bands.encode(index, wide[start:stop])
+            if index == 3:  # bands 1-3 are in the file before band 0 is encoded
+                assert path.stat().st_size > 3 * 400 // 2
+        bands.close()
+        for reader, decoded in _decoded_by_every_reader(path, wide.shape):
+            assert np.array_equal(decoded, wide), (lead, reader)
