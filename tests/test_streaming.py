@@ -125,22 +125,27 @@ def test_applies_to_large_integer_gray_files_only(change, expected):
     assert not streaming.applies(header, normals.NormalOptions(scale=1e30), ["p.png"], 8)
 
 
-def test_pack_command_takes_the_streamed_path_on_a_large_map(tmp_path, small_bands,
-                                                             monkeypatch):
+@pytest.mark.parametrize("command,output", [("pack", "packed_path"), ("normal", "normal_path")])
+def test_commands_take_the_streamed_path_on_a_large_map(tmp_path, small_bands, monkeypatch,
+                                                        command, output):
     source = _height_file(tmp_path, shape=(150, 130))
     staged = tmp_path / "staged.png"
-    convert.height_to_maps(source, packed_path=staged, stream=False)
+    # The commands' default edges are "auto" (normals.FILE_EDGES_DEFAULT).
+    convert.height_to_maps(source, **{output: staged}, stream=False,
+                           options=normals.NormalOptions(edges=normals.FILE_EDGES_DEFAULT))
     monkeypatch.setattr(streaming, "MIN_PIXELS", 150 * 130)  # this map counts as large
     calls = []
     original = streaming.height_to_pngs
     monkeypatch.setattr(streaming, "height_to_pngs",
                         lambda *args, **kwargs: calls.append(1) or original(*args, **kwargs))
-    out = tmp_path / "p.png"
-    result = CliRunner().invoke(cli, ["pack", str(source), "-o", str(out), "-q"],
+    out = tmp_path / "out.png"
+    result = CliRunner().invoke(cli, [command, str(source), "-o", str(out), "-q"],
                                 catch_exceptions=False)
     assert result.exit_code == 0, result.output
     assert calls == [1]
-    assert np.array_equal(io.read_image(out).pixels, io.read_image(staged).pixels)
+    streamed = io.read_image(out).pixels
+    assert streamed.shape[2] == (4 if command == "pack" else 3)
+    assert np.array_equal(streamed, io.read_image(staged).pixels)
 
 
 def test_png_bands_encoded_out_of_order_decode_exactly(tmp_path, monkeypatch):
