@@ -276,6 +276,62 @@ def read_image(path: str | os.PathLike, *, nonfinite: str = "reject",
     return Image(pixels=pixels, sample_type=sample_type, bits=bits, path=path)
 
 
+class ImageRows:
+    """An image file opened to be read in row bands, top to bottom (a context manager).
+
+    ``header`` is checked as ``read_image`` checks it (pixel limit included) when it opens;
+    ``read(start, stop, channels)`` returns rows start..stop-1 of the first ``channels``
+    channels as (rows, W, channels) float32, converted exactly as ``read_image`` converts
+    them, so the bands of a file put together equal ``read_image(path).pixels``. Raises what
+    read_image raises; a corrupt or truncated file raises ImageReadError at the band that
+    fails. For pipelines that work on the rows a decoder has finished while it goes on
+    (OpenImageIO releases the GIL while it decodes).
+    """
+
+    def __init__(self, path: str | os.PathLike, *, max_pixels: int | None = DEFAULT_MAX_PIXELS):
+        self.path = os.fspath(path)
+        self._input = _open_input(self.path)
+        try:
+            self.header = _header_of(self._input, self.path, max_pixels)
+        except BaseException:
+            self._input.close()
+            raise
+
+    def read(self, start: int, stop: int, channels: int | None = None, *,
+             out: np.ndarray | None = None) -> np.ndarray:
+        """Rows start..stop-1, (rows, W, channels) float32; into ``out`` (a float32 array of
+        that shape, such as a view of a whole map) when given, without a temporary copy."""
+        oiio = _oiio()
+        channels = channels or self.header.channels
+        try:
+            with _quiet_native_stderr():
+                native = self._input.read_scanlines(0, 0, start, stop, 0, 0, channels,
+                                                    oiio.UNKNOWN)
+        except MemoryError:
+            raise ImageReadError(f"not enough memory to decode rows {start}-{stop - 1}",
+                                 path=self.path) from None
+        if native is None or self._input.has_error:
+            raise ImageReadError(
+                f"corrupt or truncated: {_first_line(self._input.geterror())}", path=self.path)
+        native = np.asarray(native).reshape(stop - start, self.header.width, channels)
+        if out is None:
+            return _to_float32(native)
+        if native.dtype in _UNIT_SCALES:  # what _to_float32 computes, written in place
+            np.multiply(native, _UNIT_SCALES[native.dtype], out=out, dtype=np.float32)
+        else:
+            out[...] = _to_float32(native)
+        return out
+
+    def close(self) -> None:
+        self._input.close()
+
+    def __enter__(self) -> "ImageRows":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
 _STDERR_LOCK = threading.Lock()
 
 
@@ -303,11 +359,14 @@ def _first_line(message: str) -> str:
     return lines[0] if lines else "unknown reason"
 
 
+#: Integer codes to [0, 1]: code (as float32) times the float32 of 1 / (2^bits - 1).
+_UNIT_SCALES = {np.dtype(np.uint8): np.float32(1.0 / 255.0),
+                np.dtype(np.uint16): np.float32(1.0 / 65535.0)}
+
+
 def _to_float32(native: np.ndarray) -> np.ndarray:
-    if native.dtype == np.uint8:
-        return native.astype(np.float32) * np.float32(1.0 / 255.0)
-    if native.dtype == np.uint16:
-        return native.astype(np.float32) * np.float32(1.0 / 65535.0)
+    if native.dtype in _UNIT_SCALES:
+        return native.astype(np.float32) * _UNIT_SCALES[native.dtype]
     if native.dtype == np.uint32:
         return (native.astype(np.float64) / 4294967295.0).astype(np.float32)
     return native.astype(np.float32, copy=False)
@@ -521,15 +580,56 @@ def write_images(items, *, png_compression: int = PNG_DEFAULT_LEVEL) -> list[str
     _check_png_level(png_compression)
     prepared = [(os.fspath(path), *_prepare(os.fspath(path), pixels, bits))
                 for path, pixels, bits in items]
+    return _all_or_none([
+        (path, lambda temp, path=path, data=data, sample_type=sample_type:
+         _write_file(path, temp, data, sample_type, png_compression))
+        for path, data, sample_type in prepared])
+
+
+@contextlib.contextmanager
+def png_band_files(items):
+    """Open PNGs that are written band by band as they are encoded (``_png.PngBands.open``),
+    all or none: items are (path, bands). Inside the block each file grows on a temporary
+    file beside its path; leaving it normally ends every file and renames each over its path;
+    leaving it with an exception removes the temporaries and leaves every path as it was. An
+    OSError while the files are opened or ended is an ImageWriteError naming the path."""
+    items = [(os.fspath(path), bands) for path, bands in items]
     with contextlib.ExitStack() as stack:
         temps = []
-        for path, data, sample_type in prepared:
+        for path, bands in items:
             temp = stack.enter_context(_temporary_beside(path))
-            _write_file(path, temp, data, sample_type, png_compression)
+            stack.callback(bands.abort)
+            _naming(path, temp, lambda bands=bands, temp=temp: bands.open(temp))
             temps.append(temp)
-        for (path, _, _), temp in zip(prepared, temps):
+        yield
+        for (path, bands), temp in zip(items, temps):
+            _naming(path, temp, bands.close)
+        for (path, _), temp in zip(items, temps):
             _replace(temp, path)
-    return [path for path, _, _ in prepared]
+
+
+def _naming(path: str, temp: str, action) -> None:
+    """Run ``action``; an OSError becomes an ImageWriteError naming ``path``, not ``temp``."""
+    try:
+        action()
+    except OSError as error:
+        raise ImageWriteError(
+            f"cannot write: {(error.strerror or str(error)).replace(temp, path)}",
+            path=path) from None
+
+
+def _all_or_none(jobs) -> list[str]:
+    """Run each (path, write(temp)) job on a temporary file beside its path, then rename every
+    temporary over its path; nothing is renamed unless every write succeeded."""
+    with contextlib.ExitStack() as stack:
+        temps = []
+        for path, write in jobs:
+            temp = stack.enter_context(_temporary_beside(path))
+            write(temp)
+            temps.append(temp)
+        for (path, _), temp in zip(jobs, temps):
+            _replace(temp, path)
+    return [path for path, _ in jobs]
 
 
 def _write_file(path: str, temp: str, data: np.ndarray, sample_type: str,
