@@ -80,40 +80,111 @@ def _normalize_safe(x, y, z):
     return x * scale, y * scale, z * scale
 
 
-def _project(x, y, z, nx, ny, nz):
-    """``v − (n·v)·n`` with vdot's order of operations (float32 component arrays)."""
-    d = nx * x + ny * y + nz * z
-    return x - d * nx, y - d * ny, z - d * nz
+def _dot3(u, v):
+    """Row-wise u·v of (3, m) arrays, summed x + y + z in that order (vdot's)."""
+    p = u * v
+    return p[0] + p[1] + p[2]
 
 
-def _tri_info(px, py, pz, tu, tv):
-    """InitTriInfo: corner arrays (3, G) float32 → (vOs x, y, z (G,), vOt(rows) → (k,3), orient
-    (G,), gwa (G,))."""
-    d1 = (px[1] - px[0], py[1] - py[0], pz[1] - pz[0])
-    d2 = (px[2] - px[0], py[2] - py[0], pz[2] - pz[0])
-    t21x, t21y = tu[1] - tu[0], tv[1] - tv[0]
-    t31x, t31y = tu[2] - tu[0], tv[2] - tv[0]
+def _norm3(v):
+    return np.sqrt(_dot3(v, v))
+
+
+def _tri_info(p, t, with_ot=False):
+    """InitTriInfo on gathered corners: p (3, 3, m) float32 positions (xyz, corner, triangle),
+    t (2, 3, m) UVs. Returns (d1 = p1 − p0, d2 = p2 − p0 (3, m), vOs normalised and signed
+    (3, m), orient (m,), gwa (m,)), plus vOt normalised and signed (3, m) when ``with_ot``
+    (needed for sub-groups only)."""
+    d1 = p[:, 1] - p[:, 0]
+    d2 = p[:, 2] - p[:, 0]
+    t21x, t21y = t[:, 1] - t[:, 0]
+    t31x, t31y = t[:, 2] - t[:, 0]
     area = t21x * t31y - t21y * t31x
-    vos = [t31y * a - t21y * b for a, b in zip(d1, d2)]
-    vot = [(-t31x) * a + t21x * b for a, b in zip(d1, d2)]
+    vos = t31y * d1 - t21y * d2
+    vot = (-t31x) * d1 + t21x * d2
     orient = area > 0
     has_area = np.abs(area) > FLT_MIN
-    len_os = _length(*vos)
-    len_ot = _length(*vot)
+    len_os = _norm3(vos)
+    len_ot = _norm3(vot)
     sign = np.where(orient, np.float32(1), np.float32(-1))
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         use = has_area & (len_os > FLT_MIN)
         scale = np.where(use, sign / np.where(use, len_os, np.float32(1)), np.float32(0))
         safe_area = np.where(has_area, np.abs(area), np.float32(1))
         good = has_area & (len_os / safe_area > FLT_MIN) & (len_ot / safe_area > FLT_MIN)
-        use_t = has_area & (len_ot > FLT_MIN)
-        scale_t = np.where(use_t, sign / np.where(use_t, len_ot, np.float32(1)), np.float32(0))
+        out = (d1, d2, vos * scale, orient, ~good)
+        if with_ot:
+            use_t = has_area & (len_ot > FLT_MIN)
+            scale_t = np.where(use_t, sign / np.where(use_t, len_ot, np.float32(1)), np.float32(0))
+            out += (vot * scale_t,)
+    return out
 
-    def ot_(rows):
-        """vOt of the triangles ``rows`` (k,3), normalised and signed: needed for sub-groups only."""
-        return np.stack([vot[c][rows] * scale_t[rows] for c in range(3)], -1)
 
-    return (vos[0] * scale, vos[1] * scale, vos[2] * scale), ot_, orient, ~good
+def _gather(columns, faces):
+    """Corner attributes of triangles: columns (k, V) float32, faces (m, 3) → (k, m, 3)."""
+    return np.take(columns, faces, axis=1)
+
+
+#: Triangles per chunk of the triangle-local kernel: its few dozen float32 temporaries of this
+#: length stay in a core's cache instead of streaming through memory once per numpy pass.
+CHUNK = 16384
+
+
+def _local_terms(positions_t, normals_t, uvs_t, faces):
+    """Everything MikkTSpace computes per triangle and per corner, before grouping: MARK_DEGENERATE,
+    InitTriInfo, and each corner's EvalTspace contribution (see mikktspace()). Chunks of CHUNK
+    triangles, on two threads (numpy releases the GIL in ufuncs and gathers); every value is
+    elementwise, so chunking changes no bit.
+
+    positions_t, normals_t (3, V) float32, uvs_t (2, V), faces (F, 3) int. Returns terms
+    (3, F, 3) float32 (xyz, triangle, corner), weights (F, 3) float32, noisy (F, 3) bool, orient,
+    gwa, degenerate (F,) bool. Degenerate triangles' other outputs are meaningless (compact them
+    away).
+    """
+    f_count = len(faces)
+    terms = np.empty((3, f_count, 3), np.float32)
+    weights = np.empty((f_count, 3), np.float32)
+    noisy = np.empty((f_count, 3), bool)
+    orient = np.empty(f_count, bool)
+    gwa = np.empty(f_count, bool)
+    degenerate = np.empty(f_count, bool)
+    two = np.float32(2)
+
+    def chunk(start):
+        rows = slice(start, min(start + CHUNK, f_count))
+        tri = faces[rows]
+        p = _gather(positions_t, tri)  # (xyz, triangle, corner)
+        same = p == p[:, :, [1, 2, 0]]  # corners 0–1, 1–2, 2–0
+        degenerate[rows] = (same[0] & same[1] & same[2]).any(axis=1)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            e01, e02, os_, orient[rows], gwa_ = _tri_info(p.transpose(0, 2, 1),
+                                                           _gather(uvs_t, tri).transpose(0, 2, 1))
+            gwa[rows] = gwa_
+            cross = e01[[1, 2, 0]] * e02[[2, 0, 1]] - e01[[2, 0, 1]] * e02[[1, 2, 0]]
+            # Corner k's edges to the previous and the next corner: p[k−1] − p[k] and
+            # p[k+1] − p[k] (exactly MikkTSpace's ±(p_j − p_i), subtraction being sign-symmetric).
+            a = p[:, :, [2, 0, 1]] - p
+            b = p[:, :, [1, 2, 0]] - p
+            n = _gather(normals_t, tri)
+            length2 = _dot3(n, n)
+            q = two - length2
+            na = _dot3(n, a)
+            nb = _dot3(n, b)
+            ab = _dot3(a, b)
+            sine = np.abs(_dot3(n, cross[:, :, None])) / np.sqrt(length2)
+            angle = np.arctan2(sine, ab - na * nb * q)
+            os_ = os_[:, :, None]
+            tangent = os_ - _dot3(n, os_) * n
+            length = _norm3(tangent)
+            usable = (np.abs(tangent) > FLT_MIN).any(axis=0)
+            usable &= ~gwa_[:, None]
+            scale = np.divide(angle, length, out=np.zeros_like(angle), where=usable)
+            np.multiply(scale, tangent, out=terms[:, rows])
+            weights[rows] = np.where(usable, angle, np.float32(0))
+            noisy[rows] = usable & (length < np.float32(1e-3))  # vOs ∥ n: the direction is rounding
+
+    map_on_threads(chunk, range(0, f_count, CHUNK))
+    return terms, weights, noisy, orient, gwa, degenerate
 
 
 def _neighbours(wg, count):
@@ -257,15 +328,17 @@ def _components(wg, orient, half_a, half_b):
 CANCELLED = 1e-4
 
 
-def _antiparallel_candidates(sums, weights, labels, count):
+def _antiparallel_candidates(sums, alpha, weights, labels):
     """Groups that may hold two corners whose projected vOs are opposite (MikkTSpace puts such
     corners in different sub-groups: fCosS > cos(180°) = −1 fails).
 
+    sums: the group sums (x, y, z) and alpha the group weight sums, float64 (D,); weights (n,)
+    the corner weights, labels (n,) their group ids in [0, D], D meaning no group.
     For unit vectors u with weights α ≥ 0, a pair with u_a ≈ −u_b bounds the group's sum:
     |Σ α u| ≤ Σα − 2·min(α_a, α_b)(1 − ε). So a group is a candidate only if some corner c has
-    |Σ α u| ≤ Σα − (2 − 1e-3)·α_c (+ rounding). Returns (candidate group ids, kept (n,) bool:
+    |Σ α u| ≤ Σα − (2 − 1e-3)·α_c (+ rounding). Returns (candidate group ids, kept (D,) bool:
     the groups whose sum has not cancelled, see CANCELLED)."""
-    alpha = np.bincount(labels, weights, minlength=count + 1)[:count]
+    count = len(alpha)
     length = np.sqrt(sums[0] * sums[0] + sums[1] * sums[1] + sums[2] * sums[2])
     margin = np.empty(count + 1)
     margin[:count] = (1 + 1e-6) * alpha - length
@@ -276,13 +349,17 @@ def _antiparallel_candidates(sums, weights, labels, count):
     return split, length > CANCELLED * alpha
 
 
-def _sub_groups(groups, labels, terms, os_, ot_, gwa, corner_normals, out, framed):
-    # os_: vOs components (x, y, z) per triangle; ot_(rows): vOt of those triangles.
+def _sub_groups(groups, labels, terms, frames, gwa, corner_normal, out, framed):
     """GenerateTSpaces' sub-groups for the few candidate groups: corner f's tangent is the sum
     over the group's triangles t with ``GWA(f) or GWA(t) or t == f or (cosS > −1 and cosT > −1)``
-    (the cosines of their vOs and vOt projected with the group's normal, float32). Writes the
-    tangents (xyz) and framed flags of those corners into ``out`` (3G,4) and ``framed`` (3G,)."""
-    order = np.argsort(labels, kind="stable")
+    (the cosines of their vOs and vOt projected with the group's normal, float32). labels (n,)
+    group ids per flat corner, terms (3, n); frames(rows) → (vOs, vOt) (3, k) of those
+    triangles; corner_normal(c) the normal (3,) of flat corner c. Writes the tangents (xyz) and
+    framed flags of those corners into ``out`` (n,4) and ``framed`` (n,)."""
+    is_group = np.zeros(int(labels.max()) + 1, bool)
+    is_group[groups] = True
+    members = np.flatnonzero(is_group[labels])
+    order = members[np.argsort(labels[members], kind="stable")]  # by group, corners in order
     sorted_labels = labels[order]
     starts = np.searchsorted(sorted_labels, groups)
     ends = np.searchsorted(sorted_labels, groups, side="right")
@@ -292,10 +369,10 @@ def _sub_groups(groups, labels, terms, os_, ot_, gwa, corner_normals, out, frame
         if len(members) < 2:
             continue
         triangles = members // 3
-        n = corner_normals[members[0]]
+        n = corner_normal(members[0])
         units = []
-        os_rows = np.stack([component[triangles] for component in os_], -1)
-        for v in (os_rows, ot_(triangles)):
+        for v in frames(triangles):
+            v = np.ascontiguousarray(v.T)  # (k, 3) rows, as matmul saw them before
             projected = v - (v @ n)[:, None] * n
             units.append(np.stack(_normalize_safe(*projected.T), -1))
         cos_s, cos_t = units[0] @ units[0].T, units[1] @ units[1].T
@@ -308,6 +385,17 @@ def _sub_groups(groups, labels, terms, os_, ot_, gwa, corner_normals, out, frame
         total = total.astype(np.float32)
         out[members, 0], out[members, 1], out[members, 2] = _normalize_safe(*total.T)
         framed[members] = (np.abs(total) > FLT_MIN).any(axis=1)
+
+
+def _dense(labels, bound):
+    """Labels (n,) in [0, bound] renumbered 0..D−1 in increasing order: (dense (n,) intp,
+    used (D,) the original label of each dense id)."""
+    seen = np.zeros(bound + 1, bool)
+    seen[labels] = True
+    used = np.flatnonzero(seen)
+    index = np.cumsum(seen, dtype=np.intp)
+    index -= 1
+    return index[labels], used
 
 
 def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners:
@@ -327,134 +415,107 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     faces = np.asarray(faces, np.int64)
     face_count = len(faces)
     welded, count = weld_ids(positions, normals if weld_normals is None else weld_normals, uvs)
-    if welded is None:
-        welded = np.arange(len(positions), dtype=np.int64)
-    w_faces = welded[faces]
+    w_faces = faces if welded is None else welded[faces]
 
-    corners = faces.T  # (3, F): corner k of every face, as contiguous rows
-    px, py, pz = (np.ascontiguousarray(positions[:, c])[corners] for c in range(3))
-    degenerate = np.zeros(face_count, bool)
-    for a, b in ((0, 1), (0, 2), (1, 2)):
-        degenerate |= (px[a] == px[b]) & (py[a] == py[b]) & (pz[a] == pz[b])
+    # EvalTspace's per-corner terms (in _local_terms): the triangle's vOs projected with the
+    # vertex normal n (MikkTSpace's v − (n·v)n, a projection when |n| = 1) and normalised, times
+    # the corner angle between the two edges projected the same way; summed per group, then
+    # normalised. The angle is atan2(|n·(a×b)|/|n|, a·b − (n·a)(n·b)(2 − |n|²)) for the edges
+    # a, b: MikkTSpace's acos of the normalised projected edges to O((|n|² − 1)²), without
+    # acos' loss near 0 and π.
+    columns = [np.ascontiguousarray(array.T) for array in (positions, normals, uvs)]
+    terms, weights, noisy, orient, gwa, degenerate = _local_terms(*columns, faces)
     all_good = not degenerate.any()
     good = np.flatnonzero(~degenerate)
+    wg = w_faces
     if not all_good:
-        px, py, pz, corners = px[:, good], py[:, good], pz[:, good], corners[:, good]
-    wg = w_faces if all_good else w_faces[good]
-    tu, tv = (np.ascontiguousarray(uvs[:, c])[corners] for c in range(2))
-    (osx, osy, osz), ot_, orient, gwa = _tri_info(px, py, pz, tu, tv)
-    del tu, tv
+        terms, weights, noisy = terms[:, good], weights[good], noisy[good]
+        orient, gwa, wg = orient[good], gwa[good], w_faces[good]
+    g_count = len(wg)
+    good_faces = faces if all_good else faces[good]
+
+    def frames(rows):  # (vOs, vOt) of good triangles ``rows``, for the sub-groups
+        tri = good_faces[rows]
+        return _tri_info(_gather(columns[0], tri).transpose(0, 2, 1), _gather(columns[2], tri).transpose(0, 2, 1),
+                         with_ot=True)[2::3]
 
     half_a, half_b = _neighbours(wg, count)
-    if gwa.any():
+    any_gwa = bool(gwa.any())
+    if any_gwa:
         gwa_vertices = np.unique(wg[gwa])
         replayed, orient = _replay_groups(wg, orient, gwa, half_a, half_b, gwa_vertices)
         at_gwa = np.isin(wg, gwa_vertices)
-    labels = _components(wg, orient, half_a, half_b).reshape(-1, 3).T  # (3, G)
-    label_count = 3 * len(wg)
-    if gwa.any():
-        replayed = replayed.T
-        at = at_gwa.T
-        labels = np.where(at, np.where(replayed >= 0, replayed + label_count, -1), labels)
+    flat_labels = _components(wg, orient, half_a, half_b)  # g-major: 3·f + i
+    label_count = 3 * g_count
+    if any_gwa:
+        replayed = replayed.ravel()
+        flat_labels = np.where(at_gwa.ravel(), np.where(replayed >= 0, replayed + label_count, -1),
+                               flat_labels)
         label_count += int(replayed.max()) + 1 if (replayed >= 0).any() else 0
-
-    # EvalTspace: per corner the triangle's vOs projected with the vertex normal n (MikkTSpace's
-    # v − (n·v)n, a projection when |n| = 1) and normalised, times the corner angle between the
-    # two edges projected the same way; summed per group, then normalised. The angle is
-    # atan2(|n·(a×b)|/|n|, a·b − (n·a)(n·b)(2 − |n|²)) for the edges a, b: MikkTSpace's acos of
-    # the normalised projected edges to O((|n|² − 1)²), without acos' loss near 0 and π.
-    normal_columns = [np.ascontiguousarray(normals[:, c]) for c in range(3)]
-    e01 = (px[1] - px[0], py[1] - py[0], pz[1] - pz[0])
-    e02 = (px[2] - px[0], py[2] - py[0], pz[2] - pz[0])
-    e12 = (px[2] - px[1], py[2] - py[1], pz[2] - pz[1])
-    cx = e01[1] * e02[2] - e01[2] * e02[1]
-    cy = e01[2] * e02[0] - e01[0] * e02[2]
-    cz = e01[0] * e02[1] - e01[1] * e02[0]
-    terms = np.empty((3, 3, len(wg)), np.float32)  # (component, corner, triangle)
-    weights = np.empty((3, len(wg)), np.float32)
-    noisy = np.empty((3, len(wg)), bool)
-    edges = ((e02, 1, e01, 1), (e01, -1, e12, 1), (e12, -1, e02, -1))  # (to previous, to next)
-
-    def corner_terms(k):
-        a, sa, b, sb = edges[k]
-        n = [column[corners[k]] for column in normal_columns]
-        length2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2]
-        q = np.float32(2) - length2
-        na = (n[0] * a[0] + n[1] * a[1] + n[2] * a[2]) * np.float32(sa)
-        nb = (n[0] * b[0] + n[1] * b[1] + n[2] * b[2]) * np.float32(sb)
-        ab = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) * np.float32(sa * sb)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            sine = np.abs(n[0] * cx + n[1] * cy + n[2] * cz) / np.sqrt(length2)
-        angle = np.arctan2(sine, ab - na * nb * q)
-        nt = n[0] * osx + n[1] * osy + n[2] * osz
-        tx, ty, tz = osx - nt * n[0], osy - nt * n[1], osz - nt * n[2]
-        length = np.sqrt(tx * tx + ty * ty + tz * tz)
-        usable = ((np.abs(tx) > FLT_MIN) | (np.abs(ty) > FLT_MIN) | (np.abs(tz) > FLT_MIN)) & ~gwa
-        scale = np.divide(angle, length, out=np.zeros_like(angle), where=usable)
-        terms[0, k], terms[1, k], terms[2, k] = scale * tx, scale * ty, scale * tz
-        weights[k] = np.where(usable, angle, np.float32(0))
-        noisy[k] = usable & (length < np.float32(1e-3))  # vOs ∥ n: the direction is rounding
-
-    map_on_threads(corner_terms, range(3))
     # A group's id is one of its corners (g-major flat index 3·f + i; replayed groups come after
-    # 3G): its orientation is that corner's.
-    g_count = len(wg)
-    group_w = np.empty(label_count + 1, np.float32)
-    group_w[:3 * g_count] = np.repeat(np.where(orient, np.float32(1), np.float32(-1)), 3)
-    flat_labels = labels.T.ravel()  # g-major
-    terms = terms.transpose(0, 2, 1).reshape(3, -1)
+    # 3G): its orientation is that corner's. Only ~G/2 of the 3G ids are used: renumbered
+    # densely (in increasing order, so the sums below add in the same order), the per-group
+    # work runs on those.
     grouped = flat_labels >= 0
-    every = bool(grouped.all())
-    if label_count > 3 * g_count:
-        extra = np.flatnonzero(flat_labels >= 3 * g_count)
-        group_w[flat_labels[extra]] = np.where(orient[extra // 3], np.float32(1), np.float32(-1))
-    if not every:
+    if not grouped.all():
         flat_labels = np.where(grouped, flat_labels, label_count)
-    sums = [np.bincount(flat_labels, terms[c], minlength=label_count + 1)[:label_count]
-            for c in range(3)]
-    weights = weights.T.ravel()
-    split, kept = _antiparallel_candidates(sums, weights, flat_labels, label_count)
+    dense, used = _dense(flat_labels, label_count)
+    ungrouped = bool(len(used)) and used[-1] == label_count  # the last id: corners in no group
+    groups = len(used) - ungrouped
+    group_w = np.where(orient[np.minimum(used[:groups], 3 * g_count - 1) // 3],
+                       np.float32(1), np.float32(-1))
+    if label_count > 3 * g_count:
+        extra = np.flatnonzero((flat_labels >= 3 * g_count) & (flat_labels < label_count))
+        group_w[dense[extra]] = np.where(orient[extra // 3], np.float32(1), np.float32(-1))
+    terms = terms.reshape(3, -1)
+    weights = weights.ravel()
+    sums = [np.bincount(dense, terms[c], minlength=groups + 1)[:groups] for c in range(3)]
+    alpha = np.bincount(dense, weights, minlength=groups + 1)[:groups]
+    split, kept = _antiparallel_candidates(sums, alpha, weights, dense)
     sums = [component.astype(np.float32) for component in sums]
-    table = np.empty((label_count + 1, 4), np.float32)
-    table[:label_count, 0], table[:label_count, 1], table[:label_count, 2] = _normalize_safe(*sums)
-    table[:, 3] = group_w
-    table[label_count] = (1, 0, 0, -1)  # MikkTSpace's initial tangent space, for corners in no group
-    group_framed = np.zeros(label_count + 1, bool)
-    group_framed[:label_count] = ((np.abs(sums[0]) > FLT_MIN) | (np.abs(sums[1]) > FLT_MIN)
-                                  | (np.abs(sums[2]) > FLT_MIN)) & kept
-    table[:label_count][~kept, :3] = 0  # cancelled: float32 noise in MikkTSpace too
-    good_t = table[flat_labels].reshape(g_count, 3, 4)
-    good_framed = group_framed[flat_labels].reshape(g_count, 3)
-    noisy = noisy.T.ravel()
+    table = np.empty((groups + 1, 4), np.float32)
+    table[:groups, 0], table[:groups, 1], table[:groups, 2] = _normalize_safe(*sums)
+    table[:groups, 3] = group_w
+    table[groups] = (1, 0, 0, -1)  # MikkTSpace's initial tangent space, for corners in no group
+    group_framed = np.zeros(groups + 1, bool)
+    group_framed[:groups] = ((np.abs(sums[0]) > FLT_MIN) | (np.abs(sums[1]) > FLT_MIN)
+                             | (np.abs(sums[2]) > FLT_MIN)) & kept
+    table[np.flatnonzero(~kept), :3] = 0  # cancelled: float32 noise in MikkTSpace too
+    good_t = table[dense].reshape(g_count, 3, 4)
+    good_framed = group_framed[dense].reshape(g_count, 3)
+    noisy = noisy.ravel()
     good_noisy = np.zeros((g_count, 3), bool)
     if noisy.any():
-        good_noisy = np.isin(flat_labels, flat_labels[noisy]).reshape(g_count, 3)
+        marked = np.zeros(groups + 1, bool)
+        marked[dense[noisy]] = True
+        good_noisy = marked[dense].reshape(g_count, 3)
     if len(split):
-        _sub_groups(split, flat_labels, terms, (osx, osy, osz), ot_, gwa, normals[corners.T.ravel()],
+        flat_faces = good_faces.ravel()
+        _sub_groups(split, dense, terms, frames, gwa, lambda c: normals[flat_faces[c]],
                     good_t.reshape(-1, 4), good_framed.ravel())
     if all_good:
-        tangents, framed, suspect = good_t, good_framed, good_noisy
-    else:
-        tangents = np.empty((face_count, 3, 4), np.float32)
-        framed = np.empty((face_count, 3), bool)
-        suspect = np.zeros((face_count, 3), bool)
-        tangents[good], framed[good], suspect[good] = good_t, good_framed, good_noisy
-        # DegenEpilogue: the first good corner (in good-triangle order) of the same welded vertex.
-        bad = np.flatnonzero(degenerate)
-        first = np.full(count, -1, np.int64)
-        flat_w = wg.ravel()
-        first[flat_w[::-1]] = np.arange(len(flat_w) - 1, -1, -1)
-        source = first[w_faces[bad]]
-        found = source >= 0
-        bt = np.tile(np.float32([1, 0, 0, -1]), (len(bad), 3, 1))
-        bf = np.zeros((len(bad), 3), bool)
-        bt[found] = good_t.reshape(-1, 4)[source[found]]
-        bf[found] = good_framed.ravel()[source[found]]
-        tangents[bad], framed[bad] = bt, bf
-        bs = np.zeros((len(bad), 3), bool)
-        bs[found] = good_noisy.ravel()[source[found]]
-        suspect[bad] = bs
-
+        return MikkCorners(tangents=good_t, framed=good_framed, suspect=good_noisy,
+                           degenerate=degenerate, group_with_any=gwa, orient=orient,
+                           welded_count=count)
+    tangents = np.empty((face_count, 3, 4), np.float32)
+    framed = np.empty((face_count, 3), bool)
+    suspect = np.zeros((face_count, 3), bool)
+    tangents[good], framed[good], suspect[good] = good_t, good_framed, good_noisy
+    # DegenEpilogue: the first good corner (in good-triangle order) of the same welded vertex.
+    bad = np.flatnonzero(degenerate)
+    first = np.full(count, -1, np.int64)
+    flat_w = wg.ravel()
+    first[flat_w[::-1]] = np.arange(len(flat_w) - 1, -1, -1)
+    source = first[w_faces[bad]]
+    found = source >= 0
+    bt = np.tile(np.float32([1, 0, 0, -1]), (len(bad), 3, 1))
+    bf = np.zeros((len(bad), 3), bool)
+    bt[found] = good_t.reshape(-1, 4)[source[found]]
+    bf[found] = good_framed.ravel()[source[found]]
+    tangents[bad], framed[bad] = bt, bf
+    bs = np.zeros((len(bad), 3), bool)
+    bs[found] = good_noisy.ravel()[source[found]]
+    suspect[bad] = bs
     full_gwa = np.zeros(face_count, bool)
     full_gwa[good] = gwa
     full_orient = np.zeros(face_count, bool)
