@@ -40,6 +40,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from surfmaps.tangents_common import FLT_MIN as _FLT_MIN, map_on_threads, weld_ids
+import time as _time  # PROF
+_PROF = {}  # PROF
+_last = [0.0]  # PROF
+def _tick(name):  # PROF
+    now = _time.perf_counter()  # PROF
+    if name: _PROF[name] = min(_PROF.get(name, 1e9), now - _last[0])  # PROF
+    _last[0] = now  # PROF
 
 #: MikkTSpace's NotZero(): |x| > FLT_MIN (float32).
 FLT_MIN = np.float32(_FLT_MIN)
@@ -120,21 +127,24 @@ def _tri_info(p, t, with_ot=False):
     return out
 
 
-def _gather(columns, faces):
-    """Corner attributes of triangles: columns (k, V) float32, faces (m, 3) → (k, m, 3)."""
-    return np.take(columns, faces, axis=1)
+def _gather(columns, corners):
+    """Corner attributes of triangles: columns (k, V) float32, corners (3, m) vertex ids →
+    (k, 3, m). (np.take: plain fancy indexing on axis 1 is ~5× slower.)"""
+    return np.take(columns, corners, axis=1)
 
 
 #: Triangles per chunk of the triangle-local kernel: its few dozen float32 temporaries of this
-#: length stay in a core's cache instead of streaming through memory once per numpy pass.
+#: length stay in a core's cache instead of streaming through memory once per numpy pass
+#: (16384 was the fastest of 4096–65536 on the 1M-triangle benchmark sphere).
 CHUNK = 16384
 
 
 def _local_terms(positions_t, normals_t, uvs_t, faces):
     """Everything MikkTSpace computes per triangle and per corner, before grouping: MARK_DEGENERATE,
     InitTriInfo, and each corner's EvalTspace contribution (see mikktspace()). Chunks of CHUNK
-    triangles, on two threads (numpy releases the GIL in ufuncs and gathers); every value is
-    elementwise, so chunking changes no bit.
+    triangles, on two threads (numpy releases the GIL in ufuncs and gathers), in a (xyz, corner,
+    triangle) layout so that every broadcast is along an outer axis; every value is elementwise,
+    so chunking changes no bit.
 
     positions_t, normals_t (3, V) float32, uvs_t (2, V), faces (F, 3) int. Returns terms
     (3, F, 3) float32 (xyz, triangle, corner), weights (F, 3) float32, noisy (F, 3) bool, orient,
@@ -148,43 +158,66 @@ def _local_terms(positions_t, normals_t, uvs_t, faces):
     orient = np.empty(f_count, bool)
     gwa = np.empty(f_count, bool)
     degenerate = np.empty(f_count, bool)
-    two = np.float32(2)
+    two, zero = np.float32(2), np.float32(0)
 
     def chunk(start):
         rows = slice(start, min(start + CHUNK, f_count))
-        tri = faces[rows]
-        p = _gather(positions_t, tri)  # (xyz, triangle, corner)
-        same = p == p[:, :, [1, 2, 0]]  # corners 0–1, 1–2, 2–0
-        degenerate[rows] = (same[0] & same[1] & same[2]).any(axis=1)
+        tri = np.ascontiguousarray(faces[rows].T)
+        p = _gather(positions_t, tri)  # (xyz, corner, triangle)
+        flag = np.zeros(p.shape[2], bool)
+        for i, j in ((0, 1), (0, 2), (1, 2)):
+            same = p[:, i] == p[:, j]
+            flag |= same[0] & same[1] & same[2]
+        degenerate[rows] = flag
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            e01, e02, os_, orient[rows], gwa_ = _tri_info(p.transpose(0, 2, 1),
-                                                           _gather(uvs_t, tri).transpose(0, 2, 1))
+            e01, e02, os_, orient[rows], gwa_ = _tri_info(p, _gather(uvs_t, tri))
             gwa[rows] = gwa_
             cross = e01[[1, 2, 0]] * e02[[2, 0, 1]] - e01[[2, 0, 1]] * e02[[1, 2, 0]]
-            # Corner k's edges to the previous and the next corner: p[k−1] − p[k] and
-            # p[k+1] − p[k] (exactly MikkTSpace's ±(p_j − p_i), subtraction being sign-symmetric).
-            a = p[:, :, [2, 0, 1]] - p
-            b = p[:, :, [1, 2, 0]] - p
+            # Corner k's edges to the previous and to the next corner, p[k−1] − p[k] and
+            # p[k+1] − p[k]: exactly MikkTSpace's ±(p_j − p_i) (rounding is sign-symmetric).
+            a = np.empty_like(p)
+            np.subtract(p[:, 2], p[:, 0], out=a[:, 0])
+            np.subtract(p[:, 0], p[:, 1], out=a[:, 1])
+            np.subtract(p[:, 1], p[:, 2], out=a[:, 2])
+            b = -a[:, [1, 2, 0]]
             n = _gather(normals_t, tri)
             length2 = _dot3(n, n)
             q = two - length2
-            na = _dot3(n, a)
-            nb = _dot3(n, b)
-            ab = _dot3(a, b)
-            sine = np.abs(_dot3(n, cross[:, :, None])) / np.sqrt(length2)
-            angle = np.arctan2(sine, ab - na * nb * q)
-            os_ = os_[:, :, None]
+            sine = np.abs(_dot3(n, cross[:, None])) / np.sqrt(length2)
+            angle = np.arctan2(sine, _dot3(a, b) - _dot3(n, a) * _dot3(n, b) * q)
+            os_ = os_[:, None]
             tangent = os_ - _dot3(n, os_) * n
             length = _norm3(tangent)
-            usable = (np.abs(tangent) > FLT_MIN).any(axis=0)
-            usable &= ~gwa_[:, None]
+            usable = np.abs(tangent) > FLT_MIN
+            usable = usable[0] | usable[1] | usable[2]
+            usable &= ~gwa_
             scale = np.divide(angle, length, out=np.zeros_like(angle), where=usable)
-            np.multiply(scale, tangent, out=terms[:, rows])
-            weights[rows] = np.where(usable, angle, np.float32(0))
-            noisy[rows] = usable & (length < np.float32(1e-3))  # vOs ∥ n: the direction is rounding
+            np.multiply(scale, tangent, out=terms[:, rows].transpose(0, 2, 1))
+            angle[~usable] = zero
+            weights[rows] = angle.T
+            noisy[rows] = (usable & (length < np.float32(1e-3))).T  # vOs ∥ n: the direction is rounding
 
     map_on_threads(chunk, range(0, f_count, CHUNK))
     return terms, weights, noisy, orient, gwa, degenerate
+
+
+def _edge_keys(wg, count):
+    """Half-edge keys low·count + high of the welded edge (corner e → e+1 of every triangle) and
+    their direction (low first), (3G,) int64 and bool, g-major; chunked, on two threads."""
+    g = len(wg)
+    key = np.empty((g, 3), np.int64)
+    forward = np.empty((g, 3), bool)
+
+    def chunk(start):
+        rows = slice(start, min(start + 4 * CHUNK, g))
+        start_ = wg[rows].astype(np.int64, copy=False)
+        end = np.take(start_, [1, 2, 0], axis=1)
+        np.less(start_, end, out=forward[rows])
+        np.multiply(np.minimum(start_, end), count, out=key[rows])
+        key[rows] += np.maximum(start_, end)
+
+    map_on_threads(chunk, range(0, g, 4 * CHUNK))
+    return key.ravel(), forward.ravel()
 
 
 def _neighbours(wg, count):
@@ -195,29 +228,33 @@ def _neighbours(wg, count):
     triangle order (what the C code's greedy scan over its sorted edge list does). One sort of
     the edge keys; runs of two (a manifold edge) pair directly, longer runs by rank.
     """
-    g = len(wg)
-    n = 3 * g
-    start, end = wg, wg[:, [1, 2, 0]]
-    low, high = np.minimum(start, end).ravel(), np.maximum(start, end).ravel()
-    forward = (start < end).ravel()
-    key = low * count + high
+    n = 3 * len(wg)
+    key, forward = _edge_keys(wg, count)
     # Stable: triangle order within an edge. Timsort is fast here: a mesh's edge keys come in
     # long ascending runs (5× faster than quicksort on the benchmark sphere).
     order = np.argsort(key, kind="stable")
-    sk, sf = key[order], forward[order]
-    new_run = np.empty(n, bool)
-    new_run[:1] = True
-    new_run[1:] = sk[1:] != sk[:-1]
-    run_start = np.flatnonzero(new_run)
-    run_length = np.empty_like(run_start)
-    run_length[:-1] = run_start[1:] - run_start[:-1]
-    run_length[-1:] = n - run_start[-1:]
-    pairs = run_start[run_length == 2]
-    pairs = pairs[sf[pairs] != sf[pairs + 1]]
-    half_a, half_b = [order[pairs]], [order[pairs + 1]]
-    long_runs = run_start[run_length > 2]
-    if len(long_runs):
-        # Non-manifold edges: the k-th forward half-edge with the k-th backward one.
+    sk = key[order]
+    same = sk[1:] != sk[:-1]  # True where a new run starts at i + 1
+    np.logical_not(same, out=same)  # sk[i] == sk[i + 1]
+    two = same.copy()  # runs of exactly two start at i: equal to the next, not to the neighbours
+    two[1:] &= ~same[:-1]
+    two[:-1] &= ~same[1:]
+    pairs = np.flatnonzero(two)
+    first, second = order[pairs], order[pairs + 1]
+    keep = forward[first] != forward[second]
+    half_a, half_b = [first[keep]], [second[keep]]
+    if n > 2 and (same[:-1] & same[1:]).any():
+        # Non-manifold edges (runs of three or more): the k-th forward half-edge with the k-th
+        # backward one.
+        new_run = np.empty(n, bool)
+        new_run[:1] = True
+        np.logical_not(same, out=new_run[1:])
+        run_start = np.flatnonzero(new_run)
+        run_length = np.empty_like(run_start)
+        run_length[:-1] = run_start[1:] - run_start[:-1]
+        run_length[-1:] = n - run_start[-1:]
+        sf = forward[order]
+        long_runs = run_start[run_length > 2]
         lengths = run_length[run_length > 2]
         members = np.repeat(long_runs, lengths) + (np.arange(lengths.sum())
                                                    - np.repeat(np.cumsum(lengths) - lengths, lengths))
@@ -279,38 +316,39 @@ def _replay_groups(wg, orient, gwa, half_a, half_b, vertices):
 
 
 
-def _components(wg, orient, half_a, half_b):
+def _components(wg, orient, half_a, half_b, count):
     """Groups as connected components of corners over neighbour links of equal orientation.
 
     Corner (f, i) links to the neighbour across its outgoing edge i ("next") and across its
     incoming edge i−1; each corner has at most one of each, so the corners of one (vertex,
     orientation) class form paths and cycles. Pointer doubling (``next`` applied 2^r times,
     with the running minimum) names each path by its last corner and each cycle by its
-    smallest corner, in ⌈log2(largest class)⌉ rounds, each over the classes still larger than
-    2^r. Returns ids (G·3,) int64 in [0, 3G) per flat corner 3·f + i.
+    smallest corner, in ⌈log2(largest class)⌉ rounds, each over the corners whose vertex has
+    more than 2^r corners (a bound on their class). wg (G,3) welded ids in [0, count).
+    Returns ids (G·3,) in [0, 3G) per flat corner 3·f + i.
     """
     g = len(wg)
     n = 3 * g
     index = np.int32 if n < 2**31 else np.int64
     every = np.arange(n, dtype=index)
-    succ = every.reshape(g, 3)[:, [1, 2, 0]].ravel()  # corner e → corner e+1 of its triangle
-    orient_c = np.repeat(orient, 3)
-    same = orient_c[half_a] == orient_c[half_b]
-    a, b = half_a[same], half_b[same]
+    succ = (every.reshape(g, 3) + np.array([1, 1, -2], index)).ravel()  # corner e → e+1
+    same = orient[half_a // 3] == orient[half_b // 3]
+    a, b = (half_a, half_b) if same.all() else (half_a[same], half_b[same])
     # Half-edge a (edge e of A) meets b (edge e' of B): A's corner e continues at B's e'+1, B's
     # corner e' at A's e+1.
     nxt = every.copy()
     nxt[a] = succ[b]
     nxt[b] = succ[a]
-    jump, low = nxt, every
-    key = (wg.astype(np.int64) * 2 + orient[:, None]).ravel()
-    size = np.bincount(key)[key]
-    reach, active = 1, None
+    del succ
+    flat_w = wg.ravel()
+    size = np.bincount(flat_w, minlength=count)  # corners per vertex ≥ corners per class
     largest = int(size.max()) if n else 0
+    size = size[flat_w] if largest > 1 else None
+    jump, low = nxt, every
+    reach, active = 1, None
     while reach < largest:
         if active is None and np.count_nonzero(size > reach) > n // 4:
-            low = np.minimum(low, low[jump])      # whole arrays while most classes are open
-            jump = jump[jump]
+            low, jump = _double(low, jump)  # whole arrays while most classes are open
         else:
             if active is None:
                 active = np.flatnonzero(size > reach).astype(index)
@@ -321,6 +359,20 @@ def _components(wg, orient, half_a, half_b):
             active = active[size[active] > 2 * reach]
         reach *= 2
     return np.where(nxt[jump] == jump, jump, low)
+
+
+def _double(low, jump):
+    """One pointer-doubling round, min(low, low[jump]) and jump[jump], in halves on two threads."""
+    new_low, new_jump = np.empty_like(low), np.empty_like(jump)
+    half = (len(jump) + 1) // 2
+
+    def part(rows):
+        j = jump[rows]
+        np.take(jump, j, out=new_jump[rows])
+        np.minimum(low[rows], np.take(low, j), out=new_low[rows])
+
+    map_on_threads(part, (slice(0, half), slice(half, None)))
+    return new_low, new_jump
 
 
 #: A group whose weighted sum is shorter than this fraction of its angle sum has cancelled to
@@ -413,9 +465,11 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     normals = np.asarray(normals, np.float32)
     uvs = np.asarray(uvs, np.float32)
     faces = np.asarray(faces, np.int64)
+    _tick(None)  # PROF
     face_count = len(faces)
     welded, count = weld_ids(positions, normals if weld_normals is None else weld_normals, uvs)
     w_faces = faces if welded is None else welded[faces]
+    _tick('weld')  # PROF
 
     # EvalTspace's per-corner terms (in _local_terms): the triangle's vOs projected with the
     # vertex normal n (MikkTSpace's v − (n·v)n, a projection when |n| = 1) and normalised, times
@@ -425,6 +479,7 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     # acos' loss near 0 and π.
     columns = [np.ascontiguousarray(array.T) for array in (positions, normals, uvs)]
     terms, weights, noisy, orient, gwa, degenerate = _local_terms(*columns, faces)
+    _tick('local')  # PROF
     all_good = not degenerate.any()
     good = np.flatnonzero(~degenerate)
     wg = w_faces
@@ -433,25 +488,28 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         orient, gwa, wg = orient[good], gwa[good], w_faces[good]
     g_count = len(wg)
     good_faces = faces if all_good else faces[good]
+    _tick('compact')  # PROF
 
     def frames(rows):  # (vOs, vOt) of good triangles ``rows``, for the sub-groups
-        tri = good_faces[rows]
-        return _tri_info(_gather(columns[0], tri).transpose(0, 2, 1), _gather(columns[2], tri).transpose(0, 2, 1),
-                         with_ot=True)[2::3]
+        tri = np.ascontiguousarray(good_faces[rows].T)
+        return _tri_info(_gather(columns[0], tri), _gather(columns[2], tri), with_ot=True)[2::3]
 
     half_a, half_b = _neighbours(wg, count)
+    _tick('neighbours')  # PROF
     any_gwa = bool(gwa.any())
     if any_gwa:
         gwa_vertices = np.unique(wg[gwa])
         replayed, orient = _replay_groups(wg, orient, gwa, half_a, half_b, gwa_vertices)
         at_gwa = np.isin(wg, gwa_vertices)
-    flat_labels = _components(wg, orient, half_a, half_b)  # g-major: 3·f + i
+    flat_labels = _components(wg, orient, half_a, half_b, count)  # g-major: 3·f + i
+    _tick('components')  # PROF
     label_count = 3 * g_count
     if any_gwa:
         replayed = replayed.ravel()
         flat_labels = np.where(at_gwa.ravel(), np.where(replayed >= 0, replayed + label_count, -1),
                                flat_labels)
         label_count += int(replayed.max()) + 1 if (replayed >= 0).any() else 0
+    _tick('gwa')  # PROF
     # A group's id is one of its corners (g-major flat index 3·f + i; replayed groups come after
     # 3G): its orientation is that corner's. Only ~G/2 of the 3G ids are used: renumbered
     # densely (in increasing order, so the sums below add in the same order), the per-group
@@ -460,6 +518,7 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     if not grouped.all():
         flat_labels = np.where(grouped, flat_labels, label_count)
     dense, used = _dense(flat_labels, label_count)
+    _tick('dense')  # PROF
     ungrouped = bool(len(used)) and used[-1] == label_count  # the last id: corners in no group
     groups = len(used) - ungrouped
     group_w = np.where(orient[np.minimum(used[:groups], 3 * g_count - 1) // 3],
@@ -467,32 +526,42 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     if label_count > 3 * g_count:
         extra = np.flatnonzero((flat_labels >= 3 * g_count) & (flat_labels < label_count))
         group_w[dense[extra]] = np.where(orient[extra // 3], np.float32(1), np.float32(-1))
+    _tick('group_w')  # PROF
     terms = terms.reshape(3, -1)
     weights = weights.ravel()
     sums = [np.bincount(dense, terms[c], minlength=groups + 1)[:groups] for c in range(3)]
+    _tick('sums3')  # PROF
     alpha = np.bincount(dense, weights, minlength=groups + 1)[:groups]
+    _tick('alpha')  # PROF
     split, kept = _antiparallel_candidates(sums, alpha, weights, dense)
+    _tick('antipar')  # PROF
     sums = [component.astype(np.float32) for component in sums]
     table = np.empty((groups + 1, 4), np.float32)
     table[:groups, 0], table[:groups, 1], table[:groups, 2] = _normalize_safe(*sums)
     table[:groups, 3] = group_w
     table[groups] = (1, 0, 0, -1)  # MikkTSpace's initial tangent space, for corners in no group
+    _tick('table')  # PROF
     group_framed = np.zeros(groups + 1, bool)
     group_framed[:groups] = ((np.abs(sums[0]) > FLT_MIN) | (np.abs(sums[1]) > FLT_MIN)
                              | (np.abs(sums[2]) > FLT_MIN)) & kept
     table[np.flatnonzero(~kept), :3] = 0  # cancelled: float32 noise in MikkTSpace too
-    good_t = table[dense].reshape(g_count, 3, 4)
+    _tick('framed+cancel')  # PROF
+    good_t = np.take(table, dense, axis=0).reshape(g_count, 3, 4)  # 5× faster than table[dense]
+    _tick('gather_t')  # PROF
     good_framed = group_framed[dense].reshape(g_count, 3)
+    _tick('gather_f')  # PROF
     noisy = noisy.ravel()
     good_noisy = np.zeros((g_count, 3), bool)
     if noisy.any():
         marked = np.zeros(groups + 1, bool)
         marked[dense[noisy]] = True
         good_noisy = marked[dense].reshape(g_count, 3)
+    _tick('noisy')  # PROF
     if len(split):
         flat_faces = good_faces.ravel()
         _sub_groups(split, dense, terms, frames, gwa, lambda c: normals[flat_faces[c]],
                     good_t.reshape(-1, 4), good_framed.ravel())
+    _tick('subgroups')  # PROF
     if all_good:
         return MikkCorners(tangents=good_t, framed=good_framed, suspect=good_noisy,
                            degenerate=degenerate, group_with_any=gwa, orient=orient,
