@@ -243,19 +243,24 @@ def compute(mesh: Mesh, options: TangentOptions = TangentOptions(), *, v_down: b
         # where they were zero); the projections use the unit normals.
         # Normals within UNIT_AS_GIVEN of unit length are used as given, like MikkTSpace (it
         # projects with v − (n·v)n, |n| unchecked); the others are normalised first.
-        weld_normals = np.array(mesh.normals, dtype=np.float32)
-        weld_normals[zero_normals] = normals[zero_normals]
+        weld_normals = np.asarray(mesh.normals, dtype=np.float32)  # read only below
+        if len(zero_normals):
+            weld_normals = weld_normals.copy()
+            weld_normals[zero_normals] = normals[zero_normals]
         length = np.sqrt(np.einsum("ij,ij->i", weld_normals.astype(np.float64), weld_normals))
         as_given = np.abs(length - 1) <= UNIT_AS_GIVEN
-        projection_normals = np.where(as_given[:, None], weld_normals, normals)
+        projection_normals = (weld_normals if as_given.all()
+                              else np.where(as_given[:, None], weld_normals, normals))
         raw = mikktspace(positions, projection_normals, uvs, faces, weld_normals=weld_normals)
         corner_tangents = raw.tangents
         if v_down:
             corner_tangents[..., 3] *= -1
         fallback = ~raw.framed.ravel()
         flat = corner_tangents.reshape(-1, 4)
-        zero = fallback & (np.einsum("ij,ij->i", flat[:, :3], flat[:, :3]) < 0.25)
-        if zero.any():  # MikkTSpace's zero vectors; its initial +X (w = −1) stays as it is
+        unframed = np.flatnonzero(fallback)  # few: the squared lengths of those only
+        rows = flat[unframed]  # (k, 4) rows: the same (16-byte) strides einsum saw on all rows
+        zero = unframed[np.einsum("ij,ij->i", rows[:, :3], rows[:, :3]) < 0.25]
+        if len(zero):  # MikkTSpace's zero vectors; its initial +X (w = −1) stays as it is
             flat[zero, :3] = _fallback_tangents(normals[faces.ravel()[zero]])
         # A group whose vOs lies along the normal: MikkTSpace normalises rounding noise there and
         # may leave the tangent plane; ours is then projected into it (or the fallback).

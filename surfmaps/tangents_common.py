@@ -51,8 +51,13 @@ def weld_ids(*attributes: np.ndarray) -> tuple[np.ndarray, int]:
     compares position, normal and texture coordinate with ==). Linear in V apart from one argsort
     of 64-bit hashes; equal hashes are confirmed by comparing the rows.
     """
-    columns = np.hstack([np.asarray(a, dtype=np.float32).reshape(len(a), -1) for a in attributes])
-    bits = np.ascontiguousarray(columns + np.float32(0.0)).view(np.uint32)
+    arrays = [np.asarray(a, dtype=np.float32).reshape(len(a), -1) for a in attributes]
+    widths = np.cumsum([0] + [a.shape[1] for a in arrays])
+    columns = np.empty((len(arrays[0]), widths[-1] + widths[-1] % 2), np.float32)  # even: 64-bit words
+    columns[:, widths[-1]:] = 0
+    for a, start, end in zip(arrays, widths[:-1], widths[1:]):
+        np.add(a, np.float32(0.0), out=columns[:, start:end])  # −0 + 0 = +0
+    bits = columns.view(np.uint32)
     ids, count, _ = _row_ids(bits)
     if count == len(bits):
         return None, count
@@ -81,8 +86,16 @@ def _row_ids(bits: np.ndarray) -> tuple[np.ndarray, int, np.ndarray]:
         digest *= np.uint64(0xBF58476D1CE4E5B9)
     every = np.arange(count, dtype=np.int64)
     shift = 64 - max(1, int(np.ceil(np.log2(8 * count))))
-    bucket = (digest >> np.uint64(shift)).astype(np.int64)
-    crowded = np.bincount(bucket, minlength=1 << (64 - shift))[bucket] > 1
+    bucket = (digest >> np.uint64(shift)).astype(np.intp)
+    # Rows sharing a bucket: the last row written to a slot wins it; the others, and the rows
+    # that won a slot someone else also wanted, are crowded (cheaper than a bincount of slots).
+    slot = np.empty(1 << (64 - shift), np.int32 if count < 2**31 else np.int64)
+    slot[bucket] = every
+    crowded = slot[bucket] != every
+    if crowded.any():
+        wanted = np.zeros(len(slot), bool)
+        wanted[bucket[crowded]] = True
+        crowded |= wanted[bucket]
     candidates = np.flatnonzero(crowded)
     representative = every
     if len(candidates):

@@ -42,10 +42,10 @@ import numpy as np
 from surfmaps.tangents_common import FLT_MIN as _FLT_MIN, map_on_threads, weld_ids
 import time as _time  # PROF
 _PROF = {}  # PROF
-_last = [0.0]  # PROF
+_last = [(0.0, 0.0)]  # PROF
 def _tick(name):  # PROF
-    now = _time.perf_counter()  # PROF
-    if name: _PROF[name] = min(_PROF.get(name, 1e9), now - _last[0])  # PROF
+    now = (_time.perf_counter(), _time.process_time())  # PROF
+    if name: _PROF.setdefault(name, []).append((now[0] - _last[0][0], now[1] - _last[0][1]))  # PROF
     _last[0] = now  # PROF
 
 #: MikkTSpace's NotZero(): |x| > FLT_MIN (float32).
@@ -242,7 +242,9 @@ def _neighbours(wg, count):
     pairs = np.flatnonzero(two)
     first, second = order[pairs], order[pairs + 1]
     keep = forward[first] != forward[second]
-    half_a, half_b = [first[keep]], [second[keep]]
+    if not keep.all():
+        first, second = first[keep], second[keep]
+    half_a, half_b = [first], [second]
     if n > 2 and (same[:-1] & same[1:]).any():
         # Non-manifold edges (runs of three or more): the k-th forward half-edge with the k-th
         # backward one.
@@ -331,9 +333,12 @@ def _components(wg, orient, half_a, half_b, count):
     n = 3 * g
     index = np.int32 if n < 2**31 else np.int64
     every = np.arange(n, dtype=index)
-    succ = (every.reshape(g, 3) + np.array([1, 1, -2], index)).ravel()  # corner e → e+1
-    same = orient[half_a // 3] == orient[half_b // 3]
-    a, b = (half_a, half_b) if same.all() else (half_a[same], half_b[same])
+    succ = every + 1  # corner e → e+1 of its triangle
+    succ[2::3] -= 3
+    a, b = half_a, half_b
+    if orient.any() and not orient.all():
+        same = orient[half_a // 3] == orient[half_b // 3]
+        a, b = half_a[same], half_b[same]
     # Half-edge a (edge e of A) meets b (edge e' of B): A's corner e continues at B's e'+1, B's
     # corner e' at A's e+1.
     nxt = every.copy()
@@ -341,22 +346,26 @@ def _components(wg, orient, half_a, half_b, count):
     nxt[b] = succ[a]
     del succ
     flat_w = wg.ravel()
-    size = np.bincount(flat_w, minlength=count)  # corners per vertex ≥ corners per class
-    largest = int(size.max()) if n else 0
-    size = size[flat_w] if largest > 1 else None
+    valence = np.bincount(flat_w, minlength=count)  # corners per vertex ≥ corners per class
+    largest = int(valence.max()) if n else 0
     jump, low = nxt, every
     reach, active = 1, None
+    if largest > 1 and valence[valence > 1].sum() > n // 4:
+        low, jump = np.minimum(every, nxt), nxt[nxt]  # the first round: every[nxt] is nxt
+        reach = 2
     while reach < largest:
-        if active is None and np.count_nonzero(size > reach) > n // 4:
+        if active is None and valence[valence > reach].sum() > n // 4:
             low, jump = _double(low, jump)  # whole arrays while most classes are open
         else:
             if active is None:
-                active = np.flatnonzero(size > reach).astype(index)
+                active = np.flatnonzero((valence > reach)[flat_w]).astype(index)
+                size = valence[flat_w[active]]
                 jump, low = jump.copy(), low.copy()
             j = jump[active]
             low[active] = np.minimum(low[active], low[j])
             jump[active] = jump[j]
-            active = active[size[active] > 2 * reach]
+            open_ = size > 2 * reach
+            active, size = active[open_], size[open_]
         reach *= 2
     return np.where(nxt[jump] == jump, jump, low)
 
@@ -439,11 +448,15 @@ def _sub_groups(groups, labels, terms, frames, gwa, corner_normal, out, framed):
         framed[members] = (np.abs(total) > FLT_MIN).any(axis=1)
 
 
-def _dense(labels, bound):
+def _dense(labels, bound, own=False):
     """Labels (n,) in [0, bound] renumbered 0..D−1 in increasing order: (dense (n,) intp,
-    used (D,) the original label of each dense id)."""
-    seen = np.zeros(bound + 1, bool)
-    seen[labels] = True
+    used (D,) the original label of each dense id). ``own``: every label is the index of an
+    element that carries it (as _components' are), so the used ones are found without a scatter."""
+    if own:
+        seen = labels == np.arange(len(labels), dtype=labels.dtype)
+    else:
+        seen = np.zeros(bound + 1, bool)
+        seen[labels] = True
     used = np.flatnonzero(seen)
     index = np.cumsum(seen, dtype=np.intp)
     index -= 1
@@ -514,10 +527,9 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     # 3G): its orientation is that corner's. Only ~G/2 of the 3G ids are used: renumbered
     # densely (in increasing order, so the sums below add in the same order), the per-group
     # work runs on those.
-    grouped = flat_labels >= 0
-    if not grouped.all():
-        flat_labels = np.where(grouped, flat_labels, label_count)
-    dense, used = _dense(flat_labels, label_count)
+    if any_gwa:  # only replayed corners can be in no group
+        flat_labels[flat_labels < 0] = label_count
+    dense, used = _dense(flat_labels, label_count, own=not any_gwa)
     _tick('dense')  # PROF
     ungrouped = bool(len(used)) and used[-1] == label_count  # the last id: corners in no group
     groups = len(used) - ungrouped
