@@ -40,13 +40,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from surfmaps.tangents_common import FLT_MIN as _FLT_MIN, map_on_threads, weld_ids
-import time as _time  # PROF
-_PROF = {}  # PROF
-_last = [(0.0, 0.0)]  # PROF
-def _tick(name):  # PROF
-    now = (_time.perf_counter(), _time.process_time())  # PROF
-    if name: _PROF.setdefault(name, []).append((now[0] - _last[0][0], now[1] - _last[0][1]))  # PROF
-    _last[0] = now  # PROF
 
 #: MikkTSpace's NotZero(): |x| > FLT_MIN (float32).
 FLT_MIN = np.float32(_FLT_MIN)
@@ -478,11 +471,9 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     normals = np.asarray(normals, np.float32)
     uvs = np.asarray(uvs, np.float32)
     faces = np.asarray(faces, np.int64)
-    _tick(None)  # PROF
     face_count = len(faces)
     welded, count = weld_ids(positions, normals if weld_normals is None else weld_normals, uvs)
     w_faces = faces if welded is None else welded[faces]
-    _tick('weld')  # PROF
 
     # EvalTspace's per-corner terms (in _local_terms): the triangle's vOs projected with the
     # vertex normal n (MikkTSpace's v − (n·v)n, a projection when |n| = 1) and normalised, times
@@ -492,7 +483,6 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     # acos' loss near 0 and π.
     columns = [np.ascontiguousarray(array.T) for array in (positions, normals, uvs)]
     terms, weights, noisy, orient, gwa, degenerate = _local_terms(*columns, faces)
-    _tick('local')  # PROF
     all_good = not degenerate.any()
     good = np.flatnonzero(~degenerate)
     wg = w_faces
@@ -501,28 +491,24 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         orient, gwa, wg = orient[good], gwa[good], w_faces[good]
     g_count = len(wg)
     good_faces = faces if all_good else faces[good]
-    _tick('compact')  # PROF
 
     def frames(rows):  # (vOs, vOt) of good triangles ``rows``, for the sub-groups
         tri = np.ascontiguousarray(good_faces[rows].T)
         return _tri_info(_gather(columns[0], tri), _gather(columns[2], tri), with_ot=True)[2::3]
 
     half_a, half_b = _neighbours(wg, count)
-    _tick('neighbours')  # PROF
     any_gwa = bool(gwa.any())
     if any_gwa:
         gwa_vertices = np.unique(wg[gwa])
         replayed, orient = _replay_groups(wg, orient, gwa, half_a, half_b, gwa_vertices)
         at_gwa = np.isin(wg, gwa_vertices)
     flat_labels = _components(wg, orient, half_a, half_b, count)  # g-major: 3·f + i
-    _tick('components')  # PROF
     label_count = 3 * g_count
     if any_gwa:
         replayed = replayed.ravel()
         flat_labels = np.where(at_gwa.ravel(), np.where(replayed >= 0, replayed + label_count, -1),
                                flat_labels)
         label_count += int(replayed.max()) + 1 if (replayed >= 0).any() else 0
-    _tick('gwa')  # PROF
     # A group's id is one of its corners (g-major flat index 3·f + i; replayed groups come after
     # 3G): its orientation is that corner's. Only ~G/2 of the 3G ids are used: renumbered
     # densely (in increasing order, so the sums below add in the same order), the per-group
@@ -530,7 +516,6 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     if any_gwa:  # only replayed corners can be in no group
         flat_labels[flat_labels < 0] = label_count
     dense, used = _dense(flat_labels, label_count, own=not any_gwa)
-    _tick('dense')  # PROF
     ungrouped = bool(len(used)) and used[-1] == label_count  # the last id: corners in no group
     groups = len(used) - ungrouped
     group_w = np.where(orient[np.minimum(used[:groups], 3 * g_count - 1) // 3],
@@ -538,42 +523,32 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     if label_count > 3 * g_count:
         extra = np.flatnonzero((flat_labels >= 3 * g_count) & (flat_labels < label_count))
         group_w[dense[extra]] = np.where(orient[extra // 3], np.float32(1), np.float32(-1))
-    _tick('group_w')  # PROF
     terms = terms.reshape(3, -1)
     weights = weights.ravel()
     sums = [np.bincount(dense, terms[c], minlength=groups + 1)[:groups] for c in range(3)]
-    _tick('sums3')  # PROF
     alpha = np.bincount(dense, weights, minlength=groups + 1)[:groups]
-    _tick('alpha')  # PROF
     split, kept = _antiparallel_candidates(sums, alpha, weights, dense)
-    _tick('antipar')  # PROF
     sums = [component.astype(np.float32) for component in sums]
     table = np.empty((groups + 1, 4), np.float32)
     table[:groups, 0], table[:groups, 1], table[:groups, 2] = _normalize_safe(*sums)
     table[:groups, 3] = group_w
     table[groups] = (1, 0, 0, -1)  # MikkTSpace's initial tangent space, for corners in no group
-    _tick('table')  # PROF
     group_framed = np.zeros(groups + 1, bool)
     group_framed[:groups] = ((np.abs(sums[0]) > FLT_MIN) | (np.abs(sums[1]) > FLT_MIN)
                              | (np.abs(sums[2]) > FLT_MIN)) & kept
     table[np.flatnonzero(~kept), :3] = 0  # cancelled: float32 noise in MikkTSpace too
-    _tick('framed+cancel')  # PROF
     good_t = np.take(table, dense, axis=0).reshape(g_count, 3, 4)  # 5× faster than table[dense]
-    _tick('gather_t')  # PROF
     good_framed = group_framed[dense].reshape(g_count, 3)
-    _tick('gather_f')  # PROF
     noisy = noisy.ravel()
     good_noisy = np.zeros((g_count, 3), bool)
     if noisy.any():
         marked = np.zeros(groups + 1, bool)
         marked[dense[noisy]] = True
         good_noisy = marked[dense].reshape(g_count, 3)
-    _tick('noisy')  # PROF
     if len(split):
         flat_faces = good_faces.ravel()
         _sub_groups(split, dense, terms, frames, gwa, lambda c: normals[flat_faces[c]],
                     good_t.reshape(-1, 4), good_framed.ravel())
-    _tick('subgroups')  # PROF
     if all_good:
         return MikkCorners(tangents=good_t, framed=good_framed, suspect=good_noisy,
                            degenerate=degenerate, group_with_any=gwa, orient=orient,
