@@ -35,6 +35,7 @@ there may stay unpaired in MikkTSpace; we pair them (docs/tangents.md, "Where we
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -133,16 +134,15 @@ CHUNK = 16384
 
 
 def _local_terms(positions_t, normals_t, uvs_t, faces):
-    """Everything MikkTSpace computes per triangle and per corner, before grouping: MARK_DEGENERATE,
-    InitTriInfo, and each corner's EvalTspace contribution (see mikktspace()). Chunks of CHUNK
+    """Everything MikkTSpace computes per triangle and per corner, before grouping: InitTriInfo
+    and each corner's EvalTspace contribution (see mikktspace()). Chunks of CHUNK
     triangles, on two threads (numpy releases the GIL in ufuncs and gathers), in a (xyz, corner,
     triangle) layout so that every broadcast is along an outer axis; every value is elementwise,
     so chunking changes no bit.
 
     positions_t, normals_t (3, V) float32, uvs_t (2, V), faces (F, 3) int. Returns terms
     (3, F, 3) float32 (xyz, triangle, corner), weights (F, 3) float32, noisy (F, 3) bool, orient,
-    gwa, degenerate (F,) bool. Degenerate triangles' other outputs are meaningless (compact them
-    away).
+    gwa (F,) bool. Degenerate triangles' outputs are meaningless (compact them away).
     """
     f_count = len(faces)
     terms = np.empty((3, f_count, 3), np.float32)
@@ -150,18 +150,12 @@ def _local_terms(positions_t, normals_t, uvs_t, faces):
     noisy = np.empty((f_count, 3), bool)
     orient = np.empty(f_count, bool)
     gwa = np.empty(f_count, bool)
-    degenerate = np.empty(f_count, bool)
     two, zero = np.float32(2), np.float32(0)
 
     def chunk(start):
         rows = slice(start, min(start + CHUNK, f_count))
         tri = np.ascontiguousarray(faces[rows].T)
         p = _gather(positions_t, tri)  # (xyz, corner, triangle)
-        flag = np.zeros(p.shape[2], bool)
-        for i, j in ((0, 1), (0, 2), (1, 2)):
-            same = p[:, i] == p[:, j]
-            flag |= same[0] & same[1] & same[2]
-        degenerate[rows] = flag
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             e01, e02, os_, orient[rows], gwa_ = _tri_info(p, _gather(uvs_t, tri))
             gwa[rows] = gwa_
@@ -191,7 +185,35 @@ def _local_terms(positions_t, normals_t, uvs_t, faces):
             noisy[rows] = (usable & (length < np.float32(1e-3))).T  # vOs ∥ n: the direction is rounding
 
     map_on_threads(chunk, range(0, f_count, CHUNK))
-    return terms, weights, noisy, orient, gwa, degenerate
+    return terms, weights, noisy, orient, gwa
+
+
+def _degenerate(positions_t, faces):
+    """MARK_DEGENERATE: triangles (F,) bool with two bit-equal corner positions (``==``), in
+    chunks."""
+    flags = np.empty(len(faces), bool)
+    for start in range(0, len(faces), CHUNK):
+        rows = slice(start, start + CHUNK)
+        p = _gather(positions_t, np.ascontiguousarray(faces[rows].T))
+        flag = np.zeros(p.shape[2], bool)
+        for i, j in ((0, 1), (0, 2), (1, 2)):
+            same = p[:, i] == p[:, j]
+            flag |= same[0] & same[1] & same[2]
+        flags[rows] = flag
+    return flags
+
+
+def _topology(positions_t, weld_columns, faces):
+    """The mesh's connectivity, which needs no tangent arithmetic: MARK_DEGENERATE, the weld,
+    and BuildNeighborsFast on the good triangles. Returns (degenerate (F,) bool, good (G,)
+    indices or None when every triangle is good, welded count, w_faces (F,3) and wg (G,3)
+    welded ids, (half_a, half_b))."""
+    degenerate = _degenerate(positions_t, faces)
+    welded, count = weld_ids(*weld_columns)
+    w_faces = faces if welded is None else welded[faces]
+    good = np.flatnonzero(~degenerate) if degenerate.any() else None
+    wg = w_faces if good is None else w_faces[good]
+    return degenerate, good, count, w_faces, wg, _neighbours(wg, count)
 
 
 def _edge_keys(wg, count):
@@ -472,8 +494,6 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     uvs = np.asarray(uvs, np.float32)
     faces = np.asarray(faces, np.int64)
     face_count = len(faces)
-    welded, count = weld_ids(positions, normals if weld_normals is None else weld_normals, uvs)
-    w_faces = faces if welded is None else welded[faces]
 
     # EvalTspace's per-corner terms (in _local_terms): the triangle's vOs projected with the
     # vertex normal n (MikkTSpace's v − (n·v)n, a projection when |n| = 1) and normalised, times
@@ -481,14 +501,18 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     # normalised. The angle is atan2(|n·(a×b)|/|n|, a·b − (n·a)(n·b)(2 − |n|²)) for the edges
     # a, b: MikkTSpace's acos of the normalised projected edges to O((|n|² − 1)²), without
     # acos' loss near 0 and π.
+    # The connectivity (_topology) runs on a thread of its own beside this arithmetic: neither
+    # needs the other, and the sorts, gathers and ufuncs of both release the GIL.
     columns = [np.ascontiguousarray(array.T) for array in (positions, normals, uvs)]
-    terms, weights, noisy, orient, gwa, degenerate = _local_terms(*columns, faces)
-    all_good = not degenerate.any()
-    good = np.flatnonzero(~degenerate)
-    wg = w_faces
+    weld_columns = (positions, normals if weld_normals is None else weld_normals, uvs)
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        topology = pool.submit(_topology, columns[0], weld_columns, faces)
+        terms, weights, noisy, orient, gwa = _local_terms(*columns, faces)
+        degenerate, good, count, w_faces, wg, (half_a, half_b) = topology.result()
+    all_good = good is None
     if not all_good:
         terms, weights, noisy = terms[:, good], weights[good], noisy[good]
-        orient, gwa, wg = orient[good], gwa[good], w_faces[good]
+        orient, gwa = orient[good], gwa[good]
     g_count = len(wg)
     good_faces = faces if all_good else faces[good]
 
@@ -496,7 +520,6 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         tri = np.ascontiguousarray(good_faces[rows].T)
         return _tri_info(_gather(columns[0], tri), _gather(columns[2], tri), with_ot=True)[2::3]
 
-    half_a, half_b = _neighbours(wg, count)
     any_gwa = bool(gwa.any())
     if any_gwa:
         gwa_vertices = np.unique(wg[gwa])
