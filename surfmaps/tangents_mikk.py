@@ -212,7 +212,7 @@ def _topology(positions_t, weld_columns, faces):
     welded, count = weld_ids(*weld_columns)
     w_faces = faces if welded is None else welded[faces]
     good = np.flatnonzero(~degenerate) if degenerate.any() else None
-    wg = w_faces if good is None else w_faces[good]
+    wg = w_faces if good is None else np.take(w_faces, good, axis=0)
     return degenerate, good, count, w_faces, wg, _neighbours(wg, count)
 
 
@@ -463,6 +463,13 @@ def _sub_groups(groups, labels, terms, frames, gwa, corner_normal, out, framed):
         framed[members] = (np.abs(total) > FLT_MIN).any(axis=1)
 
 
+def _rows(array):
+    """A C-contiguous (n, ...) array as (n,) opaque rows (a view): whole-row gathers and
+    scatters then copy bytes, several times faster than numpy's row fancy indexing."""
+    per_row = int(np.prod(array.shape[1:]))
+    return array.reshape(len(array), per_row).view(np.dtype((np.void, per_row * array.itemsize)))[:, 0]
+
+
 def _dense(labels, bound, own=False):
     """Labels (n,) in [0, bound] renumbered 0..D−1 in increasing order: (dense (n,) intp,
     used (D,) the original label of each dense id). ``own``: every label is the index of an
@@ -510,11 +517,12 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         terms, weights, noisy, orient, gwa = _local_terms(*columns, faces)
         degenerate, good, count, w_faces, wg, (half_a, half_b) = topology.result()
     all_good = good is None
-    if not all_good:
-        terms, weights, noisy = terms[:, good], weights[good], noisy[good]
+    if not all_good:  # np.take: plain fancy indexing of rows is 3–4× slower
+        terms = np.take(terms, good, axis=1)
+        weights, noisy = np.take(weights, good, axis=0), np.take(noisy, good, axis=0)
         orient, gwa = orient[good], gwa[good]
     g_count = len(wg)
-    good_faces = faces if all_good else faces[good]
+    good_faces = faces if all_good else np.take(faces, good, axis=0)
 
     def frames(rows):  # (vOs, vOt) of good triangles ``rows``, for the sub-groups
         tri = np.ascontiguousarray(good_faces[rows].T)
@@ -579,7 +587,8 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     tangents = np.empty((face_count, 3, 4), np.float32)
     framed = np.empty((face_count, 3), bool)
     suspect = np.zeros((face_count, 3), bool)
-    tangents[good], framed[good], suspect[good] = good_t, good_framed, good_noisy
+    for full, part in ((tangents, good_t), (framed, good_framed), (suspect, good_noisy)):
+        _rows(full)[good] = _rows(part)
     # DegenEpilogue: the first good corner (in good-triangle order) of the same welded vertex.
     bad = np.flatnonzero(degenerate)
     first = np.full(count, -1, np.int64)
