@@ -591,10 +591,14 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         _rows(full)[good] = _rows(part)
     # DegenEpilogue: the first good corner (in good-triangle order) of the same welded vertex.
     bad = np.flatnonzero(degenerate)
-    first = np.full(count, -1, np.int64)
+    bad_w = np.take(w_faces, bad, axis=0)
+    wanted = np.zeros(count, bool)
+    wanted[bad_w] = True
     flat_w = wg.ravel()
-    first[flat_w[::-1]] = np.arange(len(flat_w) - 1, -1, -1)
-    source = first[w_faces[bad]]
+    at = np.flatnonzero(wanted[flat_w])[::-1]  # good corners at those vertices, last first
+    first = np.full(count, -1, np.int64)
+    first[flat_w[at]] = at  # the last write, the first corner, wins
+    source = first[bad_w]
     found = source >= 0
     bt = np.tile(np.float32([1, 0, 0, -1]), (len(bad), 3, 1))
     bf = np.zeros((len(bad), 3), bool)
