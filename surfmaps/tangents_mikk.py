@@ -31,6 +31,13 @@ This reproduces the reference algorithm's rules, including its degenerate-triang
 Quads (four-vertex faces, with the QUAD_ONE_DEGEN_TRI rule) do not occur: input is triangles.
 Not reproduced: BuildNeighborsFast leaves the last run of its sorted edge list unsorted, so edges
 there may stay unpaired in MikkTSpace; we pair them (docs/tangents.md, "Where we still differ").
+
+How it runs (docs/tangents.md, "Performance"): the per-triangle and per-corner arithmetic (rules
+3 and 6 before the sums) in cache-sized chunks on two threads, beside a thread for the
+connectivity (rules 1, 2 and 4; rules 4 and 5 are in ``surfmaps.tangents_mikk_graph``); then the
+groups, renumbered densely, and per-group sums (float64 bincounts, in corner order). Every value
+is elementwise or summed in the same order as a plain whole-array evaluation, so neither the
+chunking nor the threads change a bit of the output.
 """
 
 from __future__ import annotations
