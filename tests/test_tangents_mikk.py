@@ -274,3 +274,67 @@ def test_robust_mode_is_still_there():
     a = tangents.compute(m, TangentOptions("robust")).corner_tangents
     b = tangents.compute(m).corner_tangents
     assert angle_deg(a[..., :3], b[..., :3]).max() < 1e-3  # the same on a clean mesh
+
+
+# --- the chunked, threaded implementation ------------------------------------------------------
+
+def _awkward_mesh():
+    """A mesh with every kind of corner: welded duplicates (an unindexed copy of part of it),
+    GROUP_WITH_ANY triangles, mirrored UVs, repeated-vertex triangles, non-manifold and flipped
+    triangles."""
+    rng = np.random.default_rng(11)
+    s = primitives.uv_sphere(12, 17)
+    uvs = s.uvs.copy()
+    uvs[s.positions[:, 0] > 0.4, 0] *= -1
+    uvs[(s.positions[:, 2] > 0.6)] = (0.3, 0.7)
+    faces = s.faces.astype(np.int64)
+    extra = np.vstack([faces[rng.random(len(faces)) < 0.05], faces[rng.random(len(faces)) < 0.05][:, ::-1],
+                       np.stack([faces[:9, 0], faces[:9, 0], faces[:9, 1]], -1)])
+    faces = np.vstack([faces, extra])[rng.permutation(len(faces) + len(extra))]
+    corners = faces[:40].ravel()
+    positions = np.vstack([s.positions, s.positions[corners]])
+    normals = np.vstack([s.normals, s.normals[corners]])
+    uvs = np.vstack([uvs, uvs[corners]])
+    faces = np.vstack([faces[40:], len(s.positions) + np.arange(len(corners)).reshape(-1, 3)])
+    return positions, normals, uvs.astype(np.float32), faces
+
+
+def test_chunks_and_threads_change_no_bit(monkeypatch):
+    # Every per-corner value is elementwise and every group sum adds in corner order, so the
+    # result must be bit-identical for any chunk size and thread count (exact comparison: a
+    # chunk boundary or a race would show as a differing bit, or as a wrong group).
+    from surfmaps import tangents_common, tangents_mikk, tangents_mikk_graph
+
+    positions, normals, uvs, faces = _awkward_mesh()
+    reference = tangents_mikk.mikktspace(positions, normals, uvs, faces)
+    assert reference.degenerate.sum() == 9 and reference.group_with_any.any()
+    monkeypatch.setattr(tangents_mikk, "CHUNK", 7)
+    monkeypatch.setattr(tangents_mikk_graph, "EDGE_CHUNK", 5)
+    for threads in (1, 2):
+        monkeypatch.setattr(tangents_common, "THREADS", threads)
+        other = tangents_mikk.mikktspace(positions, normals, uvs, faces)
+        for name in ("tangents", "framed", "suspect", "degenerate", "group_with_any", "orient"):
+            np.testing.assert_array_equal(getattr(other, name).view(np.uint8),
+                                          getattr(reference, name).view(np.uint8), err_msg=name)
+        assert other.welded_count == reference.welded_count
+
+
+def test_weld_groups_rows_like_numpy_unique():
+    # _row_ids (the weld's grouping) against np.unique of the rows: many exact duplicates, rows
+    # that differ in one bit, and −0 against +0 (equal for the weld, like MikkTSpace's ==).
+    from surfmaps.tangents_common import _row_ids, weld_ids
+
+    rng = np.random.default_rng(5)
+    rows = rng.integers(0, 40, (3000, 3)).astype(np.float32) / 8
+    rows[::7, 1] = np.nextafter(rows[::7, 1], np.float32(9))
+    rows[::11, 2] = -0.0
+    ids, count = weld_ids(rows)
+    bits = (rows + np.float32(0)).view(np.uint32)
+    _, first, inverse = np.unique(bits, axis=0, return_index=True, return_inverse=True)
+    assert count == len(first)
+    # Same partition, numbered by first occurrence.
+    np.testing.assert_array_equal(ids, np.argsort(np.argsort(first))[inverse.ravel()])
+    ids2, count2, first2 = _row_ids(bits)
+    np.testing.assert_array_equal(ids2, ids)
+    np.testing.assert_array_equal(first2, np.sort(first))
+    assert weld_ids(np.arange(12, dtype=np.float32).reshape(4, 3))[0] is None  # all distinct
