@@ -337,10 +337,14 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     # needs the other, and the sorts, gathers and ufuncs of both release the GIL.
     columns = [np.ascontiguousarray(array.T) for array in (positions, normals, uvs)]
     weld_columns = (positions, normals if weld_normals is None else weld_normals, uvs)
-    with ThreadPoolExecutor(max_workers=1) as pool:
-        topology = pool.submit(_topology, columns[0], weld_columns, faces)
+    if face_count <= CHUNK:  # small: threads would cost more than they save
         terms, weights, noisy, orient, gwa = _local_terms(*columns, faces)
-        degenerate, good, count, w_faces, wg, (half_a, half_b) = topology.result()
+        degenerate, good, count, w_faces, wg, (half_a, half_b) = _topology(columns[0], weld_columns, faces)
+    else:
+        with ThreadPoolExecutor(max_workers=1) as pool:
+            topology = pool.submit(_topology, columns[0], weld_columns, faces)
+            terms, weights, noisy, orient, gwa = _local_terms(*columns, faces)
+            degenerate, good, count, w_faces, wg, (half_a, half_b) = topology.result()
     all_good = good is None
     if not all_good:  # np.take: plain fancy indexing of rows is 3–4× slower
         terms = np.take(terms, good, axis=1)

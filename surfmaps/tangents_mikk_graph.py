@@ -187,7 +187,8 @@ def _components(wg, orient, half_a, half_b, count):
 
 
 def _double(low, jump):
-    """One pointer-doubling round, min(low, low[jump]) and jump[jump], in halves on two threads."""
+    """One pointer-doubling round, min(low, low[jump]) and jump[jump], in halves on two threads
+    (one, for halves of up to EDGE_CHUNK corners)."""
     new_low, new_jump = np.empty_like(low), np.empty_like(jump)
     half = (len(jump) + 1) // 2
 
@@ -196,5 +197,5 @@ def _double(low, jump):
         np.take(jump, j, out=new_jump[rows])
         np.minimum(low[rows], np.take(low, j), out=new_low[rows])
 
-    map_on_threads(part, (slice(0, half), slice(half, None)))
+    map_on_threads(part, (slice(0, half), slice(half, None)) if half > EDGE_CHUNK else (slice(None),))
     return new_low, new_jump
