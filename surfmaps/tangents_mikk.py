@@ -198,9 +198,10 @@ def _local_terms(positions_t, normals_t, uvs_t, faces):
 
 def _degenerate(positions_t, faces):
     """MARK_DEGENERATE: triangles (F,) bool with two bit-equal corner positions (``==``), in
-    chunks."""
+    chunks on two threads."""
     flags = np.empty(len(faces), bool)
-    for start in range(0, len(faces), CHUNK):
+
+    def chunk(start):
         rows = slice(start, start + CHUNK)
         p = _gather(positions_t, np.ascontiguousarray(faces[rows].T))
         flag = np.zeros(p.shape[2], bool)
@@ -208,20 +209,21 @@ def _degenerate(positions_t, faces):
             same = p[:, i] == p[:, j]
             flag |= same[0] & same[1] & same[2]
         flags[rows] = flag
+
+    map_on_threads(chunk, range(0, len(faces), CHUNK))
     return flags
 
 
-def _topology(positions_t, weld_columns, faces):
-    """The mesh's connectivity, which needs no tangent arithmetic: MARK_DEGENERATE, the weld,
-    and BuildNeighborsFast on the good triangles. Returns (degenerate (F,) bool, good (G,)
-    indices or None when every triangle is good, welded count, w_faces (F,3) and wg (G,3)
-    welded ids, (half_a, half_b))."""
-    degenerate = _degenerate(positions_t, faces)
+def _topology(weld_columns, faces, degenerate):
+    """The mesh's connectivity, which needs no tangent arithmetic: the weld and
+    BuildNeighborsFast on the good triangles (``degenerate`` (F,) bool: MARK_DEGENERATE).
+    Returns (good (G,) indices or None when every triangle is good, welded count, w_faces (F,3)
+    and wg (G,3) welded ids, (half_a, half_b))."""
     welded, count = weld_ids(*weld_columns)
     w_faces = faces if welded is None else welded[faces]
     good = np.flatnonzero(~degenerate) if degenerate.any() else None
     wg = w_faces if good is None else np.take(w_faces, good, axis=0)
-    return degenerate, good, count, w_faces, wg, _neighbours(wg, count)
+    return good, count, w_faces, wg, _neighbours(wg, count)
 
 
 #: A group whose weighted sum is shorter than this fraction of its angle sum has cancelled to
@@ -337,14 +339,15 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     # needs the other, and the sorts, gathers and ufuncs of both release the GIL.
     columns = [np.ascontiguousarray(array.T) for array in (positions, normals, uvs)]
     weld_columns = (positions, normals if weld_normals is None else weld_normals, uvs)
+    degenerate = _degenerate(columns[0], faces)
     if face_count <= CHUNK:  # small: threads would cost more than they save
         terms, weights, noisy, orient, gwa = _local_terms(*columns, faces)
-        degenerate, good, count, w_faces, wg, (half_a, half_b) = _topology(columns[0], weld_columns, faces)
+        good, count, w_faces, wg, (half_a, half_b) = _topology(weld_columns, faces, degenerate)
     else:
         with ThreadPoolExecutor(max_workers=1) as pool:
-            topology = pool.submit(_topology, columns[0], weld_columns, faces)
+            topology = pool.submit(_topology, weld_columns, faces, degenerate)
             terms, weights, noisy, orient, gwa = _local_terms(*columns, faces)
-            degenerate, good, count, w_faces, wg, (half_a, half_b) = topology.result()
+            good, count, w_faces, wg, (half_a, half_b) = topology.result()
     all_good = good is None
     if not all_good:  # np.take: plain fancy indexing of rows is 3–4× slower
         terms = np.take(terms, good, axis=1)
