@@ -374,8 +374,8 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
         label_count += int(replayed.max()) + 1 if (replayed >= 0).any() else 0
     # A group's id is one of its corners (g-major flat index 3·f + i; replayed groups come after
     # 3G): its orientation is that corner's. Only ~G/2 of the 3G ids are used: renumbered
-    # densely (in increasing order, so the sums below add in the same order), the per-group
-    # work runs on those.
+    # densely (a bijection; each group's bincount still adds its corners in corner order, so
+    # the sums keep every bit), the per-group work runs on those.
     if any_gwa:  # only replayed corners can be in no group
         flat_labels[flat_labels < 0] = label_count
     dense, used = _dense(flat_labels, label_count, own=not any_gwa)
