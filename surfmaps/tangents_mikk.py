@@ -31,15 +31,24 @@ This reproduces the reference algorithm's rules, including its degenerate-triang
 Quads (four-vertex faces, with the QUAD_ONE_DEGEN_TRI rule) do not occur: input is triangles.
 Not reproduced: BuildNeighborsFast leaves the last run of its sorted edge list unsorted, so edges
 there may stay unpaired in MikkTSpace; we pair them (docs/tangents.md, "Where we still differ").
+
+How it runs (docs/tangents.md, "Performance"): the per-triangle and per-corner arithmetic (rules
+3 and 6 before the sums) in cache-sized chunks on two threads, beside a thread for the
+connectivity (rules 1, 2 and 4; rules 4 and 5 are in ``surfmaps.tangents_mikk_graph``); then the
+groups, renumbered densely, and per-group sums (float64 bincounts, in corner order). Every value
+is elementwise or summed in the same order as a plain whole-array evaluation, so neither the
+chunking nor the threads change a bit of the output.
 """
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 
 from surfmaps.tangents_common import FLT_MIN as _FLT_MIN, map_on_threads, weld_ids
+from surfmaps.tangents_mikk_graph import _components, _neighbours, _replay_groups
 
 #: MikkTSpace's NotZero(): |x| > FLT_MIN (float32).
 FLT_MIN = np.float32(_FLT_MIN)
@@ -80,176 +89,141 @@ def _normalize_safe(x, y, z):
     return x * scale, y * scale, z * scale
 
 
-def _project(x, y, z, nx, ny, nz):
-    """``v − (n·v)·n`` with vdot's order of operations (float32 component arrays)."""
-    d = nx * x + ny * y + nz * z
-    return x - d * nx, y - d * ny, z - d * nz
+def _dot3(u, v):
+    """Row-wise u·v of (3, m) arrays, summed x + y + z in that order (vdot's)."""
+    p = u * v
+    return p[0] + p[1] + p[2]
 
 
-def _tri_info(px, py, pz, tu, tv):
-    """InitTriInfo: corner arrays (3, G) float32 → (vOs x, y, z (G,), vOt(rows) → (k,3), orient
-    (G,), gwa (G,))."""
-    d1 = (px[1] - px[0], py[1] - py[0], pz[1] - pz[0])
-    d2 = (px[2] - px[0], py[2] - py[0], pz[2] - pz[0])
-    t21x, t21y = tu[1] - tu[0], tv[1] - tv[0]
-    t31x, t31y = tu[2] - tu[0], tv[2] - tv[0]
+def _norm3(v):
+    return np.sqrt(_dot3(v, v))
+
+
+def _tri_info(p, t, with_ot=False):
+    """InitTriInfo on gathered corners: p (3, 3, m) float32 positions (xyz, corner, triangle),
+    t (2, 3, m) UVs. Returns (d1 = p1 − p0, d2 = p2 − p0 (3, m), vOs normalised and signed
+    (3, m), orient (m,), gwa (m,)), plus vOt normalised and signed (3, m) when ``with_ot``
+    (needed for sub-groups only)."""
+    d1 = p[:, 1] - p[:, 0]
+    d2 = p[:, 2] - p[:, 0]
+    t21x, t21y = t[:, 1] - t[:, 0]
+    t31x, t31y = t[:, 2] - t[:, 0]
     area = t21x * t31y - t21y * t31x
-    vos = [t31y * a - t21y * b for a, b in zip(d1, d2)]
-    vot = [(-t31x) * a + t21x * b for a, b in zip(d1, d2)]
+    vos = t31y * d1 - t21y * d2
+    vot = (-t31x) * d1 + t21x * d2
     orient = area > 0
     has_area = np.abs(area) > FLT_MIN
-    len_os = _length(*vos)
-    len_ot = _length(*vot)
+    len_os = _norm3(vos)
+    len_ot = _norm3(vot)
     sign = np.where(orient, np.float32(1), np.float32(-1))
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         use = has_area & (len_os > FLT_MIN)
         scale = np.where(use, sign / np.where(use, len_os, np.float32(1)), np.float32(0))
         safe_area = np.where(has_area, np.abs(area), np.float32(1))
         good = has_area & (len_os / safe_area > FLT_MIN) & (len_ot / safe_area > FLT_MIN)
-        use_t = has_area & (len_ot > FLT_MIN)
-        scale_t = np.where(use_t, sign / np.where(use_t, len_ot, np.float32(1)), np.float32(0))
-
-    def ot_(rows):
-        """vOt of the triangles ``rows`` (k,3), normalised and signed: needed for sub-groups only."""
-        return np.stack([vot[c][rows] * scale_t[rows] for c in range(3)], -1)
-
-    return (vos[0] * scale, vos[1] * scale, vos[2] * scale), ot_, orient, ~good
+        out = (d1, d2, vos * scale, orient, ~good)
+        if with_ot:
+            use_t = has_area & (len_ot > FLT_MIN)
+            scale_t = np.where(use_t, sign / np.where(use_t, len_ot, np.float32(1)), np.float32(0))
+            out += (vot * scale_t,)
+    return out
 
 
-def _neighbours(wg, count):
-    """BuildNeighborsFast on welded triangles wg (G,3): matched half-edge pairs (a, b), flat
-    indices 3·g + e of edge e (corner e → e+1).
+def _gather(columns, corners):
+    """Corner attributes of triangles: columns (k, V) float32, corners (3, m) vertex ids →
+    (k, 3, m). (np.take: plain fancy indexing on axis 1 is ~5× slower.)"""
+    return np.take(columns, corners, axis=1)
 
-    Half-edges of one welded edge pair the k-th of one direction with the k-th of the other in
-    triangle order (what the C code's greedy scan over its sorted edge list does). One sort of
-    the edge keys; runs of two (a manifold edge) pair directly, longer runs by rank.
+
+#: Triangles per chunk of the triangle-local kernel: its few dozen float32 temporaries of this
+#: length stay in a core's cache instead of streaming through memory once per numpy pass
+#: (16384 was the fastest of 4096–65536 on the 1M-triangle benchmark sphere).
+CHUNK = 16384
+
+
+def _local_terms(positions_t, normals_t, uvs_t, faces):
+    """Everything MikkTSpace computes per triangle and per corner, before grouping: InitTriInfo
+    and each corner's EvalTspace contribution (see mikktspace()). Chunks of CHUNK
+    triangles, on two threads (numpy releases the GIL in ufuncs and gathers), in a (xyz, corner,
+    triangle) layout so that every broadcast is along an outer axis; every value is elementwise,
+    so chunking changes no bit.
+
+    positions_t, normals_t (3, V) float32, uvs_t (2, V), faces (F, 3) int. Returns terms
+    (3, F, 3) float32 (xyz, triangle, corner), weights (F, 3) float32, noisy (F, 3) bool, orient,
+    gwa (F,) bool. Degenerate triangles' outputs are meaningless (compact them away).
     """
-    g = len(wg)
-    n = 3 * g
-    start, end = wg, wg[:, [1, 2, 0]]
-    low, high = np.minimum(start, end).ravel(), np.maximum(start, end).ravel()
-    forward = (start < end).ravel()
-    key = low * count + high
-    # Stable: triangle order within an edge. Timsort is fast here: a mesh's edge keys come in
-    # long ascending runs (5× faster than quicksort on the benchmark sphere).
-    order = np.argsort(key, kind="stable")
-    sk, sf = key[order], forward[order]
-    new_run = np.empty(n, bool)
-    new_run[:1] = True
-    new_run[1:] = sk[1:] != sk[:-1]
-    run_start = np.flatnonzero(new_run)
-    run_length = np.empty_like(run_start)
-    run_length[:-1] = run_start[1:] - run_start[:-1]
-    run_length[-1:] = n - run_start[-1:]
-    pairs = run_start[run_length == 2]
-    pairs = pairs[sf[pairs] != sf[pairs + 1]]
-    half_a, half_b = [order[pairs]], [order[pairs + 1]]
-    long_runs = run_start[run_length > 2]
-    if len(long_runs):
-        # Non-manifold edges: the k-th forward half-edge with the k-th backward one.
-        lengths = run_length[run_length > 2]
-        members = np.repeat(long_runs, lengths) + (np.arange(lengths.sum())
-                                                   - np.repeat(np.cumsum(lengths) - lengths, lengths))
-        run = np.repeat(np.arange(len(long_runs)), lengths)
-        f = sf[members]
-        seen_f = np.cumsum(f) - f
-        seen_b = np.cumsum(~f) - ~f
-        base = np.repeat(np.cumsum(lengths) - lengths, lengths)
-        rank = np.where(f, seen_f - seen_f[base], seen_b - seen_b[base])
-        pair_key = (run * (n + 1) + rank) * 2 + f
-        pair_order = np.argsort(pair_key, kind="stable")
-        pk = pair_key[pair_order]
-        matched = np.flatnonzero((pk[1:] >> 1) == (pk[:-1] >> 1))
-        half_a.append(order[members[pair_order[matched]]])
-        half_b.append(order[members[pair_order[matched + 1]]])
-    return np.concatenate(half_a), np.concatenate(half_b)
+    f_count = len(faces)
+    terms = np.empty((3, f_count, 3), np.float32)
+    weights = np.empty((f_count, 3), np.float32)
+    noisy = np.empty((f_count, 3), bool)
+    orient = np.empty(f_count, bool)
+    gwa = np.empty(f_count, bool)
+    two, zero = np.float32(2), np.float32(0)
+
+    def chunk(start):
+        rows = slice(start, min(start + CHUNK, f_count))
+        tri = np.ascontiguousarray(faces[rows].T)
+        p = _gather(positions_t, tri)  # (xyz, corner, triangle)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            e01, e02, os_, orient[rows], gwa_ = _tri_info(p, _gather(uvs_t, tri))
+            gwa[rows] = gwa_
+            cross = e01[[1, 2, 0]] * e02[[2, 0, 1]] - e01[[2, 0, 1]] * e02[[1, 2, 0]]
+            # Corner k's edges to the previous and to the next corner, p[k−1] − p[k] and
+            # p[k+1] − p[k]: exactly MikkTSpace's ±(p_j − p_i) (rounding is sign-symmetric).
+            a = np.empty_like(p)
+            np.subtract(p[:, 2], p[:, 0], out=a[:, 0])
+            np.subtract(p[:, 0], p[:, 1], out=a[:, 1])
+            np.subtract(p[:, 1], p[:, 2], out=a[:, 2])
+            b = -a[:, [1, 2, 0]]
+            n = _gather(normals_t, tri)
+            length2 = _dot3(n, n)
+            q = two - length2
+            sine = np.abs(_dot3(n, cross[:, None])) / np.sqrt(length2)
+            angle = np.arctan2(sine, _dot3(a, b) - _dot3(n, a) * _dot3(n, b) * q)
+            os_ = os_[:, None]
+            tangent = os_ - _dot3(n, os_) * n
+            length = _norm3(tangent)
+            usable = np.abs(tangent) > FLT_MIN
+            usable = usable[0] | usable[1] | usable[2]
+            usable &= ~gwa_
+            scale = np.divide(angle, length, out=np.zeros_like(angle), where=usable)
+            np.multiply(scale, tangent, out=terms[:, rows].transpose(0, 2, 1))
+            angle[~usable] = zero
+            weights[rows] = angle.T
+            noisy[rows] = (usable & (length < np.float32(1e-3))).T  # vOs ∥ n: the direction is rounding
+
+    map_on_threads(chunk, range(0, f_count, CHUNK))
+    return terms, weights, noisy, orient, gwa
 
 
-def _replay_groups(wg, orient, gwa, half_a, half_b, vertices):
-    """Build4RuleGroups' scan, replayed on the corners at ``vertices`` (welded ids touched by GWA
-    triangles): returns (labels (G,3) int64, -1 elsewhere or where no group reached, orient)."""
-    g = len(wg)
-    neighbour = np.full(3 * g, -1, np.int64)
-    neighbour[half_a] = half_b // 3
-    neighbour[half_b] = half_a // 3
-    neighbour = neighbour.reshape(g, 3)
-    at = np.isin(wg, vertices)
-    labels = np.full((g, 3), -1, np.int64)
-    orient = orient.copy()
-    touched = np.zeros(g, bool)
-    wl, nl = wg.tolist(), neighbour.tolist()
-    starts = np.flatnonzero((at & ~gwa[:, None]).ravel())
-    next_label = 0
-    for flat in starts.tolist():
-        f, i = divmod(flat, 3)
-        if labels[f, i] >= 0:
-            continue
-        label, vertex, side = next_label, wl[f][i], bool(orient[f])
-        next_label += 1
-        labels[f, i] = label
-        touched[f] = True
-        stack = [nl[f][i], nl[f][(i + 2) % 3]]
-        while stack:
-            t = stack.pop()
-            if t < 0:
-                continue
-            j = wl[t].index(vertex)
-            if labels[t, j] >= 0:
-                continue
-            if gwa[t] and not touched[t]:
-                orient[t] = side
-            if bool(orient[t]) != side:
-                continue
-            labels[t, j] = label
-            touched[t] = True
-            stack.extend((nl[t][j], nl[t][(j + 2) % 3]))
-    return labels, orient
+def _degenerate(positions_t, faces):
+    """MARK_DEGENERATE: triangles (F,) bool with two bit-equal corner positions (``==``), in
+    chunks on two threads."""
+    flags = np.empty(len(faces), bool)
+
+    def chunk(start):
+        rows = slice(start, start + CHUNK)
+        p = _gather(positions_t, np.ascontiguousarray(faces[rows].T))
+        flag = np.zeros(p.shape[2], bool)
+        for i, j in ((0, 1), (0, 2), (1, 2)):
+            same = p[:, i] == p[:, j]
+            flag |= same[0] & same[1] & same[2]
+        flags[rows] = flag
+
+    map_on_threads(chunk, range(0, len(faces), CHUNK))
+    return flags
 
 
-
-
-def _components(wg, orient, half_a, half_b):
-    """Groups as connected components of corners over neighbour links of equal orientation.
-
-    Corner (f, i) links to the neighbour across its outgoing edge i ("next") and across its
-    incoming edge i−1; each corner has at most one of each, so the corners of one (vertex,
-    orientation) class form paths and cycles. Pointer doubling (``next`` applied 2^r times,
-    with the running minimum) names each path by its last corner and each cycle by its
-    smallest corner, in ⌈log2(largest class)⌉ rounds, each over the classes still larger than
-    2^r. Returns ids (G·3,) int64 in [0, 3G) per flat corner 3·f + i.
-    """
-    g = len(wg)
-    n = 3 * g
-    index = np.int32 if n < 2**31 else np.int64
-    every = np.arange(n, dtype=index)
-    succ = every.reshape(g, 3)[:, [1, 2, 0]].ravel()  # corner e → corner e+1 of its triangle
-    orient_c = np.repeat(orient, 3)
-    same = orient_c[half_a] == orient_c[half_b]
-    a, b = half_a[same], half_b[same]
-    # Half-edge a (edge e of A) meets b (edge e' of B): A's corner e continues at B's e'+1, B's
-    # corner e' at A's e+1.
-    nxt = every.copy()
-    nxt[a] = succ[b]
-    nxt[b] = succ[a]
-    jump, low = nxt, every
-    key = (wg.astype(np.int64) * 2 + orient[:, None]).ravel()
-    size = np.bincount(key)[key]
-    reach, active = 1, None
-    largest = int(size.max()) if n else 0
-    while reach < largest:
-        if active is None and np.count_nonzero(size > reach) > n // 4:
-            low = np.minimum(low, low[jump])      # whole arrays while most classes are open
-            jump = jump[jump]
-        else:
-            if active is None:
-                active = np.flatnonzero(size > reach).astype(index)
-                jump, low = jump.copy(), low.copy()
-            j = jump[active]
-            low[active] = np.minimum(low[active], low[j])
-            jump[active] = jump[j]
-            active = active[size[active] > 2 * reach]
-        reach *= 2
-    return np.where(nxt[jump] == jump, jump, low)
+def _topology(weld_columns, faces, degenerate):
+    """The mesh's connectivity, which needs no tangent arithmetic: the weld and
+    BuildNeighborsFast on the good triangles (``degenerate`` (F,) bool: MARK_DEGENERATE).
+    Returns (good (G,) indices or None when every triangle is good, welded count, w_faces (F,3)
+    and wg (G,3) welded ids, (half_a, half_b))."""
+    welded, count = weld_ids(*weld_columns)
+    w_faces = faces if welded is None else welded[faces]
+    good = np.flatnonzero(~degenerate) if degenerate.any() else None
+    wg = w_faces if good is None else np.take(w_faces, good, axis=0)
+    return good, count, w_faces, wg, _neighbours(wg, count)
 
 
 #: A group whose weighted sum is shorter than this fraction of its angle sum has cancelled to
@@ -257,15 +231,17 @@ def _components(wg, orient, half_a, half_b):
 CANCELLED = 1e-4
 
 
-def _antiparallel_candidates(sums, weights, labels, count):
+def _antiparallel_candidates(sums, alpha, weights, labels):
     """Groups that may hold two corners whose projected vOs are opposite (MikkTSpace puts such
     corners in different sub-groups: fCosS > cos(180°) = −1 fails).
 
+    sums: the group sums (x, y, z) and alpha the group weight sums, float64 (D,); weights (n,)
+    the corner weights, labels (n,) their group ids in [0, D], D meaning no group.
     For unit vectors u with weights α ≥ 0, a pair with u_a ≈ −u_b bounds the group's sum:
     |Σ α u| ≤ Σα − 2·min(α_a, α_b)(1 − ε). So a group is a candidate only if some corner c has
-    |Σ α u| ≤ Σα − (2 − 1e-3)·α_c (+ rounding). Returns (candidate group ids, kept (n,) bool:
+    |Σ α u| ≤ Σα − (2 − 1e-3)·α_c (+ rounding). Returns (candidate group ids, kept (D,) bool:
     the groups whose sum has not cancelled, see CANCELLED)."""
-    alpha = np.bincount(labels, weights, minlength=count + 1)[:count]
+    count = len(alpha)
     length = np.sqrt(sums[0] * sums[0] + sums[1] * sums[1] + sums[2] * sums[2])
     margin = np.empty(count + 1)
     margin[:count] = (1 + 1e-6) * alpha - length
@@ -276,13 +252,17 @@ def _antiparallel_candidates(sums, weights, labels, count):
     return split, length > CANCELLED * alpha
 
 
-def _sub_groups(groups, labels, terms, os_, ot_, gwa, corner_normals, out, framed):
-    # os_: vOs components (x, y, z) per triangle; ot_(rows): vOt of those triangles.
+def _sub_groups(groups, labels, terms, frames, gwa, corner_normal, out, framed):
     """GenerateTSpaces' sub-groups for the few candidate groups: corner f's tangent is the sum
     over the group's triangles t with ``GWA(f) or GWA(t) or t == f or (cosS > −1 and cosT > −1)``
-    (the cosines of their vOs and vOt projected with the group's normal, float32). Writes the
-    tangents (xyz) and framed flags of those corners into ``out`` (3G,4) and ``framed`` (3G,)."""
-    order = np.argsort(labels, kind="stable")
+    (the cosines of their vOs and vOt projected with the group's normal, float32). labels (n,)
+    group ids per flat corner, terms (3, n); frames(rows) → (vOs, vOt) (3, k) of those
+    triangles; corner_normal(c) the normal (3,) of flat corner c. Writes the tangents (xyz) and
+    framed flags of those corners into ``out`` (n,4) and ``framed`` (n,)."""
+    is_group = np.zeros(int(labels.max()) + 1, bool)
+    is_group[groups] = True
+    members = np.flatnonzero(is_group[labels])
+    order = members[np.argsort(labels[members], kind="stable")]  # by group, corners in order
     sorted_labels = labels[order]
     starts = np.searchsorted(sorted_labels, groups)
     ends = np.searchsorted(sorted_labels, groups, side="right")
@@ -292,10 +272,10 @@ def _sub_groups(groups, labels, terms, os_, ot_, gwa, corner_normals, out, frame
         if len(members) < 2:
             continue
         triangles = members // 3
-        n = corner_normals[members[0]]
+        n = corner_normal(members[0])
         units = []
-        os_rows = np.stack([component[triangles] for component in os_], -1)
-        for v in (os_rows, ot_(triangles)):
+        for v in frames(triangles):
+            v = np.ascontiguousarray(v.T)  # (k, 3) rows, as matmul saw them before
             projected = v - (v @ n)[:, None] * n
             units.append(np.stack(_normalize_safe(*projected.T), -1))
         cos_s, cos_t = units[0] @ units[0].T, units[1] @ units[1].T
@@ -308,6 +288,28 @@ def _sub_groups(groups, labels, terms, os_, ot_, gwa, corner_normals, out, frame
         total = total.astype(np.float32)
         out[members, 0], out[members, 1], out[members, 2] = _normalize_safe(*total.T)
         framed[members] = (np.abs(total) > FLT_MIN).any(axis=1)
+
+
+def _rows(array):
+    """A C-contiguous (n, ...) array as (n,) opaque rows (a view): whole-row gathers and
+    scatters then copy bytes, several times faster than numpy's row fancy indexing."""
+    per_row = int(np.prod(array.shape[1:]))
+    return array.reshape(len(array), per_row).view(np.dtype((np.void, per_row * array.itemsize)))[:, 0]
+
+
+def _dense(labels, bound, own=False):
+    """Labels (n,) in [0, bound] renumbered 0..D−1 in increasing order: (dense (n,) intp,
+    used (D,) the original label of each dense id). ``own``: every label is the index of an
+    element that carries it (as _components' are), so the used ones are found without a scatter."""
+    if own:
+        seen = labels == np.arange(len(labels), dtype=labels.dtype)
+    else:
+        seen = np.zeros(bound + 1, bool)
+        seen[labels] = True
+    used = np.flatnonzero(seen)
+    index = np.cumsum(seen, dtype=np.intp)
+    index -= 1
+    return index[labels], used
 
 
 def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners:
@@ -326,135 +328,118 @@ def mikktspace(positions, normals, uvs, faces, weld_normals=None) -> MikkCorners
     uvs = np.asarray(uvs, np.float32)
     faces = np.asarray(faces, np.int64)
     face_count = len(faces)
-    welded, count = weld_ids(positions, normals if weld_normals is None else weld_normals, uvs)
-    if welded is None:
-        welded = np.arange(len(positions), dtype=np.int64)
-    w_faces = welded[faces]
 
-    corners = faces.T  # (3, F): corner k of every face, as contiguous rows
-    px, py, pz = (np.ascontiguousarray(positions[:, c])[corners] for c in range(3))
-    degenerate = np.zeros(face_count, bool)
-    for a, b in ((0, 1), (0, 2), (1, 2)):
-        degenerate |= (px[a] == px[b]) & (py[a] == py[b]) & (pz[a] == pz[b])
-    all_good = not degenerate.any()
-    good = np.flatnonzero(~degenerate)
-    if not all_good:
-        px, py, pz, corners = px[:, good], py[:, good], pz[:, good], corners[:, good]
-    wg = w_faces if all_good else w_faces[good]
-    tu, tv = (np.ascontiguousarray(uvs[:, c])[corners] for c in range(2))
-    (osx, osy, osz), ot_, orient, gwa = _tri_info(px, py, pz, tu, tv)
-    del tu, tv
+    # EvalTspace's per-corner terms (in _local_terms): the triangle's vOs projected with the
+    # vertex normal n (MikkTSpace's v − (n·v)n, a projection when |n| = 1) and normalised, times
+    # the corner angle between the two edges projected the same way; summed per group, then
+    # normalised. The angle is atan2(|n·(a×b)|/|n|, a·b − (n·a)(n·b)(2 − |n|²)) for the edges
+    # a, b: MikkTSpace's acos of the normalised projected edges to O((|n|² − 1)²), without
+    # acos' loss near 0 and π.
+    # The connectivity (_topology) runs on a thread of its own beside this arithmetic: neither
+    # needs the other, and the sorts, gathers and ufuncs of both release the GIL.
+    columns = [np.ascontiguousarray(array.T) for array in (positions, normals, uvs)]
+    weld_columns = (positions, normals if weld_normals is None else weld_normals, uvs)
+    degenerate = _degenerate(columns[0], faces)
+    if face_count <= CHUNK:  # small: threads would cost more than they save
+        terms, weights, noisy, orient, gwa = _local_terms(*columns, faces)
+        good, count, w_faces, wg, (half_a, half_b) = _topology(weld_columns, faces, degenerate)
+    else:
+        with ThreadPoolExecutor(max_workers=1) as pool:
+            topology = pool.submit(_topology, weld_columns, faces, degenerate)
+            terms, weights, noisy, orient, gwa = _local_terms(*columns, faces)
+            good, count, w_faces, wg, (half_a, half_b) = topology.result()
+    all_good = good is None
+    if not all_good:  # np.take: plain fancy indexing of rows is 3–4× slower
+        terms = np.take(terms, good, axis=1)
+        weights, noisy = np.take(weights, good, axis=0), np.take(noisy, good, axis=0)
+        orient, gwa = orient[good], gwa[good]
+    g_count = len(wg)
+    good_faces = faces if all_good else np.take(faces, good, axis=0)
 
-    half_a, half_b = _neighbours(wg, count)
-    if gwa.any():
+    def frames(rows):  # (vOs, vOt) of good triangles ``rows``, for the sub-groups
+        tri = np.ascontiguousarray(good_faces[rows].T)
+        return _tri_info(_gather(columns[0], tri), _gather(columns[2], tri), with_ot=True)[2::3]
+
+    any_gwa = bool(gwa.any())
+    if any_gwa:
         gwa_vertices = np.unique(wg[gwa])
         replayed, orient = _replay_groups(wg, orient, gwa, half_a, half_b, gwa_vertices)
         at_gwa = np.isin(wg, gwa_vertices)
-    labels = _components(wg, orient, half_a, half_b).reshape(-1, 3).T  # (3, G)
-    label_count = 3 * len(wg)
-    if gwa.any():
-        replayed = replayed.T
-        at = at_gwa.T
-        labels = np.where(at, np.where(replayed >= 0, replayed + label_count, -1), labels)
+    flat_labels = _components(wg, orient, half_a, half_b, count)  # g-major: 3·f + i
+    label_count = 3 * g_count
+    if any_gwa:
+        replayed = replayed.ravel()
+        flat_labels = np.where(at_gwa.ravel(), np.where(replayed >= 0, replayed + label_count, -1),
+                               flat_labels)
         label_count += int(replayed.max()) + 1 if (replayed >= 0).any() else 0
-
-    # EvalTspace: per corner the triangle's vOs projected with the vertex normal n (MikkTSpace's
-    # v − (n·v)n, a projection when |n| = 1) and normalised, times the corner angle between the
-    # two edges projected the same way; summed per group, then normalised. The angle is
-    # atan2(|n·(a×b)|/|n|, a·b − (n·a)(n·b)(2 − |n|²)) for the edges a, b: MikkTSpace's acos of
-    # the normalised projected edges to O((|n|² − 1)²), without acos' loss near 0 and π.
-    normal_columns = [np.ascontiguousarray(normals[:, c]) for c in range(3)]
-    e01 = (px[1] - px[0], py[1] - py[0], pz[1] - pz[0])
-    e02 = (px[2] - px[0], py[2] - py[0], pz[2] - pz[0])
-    e12 = (px[2] - px[1], py[2] - py[1], pz[2] - pz[1])
-    cx = e01[1] * e02[2] - e01[2] * e02[1]
-    cy = e01[2] * e02[0] - e01[0] * e02[2]
-    cz = e01[0] * e02[1] - e01[1] * e02[0]
-    terms = np.empty((3, 3, len(wg)), np.float32)  # (component, corner, triangle)
-    weights = np.empty((3, len(wg)), np.float32)
-    noisy = np.empty((3, len(wg)), bool)
-    edges = ((e02, 1, e01, 1), (e01, -1, e12, 1), (e12, -1, e02, -1))  # (to previous, to next)
-
-    def corner_terms(k):
-        a, sa, b, sb = edges[k]
-        n = [column[corners[k]] for column in normal_columns]
-        length2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2]
-        q = np.float32(2) - length2
-        na = (n[0] * a[0] + n[1] * a[1] + n[2] * a[2]) * np.float32(sa)
-        nb = (n[0] * b[0] + n[1] * b[1] + n[2] * b[2]) * np.float32(sb)
-        ab = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) * np.float32(sa * sb)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            sine = np.abs(n[0] * cx + n[1] * cy + n[2] * cz) / np.sqrt(length2)
-        angle = np.arctan2(sine, ab - na * nb * q)
-        nt = n[0] * osx + n[1] * osy + n[2] * osz
-        tx, ty, tz = osx - nt * n[0], osy - nt * n[1], osz - nt * n[2]
-        length = np.sqrt(tx * tx + ty * ty + tz * tz)
-        usable = ((np.abs(tx) > FLT_MIN) | (np.abs(ty) > FLT_MIN) | (np.abs(tz) > FLT_MIN)) & ~gwa
-        scale = np.divide(angle, length, out=np.zeros_like(angle), where=usable)
-        terms[0, k], terms[1, k], terms[2, k] = scale * tx, scale * ty, scale * tz
-        weights[k] = np.where(usable, angle, np.float32(0))
-        noisy[k] = usable & (length < np.float32(1e-3))  # vOs ∥ n: the direction is rounding
-
-    map_on_threads(corner_terms, range(3))
     # A group's id is one of its corners (g-major flat index 3·f + i; replayed groups come after
-    # 3G): its orientation is that corner's.
-    g_count = len(wg)
-    group_w = np.empty(label_count + 1, np.float32)
-    group_w[:3 * g_count] = np.repeat(np.where(orient, np.float32(1), np.float32(-1)), 3)
-    flat_labels = labels.T.ravel()  # g-major
-    terms = terms.transpose(0, 2, 1).reshape(3, -1)
-    grouped = flat_labels >= 0
-    every = bool(grouped.all())
+    # 3G): its orientation is that corner's. Only ~G/2 of the 3G ids are used: renumbered
+    # densely (a bijection; each group's bincount still adds its corners in corner order, so
+    # the sums keep every bit), the per-group work runs on those.
+    if any_gwa:  # only replayed corners can be in no group
+        flat_labels[flat_labels < 0] = label_count
+    dense, used = _dense(flat_labels, label_count, own=not any_gwa)
+    ungrouped = bool(len(used)) and used[-1] == label_count  # the last id: corners in no group
+    groups = len(used) - ungrouped
+    group_w = np.where(orient[np.minimum(used[:groups], 3 * g_count - 1) // 3],
+                       np.float32(1), np.float32(-1))
     if label_count > 3 * g_count:
-        extra = np.flatnonzero(flat_labels >= 3 * g_count)
-        group_w[flat_labels[extra]] = np.where(orient[extra // 3], np.float32(1), np.float32(-1))
-    if not every:
-        flat_labels = np.where(grouped, flat_labels, label_count)
-    sums = [np.bincount(flat_labels, terms[c], minlength=label_count + 1)[:label_count]
-            for c in range(3)]
-    weights = weights.T.ravel()
-    split, kept = _antiparallel_candidates(sums, weights, flat_labels, label_count)
+        extra = np.flatnonzero((flat_labels >= 3 * g_count) & (flat_labels < label_count))
+        group_w[dense[extra]] = np.where(orient[extra // 3], np.float32(1), np.float32(-1))
+    terms = terms.reshape(3, -1)
+    weights = weights.ravel()
+    sums = [np.bincount(dense, terms[c], minlength=groups + 1)[:groups] for c in range(3)]
+    alpha = np.bincount(dense, weights, minlength=groups + 1)[:groups]
+    split, kept = _antiparallel_candidates(sums, alpha, weights, dense)
     sums = [component.astype(np.float32) for component in sums]
-    table = np.empty((label_count + 1, 4), np.float32)
-    table[:label_count, 0], table[:label_count, 1], table[:label_count, 2] = _normalize_safe(*sums)
-    table[:, 3] = group_w
-    table[label_count] = (1, 0, 0, -1)  # MikkTSpace's initial tangent space, for corners in no group
-    group_framed = np.zeros(label_count + 1, bool)
-    group_framed[:label_count] = ((np.abs(sums[0]) > FLT_MIN) | (np.abs(sums[1]) > FLT_MIN)
-                                  | (np.abs(sums[2]) > FLT_MIN)) & kept
-    table[:label_count][~kept, :3] = 0  # cancelled: float32 noise in MikkTSpace too
-    good_t = table[flat_labels].reshape(g_count, 3, 4)
-    good_framed = group_framed[flat_labels].reshape(g_count, 3)
-    noisy = noisy.T.ravel()
+    table = np.empty((groups + 1, 4), np.float32)
+    table[:groups, 0], table[:groups, 1], table[:groups, 2] = _normalize_safe(*sums)
+    table[:groups, 3] = group_w
+    table[groups] = (1, 0, 0, -1)  # MikkTSpace's initial tangent space, for corners in no group
+    group_framed = np.zeros(groups + 1, bool)
+    group_framed[:groups] = ((np.abs(sums[0]) > FLT_MIN) | (np.abs(sums[1]) > FLT_MIN)
+                             | (np.abs(sums[2]) > FLT_MIN)) & kept
+    table[np.flatnonzero(~kept), :3] = 0  # cancelled: float32 noise in MikkTSpace too
+    good_t = np.take(table, dense, axis=0).reshape(g_count, 3, 4)  # 5× faster than table[dense]
+    good_framed = group_framed[dense].reshape(g_count, 3)
+    noisy = noisy.ravel()
     good_noisy = np.zeros((g_count, 3), bool)
     if noisy.any():
-        good_noisy = np.isin(flat_labels, flat_labels[noisy]).reshape(g_count, 3)
+        marked = np.zeros(groups + 1, bool)
+        marked[dense[noisy]] = True
+        good_noisy = marked[dense].reshape(g_count, 3)
     if len(split):
-        _sub_groups(split, flat_labels, terms, (osx, osy, osz), ot_, gwa, normals[corners.T.ravel()],
+        flat_faces = good_faces.ravel()
+        _sub_groups(split, dense, terms, frames, gwa, lambda c: normals[flat_faces[c]],
                     good_t.reshape(-1, 4), good_framed.ravel())
     if all_good:
-        tangents, framed, suspect = good_t, good_framed, good_noisy
-    else:
-        tangents = np.empty((face_count, 3, 4), np.float32)
-        framed = np.empty((face_count, 3), bool)
-        suspect = np.zeros((face_count, 3), bool)
-        tangents[good], framed[good], suspect[good] = good_t, good_framed, good_noisy
-        # DegenEpilogue: the first good corner (in good-triangle order) of the same welded vertex.
-        bad = np.flatnonzero(degenerate)
-        first = np.full(count, -1, np.int64)
-        flat_w = wg.ravel()
-        first[flat_w[::-1]] = np.arange(len(flat_w) - 1, -1, -1)
-        source = first[w_faces[bad]]
-        found = source >= 0
-        bt = np.tile(np.float32([1, 0, 0, -1]), (len(bad), 3, 1))
-        bf = np.zeros((len(bad), 3), bool)
-        bt[found] = good_t.reshape(-1, 4)[source[found]]
-        bf[found] = good_framed.ravel()[source[found]]
-        tangents[bad], framed[bad] = bt, bf
-        bs = np.zeros((len(bad), 3), bool)
-        bs[found] = good_noisy.ravel()[source[found]]
-        suspect[bad] = bs
-
+        return MikkCorners(tangents=good_t, framed=good_framed, suspect=good_noisy,
+                           degenerate=degenerate, group_with_any=gwa, orient=orient,
+                           welded_count=count)
+    tangents = np.empty((face_count, 3, 4), np.float32)
+    framed = np.empty((face_count, 3), bool)
+    suspect = np.zeros((face_count, 3), bool)
+    for full, part in ((tangents, good_t), (framed, good_framed), (suspect, good_noisy)):
+        _rows(full)[good] = _rows(part)
+    # DegenEpilogue: the first good corner (in good-triangle order) of the same welded vertex.
+    bad = np.flatnonzero(degenerate)
+    bad_w = np.take(w_faces, bad, axis=0)
+    wanted = np.zeros(count, bool)
+    wanted[bad_w] = True
+    flat_w = wg.ravel()
+    at = np.flatnonzero(wanted[flat_w])[::-1]  # good corners at those vertices, last first
+    first = np.full(count, -1, np.int64)
+    first[flat_w[at]] = at  # the last write, the first corner, wins
+    source = first[bad_w]
+    found = source >= 0
+    bt = np.tile(np.float32([1, 0, 0, -1]), (len(bad), 3, 1))
+    bf = np.zeros((len(bad), 3), bool)
+    bt[found] = good_t.reshape(-1, 4)[source[found]]
+    bf[found] = good_framed.ravel()[source[found]]
+    tangents[bad], framed[bad] = bt, bf
+    bs = np.zeros((len(bad), 3), bool)
+    bs[found] = good_noisy.ravel()[source[found]]
+    suspect[bad] = bs
     full_gwa = np.zeros(face_count, bool)
     full_gwa[good] = gwa
     full_orient = np.zeros(face_count, bool)
