@@ -10,7 +10,8 @@ the rows its filter reads have arrived (docs/architecture.md, "File to file in r
 The result is the same pixels as the staged path, code for code: the same conversion of each
 decoded row, the same band formula (``packing.packed_band``), the same encoder per band. Only
 the PNG bytes differ: each band is deflated on its own and, since the band above may not be
-finished yet, its first row takes filter None or Sub (``_png.PngBands``).
+finished yet, its first row takes filter None or Sub; the first ``filter_radius`` rows are a
+stored band of their own, so that the file can be written while they wait (``_png.PngBands``).
 
 Used for what it can do exactly and no more: integer files of one or two channels (an RGB
 height map's gray-or-luminance rule looks at the whole image first), PNG outputs only, the
@@ -34,8 +35,9 @@ import numpy as np
 from surfmaps import _png, io, normals, packing, seams
 from surfmaps.errors import ImageWriteError
 
-#: Maps smaller than this (width x height) take the staged path: their stages take a few tens of
-#: milliseconds, and a batch already keeps every core busy with one file per process.
+#: Maps smaller than this (width x height) take the staged path: their stages take a fraction
+#: of a second (2048²: 0.27 s), and a batch already keeps every core busy with one file per
+#: process.
 MIN_PIXELS = 1 << 22
 #: Rows per decoder call: small enough that a band's rows arrive soon after they are decoded.
 READ_ROWS = 64
