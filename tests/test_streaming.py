@@ -52,7 +52,8 @@ def _convert_both_ways(tmp_path, source, options, bits, invert):
     return outputs
 
 
-@pytest.mark.parametrize("filter_name,edges", itertools.product(normals.FILTERS, ["wrap", "clamp"]))
+@pytest.mark.parametrize("filter_name,edges",
+                         list(itertools.product(normals.FILTERS, ["wrap", "clamp"])))
 def test_streamed_codes_equal_the_staged_ones(tmp_path, small_bands, filter_name, edges):
     source = _height_file(tmp_path)
     options = normals.NormalOptions(scale=0.07, filter=filter_name, edges=edges)
