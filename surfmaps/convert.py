@@ -151,8 +151,7 @@ def _convert(height, image, existing, normal_path, packed_path, options, bits, m
     warnings = []
     if existing is None and options.edges == "auto":
         ratios = seams.seam_ratio(height)
-        options = dataclasses.replace(options, edges="wrap" if seams.ratios_tile(*ratios)
-                                      else "clamp")
+        options = dataclasses.replace(options, edges=normals.edges_for_seams(*ratios))
         if options.edges == "clamp":
             warnings.append(_clamped_warning(image.path, ratios))
     integer_bits = bits if bits in (8, 16) else None

@@ -75,7 +75,13 @@ def resolve_edges(height: np.ndarray, options: NormalOptions) -> NormalOptions:
     """
     if options.edges != "auto":
         return options
-    return dataclasses.replace(options, edges="wrap" if seams.tiles(height) else "clamp")
+    return dataclasses.replace(options, edges=edges_for_seams(*seams.seam_ratio(height)))
+
+
+def edges_for_seams(horizontal: float, vertical: float) -> str:
+    """The edges "auto" resolves to for a map with these seam ratios (``seams.seam_ratio``):
+    "wrap" when the map tiles (``seams.ratios_tile``), else "clamp"."""
+    return "wrap" if seams.ratios_tile(horizontal, vertical) else "clamp"
 
 
 def scale_from_depth(depth: float, texture_size: float) -> float:

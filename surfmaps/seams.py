@@ -27,8 +27,7 @@ class SeamSums:
     """
 
     def __init__(self):
-        self.rows = 0
-        self._sums = np.zeros(4)  # horizontal seam, horizontal interior, vertical interior, -
+        self._sums = np.zeros(3)  # horizontal seam, horizontal interior, vertical interior
         self._counts = [0, 0, 0]
         self._first = self._last = None
 
@@ -51,7 +50,6 @@ class SeamSums:
         sums[2] += _abs_sum(data[1:], data[:-1])
         self._counts[2] += (data.shape[0] - 1) * data.shape[1] * data.shape[2]
         self._last = data[-1].astype(np.float64)
-        self.rows += len(data)
 
     def add_chunks(self, rows: np.ndarray) -> None:
         """``add`` the rows in chunks of CHUNK_ROWS counted from the map's first row (rows must

@@ -237,7 +237,7 @@ def height_to_pngs(path: str, *, normal_path: str | None, packed_path: str | Non
                 raise decoded.error
             if edges.sums is not None:
                 ratios = edges.sums.ratios()
-                final = "wrap" if seams.ratios_tile(*ratios) else "clamp"
+                final = normals.edges_for_seams(*ratios)
                 if final != edges.guess():
                     seconds["redone"] = 1.0
                     for writer in writers.values():
@@ -266,7 +266,7 @@ class _Edges:
         if self._made.is_set() or measured_rows < self._rows_for_guess:
             return
         horizontal, _ = self.sums.ratios()
-        self.mode = "wrap" if seams.ratios_tile(horizontal, 0.0) else "clamp"
+        self.mode = normals.edges_for_seams(horizontal, 0.0)  # the vertical seam is not in yet
         self._made.set()
 
     def guess(self) -> str:
