@@ -127,6 +127,14 @@ def _paeth_predictor(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     return predicted
 
 
+def _copy_samples(target: np.ndarray, samples: np.ndarray) -> None:
+    """Samples (..., C) uint8/uint16 into the row bytes ``target`` (16 bits big-endian)."""
+    if samples.dtype == np.uint8:
+        np.copyto(target, samples.reshape(target.shape))
+    else:
+        np.copyto(target.view(">u2").reshape(samples.shape), samples)
+
+
 class _Rows:
     """The image's row bytes with a zero row above and ``bpp`` zero bytes on the left, so that
     the left, up and up-left neighbours of any tile are plain views (no edge cases)."""
@@ -141,20 +149,11 @@ class _Rows:
 
     def fill(self, samples: np.ndarray, start: int, stop: int) -> None:
         """Copy rows start..stop of the samples in (big-endian for 16 bits, PNG spec §7.1)."""
-        target = self.padded[1 + start:1 + stop, self.bpp:]
-        if samples.dtype == np.uint8:
-            np.copyto(target, samples[start:stop].reshape(stop - start, self.row_bytes))
-        else:
-            view = target.view(">u2").reshape(samples[start:stop].shape)
-            np.copyto(view, samples[start:stop])
+        _copy_samples(self.padded[1 + start:1 + stop, self.bpp:], samples[start:stop])
 
     def fill_above(self, row: np.ndarray) -> None:
         """Set the row above the first one (a (W, C) row of samples; zeros by default)."""
-        target = self.padded[0, self.bpp:]
-        if row.dtype == np.uint8:
-            np.copyto(target, row.reshape(-1))
-        else:
-            np.copyto(target.view(">u2").reshape(row.shape), row)
+        _copy_samples(self.padded[0, self.bpp:], row)
 
     def tiles(self, start: int, stop: int):
         """(row0, row1, col0, col1) tiles of about _TILE_BYTES covering rows start..stop."""
@@ -197,10 +196,14 @@ def choose_filters(rows: _Rows, start: int, stop: int, every_row: bool) -> np.nd
             out = np.empty_like(views[0])
             for kind in range(5):
                 filter_tile(kind, *views, out)
-                magnitude = np.minimum(out, np.negative(out))  # |v as int8|, 0..128
-                costs[kind, first:first + len(picked)] += magnitude.sum(axis=1, dtype=np.uint64)
+                costs[kind, first:first + len(picked)] += _filter_cost(out)
     best = np.argmin(costs, axis=0).astype(np.uint8)  # argmin takes the first of equal costs
     return np.repeat(best, group)[:count]
+
+
+def _filter_cost(filtered: np.ndarray) -> np.ndarray:
+    """libpng's cost of each row of filtered bytes (n, w): the sum of |byte as int8|, uint64."""
+    return np.minimum(filtered, np.negative(filtered)).sum(axis=1, dtype=np.uint64)
 
 
 def _cost_windows(row_bytes: int, every_row: bool) -> list[tuple[int, int]]:
@@ -240,11 +243,10 @@ def _encode_band(samples: np.ndarray, above: np.ndarray | None, level: int,
     if above is not None:
         rows.fill_above(above)
     count = len(samples)
-    band = np.empty((count, 1 + rows.row_bytes), np.uint8)
     if level == 0:
-        band[:, 0] = NONE
-        band[:, 1:] = rows.padded[1:, rows.bpp:]
+        band = _unfiltered(rows)
     else:
+        band = np.empty((count, 1 + rows.row_bytes), np.uint8)
         kinds = choose_filters(rows, 0, count, every_row=level >= 4)
         if above is None and kinds[0] not in (NONE, SUB):
             kinds[0] = _cheaper_of(rows, 0, (NONE, SUB))
@@ -264,6 +266,14 @@ def _encode_band(samples: np.ndarray, above: np.ndarray | None, level: int,
     return body, _crc(b"IDAT", body), isal_zlib.adler32(data), len(data)
 
 
+def _unfiltered(rows: "_Rows") -> np.ndarray:
+    """Every row of ``rows`` with filter type None: (n, 1 + row bytes) uint8."""
+    band = np.empty((rows.height, 1 + rows.row_bytes), np.uint8)
+    band[:, 0] = NONE
+    band[:, 1:] = rows.padded[1:, rows.bpp:]
+    return band
+
+
 def _cheaper_of(rows: "_Rows", row: int, kinds: tuple[int, ...]) -> int:
     """The filter type among ``kinds`` with the smallest libpng cost on one row."""
     views = rows.views(row, row + 1, 0, rows.row_bytes)
@@ -271,7 +281,7 @@ def _cheaper_of(rows: "_Rows", row: int, kinds: tuple[int, ...]) -> int:
     costs = []
     for kind in kinds:
         filter_tile(kind, *views, out)
-        costs.append(int(np.minimum(out, np.negative(out)).sum(dtype=np.uint64)))
+        costs.append(int(_filter_cost(out)[0]))
     return kinds[int(np.argmin(costs))]
 
 
@@ -474,10 +484,7 @@ def _stored_band(samples: np.ndarray) -> tuple[bytes, int, int, int]:
     filter None on every row: its size depends only on its shape (``_stored_size``)."""
     rows = _Rows(samples)
     rows.fill(samples, 0, len(samples))
-    band = np.empty((len(samples), 1 + rows.row_bytes), np.uint8)
-    band[:, 0] = NONE
-    band[:, 1:] = rows.padded[1:, rows.bpp:]
-    data = band.tobytes()
+    data = _unfiltered(rows).tobytes()
     blocks = []
     for start in range(0, len(data), _STORED_BLOCK):
         block = data[start:start + _STORED_BLOCK]
