@@ -19,10 +19,10 @@ import sys
 import tempfile
 import time
 
-from surfmaps import convert, normals
+from surfmaps.maps import convert, normals
 from surfmaps.bake.scene import bake_scene
-from surfmaps.materials import load_scene
-from surfmaps.plan import scene_plan
+from surfmaps.material.records import load_scene
+from surfmaps.material.plan import scene_plan
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 

@@ -25,7 +25,8 @@ import time
 
 import numpy as np
 
-from surfmaps import batch, io
+from surfmaps import batch
+from surfmaps.files import images
 
 
 def _write_height(args) -> None:
@@ -35,7 +36,7 @@ def _write_height(args) -> None:
     fx, fy = rng.integers(1, 5, size=2)
     relief = (np.sin(2 * np.pi * fx * axis)[None, :] * np.cos(2 * np.pi * fy * axis)[:, None])
     height = 0.5 + 0.4 * relief + rng.normal(0.0, 0.01, (size, size)).astype(np.float32)
-    io.write_image(path, np.clip(height, 0, 1).astype(np.float32), bits=16)
+    images.write_image(path, np.clip(height, 0, 1).astype(np.float32), bits=16)
 
 
 def make_library(folder: str, count: int, size: int) -> None:

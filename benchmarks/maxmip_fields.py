@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-from surfmaps.materials import Material
+from surfmaps.material.records import Material
 from surfmaps.reference import parallax
 from surfmaps.reference.maxmip import maxmip
 from surfmaps.reference.sampling import SurfaceSampler

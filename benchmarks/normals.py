@@ -9,8 +9,8 @@ Prints one table. For each size (default 2048² and 8192²):
   * file to file (16-bit PNG height in -> 8-bit RGBA PNG out) as `surfmaps pack` runs it (its
     default edges "auto", the default PNG level): overlapped (decode beside compute and encode,
     surfmaps/streaming.py) against the staged path (one stage after the other) in the same run,
-    each stage's seconds, the output's size, and the decode and the encode alone (io.read_height
-    of the source; io.write_image of the packed array to a new file);
+    each stage's seconds, the output's size, and the decode and the encode alone (images.read_height
+    of the source; images.write_image of the packed array to a new file);
   * baselines in the same run: the same RGBA arrays written with OpenImageIO's default PNG
     settings (libpng: adaptive filters, zlib level 6) and with the writer surfmaps had before
     ISA-L (band-parallel zlib level 1, no row filters), their sizes, whether OpenImageIO, OpenCV
@@ -41,7 +41,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
-from surfmaps import convert, io, normals, packing  # noqa: E402
+from surfmaps.maps import convert, normals, packing  # noqa: E402
+from surfmaps.files import images
 
 
 def realistic_height(size: int, seed: int = 0) -> np.ndarray:
@@ -113,7 +114,7 @@ def main(argv=None) -> None:
                          f"{filter_error_deg(filter_name):.2f}° on 8-texel sine"))
 
         source = os.path.join(workdir, f"height_{size}.png")
-        io.write_image(source, height, bits=16, png_compression=6)
+        images.write_image(source, height, bits=16, png_compression=6)
         target = os.path.join(workdir, f"packed_{size}.png")
         # As `surfmaps pack HEIGHT -o OUT` runs it: the command's default edges ("auto"), the
         # default PNG level; overlapped (surfmaps/streaming.py) and, as the baseline in the same
@@ -145,21 +146,21 @@ def main(argv=None) -> None:
                      f"edges guessed {'wrongly, bands redone' if stages['redone'] else 'right'}"))
         rows.append((size, "file to file: total (surfmaps pack)", total,
                      f"{staged_total / total:.2f}x faster than staged; output {ours / 1e6:.1f} MB "
-                     f"(PNG level {io.PNG_DEFAULT_LEVEL})"
+                     f"(PNG level {images.PNG_DEFAULT_LEVEL})"
                      + ("; goal ≤ 2.0 s at 8192²" if size == 8192 else "")))
-        decoded_height, _ = io.read_height(source)
+        decoded_height, _ = images.read_height(source)
         packed = packing.height_to_packed(decoded_height, file_options, bits=8)
-        seconds, _ = best_of(args.repeats, lambda: io.read_height(source))
-        rows.append((size, "decode alone: io.read_height", seconds, "16-bit gray PNG to float32"))
+        seconds, _ = best_of(args.repeats, lambda: images.read_height(source))
+        rows.append((size, "decode alone: images.read_height", seconds, "16-bit gray PNG to float32"))
         encode_target = os.path.join(workdir, f"encoded_{size}.png")
 
         def encode_alone():
             if os.path.exists(encode_target):
                 os.remove(encode_target)
-            io.write_image(encode_target, packed, bits=8)
+            images.write_image(encode_target, packed, bits=8)
 
         encode_seconds, _ = best_of(args.repeats, encode_alone)
-        rows.append((size, "encode alone: io.write_image RGBA8", encode_seconds,
+        rows.append((size, "encode alone: images.write_image RGBA8", encode_seconds,
                      "the packed map to a new PNG file" + ("; goal ≤ 0.6 s at 8192²"
                                                            if size == 8192 else "")))
         os.remove(encode_target)
@@ -254,7 +255,7 @@ def _unfiltered_zlib1_png(path: str, packed: np.ndarray) -> None:
     """The PNG writer surfmaps had before ISA-L: filter None on every row, bands of ~8 MB
     deflated by zlib level 1 on all cores and joined by sync flushes (the same scheme as today's
     surfmaps/_png.py, which supplies the Adler-32 combination)."""
-    from surfmaps import _png
+    from surfmaps.files import png as _png
 
     height, width, channels = packed.shape
     rows = np.zeros((height, 1 + width * channels), np.uint8)

@@ -19,7 +19,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from surfmaps.materials import Camera, Material, PointLight
+from surfmaps.material.records import Camera, Material, PointLight
 from surfmaps.render import preview
 from surfmaps.render.context import get_context, renderer_name
 
@@ -54,9 +54,9 @@ CONFIGS = [
 
 def _height() -> np.ndarray:
     if os.path.exists(SAMPLE):
-        from surfmaps import io
+        from surfmaps.files import images
 
-        height, _ = io.read_height(SAMPLE)
+        height, _ = images.read_height(SAMPLE)
         return height
     y, x = np.mgrid[0:512, 0:512] / 512.0
     return (0.5 + 0.25 * np.sin(12 * np.pi * x) * np.sin(10 * np.pi * y)).astype(np.float32)

@@ -1,4 +1,4 @@
-"""Benchmark: surfmaps.tangents.compute (both modes) against MikkTSpace (npm ``mikktspace``, WebAssembly).
+"""Benchmark: surfmaps.mesh.tangents.compute (both modes) against MikkTSpace (npm ``mikktspace``, WebAssembly).
 
 Mesh: ``primitives.uv_sphere(501, 1000)``, exactly 1 000 000 triangles with a u seam and one
 vertex per segment at each pole; the degenerate variant adds 4000 triangles with a repeated
@@ -33,8 +33,8 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from surfmaps import primitives, tangents  # noqa: E402
-from surfmaps.meshes import Mesh  # noqa: E402
+from surfmaps.mesh import primitives, tangents  # noqa: E402
+from surfmaps.mesh.meshes import Mesh  # noqa: E402
 
 PEER = REPO / "tests" / "peers" / "mikktspace"
 DEGENERATE = 4000

@@ -115,11 +115,11 @@ SAMPLES = {
 
 def main(folder: Path = HERE) -> None:
     sys.path.insert(0, str(HERE.parent))
-    from surfmaps import io
+    from surfmaps.files import images
 
     for index, (name, make) in enumerate(SAMPLES.items()):
         height = make(np.random.default_rng(1000 + index)).astype(np.float32)
-        io.write_image(folder / name, height, bits=16, png_compression=9)
+        images.write_image(folder / name, height, bits=16, png_compression=9)
         print(f"wrote {folder / name}")
 
 

@@ -128,9 +128,9 @@ def height_png(path: Path, size: int = 16) -> None:
 
 
 def float_exr(path: Path, values: np.ndarray) -> None:
-    from surfmaps import io
+    from surfmaps.files import images
 
-    io.write_image(path, values.astype(np.float32), bits="float")
+    images.write_image(path, values.astype(np.float32), bits="float")
 
 
 def build_cases(base: Path) -> list[Case]:

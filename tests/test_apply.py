@@ -12,14 +12,16 @@ import pytest
 from click.testing import CliRunner
 
 from conftest import PEER_DATA, REPO, SAMPLES
-from surfmaps import gltf_document as gd
-from surfmaps import gltf_save, io
-from surfmaps import plan as plan_module
-from surfmaps.bake import apply, textures
+from surfmaps.gltf import document as gd
+from surfmaps.gltf import save as gltf_save
+from surfmaps.files import images
+from surfmaps.material import plan as plan_module
+from surfmaps.apply import models as apply
+from surfmaps.bake import textures
 from surfmaps.cli.main import cli
 from surfmaps.errors import UsageError
-from surfmaps.materials import load_material
-from surfmaps.parameters import EXTENSION
+from surfmaps.material.records import load_material
+from surfmaps.material.parameters import EXTENSION
 from surfmaps.render import asset_preview
 
 KHRONOS = PEER_DATA / "khronos"
@@ -82,7 +84,7 @@ def test_box_gets_bricks_and_keeps_its_base_colour(tmp_path):
     assert ext["heightTexture"]["index"] == entry["normalTexture"]["index"]
     # the normal texture holds exactly the texels a bake of the material writes
     image = written.items("textures")[entry["normalTexture"]["index"]]["source"]
-    decoded = io.read_image_bytes(gd.image_bytes(written, image), suffix=".png",
+    decoded = images.read_image_bytes(gd.image_bytes(written, image), suffix=".png",
                                   name="normal").pixels
     plan = plan_module.needs(bricks, 1)
     expected = textures.texture_pixels(plan_module.texture_sources(bricks, plan)["u_surface_map"])

@@ -9,12 +9,12 @@ import pytest
 from click.testing import CliRunner
 
 from conftest import SAMPLES
-from surfmaps import io
-from surfmaps import gltf_read
+from surfmaps.files import images
+from surfmaps.material import gltf_read
 from surfmaps.bake.scene import bake_scene, load_bake_input
 from surfmaps.cli.main import cli
 from surfmaps.errors import InputError
-from surfmaps.materials import PARALLAX_METHODS
+from surfmaps.material.records import PARALLAX_METHODS
 from surfmaps.render import asset_preview
 
 
@@ -45,7 +45,7 @@ def test_materials_read_back_as_baked(baked, ending):
             assert read.shadow_steps == original.shadow_steps
     # The texels are exactly the baked texture file's.
     bricks = assets["bricks"].surface_map
-    on_disk = io.read_image(out / "textures" / "bricks_normal_height.png").pixels
+    on_disk = images.read_image(out / "textures" / "bricks_normal_height.png").pixels
     assert np.array_equal(bricks, on_disk)
     assert assets["bump_chart"].surface_map.shape[2] == 3  # normal method: no height channel
 
@@ -73,7 +73,7 @@ def test_validate_and_preview_take_the_asset(baked, tmp_path):
                                  str(tmp_path / "whole.png"), "--size", "48x32", "--json"])
     assert result.exit_code == 0, result.output
     assert json.loads(result.stdout)[0]["meshes"] == len(scene.meshes)
-    assert io.read_image(tmp_path / "whole.png").pixels.max() > 0
+    assert images.read_image(tmp_path / "whole.png").pixels.max() > 0
     asset = asset_preview.load_gltf_asset(out / "sample.glb")
     baked_methods = {m.name: m.method for m in scene.materials.values()}
     assert {p.material.name: p.material.method for p in asset.parts} == {

@@ -18,13 +18,15 @@ import pytest
 from click.testing import CliRunner
 
 from conftest import SAMPLES
-from surfmaps import gltf_document, gltf_save, io, meshes
+from surfmaps.gltf import document as gltf_document, save as gltf_save
+from surfmaps.files import images
+from surfmaps.mesh import meshes
 from surfmaps.bake import osg_read
 from surfmaps.bake.scene import bake_scene
 from surfmaps.cli.main import cli
 from surfmaps.errors import MeshError, RenderUnavailableError
-from surfmaps.inputs import load_bake_input
-from surfmaps.materials import PARALLAX_METHODS, load_scene
+from surfmaps.material.inputs import load_bake_input
+from surfmaps.material.records import PARALLAX_METHODS, load_scene
 from surfmaps.render import asset_preview
 
 KHRONOS = "/work/shared/peer-data/khronos"
@@ -113,8 +115,8 @@ def test_skinned_models_say_they_are_in_bind_pose():
 def test_models_without_surfmaps_materials_normal_map_from_their_own_texture():
     asset = asset_preview.load_gltf_asset(f"{KHRONOS}/Lantern/Lantern.gltf")
     assert {p.material.method for p in asset.parts} == {"normal"}
-    png = io.read_image(f"{KHRONOS}/Lantern/Lantern_normal.png").pixels
-    # the texels drawn are the file's, as io reads them (linear, never sRGB-decoded)
+    png = images.read_image(f"{KHRONOS}/Lantern/Lantern_normal.png").pixels
+    # the texels drawn are the file's, as images reads them (linear, never sRGB-decoded)
     assert np.array_equal(asset.parts[0].surface_map, png[..., :3].astype(np.float32))
     box = asset_preview.load_gltf_asset(f"{KHRONOS}/BoxTextured/BoxTextured.glb")
     assert box.parts[0].material.method == "blinn_phong"
@@ -143,7 +145,7 @@ def test_cli_previews_the_whole_model(tmp_path):
     assert result.exit_code == 0, result.output
     (report,) = json.loads(result.stdout)
     assert report["meshes"] == 1 and "bind pose" in report["notes"][0]
-    picture = io.read_image(out).pixels
+    picture = images.read_image(out).pixels
     assert picture.shape[:2] == (64, 48) and picture.max() > 0
     assert sorted(p.name for p in tmp_path.iterdir()) == ["p.png"]
     result = CliRunner().invoke(cli, ["preview", f"{KHRONOS}/Lantern/Lantern.gltf", "-o",
@@ -157,7 +159,7 @@ def test_cli_previews_the_whole_model(tmp_path):
     assert result.exit_code == 0, result.output
     (entry,) = json.loads(result.stdout)
     assert entry["material"] == "LanternPost_Mat" and entry["frames"][0]["method"] == "normal"
-    assert io.read_image(quad).pixels.max() > 0
+    assert images.read_image(quad).pixels.max() > 0
 
 
 def test_baked_osgt_previews_as_its_scene(tmp_path):

@@ -16,17 +16,19 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps import gltf_read, inputs, io, outputs, validate
+from surfmaps.material import gltf_read, inputs
+from surfmaps.files import images, outputs
+from surfmaps import validate
 from surfmaps.bake import scene as bake
 from surfmaps.bake import textures
 from surfmaps.cli.main import cli
 from surfmaps.errors import InputError, SurfmapsError
-from surfmaps.materials import Material, Scene, SceneMesh
+from surfmaps.material.records import Material, Scene, SceneMesh
 
 
 def _bake(folder, formats=("gltf",), method="pom", **material):
     heights = np.linspace(0, 1, 256, dtype=np.float32).reshape(16, 16)
-    io.write_image(folder / "h.png", heights, bits=8)
+    images.write_image(folder / "h.png", heights, bits=8)
     material = Material(name="m", method=method, height_map=str(folder / "h.png"), shadows=True,
                         **material)
     scene = Scene(materials={"m": material},
@@ -310,14 +312,14 @@ def test_a_failed_move_restores_what_was_there(tmp_path, monkeypatch):
 
 
 def test_a_full_disk_while_writing_leaves_nothing(tmp_path, monkeypatch):
-    real_write = io.write_image
+    real_write = images.write_image
 
     def full(path, *args, **kwargs):
         if ".bake-" in os.fspath(path):  # the bake's staged outputs, not the test's input
             raise OSError(28, "No space left on device")
         return real_write(path, *args, **kwargs)
 
-    monkeypatch.setattr(io, "write_image", full)
+    monkeypatch.setattr(images, "write_image", full)
     with pytest.raises(outputs.OutputError, match="No space left"):
         _bake(tmp_path)
     assert not (tmp_path / "out").exists()  # made by the bake, removed again

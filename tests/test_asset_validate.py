@@ -9,11 +9,11 @@ import pytest
 from click.testing import CliRunner
 
 from conftest import PEER_DATA, SAMPLES
-from surfmaps import asset_validate
-from surfmaps.bake import apply
+from surfmaps.validate import asset as asset_validate
+from surfmaps.apply import models as apply
 from surfmaps.cli.main import cli
 from surfmaps.errors import RenderUnavailableError
-from surfmaps.materials import load_material
+from surfmaps.material.records import load_material
 from surfmaps.render import asset_preview, preview
 
 BOX = PEER_DATA / "khronos" / "BoxTextured" / "BoxTextured.glb"

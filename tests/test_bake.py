@@ -11,11 +11,12 @@ import subprocess
 import numpy as np
 import pytest
 
-from surfmaps import io, plan
+from surfmaps.files import images
+from surfmaps.material import plan
 from surfmaps.bake import gltf as gltf_writer
 from surfmaps.bake import osg
 from surfmaps.bake.scene import bake_scene
-from surfmaps.materials import METHODS, Material, PointLight, Scene, SceneMesh
+from surfmaps.material.records import METHODS, Material, PointLight, Scene, SceneMesh
 
 #: Every method once, plus parallax methods with shadows and silhouettes switched on.
 VARIANTS = {method: {} for method in METHODS}
@@ -29,14 +30,14 @@ VARIANTS["colour_clamp"] = {"method": "blinn_phong", "base_color_map": True, "ed
 def make_height(path, size=32):
     row, col = np.mgrid[0:size, 0:size].astype(np.float32)
     height = 0.5 + 0.4 * np.sin(2 * np.pi * col / size) * np.cos(2 * np.pi * row / size)
-    io.write_image(path, height, bits=16)
+    images.write_image(path, height, bits=16)
     return path
 
 
 def variant_scene(folder) -> Scene:
     height = make_height(os.path.join(folder, "wave_height.png"))
     colour = os.path.join(folder, "paint.png")
-    io.write_image(colour, np.full((8, 8, 3), 0.5, np.float32), bits=8)
+    images.write_image(colour, np.full((8, 8, 3), 0.5, np.float32), bits=8)
     materials = {}
     for name, options in VARIANTS.items():
         options = dict(options)
@@ -94,8 +95,8 @@ def test_outputs_and_shared_texture_written_once(baked):
     # + the max-pyramid atlas that only the maxmip variant reads
     assert files == ["paint_base_color.png", "wave_maxmip.png", "wave_normal.png",
                      "wave_normal_height.png"]
-    assert io.read_image(os.path.join(out, "textures", "wave_normal.png")).channels == 3
-    packed = io.read_image(os.path.join(out, "textures", "wave_normal_height.png"))
+    assert images.read_image(os.path.join(out, "textures", "wave_normal.png")).channels == 3
+    packed = images.read_image(os.path.join(out, "textures", "wave_normal_height.png"))
     assert packed.channels == 4 and packed.bits == 16
     assert any("second copy" in what for _, what, _ in result.left_out)
 

@@ -16,7 +16,7 @@ import pytest
 
 from surfmaps.bake import osg
 from surfmaps.bake.scene import bake_scene
-from surfmaps.materials import load_scene
+from surfmaps.material.records import load_scene
 
 from conftest import PEER_DATA, REPO, SAMPLES
 from test_bake import variant_scene
@@ -176,7 +176,7 @@ needs_capture = pytest.mark.skipif(
 
 def osg_frame(path, work, size=192):
     """Render ``path`` in OSG offscreen (Y-up scene turned to face OSG's -Y viewer) -> RGB."""
-    from surfmaps import io
+    from surfmaps.files import images
 
     png = os.path.join(work, "frame.png")
     run = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 640x480x24", "osgautocapture",
@@ -185,7 +185,7 @@ def osg_frame(path, work, size=192):
                          env=dict(os.environ, OSG_NOTIFY_LEVEL="WARN"))
     log = run.stdout + run.stderr
     assert run.returncode == 0 and os.path.isfile(png), log
-    return io.read_image(png).pixels[:, :, :3], log
+    return images.read_image(png).pixels[:, :, :3], log
 
 
 def with_shaders(text, vertex, fragment):
@@ -237,7 +237,7 @@ MIRROR = PEER_DATA / "khronos" / "NormalTangentMirrorTest" / "NormalTangentMirro
 @pytest.mark.skipif(not MIRROR.is_file(), reason=f"{MIRROR} not present")
 def test_material_on_a_real_mesh_file_passes_both_peers(tmp_path):
     from surfmaps.bake.scene import bake_material
-    from surfmaps.materials import load_material
+    from surfmaps.material.records import load_material
 
     material = load_material(SAMPLES / "scenes" / "materials" / "bricks.toml")
     result = bake_material(material, str(MIRROR), tmp_path / "out", ("glb", "osgt"),

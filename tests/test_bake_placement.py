@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 
 from conftest import PEER_DATA, SAMPLES, write
-from surfmaps import meshes, resources, scene_graph
+from surfmaps.mesh import meshes, scene_graph
+from surfmaps.files import resources
 from surfmaps.bake import _geometry  # the private adapter, tested directly
 from surfmaps.bake.scene import bake_scene
-from surfmaps.inputs import load_bake_input
+from surfmaps.material.inputs import load_bake_input
 
 LANTERN = PEER_DATA / "khronos" / "Lantern" / "Lantern.gltf"
 BRICKS = SAMPLES / "scenes" / "materials" / "bricks.toml"

@@ -13,10 +13,11 @@ import cv2
 import numpy as np
 import pytest
 
-from surfmaps import gltf_read, io, plan, srgb
+from surfmaps.material import gltf_read, plan
+from surfmaps.files import images, srgb
 from surfmaps.bake import osg
 from surfmaps.bake.scene import bake_scene
-from surfmaps.materials import load_scene
+from surfmaps.material.records import load_scene
 
 from conftest import SAMPLES
 from test_bake_peers import (assert_clean, compare_round_trip, needs_osgconv, needs_validator,
@@ -41,7 +42,7 @@ def baked(tmp_path_factory):
     folder = tmp_path_factory.mktemp("colour")
     jpeg = _jpeg(folder / "bricks_colour.jpg")
     png = str(folder / "rock_colour.png")
-    io.write_image(png, np.full((8, 8, 3), 0.5, np.float32), bits=16)
+    images.write_image(png, np.full((8, 8, 3), 0.5, np.float32), bits=16)
     scene = load_scene(SAMPLES / "scenes" / "sample.toml")
     scene.materials["bricks"] = replace(scene.materials["bricks"], base_color_map=jpeg)
     scene.materials["rock"] = replace(scene.materials["rock"], base_color_map=png)
@@ -84,7 +85,7 @@ def test_a_png_base_colour_is_re_encoded_as_an_8_bit_png(baked):
     out, _, png, result = baked
     written = os.path.join(out, "textures", "rock_colour_base_color.png")
     assert written in result.textures
-    image = io.read_image(written)
+    image = images.read_image(written)
     assert image.bits == 8 and image.channels == 3
     # 16-bit 0.5 is code 32768 of 65535, i.e. 8-bit round(0.5 · 255) = 128
     assert np.all(np.rint(image.pixels * 255) == 128)
@@ -130,5 +131,5 @@ def test_the_sample_scene_with_a_jpeg_base_colour_passes_the_khronos_validator(b
 def test_the_asset_reader_returns_the_jpeg_texels_as_stored(baked, name):
     out, jpeg, _, _ = baked
     materials = {a.material.name: a for a in gltf_read.read_materials(os.path.join(out, name))}
-    expected = io.read_image(jpeg).pixels  # sRGB-encoded codes / 255, not decoded
+    expected = images.read_image(jpeg).pixels  # sRGB-encoded codes / 255, not decoded
     np.testing.assert_array_equal(materials["bricks"].base_color_map[..., :3], expected[..., :3])

@@ -9,7 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from surfmaps import batch, io, normals
+from surfmaps import batch
+from surfmaps.files import images
+from surfmaps.maps import normals
 from surfmaps.errors import UsageError
 from test_batch_tree import height_field, make_tree
 
@@ -23,7 +25,7 @@ def write_heights(folder: Path, count: int, size: int = 32, prefix: str = "m") -
     paths = []
     for i in range(count):
         path = folder / f"{prefix}{i:02d}_height.png"
-        io.write_image(path, height_field(i, size, size), bits=16)
+        images.write_image(path, height_field(i, size, size), bits=16)
         paths.append(path)
     return paths
 
@@ -96,8 +98,8 @@ def test_plan_include_exclude_match_paths_and_names(tmp_path):
 
 def test_plan_hint_override_and_all_images(tmp_path):
     write_heights(tmp_path / "lib", 2)
-    io.write_image(tmp_path / "lib/rock_hgt.png", height_field(1, 32, 32))
-    io.write_image(tmp_path / "lib/albedo.png", height_field(2, 32, 32))
+    images.write_image(tmp_path / "lib/rock_hgt.png", height_field(1, 32, 32))
+    images.write_image(tmp_path / "lib/albedo.png", height_field(2, 32, 32))
     custom = batch.plan(tmp_path / "lib", tmp_path / "out", batch.BatchOptions(hints=("_hgt",)))
     assert [job.key for job in custom.jobs] == ["rock_hgt.png"]
     everything = batch.plan(tmp_path / "lib", tmp_path / "out", batch.BatchOptions(hints=None))
@@ -120,8 +122,8 @@ def test_template_fields_and_packed_outputs(tmp_path):
 
 def test_two_inputs_claiming_one_output_is_a_problem_not_a_crash(tmp_path):
     (tmp_path / "lib").mkdir()
-    io.write_image(tmp_path / "lib/rock_height.png", height_field(1, 32, 32), bits=8)
-    io.write_image(tmp_path / "lib/rock_disp.png", height_field(2, 32, 32), bits=8)
+    images.write_image(tmp_path / "lib/rock_height.png", height_field(1, 32, 32), bits=8)
+    images.write_image(tmp_path / "lib/rock_disp.png", height_field(2, 32, 32), bits=8)
     plan = batch.plan(tmp_path / "lib", tmp_path / "out",
                       batch.BatchOptions(template="{name}_normal.png"))
     assert [job.key for job in plan.jobs] == ["rock_disp.png"]
@@ -167,7 +169,7 @@ def test_run_converts_good_reports_bad_and_leaves_nothing_partial(tmp_path):
     written = {k for k in files_under(tmp_path / "out") if not k.startswith(".")}
     assert written == {os.path.splitext(k)[0] + "_normal.png" for k in tree.good}
     for key in written:
-        image = io.read_image(tmp_path / "out" / key)
+        image = images.read_image(tmp_path / "out" / key)
         assert image.channels == 3 and image.sample_type == "uint8"
     assert not [k for k in files_under(tmp_path / "out") if ".tmp" in k]
     assert summary.stage_seconds["decode"] > 0 and summary.bytes > 0
@@ -211,7 +213,7 @@ def test_update_redoes_only_what_changed(tmp_path):
     assert outputs_state(tmp_path / "out") == before
 
     # New content in one input: only that one is redone.
-    io.write_image(inputs[3], height_field(42, 32, 32), bits=16)
+    images.write_image(inputs[3], height_field(42, 32, 32), bits=16)
     results = []
     summary = batch.run(plan, jobs=1, update=True, on_result=results.append)
     assert [r.key for r in results if r.status == batch.DONE] == ["m03_height.png"]
@@ -285,10 +287,10 @@ def test_a_worker_that_dies_fails_its_job_and_the_batch_goes_on(tmp_path, monkey
 
 
 def test_material_tomls_are_baked_with_their_parameters(tmp_path):
-    from surfmaps import materials
+    from surfmaps.material import records as materials
 
     if not hasattr(materials, "load_material"):
-        pytest.skip("surfmaps.materials.load_material has not landed yet")
+        pytest.skip("surfmaps.material.records.load_material has not landed yet")
     write_heights(tmp_path / "lib/maps", 2)
     (tmp_path / "lib/mats").mkdir()
     (tmp_path / "lib/mats/rock.toml").write_text(
@@ -311,7 +313,7 @@ def test_material_tomls_are_baked_with_their_parameters(tmp_path):
     assert plan.ignored == 2  # scene.toml, tool.toml
     summary = batch.run(plan, jobs=1)
     assert (summary.done, summary.failed) == (2, 2)
-    assert io.read_image(rock.normal_path).sample_type == "uint16"
+    assert images.read_image(rock.normal_path).sample_type == "uint16"
     without = batch.plan(tmp_path / "lib", tmp_path / "out", batch.BatchOptions(materials=False))
     assert all(job.material is None for job in without.jobs) and not without.problems
 
@@ -320,7 +322,7 @@ def test_a_killed_runs_temporary_files_are_removed_and_others_kept(tmp_path):
     write_heights(tmp_path / "lib", 1)
     out = tmp_path / "out"
     out.mkdir()
-    stale = out / ".m00_height_normal.abcd1234.tmp.png"  # as io.atomic_path names them
+    stale = out / ".m00_height_normal.abcd1234.tmp.png"  # as images.atomic_path names them
     other = out / ".m00_height_normal.v2.abcd1234.tmp.png"  # another output's, left alone
     stale.write_bytes(b"\x89PNG half")
     other.write_bytes(b"\x89PNG half")

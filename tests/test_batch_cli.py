@@ -15,7 +15,8 @@ from pathlib import Path
 
 import pytest
 
-from surfmaps import batch, io
+from surfmaps import batch
+from surfmaps.files import images
 from test_batch_tree import height_field, make_tree
 
 SURFMAPS = [sys.executable, "-m", "surfmaps.cli.main"]
@@ -67,7 +68,7 @@ def test_library_with_bad_files_converts_the_good_ones_and_lists_the_bad(tmp_pat
     out = tmp_path / "out"
     assert visible_files(out) == {os.path.splitext(k)[0] + "_normal.png" for k in tree.good}
     for key in visible_files(out):
-        assert io.read_image(out / key).channels == 3
+        assert images.read_image(out / key).channels == 3
     assert not [p for p in out.rglob("*.tmp*")]
     assert run.stderr == ""  # --json: no progress, no logs
     if not locked:
@@ -92,7 +93,7 @@ def test_human_output_one_line_per_bad_file_and_a_summary(tmp_path):
 def test_progress_bar_only_on_a_terminal(tmp_path):
     (tmp_path / "lib").mkdir()
     for i in range(3):
-        io.write_image(tmp_path / f"lib/p{i}_height.png", height_field(i, 32, 32))
+        images.write_image(tmp_path / f"lib/p{i}_height.png", height_field(i, 32, 32))
     leader, follower = pty.openpty()
     process = subprocess.Popen(SURFMAPS + ["batch", str(tmp_path / "lib"), "-o",
                                            str(tmp_path / "out"), "-j", "1"],
@@ -130,7 +131,7 @@ def test_dry_run_prints_the_plan_and_writes_nothing(tmp_path):
 def test_emitted_commands_are_self_contained_and_byte_identical(tmp_path):
     (tmp_path / "lib/deep er").mkdir(parents=True)
     for i, key in enumerate(["a_height.png", "deep er/b {x}_disp.tif", "deep er/ç_bump.exr"]):
-        io.write_image(tmp_path / "lib" / key, height_field(i, 32, 40),
+        images.write_image(tmp_path / "lib" / key, height_field(i, 32, 40),
                        bits="half" if key.endswith(".exr") else 16)
     common = ["--scale", "0.1", "--filter", "sobel5", "--bits", "16",
               "--packed-template", "{name}_packed.png"]
@@ -168,7 +169,7 @@ def test_usage_errors_exit_2(tmp_path):
 def _slow_library(root: Path, count: int = 40, size: int = 384) -> None:
     root.mkdir()
     for i in range(count):
-        io.write_image(root / f"s{i:02d}_height.png", height_field(i, size, size), bits=16)
+        images.write_image(root / f"s{i:02d}_height.png", height_field(i, size, size), bits=16)
 
 
 def _start_and_wait_for_outputs(lib: Path, out: Path, minimum: int) -> subprocess.Popen:
@@ -191,7 +192,7 @@ def _check_complete_then_update(lib: Path, out: Path, total: int) -> None:
     present = {p.name for p in out.glob("*_normal.png")}
     assert 0 < len(present) < total, "not interrupted mid-way"
     for name in present:  # every file present decodes: nothing truncated
-        image = io.read_image(out / name)
+        image = images.read_image(out / name)
         assert image.pixels.shape == (384, 384, 3)
     plan = batch.plan(lib, out, batch.BatchOptions(bits=16))
     manifest = batch.Manifest.load(out)
@@ -236,12 +237,12 @@ def test_sigkill_leaves_no_truncated_output_and_update_finishes_the_rest(tmp_pat
 def test_dry_run_and_emit_commands_with_update_show_only_what_is_left(tmp_path):
     (tmp_path / "lib").mkdir()
     for i in range(3):
-        io.write_image(tmp_path / f"lib/u{i}_height.png", height_field(i, 32, 32))
+        images.write_image(tmp_path / f"lib/u{i}_height.png", height_field(i, 32, 32))
     past = time.time() - 60
     for path in (tmp_path / "lib").iterdir():
         os.utime(path, (past, past))
     assert surfmaps("batch", tmp_path / "lib", "-o", tmp_path / "out", "-q").returncode == 0
-    io.write_image(tmp_path / "lib/u1_height.png", height_field(9, 32, 32))  # new content
+    images.write_image(tmp_path / "lib/u1_height.png", height_field(9, 32, 32))  # new content
     (tmp_path / "out/u2_height_normal.png").unlink()
     plan = json_lines(surfmaps("batch", tmp_path / "lib", "-o", tmp_path / "out", "-n", "-u",
                                "--json").stdout)

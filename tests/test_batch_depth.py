@@ -4,7 +4,8 @@
 import numpy as np
 from click.testing import CliRunner
 
-from surfmaps import batch, io
+from surfmaps import batch
+from surfmaps.files import images
 from surfmaps.cli.main import cli
 
 
@@ -16,23 +17,23 @@ def bumps(size=32):
 def test_depth_maps_are_recognised_and_inverted(tmp_path):
     height = bumps()
     (tmp_path / "in").mkdir()
-    io.write_image(tmp_path / "in" / "rock_height.png", height, bits=16)
-    io.write_image(tmp_path / "in" / "stone_depth.png", 1.0 - height, bits=16)
+    images.write_image(tmp_path / "in" / "rock_height.png", height, bits=16)
+    images.write_image(tmp_path / "in" / "stone_depth.png", 1.0 - height, bits=16)
     plan = batch.plan(tmp_path / "in", tmp_path / "out")
     jobs = {job.key: job for job in plan.jobs}
     assert set(jobs) == {"rock_height.png", "stone_depth.png"}
     assert jobs["stone_depth.png"].invert and not jobs["rock_height.png"].invert
     summary = batch.run(plan, jobs=1)
     assert summary.exit_code == 0
-    rock = io.read_image(tmp_path / "out" / "rock_height_normal.png").pixels
-    stone = io.read_image(tmp_path / "out" / "stone_depth_normal.png").pixels
+    rock = images.read_image(tmp_path / "out" / "rock_height_normal.png").pixels
+    stone = images.read_image(tmp_path / "out" / "stone_depth_normal.png").pixels
     # h and 1 - (1 - h) round to 16-bit codes one step apart at most: one 8-bit normal code
     assert np.abs(rock - stone).max() <= 1.5 / 255
 
 
 def test_invert_flag_and_png_level_reach_jobs_and_farm_lines(tmp_path):
     (tmp_path / "in").mkdir()
-    io.write_image(tmp_path / "in" / "wall_disp.png", bumps(), bits=16)
+    images.write_image(tmp_path / "in" / "wall_disp.png", bumps(), bits=16)
     result = CliRunner().invoke(cli, ["batch", str(tmp_path / "in"), "-o", str(tmp_path / "out"),
                                       "--invert", "--png-level", "6", "--emit-commands"])
     assert result.exit_code == 0, result.output

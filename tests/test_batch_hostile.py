@@ -20,7 +20,8 @@ from pathlib import Path
 
 import pytest
 
-from surfmaps import batch, io
+from surfmaps import batch
+from surfmaps.files import images
 from test_batch import write_heights
 from test_batch_tree import height_field
 
@@ -165,7 +166,7 @@ def test_emitted_commands_stay_one_line_and_bash_reads_the_exact_names(tmp_path)
     lib = tmp_path / "lib"
     lib.mkdir()
     for i, name in enumerate(NAMES):
-        io.write_image(lib / name, height_field(i, 16, 16))
+        images.write_image(lib / name, height_field(i, 16, 16))
     emitted = surfmaps("batch", lib, "-o", tmp_path / "out", "--emit-commands")
     assert emitted.returncode == 0, emitted.stderr
     lines = emitted.stdout.splitlines()  # Python's splitlines also breaks at \r, \x1c, U+2028
@@ -281,7 +282,7 @@ def test_farm_tasks_share_the_folder(tmp_path):
 def _slow_library(root: Path, count: int = 30, size: int = 384) -> None:
     root.mkdir()
     for i in range(count):
-        io.write_image(root / f"s{i:02d}_height.png", height_field(i, size, size), bits=16)
+        images.write_image(root / f"s{i:02d}_height.png", height_field(i, size, size), bits=16)
 
 
 def _start(lib: Path, out: Path) -> subprocess.Popen:
@@ -373,7 +374,7 @@ def test_sigterm_stops_like_ctrl_c_leaves_no_temporary_and_exits_143(tmp_path, t
     present = list(out.glob("*_normal.png"))
     assert 0 < len(present) < 30 and summary["done"] == len(present)
     for path in present:  # complete files only
-        assert io.read_image(path).pixels.shape == (384, 384, 3)
+        assert images.read_image(path).pixels.shape == (384, 384, 3)
     assert not _group(process.pid)  # the workers went with it
     again = surfmaps("batch", lib, "-o", out, "-u", "--bits", "16", "--json")
     assert again.returncode == 0

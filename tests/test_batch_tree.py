@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from surfmaps import io
+from surfmaps.files import images
 
 BAD_REASONS = {  # key -> a word the failure reason must contain
     "broken/trunc_height.png": "truncated",
@@ -58,7 +58,7 @@ def make_tree(root: Path, *, locked: bool = True) -> Tree:
         path = tree.root / key
         path.parent.mkdir(parents=True, exist_ok=True)
         h = height_field(seed, rows, cols)
-        io.write_image(path, np.dstack([h, h, h]) if rgb else h, bits=bits)
+        images.write_image(path, np.dstack([h, h, h]) if rgb else h, bits=bits)
         tree.good.append(key)
 
     for i in range(16):
@@ -81,7 +81,7 @@ def make_tree(root: Path, *, locked: bool = True) -> Tree:
         path = tree.root / key
         path.parent.mkdir(parents=True, exist_ok=True)
         if key.endswith(".png"):
-            io.write_image(path, height_field(99, 32, 32), bits=8)
+            images.write_image(path, height_field(99, 32, 32), bits=8)
         else:
             path.write_text("not an image")
         if not key.startswith("."):
@@ -96,12 +96,12 @@ def make_tree(root: Path, *, locked: bool = True) -> Tree:
     (broken / "x_height.png").write_text("this is a text file, not a PNG\n")
     nan = height_field(7, 32, 32)
     nan[5, 9] = np.nan
-    io.write_image(broken / "nan_height.exr", nan, bits="float", allow_nonfinite=True)
+    images.write_image(broken / "nan_height.exr", nan, bits="float", allow_nonfinite=True)
     os.symlink("loop_height.png", broken / "loop_height.png")
     tree.bad.update(BAD_REASONS)
     if locked:
         locked_path = tree.root / LOCKED
-        io.write_image(locked_path, height_field(8, 32, 32), bits=8)
+        images.write_image(locked_path, height_field(8, 32, 32), bits=8)
         locked_path.chmod(0)
         tree.bad[LOCKED] = "ermission denied"
     return tree

@@ -10,10 +10,11 @@ from dataclasses import replace
 
 import pytest
 
-from surfmaps import plan, resources
+from surfmaps.material import plan
+from surfmaps.files import resources
 from surfmaps.bake.scene import bake_scene, load_bake_input
 from surfmaps.errors import MaterialError, UsageError
-from surfmaps.materials import AUTO, METHODS, Material, load_material, load_scene
+from surfmaps.material.records import AUTO, METHODS, Material, load_material, load_scene
 from surfmaps.select import budget
 from surfmaps.study import runner
 

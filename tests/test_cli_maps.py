@@ -11,7 +11,8 @@ import pytest
 from click.testing import CliRunner
 
 from conftest import SAMPLES
-from surfmaps import io, normals
+from surfmaps.files import images
+from surfmaps.maps import normals
 from surfmaps.cli.main import cli
 
 
@@ -26,7 +27,7 @@ def height_file(tmp_path):
     path.parent.mkdir()
     row, col = np.mgrid[0:32, 0:48]
     height = 0.5 + 0.3 * np.sin(2 * np.pi * col / 48) * np.sin(2 * np.pi * row / 32)
-    io.write_image(path, height.astype(np.float32), bits=16)
+    images.write_image(path, height.astype(np.float32), bits=16)
     return path
 
 
@@ -36,10 +37,10 @@ def test_normal_command_matches_the_library(height_file, tmp_path):
     assert result.exit_code == 0, result.output
     report = json.loads(result.stdout)
     assert report["outputs"] == [str(out)]
-    height, _ = io.read_height(height_file)
+    height, _ = images.read_height(height_file)
     expected = normals.encode(normals.from_height(
         height, normals.NormalOptions(scale=0.1, filter="sobel3")), 8)
-    assert np.array_equal(io.quantize(io.read_image(out).pixels, 8), expected)
+    assert np.array_equal(images.quantize(images.read_image(out).pixels, 8), expected)
 
 
 def test_depth_and_texture_size_equal_the_scale(height_file, tmp_path):
@@ -51,8 +52,8 @@ def test_depth_and_texture_size_equal_the_scale(height_file, tmp_path):
 def test_directx_convention_flips_green_only(height_file, tmp_path):
     run("normal", height_file, "-o", tmp_path / "gl.png", "--bits", "16")
     run("normal", height_file, "-o", tmp_path / "dx.png", "--bits", "16", "--convention", "directx")
-    gl = io.read_image(tmp_path / "gl.png").pixels
-    dx = io.read_image(tmp_path / "dx.png").pixels
+    gl = images.read_image(tmp_path / "gl.png").pixels
+    dx = images.read_image(tmp_path / "dx.png").pixels
     assert np.array_equal(gl[..., [0, 2]], dx[..., [0, 2]])
     np.testing.assert_allclose(dx[..., 1], 1 - gl[..., 1], atol=1.5 / 65535)
 
@@ -60,13 +61,13 @@ def test_directx_convention_flips_green_only(height_file, tmp_path):
 def test_pack_then_unpack_is_bit_exact_in_16_bits(height_file, tmp_path):
     packed = tmp_path / "packed.png"
     assert run("pack", height_file, "-o", packed, "--bits", "16", "--report-error").exit_code == 0
-    image = io.read_image(packed)
+    image = images.read_image(packed)
     assert image.channels == 4 and image.bits == 16
-    height, _ = io.read_height(height_file)
-    assert np.array_equal(io.quantize(image.pixels[..., 3], 16), io.quantize(height, 16))
+    height, _ = images.read_height(height_file)
+    assert np.array_equal(images.quantize(image.pixels[..., 3], 16), images.quantize(height, 16))
     assert run("unpack", packed, "-o", tmp_path / "split").exit_code == 0
-    normal = io.read_image(tmp_path / "split" / "packed_normal.png")
-    alpha = io.read_image(tmp_path / "split" / "packed_height.png")
+    normal = images.read_image(tmp_path / "split" / "packed_normal.png")
+    alpha = images.read_image(tmp_path / "split" / "packed_height.png")
     assert np.array_equal(normal.pixels, image.pixels[..., :3])
     assert np.array_equal(alpha.pixels[..., 0], image.pixels[..., 3])
 
@@ -75,8 +76,8 @@ def test_pack_with_a_given_normal_map(height_file, tmp_path):
     run("normal", height_file, "-o", tmp_path / "n.png", "--scale", "0.3")
     result = run("pack", height_file, "--normal", tmp_path / "n.png", "-o", tmp_path / "p.png")
     assert result.exit_code == 0, result.output
-    packed = io.quantize(io.read_image(tmp_path / "p.png").pixels, 8)
-    given = io.quantize(io.read_image(tmp_path / "n.png").pixels, 8)
+    packed = images.quantize(images.read_image(tmp_path / "p.png").pixels, 8)
+    given = images.quantize(images.read_image(tmp_path / "n.png").pixels, 8)
     assert np.abs(packed[..., :3].astype(int) - given).max() <= 1  # decode + re-encode
 
 
@@ -85,13 +86,13 @@ def test_info_reports_tiling(tmp_path):
     report = json.loads(result.stdout)
     assert report["width"] == 512 and report["bits"] == 16 and report["tiles_seamlessly"]
     ramp = np.tile(np.linspace(0, 1, 64, dtype=np.float32), (64, 1))
-    io.write_image(tmp_path / "ramp.png", ramp, bits=16)
+    images.write_image(tmp_path / "ramp.png", ramp, bits=16)
     report = json.loads(run("info", tmp_path / "ramp.png", "--json").stdout)
     assert not report["tiles_seamlessly"]
 
 
 def test_eight_bit_source_warns_about_banding(tmp_path):
-    io.write_image(tmp_path / "h8.png", np.random.default_rng(0).random((8, 8)), bits=8)
+    images.write_image(tmp_path / "h8.png", np.random.default_rng(0).random((8, 8)), bits=8)
     result = run("normal", tmp_path / "h8.png", "-o", tmp_path / "n.png")
     assert "8-bit height map" in result.stderr
 
@@ -100,12 +101,12 @@ def _bad_inputs(folder):
     folder.mkdir()
     (folder / "zero_height.png").write_bytes(b"")
     (folder / "text_height.png").write_text("not an image")
-    io.write_image(folder / "ok.png", np.random.default_rng(0).random((64, 64)), bits=16)
+    images.write_image(folder / "ok.png", np.random.default_rng(0).random((64, 64)), bits=16)
     data = (folder / "ok.png").read_bytes()
     (folder / "cut_height.png").write_bytes(data[: len(data) // 3])
     nan = np.zeros((4, 4), np.float32)
     nan[1, 2] = np.nan
-    io.write_image(folder / "nan_height.exr", nan, bits="float", allow_nonfinite=True)
+    images.write_image(folder / "nan_height.exr", nan, bits="float", allow_nonfinite=True)
     import OpenImageIO as oiio
 
     five = str(folder / "five_height.exr")
@@ -152,8 +153,8 @@ def test_usage_errors_exit_2(height_file, tmp_path):
 def test_clean_nonfinite_flag(tmp_path):
     values = np.full((4, 4), 0.5, np.float32)
     values[0, 0] = np.inf
-    io.write_image(tmp_path / "h.exr", values, bits="float", allow_nonfinite=True)
+    images.write_image(tmp_path / "h.exr", values, bits="float", allow_nonfinite=True)
     result = run("normal", tmp_path / "h.exr", "-o", tmp_path / "n.exr", "--bits", "float",
                  "--clean-nonfinite")
     assert result.exit_code == 0, result.output
-    assert np.isfinite(io.read_image(tmp_path / "n.exr").pixels).all()
+    assert np.isfinite(images.read_image(tmp_path / "n.exr").pixels).all()

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps import meshes, primitives
+from surfmaps.mesh import meshes, primitives
 from surfmaps.cli.main import cli
 
 

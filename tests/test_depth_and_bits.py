@@ -4,12 +4,13 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps import io, normals
+from surfmaps.files import images
+from surfmaps.maps import normals
 from surfmaps.bake.scene import bake_scene
 from surfmaps.cli.main import cli
 from surfmaps.errors import MaterialError
-from surfmaps.inputs import load_bake_input
-from surfmaps.materials import load_material
+from surfmaps.material.inputs import load_bake_input
+from surfmaps.material.records import load_material
 
 
 def bumps(size=64):
@@ -28,13 +29,13 @@ def baked_texture(folder, material_path):
     result = bake_scene(load_bake_input(str(material_path), mesh="quad"), out,
                         validate=False)
     (texture,) = [t for t in result.textures if "normal" in t]
-    return io.read_image(texture), result
+    return images.read_image(texture), result
 
 
 def test_a_depth_map_with_invert_bakes_what_its_height_map_bakes(tmp_path):
     height = bumps()
-    io.write_image(tmp_path / "rock_height.png", height, bits=16)
-    io.write_image(tmp_path / "rock_depth.png", 1.0 - height, bits=16)
+    images.write_image(tmp_path / "rock_height.png", height, bits=16)
+    images.write_image(tmp_path / "rock_depth.png", 1.0 - height, bits=16)
     from_height = write_material(tmp_path, "h", 'method = "pom"\nheight_map = "rock_height.png"\n')
     from_depth = write_material(tmp_path, "d", 'method = "pom"\nheight_map = "rock_depth.png"\n'
                                                "invert = true\n")
@@ -46,8 +47,8 @@ def test_a_depth_map_with_invert_bakes_what_its_height_map_bakes(tmp_path):
 
 def test_a_directx_normal_map_is_flipped_to_opengl_on_bake(tmp_path):
     normal = normals.from_height(bumps(), normals.NormalOptions(scale=0.05))
-    io.write_image(tmp_path / "gl_normal.png", normals.encode(normal, 8), bits=8)
-    io.write_image(tmp_path / "dx_normal.png", normals.encode(normals.flip_green(normal), 8),
+    images.write_image(tmp_path / "gl_normal.png", normals.encode(normal, 8), bits=8)
+    images.write_image(tmp_path / "dx_normal.png", normals.encode(normals.flip_green(normal), 8),
                    bits=8)
     gl = write_material(tmp_path, "gl", 'method = "normal"\nnormal_map = "gl_normal.png"\n')
     dx = write_material(tmp_path, "dx", 'method = "normal"\nnormal_map = "dx_normal.png"\n'
@@ -65,7 +66,7 @@ def test_a_directx_normal_map_is_flipped_to_opengl_on_bake(tmp_path):
 
 @pytest.mark.parametrize("tolerance, bits", [(5.0, 8), (0.001, 16)])
 def test_bits_auto_picks_the_smallest_depth_within_tolerance(tmp_path, tolerance, bits):
-    io.write_image(tmp_path / "rock_height.png", bumps(), bits=16)
+    images.write_image(tmp_path / "rock_height.png", bumps(), bits=16)
     material = write_material(tmp_path, "auto", 'method = "pom"\nheight_map = '
                               f'"rock_height.png"\nbits = "auto"\nbits_tolerance_deg = {tolerance}\n')
     image, result = baked_texture(tmp_path, material)
@@ -78,7 +79,7 @@ def test_bits_auto_picks_the_smallest_depth_within_tolerance(tmp_path, tolerance
 
 
 def test_every_surface_texture_reports_both_encodings(tmp_path):
-    io.write_image(tmp_path / "rock_height.png", bumps(), bits=16)
+    images.write_image(tmp_path / "rock_height.png", bumps(), bits=16)
     material = write_material(tmp_path, "m", 'method = "pom"\nheight_map = "rock_height.png"\n')
     _, result = baked_texture(tmp_path, material)
     (entry,) = result.encodings.values()
@@ -96,15 +97,15 @@ def test_bits_tolerance_needs_bits_auto(tmp_path):
 
 def test_normal_and_pack_take_invert(tmp_path):
     height = bumps()
-    io.write_image(tmp_path / "depth.png", 1.0 - height, bits=16)
-    io.write_image(tmp_path / "height.png", height, bits=16)
+    images.write_image(tmp_path / "depth.png", 1.0 - height, bits=16)
+    images.write_image(tmp_path / "height.png", height, bits=16)
     for command in ("normal", "pack"):
         for name, extra in (("height", []), ("depth", ["--invert"])):
             result = CliRunner().invoke(cli, [command, str(tmp_path / f"{name}.png"), "-o",
                                               str(tmp_path / f"{command}_{name}.png"), *extra])
             assert result.exit_code == 0, result.output
-        a = io.read_image(tmp_path / f"{command}_height.png").pixels
-        b = io.read_image(tmp_path / f"{command}_depth.png").pixels
+        a = images.read_image(tmp_path / f"{command}_height.png").pixels
+        b = images.read_image(tmp_path / f"{command}_depth.png").pixels
         assert np.abs(a - b).max() <= 1.5 / 255   # one 8-bit code after two roundings
 
 
@@ -121,7 +122,7 @@ def non_separable_normal(size=64):
 
 def test_a_normal_map_with_the_wrong_convention_is_flagged_on_bake(tmp_path):
     normal = non_separable_normal()
-    io.write_image(tmp_path / "dx_normal.png", normals.encode(normals.flip_green(normal), 8),
+    images.write_image(tmp_path / "dx_normal.png", normals.encode(normals.flip_green(normal), 8),
                    bits=8)
     declared_wrong = write_material(tmp_path, "w", 'method = "normal"\n'
                                                    'normal_map = "dx_normal.png"\n')

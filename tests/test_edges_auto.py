@@ -10,7 +10,8 @@ import pytest
 from click.testing import CliRunner
 
 from conftest import sine_field
-from surfmaps import io, normals, packing
+from surfmaps.files import images
+from surfmaps.maps import normals, packing
 from surfmaps.cli.main import cli
 from surfmaps.errors import UsageError
 
@@ -49,13 +50,13 @@ def test_library_entry_points_resolve_auto_and_bands_refuse_it():
 
 def _normal(tmp_path, height, *extra):
     source = tmp_path / "h.png"
-    io.write_image(source, height, bits=16)
+    images.write_image(source, height, bits=16)
     out = tmp_path / f"n{len(list(tmp_path.iterdir()))}.png"
     result = CliRunner().invoke(cli, ["normal", str(source), "-o", str(out), "--bits", "16",
                                       "--scale", str(SCALE), "--json", *extra],
                                 catch_exceptions=False)
     assert result.exit_code == 0, result.output
-    return result, normals.decode(io.read_image(out).pixels), out.read_bytes()
+    return result, normals.decode(images.read_image(out).pixels), out.read_bytes()
 
 
 def test_a_ramp_is_clamped_with_a_warning_and_has_no_border_seam(tmp_path):

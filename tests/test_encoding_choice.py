@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from surfmaps import normals
-from surfmaps.encoding_choice import choose_bits, lambert_render, measure_encodings
+from surfmaps.maps import normals
+from surfmaps.maps.encoding_choice import choose_bits, lambert_render, measure_encodings
 
 
 def bumpy(size=128):

@@ -1,4 +1,4 @@
-"""surfmaps.gltf_document: faithful round trips of real models, strict spec checks (issue 13.1, 16.5)."""
+"""surfmaps.gltf.document: faithful round trips of real models, strict spec checks (issue 13.1, 16.5)."""
 
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps import gltf_document as gd
-from surfmaps import gltf_save
+from surfmaps.gltf import document as gd
+from surfmaps.gltf import save as gltf_save
 from surfmaps.cli.main import cli
 from surfmaps.errors import MeshError
 
@@ -299,7 +299,7 @@ def test_failed_multi_file_write_leaves_nothing(tmp_path, monkeypatch):
             raise OSError("disk full")
         return real_replace(source, target)
 
-    import surfmaps.gltf_save as gs
+    import surfmaps.gltf.save as gs
     real_replace = gs.os.replace
     monkeypatch.setattr(gs.os, "replace", failing_replace)
     with pytest.raises(OSError):
@@ -313,7 +313,7 @@ def test_randomly_mistyped_documents_fail_with_one_clean_error(tmp_path):
     import copy
     import random
 
-    from surfmaps import gltf_tangents, meshes
+    from surfmaps.mesh import gltf_tangents, meshes
     from surfmaps.errors import SurfmapsError
     from gltf_fixtures import normal_material
 
@@ -360,7 +360,7 @@ def test_material_edits_touch_only_the_material(tmp_path):
     texture = gd.add_texture(doc, image, {"wrapS": 10497, "wrapT": 10497})
     gd.set_normal_texture(doc, 0, texture, scale=0.5)
     gd.set_extension(doc, doc.json["materials"][0], "SURFMAPS_parallax", {"scale": 0.05})
-    from surfmaps import gltf_tangents
+    from surfmaps.mesh import gltf_tangents
 
     # The material now has a normal map, so its primitive needs tangents (else the validator
     # warns MESH_PRIMITIVE_GENERATED_TANGENT_SPACE).

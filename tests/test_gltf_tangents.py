@@ -1,8 +1,8 @@
-"""surfmaps.gltf_tangents and `surfmaps tangents` on glTF (issue 13.2).
+"""surfmaps.mesh.gltf_tangents and `surfmaps tangents` on glTF (issue 13.2).
 
 Expected tangents come from the planar UV map's own Jacobian: on a flat grid the map
 (x, y) -> (u, v) is affine, so T = ∂P/∂u and B = ∂P/∂v are the columns of its inverse, found
-here by least squares on the vertex values — independent of surfmaps.tangents. Tolerance 1e-5:
+here by least squares on the vertex values — independent of surfmaps.mesh.tangents. Tolerance 1e-5:
 float32 positions/UVs of size ~1 give per-triangle T with relative error ~1e-6, and on a plane
 every triangle agrees exactly, so the MikkTSpace averaging adds nothing.
 """
@@ -17,8 +17,8 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps import gltf_document as gd
-from surfmaps import gltf_tangents as gt
+from surfmaps.gltf import document as gd
+from surfmaps.mesh import gltf_tangents as gt
 from surfmaps.cli.main import cli
 
 from conftest import REPO

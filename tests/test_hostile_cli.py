@@ -80,9 +80,9 @@ def test_hostile_input_is_refused_cleanly(corpus, name):
     for word in ("SURFMAPS-CANARY",):
         assert word not in stderr + result.stdout.decode("utf-8", "replace")
     if result.returncode == 0 and case.check_normals:
-        from surfmaps import io
+        from surfmaps.files import images
 
-        written = io.read_image(root / case.check_normals, nonfinite="clean").pixels
+        written = images.read_image(root / case.check_normals, nonfinite="clean").pixels
         assert np.isfinite(written).all()
         vectors = written[..., :3].astype(np.float64) * 2 - 1
         lengths = np.linalg.norm(vectors, axis=-1)

@@ -23,7 +23,8 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 from conftest import SAMPLES
-from surfmaps import convert, info, io, normals, packing
+from surfmaps.maps import convert, info, normals, packing
+from surfmaps.files import images
 from surfmaps.cli.main import cli
 from surfmaps.errors import ImageTooLargeError, ImageWriteError, InputError
 
@@ -193,18 +194,18 @@ def test_write_image_refuses_nan_and_half_overflow(tmp_path):
     bad[1, 1, 1] = np.nan
     for name, bits in [("n.exr", "float"), ("n.png", 8), ("n.tif", 16)]:
         with pytest.raises(ImageWriteError, match=f"{name}: refusing to write 1 non-finite"):
-            io.write_image(tmp_path / name, bad, bits=bits)
+            images.write_image(tmp_path / name, bad, bits=bits)
     with pytest.raises(ImageWriteError, match="half-float range"):
-        io.write_image(tmp_path / "h.exr", np.full((2, 2), 1e5, np.float32), bits="half")
+        images.write_image(tmp_path / "h.exr", np.full((2, 2), 1e5, np.float32), bits="half")
     assert list(tmp_path.iterdir()) == []
 
 
 @pytest.mark.parametrize("length", [241, 250, 255])
 def test_output_names_up_to_255_bytes_are_written(tmp_path, length):
     name = "n" * (length - 4) + ".png"
-    io.write_image(tmp_path / name, np.zeros((2, 2), np.float32), bits=8)
+    images.write_image(tmp_path / name, np.zeros((2, 2), np.float32), bits=8)
     assert [p.name for p in tmp_path.iterdir()] == [name]
-    prefix, suffix = io.temporary_affixes(tmp_path / name)
+    prefix, suffix = images.temporary_affixes(tmp_path / name)
     assert len(prefix) + 8 + len(suffix) <= 255 and suffix == ".tmp.png"
 
 
@@ -212,10 +213,10 @@ def test_write_errors_name_the_output_not_the_temporary(tmp_path, monkeypatch):
     def failing(path, data, sample_type):
         raise RuntimeError(f"Could not open \"{path}\" (disk full)")
 
-    monkeypatch.setattr(io, "_write_with_oiio", failing)
+    monkeypatch.setattr(images, "_write_with_oiio", failing)
     target = tmp_path / "out.tif"
     with pytest.raises(ImageWriteError) as caught:
-        io.write_image(target, np.zeros((2, 2), np.float32), bits=16)
+        images.write_image(target, np.zeros((2, 2), np.float32), bits=16)
     message = str(caught.value)
     assert message.startswith(f"{target}: cannot write") and ".tmp" not in message
     assert list(tmp_path.iterdir()) == []
@@ -225,7 +226,7 @@ def test_write_images_is_all_or_nothing(tmp_path):
     (tmp_path / "first.png").write_bytes(b"old")
     (tmp_path / "second.png").mkdir()  # the second target cannot be replaced
     with pytest.raises(ImageWriteError, match="second.png: cannot write: is a folder"):
-        io.write_images([(tmp_path / "first.png", np.zeros((2, 2), np.float32), 8),
+        images.write_images([(tmp_path / "first.png", np.zeros((2, 2), np.float32), 8),
                          (tmp_path / "second.png", np.zeros((2, 2), np.float32), 8)])
     assert (tmp_path / "first.png").read_bytes() == b"old"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["first.png", "second.png"]
@@ -238,7 +239,7 @@ def test_float_normal_conversion_encodes_in_place(tmp_path):
     import tracemalloc
 
     height = np.random.default_rng(6).random((1024, 2048)).astype(np.float32)
-    io.write_image(tmp_path / "h.exr", height, bits="float")
+    images.write_image(tmp_path / "h.exr", height, bits="float")
     tracemalloc.start()
     convert.height_to_maps(tmp_path / "h.exr", normal_path=tmp_path / "n.exr", bits="float")
     peak = tracemalloc.get_traced_memory()[1]
@@ -276,17 +277,17 @@ def test_the_pixel_limit_is_checked_from_the_header(tmp_path, bomb_bytes):
     bomb.write_bytes(bomb_bytes)
     with pytest.raises(ImageTooLargeError, match=r"bomb\.png: 17000x17000 = 289000000 pixels "
                                                  r"is over the limit of 268435456"):
-        io.read_image(bomb)
-    header = io.read_header(bomb, max_pixels=None)
+        images.read_image(bomb)
+    header = images.read_header(bomb, max_pixels=None)
     assert (header.width, header.height, header.channels) == (17000, 17000, 1)
     with pytest.raises(ImageTooLargeError, match="scene.glb#image0: 17000x17000"):
-        io.read_header_bytes(bomb_bytes, suffix=".png", name="scene.glb#image0")
-    assert io.read_header_bytes(bomb_bytes, suffix=".png", name="x",
+        images.read_header_bytes(bomb_bytes, suffix=".png", name="scene.glb#image0")
+    assert images.read_header_bytes(bomb_bytes, suffix=".png", name="x",
                                 max_pixels=17000 ** 2).pixels == 17000 ** 2
     with pytest.raises(ImageTooLargeError, match="x.png: 16385x16384"):
-        io.check_pixel_limit(16385, 16384, path="x.png")
-    io.check_pixel_limit(16384, 16384)
-    io.check_pixel_limit(10 ** 6, 10 ** 6, max_pixels=None)
+        images.check_pixel_limit(16385, 16384, path="x.png")
+    images.check_pixel_limit(16384, 16384)
+    images.check_pixel_limit(10 ** 6, 10 ** 6, max_pixels=None)
 
 
 # ---- the CLI: one line, the right exit code, nothing written -------------------------------------
@@ -310,13 +311,13 @@ def maps(tmp_path, bomb_bytes):
     folder.mkdir()
     rng = np.random.default_rng(7)
     height = rng.random((32, 32)).astype(np.float32)
-    io.write_image(folder / "h.png", height, bits=16)
+    images.write_image(folder / "h.png", height, bits=16)
     spike = height.copy()
     spike[3, 4] = 3e38
-    io.write_image(folder / "spike.exr", spike, bits="float")
-    io.write_image(folder / "e30.exr", height * np.float32(1e30), bits="float")
-    io.write_image(folder / "neg.exr", height - np.float32(5), bits="float")
-    io.write_image(folder / "nan.exr", np.full((4, 4), np.nan, np.float32), bits="float",
+    images.write_image(folder / "spike.exr", spike, bits="float")
+    images.write_image(folder / "e30.exr", height * np.float32(1e30), bits="float")
+    images.write_image(folder / "neg.exr", height - np.float32(5), bits="float")
+    images.write_image(folder / "nan.exr", np.full((4, 4), np.nan, np.float32), bits="float",
                    allow_nonfinite=True)
     (folder / "bomb.png").write_bytes(bomb_bytes)
     out = tmp_path / "out"
@@ -326,7 +327,7 @@ def maps(tmp_path, bomb_bytes):
 
 def written_normals(path):
     """(normals decoded from a written file, the |n| tolerance its sample type allows)."""
-    image = io.read_image(path)
+    image = images.read_image(path)
     if image.sample_type == "half":
         # n * 0.5 + 0.5 rounded to half: 2^-12 near 1, so 2^-11 per component after * 2 - 1
         return image.pixels[..., :3] * 2 - 1, 3 ** 0.5 * 2.0 ** -11
@@ -418,11 +419,11 @@ def test_info_reports_nonfinite_texels(maps):
     result = invoke("info", folder / "nan.exr")
     assert result.exit_code == 0
     assert "min none" in result.output and "16 NaN" in result.output
-    described = info.describe(io.read_image(folder / "nan.exr", nonfinite="keep"))
+    described = info.describe(images.read_image(folder / "nan.exr", nonfinite="keep"))
     assert described["min"] == [None] and described["nonfinite"]["nan"] == 16
     mixed = np.array([[1.0, np.inf], [-2.0, np.nan]], np.float32)
-    io.write_image(folder / "mixed.exr", mixed, bits="float", allow_nonfinite=True)
-    described = info.describe(io.read_image(folder / "mixed.exr", nonfinite="keep"))
+    images.write_image(folder / "mixed.exr", mixed, bits="float", allow_nonfinite=True)
+    described = info.describe(images.read_image(folder / "mixed.exr", nonfinite="keep"))
     assert described["min"] == [-2.0] and described["max"] == [1.0]
     assert described["nonfinite"] == {"total": 2, "nan": 1, "+inf": 1, "-inf": 0}
 
@@ -485,13 +486,13 @@ def surfmaps(*args, limit_bytes=None):
 
 
 def test_a_process_prints_exactly_one_line(tmp_path):
-    io.write_image(tmp_path / "ok.png", np.random.default_rng(8).random((64, 64)), bits=16)
+    images.write_image(tmp_path / "ok.png", np.random.default_rng(8).random((64, 64)), bits=16)
     data = (tmp_path / "ok.png").read_bytes()
     (tmp_path / "cut.png").write_bytes(data[: len(data) // 3])  # libpng has a lot to say
     os.mkfifo(tmp_path / "fifo.png")
     big = np.zeros((8, 8), np.float32)
     big[2, 2] = 3e38
-    io.write_image(tmp_path / "big.exr", big, bits="float")
+    images.write_image(tmp_path / "big.exr", big, bits="float")
     cases = [
         (["normal", tmp_path / "cut.png", "-o", tmp_path / "n.png", "-q"], "corrupt"),
         (["normal", tmp_path, "-o", tmp_path / "n.png"], "is a folder"),

@@ -1,5 +1,5 @@
 """The one resource policy on every path a material or scene names (issue 16 item 1), through
-the library (surfmaps.inputs) and the real commands (bake, validate, preview, in process).
+the library (surfmaps.material.inputs) and the real commands (bake, validate, preview, in process).
 
 Each path field × each hostile value: one line, exit 1, and — for the escapes — the very same
 line whether the outside target exists or not. ``--allow-outside-root`` accepts the escapes
@@ -14,7 +14,8 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps import inputs, io, resources
+from surfmaps.material import inputs
+from surfmaps.files import images, resources
 from surfmaps.cli.main import cli
 from surfmaps.errors import ResourceError, SurfmapsError
 
@@ -36,7 +37,7 @@ def _make_target(path, name):
     if name.endswith(".png"):
         pixels = np.full((8, 8, 3), 0.5, np.float32) if "height" not in name else \
             np.linspace(0, 1, 64, dtype=np.float32).reshape(8, 8)
-        io.write_image(path, pixels, bits=8)
+        images.write_image(path, pixels, bits=8)
     elif name.endswith(".obj"):
         path.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n"
                         "f 1/1/1 2/2/1 3/3/1\n")
@@ -219,7 +220,7 @@ def test_a_mesh_named_on_the_command_line_keeps_its_own_buffers(tree):
     """``bake mat.toml --mesh /elsewhere/m.gltf``: the named mesh is the user's choice, so its
     .bin beside it is read (its own folder is its root), while a scene inside the root still
     cannot reach it."""
-    from surfmaps import meshes, primitives
+    from surfmaps.mesh import meshes, primitives
 
     root, outside = tree
     meshes.save([primitives.BUILDERS["quad"]()], outside / "m.gltf")

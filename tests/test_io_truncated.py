@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps import io
+from surfmaps.files import images
 from surfmaps.cli.main import cli
 from surfmaps.errors import ImageReadError
 
@@ -35,14 +35,14 @@ def jpegs(tmp_path):
 
 def test_an_intact_jpeg_reads(jpegs):
     whole, _ = jpegs
-    image = io.read_image(whole)
+    image = images.read_image(whole)
     assert image.pixels.shape == (128, 128, 1) and image.bits == 8
 
 
 def test_a_truncated_jpeg_is_a_read_error_naming_the_file(jpegs):
     _, cut = jpegs
     with pytest.raises(ImageReadError) as caught:
-        io.read_image(cut)
+        images.read_image(cut)
     message = str(caught.value)
     assert message.startswith(str(cut)) and "corrupt or truncated" in message
 

@@ -2,9 +2,9 @@
 CLI, one method registry and one material -> shader-parameter table, and a sample-scene bake
 that stays byte-for-byte what it was when the code was moved around.
 
-The layer list itself is the ``[tool.importlinter]`` contract in pyproject.toml
-(docs/architecture.md, "Layers"); ``lint-imports`` (PyPI import-linter, in the ``test``
-extra) checks it.
+The layer list itself is the ``[tool.importlinter]`` contract in pyproject.toml, one folder a
+layer, and ARCHITECTURE.md's "Layers" table states the same list (a test below compares
+them); ``lint-imports`` (PyPI import-linter, in the ``test`` extra) checks the imports.
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ import pytest
 from conftest import REPO, SAMPLES
 
 LIBRARY = REPO / "surfmaps"
-CLI = REPO / "cli"
+CLI = LIBRARY / "cli"
 #: sha256 of every file a --no-validate bake of the sample scene writes (see regenerate()).
 SAMPLE_BAKE_HASHES = Path(__file__).with_name("sample_bake.sha256.json")
 
@@ -62,22 +62,43 @@ def test_the_layers_contract_is_kept():
     assert "1 kept, 0 broken" in run.stdout, run.stdout[-2000:]
 
 
+def _library_files():
+    """Every module of the library below the CLI (surfmaps/ less surfmaps/cli/)."""
+    return [p for p in _python_files(LIBRARY) if CLI not in p.parents]
+
+
 def test_the_library_never_imports_the_cli():
-    """surfmaps.cli lives in cli/ (package-dir mapping), out of lint-imports' sight: the rule
-    that the library never imports it is checked here."""
+    """The CLI is the top layer of the contract; this states the same rule without
+    import-linter, so it holds on a machine without the test extra."""
     offenders = []
-    for path in _python_files(LIBRARY):
+    for path in _library_files():
         for module, line, _inside in _imports(ast.parse(path.read_text(encoding="utf-8"))):
-            if module == "surfmaps.cli" or module.startswith(("surfmaps.cli.", "cli.")):
+            if module == "surfmaps.cli" or module.startswith("surfmaps.cli."):
                 offenders.append(f"{path.relative_to(REPO)}:{line} imports {module}")
     assert not offenders, offenders
+
+
+def _contract_layers() -> list[str]:
+    text = (REPO / "pyproject.toml").read_text(encoding="utf-8")
+    block = re.search(r"^layers = \[\n(.*?)^\]", text, re.M | re.S).group(1)
+    return re.findall(r'"([^"]+)"', block)
+
+
+def test_architecture_states_the_contract():
+    """ARCHITECTURE.md's layer table names the contract's layers, in its order: each row's
+    first cell is the layer, its folders separated by `` | `` as in pyproject."""
+    text = (REPO / "ARCHITECTURE.md").read_text(encoding="utf-8")
+    section = text.split("## Layers", 1)[1].split("\n## ", 1)[0]
+    rows = [line.split("|")[1:-1] for line in section.splitlines() if line.startswith("| `")]
+    stated = [" | ".join(re.findall(r"`([a-z_]+)/`", cells[0])) for cells in rows]
+    assert stated == _contract_layers()
 
 
 def test_no_function_level_imports_of_our_own_modules():
     """A module's header shows what it depends on: imports of surfmaps modules sit at the top
     (heavy third-party modules such as moderngl may still be imported where they are used)."""
     offenders = []
-    for path in _python_files(LIBRARY) + _python_files(CLI):
+    for path in _python_files(LIBRARY):
         for module, line, inside in _imports(ast.parse(path.read_text(encoding="utf-8"))):
             if inside and (module.startswith(("surfmaps", ".")) or module == "surfmaps"):
                 offenders.append(f"{path.relative_to(REPO)}:{line} imports {module}")
@@ -91,7 +112,7 @@ def test_no_library_error_message_names_a_cli_flag():
     """The library does not know its CLI: no string in a ``raise`` of surfmaps/ (nor a
     returned warning of normals) names a command-line flag; the CLI words its own."""
     offenders = []
-    for path in _python_files(LIBRARY):
+    for path in _library_files():
         tree = ast.parse(path.read_text(encoding="utf-8"))
         for node in ast.walk(tree):
             if not isinstance(node, ast.Raise) or node.exc is None:
@@ -100,7 +121,7 @@ def test_no_library_error_message_names_a_cli_flag():
                 if isinstance(part, ast.Constant) and isinstance(part.value, str) \
                         and _FLAG.search(part.value):
                     offenders.append(f"{path.relative_to(REPO)}:{node.lineno}: {part.value!r}")
-    from surfmaps import normals
+    from surfmaps.maps import normals
 
     warning = normals.banding_warning(8, False, "central")
     assert warning and not _FLAG.search(warning), warning
@@ -115,7 +136,7 @@ def test_the_flag_pattern_finds_flags_and_nothing_else():
 
 
 def test_the_cpu_registry_has_every_normal_mapped_method_and_nothing_else():
-    from surfmaps.materials import NORMAL_MAPPED_METHODS, PYRAMID_METHODS
+    from surfmaps.material.records import NORMAL_MAPPED_METHODS, PYRAMID_METHODS
     from surfmaps.reference import maxmip, methods, parallax
 
     assert set(methods.METHOD_FUNCTIONS) == set(NORMAL_MAPPED_METHODS)
@@ -130,8 +151,8 @@ def test_the_cpu_registry_has_every_normal_mapped_method_and_nothing_else():
 def test_every_method_of_the_registry_is_planned_traced_and_compiled():
     """materials.METHOD_TABLE is the one list: plan compiles each parallax method's define,
     the CPU reference traces every normal-mapped one, and the GLSL library has its branch."""
-    from surfmaps import plan
-    from surfmaps.materials import METHOD_TABLE, Material
+    from surfmaps.material import plan
+    from surfmaps.material.records import METHOD_TABLE, Material
     from surfmaps.reference import methods
 
     fragment = (LIBRARY / "render" / "shaders" / "surfmaps.frag.glsl").read_text()
@@ -150,7 +171,7 @@ def test_every_method_of_the_registry_is_planned_traced_and_compiled():
 def test_the_parameter_table_names_the_contract_types():
     """Every parameter's uniform is a uniform of the shader contract, of the same GLSL type,
     and every uniform a method reads from the material is in the table."""
-    from surfmaps import parameters, plan
+    from surfmaps.material import parameters, plan
 
     for p in parameters.PARAMETERS:
         assert plan.GLSL_TYPES[p.uniform] == p.glsl, p
@@ -166,8 +187,8 @@ def test_the_parameter_table_round_trips_through_the_gltf_fields():
     """Writer and reader use the same table: a material with every parameter away from its
     default comes back from its SURFMAPS_parallax fields with those values (exact: ints are
     ints, floats are written and read as Python floats)."""
-    from surfmaps import parameters
-    from surfmaps.materials import Material
+    from surfmaps.material import parameters
+    from surfmaps.material.records import Material
 
     source = Material(name="m", method="relief", scale=0.0625, bias=-0.01, iterations=7,
                       min_steps=5, max_steps=27, refinement_steps=6,
@@ -188,9 +209,9 @@ def test_the_parameter_table_round_trips_through_the_gltf_fields():
 
 
 def test_preview_and_osg_uniform_values_come_from_the_same_table():
-    from surfmaps import parameters
+    from surfmaps.material import parameters
     from surfmaps.bake import osg
-    from surfmaps.materials import Material, PointLight, Scene
+    from surfmaps.material.records import Material, PointLight, Scene
 
     material = Material(name="m", method="pom", scale=0.04, diffuse=(0.5, 0.25, 0.125))
     scene = Scene(materials={"m": material}, lights=[PointLight(position=(1.0, 2.0, 3.0)),
@@ -208,7 +229,7 @@ def test_preview_and_osg_uniform_values_come_from_the_same_table():
 
 def _bake_hashes(out: Path) -> dict:
     from surfmaps.bake.scene import bake_scene
-    from surfmaps.materials import load_scene
+    from surfmaps.material.records import load_scene
 
     bake_scene(load_scene(SAMPLES / "scenes" / "sample.toml"), out, ("glb", "gltf", "osgt"),
                validate=False)

@@ -6,8 +6,10 @@ import os
 
 import pytest
 
-from surfmaps import materials, normals, resources
-from surfmaps.materials import Material, load_material, load_scene
+from surfmaps.material import records as materials
+from surfmaps.maps import normals
+from surfmaps.files import resources
+from surfmaps.material.records import Material, load_material, load_scene
 
 from conftest import SAMPLES, error_of, write
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from surfmaps.errors import UsageError
-from surfmaps.materials import MAXMIP_ITERATIONS, Material
+from surfmaps.material.records import MAXMIP_ITERATIONS, Material
 from surfmaps.reference import parallax
 from surfmaps.reference.maxmip import maxmip
 from surfmaps.reference.sampling import SurfaceSampler
@@ -102,9 +102,9 @@ def test_shader_constants_match_the_reference():
     import re
 
     from surfmaps.reference import maxmip as reference
-    from surfmaps.render import shaders
+    from surfmaps.render import shader_sources
 
-    source = shaders.load_source(shaders.FRAGMENT_FILE)
+    source = shader_sources.load_source(shader_sources.FRAGMENT_FILE)
 
     def define(name):
         return float(re.search(rf"#define {name} (\S+)", source).group(1))

@@ -10,17 +10,19 @@ import os
 import numpy as np
 import pytest
 
-from surfmaps import io, plan, pyramid
+from surfmaps.files import images
+from surfmaps.material import plan
+from surfmaps.maps import pyramid
 from surfmaps.bake import osg
 from surfmaps.bake.scene import bake_scene
 from surfmaps.errors import UsageError
-from surfmaps.materials import Material, Scene, SceneMesh
+from surfmaps.material.records import Material, Scene, SceneMesh
 
 
 def _height(folder, size=32):
     row, col = np.mgrid[0:size, 0:size].astype(np.float32)
     height = 0.5 + 0.4 * np.sin(2 * np.pi * col / size) * np.cos(4 * np.pi * row / size)
-    return io.write_image(os.path.join(folder, "wave_height.png"), height, bits=16)
+    return images.write_image(os.path.join(folder, "wave_height.png"), height, bits=16)
 
 
 def _scene(folder, methods):
@@ -52,9 +54,9 @@ def test_pyramid_texture_written_once_and_only_for_maxmip(baked, tmp_path):
 
 def test_atlas_is_the_pyramid_of_the_packed_codes(baked):
     _folder, out, _ = baked
-    image = io.read_image(os.path.join(out, "textures", "wave_maxmip.png"))
+    image = images.read_image(os.path.join(out, "textures", "wave_maxmip.png"))
     assert image.sample_type == "uint16" and image.pixels.shape == (35, 48, 4)
-    packed = io.read_image(os.path.join(out, "textures", "wave_normal_height.png")).pixels
+    packed = images.read_image(os.path.join(out, "textures", "wave_normal_height.png")).pixels
     codes = np.rint(packed[..., 3].astype(np.float64) * 65535).astype(np.uint16)
     expected = pyramid.atlas(pyramid.build(codes))[::-1]
     assert (np.rint(image.pixels.astype(np.float64) * 65535).astype(np.uint16) == expected).all()
@@ -83,12 +85,12 @@ def test_gltf_extension_names_the_atlas_only_on_maxmip(baked):
         doc = json.load(handle)
     ext = _gltf_material(doc, "maxmip")["extensions"]["SURFMAPS_parallax"]
     assert ext["maxPyramid"] == {"uri": "textures/wave_maxmip.png", "mimeType": "image/png",
-                                 "layout": "surfmaps.pyramid.atlas/2", "bits": 16}
+                                 "layout": "surfmaps.maps.pyramid.atlas/2", "bits": 16}
     assert "maxPyramid" not in _gltf_material(doc, "pom")["extensions"]["SURFMAPS_parallax"]
     # not a glTF texture or image: one image, the shared packed map
     assert len(doc["images"]) == 1
     defines = _gltf_material(doc, "maxmip")["extras"]["surfmaps"]["defines"]
-    from surfmaps.materials import MAXMIP_ITERATIONS
+    from surfmaps.material.records import MAXMIP_ITERATIONS
 
     assert defines["MAXMIP_ITERATIONS"] == MAXMIP_ITERATIONS
 

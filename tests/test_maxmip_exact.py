@@ -22,7 +22,7 @@ import pytest
 
 from bilinear_oracle import first_hit_depth
 from surfmaps.errors import InputError, NonFiniteError
-from surfmaps.materials import MAXMIP_ITERATIONS, Material
+from surfmaps.material.records import MAXMIP_ITERATIONS, Material
 from surfmaps.reference import maxmip as mm
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.study import ground_truth as gt
@@ -185,7 +185,7 @@ def test_parallax_result_and_traced_rays_carry_the_flag():
 
 
 def test_nan_views_lights_and_texels_are_refused():
-    from surfmaps.materials import PointLight
+    from surfmaps.material.records import PointLight
     from surfmaps.reference import parallax
     from surfmaps.reference.quad import render_reference, trace_rays
 

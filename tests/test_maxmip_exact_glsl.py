@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from bilinear_oracle import first_hit_depth
-from surfmaps.materials import Material
+from surfmaps.material.records import Material
 from surfmaps.render import camera as cameras
 from surfmaps.render import context, preview
 from test_maxmip_exact import checker, spikes, terrace
@@ -64,7 +64,7 @@ def test_shader_converged_pixels_are_exact(name, scale, elevation, azimuth):
 def test_shader_flags_rays_that_run_out(monkeypatch):
     """A cap far below the need: the shader writes 0 where the walk ran out, as the CPU does
     on the same inputs, and the flagged-converged pixels stay exact."""
-    from surfmaps import plan
+    from surfmaps.material import plan
     from surfmaps.reference import maxmip as reference_maxmip
 
     monkeypatch.setattr(plan, "MAXMIP_ITERATIONS", 8)
@@ -76,7 +76,7 @@ def test_shader_flags_rays_that_run_out(monkeypatch):
 
 
 def test_validate_fails_a_material_whose_rays_run_out(monkeypatch):
-    from surfmaps import plan
+    from surfmaps.material import plan
     from surfmaps.reference import maxmip as reference_maxmip
     from surfmaps.validate import validate_material
 

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from surfmaps.materials import Material
+from surfmaps.material.records import Material
 from surfmaps.render import camera as cameras
 from surfmaps.render import context, preview
 from surfmaps.study import fields, glsl, runner
@@ -83,7 +83,7 @@ def test_grazing_views_stay_exact_on_the_gpu(rows):
 
 def test_iteration_bound_fallback_is_finite_and_matches_the_reference(monkeypatch):
     """A tiny MAXMIP_ITERATIONS: both stop early at the depth they safely reached."""
-    from surfmaps import plan
+    from surfmaps.material import plan
     from surfmaps.reference import maxmip as reference_maxmip
 
     monkeypatch.setattr(plan, "MAXMIP_ITERATIONS", 6)
@@ -125,12 +125,12 @@ def test_contact_sheet_of_a_clamped_decal_leaves_maxmip_out(tmp_path):
     """maxmip needs a tiling map: the sheet of a clamp-edged material shows the other methods."""
     from click.testing import CliRunner
 
-    from surfmaps import io
+    from surfmaps.files import images
     from surfmaps.cli.main import cli
-    from surfmaps.materials import METHODS
+    from surfmaps.material.records import METHODS
 
     height = tmp_path / "decal_height.png"
-    io.write_image(str(height), np.random.default_rng(1).random((16, 16)).astype(np.float32),
+    images.write_image(str(height), np.random.default_rng(1).random((16, 16)).astype(np.float32),
                    bits=16)
     toml = tmp_path / "decal.toml"
     toml.write_text('method = "pom"\nheight_map = "decal_height.png"\nedges = "clamp"\n')
@@ -138,7 +138,7 @@ def test_contact_sheet_of_a_clamped_decal_leaves_maxmip_out(tmp_path):
     result = CliRunner().invoke(cli, ["preview", str(toml), "-o", str(sheet), "--size", "32",
                                       "--sheet", "--json"])
     assert result.exit_code == 0, result.output
-    assert io.read_image(str(sheet)).pixels.shape[1] == (len(METHODS) - 1) * 36 - 4
+    assert images.read_image(str(sheet)).pixels.shape[1] == (len(METHODS) - 1) * 36 - 4
     import json
 
     frames = [f["method"] for f in json.loads(result.stdout)[0]["frames"]]

@@ -18,8 +18,9 @@ import numpy as np
 import pytest
 
 import surfmaps.reference.maxmip  # noqa: F401  (the module; the package exports the function)
-from surfmaps import io, plan
-from surfmaps.materials import Material, PointLight, Scene, SceneMesh, load_material
+from surfmaps.files import images
+from surfmaps.material import plan
+from surfmaps.material.records import Material, PointLight, Scene, SceneMesh, load_material
 from surfmaps.reference import parallax
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.study import fields, runner
@@ -211,13 +212,13 @@ def test_plan_compiles_only_the_pyramid_shadow_for_maxmip():
 
 
 def test_bake_round_trip(tmp_path):
-    from surfmaps import gltf_read
+    from surfmaps.material import gltf_read
     from surfmaps.bake import osg
     from surfmaps.bake.scene import bake_scene
 
     folder = str(tmp_path)
     row, col = np.mgrid[0:32, 0:32].astype(np.float32)
-    height = io.write_image(os.path.join(folder, "wave_height.png"),
+    height = images.write_image(os.path.join(folder, "wave_height.png"),
                             0.5 + 0.4 * np.sin(2 * np.pi * col / 32), bits=16)
     materials = {"mx": Material(name="mx", method="maxmip", height_map=height, scale=0.05,
                                 shadows=True, shadow_steps=6, shadow_radius_deg=3.5),

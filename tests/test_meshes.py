@@ -10,9 +10,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from surfmaps import gltf_document, meshes, primitives, tangents
+from surfmaps.gltf import document as gltf_document
+from surfmaps.mesh import meshes, primitives, tangents
 from surfmaps.errors import MeshError, UsageError
-from surfmaps.meshes import Mesh
+from surfmaps.mesh.meshes import Mesh
 
 REPO = Path(__file__).resolve().parents[1]
 KHRONOS = REPO.parent / "shared" / "peer-data" / "khronos"

@@ -5,8 +5,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from surfmaps import io, normals
-from surfmaps.normal_fit import fit_normal_settings
+from surfmaps.files import images
+from surfmaps.maps import normals
+from surfmaps.maps.normal_fit import fit_normal_settings
 
 PARALLAX_CUBE = Path(__file__).resolve().parents[1].parent / "shared" / "peer-data" / "bevy" \
     / "parallax_cube"
@@ -78,8 +79,8 @@ def test_non_finite_or_misshapen_normals_are_refused():
 
 @pytest.mark.skipif(not PARALLAX_CUBE.is_dir(), reason="peer data ../shared/peer-data absent")
 def test_bevy_depth_map_is_recognised_and_the_fit_is_what_the_pipeline_renders():
-    source, _ = io.read_height(PARALLAX_CUBE / "cube_depth.png")
-    shipped = normals.decode(io.read_image(PARALLAX_CUBE / "cube_normal.png").pixels[..., :3])
+    source, _ = images.read_height(PARALLAX_CUBE / "cube_depth.png")
+    shipped = normals.decode(images.read_image(PARALLAX_CUBE / "cube_normal.png").pixels[..., :3])
     fit = fit_normal_settings(source, shipped, filters=normals.FILTERS)
     # PROVENANCE.md: a depth map (white = deep) with an OpenGL-convention normal map.
     assert fit.invert and fit.convention == "opengl"
@@ -105,9 +106,9 @@ def test_info_normal_prints_the_fitted_settings(tmp_path):
     from surfmaps.cli.main import cli
 
     height, dh_du, dh_dv = analytic_field(128)
-    io.write_image(tmp_path / "rock_depth.png", 1.0 - height, bits=16)
+    images.write_image(tmp_path / "rock_depth.png", 1.0 - height, bits=16)
     shipped = shipped_normal_map(dh_du, dh_dv, 0.04, "directx")
-    io.write_image(tmp_path / "rock_normal.png", shipped * 0.5 + 0.5, bits=8)
+    images.write_image(tmp_path / "rock_normal.png", shipped * 0.5 + 0.5, bits=8)
     result = CliRunner().invoke(cli, ["info", str(tmp_path / "rock_depth.png"),
                                       "--normal", str(tmp_path / "rock_normal.png"), "--json"])
     assert result.exit_code == 0, result.output
@@ -128,7 +129,7 @@ def test_info_normal_names_a_one_channel_normal_map(tmp_path):
     from surfmaps.cli.main import cli
 
     height, _, _ = analytic_field(16)
-    io.write_image(tmp_path / "h.png", height, bits=8)
+    images.write_image(tmp_path / "h.png", height, bits=8)
     result = CliRunner().invoke(cli, ["info", str(tmp_path / "h.png"), "--normal",
                                       str(tmp_path / "h.png")])
     assert result.exit_code == 1
@@ -150,7 +151,7 @@ def non_separable_normals(size=128, convention="opengl"):
 
 @pytest.mark.parametrize("convention", ["opengl", "directx"])
 def test_green_check_tells_the_convention_of_a_non_separable_map(convention):
-    from surfmaps.normal_fit import check_green_convention
+    from surfmaps.maps.normal_fit import check_green_convention
 
     check = check_green_convention(non_separable_normals(convention=convention))
     assert check.convention == convention
@@ -159,7 +160,7 @@ def test_green_check_tells_the_convention_of_a_non_separable_map(convention):
 
 
 def test_green_check_gives_no_verdict_on_flat_or_separable_maps():
-    from surfmaps.normal_fit import check_green_convention
+    from surfmaps.maps.normal_fit import check_green_convention
 
     flat = np.zeros((32, 32, 3), np.float32)
     flat[..., 2] = 1
@@ -173,8 +174,8 @@ def test_green_check_gives_no_verdict_on_flat_or_separable_maps():
 
 @pytest.mark.skipif(not PARALLAX_CUBE.is_dir(), reason="peer data ../shared/peer-data absent")
 def test_green_check_reads_bevy_normal_map_as_opengl():
-    from surfmaps.normal_fit import check_green_convention
+    from surfmaps.maps.normal_fit import check_green_convention
 
-    shipped = normals.decode(io.read_image(PARALLAX_CUBE / "cube_normal.png").pixels[..., :3])
+    shipped = normals.decode(images.read_image(PARALLAX_CUBE / "cube_normal.png").pixels[..., :3])
     assert check_green_convention(shipped).convention == "opengl"
     assert check_green_convention(normals.flip_green(shipped)).convention == "directx"

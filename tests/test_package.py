@@ -14,9 +14,9 @@ from conftest import REPO
 def test_library_imports_neither_click_nor_moderngl():
     # ARCHITECTURE.md: `import surfmaps` (and every non-render module) pulls in neither the CLI
     # toolkit nor the OpenGL binding, so the library works where there is no driver.
-    code = ("import sys, surfmaps, surfmaps.io, surfmaps.normals, surfmaps.packing, "
-            "surfmaps.convert, surfmaps.batch, surfmaps.materials, surfmaps.plan, "
-            "surfmaps.meshes, surfmaps.tangents, surfmaps.silhouette, surfmaps.bake.scene; "
+    code = ("import sys, surfmaps, surfmaps.files.images, surfmaps.maps.normals, surfmaps.maps.packing, "
+            "surfmaps.maps.convert, surfmaps.batch, surfmaps.material.records, surfmaps.material.plan, "
+            "surfmaps.mesh.meshes, surfmaps.mesh.tangents, surfmaps.mesh.silhouette, surfmaps.bake.scene; "
             "bad = [m for m in ('click', 'moderngl') if m in sys.modules]; "
             "print(bad); sys.exit(1 if bad else 0)")
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from conftest import sine_field
-from surfmaps import normals, packing
+from surfmaps.maps import normals, packing
 from surfmaps.errors import UsageError
 
 

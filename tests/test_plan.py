@@ -6,9 +6,9 @@ import re
 
 import pytest
 
-from surfmaps import plan
+from surfmaps.material import plan
 from surfmaps.errors import UsageError
-from surfmaps.materials import METHODS, PARALLAX_METHODS, Material, Scene, SceneMesh
+from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material, Scene, SceneMesh
 
 
 def material(method, **kw):
@@ -100,20 +100,20 @@ def test_every_name_has_a_glsl_type_and_frame_uniforms_are_not_baked():
 
 
 def test_glsl_types_match_the_bundled_shader_declarations():
-    from surfmaps.render import shaders
+    from surfmaps.render import shader_sources
 
     declared = {}
-    for name in (shaders.VERTEX_FILE, shaders.FRAGMENT_FILE):
+    for name in (shader_sources.VERTEX_FILE, shader_sources.FRAGMENT_FILE):
         for kind, glsl_type, var, array in re.findall(
                 r"^\s*(uniform|in)\s+(\w+)\s+([ua]_\w+)\s*(\[[^\]]*\])?\s*;",
-                shaders.load_source(name), re.M):
+                shader_sources.load_source(name), re.M):
             declared[var] = glsl_type + ("[]" if array else "")
     for var, glsl_type in declared.items():
         assert plan.GLSL_TYPES[var] == glsl_type, var
 
 
 def scene_of(*pairs, lights=1):
-    from surfmaps.materials import PointLight
+    from surfmaps.material.records import PointLight
 
     materials = {}
     for name, m in pairs:

@@ -12,7 +12,8 @@ import pytest
 from click.testing import CliRunner
 
 from conftest import SAMPLES
-from surfmaps import _png, io, normals, packing
+from surfmaps.files import png as _png, images
+from surfmaps.maps import normals, packing
 from surfmaps.cli.main import cli
 from surfmaps.errors import UsageError
 
@@ -86,8 +87,8 @@ def _idat_stream(data: bytes) -> tuple[bytes, bytes]:
 def _decoded_by_every_reader(path, shape):
     """The samples as OpenImageIO (libpng), OpenCV (its own libpng) and Pillow decode them."""
     channels = shape[2]
-    oiio = io.read_image(path)
-    yield "oiio", io.quantize(oiio.pixels, oiio.bits)
+    oiio = images.read_image(path)
+    yield "oiio", images.quantize(oiio.pixels, oiio.bits)
     cv = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)  # BGR(A); gray+alpha comes as BGRA
     cv = cv.reshape(shape[0], shape[1], -1)
     order = {1: [0], 2: [0, 3], 3: [2, 1, 0], 4: [2, 1, 0, 3]}[channels]
@@ -199,25 +200,25 @@ def test_mixed_stripes_get_paeth_and_repeated_rows_get_up(every_row):
 
 def test_default_level_is_smaller_than_the_unfiltered_zlib_writer(tmp_path):
     # The writer this replaced: filter type None on every row, zlib level 1 (the old default).
-    height, _ = io.read_height(SAMPLES / "bricks_height.png")
+    height, _ = images.read_height(SAMPLES / "bricks_height.png")
     packed = packing.height_to_packed(height, normals.NormalOptions(), bits=8)
     rows = np.zeros((packed.shape[0], 1 + packed.shape[1] * 4), np.uint8)
     rows[:, 1:] = packed.reshape(packed.shape[0], -1)
     old_idat = len(zlib.compress(rows.tobytes(), 1))
     path = tmp_path / "p.png"
-    io.write_image(path, packed, bits=8)
+    images.write_image(path, packed, bits=8)
     assert os.path.getsize(path) < 0.8 * old_idat  # 0.59 when this test was written
 
 
 def test_write_image_rejects_a_level_out_of_range(tmp_path):
     with pytest.raises(UsageError, match="0 to 9"):
-        io.write_image(tmp_path / "x.png", np.zeros((2, 2)), png_compression=10)
+        images.write_image(tmp_path / "x.png", np.zeros((2, 2)), png_compression=10)
     assert not os.listdir(tmp_path)
 
 
 def test_png_level_option_reaches_the_file(tmp_path):
     height = tmp_path / "h.png"
-    io.write_image(height, np.random.default_rng(5).random((40, 40)).astype(np.float32), bits=16)
+    images.write_image(height, np.random.default_rng(5).random((40, 40)).astype(np.float32), bits=16)
     sizes = {}
     for level in (0, 9):
         out = tmp_path / f"n{level}.png"

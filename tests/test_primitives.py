@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from surfmaps import primitives, tangents
+from surfmaps.mesh import primitives, tangents
 
 ALL = [primitives.quad(), primitives.cube(), primitives.cylinder(), primitives.cylinder(5),
        primitives.uv_sphere(), primitives.uv_sphere(3, 4)]

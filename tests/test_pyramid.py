@@ -1,9 +1,9 @@
-"""The max pyramid (surfmaps.pyramid) bounds the GL_LINEAR + GL_REPEAT field conservatively."""
+"""The max pyramid (surfmaps.maps.pyramid) bounds the GL_LINEAR + GL_REPEAT field conservatively."""
 
 import numpy as np
 import pytest
 
-from surfmaps import pyramid
+from surfmaps.maps import pyramid
 from surfmaps.errors import UsageError
 from surfmaps.reference.sampling import bilinear
 

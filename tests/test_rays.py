@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from scipy.stats import binom
 
-from surfmaps.materials import Material
+from surfmaps.material.records import Material
 from surfmaps.reference import methods as reference
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import budget, measure, metrics, rays

@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from surfmaps.materials import MAXMIP_ITERATIONS, Camera, Material, PointLight
+from surfmaps.material.records import MAXMIP_ITERATIONS, Camera, Material, PointLight
 from surfmaps.reference import parallax as ref
 from surfmaps.reference import quad_view, render_reference
 from surfmaps.reference.sampling import SurfaceSampler, bilinear

@@ -21,8 +21,8 @@ import numpy as np
 import pytest
 
 from conftest import error_of, write
-from surfmaps import plan
-from surfmaps.materials import Material, load_material, load_scene
+from surfmaps.material import plan
+from surfmaps.material.records import Material, load_material, load_scene
 from surfmaps.reference import parallax as ref
 from surfmaps.reference.sampling import SurfaceSampler
 
@@ -244,13 +244,13 @@ def test_plan_has_the_uniform_only_for_relief_with_a_tolerance():
 
 @pytest.mark.skipif(shutil.which("glslangValidator") is None, reason="glslang-tools not installed")
 def test_tolerance_variants_compile_offline_with_glslang(tmp_path):
-    from surfmaps.render import shaders
+    from surfmaps.render import shader_sources
 
     paths = []
     for index, material in enumerate((_relief(0.1), _relief(0.1, shadows=True,
                                                             silhouettes=True))):
         for study in (False, True):
-            sources = shaders.sources_for_plan(plan.needs(material, 2), study=study)
+            sources = shader_sources.sources_for_plan(plan.needs(material, 2), study=study)
             for stage, text in (("vert", sources.vertex), ("frag", sources.fragment)):
                 path = tmp_path / f"tol_{index}_{int(study)}.{stage}"
                 path.write_text(text)
@@ -269,12 +269,12 @@ def _gl_or_skip():
 
 @pytest.mark.gl
 def test_program_declares_exactly_the_plan_uniforms():
-    from surfmaps.render import shaders
+    from surfmaps.render import shader_sources
 
     ctx = _gl_or_skip()
     for material in (_relief(0.1), _relief(None), _relief(0.1, shadows=True, silhouettes=True)):
         p = plan.needs(material, light_count=2)
-        names = set(shaders.compile_program(ctx, p.defines))
+        names = set(shader_sources.compile_program(ctx, p.defines))
         assert names - set(p.attributes) == set(p.uniforms), material
 
 
@@ -336,7 +336,7 @@ def test_glsl_stays_finite_at_extreme_views():
     """The tilted-frame views of tests/test_render_stability.py: V.z from 1 down to 0 and
     below, where the bracket is 0 (straight down) or huge (the horizon)."""
     _gl_or_skip()
-    from surfmaps.materials import Camera, PointLight
+    from surfmaps.material.records import Camera, PointLight
     from surfmaps.render import preview
 
     camera = Camera(position=(0.0, 0.0, 40.0), fov_deg=2.8)
@@ -357,15 +357,15 @@ def test_glsl_stays_finite_at_extreme_views():
 # --- bake round trip --------------------------------------------------------------------------
 
 def test_bake_carries_the_tolerance_and_reads_it_back(tmp_path):
-    from surfmaps import io
-    from surfmaps import gltf_read
+    from surfmaps.files import images
+    from surfmaps.material import gltf_read
     from surfmaps.bake import osg
     from surfmaps.bake.scene import bake_scene
-    from surfmaps.materials import PointLight, Scene, SceneMesh
+    from surfmaps.material.records import PointLight, Scene, SceneMesh
 
     row, col = np.mgrid[0:32, 0:32].astype(np.float32)
     height_path = str(tmp_path / "wave_height.png")
-    io.write_image(height_path, 0.5 + 0.4 * np.sin(2 * np.pi * col / 32) *
+    images.write_image(height_path, 0.5 + 0.4 * np.sin(2 * np.pi * col / 32) *
                    np.cos(2 * np.pi * row / 32), bits=16)
     materials = {"tol": _relief(0.25, height_map=height_path, refinement=6),
                  "fixed": replace(_relief(None, height_map=height_path, refinement=6),

@@ -12,8 +12,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from surfmaps import normals
-from surfmaps.materials import Camera, Material, PointLight
+from surfmaps.maps import normals
+from surfmaps.material.records import Camera, Material, PointLight
 from surfmaps.render import camera as cameras
 from surfmaps.render import context, preview
 
@@ -159,10 +159,10 @@ def test_missing_inputs_are_usage_errors():
 @pytest.mark.skipif(not list(SAMPLES.glob("*_height.png")), reason="no sample textures")
 def test_each_sample_material_renders_a_plausible_picture():
     """Not blank, not saturated, lit where the light is (the half toward it is brighter)."""
-    from surfmaps import io
+    from surfmaps.files import images
 
     for path in sorted(SAMPLES.glob("*_height.png")):
-        height, _ = io.read_height(path)
+        height, _ = images.read_height(path)
         height = height[::4, ::4]  # 128² keeps the test fast
         m = Material(name=path.stem, method="pom", scale=0.05, shadows=True)
         surface = preview.surface_map_from_height(height, m.scale)
@@ -193,7 +193,7 @@ def test_contact_sheet_places_methods_side_by_side():
 
 
 def test_scene_renders_every_mesh_with_its_material(tmp_path):
-    from surfmaps.materials import Scene, SceneMesh
+    from surfmaps.material.records import Scene, SceneMesh
 
     height = gaussian_bump(32, 5.0)
     scene = Scene(

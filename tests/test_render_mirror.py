@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from surfmaps.materials import Camera, Material, PointLight
+from surfmaps.material.records import Camera, Material, PointLight
 from surfmaps.render import context, preview
 
 MODEL = (Path(__file__).resolve().parents[2] / "shared" / "peer-data" / "khronos"
@@ -33,7 +33,8 @@ MATERIAL = Material(name="mirror", method="normal", specular=(0.0, 0.0, 0.0),
 def model():
     import pygltflib
 
-    from surfmaps import io, meshes
+    from surfmaps.files import images
+    from surfmaps.mesh import meshes
 
     gltf = pygltflib.GLTF2().load(str(MODEL))
     texture = gltf.textures[gltf.materials[0].normalTexture.index]
@@ -43,7 +44,7 @@ def model():
     try:
         with os.fdopen(handle, "wb") as out:
             out.write(data)
-        normal_map = io.read_image(name).pixels[..., :3]
+        normal_map = images.read_image(name).pixels[..., :3]
     finally:
         os.remove(name)
     mesh = meshes.load(str(MODEL))[0]

@@ -19,7 +19,7 @@ import pytest
 
 from conftest import SAMPLES, sine_field
 from surfmaps import validate
-from surfmaps.materials import METHODS, PARALLAX_METHODS, Material, PointLight
+from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material, PointLight
 from surfmaps.render import context, preview
 
 pytestmark = pytest.mark.skipif(not context.available(),
@@ -90,12 +90,12 @@ SAMPLE_METHODS = {"bricks": ("pom", True), "cobblestones": ("relief", True),
 
 @pytest.mark.parametrize("sample", list(SAMPLE_METHODS))
 def test_sample_material_matches_reference(sample):
-    from surfmaps import io
+    from surfmaps.files import images
 
     path = SAMPLES / f"{sample}_height.png"
     if not path.exists():
         pytest.skip(f"{path} not present")
-    height, _ = io.read_height(path)
+    height, _ = images.read_height(path)
     method, shadows = SAMPLE_METHODS[sample]
     m = Material(name=sample, method=method, scale=0.04, shadows=shadows)
     _check(m, height[::4, ::4])

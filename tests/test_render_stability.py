@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pytest
 
-from surfmaps.materials import NORMAL_MAPPED_METHODS, Camera, Material, PointLight
+from surfmaps.material.records import NORMAL_MAPPED_METHODS, Camera, Material, PointLight
 from surfmaps.render import context, preview
 
 pytestmark = pytest.mark.skipif(not context.available(),

@@ -1,4 +1,4 @@
-"""surfmaps.resources: the one resource policy (issue 16.1), unit-level and through the CLI.
+"""surfmaps.files.resources: the one resource policy (issue 16.1), unit-level and through the CLI.
 
 Every hostile reference must be refused with one line, exit 1, and the same message whether
 the target exists or not; a FIFO must not hang the reader.
@@ -15,7 +15,7 @@ import sys
 import pytest
 from click.testing import CliRunner
 
-from surfmaps import resources
+from surfmaps.files import resources
 from surfmaps.cli.main import cli
 from surfmaps.errors import ResourceError
 

@@ -1,4 +1,4 @@
-"""Node transforms (surfmaps.scene_graph) against hand-computed matrices and trimesh's graph."""
+"""Node transforms (surfmaps.mesh.scene_graph) against hand-computed matrices and trimesh's graph."""
 
 from __future__ import annotations
 
@@ -9,9 +9,9 @@ import os
 import numpy as np
 import pytest
 
-from surfmaps import meshes, scene_graph
+from surfmaps.mesh import meshes, scene_graph
 from surfmaps.errors import MeshError, MaterialError
-from surfmaps.materials import load_scene
+from surfmaps.material.records import load_scene
 
 KHRONOS = "/work/shared/peer-data/khronos"
 # float64 compositions of a few exact rotations: equal to ~1e-15; 1e-12 leaves room.

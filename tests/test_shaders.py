@@ -10,10 +10,10 @@ import sys
 
 import pytest
 
-from surfmaps import plan
+from surfmaps.material import plan
 from surfmaps.errors import ShaderCompileError, UsageError
-from surfmaps.materials import METHODS, PARALLAX_METHODS, Material
-from surfmaps.render import shaders
+from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material
+from surfmaps.render import shader_sources
 
 
 def _material(method, shadows=False, silhouettes=False, base=False):
@@ -22,7 +22,7 @@ def _material(method, shadows=False, silhouettes=False, base=False):
 
 
 def test_defines_go_right_after_version_with_line_directive():
-    text = shaders.specialise("#version 330 core\nvoid main() {}\n",
+    text = shader_sources.specialise("#version 330 core\nvoid main() {}\n",
                               {"B": None, "A": 3})
     assert text.splitlines() == ["#version 330 core", "#define A 3", "#define B", "#line 2",
                                  "void main() {}"]
@@ -30,26 +30,26 @@ def test_defines_go_right_after_version_with_line_directive():
 
 def test_specialise_refuses_a_source_without_version_and_bad_names():
     with pytest.raises(UsageError):
-        shaders.specialise("void main() {}\n", {})
+        shader_sources.specialise("void main() {}\n", {})
     with pytest.raises(UsageError):
-        shaders.define_lines({"NOT VALID": None})
+        shader_sources.define_lines({"NOT VALID": None})
 
 
 def test_sources_for_plan_carry_the_plan_defines():
     p = plan.needs(_material("pom", shadows=True), light_count=3)
-    sources = shaders.sources_for_plan(p)
+    sources = shader_sources.sources_for_plan(p)
     for name, value in p.defines.items():
         line = f"#define {name}" if value is None else f"#define {name} {value}"
         assert line in sources.vertex.splitlines()
         assert line in sources.fragment.splitlines()
-    assert shaders.STUDY_MODE not in sources.defines
-    assert "#define STUDY_MODE" in shaders.sources_for_plan(p, study=True).fragment
+    assert shader_sources.STUDY_MODE not in sources.defines
+    assert "#define STUDY_MODE" in shader_sources.sources_for_plan(p, study=True).fragment
     with pytest.raises(UsageError):
-        shaders.sources_for_plan(p, glsl="120")
+        shader_sources.sources_for_plan(p, glsl="120")
 
 
 def test_import_surfmaps_render_modules_does_not_import_moderngl():
-    code = ("import sys, surfmaps, surfmaps.render.shaders, surfmaps.render.preview, "
+    code = ("import sys, surfmaps, surfmaps.render.shader_sources, surfmaps.render.preview, "
             "surfmaps.reference, surfmaps.validate; "
             "sys.exit(1 if 'moderngl' in sys.modules else 0)")
     assert subprocess.run([sys.executable, "-c", code]).returncode == 0
@@ -71,7 +71,7 @@ def test_every_variant_compiles_offline_with_glslang(tmp_path):
         p = plan.needs(_material(method, shadows, silhouettes, base=index % 2 == 0), lights,
                        lighting=lighting)
         for study in (False, True):
-            sources = shaders.sources_for_plan(p, study=study)
+            sources = shader_sources.sources_for_plan(p, study=study)
             for stage, text in (("vert", sources.vertex), ("frag", sources.fragment)):
                 path = tmp_path / f"{method}_{index}_{int(study)}.{stage}"
                 path.write_text(text)
@@ -100,7 +100,7 @@ def test_program_declares_exactly_the_plan_names(ctx, method):
         options.append((True, True, True))
     for shadows, silhouettes, base in options:
         p = plan.needs(_material(method, shadows, silhouettes, base), light_count=2)
-        program = shaders.compile_program(ctx, p.defines)
+        program = shader_sources.compile_program(ctx, p.defines)
         names = set(program)
         assert names - set(p.attributes) == set(p.uniforms), (method, shadows)
         active = names & {"a_position", "a_normal", "a_uv", "a_tangent"}
@@ -111,37 +111,37 @@ def test_program_declares_exactly_the_plan_names(ctx, method):
 def test_binormal_attribute_variant_links(ctx):
     p = plan.needs(_material("pom"), 1, target="osgt", binormal=True)
     assert "a_binormal" in p.attributes
-    program = shaders.compile_program(ctx, p.defines)
+    program = shader_sources.compile_program(ctx, p.defines)
     assert "a_binormal" in set(program)
 
 
 def test_compile_error_carries_file_defines_and_driver_log(ctx):
     defines = {"LIGHT_COUNT": "not_a_number", "SPECULAR_BLINN": None}
     with pytest.raises(ShaderCompileError) as info:
-        shaders.compile_program(ctx, defines)
+        shader_sources.compile_program(ctx, defines)
     error = info.value
-    assert error.path == shaders.FRAGMENT_FILE
+    assert error.path == shader_sources.FRAGMENT_FILE
     assert error.defines["LIGHT_COUNT"] == "not_a_number"
     assert error.log and error.exit_code == 1
 
 
 def test_compile_cache_returns_the_same_program(ctx):
     p = plan.needs(_material("steep"), 1)
-    first = shaders.compile_program(ctx, p.defines)
-    assert shaders.compile_program(ctx, dict(p.defines)) is first
-    assert shaders.compile_program(ctx, p.defines, study=True) is not first
+    first = shader_sources.compile_program(ctx, p.defines)
+    assert shader_sources.compile_program(ctx, dict(p.defines)) is first
+    assert shader_sources.compile_program(ctx, p.defines, study=True) is not first
 
 
 def test_bundled_sources_load_through_importlib_resources():
-    for name in (shaders.VERTEX_FILE, shaders.FRAGMENT_FILE):
-        assert shaders.load_source(name).startswith("#version 330 core")
+    for name in (shader_sources.VERTEX_FILE, shader_sources.FRAGMENT_FILE):
+        assert shader_sources.load_source(name).startswith("#version 330 core")
     with pytest.raises(UsageError):
-        shaders.load_source("missing.glsl")
+        shader_sources.load_source("missing.glsl")
 
 
 def test_fragment_loops_sample_with_explicit_gradients():
     """Inside loops only textureGrad/textureLod may sample (docs/conventions.md)."""
-    text = shaders.load_source(shaders.FRAGMENT_FILE)
+    text = shader_sources.load_source(shader_sources.FRAGMENT_FILE)
     assert "texture(" not in text.replace("textureGrad(", "").replace("textureLod(", "")
 
 

@@ -7,9 +7,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from surfmaps import primitives, silhouette
+from surfmaps.mesh import primitives, silhouette
 from surfmaps.errors import MeshError, UsageError
-from surfmaps.meshes import Mesh
+from surfmaps.mesh.meshes import Mesh
 
 
 def mesh(positions, uvs, faces, material=None, name="m"):

@@ -7,12 +7,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from surfmaps import srgb
-from surfmaps.materials import Camera, Material, PointLight
+from surfmaps.files import srgb
+from surfmaps.material.records import Camera, Material, PointLight
 from surfmaps.reference import render_reference
 from surfmaps.render import camera as cameras
 from surfmaps.render import context, preview
-from surfmaps.surface import base_color_codes, base_color_linear
+from surfmaps.material.surface import base_color_codes, base_color_linear
 
 needs_gl = pytest.mark.skipif(not context.available(),
                               reason="no OpenGL 3.3 context (EGL) on this machine")

@@ -15,8 +15,9 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps import _png, convert, io, normals, streaming
-from surfmaps import seams as seams_module
+from surfmaps.files import png as _png, images
+from surfmaps.maps import convert, normals, streaming
+from surfmaps.maps import seams as seams_module
 from surfmaps.cli.main import cli
 from surfmaps.errors import ImageReadError
 from test_png import _decoded_by_every_reader, _idat_stream
@@ -36,7 +37,7 @@ def _height_file(folder, channels=1, bits=16, shape=(113, 97), seed=1):
     height[40:60] = height[40:41]  # flat rows: the filter choices differ from noise there
     pixels = np.dstack([height, 1 - height]) if channels == 2 else height
     path = folder / f"h{channels}_{bits}.png"
-    io.write_image(path, pixels, bits=bits)
+    images.write_image(path, pixels, bits=bits)
     return path
 
 
@@ -48,7 +49,7 @@ def _convert_both_ways(tmp_path, source, options, bits, invert):
         result = convert.height_to_maps(source, normal_path=normal, packed_path=packed,
                                         options=options, bits=bits, invert=invert, stream=stream)
         assert ("write" in result.seconds) == stream  # the path taken is the one asked for
-        outputs[tag] = [io.read_image(path) for path in (normal, packed)]
+        outputs[tag] = [images.read_image(path) for path in (normal, packed)]
     return outputs
 
 
@@ -81,7 +82,7 @@ def test_streamed_png_is_standard_and_deterministic(tmp_path, small_bands):
     assert first.read_bytes() == second.read_bytes()  # whatever order the bands finished in
     staged = tmp_path / "staged.png"
     convert.height_to_maps(source, packed_path=staged, stream=False)
-    codes = io.quantize(io.read_image(staged).pixels, 8)
+    codes = images.quantize(images.read_image(staged).pixels, 8)
     for reader, decoded in _decoded_by_every_reader(first, codes.shape):
         assert np.array_equal(decoded, codes), reader
     # Row 0 is the stored lead band (filter None: it waits for the map's last rows); every
@@ -119,7 +120,7 @@ def test_a_truncated_file_writes_nothing(tmp_path, small_bands):
 def test_applies_to_large_integer_gray_files_only(change, expected):
     fields = dict(width=4096, height=2048, channels=1, sample_type="uint16", bits=16, path="h")
     fields.update(change)
-    header = io.ImageHeader(**fields)
+    header = images.ImageHeader(**fields)
     assert streaming.applies(header, normals.NormalOptions(), ["p.png"], 8) is expected
     assert streaming.applies(header, normals.NormalOptions(edges="auto"), ["p.png"], 8) is expected
     assert not streaming.applies(header, normals.NormalOptions(), ["p.tif"], 8)
@@ -144,9 +145,9 @@ def test_commands_take_the_streamed_path_on_a_large_map(tmp_path, small_bands, m
                                 catch_exceptions=False)
     assert result.exit_code == 0, result.output
     assert calls == [1]
-    streamed = io.read_image(out).pixels
+    streamed = images.read_image(out).pixels
     assert streamed.shape[2] == (4 if command == "pack" else 3)
-    assert np.array_equal(streamed, io.read_image(staged).pixels)
+    assert np.array_equal(streamed, images.read_image(staged).pixels)
 
 
 def test_png_bands_encoded_out_of_order_decode_exactly(tmp_path, monkeypatch):
@@ -171,10 +172,10 @@ def test_png_bands_encoded_out_of_order_decode_exactly(tmp_path, monkeypatch):
 
 def test_image_rows_put_together_equal_read_image(tmp_path):
     source = _height_file(tmp_path, channels=2, bits=8, shape=(37, 29))
-    with io.ImageRows(source) as rows:
+    with images.ImageRows(source) as rows:
         assert (rows.header.width, rows.header.height, rows.header.channels) == (29, 37, 2)
         bands = [rows.read(start, min(37, start + 5)) for start in range(0, 37, 5)]
-    assert np.array_equal(np.concatenate(bands), io.read_image(source).pixels)
+    assert np.array_equal(np.concatenate(bands), images.read_image(source).pixels)
 
 
 def _auto_case(tmp_path, kind):
@@ -193,7 +194,7 @@ def _auto_case(tmp_path, kind):
         "misleading top": periodic + np.where((y < 2) & (x == 0), np.float32(0.45), 0),
     }[kind]
     path = tmp_path / "auto.png"
-    io.write_image(path, height.astype(np.float32), bits=16)
+    images.write_image(path, height.astype(np.float32), bits=16)
     return path
 
 
@@ -212,7 +213,7 @@ def test_auto_edges_match_the_staged_choice(tmp_path, small_bands, monkeypatch, 
         out = tmp_path / f"p{stream}.png"
         results[stream] = convert.height_to_maps(source, packed_path=out, options=options,
                                                  stream=stream)
-        results[stream].pixels = io.read_image(out).pixels
+        results[stream].pixels = images.read_image(out).pixels
     staged, streamed = results[False], results[True]
     assert staged.options["edges"] == streamed.options["edges"] == edges
     assert streamed.seconds["redone"] == redone  # the guess was wrong exactly where expected

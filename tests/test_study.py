@@ -203,9 +203,9 @@ def test_report_writes_json_markdown_and_plots(tmp_path):
     text = (tmp_path / "out" / "report.md").read_text()
     assert "## smooth, scale 0.05" in text and "| pom-32 |" in text
     assert "## Stiff and extreme cases" in text and "**FAIL**" not in text
-    from surfmaps import io
+    from surfmaps.files import images
 
-    image = io.read_image(tmp_path / "out" / "pareto_smooth_s0.05.png")
+    image = images.read_image(tmp_path / "out" / "pareto_smooth_s0.05.png")
     assert image.pixels.shape[2] == 3 and image.pixels.shape[1] == 2 * 360
 
 

@@ -9,10 +9,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from surfmaps import meshes, primitives, tangents
+from surfmaps.mesh import meshes, primitives, tangents
 from surfmaps.errors import MeshError, UsageError
-from surfmaps.meshes import Mesh
-from surfmaps.tangents import TangentOptions
+from surfmaps.mesh.meshes import Mesh
+from surfmaps.mesh.tangents import TangentOptions
 
 KHRONOS = Path(__file__).resolve().parents[1].parent / "shared" / "peer-data" / "khronos"
 MODELS = ("NormalTangentTest", "NormalTangentMirrorTest")

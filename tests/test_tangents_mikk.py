@@ -20,9 +20,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from surfmaps import gltf_document, meshes, primitives, resources, tangents
-from surfmaps.meshes import Mesh
-from surfmaps.tangents import TangentOptions
+from surfmaps.gltf import document as gltf_document
+from surfmaps.mesh import meshes, primitives, tangents
+from surfmaps.files import resources
+from surfmaps.mesh.meshes import Mesh
+from surfmaps.mesh.tangents import TangentOptions
 
 KHRONOS = Path(__file__).resolve().parents[1].parent / "shared" / "peer-data" / "khronos"
 MIKK = Path(__file__).resolve().parent / "peers" / "mikktspace"
@@ -303,7 +305,7 @@ def test_chunks_and_threads_change_no_bit(monkeypatch):
     # Every per-corner value is elementwise and every group sum adds in corner order, so the
     # result must be bit-identical for any chunk size and thread count (exact comparison: a
     # chunk boundary or a race would show as a differing bit, or as a wrong group).
-    from surfmaps import tangents_common, tangents_mikk, tangents_mikk_graph
+    from surfmaps.mesh.tangents import (common as tangents_common, mikk as tangents_mikk, mikk_graph as tangents_mikk_graph)
 
     positions, normals, uvs, faces = _awkward_mesh()
     reference = tangents_mikk.mikktspace(positions, normals, uvs, faces)
@@ -322,7 +324,7 @@ def test_chunks_and_threads_change_no_bit(monkeypatch):
 def test_weld_groups_rows_like_numpy_unique():
     # _row_ids (the weld's grouping) against np.unique of the rows: many exact duplicates, rows
     # that differ in one bit, and −0 against +0 (equal for the weld, like MikkTSpace's ==).
-    from surfmaps.tangents_common import _row_ids, weld_ids
+    from surfmaps.mesh.tangents.common import _row_ids, weld_ids
 
     rng = np.random.default_rng(5)
     rows = rng.integers(0, 40, (3000, 3)).astype(np.float32) / 8

@@ -12,10 +12,11 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps import io, validate
+from surfmaps.files import images
+from surfmaps import validate
 from surfmaps.cli.main import cli
 from surfmaps.errors import ValidationFailedError
-from surfmaps.materials import Material
+from surfmaps.material.records import Material
 from surfmaps.render import context, preview
 
 needs_gl = pytest.mark.skipif(not context.available(),
@@ -31,7 +32,7 @@ def height_file(tmp_path):
     path = tmp_path / "bump_height.png"
     row, col = np.mgrid[0:32, 0:32]
     height = 0.5 + 0.4 * np.sin(2 * np.pi * col / 32) * np.cos(2 * np.pi * row / 16)
-    io.write_image(path, height.astype(np.float32), bits=16)
+    images.write_image(path, height.astype(np.float32), bits=16)
     return path
 
 
@@ -146,7 +147,7 @@ def test_preview_command_writes_a_picture_and_a_sheet(height_file, tmp_path):
     result = run("preview", height_file, "-o", out, "--size", "64x48", "--view", "30,15",
                  "--lights", "3", "--json")
     assert result.exit_code == 0, result.output
-    picture = io.read_image(out).pixels
+    picture = images.read_image(out).pixels
     assert picture.shape[:2] == (48, 64) and 0.02 < picture.mean() < 0.98
     entry = json.loads(result.stdout)[0]
     assert entry["frames"][0]["defines"]["LIGHT_COUNT"] == 3
@@ -154,9 +155,9 @@ def test_preview_command_writes_a_picture_and_a_sheet(height_file, tmp_path):
     sheet = tmp_path / "sheet.png"
     result = run("preview", height_file, "-o", sheet, "--size", "32", "--sheet", "-q")
     assert result.exit_code == 0, result.output
-    from surfmaps.materials import METHODS
+    from surfmaps.material.records import METHODS
 
-    assert io.read_image(sheet).pixels.shape[1] == len(METHODS) * 36 - 4
+    assert images.read_image(sheet).pixels.shape[1] == len(METHODS) * 36 - 4
 
 
 def test_preview_command_rejects_bad_sizes_and_views(height_file, tmp_path):
@@ -180,7 +181,7 @@ def test_previews_of_a_kept_report_are_written(tmp_path):
     paths = validate.write_previews(report, tmp_path)
     assert [os.path.basename(p) for p in paths] == [
         "smooth_preview_90_0.png", "smooth_preview_45_30.png", "smooth_preview_10_0.png"]
-    assert io.read_image(paths[0]).pixels.shape[:2] == (32, 32)
+    assert images.read_image(paths[0]).pixels.shape[:2] == (32, 32)
     assert "images" not in report.as_dict()
 
 
@@ -208,7 +209,7 @@ position = [0.0, 0.0, 5.0]
     result = run("preview", scene, "-o", out, "--size", "64x32", "--json")
     assert result.exit_code == 0, result.output
     assert json.loads(result.stdout)[0]["output"] == str(out)
-    picture = io.read_image(out).pixels
+    picture = images.read_image(out).pixels
     assert picture.shape[:2] == (32, 64)
     assert picture[:, :32].max() > 0.1 and picture[:, 32:].max() > 0.1
     result = run("validate", scene, "--size", "40", "--json")

@@ -9,5 +9,5 @@
   ``summary(text)`` that reads every written field back for comparison after an osgconv trip.
 - ``surfmaps.bake.textures``: each distinct plan.TextureSource baked to one PNG.
 
-What each material gets is decided in ``surfmaps.plan`` only.
+What each material gets is decided in ``surfmaps.material.plan`` only.
 """

@@ -1,7 +1,7 @@
 """Mesh inputs of a bake: primitives, mesh files, tangents and UV bounds, by name.
 
-Thin adapters over surfmaps.primitives, surfmaps.meshes, surfmaps.tangents and
-surfmaps.silhouette (docs/conventions.md: UVs v up, tangent (V, 4) with w = ±1,
+Thin adapters over surfmaps.mesh.primitives, surfmaps.mesh.meshes, surfmaps.mesh.tangents and
+surfmaps.mesh.silhouette (docs/conventions.md: UVs v up, tangent (V, 4) with w = ±1,
 bitangent = w·cross(N, T)).
 """
 
@@ -9,34 +9,34 @@ from __future__ import annotations
 
 import numpy as np
 
-from surfmaps import meshes, primitives, scene_graph, silhouette, tangents
-from surfmaps.meshes import Mesh
+from surfmaps.mesh import meshes, primitives, scene_graph, silhouette, tangents
+from surfmaps.mesh.meshes import Mesh
 
 
 
 def primitive(name: str) -> Mesh:
-    """A built-in mesh: "quad", "cube", "cylinder" or "sphere" (see surfmaps.primitives)."""
+    """A built-in mesh: "quad", "cube", "cylinder" or "sphere" (see surfmaps.mesh.primitives)."""
     mesh = primitives.BUILDERS[name]()
     mesh.name = mesh.name or name
     return mesh
 
 
 def load_meshes(path: str, policy=None) -> list[Mesh]:
-    """Every triangle mesh of a mesh file (surfmaps.meshes.load; policy: the
-    surfmaps.resources.ResourcePolicy its glTF buffers must satisfy, default from ``path``)."""
+    """Every triangle mesh of a mesh file (surfmaps.mesh.meshes.load; policy: the
+    surfmaps.files.resources.ResourcePolicy its glTF buffers must satisfy, default from ``path``)."""
     return list(meshes.load(path, policy=policy))
 
 
 def load_placed(path: str, policy=None) -> list[meshes.PlacedMesh]:
     """Every mesh of a mesh file with its world matrix from the file's node hierarchy
-    (surfmaps.meshes.load_placed; policy: the surfmaps.resources.ResourcePolicy its glTF
+    (surfmaps.mesh.meshes.load_placed; policy: the surfmaps.files.resources.ResourcePolicy its glTF
     buffers must satisfy, default from ``path``)."""
     return meshes.load_placed(path, policy=policy)
 
 
 def placed(mesh: Mesh, matrix: np.ndarray) -> Mesh:
     """``mesh`` with its vertices moved by the (4, 4) affine ``matrix``: positions by it,
-    normals by its inverse transpose (re-normalised; surfmaps.scene_graph), file tangents
+    normals by its inverse transpose (re-normalised; surfmaps.mesh.scene_graph), file tangents
     dropped (the bake recomputes them on the placed geometry); a mirroring matrix (det < 0)
     reverses the winding so front faces stay counter-clockwise. The identity returns
     ``mesh`` itself. A singular matrix (a zero scale) is refused by the scene loader."""

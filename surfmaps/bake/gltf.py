@@ -27,11 +27,11 @@ import numpy as np
 import pygltflib as g
 
 from surfmaps import __version__
-from surfmaps.io import atomic_path
-from surfmaps.materials import PARALLAX_METHODS, Material
-from surfmaps.parameters import EXTENSION, gltf_fields
-from surfmaps.plan import Plan
-from surfmaps.pyramid import ATLAS_LAYOUT
+from surfmaps.files.images import atomic_path
+from surfmaps.material.records import PARALLAX_METHODS, Material
+from surfmaps.material.parameters import EXTENSION, gltf_fields
+from surfmaps.material.plan import Plan
+from surfmaps.maps.pyramid import ATLAS_LAYOUT
 #: glTF sampler enums.
 REPEAT, CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR = 10497, 33071, 9729, 9987
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
@@ -66,7 +66,7 @@ def max_pyramid_entry(relative: str, material: Material, out_dir: str, binary: b
 
 def parallax_extension(material: Material, plan: Plan, height_texture: int) -> dict:
     """The material's SURFMAPS_parallax object (docs/gltf-extension.md): method, height
-    texture, and the parameters its program reads (the table of surfmaps.parameters)."""
+    texture, and the parameters its program reads (the table of surfmaps.material.parameters)."""
     ext = {"method": material.method,
            "heightTexture": {"index": height_texture, "texCoord": 0, "channel": HEIGHT_CHANNEL},
            **gltf_fields(material, plan.uniforms)}

@@ -14,8 +14,8 @@ object after an unknown or out-of-order field, docs/peers.md)::
           DrawElementsUInt TRIANGLES, VertexArray, NormalArray, TexCoordArrayList (uv, v up),
           VertexAttribArrayList: tangent (vec4, w = ±1) at location 6, binormal at 7, NULL pads
 
-Mesh translations are applied to the vertex positions. The shaders are the preview's
-(surfmaps.render.shaders, specialised with the material's defines) in the compatibility profile:
+Mesh translations are applied to the vertex positions. The shader_sources are the preview's
+(surfmaps.render.shader_sources, specialised with the material's defines) in the compatibility profile:
 the standard arrays arrive as gl_Vertex / gl_Normal / gl_MultiTexCoord0 and the per-frame
 matrices come from OSG's built-ins (gl_ModelViewMatrix, gl_ProjectionMatrix and the
 osg_ViewMatrix / osg_ViewMatrixInverse uniforms osgUtil::SceneView sets), so the asset stores no
@@ -32,12 +32,12 @@ import numpy as np
 
 from surfmaps import __version__
 from surfmaps.errors import UsageError
-from surfmaps.io import atomic_path
-from surfmaps.meshes import binormals
-from surfmaps.parameters import BY_UNIFORM, LIGHT_UNIFORMS
-from surfmaps.plan import GLSL_TYPES, TEXTURE_UNITS, Plan
-from surfmaps.render import shaders
-from surfmaps.srgb import GL_SRGB8_ALPHA8
+from surfmaps.files.images import atomic_path
+from surfmaps.mesh.meshes import binormals
+from surfmaps.material.parameters import BY_UNIFORM, LIGHT_UNIFORMS
+from surfmaps.material.plan import GLSL_TYPES, TEXTURE_UNITS, Plan
+from surfmaps.render import shader_sources
+from surfmaps.files.srgb import GL_SRGB8_ALPHA8
 
 TANGENT_LOCATION = 6
 BINORMAL_LOCATION = 7
@@ -72,7 +72,7 @@ def osg_shader_sources(plan: Plan) -> tuple[str, str]:
     """(vertex, fragment) GLSL of ``plan`` for OpenSceneGraph: the preview's specialised
     sources with ``#version 330 compatibility`` and the standard attributes and per-frame
     matrices mapped to OSG's built-ins (see the module docstring)."""
-    sources = shaders.sources_for_plan(plan)
+    sources = shader_sources.sources_for_plan(plan)
     return _adapt(sources.vertex), _adapt(sources.fragment)
 
 
@@ -122,7 +122,7 @@ def _quote(text: str) -> str:
 
 def uniform_values(name: str, material, scene, mesh=None) -> tuple[str, int, list]:
     """(OSG type, element count, flat values) of a baked uniform: the values of the parameter
-    table (surfmaps.parameters), flattened."""
+    table (surfmaps.material.parameters), flattened."""
     glsl = GLSL_TYPES[name]
     lights = scene.lights
     if name in TEXTURE_UNITS:
@@ -489,16 +489,16 @@ def _read_stateset(stateset, ids, entry) -> None:
         if kind == "osg::Program":
             _, binding = _field(attribute, "AttribBinding")
             _, shader_block = _field(attribute, "Shaders")
-            shaders = {}
+            shader_sources = {}
             for _, shader in _objects(shader_block or [], ids):
                 type_tokens, _ = _field(shader, "Type")
                 _, source = _field(shader, "ShaderSource")
-                shaders[type_tokens[1] if type_tokens else "?"] = [
+                shader_sources[type_tokens[1] if type_tokens else "?"] = [
                     tokens[0] if tokens else "" for tokens, _ in (source or [])]
             entry["program"] = {
                 # raw tokens: a quoted attribute name is a different (wrong) name to OSG
                 "bindings": {_raw(tokens[0]): tokens[1] for tokens, _ in (binding or [])},
-                "shaders": shaders}
+                "shaders": shader_sources}
     _, texture_list = _field(stateset, "TextureAttributeList")
     for unit, (tokens, data) in enumerate(texture_list or []):
         for _, texture in _objects(data or [], ids):

@@ -5,7 +5,7 @@ Per Geode (``osg.summary``): the geometry (VertexArray: positions with the scene
 already applied, NormalArray, TexCoordArrayList[0]: uv v up, the tangent at generic location 6,
 DrawElementsUInt TRIANGLES), the method from the fragment program's ``METHOD_<NAME>`` define
 (else ``normal`` by USE_NORMAL_MAP, else ``blinn_phong`` / ``phong`` by SPECULAR_BLINN), the
-flags SOFT_SHADOWS and SILHOUETTES, every material parameter from its osg::Uniform through ``surfmaps.parameters``,
+flags SOFT_SHADOWS and SILHOUETTES, every material parameter from its osg::Uniform through ``surfmaps.material.parameters``,
 the edges from the surface texture's WRAP_S, the surface map (unit 0) and base colour map
 (unit 1) from their files beside the .osgt, and the lights from the ``u_light_*`` uniforms.
 The file holds no camera: the preview frames the asset. Only files this writer made are
@@ -18,15 +18,15 @@ import os
 
 import numpy as np
 
-from surfmaps import io, resources
+from surfmaps.files import images, resources
 from surfmaps.bake import osg
 from surfmaps.errors import InputError, SurfmapsError
-from surfmaps.materials import METHODS, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, Material
-from surfmaps.materials import PointLight
-from surfmaps.meshes import Mesh
-from surfmaps.parameters import BY_UNIFORM
+from surfmaps.material.records import METHODS, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, Material
+from surfmaps.material.records import PointLight
+from surfmaps.mesh.meshes import Mesh
+from surfmaps.material.parameters import BY_UNIFORM
 from surfmaps.render.asset_preview import Asset, AssetPart
-from surfmaps.surface import as_float_map, as_rgb
+from surfmaps.material.surface import as_float_map, as_rgb
 
 #: Generic vertex attribute location of the tangent (the writer's AttribBinding).
 TANGENT_LOCATION = 6
@@ -149,7 +149,7 @@ def load_osgt_asset(path: str | os.PathLike) -> Asset:
                 continue
             resolved = os.path.join(folder, file.strip('"'))
             if resolved not in maps:
-                maps[resolved] = io.read_image(resolved).pixels
+                maps[resolved] = images.read_image(resolved).pixels
             if unit == 0 and material.method in NORMAL_MAPPED_METHODS:
                 surface = as_float_map(maps[resolved])
                 if material.method not in PARALLAX_METHODS:

@@ -9,7 +9,7 @@ why comes from ``plan.scene_plan`` and is listed in ``BakeResult.left_out``.
 
 Nothing is written when the scene is invalid: materials, meshes and map files are all checked
 before the first byte goes out, and the output folder is checked for writability before any
-computation. The outputs are written all or none (surfmaps.outputs.StagedFolder): staged in a
+computation. The outputs are written all or none (surfmaps.files.outputs.StagedFolder): staged in a
 hidden folder inside the output folder, then renamed into place; when a rename fails, what was
 there before is restored.
 """
@@ -21,18 +21,18 @@ import os
 import time
 from dataclasses import dataclass, field, replace
 
-from surfmaps import outputs, resources
-from surfmaps import plan as plan_module
+from surfmaps.files import outputs, resources
+from surfmaps.material import plan as plan_module
 from surfmaps import validate as validate_module
 from surfmaps.bake import _geometry, textures
 from surfmaps.bake import gltf as gltf_writer
 from surfmaps.bake import osg as osg_writer
 from surfmaps.errors import RenderUnavailableError, UsageError
-from surfmaps.inputs import load_bake_input  # noqa: F401  (re-exported: the bake's input)
-from surfmaps.materials import AUTO, AUTO_BITS, PRIMITIVES, Material, Scene, SceneMesh
-from surfmaps.meshes import Mesh
+from surfmaps.material.inputs import load_bake_input  # noqa: F401  (re-exported: the bake's input)
+from surfmaps.material.records import AUTO, AUTO_BITS, PRIMITIVES, Material, Scene, SceneMesh
+from surfmaps.mesh.meshes import Mesh
 from surfmaps.select import budget
-from surfmaps.surface import resolve_material_bits, supplied_normal_warning
+from surfmaps.material.surface import resolve_material_bits, supplied_normal_warning
 
 #: Output formats: binary glTF, glTF JSON + .bin + textures, OpenSceneGraph ASCII.
 FORMATS = ("glb", "gltf", "osgt")
@@ -81,7 +81,7 @@ class BakeResult:
     previews: list[str] = field(default_factory=list)
     #: material -> what ``method = "auto"`` chose (surfmaps.select.budget.auto_report)
     auto: dict[str, dict] = field(default_factory=dict)
-    #: material -> ``bits = "auto"``'s choice and every depth's cost (surfmaps.encoding_choice)
+    #: material -> ``bits = "auto"``'s choice and every depth's cost (surfmaps.maps.encoding_choice)
     bits: dict[str, dict] = field(default_factory=dict)
     #: texture file (relative) -> bits written and what 8 / 16 bits cost (error, SSIM)
     encodings: dict[str, dict] = field(default_factory=dict)
@@ -131,7 +131,7 @@ def _target(fmt: str) -> str:
 def prepare_meshes(scene: Scene, scene_plan: plan_module.ScenePlan, seconds: dict,
                    reports: list, policy=None) -> list[BakedMesh]:
     """Load/build every scene mesh, add tangents where the plan wants them, and UV bounds.
-    policy: the surfmaps.resources.ResourcePolicy a mesh file's buffers must satisfy."""
+    policy: the surfmaps.files.resources.ResourcePolicy a mesh file's buffers must satisfy."""
     baked = []
     for index, item in enumerate(scene.meshes):
         start = time.perf_counter()
@@ -231,10 +231,10 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     renderer) as ``out_dir/<scene>_validation.json``.
     A ``method = "auto"`` material is first resolved to the cheapest method meeting its
     ``error_budget`` (``resolve_auto``; the choice is in ``BakeResult.auto``).
-    policy: the surfmaps.resources.ResourcePolicy mesh files' buffers must satisfy (the one
+    policy: the surfmaps.files.resources.ResourcePolicy mesh files' buffers must satisfy (the one
     the scene was loaded with; default: each mesh file's own).
     Returns a BakeResult; raises SurfmapsError subclasses before writing anything when an input
-    is bad, OutputError (surfmaps.outputs) before any computation when ``out_dir`` cannot be
+    is bad, OutputError (surfmaps.files.outputs) before any computation when ``out_dir`` cannot be
     written. The outputs are written all or none: a failure while writing leaves ``out_dir``
     as it was.
     """

@@ -4,7 +4,7 @@ Surface textures are the normal map (RGB) or the packed normal + height map (RGB
 "Encodings"), at the material's bit depth; a JPEG base colour map is copied byte for byte
 ("textures/STEM.jpg": glTF takes JPEG as it is, and re-encoding it as PNG made a 248 KB file
 1.73 MB), any other base colour map is re-encoded as an 8-bit RGB PNG (sRGB-encoded codes, as
-stored); the max pyramid of a maxmip material is its atlas (surfmaps.pyramid.atlas) as an RGBA
+stored); the max pyramid of a maxmip material is its atlas (surfmaps.maps.pyramid.atlas) as an RGBA
 PNG at the material's bit depth.
 """
 
@@ -14,9 +14,10 @@ import os
 
 import numpy as np
 
-from surfmaps import encoding_choice, io, packing, pyramid
-from surfmaps.plan import TextureSource
-from surfmaps.surface import material_floats, read_source_height
+from surfmaps.maps import encoding_choice, packing, pyramid
+from surfmaps.files import images
+from surfmaps.material.plan import TextureSource
+from surfmaps.material.surface import material_floats, read_source_height
 
 TEXTURE_FOLDER = "textures"
 
@@ -24,10 +25,10 @@ TEXTURE_FOLDER = "textures"
 def texture_pixels(source: TextureSource) -> np.ndarray:
     """The integer texels of ``source``: (H, W, 3|4) uint8/uint16, or (H, W, 3) uint8 colour."""
     if source.kind == "base_color":
-        image = io.read_image(source.base_color_map)
+        image = images.read_image(source.base_color_map)
         rgb = image.pixels[:, :, :3] if image.channels >= 3 else np.repeat(image.pixels[:, :, :1],
                                                                           3, axis=2)
-        return io.quantize(rgb, 8)
+        return images.quantize(rgb, 8)
     if source.kind == "pyramid":
         return pyramid_pixels(read_source_height(source.height_map, invert=source.invert),
                               source.bits)
@@ -36,7 +37,7 @@ def texture_pixels(source: TextureSource) -> np.ndarray:
 
 
 def encoding_report(source: TextureSource) -> list[dict] | None:
-    """What 8 and 16 bits cost for a surface texture (surfmaps.encoding_choice: normal angle
+    """What 8 and 16 bits cost for a surface texture (surfmaps.maps.encoding_choice: normal angle
     mean/p95/max, height error, SSIM of a lit rendering), without writing files; None for
     other kinds."""
     if source.kind != "surface":
@@ -48,18 +49,18 @@ def encoding_report(source: TextureSource) -> list[dict] | None:
 
 
 def pyramid_pixels(height: np.ndarray, bits: int) -> np.ndarray:
-    """The max-pyramid atlas (surfmaps.pyramid.atlas) of ``height`` (H, W) in [0, 1], row 0 =
+    """The max-pyramid atlas (surfmaps.maps.pyramid.atlas) of ``height`` (H, W) in [0, 1], row 0 =
     top, as (rows, cols, 4) ``bits``-bit codes, row 0 = top. Built from the same codes the
     packed map's A channel stores (round(h·(2^bits − 1))), so every bound is exact for the
     texture the shader samples (the maximum of codes needs no rounding)."""
-    codes = io.quantize(np.asarray(height, dtype=np.float32), bits)
+    codes = images.quantize(np.asarray(height, dtype=np.float32), bits)
     return np.ascontiguousarray(pyramid.atlas(pyramid.build(codes))[::-1])
 
 
 def copies_source_bytes(source: TextureSource) -> bool:
     """Whether ``source`` is written as its file's own bytes: a base colour map that is a JPEG
-    (by content, surfmaps.io.is_jpeg)."""
-    return source.kind == "base_color" and io.is_jpeg(source.base_color_map)
+    (by content, surfmaps.files.images.is_jpeg)."""
+    return source.kind == "base_color" and images.is_jpeg(source.base_color_map)
 
 
 def texture_file_names(sources: list[TextureSource]) -> dict[TextureSource, str]:
@@ -86,9 +87,9 @@ def write_textures(pixels: dict[TextureSource, np.ndarray], names: dict[TextureS
         os.makedirs(os.path.join(out_dir, TEXTURE_FOLDER), exist_ok=True)
     for source, texels in pixels.items():
         if names[source].endswith(".jpg"):
-            written.append(io.copy_file(source.base_color_map,
+            written.append(images.copy_file(source.base_color_map,
                                         os.path.join(out_dir, names[source])))
             continue
         bits = 16 if texels.dtype == np.uint16 else 8
-        written.append(io.write_image(os.path.join(out_dir, names[source]), texels, bits=bits))
+        written.append(images.write_image(os.path.join(out_dir, names[source]), texels, bits=bits))
     return written

@@ -27,9 +27,10 @@ reach the input and output paths (shared storage) works, e.g. ``dask.distributed
 
 from __future__ import annotations
 
-# surfmaps.convert is re-exported so that callers (and tests) reach the converter the workers
+# surfmaps.maps.convert is re-exported so that callers (and tests) reach the converter the workers
 # call as ``batch.convert.height_to_maps``.
-from surfmaps import __version__, convert
+from surfmaps import __version__
+from surfmaps.maps import convert
 from surfmaps.batch.executors import executor_from_url
 from surfmaps.batch.farm import emit_commands
 from surfmaps.batch.jobs import CANCELLED, DONE, FAILED, UP_TO_DATE, Job, JobResult, Problem

@@ -7,7 +7,7 @@ from __future__ import annotations
 import os
 import shlex
 
-from surfmaps import io
+from surfmaps.files import images
 from surfmaps.batch.jobs import relative
 from surfmaps.batch.manifest import Manifest
 from surfmaps.batch.planning import BatchPlan
@@ -42,7 +42,7 @@ def emit_commands(plan: BatchPlan, *, update: bool = False) -> list[str]:
             args.append("--clean-nonfinite")
         if job.invert:
             args.append("--invert")
-        if job.png_level != io.PNG_DEFAULT_LEVEL:
+        if job.png_level != images.PNG_DEFAULT_LEVEL:
             args += ["--png-level", str(job.png_level)]
         if update:
             args.append("-u")

@@ -10,7 +10,8 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from surfmaps import io, normals
+from surfmaps.files import images
+from surfmaps.maps import normals
 
 # Job statuses.
 DONE, UP_TO_DATE, FAILED, CANCELLED = "done", "up-to-date", "failed", "cancelled"
@@ -48,7 +49,7 @@ class Job:
     material: str | None = None
     root: str | None = None
     invert: bool = False
-    png_level: int = io.PNG_DEFAULT_LEVEL
+    png_level: int = images.PNG_DEFAULT_LEVEL
 
     @property
     def outputs(self) -> tuple[str, ...]:

@@ -11,9 +11,11 @@ import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from surfmaps import io, materials, normals, resources
-from surfmaps.materials import AUTO_BITS
-from surfmaps.surface import resolve_material_bits
+from surfmaps.files import images, resources
+from surfmaps.material import records as materials
+from surfmaps.maps import normals
+from surfmaps.material.records import AUTO_BITS
+from surfmaps.material.surface import resolve_material_bits
 from surfmaps.batch.inputs import open_regular, real_root, refusal
 from surfmaps.batch.jobs import Job, Problem, one_line, relative
 from surfmaps.errors import InputError, MissingInputError, SurfmapsError, UsageError
@@ -43,10 +45,10 @@ class BatchOptions:
     input folder, '/'-separated, and against the bare file name; empty include = everything.
     hints: name endings that mark height maps; None = every readable image is a height map.
     materials: also bake the height maps named by material TOMLs (read with
-    ``surfmaps.materials.load_material``), with the material's scale, filter and bits.
+    ``surfmaps.material.records.load_material``), with the material's scale, filter and bits.
     normal, bits, nonfinite, invert: as for ``convert.height_to_maps``; invert makes every
     height map a depth map (a ``DEPTH_HINTS`` name is one anyway). png_level: the PNG
-    compression level of PNG outputs (io.PNG_LEVELS).
+    compression level of PNG outputs (images.PNG_LEVELS).
     """
 
     template: str | None = DEFAULT_TEMPLATE
@@ -59,7 +61,7 @@ class BatchOptions:
     bits: int | str = 8
     nonfinite: str = "reject"
     invert: bool = False
-    png_level: int = io.PNG_DEFAULT_LEVEL
+    png_level: int = images.PNG_DEFAULT_LEVEL
 
     def __post_init__(self):
         if self.template is None and self.packed_template is None:
@@ -109,11 +111,11 @@ def _check_template(template: str, bits) -> None:
 def _format_problem(output_name: str, bits) -> str | None:
     """Why ``bits`` cannot be written to a file of this name's ending, or None."""
     ext = Path(output_name).suffix.lower()
-    if ext not in io.WRITE_FORMATS:
-        return f"cannot write '{ext}' files (supported: {', '.join(io.WRITE_FORMATS)})"
+    if ext not in images.WRITE_FORMATS:
+        return f"cannot write '{ext}' files (supported: {', '.join(images.WRITE_FORMATS)})"
     sample = {8: "uint8", 16: "uint16", "half": "half", "float": "float"}.get(bits)
-    if sample not in io.WRITE_FORMATS[ext]:
-        return (f"'{ext}' files take sample types {', '.join(io.WRITE_FORMATS[ext])}, "
+    if sample not in images.WRITE_FORMATS[ext]:
+        return (f"'{ext}' files take sample types {', '.join(images.WRITE_FORMATS[ext])}, "
                 f"not bits={bits!r}")
     return None
 
@@ -217,7 +219,7 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
         if use_hints and ending in _MATERIAL_ENDINGS and options.materials:
             material_files.append(key)
             continue
-        if use_hints and ending not in io.READ_FORMATS:
+        if use_hints and ending not in images.READ_FORMATS:
             ignored += 1
             continue
         stem = os.path.splitext(key.rsplit("/", 1)[-1])[0]

@@ -14,7 +14,8 @@ import sys
 import threading
 import time
 
-from surfmaps import __version__, convert
+from surfmaps import __version__
+from surfmaps.maps import convert
 from surfmaps.batch.inputs import open_regular
 from surfmaps.batch.jobs import DONE, FAILED, UP_TO_DATE, Job, JobResult, one_line, relative
 from surfmaps.batch.manifest import JOURNAL_NAME, append_journal

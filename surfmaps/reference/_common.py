@@ -13,7 +13,7 @@ import numpy as np
 
 #: Smallest V.z (and L.z) divided by: 1e-3, about 0.057° of elevation.
 MIN_VZ = 1e-3
-#: Compile-time bound of every loop (surfmaps.materials.MAX_STEPS_BOUND).
+#: Compile-time bound of every loop (surfmaps.material.records.MAX_STEPS_BOUND).
 MAX_STEPS_BOUND = 256
 #: Channel of the surface map holding the height (RGB = encoded normal).
 HEIGHT = 3

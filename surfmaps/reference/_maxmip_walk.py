@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from surfmaps import pyramid as pyramid_module
-from surfmaps.materials import MAXMIP_ITERATIONS
+from surfmaps.maps import pyramid as pyramid_module
+from surfmaps.material.records import MAXMIP_ITERATIONS
 
 #: Roots up to this far *before* a cell's segment [0, 1] are accepted (at t = 0, float32
 #: rounding of a root at the entry). Never after its end: a root past the exit belongs to the
@@ -173,7 +173,7 @@ def _axes(p: pyramid_module.MaxPyramid) -> tuple[_Axis, _Axis]:
 
 def _texel_table(p: pyramid_module.MaxPyramid) -> tuple[np.ndarray, np.ndarray]:
     """(flat (texels, 4) float64, offsets (levels,) int64): the texels as the shader reads them
-    (surfmaps.pyramid.texture_levels: level 0 the corners, level k >= 1 the bounds of the
+    (surfmaps.maps.pyramid.texture_levels: level 0 the corners, level k >= 1 the bounds of the
     2 x 2 children; max of a texel = its cell's bound), level k's texel (j, i) at
     flat[offsets[k] + j·cols_k + i]. Built once per pyramid (cached on it)."""
     cached = getattr(p, "_texel_table", None)

@@ -4,7 +4,7 @@ The view ray of every other marching method (docs/methods.md): it enters the pol
 and is at depth s (height 1 − s) over uv − PV.xy·s, PV.xy = V.xy / max(V.z, MIN_VZ) · scale.
 In texel-centre coordinates x = u·W − ½, y = v·H − ½ it is (x0 + dx·s, y0 + dy·s).
 
-The traversal walks the cells of the max pyramid (surfmaps.pyramid: level k's cells are
+The traversal walks the cells of the max pyramid (surfmaps.maps.pyramid: level k's cells are
 (up to) 2^k × 2^k bilinear cells, each bounded by the maximum of the sampled field over it).
 The texture it reads (``pyramid.texture_levels``) holds in each texel what lies below its
 cell — level 0 the four corner heights, level k ≥ 1 the bounds of its 2 × 2 children — so the
@@ -71,9 +71,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from surfmaps import pyramid as pyramid_module
+from surfmaps.maps import pyramid as pyramid_module
 from surfmaps.errors import InputError, UsageError
-from surfmaps.materials import MAXMIP_ITERATIONS
+from surfmaps.material.records import MAXMIP_ITERATIONS
 from surfmaps.reference._common import MIN_VZ, ParallaxResult, clamp_count
 from surfmaps.reference._common import finish as _finish
 from surfmaps.reference._maxmip_walk import (  # noqa: F401 (re-exported: maxmip's public names)

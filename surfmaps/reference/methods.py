@@ -1,7 +1,7 @@
 """The registry of the CPU reference: every method's tracer and shadow, by method name.
 
 ``METHOD_FUNCTIONS[method](uv, view, sampler, material) -> ParallaxResult`` for every
-normal-mapped method of ``surfmaps.materials.METHODS`` (the thesis' methods from
+normal-mapped method of ``surfmaps.material.records.METHODS`` (the thesis' methods from
 ``surfmaps.reference.parallax``, maxmip from ``surfmaps.reference.maxmip``), and
 ``shadow_function(method)`` the shadow that method's shader computes. A new tracer is one
 module under surfmaps/reference/ (sharing surfmaps.reference._common) and one line here;

@@ -2,7 +2,7 @@
 
 An asset is a glTF 2.0 model (.glb/.gltf: baked by surfmaps or anyone's) or a scene TOML.
 ``load_gltf_asset`` turns a model into ``AssetPart``s: one per (mesh node, triangle primitive),
-placed by the node's world matrix (``surfmaps.scene_graph``). A material that carries a
+placed by the node's world matrix (``surfmaps.mesh.scene_graph``). A material that carries a
 surfmaps method (``extras.surfmaps``) keeps it, with its ``SURFMAPS_parallax`` parameters and
 the RGBA texels behind its ``normalTexture``; any other material is drawn with method
 ``normal`` from its own ``normalTexture`` (RGB), or ``blinn_phong`` without one, and its
@@ -23,23 +23,18 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from surfmaps import gltf_document, gltf_read, io, meshes, scene_graph, tangents
-from surfmaps import plan as plan_module
+from surfmaps.gltf import document as gltf_document
+from surfmaps.material import gltf_read
+from surfmaps.files import images
+from surfmaps.mesh import meshes, scene_graph, tangents
+from surfmaps.material import plan as plan_module
 from surfmaps.errors import InputError, UsageError
-from surfmaps.inputs import PreviewInput
-from surfmaps.materials import (
-    METHODS,
-    NORMAL_MAPPED_METHODS,
-    PARALLAX_METHODS,
-    PRIMITIVES,
-    Camera,
-    Material,
-    PointLight,
-)
-from surfmaps.meshes import Mesh
+from surfmaps.material.inputs import PreviewInput
+from surfmaps.material.records import (METHODS, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PRIMITIVES, Camera, Material, PointLight)
+from surfmaps.mesh.meshes import Mesh
 from surfmaps.render import camera as camera_module
 from surfmaps.render import preview
-from surfmaps.surface import as_float_map, as_rgb, surface_map_for_material
+from surfmaps.material.surface import as_float_map, as_rgb, surface_map_for_material
 
 #: glTF's y-up frame -> the preview's z-up frame: +90° about x (y -> z, z -> -y).
 Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, -1.0, 0.0], [0.0, 1.0, 0.0, 0.0],
@@ -161,7 +156,7 @@ def gltf_material(doc, index: int | None, cache: dict, notes: list
                   ) -> tuple[Material, np.ndarray | None, np.ndarray | None]:
     """(Material, surface map, base colour map) of glTF material ``index`` (None: the spec's
     default material). A surfmaps material keeps its method and SURFMAPS_parallax parameters
-    (surfmaps.parameters) and the RGBA of its normal texture; any other one normal-maps with
+    (surfmaps.material.parameters) and the RGBA of its normal texture; any other one normal-maps with
     the RGB of its own normalTexture (method "normal"), or is lit without (method
     "blinn_phong"). baseColorFactor -> diffuse, baseColorTexture -> base colour texels."""
     if index is None:
@@ -236,7 +231,7 @@ def gltf_materials(path, *, policy=None) -> tuple[list[tuple[Material, np.ndarra
 
 
 def model_input(path, *, policy=None) -> PreviewInput:
-    """A glTF model's materials as ``surfmaps.inputs.PreviewInput`` (what the per-material
+    """A glTF model's materials as ``surfmaps.material.inputs.PreviewInput`` (what the per-material
     preview and validation take): ``gltf_materials``' materials, surface and base colour
     maps by material name (a surfmaps material's as baked, anyone's from its own textures)."""
     found, _notes = gltf_materials(path, policy=policy)
@@ -296,7 +291,7 @@ def load_gltf_asset(path, *, policy=None) -> Asset:
 
 
 def load_scene_asset(scene, *, surface_maps: dict | None = None) -> Asset:
-    """The parts of a ``surfmaps.materials.Scene``: each ``[[meshes]]`` entry's placement
+    """The parts of a ``surfmaps.material.records.Scene``: each ``[[meshes]]`` entry's placement
     (``SceneMesh.matrix``) times the world matrix of every node of a mesh file
     (``meshes.load_placed``); primitives at the identity. Scene coordinates, lights and camera
     are kept. surface_maps: material name -> texels (default built from the material's files).

@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from surfmaps.errors import UsageError
-from surfmaps.materials import Camera
+from surfmaps.material.records import Camera
 
 #: Distance of the standard views from the quad centre: the 2x2 quad fills a 45° view at 90°.
 VIEW_DISTANCE = 2.5

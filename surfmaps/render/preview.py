@@ -1,7 +1,7 @@
 """Headless preview render: a mesh + material + point lights + camera -> float32 RGBA image.
 
-The program comes from ``surfmaps.plan.needs(material, len(lights))`` and the bundled GLSL
-(``surfmaps.render.shaders``), so the preview runs exactly what a baked asset embeds. The image
+The program comes from ``surfmaps.material.plan.needs(material, len(lights))`` and the bundled GLSL
+(``surfmaps.render.shader_sources``), so the preview runs exactly what a baked asset embeds. The image
 is read back from an RGBA32F target with row 0 = top (as image files store it). Frame time is
 the wall clock around draw + ``ctx.finish()`` (GL timer queries are unreliable on llvmpipe,
 docs/peers.md), median over ``frames`` timed frames after one warm-up frame.
@@ -21,16 +21,19 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from surfmaps import meshes, parameters, pyramid, srgb, tangents
-from surfmaps import plan as plan_module
+from surfmaps.mesh import meshes, tangents
+from surfmaps.material import parameters
+from surfmaps.maps import pyramid
+from surfmaps.files import srgb
+from surfmaps.material import plan as plan_module
 from surfmaps.errors import UsageError
-from surfmaps.materials import MAX_LIGHTS, PRIMITIVES, Camera, Material, PointLight
-from surfmaps.meshes import Mesh
-from surfmaps.primitives import BUILDERS, flat_quad  # noqa: F401  (flat_quad: re-exported)
+from surfmaps.material.records import MAX_LIGHTS, PRIMITIVES, Camera, Material, PointLight
+from surfmaps.mesh.meshes import Mesh
+from surfmaps.mesh.primitives import BUILDERS, flat_quad  # noqa: F401  (flat_quad: re-exported)
 from surfmaps.render import camera as camera_module
-from surfmaps.render import shaders
+from surfmaps.render import shader_sources
 from surfmaps.render.context import get_context, renderer_name
-from surfmaps.surface import (  # noqa: F401  (re-exported: callers have found them here)
+from surfmaps.material.surface import (
     as_rgb,
     base_color_codes,
     base_color_for_material,
@@ -74,7 +77,7 @@ class RenderResult:
     @property
     def coverage(self) -> np.ndarray:
         """(H, W) bool: pixels the mesh was drawn to."""
-        return self.image[..., 3] > (-0.5 if shaders.STUDY_MODE in self.defines else 0.5)
+        return self.image[..., 3] > (-0.5 if shader_sources.STUDY_MODE in self.defines else 0.5)
 
     def as_dict(self) -> dict:
         return {"frame_ms": self.frame_ms, "renderer": self.renderer, "defines": self.defines,
@@ -193,7 +196,7 @@ def _prepare(ctx, mesh: Mesh, material: Material, lights, camera: Camera, *, sur
     object made is appended to ``resources`` (the caller releases them)."""
     the_plan = plan_module.needs(material, len(lights), lighting=lighting)
     started = time.perf_counter()
-    program = shaders.compile_program(ctx, the_plan.defines, study=study)
+    program = shader_sources.compile_program(ctx, the_plan.defines, study=study)
     compile_ms = (time.perf_counter() - started) * 1000.0
     textures = []
     if "u_surface_map" in the_plan.textures:
@@ -323,7 +326,7 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
     surface_map: (H, W, 3|4) float in [0, 1], row 0 = top: RGB encoded normal, A height (see
     ``surface_map_from_height``); required by every normal-mapped method, 4 channels for the
     parallax ones. normal_convention: "opengl" or "directx" (green is negated on upload: the
-    shaders use OpenGL's +Y = +v). base_color_map: (H, W, C) sRGB-encoded texels (default: read
+    shader_sources use OpenGL's +Y = +v). base_color_map: (H, W, C) sRGB-encoded texels (default: read
     from ``material.base_color_map``), uploaded as GL_SRGB8_ALPHA8 (docs/colour.md).
     bounds: silhouette UV bounds (default: the mesh's).
     size: (width, height) in pixels. study: STUDY_MODE output (see module doc).
@@ -365,11 +368,11 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
 def render_scene(scene, camera: Camera | None = None, *, lights=None, size=(512, 512),
                  frames: int = 1, mipmaps: bool = True, surface_maps: dict | None = None,
                  ctx=None) -> RenderResult:
-    """Render every mesh of a ``surfmaps.materials.Scene`` with its material in one picture.
+    """Render every mesh of a ``surfmaps.material.records.Scene`` with its material in one picture.
 
     Meshes are primitives ("quad", "cube", "cylinder", "sphere") or files (every primitive of
     the file, placed by the file's node hierarchy), placed by the entry's translation, rotation
-    and scale; tangents are computed (surfmaps.tangents) where a
+    and scale; tangents are computed (surfmaps.mesh.tangents) where a
     material normal-maps and the file has none; silhouette bounds are per mesh. camera:
     default the scene's; lights: default the scene's. surface_maps: material name -> map
     (default built from the material's files). ``defines`` of the result is the first mesh's;
@@ -460,7 +463,7 @@ def program_defines(the_plan, study: bool = False) -> dict:
     """The #defines the renderer compiles for a plan (the plan's, plus STUDY_MODE)."""
     defines = dict(the_plan.defines)
     if study:
-        defines[shaders.STUDY_MODE] = None
+        defines[shader_sources.STUDY_MODE] = None
     return defines
 
 
@@ -511,7 +514,7 @@ def ring_lights(count: int, *, elevation_deg: float = 40.0, distance: float = 3.
 
 def mesh_for(name: str | None) -> Mesh:
     """The preview mesh: None or "quad" -> ``flat_quad()`` (the validation geometry); "cube",
-    "cylinder", "sphere" -> surfmaps.primitives with tangents (surfmaps.tangents)."""
+    "cylinder", "sphere" -> surfmaps.mesh.primitives with tangents (surfmaps.mesh.tangents)."""
     if name in (None, "quad"):
         return flat_quad()
     if name not in BUILDERS:
@@ -522,6 +525,6 @@ def mesh_for(name: str | None) -> Mesh:
 
 def to_display(image: np.ndarray) -> np.ndarray:
     """(H, W, 4) colour render -> (H, W, 3) float32 in [0, 1] for an 8-bit PNG: linear values
-    clamped (no gamma: the shaders write linear light, as the thesis' did), background black."""
+    clamped (no gamma: the shader_sources write linear light, as the thesis' did), background black."""
     rgb = np.where(image[..., 3:4] > 0.5, image[..., :3], 0.0)
     return np.clip(np.nan_to_num(rgb, nan=0.0), 0.0, 1.0).astype(np.float32)

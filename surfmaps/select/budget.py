@@ -21,15 +21,15 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from surfmaps import inputs
+from surfmaps.material import inputs
 from surfmaps.errors import MaterialError
-from surfmaps.materials import AUTO, AUTO_BITS, PYRAMID_METHODS
+from surfmaps.material.records import AUTO, AUTO_BITS, PYRAMID_METHODS
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import measure
 from surfmaps.select import rays as rays_module
 from surfmaps.select.measure import worst_over_azimuths
-from surfmaps.surface import material_height  # noqa: F401  (re-exported: part of the auto API)
-from surfmaps.surface import resolve_material_bits
+from surfmaps.material.surface import material_height  # noqa: F401  (re-exported: part of the auto API)
+from surfmaps.material.surface import resolve_material_bits
 
 
 @dataclass
@@ -301,7 +301,7 @@ def _confirm(height, material, coarse: Choice, configs, rays: int, azimuths, bat
 
 
 def resolve_input(loaded: inputs.PreviewInput) -> inputs.PreviewInput:
-    """``loaded`` (surfmaps.inputs.load_input) with every ``method = "auto"`` material resolved
+    """``loaded`` (surfmaps.material.inputs.load_input) with every ``method = "auto"`` material resolved
     to its concrete one (``resolve_material``, as the baker does), in its list and in its
     scene. Returns ``loaded`` itself when no material is "auto"."""
     loaded = _resolve_each(loaded, lambda m: m.bits == AUTO_BITS, resolve_material_bits)
@@ -322,8 +322,8 @@ def _resolve_each(loaded: inputs.PreviewInput, pending, resolve) -> inputs.Previ
 
 def load_input(path, *, method: str | None = None, scale: float | None = None,
                invert: bool | None = None, policy=None) -> inputs.PreviewInput:
-    """``surfmaps.inputs.load_input`` with ``method = "auto"`` and ``bits = "auto"`` materials
+    """``surfmaps.material.inputs.load_input`` with ``method = "auto"`` and ``bits = "auto"`` materials
     resolved (``resolve_input``): what ``surfmaps preview`` and ``validate`` render. policy:
-    the surfmaps.resources.ResourcePolicy of the input's references (default: from ``path``)."""
+    the surfmaps.files.resources.ResourcePolicy of the input's references (default: from ``path``)."""
     return resolve_input(inputs.load_input(path, method=method, scale=scale, invert=invert,
                                            policy=policy))

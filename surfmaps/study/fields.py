@@ -13,7 +13,7 @@ Each is chosen to stress one weakness of the linear-search methods:
 - ``const0``, ``const_half``, ``const1``: constant maps (the exact hit is closed-form).
 - ``ramp16``: a sawtooth ramp in u quantised to 16 bits (closed-form hits away from the seam).
 - ``smooth8``: ``smooth`` quantised to 8 bits (the 8-bit error floor, docs/conventions.md).
-- ``sample:<name>``: a map from sample_textures/ (surfmaps.io.read_height), resampled to N.
+- ``sample:<name>``: a map from sample_textures/ (surfmaps.files.images.read_height), resampled to N.
 
 Texel-frequency fields of issue 14 (``EXACTNESS_FIELDS``, not in the default grid: they are
 where maxmip's walk is slowest, measured by benchmarks/maxmip_fields.py):
@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from surfmaps import io
+from surfmaps.files import images
 
 #: The synthetic fields, in report order.
 SYNTHETIC_FIELDS = ("smooth", "walls", "steps", "white", "grooves", "const0", "const_half",
@@ -159,7 +159,7 @@ def load_sample(name: str, size: int) -> np.ndarray:
     area averaging (cv2.INTER_AREA; cubic when enlarging), clipped to [0, 1]."""
     import cv2  # third-party, heavy: only when a sample map is resampled
 
-    height, _image = io.read_height(SAMPLE_DIR / f"{name}_height.png")
+    height, _image = images.read_height(SAMPLE_DIR / f"{name}_height.png")
     if height.shape != (size, size):
         enlarge = size > max(height.shape)
         height = cv2.resize(height, (size, size),

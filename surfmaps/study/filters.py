@@ -2,7 +2,7 @@
 
 Field: the periodic sinusoid h = ½ + ½·sin(2πx/P)·sin(2πy/P) on an N × N map (x, y in
 texels, tiling when P divides N), whose exact normal is normalize(−s·W·∂h/∂col,
-s·H·∂h/∂row, 1) (docs/conventions.md, row 0 = top, v up). Each filter of surfmaps.normals runs
+s·H·∂h/∂row, 1) (docs/conventions.md, row 0 = top, v up). Each filter of surfmaps.maps.normals runs
 through ``normals.from_height``; the error is the angle between its normal and the exact one
 in degrees (mean, p95, max over the texels) and the cost its throughput in megapixels per
 second (best of ``repeats`` runs, after one warm-up). Short periods show the filters'
@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from surfmaps import normals
+from surfmaps.maps import normals
 from surfmaps.select.metrics import summary
 
 #: Periods (texels) of the sinusoids measured.

@@ -38,7 +38,7 @@ height_bits and the shadow rows' fetches_mean are new)::
 Units: texels of the height map, height units (1 = the relief's depth), fractions for rates.
 The Markdown tables take, per elevation, the worst azimuth (largest p95) and the mean of the
 fetch counts over azimuths. Plots are drawn with OpenCV (no plotting dependency) and written
-with surfmaps.io.write_image.
+with surfmaps.files.images.write_image.
 """
 
 from __future__ import annotations
@@ -50,7 +50,7 @@ from collections import defaultdict
 
 import numpy as np
 
-from surfmaps import io
+from surfmaps.files import images
 from surfmaps.select.measure import worst_over_azimuths  # noqa: F401  (also for callers)
 from surfmaps.study.runner import SCHEMA
 
@@ -70,7 +70,7 @@ def write(report: dict, directory: str | os.PathLike, *, plots: bool = True) -> 
     os.makedirs(directory, exist_ok=True)
     paths = []
     json_path = os.path.join(directory, "report.json")
-    with io.atomic_path(json_path) as temp:
+    with images.atomic_path(json_path) as temp:
         with open(temp, "w", encoding="utf-8") as handle:
             json.dump(report, handle, separators=(",", ":"), allow_nan=False,
                       default=_jsonable)
@@ -79,13 +79,13 @@ def write(report: dict, directory: str | os.PathLike, *, plots: bool = True) -> 
     if plots:
         for (field, scale), rows in sorted(_group(report["rows"], "field", "scale").items()):
             name = f"pareto_{_slug(field)}_s{scale:g}.png"
-            io.write_image(os.path.join(directory, name), pareto_image(rows, field, scale),
+            images.write_image(os.path.join(directory, name), pareto_image(rows, field, scale),
                            bits=8)
             paths.append(os.path.join(directory, name))
             plot_names.append(name)
     md_path = os.path.join(directory, "report.md")
     text = markdown(report, plot_names)
-    with io.atomic_path(md_path) as temp:
+    with images.atomic_path(md_path) as temp:
         with open(temp, "w", encoding="utf-8") as handle:
             handle.write(text)
     paths.insert(1, md_path)

@@ -1,0 +1,259 @@
+"""Apply surfmaps materials to a user's glTF model: everything else of the model is kept.
+
+For each glTF material named in the assignment, the surfmaps material's surface texture (RGB
+normal, or RGBA normal + height for the parallax methods, baked as ``bake`` bakes it) is
+embedded as a new image and texture and becomes the material's ``normalTexture``; its
+``SURFMAPS_parallax`` extension (method, parameters, ``heightTexture``; docs/gltf-extension.md)
+and ``extras.surfmaps`` (method, shininess, ambient, specular, defines) are added, mirrored under
+``extras`` as the bake does; TANGENT is added (MikkTSpace, ``surfmaps.mesh.gltf_tangents``) to the
+primitives of those materials that have none. The model's own base colour, metallic-roughness,
+occlusion and emissive textures, every other material, node, animation, skin and buffer byte
+stay as they were (``surfmaps.gltf.document`` edits the document in place; the replaced normal
+texture, if any, stays in the file, unused by that material).
+
+All checks and the validation (the GLSL preview of each applied material against the CPU
+reference, ``surfmaps.validate``) run before the output is written (atomically,
+``surfmaps.gltf.save``). With ``silhouettes`` each primitive of the
+material gets its ``uvBounds``. Not supported yet: ``maxmip`` (its max-pyramid atlas), a UV
+repeat of the map over the model's UVs.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import time
+from dataclasses import dataclass, field
+
+from surfmaps.gltf import document as gltf_document, save as gltf_save
+from surfmaps.mesh import gltf_tangents
+from surfmaps.files import images
+from surfmaps.material import plan as plan_module
+from surfmaps import validate as validate_module
+from surfmaps.bake import textures
+from surfmaps.bake.gltf import CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR, REPEAT
+from surfmaps.bake.gltf import parallax_extension
+from surfmaps.bake.scene import DEFAULT_FORMATS, BakeResult, bake_scene
+from surfmaps.errors import RenderUnavailableError, UsageError
+from surfmaps.material.records import (AUTO, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PYRAMID_METHODS)
+from surfmaps.material.records import Material, Scene
+from surfmaps.material.parameters import EXTENSION
+from surfmaps.select import budget
+
+
+@dataclass
+class ApplyResult:
+    """What ``apply_materials`` wrote: the output files, glTF material name -> surfmaps
+    material name, the tangent report per primitive, validation per applied material (its
+    ``ValidationReport.as_dict``), warnings and stage seconds."""
+
+    outputs: list[str] = field(default_factory=list)
+    applied: dict[str, str] = field(default_factory=dict)
+    tangents: list = field(default_factory=list)
+    validation: dict[str, dict] = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)
+    seconds: dict[str, float] = field(default_factory=dict)
+
+    def as_dict(self) -> dict:
+        return {"outputs": self.outputs, "applied": self.applied,
+                "tangents": [t.as_dict() for t in self.tangents],
+                "validation": self.validation, "warnings": self.warnings,
+                "seconds": self.seconds}
+
+
+def material_index(doc, key: str) -> int:
+    """The index of the glTF material named ``key`` (its ``name``, or ``materials[N]`` / ``N``
+    for an index). Raises UsageError naming the model's materials."""
+    entries = doc.items("materials")
+    names = [entry.get("name") or f"materials[{i}]" for i, entry in enumerate(entries)]
+    matches = [i for i, name in enumerate(names) if name == key]
+    if len(matches) == 1:
+        return matches[0]
+    if len(matches) > 1:
+        raise UsageError(f"{len(matches)} materials are named {key!r}; name one by index "
+                         f"(materials[N])", path=doc.path)
+    text = key[len("materials["):-1] if key.startswith("materials[") and key.endswith("]") \
+        else key
+    if text.isdigit() and int(text) < len(entries):
+        return int(text)
+    raise UsageError(f"no material {key!r} (materials: {', '.join(names) or 'none'})",
+                     path=doc.path)
+
+
+def _checked_material(material: Material, where: str) -> Material:
+    if material.method == AUTO:
+        material, _choice = budget.resolve_material(material)
+    if material.method not in NORMAL_MAPPED_METHODS:
+        raise UsageError(f"{where}: method {material.method} reads no normal map, so there is "
+                         f"nothing to apply (one of {', '.join(NORMAL_MAPPED_METHODS)})")
+    if material.method in PYRAMID_METHODS:
+        raise UsageError(f"{where}: method {material.method} is not supported on a model yet "
+                         f"(its max-pyramid atlas)")
+    return material
+
+
+def _add_uv_bounds(doc, materials: set[int]) -> None:
+    """The SURFMAPS_parallax ``uvBounds`` of every primitive of ``materials`` (silhouettes):
+    [u_min, u_max, v_min, v_max] of the TEXCOORD_0 its triangles use, in glTF's v-down UVs
+    (docs/gltf-extension.md), on the primitive and mirrored under its extras."""
+    for _m, _p, label, prim in gltf_document.primitives(doc):
+        if prim.get("material") not in materials or "TEXCOORD_0" not in prim["attributes"]:
+            continue
+        faces = gltf_document.primitive_faces(doc, prim, label)
+        if len(faces) == 0:
+            continue
+        uv = gltf_document.read_accessor(doc, prim["attributes"]["TEXCOORD_0"])[faces.ravel()]
+        bounds = {"uvBounds": [float(uv[:, 0].min()), float(uv[:, 0].max()),
+                               float(uv[:, 1].min()), float(uv[:, 1].max())]}
+        gltf_document.set_extension(doc, prim, EXTENSION, bounds)
+        extras = prim.get("extras") if isinstance(prim.get("extras"), dict) else {}
+        extras[EXTENSION] = dict(bounds)
+        prim["extras"] = extras
+
+
+def _png_bytes(texels) -> bytes:
+    bits = 16 if texels.dtype.itemsize == 2 else 8
+    with tempfile.TemporaryDirectory() as folder:
+        path = images.write_image(os.path.join(folder, "texture.png"), texels, bits=bits)
+        with open(path, "rb") as handle:
+            return handle.read()
+
+
+@dataclass
+class PreparedModel:
+    """A model with materials applied in memory, checked and validated, not yet written."""
+
+    doc: object
+    result: ApplyResult
+
+
+def apply_materials(model: str | os.PathLike, assignments: dict[str, Material],
+                    output: str | os.PathLike, *, validate: bool = True, policy=None
+                    ) -> ApplyResult:
+    """Write ``model`` to ``output`` (.glb or .gltf) with the surfmaps materials of
+    ``assignments`` (glTF material name or index -> Material) applied (see the module doc).
+
+    Raises UsageError (unknown material, a method with nothing to apply), MeshError /
+    InputError (the model), ValidationFailedError (a preview disagrees with the reference;
+    nothing is written). Without an OpenGL context validation is skipped with a warning."""
+    prepared = prepare(model, assignments, validate=validate, policy=policy)
+    return write(prepared, output)
+
+
+def write(prepared: PreparedModel, output: str | os.PathLike) -> ApplyResult:
+    """Save a prepared model (atomically, ``gltf_save.save``); returns its ApplyResult with
+    the files written added to ``outputs``."""
+    start = time.perf_counter()
+    prepared.result.outputs.extend(gltf_save.save(prepared.doc, output))
+    prepared.result.seconds["write"] = prepared.result.seconds.get("write", 0.0) + \
+        time.perf_counter() - start
+    return prepared.result
+
+
+def prepare(model: str | os.PathLike, assignments: dict[str, Material], *,
+            validate: bool = True, policy=None) -> PreparedModel:
+    """Everything ``apply_materials`` does but the write: load, check, bake the textures,
+    validate, edit the document in memory."""
+    started = time.perf_counter()
+    result = ApplyResult()
+    doc = gltf_document.load(model, policy)
+    if not assignments:
+        raise UsageError("no material to apply", path=doc.path)
+    chosen: dict[int, tuple[str, Material]] = {}
+    for key, material in assignments.items():
+        index = material_index(doc, key)
+        if index in chosen:
+            raise UsageError(f"materials[{index}] is assigned twice", path=doc.path)
+        chosen[index] = (key, _checked_material(material, f"{doc.path}: {key}"))
+    baked = {}
+    for index, (key, material) in chosen.items():
+        plan = plan_module.needs(material, 1)
+        source = plan_module.texture_sources(material, plan)["u_surface_map"]
+        baked[index] = (plan, textures.texture_pixels(source))
+    result.seconds["textures"] = time.perf_counter() - started
+
+    if validate:
+        start = time.perf_counter()
+        for index, (key, material) in chosen.items():
+            try:
+                report = validate_module.validate_material(material, baked[index][1])
+            except RenderUnavailableError as error:
+                result.warnings.append(f"validation skipped (no OpenGL): {error}")
+                break
+            result.validation[key] = report.as_dict()
+            validate_module.check(report)
+        result.seconds["validate"] = time.perf_counter() - start
+
+    for index, (key, material) in chosen.items():
+        plan, texels = baked[index]
+        entry = doc.items("materials")[index]
+        wrap = REPEAT if material.edges == "wrap" else CLAMP_TO_EDGE
+        image = gltf_document.add_image(doc, _png_bytes(texels), "image/png",
+                                        name=f"{material.name}_surfmaps")
+        texture = gltf_document.add_texture(doc, image, {
+            "magFilter": LINEAR, "minFilter": LINEAR_MIPMAP_LINEAR, "wrapS": wrap, "wrapT": wrap})
+        gltf_document.set_normal_texture(doc, index, texture)
+        if material.method in PARALLAX_METHODS:
+            ext = parallax_extension(material, plan, texture)
+        else:
+            ext = {"method": material.method}
+        gltf_document.set_extension(doc, entry, EXTENSION, ext)
+        extras = entry.get("extras") if isinstance(entry.get("extras"), dict) else {}
+        extras["surfmaps"] = {
+            "method": material.method, "shininess": float(material.shininess),
+            "ambient": [float(x) for x in material.ambient],
+            "specular": [float(x) for x in material.specular],
+            "defines": {k: True if v is None else v for k, v in plan.defines.items()},
+            "material": material.name}
+        extras[EXTENSION] = dict(ext)
+        entry["extras"] = extras
+        result.applied[entry.get("name") or f"materials[{index}]"] = material.name
+
+    _add_uv_bounds(doc, {i for i, (_k, m) in chosen.items() if m.silhouettes})
+    start = time.perf_counter()
+    result.tangents = gltf_tangents.add_tangents(doc, materials=set(chosen))
+    for report in result.tangents:
+        if report.status == "skipped" and report.reason != "not a material asked for":
+            result.warnings.append(f"{report.label}: no tangents: {report.reason}")
+    result.seconds["tangents"] = time.perf_counter() - start
+    result.seconds["prepare"] = time.perf_counter() - started
+    return PreparedModel(doc=doc, result=result)
+
+
+# scenes with [[models]] -------------------------------------------------------------------
+
+
+def bake_with_models(scene: Scene, out_dir: str | os.PathLike,
+                     formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True,
+                     previews: bool = True, policy=None) -> BakeResult:
+    """``bake_scene`` for a scene that may also name ``[[models]]``: every model is loaded,
+    checked, applied and validated first, then the scene's meshes are baked (when it has any)
+    and each model is written as ``out_dir/<model stem>.<glb|gltf>`` for each glTF format
+    (``<stem>_model`` when that is the scene's own name); an .osgt is never made from a user's
+    model (listed in ``left_out``). policy: the surfmaps.files.resources.ResourcePolicy of every file
+    the scene and its models refer to. Returns the BakeResult with the models' files,
+    validation and warnings added."""
+    prepared = [(model, prepare(model.source,
+                                {gltf: scene.materials[name] for gltf, name in
+                                 model.apply.items()}, validate=validate, policy=policy))
+                for model in scene.models]
+    result = bake_scene(scene, out_dir, formats, validate=validate, previews=previews,
+                        policy=policy) if scene.meshes else BakeResult()
+    out_dir = os.fspath(out_dir)
+    os.makedirs(out_dir, exist_ok=True)
+    scene_stem = os.path.splitext(os.path.basename(scene.path or "scene"))[0]
+    for model, ready in prepared:
+        stem = os.path.splitext(os.path.basename(model.source))[0]
+        if stem == scene_stem and scene.meshes:
+            stem = f"{stem}_model"
+        for fmt in dict.fromkeys(formats):
+            if fmt == "osgt":
+                result.left_out.append(("osgt", f"model {model.source}",
+                                        "a user's glTF model is written as glTF only"))
+                continue
+            write(ready, os.path.join(out_dir, f"{stem}.{fmt}"))
+        result.outputs.extend(ready.result.outputs)
+        result.warnings.extend(f"{model.source}: {w}" for w in ready.result.warnings)
+        for key, report in ready.result.validation.items():
+            result.validation[f"{stem}:{key}"] = report
+    return result

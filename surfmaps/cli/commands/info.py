@@ -1,0 +1,73 @@
+"""surfmaps info FILE: size, channels, bit depth, value range, whether it tiles; with --normal,
+the settings that reproduce a supplied normal map from FILE."""
+
+import click
+
+from surfmaps.maps import info, normal_fit, normals
+from surfmaps.files import images
+from surfmaps.cli.options import INPUT_FILE, max_pixels_option
+from surfmaps.cli.output import emit, json_option, reports_errors
+
+
+def _values(values) -> str:
+    return ", ".join("none" if v is None else f"{v:.6g}" for v in values)
+
+
+@click.command(help="Describe an image: size, channels, bit depth, value range (of the finite "
+                    "samples; NaN and Inf samples are counted) and whether it tiles "
+                    "seamlessly. With --normal, fit the scale, invert flag and green "
+                    "convention that best reproduce a normal map shipped with this height or "
+                    "depth map.")
+@click.argument("file", type=INPUT_FILE)
+@click.option("--normal", "normal_map", type=INPUT_FILE,
+              help="A normal map shipped with FILE: print the settings that reproduce it.")
+@click.option("--fit-filters", is_flag=True,
+              help="With --normal: also try every gradient filter, not only central.")
+@max_pixels_option
+@json_option
+@reports_errors
+def command(file, normal_map, fit_filters, max_pixels, as_json):
+    description = info.describe(images.read_image(file, nonfinite="keep", max_pixels=max_pixels))
+    lines = [
+        f"{description['path']}: {description['width']}x{description['height']}, "
+        f"{description['channels']} channel(s), {description['sample_type']}",
+        f"  min {_values(description['min'])}",
+        f"  max {_values(description['max'])}",
+    ]
+    nonfinite = description["nonfinite"]
+    if nonfinite["total"]:
+        lines.append(f"  non-finite samples: {nonfinite['total']} ({nonfinite['nan']} NaN, "
+                     f"{nonfinite['+inf']} +Inf, {nonfinite['-inf']} -Inf)")
+    lines.append(
+        f"  tiles seamlessly: {'yes' if description['tiles_seamlessly'] else 'no'} "
+        f"(seam ratio h {description['seam_ratio']['horizontal']:.2f}, "
+        f"v {description['seam_ratio']['vertical']:.2f})")
+    if normal_map:
+        edges = "wrap" if description["tiles_seamlessly"] else "clamp"
+        filters = normals.FILTERS if fit_filters else ("central",)
+        fit = normal_fit.fit_normal_map_files(file, normal_map, filters=filters, edges=edges)
+        green = normal_fit.check_green_convention_file(normal_map)
+        description["normal_fit"] = {"normal_map": normal_map, "edges": edges, **fit.as_dict(),
+                                     "green_check": green.as_dict()}
+        lines += _fit_lines(normal_map, fit, edges)
+        lines.append(f"    its own slopes say: {green.convention or 'cannot tell'} "
+                     f"(curl ratio {green.ratio:.3g})")
+    emit(description, as_json=as_json, human="\n".join(lines))
+
+
+def _fit_lines(normal_map, fit, edges):
+    flat = next(c for c in fit.candidates if c.scale == 0.0) if any(
+        c.scale == 0.0 for c in fit.candidates) else None
+    settings = f"--scale {fit.scale:.4g} --convention {fit.convention} --edges {edges}"
+    if fit.filter != "central":
+        settings += f" --filter {fit.filter}"
+    if fit.invert:
+        settings += " --invert"
+    lines = [f"  reproduces {normal_map} with: {settings}",
+             f"    angle to it: mean {fit.mean_deg:.2f}°, p50 {fit.p50_deg:.2f}°, "
+             f"p95 {fit.p95_deg:.2f}°, max {fit.max_deg:.1f}° ({fit.texels} texels)"]
+    if fit.invert:
+        lines.append("    FILE is a depth map (white = deep): height = 1 - depth")
+    if flat is not None:
+        lines.append(f"    (a flat map would be {flat.mean_deg:.2f}° off on average)")
+    return lines

@@ -1,0 +1,177 @@
+"""Writing a ``gltf_document.GltfDocument`` back to .glb or .gltf (+ .bin), all or none.
+
+All input buffers are merged into one output buffer (a GLB holds one binary chunk), each input
+buffer starting on a 4-byte boundary so every accessor keeps its alignment; buffer-view offsets
+move with them and nothing else changes. Data added by ``gltf_document.add_accessor`` follows.
+Image bytes are never re-encoded: a .glb embeds external images as buffer views (MIME type from
+the image or sniffed from its magic bytes); a .gltf keeps external images where they are when
+it is written beside its input, and copies them beside itself otherwise.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import struct
+import tempfile
+from pathlib import Path
+from urllib.parse import quote, unquote
+
+from surfmaps.files import resources
+from surfmaps.errors import MeshError, UsageError
+from surfmaps.gltf.document import GltfDocument
+
+_GLB_MAGIC, _JSON_CHUNK, _BIN_CHUNK = 0x46546C67, 0x4E4F534A, 0x004E4942
+_MIME_MAGIC = ((b"\x89PNG\r\n\x1a\n", "image/png"), (b"\xff\xd8\xff", "image/jpeg"),
+               (b"\xabKTX 20\xbb", "image/ktx2"))
+
+
+
+
+def save(doc: GltfDocument, path: str | os.PathLike) -> list[str]:
+    """Write the document to ``path`` (.glb or .gltf + ``<stem>.bin``); returns the files written.
+
+    .glb: one binary chunk holding every buffer and every external image (embedded with its
+    MIME type, bytes unchanged). .gltf: the buffers in one .bin beside it; external images are
+    kept where they are when the output sits in the input's folder, else copied beside the
+    output (same relative path when it has no ``..``, else the file name). All or none: every
+    file goes to a temporary name first and is renamed into place only when all are written.
+    """
+    path = os.fspath(path)
+    ext = os.path.splitext(path)[1].lower()
+    if ext not in (".glb", ".gltf"):
+        raise UsageError(f"unsupported output format '{ext or path}' (expected .glb or .gltf)",
+                         path=path)
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise UsageError("output folder does not exist", path=path)
+    document = json.loads(json.dumps(doc.json))  # the saved copy; doc itself is not changed
+    merged = bytearray()
+    starts = []
+    for data in doc.buffers:
+        merged.extend(b"\0" * (-len(merged) % 4))
+        starts.append(len(merged))
+        merged.extend(data)
+    input_length = sum(map(len, doc.buffers))
+    for index, view in enumerate(document.get("bufferViews") or []):
+        if index in doc._appended_views:  # offsets counted from the unpadded input length
+            view["byteOffset"] = view["byteOffset"] - input_length + _padded(len(merged))
+        else:
+            view["byteOffset"] = view.get("byteOffset", 0) + starts[view["buffer"]]
+        view["buffer"] = 0
+        if view["byteOffset"] == 0:
+            del view["byteOffset"]
+    if doc.appended:
+        merged.extend(b"\0" * (-len(merged) % 4))
+        merged.extend(doc.appended)
+    files: dict[str, bytes | Path] = {}  # final path -> bytes or a file to copy
+    images = document.get("images") or []
+    for index, source in doc.image_files.items():
+        if ext == ".glb":
+            data = resources.read_bytes(source, name=doc.path)
+            mime = images[index].get("mimeType") or _sniff_mime(data)
+            if mime is None:
+                raise MeshError(f"images[{index}]: unknown image type, cannot embed it in a GLB "
+                                "(write .gltf instead)", path=doc.path)
+            merged.extend(b"\0" * (-len(merged) % 4))
+            document.setdefault("bufferViews", []).append(
+                {"buffer": 0, "byteOffset": len(merged), "byteLength": len(data)})
+            merged.extend(data)
+            images[index].pop("uri")
+            images[index].update(bufferView=len(document["bufferViews"]) - 1, mimeType=mime)
+        else:
+            relative = _relative_target(unquote(images[index]["uri"]))
+            target = os.path.normpath(os.path.join(folder, relative))
+            if os.path.realpath(target) == str(source):
+                continue  # the output sits beside the input: the reference still holds
+            while target in files:
+                stem, suffix = os.path.splitext(relative)
+                relative = f"{stem}_{index}{suffix}"
+                target = os.path.normpath(os.path.join(folder, relative))
+            files[target] = source
+            images[index]["uri"] = quote(relative.replace(os.sep, "/"))
+    buffers = document.get("buffers") or []
+    if merged:
+        first = {k: v for k, v in (buffers[0] if buffers else {}).items() if k not in ("uri", "byteLength")}
+        first["byteLength"] = len(merged)
+        document["buffers"] = [first]
+    else:
+        document.pop("buffers", None)
+    if ext == ".gltf" and merged:
+        bin_name = os.path.splitext(os.path.basename(path))[0] + ".bin"
+        document["buffers"][0]["uri"] = quote(bin_name)
+        files[os.path.join(folder, bin_name)] = bytes(merged)
+    if ext == ".glb":
+        files[os.path.abspath(path)] = _glb_bytes(document, bytes(merged))
+    else:
+        files[os.path.abspath(path)] = (json.dumps(document, indent=2, ensure_ascii=False) + "\n").encode()
+    _write_all(files, doc.path)
+    return list(files)
+
+
+def _padded(length: int) -> int:
+    return length + (-length % 4)
+
+
+def _relative_target(decoded: str) -> str:
+    parts = decoded.replace("\\", "/").split("/")
+    if decoded.startswith("/") or ".." in parts or not all(parts):
+        return os.path.basename(decoded.replace("\\", "/")) or "image"
+    return os.path.join(*parts)
+
+
+def _sniff_mime(data: bytes) -> str | None:
+    for magic, mime in _MIME_MAGIC:
+        if data.startswith(magic):
+            return mime
+    if data[:4] == b"RIFF" and data[8:12] == b"WEBP":
+        return "image/webp"
+    return None
+
+
+def _glb_bytes(document: dict, binary: bytes) -> bytes:
+    text = json.dumps(document, separators=(",", ":"), ensure_ascii=False).encode()
+    text += b" " * (-len(text) % 4)
+    chunks = struct.pack("<II", len(text), _JSON_CHUNK) + text
+    if binary:
+        binary += b"\0" * (-len(binary) % 4)
+        chunks += struct.pack("<II", len(binary), _BIN_CHUNK) + binary
+    return struct.pack("<III", _GLB_MAGIC, 2, 12 + len(chunks)) + chunks
+
+
+def _write_all(files: dict[str, bytes | Path], source_name: str) -> None:
+    """Write every file to a temporary name in its folder, then rename them all in order (the
+    document, inserted last, is renamed last). On failure no temporary file and no newly
+    created output is left behind."""
+    temps: list[tuple[str, str]] = []
+    placed: list[str] = []
+    try:
+        for target, content in files.items():
+            os.makedirs(os.path.dirname(target), exist_ok=True)
+            handle, temp = tempfile.mkstemp(prefix=f".{os.path.basename(target)}.", suffix=".tmp",
+                                            dir=os.path.dirname(target))
+            temps.append((temp, target))
+            with os.fdopen(handle, "wb") as stream:
+                stream.write(content if isinstance(content, bytes)
+                             else resources.read_bytes(content, name=source_name))
+            os.chmod(temp, 0o666 & ~_umask())
+        for temp, target in temps:  # the document (inserted last) is renamed last
+            existed = os.path.exists(target)
+            os.replace(temp, target)
+            if not existed:
+                placed.append(target)
+    except BaseException:
+        for temp, _ in temps:
+            with contextlib.suppress(FileNotFoundError):
+                os.remove(temp)
+        for target in placed:
+            with contextlib.suppress(FileNotFoundError):
+                os.remove(target)
+        raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask

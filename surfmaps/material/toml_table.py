@@ -1,0 +1,171 @@
+"""Reading a TOML file into typed values: ``_read_toml`` (bounded read, one-line errors) and
+``_Table``, a table being read whose getters name the file and key path on error (a
+MaterialError "FILE: KEY.PATH: problem"). Private to ``surfmaps.material.records``, whose loaders
+use it.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import os
+import tomllib
+
+from surfmaps.files import resources
+from surfmaps.errors import MaterialError
+
+class _Table:
+    """A TOML table being read: typed getters that name the file and key path on error."""
+
+    def __init__(self, data: dict, path: str, key_path: str, known: tuple[str, ...],
+                 policy: resources.ResourcePolicy | None = None):
+        self.data, self.path, self.key_path = data, path, key_path
+        self.policy = policy or resources.policy_for(path)
+        for key in data:
+            if key not in known:
+                close = difflib.get_close_matches(key, known, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else \
+                    f" (known keys: {', '.join(known)})"
+                raise self.error(key, f"unknown key{hint}")
+
+    def key(self, key: str) -> str:
+        return f"{self.key_path}.{key}" if self.key_path else key
+
+    def error(self, key: str | None, problem: str) -> MaterialError:
+        where = self.key(key) if key else (self.key_path or "(top level)")
+        return MaterialError(f"{where}: {problem}", path=self.path)
+
+    def has(self, key: str) -> bool:
+        return key in self.data
+
+    def string(self, key: str, default=None, choices: tuple[str, ...] | None = None):
+        if key not in self.data:
+            return default
+        value = self.data[key]
+        if not isinstance(value, str):
+            raise self.error(key, f"must be a string, not {_type_name(value)}")
+        if choices is not None and value not in choices:
+            raise self.error(key, f"must be one of {', '.join(choices)}, not {value!r}")
+        return value
+
+    def boolean(self, key: str, default: bool) -> bool:
+        value = self.data.get(key, default)
+        if not isinstance(value, bool):
+            raise self.error(key, f"must be true or false, not {_type_name(value)}")
+        return value
+
+    def integer(self, key: str, default: int, low: int, high: int) -> int:
+        value = self.data.get(key, default)
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise self.error(key, f"must be an integer, not {_type_name(value)}")
+        if not low <= value <= high:
+            raise self.error(key, f"must be in {low}..{high}, not {value}")
+        return value
+
+    def number(self, key: str, default, *, low=None, high=None, low_open=False):
+        if key not in self.data:
+            return default
+        value = _as_number(self.data[key])
+        if value is None:
+            raise self.error(key, f"must be a number, not {_type_name(self.data[key])}")
+        if not math.isfinite(value):
+            raise self.error(key, "must be finite")
+        if low is not None and (value <= low if low_open else value < low):
+            raise self.error(key, f"must be {'>' if low_open else '≥'} {low}, not {value}")
+        if high is not None and value > high:
+            raise self.error(key, f"must be ≤ {high}, not {value}")
+        return value
+
+    def vec3(self, key: str, default, *, low=None, high=None):
+        if key not in self.data:
+            return default
+        value = self.data[key]
+        numbers = [_as_number(v) for v in value] if isinstance(value, list) else None
+        if numbers is None or len(numbers) != 3 or any(n is None for n in numbers):
+            raise self.error(key, f"must be a list of 3 numbers, not {_describe(value)}")
+        if not all(math.isfinite(n) for n in numbers):
+            raise self.error(key, "must be finite")
+        for n in numbers:
+            if (low is not None and n < low) or (high is not None and n > high):
+                bounds = f"in [{low}, {high}]" if high is not None else f"≥ {low}"
+                raise self.error(key, f"components must be {bounds}, not {value}")
+        return tuple(numbers)
+
+    def numbers(self, key: str, counts: tuple[int, ...]):
+        """A list of finite numbers of one of the lengths ``counts``, or None when absent."""
+        if key not in self.data:
+            return None
+        value = self.data[key]
+        numbers = [_as_number(v) for v in value] if isinstance(value, list) else None
+        if numbers is None or len(numbers) not in counts or any(n is None for n in numbers):
+            raise self.error(key, f"must be a list of {' or '.join(map(str, counts))} numbers, "
+                                  f"not {_describe(value)}")
+        if not all(math.isfinite(n) for n in numbers):
+            raise self.error(key, "must be finite")
+        return numbers
+
+    def file(self, key: str) -> str | None:
+        """The regular file a path value names, through the resource policy (surfmaps.files.resources:
+        inside the root after ``..`` and symlinks; refusals name the key, one line, and do not
+        tell whether an outside target exists). A missing file inside the root is
+        "no such file"."""
+        value = self.string(key)
+        if value is None:
+            return None
+        try:
+            return os.fspath(resources.resolve(self.policy, self.path, value,
+                                               what=self.key(key), is_uri=False))
+        except resources.ReferenceNotFoundError:
+            resolved = os.path.normpath(os.path.join(os.path.dirname(self.path), value))
+            raise self.error(key, f"no such file: {value} (looked for {resolved})") from None
+
+    def table(self, key: str, known, *, required=False) -> _Table | None:
+        if key not in self.data:
+            if required:
+                raise self.error(key, "is missing")
+            return None
+        value = self.data[key]
+        if not isinstance(value, dict):
+            raise self.error(key, f"must be a table, not {_type_name(value)}")
+        return _Table(value, self.path, self.key(key), known, self.policy)
+
+    def table_list(self, key: str, known) -> list[_Table] | None:
+        if key not in self.data:
+            return None
+        value = self.data[key]
+        if not isinstance(value, list) or not all(isinstance(v, dict) for v in value):
+            raise self.error(key, f"must be an array of tables ([[{key}]]), not "
+                                  f"{_type_name(value)}")
+        return [_Table(v, self.path, f"{self.key(key)}[{i}]", known, self.policy)
+                for i, v in enumerate(value)]
+
+
+def _as_number(value):
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return None
+    return float(value)
+
+
+def _type_name(value) -> str:
+    return {bool: "a boolean", int: "an integer", float: "a number", str: "a string",
+            list: "an array", dict: "a table"}.get(type(value), type(value).__name__)
+
+
+def _describe(value) -> str:
+    if isinstance(value, list):
+        return f"an array of {len(value)}"
+    return _type_name(value)
+
+
+def _read_toml(path: str | os.PathLike) -> tuple[dict, str]:
+    path = os.fspath(path)
+    if not os.path.exists(path):
+        raise MaterialError("no such file", path=path)
+    if os.path.isdir(path):
+        raise MaterialError("is a folder, not a TOML file", path=path)
+    try:  # bounded, never blocks on a FIFO (surfmaps.files.resources.read_bytes)
+        return tomllib.loads(resources.read_bytes(path, name=path).decode("utf-8")), path
+    except tomllib.TOMLDecodeError as error:
+        raise MaterialError(f"invalid TOML: {error}", path=path) from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise MaterialError(f"cannot read: {error}", path=path) from None
