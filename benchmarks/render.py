@@ -22,6 +22,8 @@ import numpy as np
 from surfmaps.material.records import Camera, Material, PointLight
 from surfmaps.render import preview
 from surfmaps.render.context import get_context, renderer_name
+from surfmaps.material import surface as surface_module
+from surfmaps.mesh import primitives
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SAMPLE = os.path.join(HERE, "..", "sample_textures", "rock_height.png")
@@ -64,7 +66,7 @@ def _height() -> np.ndarray:
 
 def _scene():
     """A quad large enough to fill a 45° view, its uv tiled 4 times."""
-    mesh = preview.flat_quad(6.0)
+    mesh = primitives.flat_quad(6.0)
     mesh.uvs = mesh.uvs * 4.0
     camera = Camera(position=(0.0, -2.0, 2.0), target=(0.0, 0.0, 0.0), up=(0.0, 1.0, 1.0),
                     fov_deg=45.0)
@@ -80,7 +82,7 @@ def main(argv=None) -> int:
     sizes = [int(s) for s in args.sizes.split(",")]
     ctx = get_context()
     base = Material(name="rock", scale=0.05)
-    surface = preview.surface_map_from_height(_height(), base.scale)
+    surface = surface_module.surface_map_from_height(_height(), base.scale)
     mesh, camera = _scene()
     lights = preview.ring_lights(args.lights) if args.lights > 1 else \
         [PointLight(position=(-2.0, -1.0, 2.0))]

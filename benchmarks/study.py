@@ -20,7 +20,7 @@ import numpy as np
 
 from surfmaps.study import fields
 from surfmaps.select import ground_truth as gt
-from surfmaps.study.runner import entry_grid, view_vector
+from surfmaps.select.measure import entry_grid, view_vector
 
 
 def main(argv=None) -> int:

@@ -1,8 +1,8 @@
 """The surfmaps exception tree. Every error knows the CLI exit code it maps to.
 
 Messages start with the file or key they are about, so the CLI can print them as one line.
-Exit codes (ARCHITECTURE.md): 0 ok, 1 processing error, 2 usage, 3 missing capability,
-4 validation failed.
+Every exception surfmaps defines is here; the README's table lists each with its exit code
+(0 ok, 1 processing error, 2 usage, 3 missing capability, 4 validation failed, 143 SIGTERM).
 """
 
 from __future__ import annotations
@@ -89,3 +89,23 @@ class ResourceError(InputError):
     (surfmaps/resources.py). The message never says whether a refused outside target exists."""
 class ImageTooLargeError(ImageFormatError):
     """An image whose header declares more pixels than the pixel limit (checked before decoding)."""
+
+
+class ReferenceNotFoundError(ResourceError):
+    """A reference inside the root (or allowed outside it) whose target does not exist: only
+    raised where existence is the user's own business, so callers may word it their way."""
+
+
+class OutputError(SurfmapsError):
+    """An output folder that cannot be written (not a folder, no permission, disk full)."""
+
+
+class BatchLockedError(SurfmapsError):
+    """Another batch holds the output folder's run lock."""
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where a run is, so that it stops as after Ctrl-C; exit code 143, as a
+    shell reports a process that SIGTERM ended (Ctrl-C's is 130)."""
+
+    exit_code = 143

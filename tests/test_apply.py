@@ -16,13 +16,14 @@ from surfmaps.gltf import document as gd
 from surfmaps.gltf import save as gltf_save
 from surfmaps.files import images
 from surfmaps.material import plan as plan_module
-from surfmaps.apply import models as apply
-from surfmaps.bake import textures
+from surfmaps.apply import materials as apply
+from surfmaps.material import textures
 from surfmaps.cli.main import cli
 from surfmaps.errors import UsageError
 from surfmaps.material.records import load_material
 from surfmaps.material.parameters import EXTENSION
 from surfmaps.render import asset_preview
+from surfmaps.gltf import accessors
 
 KHRONOS = PEER_DATA / "khronos"
 BOX = KHRONOS / "BoxTextured" / "BoxTextured.glb"
@@ -45,7 +46,7 @@ def _assert_kept(source, written, applied: set[int]):
     """Every accessor, image, texture and material of ``source`` reads the same in ``written``,
     but the applied materials' normalTexture/extensions/extras and the TANGENTs added."""
     for index in range(len(source.items("accessors"))):
-        assert np.array_equal(gd.read_accessor(source, index), gd.read_accessor(written, index))
+        assert np.array_equal(accessors.read_accessor(source, index), accessors.read_accessor(written, index))
     for index in range(len(source.items("images"))):
         assert gd.image_bytes(source, index) == gd.image_bytes(written, index)
     for key in ("textures", "samplers", "nodes", "skins", "animations", "scenes"):
@@ -91,7 +92,7 @@ def test_box_gets_bricks_and_keeps_its_base_colour(tmp_path):
     top = float(np.iinfo(expected.dtype).max)
     assert np.allclose(decoded, expected / top, atol=0.5 / top)  # the same integer codes
     prim = written.items("meshes")[0]["primitives"][0]
-    tangent = gd.read_accessor(written, prim["attributes"]["TANGENT"])
+    tangent = accessors.read_accessor(written, prim["attributes"]["TANGENT"])
     assert np.allclose(np.linalg.norm(tangent[:, :3], axis=1), 1, atol=1e-5)
     assert set(np.unique(tangent[:, 3])) <= {-1.0, 1.0}
     assert prim["extensions"][EXTENSION]["uvBounds"]  # bricks draws silhouettes

@@ -11,7 +11,8 @@ from click.testing import CliRunner
 from conftest import SAMPLES
 from surfmaps.files import images
 from surfmaps.material import gltf_read
-from surfmaps.bake.scene import bake_scene, load_bake_input
+from surfmaps.bake.scene import bake_scene
+from surfmaps.material.inputs import load_bake_input
 from surfmaps.cli.main import cli
 from surfmaps.errors import InputError
 from surfmaps.material.records import PARALLAX_METHODS

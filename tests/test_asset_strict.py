@@ -17,12 +17,11 @@ import pytest
 from click.testing import CliRunner
 
 from surfmaps.material import gltf_read, inputs
-from surfmaps.files import images, outputs
+from surfmaps.files import images
 from surfmaps import validate
 from surfmaps.bake import scene as bake
-from surfmaps.bake import textures
 from surfmaps.cli.main import cli
-from surfmaps.errors import InputError, SurfmapsError
+from surfmaps.errors import InputError, OutputError, SurfmapsError
 from surfmaps.material.records import Material, Scene, SceneMesh
 
 
@@ -267,12 +266,12 @@ def test_unwritable_output_is_refused_before_any_computation(tmp_path, monkeypat
     def never(*args, **kwargs):
         raise AssertionError("computed before the output folder was checked")
 
-    monkeypatch.setattr(textures, "texture_pixels", never)
+    monkeypatch.setattr(bake, "texture_pixels", never)
     monkeypatch.setattr(bake, "resolve_auto", never)
     scene = Scene(materials={"m": Material(name="m", method="phong")},
                   meshes=[SceneMesh(source="quad", material="m")])
     for out in (tmp_path / "file", tmp_path / "file" / "below"):
-        with pytest.raises(outputs.OutputError, match="not a folder"):
+        with pytest.raises(OutputError, match="not a folder"):
             bake.bake_scene(scene, out, ("glb",), validate=False)
     result = CliRunner().invoke(cli, ["study", "-o", str(tmp_path / "file" / "below"), "--quick"])
     assert result.exit_code == 1 and "not a folder" in result.stderr
@@ -303,7 +302,7 @@ def test_a_failed_move_restores_what_was_there(tmp_path, monkeypatch):
         return real_replace(source, target)
 
     monkeypatch.setattr(os, "replace", flaky)
-    with pytest.raises(outputs.OutputError, match="No space left on device") as caught:
+    with pytest.raises(OutputError, match="No space left on device") as caught:
         _bake(tmp_path, ("gltf", "osgt"), scale=0.08)  # different bytes from the first bake
     assert "\n" not in str(caught.value)
     monkeypatch.setattr(os, "replace", real_replace)
@@ -320,7 +319,7 @@ def test_a_full_disk_while_writing_leaves_nothing(tmp_path, monkeypatch):
         return real_write(path, *args, **kwargs)
 
     monkeypatch.setattr(images, "write_image", full)
-    with pytest.raises(outputs.OutputError, match="No space left"):
+    with pytest.raises(OutputError, match="No space left"):
         _bake(tmp_path)
     assert not (tmp_path / "out").exists()  # made by the bake, removed again
 

@@ -10,11 +10,12 @@ from click.testing import CliRunner
 
 from conftest import PEER_DATA, SAMPLES
 from surfmaps.validate import asset as asset_validate
-from surfmaps.apply import models as apply
+from surfmaps.apply import materials as apply
 from surfmaps.cli.main import cli
 from surfmaps.errors import RenderUnavailableError
 from surfmaps.material.records import load_material
 from surfmaps.render import asset_preview, preview
+from surfmaps import validate
 
 BOX = PEER_DATA / "khronos" / "BoxTextured" / "BoxTextured.glb"
 LANTERN = PEER_DATA / "khronos" / "Lantern" / "Lantern.gltf"
@@ -64,7 +65,7 @@ def test_the_check_fails_when_the_trace_differs(bricks_box):
     except RenderUnavailableError:
         pytest.skip("no OpenGL context here")
     deeper = replace(part, material=replace(material, scale=2 * material.scale))
-    report = asset_validate._compare(0, deeper, (20.0, 30.0), gl, asset_validate.Tolerances())
+    report = asset_validate._compare(0, deeper, (20.0, 30.0), gl, validate.Tolerances())
     assert not report.passed and report.failures
 
 

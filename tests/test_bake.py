@@ -17,6 +17,8 @@ from surfmaps.bake import gltf as gltf_writer
 from surfmaps.bake import osg
 from surfmaps.bake.scene import bake_scene
 from surfmaps.material.records import METHODS, Material, PointLight, Scene, SceneMesh
+from surfmaps.material import parameters
+from surfmaps.material import records
 
 #: Every method once, plus parallax methods with shadows and silhouettes switched on.
 VARIANTS = {method: {} for method in METHODS}
@@ -105,7 +107,7 @@ def test_gltf_holds_exactly_what_each_plan_says(baked):
     scene, out, result = baked
     doc, blob = gltf_document(out)
     plans = plans_of(result, "gltf")
-    assert doc["extensionsUsed"] == [gltf_writer.EXTENSION]
+    assert doc["extensionsUsed"] == [parameters.EXTENSION]
     assert "extensionsRequired" not in doc
     materials = {m["name"]: m for m in doc["materials"]}
     for mesh in doc["meshes"]:
@@ -121,9 +123,9 @@ def test_gltf_holds_exactly_what_each_plan_says(baked):
         # Every define of the plan is recorded, bare flags (#define X) as true.
         assert entry["extras"]["surfmaps"]["defines"] == {
             key: True if value is None else value for key, value in p.defines.items()}
-        ext = entry.get("extensions", {}).get(gltf_writer.EXTENSION)
-        if material.method not in plan.PARALLAX_METHODS:
-            assert ext is None and gltf_writer.EXTENSION not in entry["extras"]
+        ext = entry.get("extensions", {}).get(parameters.EXTENSION)
+        if material.method not in records.PARALLAX_METHODS:
+            assert ext is None and parameters.EXTENSION not in entry["extras"]
             assert "extensions" not in primitive
             continue
         keys = {"method", "heightTexture", "scale"}
@@ -138,11 +140,11 @@ def test_gltf_holds_exactly_what_each_plan_says(baked):
         assert ext["heightTexture"] == {"index": entry["normalTexture"]["index"], "texCoord": 0,
                                         "channel": 3}
         assert ext["method"] == material.method and ext["scale"] == pytest.approx(0.04)
-        assert entry["extras"][gltf_writer.EXTENSION] == ext
+        assert entry["extras"][parameters.EXTENSION] == ext
         if material.silhouettes:
-            bounds = primitive["extensions"][gltf_writer.EXTENSION]["uvBounds"]
+            bounds = primitive["extensions"][parameters.EXTENSION]["uvBounds"]
             assert bounds == pytest.approx([0.0, 1.0, 0.0, 1.0])
-            assert primitive["extras"][gltf_writer.EXTENSION]["uvBounds"] == bounds
+            assert primitive["extras"][parameters.EXTENSION]["uvBounds"] == bounds
         else:
             assert "extensions" not in primitive
 

@@ -9,9 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from surfmaps import batch
+from surfmaps import __version__, batch
 from surfmaps.files import images
-from surfmaps.maps import normals
+from surfmaps.maps import convert, normals
 from surfmaps.errors import UsageError
 from test_batch_tree import height_field, make_tree
 
@@ -239,7 +239,7 @@ def test_manifest_records_hash_parameters_and_version(tmp_path):
     manifest = batch.Manifest.load(tmp_path / "out")
     entry = manifest.entries["m00_height_normal.png"]
     assert entry["sha256"] == batch.file_sha256(str(source))
-    assert entry["version"] == batch.__version__ and entry["input"] == "m00_height.png"
+    assert entry["version"] == __version__ and entry["input"] == "m00_height.png"
     assert entry["params"] == plan.jobs[0].params(str(tmp_path / "out"))
     assert not (tmp_path / "out" / batch.JOURNAL_NAME).exists()  # compacted
 
@@ -270,14 +270,14 @@ def test_a_worker_that_dies_fails_its_job_and_the_batch_goes_on(tmp_path, monkey
     if cf.ProcessPoolExecutor()._mp_context.get_start_method() != "fork":
         pytest.skip("needs fork workers to inherit the patched converter")
     write_heights(tmp_path / "lib", 8)
-    real = batch.convert.height_to_maps
+    real = convert.height_to_maps
 
     def dies_on_m03(path, **kwargs):
         if str(path).endswith("m03_height.png"):
             os._exit(9)  # as if the OOM killer struck
         return real(path, **kwargs)
 
-    monkeypatch.setattr(batch.convert, "height_to_maps", dies_on_m03)
+    monkeypatch.setattr(convert, "height_to_maps", dies_on_m03)
     results = []
     summary = batch.run(batch.plan(tmp_path / "lib", tmp_path / "out"), jobs=2,
                         on_result=results.append)

@@ -21,6 +21,7 @@ from pathlib import Path
 import pytest
 
 from surfmaps import batch
+from surfmaps.errors import BatchLockedError, Terminated
 from surfmaps.files import images
 from test_batch import write_heights
 from test_batch_tree import height_field
@@ -243,7 +244,7 @@ def test_a_second_batch_into_the_same_folder_is_refused_at_once(tmp_path):
         seen["cli"] = surfmaps("batch", tmp_path / "lib", "-o", out)
         seen["seconds"] = time.monotonic() - started
         for lock in ("exclusive", "shared"):
-            with pytest.raises(batch.BatchLockedError, match="another batch") as error:
+            with pytest.raises(BatchLockedError, match="another batch") as error:
                 batch.run(other, jobs=1, lock=lock)
             seen[lock] = error.value.exit_code
         seen["untouched"] = before == {p.name: p.stat().st_mtime_ns for p in out.iterdir()}
@@ -269,7 +270,7 @@ def test_farm_tasks_share_the_folder(tmp_path):
     def start_the_other(result):
         if not inner:
             inner.append(batch.run(second, jobs=1, compact=False, lock="shared"))
-            with pytest.raises(batch.BatchLockedError):  # a whole batch waits for the tasks
+            with pytest.raises(BatchLockedError):  # a whole batch waits for the tasks
                 batch.run(batch.plan(tmp_path / "lib", out), jobs=1)
 
     summary = batch.run(first, jobs=1, compact=False, lock="shared", on_result=start_the_other)
@@ -388,10 +389,10 @@ def test_an_interrupted_manifest_compaction_leaves_no_temporary(tmp_path, monkey
     batch.execute(job, output_root=str(out))  # journaled, not compacted yet
 
     def interrupted(*args, **kwargs):
-        raise batch.Terminated()  # SIGTERM in the middle of writing the manifest
+        raise Terminated()  # SIGTERM in the middle of writing the manifest
 
     monkeypatch.setattr(batch.manifest.json, "dump", interrupted)
-    with pytest.raises(batch.Terminated):
+    with pytest.raises(Terminated):
         batch.Manifest.load(out).compact()
     assert sorted(p.name for p in out.iterdir()) == [".surfmaps-batch.journal",
                                                      ".surfmaps-batch.lock",

@@ -12,11 +12,14 @@ import pytest
 
 from surfmaps.material import plan
 from surfmaps.files import resources
-from surfmaps.bake.scene import bake_scene, load_bake_input
+from surfmaps.bake.scene import bake_scene
+from surfmaps.material.inputs import load_bake_input
 from surfmaps.errors import MaterialError, UsageError
 from surfmaps.material.records import AUTO, METHODS, Material, load_material, load_scene
 from surfmaps.select import budget
 from surfmaps.study import runner
+from surfmaps.material import surface
+from surfmaps.select import measure
 
 from conftest import SAMPLES, error_of, write
 
@@ -117,16 +120,16 @@ def study_numbers(height, scale, configs, rays=CHECK_RAYS) -> dict:
     fetches, mean of 8×4 group maxima at ELEVATION): the study's own measurement (its runner
     and full-run grid of 64² rays per view, azimuths 0° and 45°), one truth for all configs."""
     from surfmaps.reference.sampling import SurfaceSampler
-    from surfmaps.study.report import worst_over_azimuths
+    from surfmaps.select.measure import worst_over_azimuths
 
     options = replace(runner.StudyOptions(), size=height.shape[1], rays=(rays, rays),
                       methods=tuple(configs), soft_samples=1)
-    sampler = SurfaceSampler(runner.surface_map(height, scale))
-    elevations = [e for e in runner.ELEVATIONS_DEG if e >= ELEVATION]
+    sampler = SurfaceSampler(measure.surface_map(height, scale))
+    elevations = [e for e in measure.ELEVATIONS_DEG if e >= ELEVATION]
     rows = []
     for elevation in elevations:
         for azimuth in (0.0, 45.0):
-            _truth, part = runner.measure_view(height, height, sampler, scale, elevation,
+            _truth, part = measure.measure_view(height, height, sampler, scale, elevation,
                                                azimuth, options)
             rows += [{"field": "m", "scale": scale, "elevation_deg": elevation, **r}
                      for r in part]
@@ -140,23 +143,23 @@ def study_numbers(height, scale, configs, rays=CHECK_RAYS) -> dict:
     return out
 
 
-def as_config(material: Material) -> runner.MethodConfig:
+def as_config(material: Material) -> measure.MethodConfig:
     params = {k: getattr(material, k) for k in budget._MEASURED_FIELDS}
-    return runner.MethodConfig(material.method, "resolved", tuple(sorted(params.items())))
+    return measure.MethodConfig(material.method, "resolved", tuple(sorted(params.items())))
 
 
 @pytest.mark.parametrize("name", SAMPLE_NAMES)
 @pytest.mark.slow
 def test_auto_meets_its_budget_and_costs_less_than_pom32(name):
     material = sample_auto(name)
-    height = budget.material_height(material)
+    height = surface.material_height(material)
     concrete, choice = budget.resolve_material(material, height=height)  # the baker's call
     assert concrete.method in METHODS and concrete.method == choice.method
     assert choice.error_texels <= BUDGET and choice.left_out
     assert all(item["reason"] for item in choice.left_out)
     plan.needs(concrete)  # plannable as it is
     numbers = study_numbers(height, material.scale,
-                            [as_config(concrete), runner.fixed_steps("pom", 32)])
+                            [as_config(concrete), measure.fixed_steps("pom", 32)])
     error, mean, group = numbers["resolved"]
     pom_error, pom_mean, pom_group = numbers["pom-32"]
     print(f"{name}: {choice.label} p95 {error:.3g}, fetches mean {mean:.2f} / group max "
@@ -178,7 +181,7 @@ def test_clamped_or_shadowed_materials_leave_out_what_cannot_serve_them():
 def test_an_unmeetable_budget_is_an_error_naming_the_material():
     material = replace(sample_auto("bricks"), edges="clamp", error_budget=1e-9,
                        budget_elevation_deg=5.0)
-    height = budget.material_height(material)[::4, ::4]
+    height = surface.material_height(material)[::4, ::4]
     with pytest.raises(MaterialError, match="bricks: error_budget: no method meets 1e-09"):
         budget.resolve_material(material, rays=8, height=height)
 

@@ -39,8 +39,9 @@ def test_tangents_writes_the_mesh_with_tangents(tmp_path, sphere_glb, ext):
         np.testing.assert_allclose(np.linalg.norm(mesh.tangents[:, :3], axis=1), 1, atol=1e-6)
 
 
-def test_tangents_human_output_and_compat_mode(tmp_path, sphere_glb):
-    result = run("tangents", sphere_glb, "-o", tmp_path / "o.glb", "--mode", "compat", "--all")
+def test_tangents_human_output(tmp_path, sphere_glb):
+    result = run("tangents", sphere_glb, "-o", tmp_path / "o.glb", "--mode", "mikktspace",
+                 "--all")
     assert result.exit_code == 0
     assert "0 mirrored" in result.stderr and "→" in result.stderr
 

@@ -14,6 +14,7 @@ from surfmaps.gltf import document as gd
 from surfmaps.gltf import save as gltf_save
 from surfmaps.cli.main import cli
 from surfmaps.errors import MeshError
+from surfmaps.gltf import accessors
 
 from conftest import PEER_DATA, REPO
 from gltf_fixtures import build, grid, write_glb, write_gltf
@@ -52,7 +53,7 @@ UNCHANGED = ("nodes", "scenes", "materials", "textures", "samplers", "animations
 
 def corner_values(doc, prim, name):
     """An attribute per triangle corner: comparable across a vertex split."""
-    return gd.read_accessor(doc, prim["attributes"][name], normalize=False)[
+    return accessors.read_accessor(doc, prim["attributes"][name], normalize=False)[
         gd.primitive_faces(doc, prim, "")]
 
 
@@ -79,11 +80,11 @@ def assert_only_tangents_differ(source, result):
     for animation_a, animation_b in zip(a.items("animations"), b.items("animations")):
         for sa, sb in zip(animation_a["samplers"], animation_b["samplers"]):
             for key in ("input", "output"):
-                np.testing.assert_array_equal(gd.read_accessor(a, sa[key]), gd.read_accessor(b, sb[key]))
+                np.testing.assert_array_equal(accessors.read_accessor(a, sa[key]), accessors.read_accessor(b, sb[key]))
     for skin_a, skin_b in zip(a.items("skins"), b.items("skins")):
         if "inverseBindMatrices" in skin_a:
-            np.testing.assert_array_equal(gd.read_accessor(a, skin_a["inverseBindMatrices"]),
-                                          gd.read_accessor(b, skin_b["inverseBindMatrices"]))
+            np.testing.assert_array_equal(accessors.read_accessor(a, skin_a["inverseBindMatrices"]),
+                                          accessors.read_accessor(b, skin_b["inverseBindMatrices"]))
     return a, b
 
 
@@ -101,7 +102,7 @@ def test_tangents_round_trip_keeps_everything_but_tangents(tmp_path, model, flag
         statuses = [m["status"] for m in report["meshes"]]
         for entry, (_, _, _, prim) in zip(report["meshes"], gd.primitives(out)):
             if entry["status"] in ("computed", "replaced"):
-                tangent = gd.read_accessor(out, prim["attributes"]["TANGENT"])
+                tangent = accessors.read_accessor(out, prim["attributes"]["TANGENT"])
                 np.testing.assert_allclose(np.linalg.norm(tangent[:, :3], axis=1), 1, atol=1e-5)
                 assert set(np.unique(tangent[:, 3])) <= {-1.0, 1.0}
         if flags:
@@ -267,9 +268,9 @@ def test_sparse_and_normalized_accessors_read_per_spec(tmp_path):
                                         "values": {"bufferView": 5, "byteOffset": 4}}})
     doc["buffers"][0]["byteLength"] = len(blob)
     loaded = gd.load(write_glb(tmp_path / "s.glb", doc, blob))
-    np.testing.assert_allclose(gd.read_accessor(loaded, 4), [[1, 0, 0.2, 1]] * 4, atol=1e-7)
-    np.testing.assert_array_equal(gd.read_accessor(loaded, 4, normalize=False), [[255, 0, 51, 255]] * 4)
-    np.testing.assert_array_equal(gd.read_accessor(loaded, 5), [[0, 0, 0], [0, 0, 0], [7, 8, 9], [0, 0, 0]])
+    np.testing.assert_allclose(accessors.read_accessor(loaded, 4), [[1, 0, 0.2, 1]] * 4, atol=1e-7)
+    np.testing.assert_array_equal(accessors.read_accessor(loaded, 4, normalize=False), [[255, 0, 51, 255]] * 4)
+    np.testing.assert_array_equal(accessors.read_accessor(loaded, 5), [[0, 0, 0], [0, 0, 0], [7, 8, 9], [0, 0, 0]])
 
 
 def test_interleaved_views_read_through_their_stride(tmp_path):
@@ -283,8 +284,8 @@ def test_interleaved_views_read_through_their_stride(tmp_path):
     doc["bufferViews"][1]["byteOffset"] = interleaved.nbytes
     doc["buffers"][0]["byteLength"] = len(blob)
     loaded = gd.load(write_glb(tmp_path / "i.glb", doc, blob))
-    np.testing.assert_array_equal(gd.read_accessor(loaded, 0), positions)
-    np.testing.assert_array_equal(gd.read_accessor(loaded, 2), normals)
+    np.testing.assert_array_equal(accessors.read_accessor(loaded, 0), positions)
+    np.testing.assert_array_equal(accessors.read_accessor(loaded, 2), normals)
 
 
 def test_failed_multi_file_write_leaves_nothing(tmp_path, monkeypatch):

@@ -20,6 +20,7 @@ from click.testing import CliRunner
 from surfmaps.gltf import document as gd
 from surfmaps.mesh import gltf_tangents as gt
 from surfmaps.cli.main import cli
+from surfmaps.gltf import accessors
 
 from conftest import REPO
 from gltf_fixtures import build, grid, normal_material, write_glb
@@ -51,7 +52,7 @@ def library(uv_gltf):
 def tangents_of(path, index=0):
     doc = gd.load(path)
     prim = doc.json["meshes"][0]["primitives"][index]
-    return gd.read_accessor(doc, prim["attributes"]["TANGENT"]) if "TANGENT" in prim["attributes"] else None
+    return accessors.read_accessor(doc, prim["attributes"]["TANGENT"]) if "TANGENT" in prim["attributes"] else None
 
 
 def tangent_run(tmp_path, doc, blob, *flags, name="in.glb"):
@@ -201,11 +202,11 @@ def test_mirror_line_split_copies_every_attribute(tmp_path):
     pa, pb = before.json["meshes"][0]["primitives"][0], after.json["meshes"][0]["primitives"][0]
     fa, fb = gd.primitive_faces(before, pa, ""), gd.primitive_faces(after, pb, "")
     for name in ("POSITION", "NORMAL", "TEXCOORD_0", "TEXCOORD_1", "COLOR_0"):
-        np.testing.assert_array_equal(gd.read_accessor(before, pa["attributes"][name])[fa],
-                                      gd.read_accessor(after, pb["attributes"][name])[fb])
-    np.testing.assert_array_equal(gd.read_accessor(before, pa["targets"][0]["POSITION"])[fa],
-                                  gd.read_accessor(after, pb["targets"][0]["POSITION"])[fb])
-    corners = gd.read_accessor(after, pb["attributes"]["TANGENT"])[fb]
+        np.testing.assert_array_equal(accessors.read_accessor(before, pa["attributes"][name])[fa],
+                                      accessors.read_accessor(after, pb["attributes"][name])[fb])
+    np.testing.assert_array_equal(accessors.read_accessor(before, pa["targets"][0]["POSITION"])[fa],
+                                  accessors.read_accessor(after, pb["targets"][0]["POSITION"])[fb])
+    corners = accessors.read_accessor(after, pb["attributes"]["TANGENT"])[fb]
     left = positions[fa].mean(axis=1)[:, 0] < 0
     np.testing.assert_allclose(corners[left], [[[-1, 0, 0, -1]] * 3] * 2, atol=1e-6)
     np.testing.assert_allclose(corners[~left], [[[1, 0, 0, 1]] * 3] * 2, atol=1e-6)

@@ -1,4 +1,4 @@
-"""Exact ground truth (surfmaps.study.ground_truth) on hand-computed and closed-form cases.
+"""Exact ground truth (surfmaps.select.ground_truth) on hand-computed and closed-form cases.
 
 Tolerances: the walk re-parametrises each cell segment to t ∈ [0, 1] and solves a quadratic
 with O(1) coefficients, so hits are exact to a few float64 ulps of the segment (≈ 1e-15 of a

@@ -27,6 +27,7 @@ from surfmaps.maps import convert, info, normals, packing
 from surfmaps.files import images
 from surfmaps.cli.main import cli
 from surfmaps.errors import ImageTooLargeError, ImageWriteError, InputError
+from surfmaps.files import atomic
 
 FLOAT32_MAX = float(np.finfo(np.float32).max)
 # Float normals: each of x, y, 1/|.| is a few float32 roundings (relative 6e-8 each) from the
@@ -205,7 +206,7 @@ def test_output_names_up_to_255_bytes_are_written(tmp_path, length):
     name = "n" * (length - 4) + ".png"
     images.write_image(tmp_path / name, np.zeros((2, 2), np.float32), bits=8)
     assert [p.name for p in tmp_path.iterdir()] == [name]
-    prefix, suffix = images.temporary_affixes(tmp_path / name)
+    prefix, suffix = atomic.temporary_affixes(tmp_path / name)
     assert len(prefix) + 8 + len(suffix) <= 255 and suffix == ".tmp.png"
 
 

@@ -10,6 +10,7 @@ import pytest
 
 from surfmaps.files import images
 from surfmaps.errors import ImageFormatError, ImageReadError, NonFiniteError, UsageError
+from surfmaps.files import atomic
 
 
 def _codes(shape, bits, seed=0):
@@ -103,7 +104,7 @@ def test_to_height_takes_gray_rgb_and_colour(tmp_path):
 def test_atomic_write_leaves_nothing_on_failure(tmp_path):
     target = tmp_path / "out.png"
     with pytest.raises(RuntimeError):
-        with images.atomic_path(target) as temp:
+        with atomic.atomic_path(target) as temp:
             open(temp, "wb").write(b"partial")
             raise RuntimeError("killed mid-way")
     assert list(tmp_path.iterdir()) == []

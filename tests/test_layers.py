@@ -94,6 +94,32 @@ def test_architecture_states_the_contract():
     assert stated == _contract_layers()
 
 
+def test_every_error_is_defined_once_and_in_the_readme_table():
+    """errors.py is the one home of surfmaps' exceptions, and the README's exit-code table
+    names every one of them in the row of its exit code."""
+    import surfmaps.errors as errors
+
+    elsewhere = []
+    for path in _python_files(LIBRARY):
+        if path.name == "errors.py":
+            continue
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ClassDef) and any(
+                    getattr(base, "id", getattr(base, "attr", "")).endswith(("Error", "Exception",
+                                                                              "Interrupt"))
+                    for base in node.bases):
+                elsewhere.append(f"{path.relative_to(REPO)}:{node.lineno} {node.name}")
+    assert not elsewhere, elsewhere
+    defined = {name: cls for name, cls in vars(errors).items()
+               if isinstance(cls, type) and issubclass(cls, BaseException)
+               and cls.__module__ == errors.__name__}
+    readme = (REPO / "README.md").read_text(encoding="utf-8")
+    rows = {int(m.group(1)): set(re.findall(r"`(\w+)`", m.group(2)))
+            for m in re.finditer(r"^\| (\d+) \|[^|]*\|(.*)\|$", readme, re.M)}
+    stated = {name: code for code, names in rows.items() for name in names}
+    assert stated == {name: cls.exit_code for name, cls in defined.items()}
+
+
 def test_no_function_level_imports_of_our_own_modules():
     """A module's header shows what it depends on: imports of surfmaps modules sit at the top
     (heavy third-party modules such as moderngl may still be imported where they are used)."""
@@ -140,7 +166,6 @@ def test_the_cpu_registry_has_every_normal_mapped_method_and_nothing_else():
     from surfmaps.reference import maxmip, methods, parallax
 
     assert set(methods.METHOD_FUNCTIONS) == set(NORMAL_MAPPED_METHODS)
-    assert parallax.METHOD_FUNCTIONS is methods.METHOD_FUNCTIONS  # one dict
     assert methods.METHOD_FUNCTIONS["maxmip"] is maxmip.maxmip
     for method in NORMAL_MAPPED_METHODS:
         shadow = methods.shadow_function(method)

@@ -5,13 +5,14 @@ import pytest
 
 from surfmaps.errors import UsageError
 from surfmaps.material.records import MAXMIP_ITERATIONS, Material
-from surfmaps.reference import parallax
+from surfmaps.reference import methods, parallax
 from surfmaps.reference.maxmip import maxmip
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import metrics
 from surfmaps.study import fields
 from surfmaps.select import ground_truth as gt
-from surfmaps.study.runner import entry_grid, surface_map, view_vector
+from surfmaps.select.measure import entry_grid, surface_map, view_vector
+from surfmaps.reference import _maxmip_walk
 
 SIZE = 256
 SCALE = 0.05
@@ -101,7 +102,6 @@ def test_shader_constants_match_the_reference():
     """The walk's constants are written twice, here and in surfmaps.frag.glsl."""
     import re
 
-    from surfmaps.reference import maxmip as reference
     from surfmaps.render import shader_sources
 
     source = shader_sources.load_source(shader_sources.FRAGMENT_FILE)
@@ -109,10 +109,10 @@ def test_shader_constants_match_the_reference():
     def define(name):
         return float(re.search(rf"#define {name} (\S+)", source).group(1))
 
-    assert define("MAXMIP_CACHE_LEVELS") == reference.CACHE_LEVELS
-    assert define("MAXMIP_START_DROP") == reference.START_LEVEL_DROP
-    assert define("MAXMIP_CORNER_TEXELS") == reference.CORNER_TEXELS
-    assert define("MAXMIP_ROOT_SLACK") == reference.ROOT_SLACK
+    assert define("MAXMIP_CACHE_LEVELS") == _maxmip_walk.CACHE_LEVELS
+    assert define("MAXMIP_START_DROP") == _maxmip_walk.START_LEVEL_DROP
+    assert define("MAXMIP_CORNER_TEXELS") == _maxmip_walk.CORNER_TEXELS
+    assert define("MAXMIP_ROOT_SLACK") == _maxmip_walk.ROOT_SLACK
     assert define("MAXMIP_ITERATIONS") == MAXMIP_ITERATIONS
 
 
@@ -167,7 +167,7 @@ def test_grazing_and_degenerate_views_stay_finite():
 
 
 def test_registered_and_rejects_clamp_edges():
-    assert parallax.METHOD_FUNCTIONS["maxmip"] is maxmip
+    assert methods.METHOD_FUNCTIONS["maxmip"] is maxmip
     sampler = SurfaceSampler(np.zeros((8, 8, 4)), repeat=False)
     with pytest.raises(UsageError, match="wrap"):
         maxmip(np.zeros((1, 2)), np.array([[0.0, 0.0, 1.0]]), sampler,

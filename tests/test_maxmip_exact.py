@@ -25,9 +25,10 @@ from surfmaps.errors import InputError, NonFiniteError
 from surfmaps.material.records import MAXMIP_ITERATIONS, Material
 from surfmaps.reference import maxmip as mm
 from surfmaps.reference.sampling import SurfaceSampler
-from surfmaps.study import ground_truth as gt
+from surfmaps.select import ground_truth as gt
 from surfmaps.study.fields import checker, fbm, spikes  # the study's own exactness fields
-from surfmaps.study.runner import surface_map
+from surfmaps.select.measure import surface_map
+from surfmaps.reference import _maxmip_walk
 
 TOLERANCE_TEXELS = 1e-3
 
@@ -139,7 +140,7 @@ def test_random_rays_converged_means_exact(name, shape):
         assert error[walk.converged].max(initial=0.0) <= TOLERANCE_TEXELS, (elevation, scale)
         allowed = 0.01 if elevation < 1.0 else 0.001
         assert (~walk.converged).mean() <= allowed, (elevation, scale)
-        uncapped = mm.iteration_budget(_pyramid(height, scale), dx, dy, cap=1 << 40)
+        uncapped = _maxmip_walk.iteration_budget(_pyramid(height, scale), dx, dy, cap=1 << 40)
         assert (walk.iterations <= uncapped).all()
 
 
@@ -148,7 +149,7 @@ def test_budget_is_tight_enough_to_be_useful():
     plateau-grazing ray on a 256² map at scale 0.5 and 0.5° (Λ ≈ 14,700 texels) fits the cap."""
     p = _pyramid(np.zeros((256, 256), np.float32), 0.5)
     run = 0.5 * 256 / math.tan(math.radians(0.5))
-    budget = mm.iteration_budget(p, np.array([run / math.sqrt(2), 0.0]),
+    budget = _maxmip_walk.iteration_budget(p, np.array([run / math.sqrt(2), 0.0]),
                                  np.array([run / math.sqrt(2), run]))
     assert (budget < MAXMIP_ITERATIONS).all()
     assert (budget <= 2.1 * (run * 1.5) + 4 * 512 + 64).all()

@@ -18,6 +18,8 @@ from bilinear_oracle import first_hit_depth
 from surfmaps.material.records import Material
 from surfmaps.render import camera as cameras
 from surfmaps.render import context, preview
+from surfmaps.material import surface as surface_module
+from surfmaps.mesh import primitives
 from test_maxmip_exact import checker, spikes, terrace
 
 pytestmark = pytest.mark.skipif(not context.available(),
@@ -28,8 +30,8 @@ def _gpu_against_oracle(height, scale, elevation, azimuth, size=(48, 48)):
     from surfmaps.reference.quad import trace_rays
 
     material = Material(name="m", method="maxmip", scale=scale)
-    surface = preview.surface_map_from_height(height, scale)
-    gl = preview.render(preview.flat_quad(), material,
+    surface = surface_module.surface_map_from_height(height, scale)
+    gl = preview.render(primitives.flat_quad(), material,
                         camera=cameras.camera_for_view(elevation, azimuth), surface_map=surface,
                         size=size, study=True)
     covered = gl.coverage
@@ -82,7 +84,7 @@ def test_validate_fails_a_material_whose_rays_run_out(monkeypatch):
 
     height = terrace(32, 32)
     material = Material(name="t", method="maxmip", scale=0.2)
-    surface = preview.surface_map_from_height(height, 0.2)
+    surface = surface_module.surface_map_from_height(height, 0.2)
     views = [(2.0, 0.0)]
     report = validate_material(material, surface, views=views, size=(32, 32))
     assert report.views[0].nonconverged_gpu == 0.0

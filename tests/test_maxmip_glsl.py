@@ -18,12 +18,15 @@ import pytest
 from surfmaps.material.records import Material
 from surfmaps.render import camera as cameras
 from surfmaps.render import context, preview
-from surfmaps.study import fields, glsl, runner
+from surfmaps.study import fields, glsl
+from surfmaps.material import surface as surface_module
+from surfmaps.mesh import primitives
+from surfmaps.select import measure
 
 pytestmark = pytest.mark.skipif(not context.available(),
                                 reason="no OpenGL 3.3 context (EGL) on this machine")
 
-MAXMIP = runner.MethodConfig("maxmip", "maxmip")
+MAXMIP = measure.MethodConfig("maxmip", "maxmip")
 STRICT_VIEWS = [(90.0, 0.0), (45.0, 45.0), (10.0, 0.0), (10.0, 45.0), (5.0, 0.0)]
 GRAZING_VIEWS = [(2.0, 45.0), (1.0, 0.0), (1.0, 45.0)]
 
@@ -32,7 +35,7 @@ def study_pair(material, surface, camera, size):
     """The GLSL and CPU-reference study-mode renders of one view, and the pixels both cover."""
     from surfmaps.reference.quad import render_reference
 
-    gl = preview.render(preview.flat_quad(), material, camera=camera, surface_map=surface,
+    gl = preview.render(primitives.flat_quad(), material, camera=camera, surface_map=surface,
                         size=size, study=True)
     cpu = render_reference(material, camera=camera, surface_map=surface, size=size, study=True)
     return gl, cpu, gl.coverage & cpu.covered
@@ -42,7 +45,7 @@ def assert_gl_matches_cpu(height, views, fetch_rate):
     """maxmip in study mode on ``height`` at ``views``: fetch counts equal on ``fetch_rate`` of
     the covered pixels, UV p99 difference <= 1e-3 texel (map texels, per axis)."""
     material = Material(name="n", method="maxmip", scale=0.1)
-    surface = preview.surface_map_from_height(height, material.scale)
+    surface = surface_module.surface_map_from_height(height, material.scale)
     texels = height.shape[::-1]
     for elevation, azimuth in views:
         gl, cpu, both = study_pair(material, surface, cameras.camera_for_view(elevation, azimuth),
@@ -90,7 +93,7 @@ def test_iteration_bound_fallback_is_finite_and_matches_the_reference(monkeypatc
     monkeypatch.setattr(reference_maxmip, "MAXMIP_ITERATIONS", 6)
     height = fields.make("white", 32)
     material = Material(name="w", method="maxmip", scale=0.2)
-    surface = runner.surface_map(height, material.scale)
+    surface = measure.surface_map(height, material.scale)
     camera = cameras.camera_for_view(3.0, 30.0)
     gl, cpu, both = study_pair(material, surface, camera, (48, 48))
     assert np.isfinite(gl.image).all()

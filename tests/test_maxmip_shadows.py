@@ -1,7 +1,7 @@
 """maxmip's shadows: the light ray traced through the max pyramid (issue 8 item 2).
 
 The CPU walk (surfmaps.reference.maxmip.shadow_traverse) against the exact visibility of
-surfmaps.study.ground_truth, the disc light against ground_truth.soft_shadow, the thin wall the
+surfmaps.select.ground_truth, the disc light against ground_truth.soft_shadow, the thin wall the
 thesis' stepped shadow misses, the GLSL walk against the CPU one in study mode (fetch counts,
 from the GPU's own float32 inputs) and in colour, and the material / plan / bake wiring.
 """
@@ -17,14 +17,17 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-import surfmaps.reference.maxmip  # noqa: F401  (the module; the package exports the function)
 from surfmaps.files import images
 from surfmaps.material import plan
 from surfmaps.material.records import Material, PointLight, Scene, SceneMesh, load_material
 from surfmaps.reference import parallax
 from surfmaps.reference.sampling import SurfaceSampler
-from surfmaps.study import fields, runner
+from surfmaps.study import fields
 from surfmaps.select import ground_truth as gt
+from surfmaps.material import surface as surface_module
+from surfmaps.mesh import primitives
+from surfmaps.reference import _common
+from surfmaps.select import measure
 
 from conftest import error_of, write
 
@@ -44,8 +47,8 @@ def _maxmip(**extra) -> Material:
 def field(request):
     """(name, height, sampler, surface points (uv, h) = exact view hits at 45°)."""
     height = fields.make(request.param, SIZE)
-    sampler = SurfaceSampler(runner.surface_map(height, SCALE))
-    hit = gt.first_hit(height, runner.entry_grid(40, 40), runner.view_vector(45.0, 20.0),
+    sampler = SurfaceSampler(measure.surface_map(height, SCALE))
+    hit = gt.first_hit(height, measure.entry_grid(40, 40), measure.view_vector(45.0, 20.0),
                        SCALE)
     return request.param, height, sampler, hit.uv, hit.height
 
@@ -72,7 +75,7 @@ def _start_ambiguous(height, uv, h0, light, scale, ours, truth) -> bool:
 @pytest.mark.parametrize("elevation", ELEVATIONS)
 def test_rising_walk_equals_exact_hard_visibility(field, elevation):
     name, height, sampler, uv, h0 = field
-    light = runner.view_vector(elevation, 135.0)
+    light = measure.view_vector(elevation, 135.0)
     light /= np.linalg.norm(light)
     truth = gt.hard_shadow(height, uv, h0, light, SCALE)
     visible, fetches = mm.hard_shadow(uv, h0, np.tile(light, (len(uv), 1)), sampler,
@@ -98,7 +101,7 @@ def test_disc_directions_are_the_ground_truths():
 
 def test_disc_factor_equals_ground_truth_soft_shadow(field):
     name, height, sampler, uv, h0 = field
-    light = runner.view_vector(30.0, 135.0)
+    light = measure.view_vector(30.0, 135.0)
     light /= np.linalg.norm(light)
     material = _maxmip(shadows=True, shadow_steps=8, shadow_radius_deg=5.0)
     fetches = np.zeros(len(uv), dtype=np.int64)
@@ -113,7 +116,7 @@ def test_disc_factor_equals_ground_truth_soft_shadow(field):
 
 def test_light_at_or_below_the_plane_is_blocked_without_fetches():
     height = fields.make("smooth", 32)
-    sampler = SurfaceSampler(runner.surface_map(height, SCALE))
+    sampler = SurfaceSampler(measure.surface_map(height, SCALE))
     uv = np.array([[0.3, 0.6], [0.7, 0.2]])
     h0 = sampler.sample(uv)[:, 3]
     for lz in (0.0, -0.2, -1.0):
@@ -135,7 +138,7 @@ def _wall(size=SIZE, column=70):
 
 def test_thin_wall_the_stepped_shadow_misses_blocks_the_pyramid_walk():
     height = _wall()
-    sampler = SurfaceSampler(runner.surface_map(height, SCALE))
+    sampler = SurfaceSampler(measure.surface_map(height, SCALE))
     # points 37 texels left of the wall, light toward +u at 6°: the light ray crosses the wall
     # at height ~0.6; the thesis' 8 samples over its ~61-texel run land 7.6 texels apart and
     # read only the ground on either side of the wall (bilinear footprint 2 texels wide)
@@ -155,10 +158,10 @@ def test_thin_wall_the_stepped_shadow_misses_blocks_the_pyramid_walk():
 
 def test_loop_bound_falls_back_to_blocked():
     height = fields.make("white", 64)
-    sampler = SurfaceSampler(runner.surface_map(height, 0.2))
-    uv = runner.entry_grid(16, 16)
+    sampler = SurfaceSampler(measure.surface_map(height, 0.2))
+    uv = measure.entry_grid(16, 16)
     h0 = sampler.sample(uv)[:, 3]
-    light = runner.view_vector(1.0, 45.0)
+    light = measure.view_vector(1.0, 45.0)
     p = mm.pyramid_for(sampler)
     step = light[:2] / light[2] * 0.2
     x0, y0 = uv[:, 0] * 64 - 0.5, uv[:, 1] * 64 - 0.5
@@ -250,7 +253,7 @@ def test_bake_round_trip(tmp_path):
 def test_reference_render_uses_the_pyramid_shadow():
     from surfmaps.reference.quad import render_reference
     from surfmaps.render import camera as cameras
-    from surfmaps.render.preview import surface_map_from_height
+    from surfmaps.material.surface import surface_map_from_height
 
     height = fields.make("walls", 64)
     surface = surface_map_from_height(height, 0.1)
@@ -295,10 +298,10 @@ def test_glsl_shadow_walk_matches_the_reference_on_the_gpus_inputs(name):
 
     height = fields.make(name, SIZE)
     material = Material(name="m", method="maxmip", scale=0.1, shadows=True, shadow_steps=4)
-    surface = preview.surface_map_from_height(height, material.scale)
+    surface = surface_module.surface_map_from_height(height, material.scale)
     equal, shadowed = [], []
     for elevation, azimuth in GL_VIEWS:
-        gl = preview.render(preview.flat_quad(), material, lights=[PointLight(tuple(LIGHT))],
+        gl = preview.render(primitives.flat_quad(), material, lights=[PointLight(tuple(LIGHT))],
                             camera=cameras.camera_for_view(elevation, azimuth),
                             surface_map=surface, size=(48, 48), study=True)
         assert np.isfinite(gl.image).all()
@@ -309,7 +312,7 @@ def test_glsl_shadow_walk_matches_the_reference_on_the_gpus_inputs(name):
         position = np.column_stack([2.0 * uv - 1.0, np.zeros(len(uv))])
         light = LIGHT - position
         light /= np.linalg.norm(light, axis=1, keepdims=True)
-        normal = parallax.decode_normal(traced.surface)
+        normal = _common.decode_normal(traced.surface)
         lit = np.nonzero((light[:, 2] > 0) & (np.sum(normal * light, axis=1) > 0))[0]
         fetches = traced.fetches.copy()
         factor = mm.soft_shadow(traced.uv[lit], traced.surface[lit, 3], light[lit],
@@ -330,10 +333,10 @@ def test_glsl_colour_matches_render_reference():
     height = fields.make("walls", SIZE)
     material = Material(name="m", method="maxmip", scale=0.1, shadows=True, shadow_steps=4,
                         shadow_radius_deg=4.0)
-    surface = preview.surface_map_from_height(height, material.scale)
+    surface = surface_module.surface_map_from_height(height, material.scale)
     lights = [PointLight(tuple(LIGHT))]
     camera = cameras.camera_for_view(45.0, 30.0)
-    gl = preview.render(preview.flat_quad(), material, lights=lights, camera=camera,
+    gl = preview.render(primitives.flat_quad(), material, lights=lights, camera=camera,
                         surface_map=surface, size=(48, 48))
     cpu = render_reference(material, lights, camera, surface_map=surface, size=(48, 48))
     both = (gl.image[..., 3] > 0.5) & (cpu.image[..., 3] > 0.5)

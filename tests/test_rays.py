@@ -198,7 +198,7 @@ def test_the_study_records_its_seed_and_the_seed_moves_the_rays():
     sampler = SurfaceSampler(measure.surface_map(height, 0.05))
     small = replace(options, rays=(8, 8), methods=(measure.fixed_steps("pom", 8),),
                     soft_samples=1)
-    p95 = [runner.measure_view(height, height, sampler, 0.05, 20.0, 0.0,
+    p95 = [measure.measure_view(height, height, sampler, 0.05, 20.0, 0.0,
                                replace(small, seed=seed))[1][0]["uv_error_texels"]["p95"]
            for seed in (5, 5, 6)]
     assert p95[0] == p95[1] != p95[2]

@@ -9,10 +9,12 @@ import numpy as np
 import pytest
 
 from surfmaps.material.records import MAXMIP_ITERATIONS, Camera, Material, PointLight
+from surfmaps.reference import methods
 from surfmaps.reference import parallax as ref
-from surfmaps.reference import quad_view, render_reference
+from surfmaps.reference.quad import quad_view, render_reference
 from surfmaps.reference.sampling import SurfaceSampler, bilinear
 from surfmaps.reference.shading import shade
+from surfmaps.reference import _common
 
 
 def _surface(height, normal=(0.0, 0.0, 1.0)):
@@ -90,7 +92,7 @@ def test_iterative_on_a_flat_field_moves_by_n_times_h_prime(constant_half):
 def test_step_count_mix_has_more_steps_at_grazing_views():
     steps = ref.step_count(np.array([1.0, 0.0, -0.5, 2.0, 0.5]), 8, 32)
     assert steps.tolist() == [8, 32, 32, 8, 20]
-    assert ref.step_count(np.array([0.0]), 0, 10_000)[0] == ref.MAX_STEPS_BOUND
+    assert ref.step_count(np.array([0.0]), 0, 10_000)[0] == _common.MAX_STEPS_BOUND
     assert ref.step_count(np.array([1.0]), -5, -5)[0] == 1
 
 
@@ -209,7 +211,7 @@ def test_quad_view_straight_down_maps_columns_to_u_and_rows_to_v():
 
 # --- stability --------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("method", list(ref.METHOD_FUNCTIONS))
+@pytest.mark.parametrize("method", list(methods.METHOD_FUNCTIONS))
 def test_every_method_is_finite_on_extreme_views_scales_steps_and_constant_maps(method):
     vz_values = [1, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 0.0, -1e-3]
     views = np.array([[math.sqrt(max(0.0, 1 - vz * vz)), 0.0, vz] for vz in vz_values])
@@ -223,10 +225,10 @@ def test_every_method_is_finite_on_extreme_views_scales_steps_and_constant_maps(
                 m = Material(name="m", method=method, scale=scale, min_steps=steps,
                              max_steps=steps, iterations=steps, refinement_steps=8,
                              shadow_steps=steps)
-                result = ref.METHOD_FUNCTIONS[method](uv, views, sampler, m)
+                result = methods.METHOD_FUNCTIONS[method](uv, views, sampler, m)
                 assert np.isfinite(result.uv).all() and np.isfinite(result.depth).all()
                 # maxmip's loop has its own compile-time bound (materials.MAXMIP_ITERATIONS)
-                bound = MAXMIP_ITERATIONS + 1 if method == "maxmip" else 2 * ref.MAX_STEPS_BOUND
+                bound = MAXMIP_ITERATIONS + 1 if method == "maxmip" else 2 * _common.MAX_STEPS_BOUND
                 assert (result.fetches <= bound + 2).all()
                 shadow = ref.soft_shadow(result.uv, result.surface[:, 3], views, sampler, m)
                 assert np.isfinite(shadow).all() and (shadow >= 0).all() and (shadow <= 1).all()

@@ -25,6 +25,9 @@ from surfmaps.material import plan
 from surfmaps.material.records import Material, load_material, load_scene
 from surfmaps.reference import parallax as ref
 from surfmaps.reference.sampling import SurfaceSampler
+from surfmaps.material import surface as surface_module
+from surfmaps.mesh import primitives
+from surfmaps.select import measure
 
 
 def _relief(tolerance, *, steps=8, refinement=8, scale=0.05, **kw):
@@ -285,13 +288,13 @@ def test_glsl_study_mode_matches_the_reference_fetch_for_fetch():
     """Fetch counts equal on ≥ 99.9 % of pixels, UV p99 ≤ 1e-3 texel (the study's gates) at
     views down to 5°, and the tolerance saves fetches against the fixed 8 bisections."""
     _gl_or_skip()
-    from surfmaps.study import fields, glsl, runner
+    from surfmaps.study import fields, glsl
 
-    configs = (runner.fixed_steps("relief", 32, refinement_steps=8,
+    configs = (measure.fixed_steps("relief", 32, refinement_steps=8,
                                   refinement_tolerance_texels=0.1),
-               runner.fixed_steps("relief", 32, refinement_steps=8,
+               measure.fixed_steps("relief", 32, refinement_steps=8,
                                   refinement_tolerance_texels=0.5),
-               runner.fixed_steps("relief", 32, refinement_steps=8))
+               measure.fixed_steps("relief", 32, refinement_steps=8))
     views = [(90.0, 0.0), (45.0, 30.0), (10.0, 0.0), (10.0, 45.0), (5.0, 0.0)]
     _renderer, rows = glsl.measure(fields.make("smooth", 256), 0.05, configs, views,
                                    size=(64, 64), frames=1)
@@ -318,10 +321,10 @@ def test_glsl_uses_the_larger_axis_on_a_non_square_map():
     row, col = np.mgrid[0:32, 0:128].astype(np.float64)
     height = 0.5 + 0.4 * np.sin(2 * np.pi * col / 64) * np.cos(2 * np.pi * row / 16)
     material = _relief(0.2, steps=16, refinement=10, scale=0.08)
-    surface = preview.surface_map_from_height(height.astype(np.float32), material.scale)
+    surface = surface_module.surface_map_from_height(height.astype(np.float32), material.scale)
     for elevation, azimuth in ((20.0, 30.0), (8.0, 100.0)):
         camera = cameras.camera_for_view(elevation, azimuth)
-        gl = preview.render(preview.flat_quad(), material, camera=camera, surface_map=surface,
+        gl = preview.render(primitives.flat_quad(), material, camera=camera, surface_map=surface,
                             size=(64, 64), study=True)
         cpu = render_reference(material, camera=camera, surface_map=surface, size=(64, 64),
                                study=True)
@@ -340,10 +343,10 @@ def test_glsl_stays_finite_at_extreme_views():
     from surfmaps.render import preview
 
     camera = Camera(position=(0.0, 0.0, 40.0), fov_deg=2.8)
-    surface = preview.surface_map_from_height(
+    surface = surface_module.surface_map_from_height(
         np.random.default_rng(3).random((16, 16)).astype(np.float32), 0.1)
     for vz in (1.0, 1e-2, 1e-4, 1e-7, 0.0, -1e-3):
-        mesh = preview.flat_quad()
+        mesh = primitives.flat_quad()
         sin = math.sqrt(max(0.0, 1.0 - vz * vz))
         mesh.normals = np.tile(np.float32([sin, 0.0, vz]), (4, 1))
         mesh.tangents = np.tile(np.float32([vz, 0.0, -sin, 1.0]), (4, 1))
@@ -407,9 +410,8 @@ def test_bake_carries_the_tolerance_and_reads_it_back(tmp_path):
 # --- the study grid and the budget chooser -------------------------------------------------------
 
 def test_full_grid_has_tolerance_configurations_and_quick_does_not():
-    from surfmaps.study import runner
 
-    full = {c.label: c for c in runner.method_grid()}
+    full = {c.label: c for c in measure.method_grid()}
     for tol in (0.1, 0.5):
         config = full[f"relief-32-r8-tol{tol:g}"]
         material = config.material(0.05)
@@ -417,18 +419,18 @@ def test_full_grid_has_tolerance_configurations_and_quick_does_not():
                 material.max_steps, material.refinement_tolerance_texels) == \
             ("relief", 8, 32, 32, tol)
     assert full["relief-32-r5"].material(0.05).refinement_tolerance_texels is None
-    assert not any("tol" in c.label for c in runner.method_grid(quick=True))
+    assert not any("tol" in c.label for c in measure.method_grid(quick=True))
 
 
 def test_auto_keeps_tolerance_candidates_and_bakes_the_measured_tolerance():
     from surfmaps.select import budget
-    from surfmaps.study import fields, runner
+    from surfmaps.study import fields
 
     base = Material(name="a", method="auto", height_map=None, scale=0.05, error_budget=0.5,
                     budget_elevation_deg=10.0)
     labels = [c.label for c in budget.auto_configs(base, 256)]
     assert "relief-32-r8-tol0.1" in labels and "relief-32-r8-tol0.5" in labels
-    tol = runner.fixed_steps("relief", 32, refinement_steps=8, refinement_tolerance_texels=0.1)
+    tol = measure.fixed_steps("relief", 32, refinement_steps=8, refinement_tolerance_texels=0.1)
     concrete, choice = budget.resolve_material(base, configs=[tol], rays=8, confirm_rays=None,
                                                height=fields.make("smooth", 64))
     assert choice.label == "relief-32-r8-tol0.1"

@@ -16,6 +16,8 @@ from surfmaps.maps import normals
 from surfmaps.material.records import Camera, Material, PointLight
 from surfmaps.render import camera as cameras
 from surfmaps.render import context, preview
+from surfmaps.material import surface as surface_module
+from surfmaps.mesh import primitives
 
 SAMPLES = Path(__file__).resolve().parents[1] / "sample_textures"
 
@@ -52,7 +54,7 @@ def test_no_context_raises_render_unavailable_with_exit_code_3():
 def test_readback_row_0_is_the_top_and_uv_follows_the_screen():
     """Study mode at 90°: u grows to the right, v grows upward (row 0 = top = high v)."""
     m = Material(name="m", method="normal")
-    out = preview.render(preview.flat_quad(), m, camera=cameras.camera_for_view(90.0),
+    out = preview.render(primitives.flat_quad(), m, camera=cameras.camera_for_view(90.0),
                          surface_map=flat_surface(), size=(32, 32), study=True)
     u, v = out.image[..., 0], out.image[..., 1]
     covered = out.coverage
@@ -67,7 +69,7 @@ def test_readback_row_0_is_the_top_and_uv_follows_the_screen():
 
 def test_coverage_alpha_timing_and_names():
     m = Material(name="m", method="phong")
-    out = preview.render(preview.flat_quad(), m, size=(40, 30), frames=2)
+    out = preview.render(primitives.flat_quad(), m, size=(40, 30), frames=2)
     assert out.image.shape == (30, 40, 4) and out.image.dtype == np.float32
     assert set(np.unique(out.image[..., 3])) == {0.0, 1.0}
     assert out.frame_ms > 0 and len(out.frame_times_ms) == 2
@@ -94,13 +96,13 @@ def test_bump_is_lit_from_the_light_side_in_both_conventions(convention):
     m = Material(name="m", method="normal", scale=scale, specular=(0.0, 0.0, 0.0))
     camera = cameras.camera_for_view(90.0)
     size = (64, 64)
-    flat = preview.render(preview.flat_quad(), m, [PointLight(position=(-3.0, 0.0, 1.0))],
+    flat = preview.render(primitives.flat_quad(), m, [PointLight(position=(-3.0, 0.0, 1.0))],
                           camera, surface_map=flat_surface(), size=size).image
     for light, axis in (((-3.0, 0.0, 1.0), 1), ((0.0, 3.0, 1.0), 0)):
-        out = preview.render(preview.flat_quad(), m, [PointLight(position=light)], camera,
+        out = preview.render(primitives.flat_quad(), m, [PointLight(position=light)], camera,
                              surface_map=surface, size=size, normal_convention=convention)
         # the bump: where the normal map changes the shading noticeably
-        reference = preview.render(preview.flat_quad(), m, [PointLight(position=light)],
+        reference = preview.render(primitives.flat_quad(), m, [PointLight(position=light)],
                                    camera, surface_map=flat_surface(), size=size).image
         bump = (np.abs(out.image[..., :3] - reference[..., :3]).max(axis=2) > 0.02)
         near, far = _halves(out.image, bump, axis)
@@ -114,7 +116,7 @@ def test_directx_map_renders_like_its_opengl_twin():
     maps = {c: normals.from_height(height, normals.NormalOptions(scale=0.1, convention=c))
             for c in ("opengl", "directx")}
     m = Material(name="m", method="normal")
-    images = [preview.render(preview.flat_quad(), m, [PointLight(position=(1, 2, 2))],
+    images = [preview.render(primitives.flat_quad(), m, [PointLight(position=(1, 2, 2))],
                              cameras.camera_for_view(60.0, 20.0),
                              surface_map=maps[c] * 0.5 + 0.5, size=(48, 48),
                              normal_convention=c).image for c in maps]
@@ -126,7 +128,7 @@ def test_ambient_is_added_once_per_light_sum_and_not_attenuated():
                  specular=(0, 0, 0))
     lights = [PointLight(position=(0, 0, 3), ambient=(0.2, 0.2, 0.2), quadratic_attenuation=50.0),
               PointLight(position=(0, 0, -3), ambient=(0.1, 0.2, 0.3))]
-    out = preview.render(preview.flat_quad(), m, lights, size=(16, 16))
+    out = preview.render(primitives.flat_quad(), m, lights, size=(16, 16))
     pixels = out.image[out.coverage][:, :3]
     assert np.allclose(pixels, [0.15, 0.2, 0.25], atol=1e-6)
 
@@ -140,8 +142,8 @@ def test_back_facing_guard_gives_ambient_only():
     below = PointLight(position=(50.0, 0.0, -0.5), ambient=amb)
     above = PointLight(position=(50.0, 0.0, 0.5), ambient=amb)
     surface = flat_surface(tilt)
-    dark = preview.render(preview.flat_quad(), m, [below], surface_map=surface, size=(16, 16))
-    lit = preview.render(preview.flat_quad(), m, [above], surface_map=surface, size=(16, 16))
+    dark = preview.render(primitives.flat_quad(), m, [below], surface_map=surface, size=(16, 16))
+    lit = preview.render(primitives.flat_quad(), m, [above], surface_map=surface, size=(16, 16))
     assert np.allclose(dark.image[dark.coverage][:, :3], 0.1, atol=1e-6)
     assert (lit.image[lit.coverage][:, :3] > 0.5).all()
 
@@ -150,9 +152,9 @@ def test_missing_inputs_are_usage_errors():
     from surfmaps.errors import UsageError
 
     with pytest.raises(UsageError):
-        preview.render(preview.flat_quad(), Material(name="m", method="pom"), size=(8, 8))
+        preview.render(primitives.flat_quad(), Material(name="m", method="pom"), size=(8, 8))
     with pytest.raises(UsageError):
-        preview.render(preview.flat_quad(), Material(name="m", method="pom"),
+        preview.render(primitives.flat_quad(), Material(name="m", method="pom"),
                        surface_map=np.zeros((4, 4, 3)), size=(8, 8))
 
 
@@ -165,9 +167,9 @@ def test_each_sample_material_renders_a_plausible_picture():
         height, _ = images.read_height(path)
         height = height[::4, ::4]  # 128² keeps the test fast
         m = Material(name=path.stem, method="pom", scale=0.05, shadows=True)
-        surface = preview.surface_map_from_height(height, m.scale)
+        surface = surface_module.surface_map_from_height(height, m.scale)
         light = PointLight(position=(-2.0, 0.0, 1.0))
-        out = preview.render(preview.flat_quad(), m, [light], cameras.camera_for_view(60.0),
+        out = preview.render(primitives.flat_quad(), m, [light], cameras.camera_for_view(60.0),
                              surface_map=surface, size=(64, 64))
         rgb = out.image[out.coverage][:, :3]
         assert np.isfinite(out.image).all()
@@ -181,9 +183,9 @@ def test_each_sample_material_renders_a_plausible_picture():
 def test_contact_sheet_places_methods_side_by_side():
     height = gaussian_bump(32, 5.0)
     m = Material(name="m", method="pom", scale=0.1)
-    surface = preview.surface_map_from_height(height, m.scale)
+    surface = surface_module.surface_map_from_height(height, m.scale)
     methods = ["phong", "normal", "pom"]
-    sheet, results = preview.contact_sheet(preview.flat_quad(), m, methods,
+    sheet, results = preview.contact_sheet(primitives.flat_quad(), m, methods,
                                            surface_map=surface, size=(24, 20), gap=2)
     label = 14  # the name strip above each cell (at least 14 rows)
     assert sheet.shape == (20 + label, 3 * 24 + 2 * 2, 4)
@@ -203,7 +205,7 @@ def test_scene_renders_every_mesh_with_its_material(tmp_path):
                 SceneMesh(source="cube", material="plain", translation=(1.3, 0.0, 0.0))],
         lights=[PointLight(position=(0.0, 1.0, 4.0))],
         camera=Camera(position=(0.0, 0.0, 6.0)))
-    surface = preview.surface_map_from_height(height, 0.1)
+    surface = surface_module.surface_map_from_height(height, 0.1)
     out = preview.render_scene(scene, size=(96, 48), surface_maps={"bump": surface})
     assert np.isfinite(out.image).all()
     left, right = out.coverage[:, :48], out.coverage[:, 48:]

@@ -21,6 +21,8 @@ from conftest import SAMPLES, sine_field
 from surfmaps import validate
 from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material, PointLight
 from surfmaps.render import context, preview
+from surfmaps.material import surface as surface_module
+from surfmaps.mesh import primitives
 
 pytestmark = pytest.mark.skipif(not context.available(),
                                 reason="no OpenGL 3.3 context (EGL) on this machine")
@@ -45,7 +47,7 @@ FIELDS = _fields()
 
 
 def _check(material, height, tolerances=STRICT):
-    surface = preview.surface_map_from_height(height.astype(np.float32), material.scale)
+    surface = surface_module.surface_map_from_height(height.astype(np.float32), material.scale)
     report = validate.validate_material(material, surface, lights=LIGHTS, views=VIEWS,
                                         size=SIZE, tolerances=tolerances)
     assert report.passed, report.summary()
@@ -70,14 +72,14 @@ def test_method_with_shadows_and_silhouettes_matches_reference(method):
 
 def test_silhouettes_discard_pixels_at_grazing_views():
     m = Material(name="s", method="pom", scale=0.3, silhouettes=True)
-    surface = preview.surface_map_from_height(FIELDS["noise"].astype(np.float32), m.scale)
+    surface = surface_module.surface_map_from_height(FIELDS["noise"].astype(np.float32), m.scale)
     from surfmaps.render import camera as cameras
 
     camera = cameras.camera_for_view(10.0)
-    with_discard = preview.render(preview.flat_quad(), m, LIGHTS, camera, surface_map=surface,
+    with_discard = preview.render(primitives.flat_quad(), m, LIGHTS, camera, surface_map=surface,
                                   size=SIZE)
     m.silhouettes = False
-    without = preview.render(preview.flat_quad(), m, LIGHTS, camera, surface_map=surface,
+    without = preview.render(primitives.flat_quad(), m, LIGHTS, camera, surface_map=surface,
                              size=SIZE)
     assert with_discard.coverage.sum() < without.coverage.sum()
     assert not (with_discard.coverage & ~without.coverage).any()
@@ -103,14 +105,14 @@ def test_sample_material_matches_reference(sample):
 
 def test_validation_of_one_material_takes_under_two_seconds():
     m = Material(name="t", method="pom", scale=0.05, shadows=True, silhouettes=True)
-    surface = preview.surface_map_from_height(FIELDS["smooth"].astype(np.float32), m.scale)
+    surface = surface_module.surface_map_from_height(FIELDS["smooth"].astype(np.float32), m.scale)
     report = validate.validate_material(m, surface)  # default 128², three views
     assert report.passed and report.elapsed_s < 2.0, report.summary()
 
 
 @pytest.mark.parametrize("lighting", ["phong", "blinn_phong"])
 def test_eight_attenuated_lights_with_either_specular_match_reference(lighting):
-    from surfmaps.reference import render_reference
+    from surfmaps.reference.quad import render_reference
     from surfmaps.render import camera as cameras
 
     lights = preview.ring_lights(8, elevation_deg=25.0, distance=2.0)
@@ -120,9 +122,9 @@ def test_eight_attenuated_lights_with_either_specular_match_reference(lighting):
         light.specular = (1.0, 0.5, 0.25)
     m = Material(name="eight", method="pom", scale=0.08, shadows=True, shadow_steps=4,
                  shininess=8.0, specular=(0.6, 0.6, 0.6))
-    surface = preview.surface_map_from_height(FIELDS["smooth"].astype(np.float32), m.scale)
+    surface = surface_module.surface_map_from_height(FIELDS["smooth"].astype(np.float32), m.scale)
     camera = cameras.camera_for_view(40.0, 60.0)
-    gpu = preview.render(preview.flat_quad(), m, lights, camera, surface_map=surface, size=SIZE,
+    gpu = preview.render(primitives.flat_quad(), m, lights, camera, surface_map=surface, size=SIZE,
                          lighting=lighting)
     ref = render_reference(m, lights, camera, surface_map=surface, size=SIZE, lighting=lighting)
     both = gpu.coverage & ref.covered
@@ -138,11 +140,11 @@ def test_clamped_decal_edges_match_reference():
                  max_steps=24)
     _check(m, FIELDS["noise"])
     m.edges = "wrap"
-    wrapped = preview.surface_map_from_height(FIELDS["noise"].astype(np.float32), m.scale)
+    wrapped = surface_module.surface_map_from_height(FIELDS["noise"].astype(np.float32), m.scale)
     from surfmaps.render import camera as cameras
 
     camera = cameras.camera_for_view(10.0)
-    a = preview.render(preview.flat_quad(), m, LIGHTS, camera, surface_map=wrapped, size=SIZE)
+    a = preview.render(primitives.flat_quad(), m, LIGHTS, camera, surface_map=wrapped, size=SIZE)
     m.edges = "clamp"
-    b = preview.render(preview.flat_quad(), m, LIGHTS, camera, surface_map=wrapped, size=SIZE)
+    b = preview.render(primitives.flat_quad(), m, LIGHTS, camera, surface_map=wrapped, size=SIZE)
     assert np.abs(a.image - b.image).max() > 0.01  # the wrap mode really changed

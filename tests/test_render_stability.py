@@ -16,6 +16,8 @@ import pytest
 
 from surfmaps.material.records import NORMAL_MAPPED_METHODS, Camera, Material, PointLight
 from surfmaps.render import context, preview
+from surfmaps.material import surface as surface_module
+from surfmaps.mesh import primitives
 
 pytestmark = pytest.mark.skipif(not context.available(),
                                 reason="no OpenGL 3.3 context (EGL) on this machine")
@@ -28,7 +30,7 @@ LIGHT = PointLight(position=(-1.0, 0.5, 2.0))
 
 def _tilted_quad(vz: float):
     """flat_quad with the shading frame rotated about y so N·(0, 0, 1) = vz."""
-    mesh = preview.flat_quad()
+    mesh = primitives.flat_quad()
     sin = math.sqrt(max(0.0, 1.0 - vz * vz))
     mesh.normals = np.tile(np.float32([sin, 0.0, vz]), (4, 1))
     mesh.tangents = np.tile(np.float32([vz, 0.0, -sin, 1.0]), (4, 1))
@@ -36,7 +38,7 @@ def _tilted_quad(vz: float):
 
 
 def _surface(height):
-    return preview.surface_map_from_height(np.asarray(height, dtype=np.float32), 0.1)
+    return surface_module.surface_map_from_height(np.asarray(height, dtype=np.float32), 0.1)
 
 
 NOISE = np.random.default_rng(3).random((16, 16))
@@ -72,7 +74,7 @@ def test_light_at_and_below_the_plane_is_finite(method):
         e = math.radians(elevation)
         lights = [PointLight(position=(3 * math.cos(e), 0.0, 3 * math.sin(e))),
                   PointLight(position=(0.0, 0.0, 0.0))]  # a light exactly on the surface
-        _assert_finite(preview.flat_quad(), _material(method), lights, surface,
+        _assert_finite(primitives.flat_quad(), _material(method), lights, surface,
                        camera=Camera(position=(0.5, -2.0, 1.0)), label=f"light {elevation}°")
 
 
@@ -84,10 +86,10 @@ def test_scale_steps_and_constant_maps_are_finite(method):
             m = _material(method, scale=scale, min_steps=steps, max_steps=steps,
                           iterations=steps, refinement_steps=steps if steps < 32 else 32,
                           shadow_steps=steps)
-            _assert_finite(preview.flat_quad(), m, [LIGHT], _surface(NOISE), camera=grazing,
+            _assert_finite(primitives.flat_quad(), m, [LIGHT], _surface(NOISE), camera=grazing,
                            label=f"scale={scale} steps={steps}")
     for value in (0.0, 0.5, 1.0):
-        _assert_finite(preview.flat_quad(), _material(method), [LIGHT],
+        _assert_finite(primitives.flat_quad(), _material(method), [LIGHT],
                        _surface(np.full((8, 8), value)), camera=grazing, label=f"h={value}")
 
 
@@ -102,7 +104,7 @@ def test_degenerate_tangent_frames_are_finite_and_fall_back(method):
     }
     camera = Camera(position=(0.3, -1.5, 1.5))
     for label, fields in cases.items():
-        mesh = preview.flat_quad()
+        mesh = primitives.flat_quad()
         for name, value in fields.items():
             setattr(mesh, name, value)
         _assert_finite(mesh, _material(method), [LIGHT], surface, camera=camera, label=label)
@@ -111,7 +113,7 @@ def test_degenerate_tangent_frames_are_finite_and_fall_back(method):
 def test_degenerate_frame_falls_back_to_the_interpolated_normal():
     """With no usable tangent the shading normal is the mesh normal: same picture as phong
     lighting of the plain quad (Blinn-Phong, no map)."""
-    mesh = preview.flat_quad()
+    mesh = primitives.flat_quad()
     mesh.tangents = np.zeros((4, 4), np.float32)
     surface = _surface(NOISE)
     camera = Camera(position=(0.3, -1.5, 1.5))

@@ -9,10 +9,11 @@ import pytest
 
 from surfmaps.files import srgb
 from surfmaps.material.records import Camera, Material, PointLight
-from surfmaps.reference import render_reference
+from surfmaps.reference.quad import render_reference
 from surfmaps.render import camera as cameras
 from surfmaps.render import context, preview
 from surfmaps.material.surface import base_color_codes, base_color_linear
+from surfmaps.mesh import primitives
 
 needs_gl = pytest.mark.skipif(not context.available(),
                               reason="no OpenGL 3.3 context (EGL) on this machine")
@@ -85,7 +86,7 @@ def test_flat_srgb_base_colour_lit_head_on_matches_the_reference():
     ≤ 1.2e-3 over all codes, next test), a fifth of the 1/255 = 3.9e-3 bound."""
     texture = np.full((8, 8, 3), 128, np.uint8)
     material = _flat_colour_material()
-    gpu = preview.render(preview.flat_quad(), material, HEAD_ON, CAMERA, size=SIZE,
+    gpu = preview.render(primitives.flat_quad(), material, HEAD_ON, CAMERA, size=SIZE,
                          base_color_map=texture)
     ref = render_reference(material, HEAD_ON, CAMERA, size=SIZE, base_color_map=texture)
     both = gpu.coverage & ref.covered
@@ -101,7 +102,7 @@ def test_every_srgb_code_decodes_within_one_step_of_the_reference():
     to 1/255 everywhere (measured max 1.2e-3: llvmpipe's approximate decode)."""
     ramp = np.arange(256, dtype=np.uint8)[None, :, None].repeat(3, axis=2).repeat(4, axis=0)
     material = _flat_colour_material()
-    gpu = preview.render(preview.flat_quad(), material, HEAD_ON, CAMERA, size=(512, 16),
+    gpu = preview.render(primitives.flat_quad(), material, HEAD_ON, CAMERA, size=(512, 16),
                          base_color_map=ramp)
     ref = render_reference(material, HEAD_ON, CAMERA, size=(512, 16), base_color_map=ramp)
     both = gpu.coverage & ref.covered
@@ -119,7 +120,7 @@ def test_srgb_decode_happens_before_filtering_as_in_the_reference():
     y, x = np.mgrid[0:4, 0:4]
     checker = np.where((x + y) % 2 == 0, 255, 0).astype(np.uint8)[..., None].repeat(3, axis=2)
     material = _flat_colour_material()
-    gpu = preview.render(preview.flat_quad(), material, HEAD_ON, CAMERA, size=SIZE,
+    gpu = preview.render(primitives.flat_quad(), material, HEAD_ON, CAMERA, size=SIZE,
                          base_color_map=checker)
     ref = render_reference(material, HEAD_ON, CAMERA, size=SIZE, base_color_map=checker)
     both = gpu.coverage & ref.covered
@@ -144,7 +145,7 @@ def test_a_normal_map_reaches_the_shader_unchanged(bits):
     assert abs(decoded[2] / np.linalg.norm(decoded) - expected) > 5e-3  # an sRGB decode shows
     material = Material(name="n", method="normal", ambient=(0.0,) * 3, diffuse=(1.0,) * 3,
                         specular=(0.0,) * 3)
-    gpu = preview.render(preview.flat_quad(), material, HEAD_ON, CAMERA, size=SIZE,
+    gpu = preview.render(primitives.flat_quad(), material, HEAD_ON, CAMERA, size=SIZE,
                          surface_map=surface, surface_bits=bits)
     colour = gpu.image[..., :3][gpu.coverage]
     np.testing.assert_allclose(colour, expected, atol=1e-4)
@@ -163,7 +164,7 @@ def test_a_height_reaches_the_shader_unchanged(bits):
     surface[..., 3] = h
     stored = float(h)
     material = Material(name="h", method="parallax", scale=0.1)
-    gpu = preview.render(preview.flat_quad(), material, HEAD_ON, cameras.camera_for_view(45.0),
+    gpu = preview.render(primitives.flat_quad(), material, HEAD_ON, cameras.camera_for_view(45.0),
                          size=SIZE, surface_map=surface, surface_bits=bits, study=True)
     covered = gpu.coverage
     view = gpu.study_view[covered].astype(np.float64)

@@ -14,6 +14,7 @@ from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import metrics
 from surfmaps.study import fields, report, runner
 from surfmaps.select import ground_truth as gt
+from surfmaps.select import measure
 
 
 QUICK_OPTIONS = runner.quick_options
@@ -55,7 +56,7 @@ def test_tunnelling_is_a_wrong_hit_past_the_first_exit():
     height = np.zeros((size, size))
     height[:, 32] = 1.0
     uv = np.array([[(40 + 0.5) / size, 0.5]] * 2)
-    view = runner.view_vector(5.0, 90.0)  # eye on +u: the ray moves toward −u
+    view = measure.view_vector(5.0, 90.0)  # eye on +u: the ray moves toward −u
     truth = gt.first_hit(height, uv, view, 0.05)
     depth = np.array([truth.depth[0] + 0.2 / (np.linalg.norm(truth.step_uv[0]) * size),
                       truth.exit_depth[0] + 8 / (np.linalg.norm(truth.step_uv[0]) * size)])
@@ -99,19 +100,19 @@ def test_view_vector_matches_the_camera_convention():
     for elevation, azimuth in ((30.0, 0.0), (10.0, 45.0)):
         camera = camera_for_view(elevation, azimuth)
         eye = np.asarray(camera.position) / np.linalg.norm(camera.position)
-        np.testing.assert_allclose(runner.view_vector(elevation, azimuth), eye, atol=1e-12)
+        np.testing.assert_allclose(measure.view_vector(elevation, azimuth), eye, atol=1e-12)
 
 
 def test_entry_grid_is_row_major_from_the_top():
-    uv = runner.entry_grid(2, 3)
+    uv = measure.entry_grid(2, 3)
     assert uv.shape == (6, 2)
     assert uv[0, 1] > uv[3, 1] and uv[0, 0] < uv[1, 0] < uv[2, 0]
 
 
 def test_bias_scale_sets_the_bias_relative_to_the_depth():
-    config = runner.MethodConfig("parallax", "parallax-top", (("bias_scale", -1.0),))
+    config = measure.MethodConfig("parallax", "parallax-top", (("bias_scale", -1.0),))
     assert config.material(0.2).bias == pytest.approx(-0.2)
-    assert runner.fixed_steps("pom", 16).material(0.05).max_steps == 16
+    assert measure.fixed_steps("pom", 16).material(0.05).max_steps == 16
 
 
 def test_run_covers_the_grid_with_finite_values():
@@ -155,13 +156,13 @@ def test_eight_bit_copy_is_judged_against_the_float_field():
 def test_gate_pom32_smooth_field(elevation):
     size = 256
     height = fields.smooth(size)
-    sampler = SurfaceSampler(runner.surface_map(height, 0.05))
+    sampler = SurfaceSampler(measure.surface_map(height, 0.05))
     options = replace(runner.StudyOptions(), size=size, rays=(16, 16),
-                      methods=(runner.fixed_steps("pom", 32), runner.fixed_steps("pom", 128)),
+                      methods=(measure.fixed_steps("pom", 32), measure.fixed_steps("pom", 128)),
                       soft_samples=2)
     worst = {}
     for azimuth in (0.0, 45.0):
-        _truth, rows = runner.measure_view(height, height, sampler, 0.05, elevation, azimuth,
+        _truth, rows = measure.measure_view(height, height, sampler, 0.05, elevation, azimuth,
                                            options)
         for row in rows:
             worst[row["label"]] = max(worst.get(row["label"], 0.0),
@@ -183,10 +184,10 @@ def test_gate_walls_tunnel_at_grazing_views():
     # and scale 0.05 a step of POM-32 runs 2.3 texels).
     size = 256
     height = fields.walls(size)
-    sampler = SurfaceSampler(runner.surface_map(height, 0.05))
+    sampler = SurfaceSampler(measure.surface_map(height, 0.05))
     options = replace(runner.StudyOptions(), size=size, rays=(16, 16),
-                      methods=(runner.fixed_steps("pom", 32),), soft_samples=2)
-    _truth, rows = runner.measure_view(height, height, sampler, 0.05, 10.0, 45.0, options)
+                      methods=(measure.fixed_steps("pom", 32),), soft_samples=2)
+    _truth, rows = measure.measure_view(height, height, sampler, 0.05, 10.0, 45.0, options)
     assert rows[0]["tunnelling_rate"] > 0.2
 
 
@@ -233,7 +234,7 @@ def test_disc_light_fraction_matches_geometry_on_a_ramp():
     # On the plane h ≡ ½ every direction above the horizon is visible: the fraction of the
     # spiral's directions with z > 0 is the soft truth.
     flat = fields.constant(16, 0.5)
-    light = runner.view_vector(3.0, 0.0)
+    light = measure.view_vector(3.0, 0.0)
     directions = gt.disc_directions(light, 6.0, 32)
     expected = float((directions[:, 2] > 0).mean())
     value = gt.soft_shadow(flat, [[0.4, 0.4]], 0.5, light, 0.05, radius_deg=6.0, samples=32)
@@ -306,7 +307,7 @@ def test_glsl_study_mode_matches_the_reference_on_a_smooth_field():
         pytest.skip("no OpenGL 3.3 context")
     from surfmaps.study import glsl
 
-    configs = (runner.fixed_steps("pom", 16), runner.MethodConfig("parallax", "parallax"))
+    configs = (measure.fixed_steps("pom", 16), measure.MethodConfig("parallax", "parallax"))
     renderer, rows = glsl.measure(fields.smooth(64), 0.05, configs, [(45.0, 0.0), (10.0, 45.0)],
                                   size=(48, 48), frames=1)
     assert renderer
@@ -330,10 +331,10 @@ def walls_gate_rows():
         pytest.skip("no OpenGL 3.3 context")
     from surfmaps.study import glsl
 
-    configs = (runner.fixed_steps("pom", 32), runner.fixed_steps("relief", 32,
+    configs = (measure.fixed_steps("pom", 32), measure.fixed_steps("relief", 32,
                                                                  refinement_steps=5),
-               runner.MethodConfig("maxmip", "maxmip"),
-               runner.MethodConfig("iterative", "iterative-8", (("iterations", 8),)))
+               measure.MethodConfig("maxmip", "maxmip"),
+               measure.MethodConfig("iterative", "iterative-8", (("iterations", 8),)))
     pooled = {}
     _renderer, rows = glsl.measure(fields.make("walls", 256), 0.05, configs,
                                    [(90.0, 45.0), (1.0, 0.0)], size=(128, 128), frames=1,
@@ -409,8 +410,8 @@ def test_choose_for_height_meets_the_budget_and_undercuts_pom32_when_it_can():
     from surfmaps.select import budget
 
     height = fields.load_sample("bricks", 64)
-    configs = (runner.fixed_steps("pom", 8), runner.fixed_steps("pom", 32),
-               runner.fixed_steps("pom", 128), runner.fixed_steps("relief", 32,
+    configs = (measure.fixed_steps("pom", 8), measure.fixed_steps("pom", 32),
+               measure.fixed_steps("pom", 128), measure.fixed_steps("relief", 32,
                                                                    refinement_steps=5))
     for budget_texels in (0.5, 2.0):
         choice = budget.choose_for_height(height, 0.05, budget_texels=budget_texels,
@@ -425,18 +426,18 @@ def test_choose_for_height_meets_the_budget_and_undercuts_pom32_when_it_can():
 
 @pytest.mark.parametrize("field_name", ["smooth", "walls"])
 def test_gate_maxmip_is_exact_and_cheaper_than_pom128(field_name):
-    from surfmaps.reference import parallax as reference
+    from surfmaps.reference import methods as reference
 
     if "maxmip" not in reference.METHOD_FUNCTIONS:
         pytest.skip("no maxmip in the CPU reference")
     size = 256
     height = fields.make(field_name, size)
-    sampler = SurfaceSampler(runner.surface_map(height, 0.05))
+    sampler = SurfaceSampler(measure.surface_map(height, 0.05))
     options = replace(runner.StudyOptions(), size=size, rays=(16, 16), soft_samples=1,
-                      methods=(runner.MethodConfig("maxmip", "maxmip"),
-                               runner.fixed_steps("pom", 128)))
+                      methods=(measure.MethodConfig("maxmip", "maxmip"),
+                               measure.fixed_steps("pom", 128)))
     for elevation in (10.0, 2.0):
-        _truth, rows = runner.measure_view(height, height, sampler, 0.05, elevation, 45.0,
+        _truth, rows = measure.measure_view(height, height, sampler, 0.05, elevation, 45.0,
                                            options)
         by = {r["label"]: r for r in rows}
         # First full run: p95 ≤ 3e-14 texel, 0 tunnelling, 12.5–26 fetches vs POM-128's 22–65.
@@ -453,7 +454,7 @@ def test_worst_over_azimuths_takes_the_worst_error_and_every_azimuths_cost():
                 "azimuth_deg": azimuth, "uv_error_texels": {"p95": p95},
                 "fetches": {"mean": mean, "group_max_mean": group, "max": top}}
 
-    merged = report.worst_over_azimuths([row(0.0, 0.2, 7.0, 24.0, 27),
+    merged = measure.worst_over_azimuths([row(0.0, 0.2, 7.0, 24.0, 27),
                                          row(45.0, 0.7, 6.0, 12.0, 17)])
     only = merged[("f", 0.05, "x", 20.0)]
     assert only["uv_error_texels"]["p95"] == 0.7 and only["azimuth_deg"] == 45.0
@@ -488,7 +489,7 @@ def test_glsl_study_mode_with_integer_height_textures(bits):
         pytest.skip("no OpenGL 3.3 context")
     from surfmaps.study import glsl
 
-    configs = (runner.fixed_steps("pom", 16), runner.MethodConfig("maxmip", "maxmip"))
+    configs = (measure.fixed_steps("pom", 16), measure.MethodConfig("maxmip", "maxmip"))
     pooled = {}
     _renderer, rows = glsl.measure(fields.smooth(64), 0.05, configs, [(45.0, 0.0), (10.0, 45.0)],
                                    size=(48, 48), frames=1, pooled=pooled, height_bits=bits)

@@ -13,6 +13,7 @@ from surfmaps.mesh import meshes, primitives, tangents
 from surfmaps.errors import MeshError, UsageError
 from surfmaps.mesh.meshes import Mesh
 from surfmaps.mesh.tangents import TangentOptions
+from surfmaps.mesh.tangents import common
 
 KHRONOS = Path(__file__).resolve().parents[1].parent / "shared" / "peer-data" / "khronos"
 MODELS = ("NormalTangentTest", "NormalTangentMirrorTest")
@@ -127,7 +128,7 @@ def test_mirrored_quad_two_tangents_on_the_mirror_line():
     assert len(mirror_line) == 4
     assert sorted(out.tangents[mirror_line, 3].tolist()) == [-1, -1, 1, 1]
     # The bitangent is +Y on both halves: B = w·cross(N, T).
-    b = tangents.binormals(out.normals, out.tangents)
+    b = meshes.binormals(out.normals, out.tangents)
     np.testing.assert_allclose(b, [[0, 1, 0]] * 8, atol=1e-7)
 
 
@@ -167,7 +168,7 @@ def test_zero_area_triangle_is_degenerate_in_robust_mode():
     np.testing.assert_allclose(r.corner_tangents[2, 2], [1, 0, 0, 1], atol=1e-7)
     assert r.report.fallback_vertices.tolist() == [4]
     # MikkTSpace's compat rules look at |M|, |T·M|, |B·M| and repeated vertices only.
-    assert tangents.compute(m, TangentOptions("compat")).report.degenerate_triangle_count == 0
+    assert tangents.compute(m, TangentOptions("mikktspace")).report.degenerate_triangle_count == 0
 
 
 def test_repeated_vertex_and_vertex_only_used_by_degenerate_triangles():
@@ -251,10 +252,9 @@ def test_modes_and_options():
     with pytest.raises(UsageError):
         TangentOptions(mode="fast")
     assert TangentOptions().mode == "mikktspace"  # issue 13: MikkTSpace is the default
-    assert TangentOptions("compat").mode == "mikktspace"  # the old name still works
     sphere = primitives.uv_sphere(8, 12)
     a = tangents.compute(sphere, TangentOptions("robust")).corner_tangents
-    b = tangents.compute(sphere, TangentOptions("compat")).corner_tangents
+    b = tangents.compute(sphere, TangentOptions("mikktspace")).corner_tangents
     assert angle_deg(a[..., :3], b[..., :3]).max() < 1e-4
 
 
@@ -304,7 +304,7 @@ def test_orthonormal_fallback_is_unit_and_perpendicular():
     n = rng.normal(size=(500, 3))
     n /= np.linalg.norm(n, axis=1, keepdims=True)
     n[:3] = [[0, 0, 1], [0, 0, -1], [1, 0, 0]]
-    t = tangents.orthonormal_tangent(n)
+    t = common.orthonormal_tangent(n)
     np.testing.assert_allclose(np.linalg.norm(t, axis=1), 1, atol=1e-12)
     assert np.abs(np.sum(t * n, 1)).max() < 1e-12
     np.testing.assert_allclose(t[0], [1, 0, 0])
@@ -393,7 +393,7 @@ def test_property_frames_are_always_valid(m, mode):
     out = tangents.weld(m, r.corner_tangents)
     np.testing.assert_array_equal(out.tangents[out.faces], r.corner_tangents)
     np.testing.assert_array_equal(out.positions[out.faces], m.positions[m.faces])
-    b = tangents.binormals(r.normals[m.faces].reshape(-1, 3), r.corner_tangents.reshape(-1, 4))
+    b = meshes.binormals(r.normals[m.faces].reshape(-1, 3), r.corner_tangents.reshape(-1, 4))
     framed = ~mikktspace_initial(r, m.faces).ravel()  # N × (+X) is unit only where N ⟂ X
     np.testing.assert_allclose(np.linalg.norm(b[framed], axis=1), 1, atol=1e-5)
 
@@ -429,7 +429,7 @@ def test_property_planar_affine_map_gives_exact_du(seed):
     expected = jacobian[:, 0] / np.linalg.norm(jacobian[:, 0])
     assert angle_deg(r.corner_tangents[..., :3], expected).max() < 1e-3
     assert np.all(r.corner_tangents[..., 3] == side)
-    b = tangents.binormals(np.tile(normal, (12, 1)), r.corner_tangents.reshape(-1, 4))
+    b = meshes.binormals(np.tile(normal, (12, 1)), r.corner_tangents.reshape(-1, 4))
     assert np.all(b @ jacobian[:, 1] > 0)
 
 

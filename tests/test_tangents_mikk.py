@@ -25,6 +25,7 @@ from surfmaps.mesh import meshes, primitives, tangents
 from surfmaps.files import resources
 from surfmaps.mesh.meshes import Mesh
 from surfmaps.mesh.tangents import TangentOptions
+from surfmaps.gltf import accessors
 
 KHRONOS = Path(__file__).resolve().parents[1].parent / "shared" / "peer-data" / "khronos"
 MIKK = Path(__file__).resolve().parent / "peers" / "mikktspace"
@@ -83,12 +84,12 @@ def raw_primitives(path):
         attributes = prim.get("attributes", {})
         if mode not in (4, 5, 6) or "NORMAL" not in attributes or "TEXCOORD_0" not in attributes:
             continue
-        positions = gltf_document.read_accessor(doc, attributes["POSITION"]).astype(np.float32)
-        indices = (gltf_document.read_accessor(doc, prim["indices"]).ravel().astype(np.int64)
+        positions = accessors.read_accessor(doc, attributes["POSITION"]).astype(np.float32)
+        indices = (accessors.read_accessor(doc, prim["indices"]).ravel().astype(np.int64)
                    if "indices" in prim else np.arange(len(positions)))
         yield (f"{path.name}:{label}", positions,
-               gltf_document.read_accessor(doc, attributes["NORMAL"]).astype(np.float32),
-               gltf_document.read_accessor(doc, attributes["TEXCOORD_0"]).astype(np.float32),
+               accessors.read_accessor(doc, attributes["NORMAL"]).astype(np.float32),
+               accessors.read_accessor(doc, attributes["TEXCOORD_0"]).astype(np.float32),
                gltf_document.triangles(indices, mode))
 
 

@@ -17,7 +17,8 @@ from surfmaps import validate
 from surfmaps.cli.main import cli
 from surfmaps.errors import ValidationFailedError
 from surfmaps.material.records import Material
-from surfmaps.render import context, preview
+from surfmaps.render import context
+from surfmaps.material import surface
 
 needs_gl = pytest.mark.skipif(not context.available(),
                               reason="no OpenGL 3.3 context (EGL) on this machine")
@@ -39,7 +40,7 @@ def height_file(tmp_path):
 def _smooth_surface(scale=0.08):
     row, col = np.mgrid[0:32, 0:32]
     height = (0.5 + 0.4 * np.sin(2 * np.pi * col / 32) * np.cos(2 * np.pi * row / 16))
-    return preview.surface_map_from_height(height.astype(np.float32), scale)
+    return surface.surface_map_from_height(height.astype(np.float32), scale)
 
 
 def test_compare_view_counts_nan_and_coverage_without_a_gpu():
@@ -59,7 +60,7 @@ def test_compare_view_counts_nan_and_coverage_without_a_gpu():
 
 def test_integer_texels_become_floats():
     codes = np.array([[[0, 65535, 32768, 65535]]], dtype=np.uint16)
-    assert validate.as_float_map(codes)[0, 0].tolist() == pytest.approx([0, 1, 32768 / 65535, 1])
+    assert surface.as_float_map(codes)[0, 0].tolist() == pytest.approx([0, 1, 32768 / 65535, 1])
 
 
 @needs_gl
@@ -79,9 +80,9 @@ def test_report_passes_is_json_ready_and_summarised():
 def test_a_wrong_reference_fails_and_check_raises_exit_code_4(monkeypatch):
     """Sensitivity: swapping POM's refinement for steep parallax in the reference (what a
     shader missing its refinement would look like) fails the default tolerances."""
-    from surfmaps.reference import parallax
+    from surfmaps.reference import methods, parallax
 
-    monkeypatch.setitem(parallax.METHOD_FUNCTIONS, "pom", parallax.steep)
+    monkeypatch.setitem(methods.METHOD_FUNCTIONS, "pom", parallax.steep)
     m = Material(name="smooth", method="pom", scale=0.08, min_steps=4, max_steps=8)
     report = validate.validate_material(m, _smooth_surface(), size=(48, 48))
     assert not report.passed
@@ -92,16 +93,16 @@ def test_a_wrong_reference_fails_and_check_raises_exit_code_4(monkeypatch):
 
 @needs_gl
 def test_a_wrong_scale_in_the_reference_fails(monkeypatch):
-    from surfmaps import reference
+    from surfmaps.reference import quad
 
-    real = reference.quad.render_reference
+    real = quad.render_reference
 
     def skewed(material, *args, **kwargs):
         from dataclasses import replace
 
         return real(replace(material, scale=material.scale * 1.1), *args, **kwargs)
 
-    monkeypatch.setattr("surfmaps.reference.render_reference", skewed)
+    monkeypatch.setattr(quad, "render_reference", skewed)
     m = Material(name="smooth", method="parallax", scale=0.08)
     report = validate.validate_material(m, _smooth_surface(), size=(48, 48))
     assert not report.passed and any("uv p99" in f for v in report.views for f in v.failures)
@@ -123,9 +124,9 @@ def test_validate_command_json_and_exit_codes(height_file, monkeypatch):
     reports = json.loads(result.stdout)
     assert reports[0]["method"] == "steep" and reports[0]["passed"]
 
-    from surfmaps.reference import parallax
+    from surfmaps.reference import methods, parallax
 
-    monkeypatch.setitem(parallax.METHOD_FUNCTIONS, "steep", parallax.pom)
+    monkeypatch.setitem(methods.METHOD_FUNCTIONS, "steep", parallax.pom)
     failed = run("validate", height_file, "--method", "steep", "--size", "48")
     assert failed.exit_code == 4
     assert "FAIL" in failed.stdout

@@ -21,12 +21,6 @@ def primitive(name: str) -> Mesh:
     return mesh
 
 
-def load_meshes(path: str, policy=None) -> list[Mesh]:
-    """Every triangle mesh of a mesh file (surfmaps.mesh.meshes.load; policy: the
-    surfmaps.files.resources.ResourcePolicy its glTF buffers must satisfy, default from ``path``)."""
-    return list(meshes.load(path, policy=policy))
-
-
 def load_placed(path: str, policy=None) -> list[meshes.PlacedMesh]:
     """Every mesh of a mesh file with its world matrix from the file's node hierarchy
     (surfmaps.mesh.meshes.load_placed; policy: the surfmaps.files.resources.ResourcePolicy its glTF
@@ -57,11 +51,6 @@ def placed(mesh: Mesh, matrix: np.ndarray) -> Mesh:
 def with_tangents(mesh: Mesh) -> tuple[Mesh, object]:
     """``mesh`` welded with per-vertex tangents (V, 4), and the generator's report."""
     return tangents.with_tangents(mesh, tangents.TangentOptions())
-
-
-def binormals(normals: np.ndarray, tangent_array: np.ndarray) -> np.ndarray:
-    """B = w · cross(N, T), (V, 3) float32."""
-    return meshes.binormals(normals, tangent_array)
 
 
 def uv_bounds(mesh: Mesh) -> tuple[float, float, float, float]:

@@ -27,28 +27,21 @@ import numpy as np
 import pygltflib as g
 
 from surfmaps import __version__
-from surfmaps.files.images import atomic_path
+from surfmaps.files import formats
+from surfmaps.files.atomic import atomic_path
+from surfmaps.files.formats import PNG
 from surfmaps.material.records import PARALLAX_METHODS, Material
-from surfmaps.material.parameters import EXTENSION, gltf_fields
-from surfmaps.material.plan import Plan
+from surfmaps.gltf.document import CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR, REPEAT
+from surfmaps.material.parameters import EXTENSION, gltf_uv_bounds, parallax_extension
 from surfmaps.maps.pyramid import ATLAS_LAYOUT
 #: glTF sampler enums.
-REPEAT, CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR = 10497, 33071, 9729, 9987
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
 FLOAT, UNSIGNED_SHORT, UNSIGNED_INT = 5126, 5123, 5125
-#: Channel of the surface texture that holds the height (packed RGBA: A).
-HEIGHT_CHANNEL = 3
 
 
 def roughness_from_shininess(shininess: float) -> float:
     """Blinn-Phong exponent -> GGX roughness, the usual α = sqrt(2 / (n + 2)) mapping."""
     return float(min(1.0, max(0.0, math.sqrt(2.0 / (shininess + 2.0)))))
-
-
-def _mime_type(relative: str) -> str:
-    """glTF image mimeType of a texture file we wrote: image/jpeg for a copied JPEG base colour
-    (surfmaps.bake.textures), image/png otherwise."""
-    return "image/jpeg" if relative.lower().endswith(".jpg") else "image/png"
 
 
 def max_pyramid_entry(relative: str, material: Material, out_dir: str, binary: bool) -> dict:
@@ -59,26 +52,9 @@ def max_pyramid_entry(relative: str, material: Material, out_dir: str, binary: b
     uri = relative
     if binary:
         with open(os.path.join(out_dir, relative), "rb") as handle:
-            uri = "data:image/png;base64," + base64.b64encode(handle.read()).decode("ascii")
-    return {"uri": uri, "mimeType": "image/png", "layout": ATLAS_LAYOUT,
+            uri = f"data:{PNG.mime_type};base64," + base64.b64encode(handle.read()).decode("ascii")
+    return {"uri": uri, "mimeType": PNG.mime_type, "layout": ATLAS_LAYOUT,
             "bits": int(material.bits)}
-
-
-def parallax_extension(material: Material, plan: Plan, height_texture: int) -> dict:
-    """The material's SURFMAPS_parallax object (docs/gltf-extension.md): method, height
-    texture, and the parameters its program reads (the table of surfmaps.material.parameters)."""
-    ext = {"method": material.method,
-           "heightTexture": {"index": height_texture, "texCoord": 0, "channel": HEIGHT_CHANNEL},
-           **gltf_fields(material, plan.uniforms)}
-    if plan.needs_uv_bounds:
-        ext["silhouettes"] = True
-    return ext
-
-
-def gltf_uv_bounds(bounds) -> list[float]:
-    """Library (umin, umax, vmin, vmax), v up -> glTF's v down: (umin, umax, 1-vmax, 1-vmin)."""
-    umin, umax, vmin, vmax = (float(x) for x in bounds)
-    return [umin, umax, 1.0 - vmax, 1.0 - vmin]
 
 
 class _Buffer:
@@ -167,7 +143,7 @@ def build(baked, *, binary: bool, bin_name: str | None = None) -> tuple[g.GLTF2,
         name = os.path.splitext(os.path.basename(relative))[0]
         if binary:
             with open(os.path.join(baked.out_dir, relative), "rb") as handle:
-                image = g.Image(name=name, mimeType=_mime_type(relative),
+                image = g.Image(name=name, mimeType=formats.for_path(relative).mime_type,
                                 bufferView=view(handle.read()))
         else:
             image = g.Image(name=name, uri=relative)

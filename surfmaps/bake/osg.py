@@ -32,7 +32,7 @@ import numpy as np
 
 from surfmaps import __version__
 from surfmaps.errors import UsageError
-from surfmaps.files.images import atomic_path
+from surfmaps.files.atomic import atomic_path
 from surfmaps.mesh.meshes import binormals
 from surfmaps.material.parameters import BY_UNIFORM, LIGHT_UNIFORMS
 from surfmaps.material.plan import GLSL_TYPES, TEXTURE_UNITS, Plan

@@ -21,21 +21,36 @@ import os
 import time
 from dataclasses import dataclass, field, replace
 
+from surfmaps.apply import materials as apply_materials
 from surfmaps.files import outputs, resources
 from surfmaps.material import plan as plan_module
 from surfmaps import validate as validate_module
 from surfmaps.bake import _geometry, textures
 from surfmaps.bake import gltf as gltf_writer
 from surfmaps.bake import osg as osg_writer
-from surfmaps.errors import RenderUnavailableError, UsageError
-from surfmaps.material.inputs import load_bake_input  # noqa: F401  (re-exported: the bake's input)
+from surfmaps.errors import OutputError, RenderUnavailableError, UsageError
 from surfmaps.material.records import AUTO, AUTO_BITS, PRIMITIVES, Material, Scene, SceneMesh
 from surfmaps.mesh.meshes import Mesh
 from surfmaps.select import budget
 from surfmaps.material.surface import resolve_material_bits, supplied_normal_warning
+from surfmaps.material.textures import texture_pixels
 
-#: Output formats: binary glTF, glTF JSON + .bin + textures, OpenSceneGraph ASCII.
-FORMATS = ("glb", "gltf", "osgt")
+@dataclass(frozen=True)
+class AssetFormat:
+    """An output format of a bake: the plan target it is planned for (surfmaps.material.plan
+    TARGETS) and its writer, ``write(baked: BakedScene, path) -> list of files written``; the
+    file is ``<scene stem>.<name>``."""
+
+    target: str
+    write: object
+
+
+#: Output formats by name: binary glTF, glTF JSON + .bin + textures, OpenSceneGraph ASCII.
+FORMATS = {
+    "glb": AssetFormat("gltf", gltf_writer.write),
+    "gltf": AssetFormat("gltf", gltf_writer.write),
+    "osgt": AssetFormat("osgt", osg_writer.write),
+}
 DEFAULT_FORMATS = ("glb",)
 
 
@@ -122,10 +137,6 @@ class BakeResult:
                                  if what.startswith(f"{name}: ")}),
                 "auto": self.auto.get(name), "bits_auto": self.bits.get(name)})
         return summaries
-
-
-def _target(fmt: str) -> str:
-    return "osgt" if fmt == "osgt" else "gltf"
 
 
 def prepare_meshes(scene: Scene, scene_plan: plan_module.ScenePlan, seconds: dict,
@@ -234,7 +245,7 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     policy: the surfmaps.files.resources.ResourcePolicy mesh files' buffers must satisfy (the one
     the scene was loaded with; default: each mesh file's own).
     Returns a BakeResult; raises SurfmapsError subclasses before writing anything when an input
-    is bad, OutputError (surfmaps.files.outputs) before any computation when ``out_dir`` cannot be
+    is bad, OutputError before any computation when ``out_dir`` cannot be
     written. The outputs are written all or none: a failure while writing leaves ``out_dir``
     as it was.
     """
@@ -255,7 +266,7 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
         if warning:
             result.warnings.append(warning)
     for fmt in formats:
-        target = _target(fmt)
+        target = FORMATS[fmt].target
         if target not in result.plans:
             result.plans[target] = plan_module.scene_plan(scene, target)
     any_plan = next(iter(result.plans.values()))
@@ -274,7 +285,7 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
             "method": scene.materials[name].method,
             "textures": [names[source] for source in
                          any_plan.material_textures.get(name, {}).values()]}
-    pixels = {source: textures.texture_pixels(source) for source in sources}
+    pixels = {source: texture_pixels(source) for source in sources}
     seconds["maps"] = time.perf_counter() - start
     start = time.perf_counter()
     for source in sources:
@@ -294,7 +305,7 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
                            reports if validate else [], validate and previews, result)
             staged.commit()
     except OSError as error:  # a full disk or a folder made read-only meanwhile
-        raise outputs.OutputError(f"cannot write ({error.strerror or error}); nothing was "
+        raise OutputError(f"cannot write ({error.strerror or error}); nothing was "
                                   f"written", path=out_dir) from None
     for target, scene_plan in result.plans.items():
         result.left_out.extend((target, what, why) for what, why in scene_plan.left_out)
@@ -328,7 +339,7 @@ def _write_outputs(staged: outputs.StagedFolder, scene: Scene, formats, meshes, 
                       handle, indent=2, allow_nan=False)
         result.outputs.append(staged.final(report_path))
     for fmt in formats:
-        target = _target(fmt)
+        target = FORMATS[fmt].target
         scene_plan = result.plans[target]
         texture_files = {material: {name: names[source] for name, source in by_name.items()}
                          for material, by_name in scene_plan.material_textures.items()}
@@ -336,8 +347,7 @@ def _write_outputs(staged: outputs.StagedFolder, scene: Scene, formats, meshes, 
                            texture_files=texture_files, out_dir=stage)
         start = time.perf_counter()
         path = staged.path(f"{stem}.{fmt}")
-        writer = osg_writer if fmt == "osgt" else gltf_writer
-        result.outputs.extend(staged.final(p) for p in writer.write(baked, path))
+        result.outputs.extend(staged.final(p) for p in FORMATS[fmt].write(baked, path))
         seconds[target] = seconds.get(target, 0.0) + time.perf_counter() - start
 
 
@@ -372,3 +382,39 @@ def _validate_materials(scene: Scene, scene_plan, pixels: dict, result: BakeResu
         validate_module.check(report)
         reports.append(report)
     return reports
+
+
+def bake_with_models(scene: Scene, out_dir: str | os.PathLike,
+                     formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True,
+                     previews: bool = True, policy=None) -> BakeResult:
+    """``bake_scene`` for a scene that may also name ``[[models]]``: every model is loaded,
+    checked, applied and validated first, then the scene's meshes are baked (when it has any)
+    and each model is written as ``out_dir/<model stem>.<glb|gltf>`` for each glTF format
+    (``<stem>_model`` when that is the scene's own name); an .osgt is never made from a user's
+    model (listed in ``left_out``). policy: the surfmaps.files.resources.ResourcePolicy of every file
+    the scene and its models refer to. Returns the BakeResult with the models' files,
+    validation and warnings added."""
+    prepared = [(model, apply_materials.prepare(model.source,
+                                {gltf: scene.materials[name] for gltf, name in
+                                 model.apply.items()}, validate=validate, policy=policy))
+                for model in scene.models]
+    result = bake_scene(scene, out_dir, formats, validate=validate, previews=previews,
+                        policy=policy) if scene.meshes else BakeResult()
+    out_dir = os.fspath(out_dir)
+    os.makedirs(out_dir, exist_ok=True)
+    scene_stem = os.path.splitext(os.path.basename(scene.path or "scene"))[0]
+    for model, ready in prepared:
+        stem = os.path.splitext(os.path.basename(model.source))[0]
+        if stem == scene_stem and scene.meshes:
+            stem = f"{stem}_model"
+        for fmt in dict.fromkeys(formats):
+            if fmt == "osgt":
+                result.left_out.append(("osgt", f"model {model.source}",
+                                        "a user's glTF model is written as glTF only"))
+                continue
+            apply_materials.write(ready, os.path.join(out_dir, f"{stem}.{fmt}"))
+        result.outputs.extend(ready.result.outputs)
+        result.warnings.extend(f"{model.source}: {w}" for w in ready.result.warnings)
+        for key, report in ready.result.validation.items():
+            result.validation[f"{stem}:{key}"] = report
+    return result

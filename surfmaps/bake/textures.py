@@ -14,26 +14,13 @@ import os
 
 import numpy as np
 
-from surfmaps.maps import encoding_choice, packing, pyramid
-from surfmaps.files import images
+from surfmaps.maps import encoding_choice
+from surfmaps.files import formats, images
+from surfmaps.files.formats import PNG, TEXTURE_FORMATS
 from surfmaps.material.plan import TextureSource
-from surfmaps.material.surface import material_floats, read_source_height
+from surfmaps.material.surface import material_floats
 
 TEXTURE_FOLDER = "textures"
-
-
-def texture_pixels(source: TextureSource) -> np.ndarray:
-    """The integer texels of ``source``: (H, W, 3|4) uint8/uint16, or (H, W, 3) uint8 colour."""
-    if source.kind == "base_color":
-        image = images.read_image(source.base_color_map)
-        rgb = image.pixels[:, :, :3] if image.channels >= 3 else np.repeat(image.pixels[:, :, :1],
-                                                                          3, axis=2)
-        return images.quantize(rgb, 8)
-    if source.kind == "pyramid":
-        return pyramid_pixels(read_source_height(source.height_map, invert=source.invert),
-                              source.bits)
-    normal, height = material_floats(source)
-    return packing.pack(normal, height if source.channels == "RGBA" else None, bits=source.bits)
 
 
 def encoding_report(source: TextureSource) -> list[dict] | None:
@@ -48,19 +35,11 @@ def encoding_report(source: TextureSource) -> list[dict] | None:
     return [cost.as_dict() for cost in costs]
 
 
-def pyramid_pixels(height: np.ndarray, bits: int) -> np.ndarray:
-    """The max-pyramid atlas (surfmaps.maps.pyramid.atlas) of ``height`` (H, W) in [0, 1], row 0 =
-    top, as (rows, cols, 4) ``bits``-bit codes, row 0 = top. Built from the same codes the
-    packed map's A channel stores (round(h·(2^bits − 1))), so every bound is exact for the
-    texture the shader samples (the maximum of codes needs no rounding)."""
-    codes = images.quantize(np.asarray(height, dtype=np.float32), bits)
-    return np.ascontiguousarray(pyramid.atlas(pyramid.build(codes))[::-1])
-
-
 def copies_source_bytes(source: TextureSource) -> bool:
     """Whether ``source`` is written as its file's own bytes: a base colour map that is a JPEG
-    (by content, surfmaps.files.images.is_jpeg)."""
-    return source.kind == "base_color" and images.is_jpeg(source.base_color_map)
+    (by content, surfmaps.files.formats.of_file)."""
+    return source.kind == "base_color" and formats.of_file(source.base_color_map) is \
+        formats.TEXTURE_FORMATS["jpeg"]
 
 
 def texture_file_names(sources: list[TextureSource]) -> dict[TextureSource, str]:
@@ -69,7 +48,7 @@ def texture_file_names(sources: list[TextureSource]) -> dict[TextureSource, str]
     names, taken = {}, set()
     for source in sources:
         stem, index = source.stem, 2
-        suffix = ".jpg" if copies_source_bytes(source) else ".png"
+        suffix = (TEXTURE_FORMATS["jpeg"] if copies_source_bytes(source) else PNG).suffix
         name = f"{TEXTURE_FOLDER}/{stem}{suffix}"
         while name in taken:
             name, index = f"{TEXTURE_FOLDER}/{stem}_{index}{suffix}", index + 1

@@ -27,24 +27,20 @@ reach the input and output paths (shared storage) works, e.g. ``dask.distributed
 
 from __future__ import annotations
 
-# surfmaps.maps.convert is re-exported so that callers (and tests) reach the converter the workers
-# call as ``batch.convert.height_to_maps``.
-from surfmaps import __version__
-from surfmaps.maps import convert
 from surfmaps.batch.executors import executor_from_url
 from surfmaps.batch.farm import emit_commands
 from surfmaps.batch.jobs import CANCELLED, DONE, FAILED, UP_TO_DATE, Job, JobResult, Problem
-from surfmaps.batch.manifest import (JOURNAL_NAME, MANIFEST_NAME, RUN_LOCK_NAME, BatchLockedError,
+from surfmaps.batch.manifest import (JOURNAL_NAME, MANIFEST_NAME, RUN_LOCK_NAME,
                                      Manifest, file_sha256)
 from surfmaps.batch.planning import (DEFAULT_TEMPLATE, DEPTH_HINTS, HEIGHT_HINTS, TEMPLATE_FIELDS,
                                      BatchOptions, BatchPlan, height_hint, plan)
-from surfmaps.batch.scheduler import Summary, Terminated, default_workers, run
+from surfmaps.batch.scheduler import Summary, default_workers, run
 from surfmaps.batch.worker import execute
 
 __all__ = [
     "CANCELLED", "DEFAULT_TEMPLATE", "DEPTH_HINTS", "DONE", "FAILED", "HEIGHT_HINTS", "JOURNAL_NAME",
-    "MANIFEST_NAME", "RUN_LOCK_NAME", "TEMPLATE_FIELDS", "UP_TO_DATE", "BatchLockedError",
+    "MANIFEST_NAME", "RUN_LOCK_NAME", "TEMPLATE_FIELDS", "UP_TO_DATE",
     "BatchOptions", "BatchPlan", "Job", "JobResult", "Manifest", "Problem", "Summary",
-    "Terminated", "__version__", "convert", "default_workers", "emit_commands", "execute",
+    "default_workers", "emit_commands", "execute",
     "executor_from_url", "file_sha256", "height_hint", "plan", "run",
 ]

@@ -17,11 +17,8 @@ import threading
 
 from surfmaps import __version__
 from surfmaps.batch.jobs import Job, relative
-from surfmaps.errors import SurfmapsError
+from surfmaps.errors import BatchLockedError
 
-
-class BatchLockedError(SurfmapsError):
-    """Another batch holds the output folder's run lock (exit code 1)."""
 
 #: The manifest file and the journal folder, both in the output folder.
 MANIFEST_NAME = ".surfmaps-batch.json"

@@ -11,7 +11,7 @@ import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from surfmaps.files import images, resources
+from surfmaps.files import formats, images, resources
 from surfmaps.material import records as materials
 from surfmaps.maps import normals
 from surfmaps.material.records import AUTO_BITS
@@ -111,11 +111,11 @@ def _check_template(template: str, bits) -> None:
 def _format_problem(output_name: str, bits) -> str | None:
     """Why ``bits`` cannot be written to a file of this name's ending, or None."""
     ext = Path(output_name).suffix.lower()
-    if ext not in images.WRITE_FORMATS:
-        return f"cannot write '{ext}' files (supported: {', '.join(images.WRITE_FORMATS)})"
+    if ext not in formats.WRITE_FORMATS:
+        return f"cannot write '{ext}' files (supported: {', '.join(formats.WRITE_FORMATS)})"
     sample = {8: "uint8", 16: "uint16", "half": "half", "float": "float"}.get(bits)
-    if sample not in images.WRITE_FORMATS[ext]:
-        return (f"'{ext}' files take sample types {', '.join(images.WRITE_FORMATS[ext])}, "
+    if sample not in formats.WRITE_FORMATS[ext]:
+        return (f"'{ext}' files take sample types {', '.join(formats.WRITE_FORMATS[ext])}, "
                 f"not bits={bits!r}")
     return None
 
@@ -219,7 +219,7 @@ def plan(input_path: str | os.PathLike, output_root: str | os.PathLike,
         if use_hints and ending in _MATERIAL_ENDINGS and options.materials:
             material_files.append(key)
             continue
-        if use_hints and ending not in images.READ_FORMATS:
+        if use_hints and ending not in formats.READ_FORMATS:
             ignored += 1
             continue
         stem = os.path.splitext(key.rsplit("/", 1)[-1])[0]

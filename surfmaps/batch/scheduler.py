@@ -19,7 +19,7 @@ from surfmaps.batch.jobs import (CANCELLED, DONE, FAILED, UP_TO_DATE, Job, JobRe
 from surfmaps.batch.manifest import Manifest, run_lock
 from surfmaps.batch.planning import BatchPlan
 from surfmaps.batch.worker import execute, init_worker
-from surfmaps.errors import UsageError
+from surfmaps.errors import Terminated, UsageError
 
 
 @dataclass
@@ -319,10 +319,6 @@ def _signals_held():
         yield
     finally:
         signal.pthread_sigmask(signal.SIG_SETMASK, previous)
-
-
-class Terminated(KeyboardInterrupt):
-    """SIGTERM, raised where the run is, so that it stops as after Ctrl-C (``run``)."""
 
 
 def _raise_terminated(signum, frame):

@@ -1,19 +1,15 @@
-"""Image file I/O: the only module that touches image files (OpenImageIO).
+"""Image file I/O: the functions every image read or write of surfmaps goes through.
 
-Every map surfmaps reads or writes is linear data (docs/conventions.md): nothing is sRGB-converted and
-alpha is never premultiplied. OpenImageIO needs ``oiio:UnassociatedAlpha = 1`` on BOTH the write
-spec and the read config for that, and ``oiio:ColorSpace = "Raw"`` on write so PNGs carry no
-sRGB/gAMA chunks (docs/peers.md: without them packed RGBA loses up to 61,100 of 65,535 codes).
+Every map surfmaps reads or writes is linear data (docs/conventions.md): nothing is sRGB-converted
+and alpha is never premultiplied (surfmaps.files.oiio says how OpenImageIO is told so).
 
 Reading returns float32 in [0, 1] for integer files (code / (2^bits - 1)); float files are kept as
 they are. Writing quantises with ``round(value * (2^bits - 1))``. All writes are atomic: a temporary
 file in the target folder, renamed over the target only when it is complete.
 
-It stays the only module that touches image files: every image read or write goes through
-the functions below, and its two private helpers act only on paths it hands them —
-``surfmaps.files.png`` encodes pixels into the temporary file ``write_images`` gives it, and
-``surfmaps.files.atomic`` makes, renames and removes that temporary (``atomic_path``,
-``check_output`` and ``temporary_affixes`` live there and are re-exported here).
+What a format is (suffixes, sample types, encoder) is the table in surfmaps.files.formats; the
+encoders write into the temporary file this module hands them, and surfmaps.files.atomic makes,
+renames and removes that temporary.
 """
 
 from __future__ import annotations
@@ -21,19 +17,18 @@ from __future__ import annotations
 import contextlib
 import os
 import tempfile
-import threading
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from surfmaps.files import formats, oiio
 from surfmaps.files import png as _png
+from surfmaps.files.formats import WRITE_FORMATS
 from surfmaps.files.atomic import (
     _replace,
     _temporary_beside,
     atomic_path,
-    check_output,
-    temporary_affixes,
 )
 from surfmaps.errors import (
     ImageFormatError,
@@ -43,16 +38,6 @@ from surfmaps.errors import (
     NonFiniteError,
     UsageError,
 )
-
-#: File endings we write, and the sample types each accepts.
-WRITE_FORMATS = {
-    ".png": ("uint8", "uint16"),
-    ".tif": ("uint8", "uint16", "half", "float"),
-    ".tiff": ("uint8", "uint16", "half", "float"),
-    ".exr": ("half", "float"),
-}
-#: File endings we read (anything OpenImageIO decodes works; these are the tested ones).
-READ_FORMATS = (".png", ".tif", ".tiff", ".exr", ".tga", ".jpg", ".jpeg")
 
 _NONFINITE_POLICIES = ("reject", "clean", "keep")
 
@@ -94,25 +79,6 @@ class Image:
         return self.sample_type in ("half", "float")
 
 
-def _oiio():
-    import OpenImageIO as oiio  # imported lazily: `import surfmaps` stays light
-
-    return oiio
-
-
-_BASETYPE_NAMES = {
-    "UINT8": ("uint8", 8),
-    "UCHAR": ("uint8", 8),
-    "UINT16": ("uint16", 16),
-    "USHORT": ("uint16", 16),
-    "UINT32": ("uint32", 32),
-    "UINT": ("uint32", 32),
-    "HALF": ("half", 16),
-    "FLOAT": ("float", 32),
-    "DOUBLE": ("float", 64),
-}
-
-
 #: The default pixel limit (width x height) of every image surfmaps reads: 2^28 = 16384^2. A fixed
 #: number, not one derived from free memory, so a file that converts on one machine converts on
 #: every machine with the same settings; it is checked from the file's header before any pixel is
@@ -152,33 +118,6 @@ def check_pixel_limit(width: int, height: int, *, max_pixels: int | None = DEFAU
             f"{int(max_pixels)} pixels (raise the pixel limit to read it)", path=path)
 
 
-def _open_input(path: str):
-    """An open OIIO ImageInput for ``path`` (after the file checks); ImageReadError otherwise."""
-    oiio = _oiio()
-    if not os.path.exists(path):
-        raise ImageReadError("no such file", path=path)
-    if os.path.isdir(path):
-        raise ImageReadError("is a folder, not an image file", path=path)
-    if not os.path.isfile(path):
-        raise ImageReadError("not a regular file", path=path)
-    if not os.access(path, os.R_OK):
-        raise ImageReadError("permission denied", path=path)
-    try:
-        with open(path, "rb") as stream:  # os.access says yes to root on any file: really try
-            first = stream.read(1)
-    except OSError as error:
-        raise ImageReadError(f"cannot open: {error.strerror or error}", path=path) from None
-    if not first:
-        raise ImageReadError("empty file (0 bytes)", path=path)
-    config = oiio.ImageSpec()
-    config.attribute("oiio:UnassociatedAlpha", 1)
-    with _quiet_native_stderr():
-        image_input = oiio.ImageInput.open(path, config)
-    if image_input is None:
-        raise ImageReadError(f"cannot decode: {_first_line(oiio.geterror())}", path=path)
-    return image_input
-
-
 def _header_of(image_input, path: str, max_pixels: int | None) -> ImageHeader:
     spec = image_input.spec()
     width, height, channels = spec.width, spec.height, spec.nchannels
@@ -189,7 +128,7 @@ def _header_of(image_input, path: str, max_pixels: int | None) -> ImageHeader:
         raise ImageFormatError(
             f"unsupported channel count {channels} (1 to 4 accepted)", path=path
         )
-    sample_type, bits = _BASETYPE_NAMES.get(str(spec.format.basetype).split(".")[-1], (None, 0))
+    sample_type, bits = oiio.BASETYPE_NAMES.get(str(spec.format.basetype).split(".")[-1], (None, 0))
     if sample_type is None:
         raise ImageFormatError(f"unsupported sample type {spec.format}", path=path)
     return ImageHeader(width, height, channels, sample_type, bits, path)
@@ -204,7 +143,7 @@ def read_header(path: str | os.PathLike, *,
     (over max_pixels).
     """
     path = os.fspath(path)
-    image_input = _open_input(path)
+    image_input = oiio.open_input(path)
     try:
         return _header_of(image_input, path, max_pixels)
     finally:
@@ -246,15 +185,14 @@ def read_image(path: str | os.PathLike, *, nonfinite: str = "reject",
     """
     if nonfinite not in _NONFINITE_POLICIES:
         raise UsageError(f"nonfinite must be one of {_NONFINITE_POLICIES}, not {nonfinite!r}")
-    oiio = _oiio()
     path = os.fspath(path)
-    image_input = _open_input(path)
+    image_input = oiio.open_input(path)
     try:
         header = _header_of(image_input, path, max_pixels)
         sample_type, bits, channels = header.sample_type, header.bits, header.channels
         try:
-            with _quiet_native_stderr():
-                native = image_input.read_image(0, 0, 0, channels, oiio.UNKNOWN)
+            with oiio.quiet_native_stderr():
+                native = image_input.read_image(0, 0, 0, channels, oiio.module().UNKNOWN)
         except MemoryError:
             raise ImageReadError(
                 f"not enough memory to decode {header.width}x{header.height}x{channels}",
@@ -263,7 +201,7 @@ def read_image(path: str | os.PathLike, *, nonfinite: str = "reject",
         # OIIO then flags the error on the input, so the flag counts as much as a None.
         if native is None or image_input.has_error:
             raise ImageReadError(
-                f"corrupt or truncated: {_first_line(image_input.geterror())}", path=path
+                f"corrupt or truncated: {oiio.first_line(image_input.geterror())}", path=path
             )
     finally:
         image_input.close()
@@ -290,7 +228,7 @@ class ImageRows:
 
     def __init__(self, path: str | os.PathLike, *, max_pixels: int | None = DEFAULT_MAX_PIXELS):
         self.path = os.fspath(path)
-        self._input = _open_input(self.path)
+        self._input = oiio.open_input(self.path)
         try:
             self.header = _header_of(self._input, self.path, max_pixels)
         except BaseException:
@@ -301,18 +239,17 @@ class ImageRows:
              out: np.ndarray | None = None) -> np.ndarray:
         """Rows start..stop-1, (rows, W, channels) float32; into ``out`` (a float32 array of
         that shape, such as a view of a whole map) when given, without a temporary copy."""
-        oiio = _oiio()
         channels = channels or self.header.channels
         try:
-            with _quiet_native_stderr():
+            with oiio.quiet_native_stderr():
                 native = self._input.read_scanlines(0, 0, start, stop, 0, 0, channels,
-                                                    oiio.UNKNOWN)
+                                                    oiio.module().UNKNOWN)
         except MemoryError:
             raise ImageReadError(f"not enough memory to decode rows {start}-{stop - 1}",
                                  path=self.path) from None
         if native is None or self._input.has_error:
             raise ImageReadError(
-                f"corrupt or truncated: {_first_line(self._input.geterror())}", path=self.path)
+                f"corrupt or truncated: {oiio.first_line(self._input.geterror())}", path=self.path)
         native = np.asarray(native).reshape(stop - start, self.header.width, channels)
         if out is None:
             return _to_float32(native)
@@ -330,33 +267,6 @@ class ImageRows:
 
     def __exit__(self, *exc) -> None:
         self.close()
-
-
-_STDERR_LOCK = threading.Lock()
-
-
-@contextlib.contextmanager
-def _quiet_native_stderr():
-    """Silence what C decoders print straight to fd 2 (libpng: "libpng error: ..."), so a bad
-    file gives exactly one line: ours. OIIO reports the same reason through geterror()."""
-    with _STDERR_LOCK:
-        try:
-            saved = os.dup(2)
-        except OSError:
-            yield
-            return
-        try:
-            with open(os.devnull, "wb") as devnull:
-                os.dup2(devnull.fileno(), 2)
-                yield
-        finally:
-            os.dup2(saved, 2)
-            os.close(saved)
-
-
-def _first_line(message: str) -> str:
-    lines = [line.strip() for line in (message or "").splitlines() if line.strip()]
-    return lines[0] if lines else "unknown reason"
 
 
 #: Integer codes to [0, 1]: code (as float32) times the float32 of 1 / (2^bits - 1).
@@ -463,20 +373,6 @@ def _sample_type_for(path: str, bits: int | str) -> str:
         allowed = ", ".join(WRITE_FORMATS[ext])
         raise UsageError(f"{path}: '{ext}' files take sample types {allowed}, not {bits!r}")
     return sample_type
-
-
-#: The first bytes of every JPEG file (SOI marker, then the first segment's marker).
-JPEG_SIGNATURE = b"\xff\xd8\xff"
-
-
-def is_jpeg(path: str | os.PathLike) -> bool:
-    """Whether the file at ``path`` is a JPEG by its content (JPEG_SIGNATURE), whatever its
-    name; False when it cannot be read (the decoder then reports why)."""
-    try:
-        with open(path, "rb") as handle:
-            return handle.read(len(JPEG_SIGNATURE)) == JPEG_SIGNATURE
-    except OSError:
-        return False
 
 
 def copy_file(source: str | os.PathLike, target: str | os.PathLike) -> str:
@@ -636,11 +532,7 @@ def _write_file(path: str, temp: str, data: np.ndarray, sample_type: str,
                 png_compression: int) -> None:
     """Encode ``data`` into the file ``temp``; errors name ``path`` (the real output)."""
     try:
-        if Path(path).suffix.lower() == ".png":
-            _png.write_png(temp, data, level=png_compression)
-        else:
-            with _quiet_native_stderr():
-                _write_with_oiio(temp, data, sample_type)
+        formats.for_path(path).encode(temp, data, sample_type, png_compression)
     except MemoryError:
         raise ImageWriteError("not enough memory to encode it", path=path) from None
     except (OSError, RuntimeError, ImageWriteError) as error:
@@ -660,22 +552,3 @@ def _encode_samples(array: np.ndarray, sample_type: str) -> np.ndarray:
     return array.astype(np.float32, copy=False)  # a float32 map is written as it is, no copy
 
 
-def _write_with_oiio(path: str, data: np.ndarray, sample_type: str) -> None:
-    oiio = _oiio()
-    height, width, channels = data.shape
-    type_desc = {"uint8": oiio.UINT8, "uint16": oiio.UINT16, "half": oiio.HALF,
-                 "float": oiio.FLOAT}[sample_type]
-    spec = oiio.ImageSpec(width, height, channels, type_desc)
-    spec.attribute("oiio:UnassociatedAlpha", 1)
-    spec.attribute("oiio:ColorSpace", "Raw")
-    if path.lower().endswith(".exr"):
-        spec.attribute("compression", "zip")
-    output = oiio.ImageOutput.create(path)
-    if output is None:
-        raise RuntimeError(_first_line(oiio.geterror()))
-    if not output.open(path, spec):
-        raise RuntimeError(_first_line(output.geterror()))
-    ok = output.write_image(np.ascontiguousarray(data))
-    ok = output.close() and ok
-    if not ok:
-        raise RuntimeError(_first_line(output.geterror()))

@@ -17,11 +17,7 @@ import os
 import shutil
 import tempfile
 
-from surfmaps.errors import SurfmapsError
-
-
-class OutputError(SurfmapsError):
-    """An output folder that cannot be written (not a folder, no permission, disk full)."""
+from surfmaps.errors import OutputError
 
 
 def check_output_folder(folder: str | os.PathLike) -> str:

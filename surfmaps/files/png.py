@@ -49,7 +49,6 @@ _ADLER_BASE = 65521
 
 #: Filter type codes of the PNG specification, §9.2.
 NONE, SUB, UP, AVERAGE, PAETH = range(5)
-FILTER_NAMES = ("none", "sub", "up", "average", "paeth")
 LEVELS = range(10)
 DEFAULT_LEVEL = 1
 

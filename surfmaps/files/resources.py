@@ -33,7 +33,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from urllib.parse import unquote_to_bytes
 
-from surfmaps.errors import ResourceError
+from surfmaps.errors import ReferenceNotFoundError, ResourceError
 
 #: The most bytes one referenced file or data: URI may hold (a glTF buffer is limited to
 #: 2^32 − 1 bytes by the GLB container; 2 GiB is far above any real asset and below memory here).
@@ -43,11 +43,6 @@ MAX_RESOURCE_BYTES = 2 * 1024**3
 _PSEUDO_ROOTS = ("/proc", "/sys", "/dev")
 _SCHEME = re.compile(r"^[A-Za-z][A-Za-z0-9+.\-]*:")
 _OUTSIDE = "refers outside the root (nothing outside the input folder is read)"
-
-
-class ReferenceNotFoundError(ResourceError):
-    """A reference inside the root (or allowed outside it) whose target does not exist: only
-    raised where existence is the user's own business, so callers may word it their way."""
 
 
 @dataclass(frozen=True)

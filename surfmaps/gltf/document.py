@@ -39,10 +39,8 @@ import numpy as np
 from surfmaps.files import resources
 from surfmaps.errors import MeshError
 from surfmaps.gltf.accessors import (
-    ARRAY_BUFFER,
     COMPONENT_DTYPES,
     COMPONENT_NAMES,
-    ELEMENT_ARRAY_BUFFER,
     FLOAT,
     INDEX_COMPONENTS,
     TYPE_SHAPES,
@@ -50,11 +48,8 @@ from surfmaps.gltf.accessors import (
     GltfDocument,
     _append_view,
     _view_bytes,
-    add_accessor,
     element_size,
-    make_accessor,
     read_accessor,
-    set_accessor,
 )
 
 MODE_NAMES = {0: "POINTS", 1: "LINES", 2: "LINE_LOOP", 3: "LINE_STRIP", 4: "TRIANGLES",
@@ -77,6 +72,9 @@ COMPRESSION_EXTENSIONS = frozenset({"KHR_draco_mesh_compression", "EXT_meshopt_c
                                     "KHR_meshopt_compression"})
 
 _JSON_CHUNK, _BIN_CHUNK = 0x4E4F534A, 0x004E4942
+
+#: glTF sampler values (glTF 2.0 spec 5.26: the OpenGL enums).
+REPEAT, CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR = 10497, 33071, 9729, 9987
 
 
 # ------------------------------------------------------------------------------------------

@@ -18,13 +18,11 @@ import tempfile
 from pathlib import Path
 from urllib.parse import quote, unquote
 
-from surfmaps.files import resources
+from surfmaps.files import formats, resources
 from surfmaps.errors import MeshError, UsageError
-from surfmaps.gltf.document import GltfDocument
+from surfmaps.gltf.accessors import GltfDocument
 
 _GLB_MAGIC, _JSON_CHUNK, _BIN_CHUNK = 0x46546C67, 0x4E4F534A, 0x004E4942
-_MIME_MAGIC = ((b"\x89PNG\r\n\x1a\n", "image/png"), (b"\xff\xd8\xff", "image/jpeg"),
-               (b"\xabKTX 20\xbb", "image/ktx2"))
 
 
 
@@ -122,12 +120,8 @@ def _relative_target(decoded: str) -> str:
 
 
 def _sniff_mime(data: bytes) -> str | None:
-    for magic, mime in _MIME_MAGIC:
-        if data.startswith(magic):
-            return mime
-    if data[:4] == b"RIFF" and data[8:12] == b"WEBP":
-        return "image/webp"
-    return None
+    texture_format = formats.of_bytes(data)
+    return texture_format.mime_type if texture_format else None
 
 
 def _glb_bytes(document: dict, binary: bytes) -> bytes:

@@ -14,9 +14,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from surfmaps.files import images
+from surfmaps.files import formats, images
 from surfmaps.maps import normals, packing, seams, streaming
 from surfmaps.errors import ImageFormatError, ImageWriteError, InputError, UsageError
+from surfmaps.files import atomic
 
 
 @dataclass
@@ -81,7 +82,7 @@ def height_to_maps(
             if images.same_file(output, source):
                 raise InputError("is also an input: writing it would destroy the source",
                                  path=output)
-        images.check_output(output)
+        atomic.check_output(output)
     if stream is not False and existing_normal_path is None and not measure_error:
         header = images.read_header(height_path, max_pixels=max_pixels)
         if streaming.applies(header, options, outputs, bits,
@@ -233,7 +234,7 @@ def packed_to_maps(packed_path: str | os.PathLike, folder: str | os.PathLike, *,
         bits, fallback = header.sample_type, ".exr"
     stem, ext = os.path.splitext(os.path.basename(packed_path))
     sample_type = {8: "uint8", 16: "uint16"}.get(bits, bits)
-    if sample_type not in images.WRITE_FORMATS.get(ext.lower(), ()):
+    if sample_type not in formats.WRITE_FORMATS.get(ext.lower(), ()):
         ext = fallback
     outputs = [os.path.join(folder, f"{stem}_normal{ext}"),
                os.path.join(folder, f"{stem}_height{ext}")]
@@ -242,7 +243,7 @@ def packed_to_maps(packed_path: str | os.PathLike, folder: str | os.PathLike, *,
             raise InputError("is also the input: writing it would destroy the source",
                              path=output)
         if os.path.isdir(folder):
-            images.check_output(output)  # before decoding (a missing folder is made below)
+            atomic.check_output(output)  # before decoding (a missing folder is made below)
     created = not os.path.isdir(folder)
     try:
         os.makedirs(folder, exist_ok=True)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from surfmaps.files.images import Image
-from surfmaps.maps.seams import SEAM_TOLERANCE, seam_ratio, tiles  # noqa: F401  (part of info's API)
+from surfmaps.maps.seams import SEAM_TOLERANCE, seam_ratio
 
 def describe(image: Image) -> dict:
     """A plain dict describing ``image`` (JSON-ready).

@@ -30,7 +30,6 @@ from surfmaps.errors import InputError
 from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material
 from surfmaps.material.parameters import EXTENSION, read_gltf_fields
 
-_CLAMP_TO_EDGE = 33071
 #: The most pixels an image of an asset may declare in its header (2^28 = 16384²: far above a
 #: baked texture, while its float32 RGBA decode, 4 GiB, would still be refused). Checked before
 #: decoding, so a small PNG that inflates to gigabytes fails at once. (The images layer's general
@@ -203,7 +202,7 @@ def texture_pixels(document, info: dict, what: str, *, cache: dict | None = None
         sampler_index = _index(texture["sampler"], samplers, f"textures[{texture_index}].sampler",
                                path)
         sampler = _object(samplers[sampler_index], f"samplers[{sampler_index}]", path)
-        repeat = sampler.get("wrapS", 10497) != _CLAMP_TO_EDGE
+        repeat = sampler.get("wrapS", gltf_document.REPEAT) != gltf_document.CLAMP_TO_EDGE
     return pixels, repeat
 
 

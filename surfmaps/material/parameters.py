@@ -192,3 +192,24 @@ def read_gltf_fields(fields: dict, material: Material, *, path=None,
     if "shadows" in fields:
         material.shadows = True
     return material
+
+
+#: Channel of the surface texture that holds the height (packed RGBA: A).
+HEIGHT_CHANNEL = 3
+
+
+def parallax_extension(material: Material, plan, height_texture: int) -> dict:
+    """The material's SURFMAPS_parallax object (docs/gltf-extension.md): method, height
+    texture, and the parameters its program reads (the table above); plan: its surfmaps.material.plan.Plan."""
+    ext = {"method": material.method,
+           "heightTexture": {"index": height_texture, "texCoord": 0, "channel": HEIGHT_CHANNEL},
+           **gltf_fields(material, plan.uniforms)}
+    if plan.needs_uv_bounds:
+        ext["silhouettes"] = True
+    return ext
+
+
+def gltf_uv_bounds(bounds) -> list[float]:
+    """Library (umin, umax, vmin, vmax), v up -> glTF's v down: (umin, umax, 1-vmax, 1-vmin)."""
+    umin, umax, vmin, vmax = (float(x) for x in bounds)
+    return [umin, umax, 1.0 - vmax, 1.0 - vmin]

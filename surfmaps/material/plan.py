@@ -11,7 +11,8 @@ Names (the shader contract):
   textures    u_surface_map: RGB normal, or RGBA normal + height; u_base_color_map (optional);
               u_height_pyramid: the max pyramid of the height (maxmip only; surfmaps.maps.pyramid)
   defines     LIGHT_COUNT n; SPECULAR_PHONG or SPECULAR_BLINN; USE_NORMAL_MAP; USE_HEIGHT;
-              METHOD_<NAME> (e.g. METHOD_POM); MAX_STEPS_BOUND (compile-time loop bound);
+              METHOD_<NAME> (e.g. METHOD_POM); SURFMAPS_MARCHING (a method of the table that
+              marches with a step count); MAX_STEPS_BOUND (compile-time loop bound);
               SOFT_SHADOWS (the thesis' stepped shadow); MAXMIP_SHADOWS (maxmip with
               shadows: light rays traced through the pyramid); SILHOUETTES; USE_BASE_COLOR_MAP; MAXMIP_ITERATIONS (maxmip's
               compile-time loop bound); REFINEMENT_TOLERANCE (relief with
@@ -25,6 +26,7 @@ import os
 from dataclasses import dataclass, field
 
 from surfmaps.errors import UsageError
+from surfmaps.material.parameters import PARAMETERS
 from surfmaps.material.surface import concrete_bits
 from surfmaps.material.records import (MARCHING_METHODS, MAX_LIGHTS, MAX_STEPS_BOUND,
                                        MAXMIP_ITERATIONS, METHOD_TABLE, METHODS,
@@ -64,17 +66,14 @@ GLSL_TYPES = {
     "a_position": "vec3", "a_normal": "vec3", "a_uv": "vec2", "a_tangent": "vec4",
     "a_binormal": "vec3",
     "u_model": "mat4", "u_view": "mat4", "u_projection": "mat4", "u_normal_matrix": "mat3",
-    "u_camera_position": "vec3", "u_ambient": "vec3", "u_diffuse": "vec3", "u_specular": "vec3",
-    "u_shininess": "float",
+    "u_camera_position": "vec3",
     "u_light_position": "vec3[]", "u_light_ambient": "vec3[]", "u_light_diffuse": "vec3[]",
     "u_light_specular": "vec3[]", "u_light_attenuation": "vec3[]",
     "u_surface_map": "sampler2D", "u_base_color_map": "sampler2D",
     "u_height_pyramid": "sampler2D",
-    # step and iteration counts are ints (the shaders clamp and mix them in float)
-    "u_scale": "float", "u_bias": "float", "u_iterations": "int", "u_min_steps": "int",
-    "u_max_steps": "int", "u_refinement_steps": "int", "u_shadow_steps": "int",
-    "u_refinement_tolerance": "float", "u_shadow_radius": "float",
     "u_uv_bounds": "vec4",
+    # the material's own parameters have their types in their table
+    **{p.uniform: p.glsl for p in PARAMETERS},
 }
 #: Texture unit of each texture name (OSG Texture2D unit, sampler uniform value).
 TEXTURE_UNITS = {"u_surface_map": 0, "u_base_color_map": 1, "u_height_pyramid": 2}
@@ -181,6 +180,7 @@ def needs(material: Material, light_count: int = 1, *, lighting: str | None = No
         plan.defines[METHOD_TABLE[method].define] = None
         plan.uniforms.extend(UNIFORMS_BY_METHOD[method])
         if method in MARCHING_METHODS:
+            plan.defines["SURFMAPS_MARCHING"] = None
             plan.defines["MAX_STEPS_BOUND"] = MAX_STEPS_BOUND
         tolerance = getattr(material, "refinement_tolerance_texels", None)
         if method == "relief" and tolerance is not None:

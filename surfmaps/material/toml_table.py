@@ -12,7 +12,7 @@ import os
 import tomllib
 
 from surfmaps.files import resources
-from surfmaps.errors import MaterialError
+from surfmaps.errors import MaterialError, ReferenceNotFoundError
 
 class _Table:
     """A TOML table being read: typed getters that name the file and key path on error."""
@@ -115,7 +115,7 @@ class _Table:
         try:
             return os.fspath(resources.resolve(self.policy, self.path, value,
                                                what=self.key(key), is_uri=False))
-        except resources.ReferenceNotFoundError:
+        except ReferenceNotFoundError:
             resolved = os.path.normpath(os.path.join(os.path.dirname(self.path), value))
             raise self.error(key, f"no such file: {value} (looked for {resolved})") from None
 

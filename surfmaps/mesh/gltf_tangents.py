@@ -38,6 +38,7 @@ from surfmaps.gltf import document as gd
 from surfmaps.mesh import tangents
 from surfmaps.errors import MeshError
 from surfmaps.mesh.meshes import Mesh
+from surfmaps.gltf import accessors
 
 TRIANGLE_MODES = (4, 5, 6)
 
@@ -132,7 +133,7 @@ def compare_tangents(authored: np.ndarray, corners: np.ndarray, faces: np.ndarra
     return result
 
 
-def normal_uv_set(doc: gd.GltfDocument, prim: dict) -> tuple[int | None, dict | None]:
+def normal_uv_set(doc: accessors.GltfDocument, prim: dict) -> tuple[int | None, dict | None]:
     """(texCoord, KHR_texture_transform dict or None) of the primitive's normal texture;
     (None, None) when its material has none."""
     material = prim.get("material")
@@ -146,7 +147,7 @@ def normal_uv_set(doc: gd.GltfDocument, prim: dict) -> tuple[int | None, dict | 
     return texcoord, transform if isinstance(transform, dict) else None
 
 
-def add_tangents(doc: gd.GltfDocument, options: tangents.TangentOptions = tangents.TangentOptions(),
+def add_tangents(doc: accessors.GltfDocument, options: tangents.TangentOptions = tangents.TangentOptions(),
                  *, all_primitives: bool = False, overwrite: bool = False,
                  materials=None) -> list[PrimitiveTangents]:
     """Add (or, with ``overwrite``, replace) TANGENT on every primitive that needs it, editing
@@ -172,7 +173,7 @@ def _attribute(doc, prim, name, kind, label):
     accessor = doc.items("accessors")[index]
     if accessor["type"] != kind:
         raise MeshError(f"{label}: {name} is {accessor['type']}, glTF requires {kind}", path=doc.path)
-    values = gd.read_accessor(doc, index).astype(np.float32)
+    values = accessors.read_accessor(doc, index).astype(np.float32)
     if name != "TANGENT" and not np.all(np.isfinite(values)):
         raise MeshError(f"{label}: {name} holds NaN or Inf", path=doc.path)
     return values
@@ -229,9 +230,9 @@ def _primitive(doc, label, prim, options, all_primitives, overwrite, references)
             outcome.notes.append(f"{gd.MODE_NAMES[mode]} rewritten as indexed TRIANGLES to split "
                                  "vertices")
     if old is not None and references.get(old, 0) == 1:  # replaced in its slot
-        attributes["TANGENT"] = gd.set_accessor(doc, old, welded.tangents, "VEC4")
+        attributes["TANGENT"] = accessors.set_accessor(doc, old, welded.tangents, "VEC4")
     else:
-        attributes["TANGENT"] = gd.add_accessor(doc, welded.tangents, "VEC4")
+        attributes["TANGENT"] = accessors.add_accessor(doc, welded.tangents, "VEC4")
     return outcome
 
 
@@ -244,8 +245,8 @@ def _split(doc, prim, faces, new_faces, vertex_count, references) -> None:
 
     def copied(index: int) -> int:
         accessor = doc.items("accessors")[index]
-        values = gd.read_accessor(doc, index, normalize=False)[source]
-        new = gd.make_accessor(doc, values, accessor["type"], accessor["componentType"],
+        values = accessors.read_accessor(doc, index, normalize=False)[source]
+        new = accessors.make_accessor(doc, values, accessor["type"], accessor["componentType"],
                                normalized=bool(accessor.get("normalized")))
         for key in ("min", "max", "name", "extras"):  # a gather keeps the set of values: same bounds
             if key in accessor:
@@ -265,11 +266,11 @@ def _split(doc, prim, faces, new_faces, vertex_count, references) -> None:
         for name in list(target):
             target[name] = copied(target[name])
     count = len(source)
-    component = 5121 if count <= 255 else 5123 if count <= 65535 else gd.UNSIGNED_INT
+    component = 5121 if count <= 255 else 5123 if count <= 65535 else accessors.UNSIGNED_INT
     old = prim.get("indices")
     if old is not None and doc.items("accessors")[old]["componentType"] > component:
         component = doc.items("accessors")[old]["componentType"]
-    indices = gd.make_accessor(doc, flat_new, "SCALAR", component, target=gd.ELEMENT_ARRAY_BUFFER)
+    indices = accessors.make_accessor(doc, flat_new, "SCALAR", component, target=accessors.ELEMENT_ARRAY_BUFFER)
     if old is not None and references.get(old, 0) == 1:
         doc.json["accessors"][old] = indices
     else:

@@ -26,7 +26,8 @@ from surfmaps.gltf import document as gltf_document, save as gltf_save
 from surfmaps.files import resources
 from surfmaps.mesh import scene_graph
 from surfmaps.errors import MeshError, SurfmapsError, UsageError
-from surfmaps.files.images import atomic_path
+from surfmaps.files.atomic import atomic_path
+from surfmaps.gltf import accessors
 
 
 @dataclass
@@ -213,7 +214,7 @@ def _gltf_primitive_meshes(doc, path: str) -> dict[int, list[tuple[int, int | No
                 raise MeshError(f"{name}: primitive without POSITION", path=path)
 
             def read(key):
-                return gltf_document.read_accessor(doc, attributes[key]) if key in attributes else None
+                return accessors.read_accessor(doc, attributes[key]) if key in attributes else None
 
             uvs = read("TEXCOORD_0")
             if uvs is not None:

@@ -20,7 +20,7 @@ import numpy as np
 
 from surfmaps.errors import MeshError, UsageError
 from surfmaps.mesh.meshes import Mesh
-from surfmaps.mesh.tangents import weld_ids
+from surfmaps.mesh.tangents.common import weld_ids
 
 #: UVs within this distance outside [0, 1] still count as inside (float noise at the borders).
 UNIT_TOLERANCE = 1e-6

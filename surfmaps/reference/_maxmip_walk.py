@@ -58,7 +58,7 @@ START_LEVEL_DROP = 3
 def entry_root(alpha, beta, gamma) -> np.ndarray:
     """The root of α t² + β t + γ where f goes from < 0 to ≥ 0 (the larger root for α > 0,
     the smaller for α < 0, −γ/β for a rising linear f), NaN where there is none. The stable
-    form of surfmaps.study.ground_truth.cell_root, with the shader's linear threshold."""
+    form of surfmaps.select.ground_truth.cell_root, with the shader's linear threshold."""
     alpha, beta, gamma = (np.asarray(a, dtype=np.float64) for a in (alpha, beta, gamma))
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         disc = beta * beta - 4.0 * alpha * gamma
@@ -313,7 +313,7 @@ def _patch_coefficients(corners, x, y, dx, dy, i, j, a0, b0, height_in, height_c
     """(α, β, γ) of f(t) = h(P(t)) − R(t) on a level-0 cell's segment [a0, b0] re-parametrised
     by t in [0, 1]: corners (m, 4) the cell's h00, h10, h01, h11 (bilinear patch a + b fx +
     c fy + d fx fy), the ray (x + dx·s, y + dy·s) in cell (i, j), R = height_in at a0 changing
-    by height_change to b0 (the quadratic of surfmaps.study.ground_truth)."""
+    by height_change to b0 (the quadratic of surfmaps.select.ground_truth)."""
     x_in = np.clip(x + dx * a0 - i, 0.0, 1.0)
     y_in = np.clip(y + dy * a0 - j, 0.0, 1.0)
     x_end = np.clip(x + dx * b0 - i, 0.0, 1.0)

@@ -26,7 +26,7 @@ max of a texel is its cell's bound. One cell per iteration:
    children, with the corner rule's tolerance: robust where the descent starts on an edge).
 5. At level 0 the cell's texel is its four corner heights (the bilinear patch, its max is
    B): the segment [s, s_exit] is intersected exactly with the patch, the quadratic of
-   surfmaps.study.ground_truth (stable roots, linear case, an entry at or inside the surface
+   surfmaps.select.ground_truth (stable roots, linear case, an entry at or inside the surface
    is a hit at the entry). No root: continue as in 3.
 
 **Fetches: a texel cache.** The walk keeps the last texel read at its current level L and at
@@ -76,20 +76,10 @@ from surfmaps.errors import InputError, UsageError
 from surfmaps.material.records import MAXMIP_ITERATIONS
 from surfmaps.reference._common import MIN_VZ, ParallaxResult, clamp_count
 from surfmaps.reference._common import finish as _finish
-from surfmaps.reference._maxmip_walk import (  # noqa: F401 (re-exported: maxmip's public names)
-    CACHE_LEVELS,
-    CORNER_MARGIN,
-    CORNER_TEXELS,
-    LINEAR_EPS,
-    ROOT_SLACK,
-    START_LEVEL_DROP,
+from surfmaps.reference._maxmip_walk import (
     START_SLACK,
-    _Axis,
-    _axes,
-    _floor_toward,
     _patch_coefficients,
     _root_in_segment,
-    _texel_table,
     _Walk,
     entry_root,
     iteration_budget,

@@ -12,10 +12,13 @@ from __future__ import annotations
 
 from surfmaps.reference import maxmip, parallax
 
-#: The one dict object (``parallax.METHOD_FUNCTIONS`` is the same dict, so callers that reach
-#: it there see maxmip too).
-METHOD_FUNCTIONS = parallax.METHOD_FUNCTIONS
-METHOD_FUNCTIONS["maxmip"] = maxmip.maxmip
+#: The tracer of every normal-mapped method, by name (the names are materials' NORMAL_MAPPED_METHODS).
+METHOD_FUNCTIONS = {
+    "normal": parallax.no_parallax, "parallax": parallax.parallax,
+    "offset_limited": parallax.offset_limited, "iterative": parallax.iterative,
+    "steep": parallax.steep, "pom": parallax.pom, "relief": parallax.relief,
+    "maxmip": maxmip.maxmip,
+}
 
 #: The shadow each method's shader computes, where it is not the thesis' stepped
 #: ``parallax.soft_shadow``: maxmip traces a disc light's rays through its max pyramid

@@ -260,12 +260,6 @@ def relief(uv, view, sampler: SurfaceSampler, material) -> ParallaxResult:
 
 #: The thesis' methods by name. surfmaps.reference.methods adds maxmip to this same dict (the
 #: registry of every CPU tracer; import it from there).
-METHOD_FUNCTIONS = {
-    "normal": no_parallax, "parallax": parallax, "offset_limited": offset_limited,
-    "iterative": iterative, "steep": steep, "pom": pom, "relief": relief,
-}
-
-
 def soft_shadow(uv, h0, light, sampler: SurfaceSampler, material, fetches=None,
                 index=None) -> np.ndarray:
     """Soft self-shadow factor in [0, 1] (thesis 3.1.4 after Tatarchuk 2006).

@@ -25,7 +25,6 @@ import numpy as np
 
 from surfmaps.gltf import document as gltf_document
 from surfmaps.material import gltf_read
-from surfmaps.files import images
 from surfmaps.mesh import meshes, scene_graph, tangents
 from surfmaps.material import plan as plan_module
 from surfmaps.errors import InputError, UsageError
@@ -41,7 +40,6 @@ Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, -1.0, 0.0], [0.0, 1.0,
                          [0.0, 0.0, 0.0, 1.0]])
 #: Default view of a model (elevation, azimuth in degrees).
 DEFAULT_VIEW = (20.0, 30.0)
-_CLAMP_TO_EDGE = 33071
 
 
 @dataclass
@@ -370,19 +368,3 @@ def _moved(light, centre: np.ndarray, radius: float):
     position = tuple(float(x) for x in centre + r * np.asarray(light.position))
     return type(light)(position=position, ambient=light.ambient, diffuse=light.diffuse,
                        specular=light.specular)
-
-
-def projected_bounds(points: np.ndarray, camera: Camera, size) -> tuple[float, float, float,
-                                                                         float]:
-    """(x_min, x_max, y_min, y_max) in pixels (x right, y down, pixel centres at +0.5) of the
-    world points (N, 3) in front of the camera, projected with the renderer's matrices."""
-    width, height = int(size[0]), int(size[1])
-    view = camera_module.view_matrix(camera)
-    projection = camera_module.projection_matrix(camera.fov_deg, width / height)
-    p = np.c_[np.asarray(points, dtype=np.float64), np.ones(len(points))]
-    clip = p @ (projection @ view).T
-    front = clip[:, 3] > 1e-9
-    ndc = clip[front, :2] / clip[front, 3:4]
-    x = (ndc[:, 0] + 1) / 2 * width
-    y = (1 - ndc[:, 1]) / 2 * height
-    return float(x.min()), float(x.max()), float(y.min()), float(y.max())

@@ -29,16 +29,14 @@ from surfmaps.material import plan as plan_module
 from surfmaps.errors import UsageError
 from surfmaps.material.records import MAX_LIGHTS, PRIMITIVES, Camera, Material, PointLight
 from surfmaps.mesh.meshes import Mesh
-from surfmaps.mesh.primitives import BUILDERS, flat_quad  # noqa: F401  (flat_quad: re-exported)
+from surfmaps.mesh.primitives import BUILDERS, flat_quad
 from surfmaps.render import camera as camera_module
 from surfmaps.render import shader_sources
 from surfmaps.render.context import get_context, renderer_name
 from surfmaps.material.surface import (
-    as_rgb,
     base_color_codes,
     base_color_for_material,
     surface_map_for_material,
-    surface_map_from_height,
 )
 
 #: Clear colour of colour renders (alpha 0 = not covered) and of study renders (fetches -1).
@@ -238,7 +236,7 @@ def _prepare(ctx, mesh: Mesh, material: Material, lights, camera: Camera, *, sur
     arrays = {"a_position": mesh.positions, "a_normal": mesh.normals, "a_uv": mesh.uvs,
               "a_tangent": mesh.tangents}
     if mesh.tangents is not None:
-        arrays["a_binormal"] = tangents.binormals(mesh.normals, mesh.tangents)
+        arrays["a_binormal"] = meshes.binormals(mesh.normals, mesh.tangents)
     formats = {"a_position": "3f", "a_normal": "3f", "a_uv": "2f", "a_tangent": "4f",
                "a_binormal": "3f"}
     active = [name for name in program if name in arrays]

@@ -138,8 +138,3 @@ def compile_program(ctx, defines: dict, *, study: bool = False):
                                  log=log) from error
     _PROGRAM_CACHE[key] = program
     return program
-
-
-def clear_cache() -> None:
-    """Forget every cached program (after a context is released)."""
-    _PROGRAM_CACHE.clear()

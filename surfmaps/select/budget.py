@@ -28,7 +28,7 @@ from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import measure
 from surfmaps.select import rays as rays_module
 from surfmaps.select.measure import worst_over_azimuths
-from surfmaps.material.surface import material_height  # noqa: F401  (re-exported: part of the auto API)
+from surfmaps.material.surface import material_height
 from surfmaps.material.surface import resolve_material_bits
 
 

@@ -24,11 +24,11 @@ import numpy as np
 
 from surfmaps.material.records import PYRAMID_METHODS, Material
 from surfmaps.reference import methods as reference
-from surfmaps.reference import parallax
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import ground_truth as gt
 from surfmaps.select import metrics, rays
 from surfmaps.material.surface import surface_map_from_height
+from surfmaps.reference import _common
 
 ELEVATIONS_DEG = (90.0, 60.0, 45.0, 30.0, 20.0, 10.0, 5.0, 3.0, 2.0, 1.0)
 AZIMUTHS_DEG = (0.0, 45.0)
@@ -75,7 +75,7 @@ def crossing_texels(scale: float, size: int, elevation_deg: float) -> float:
 
 
 def budget_steps(scale: float, size: int, elevation_deg: float, texels_per_step: float = 1.0,
-                 *, low: int = 4, high: int = parallax.MAX_STEPS_BOUND) -> int:
+                 *, low: int = 4, high: int = _common.MAX_STEPS_BOUND) -> int:
     """Step count of the Λ rule: ceil(Λ / texels_per_step) clamped to [low, high], so each
     linear-search step advances at most ``texels_per_step`` texels (issue 7, item 5a; the
     thesis mixes min/max steps by N·V instead, which ignores scale and N)."""

@@ -9,7 +9,7 @@
 
 The measuring core — the exact ground truth, the metrics, ``measure_view`` and the
 error-budget rule of ``method = "auto"`` — is ``surfmaps.select``, which the baker uses too
-(``study.ground_truth``, ``study.metrics`` and ``study.budget`` are aliases of its modules).
+(``select.ground_truth``, ``select.metrics``, ``select.measure``, ``select.budget``).
 
 Nothing here is imported by ``import surfmaps``; ``surfmaps study`` is the CLI.
 """

@@ -35,6 +35,7 @@ from surfmaps.render.context import get_context, renderer_name
 from surfmaps.select import ground_truth as gt
 from surfmaps.select import metrics
 from surfmaps.select.measure import surface_map
+from surfmaps.mesh import primitives
 
 
 def pixel_agreement(uv_a, fetches_a, uv_b, fetches_b, shape) -> tuple[np.ndarray, np.ndarray]:
@@ -99,7 +100,7 @@ def measure(height: np.ndarray, scale: float, configs, views, *, size=(128, 128)
         surface_bits = height_bits
     # llvmpipe filters 8-bit textures in 8.8 fixed point: the same-input reference models it
     unorm8 = height_bits == 8 and "llvmpipe" in renderer_name(ctx).lower()
-    mesh = preview.flat_quad()
+    mesh = primitives.flat_quad()
     rows = []
     pixels = {}  # label -> [(fetches equal (n,), uv diff (n,))] over the views
     for elevation, azimuth in views:

@@ -51,8 +51,9 @@ from collections import defaultdict
 import numpy as np
 
 from surfmaps.files import images
-from surfmaps.select.measure import worst_over_azimuths  # noqa: F401  (also for callers)
+from surfmaps.select.measure import worst_over_azimuths
 from surfmaps.study.runner import SCHEMA
+from surfmaps.files import atomic
 
 #: Elevations shown as columns of the Markdown error tables (those present in the run).
 TABLE_ELEVATIONS = (90.0, 45.0, 20.0, 10.0, 5.0, 2.0, 1.0)
@@ -70,7 +71,7 @@ def write(report: dict, directory: str | os.PathLike, *, plots: bool = True) -> 
     os.makedirs(directory, exist_ok=True)
     paths = []
     json_path = os.path.join(directory, "report.json")
-    with images.atomic_path(json_path) as temp:
+    with atomic.atomic_path(json_path) as temp:
         with open(temp, "w", encoding="utf-8") as handle:
             json.dump(report, handle, separators=(",", ":"), allow_nan=False,
                       default=_jsonable)
@@ -85,7 +86,7 @@ def write(report: dict, directory: str | os.PathLike, *, plots: bool = True) -> 
             plot_names.append(name)
     md_path = os.path.join(directory, "report.md")
     text = markdown(report, plot_names)
-    with images.atomic_path(md_path) as temp:
+    with atomic.atomic_path(md_path) as temp:
         with open(temp, "w", encoding="utf-8") as handle:
             handle.write(text)
     paths.insert(1, md_path)
@@ -150,7 +151,7 @@ def markdown(report: dict, plot_names=()) -> str:
         f"{', '.join(f'{a:g}' for a in options['azimuths'])}°, scales "
         f"{', '.join(f'{s:g}' for s in options['scales'])}",
         f"- ground truth: exact first hit of the GL_LINEAR/GL_REPEAT bilinear height field "
-        f"(surfmaps.study.ground_truth); {len(rows)} method rows in {report['elapsed_s']:.0f} s",
+        f"(surfmaps.select.ground_truth); {len(rows)} method rows in {report['elapsed_s']:.0f} s",
         "- UV error in texels (torus distance), the worst azimuth per elevation; fetches per "
         "pixel: mean over azimuths at the stated elevation, max, and the mean of 8×4-pixel "
         "group maxima (divergence proxy); wrong hit = UV error > 1 texel; tunnelling = a wrong "

@@ -19,19 +19,13 @@ from dataclasses import asdict, dataclass, field
 from surfmaps import __version__
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import ground_truth as gt
-from surfmaps.select.measure import (  # noqa: F401  (the study's names, also for its callers)
+from surfmaps.select.measure import (
     AZIMUTHS_DEG,
     ELEVATIONS_DEG,
     MethodConfig,
-    budget_steps,
-    crossing_texels,
-    entry_grid,
-    fixed_steps,
-    lambda_steps,
     measure_view,
     method_grid,
     surface_map,
-    view_vector,
 )
 from surfmaps.study import fields as fields_module
 from surfmaps.study import filters, glsl, stiff

@@ -35,7 +35,6 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from surfmaps.files import images
-from surfmaps import reference
 from surfmaps.errors import ShaderCompileError, UsageError, ValidationFailedError
 from surfmaps.material.records import METHODS, Material, PointLight
 from surfmaps.render import camera as camera_module
@@ -45,6 +44,9 @@ from surfmaps.material.surface import (
     as_float_map,
     surface_map_for_material,
 )
+from surfmaps.material import surface
+from surfmaps.mesh import primitives
+from surfmaps.reference import quad
 
 #: The light validation uses when none is given: oblique, from the left and below (-x, -y),
 #: so relief shading and self-shadowing show in every view.
@@ -245,14 +247,14 @@ def validate_material(material: Material, surface_map: np.ndarray | None = None,
     if surface_map is not None:
         surface_map = as_float_map(surface_map)
     if material.base_color_map:
-        base_color_map = (preview.base_color_for_material(material) if base_color_map is None
-                          else preview.as_rgb(base_color_map))
+        base_color_map = (surface.base_color_for_material(material) if base_color_map is None
+                          else surface.as_rgb(base_color_map))
     else:
         base_color_map = None
     texture_size = (1, 1) if surface_map is None else (surface_map.shape[1], surface_map.shape[0])
     ctx = get_context()
     renderer = renderer_name(ctx)
-    mesh = preview.flat_quad()
+    mesh = primitives.flat_quad()
     report = ValidationReport(material=material.name, method=material.method, renderer=renderer,
                               defines={}, views=[], passed=False, tolerances=tolerances,
                               size=(int(size[0]), int(size[1])), elapsed_s=0.0)
@@ -270,8 +272,8 @@ def validate_material(material: Material, surface_map: np.ndarray | None = None,
         ref_options = dict(surface_map=surface_map, size=size, base_color_map=base_color_map,
                            bounds=preview.uv_bounds(mesh))
         # through the package attribute: a test swaps in a skewed reference there
-        cpu = reference.render_reference(material, lights, camera, **ref_options)
-        cpu_study = reference.render_reference(material, lights, camera, study=True,
+        cpu = quad.render_reference(material, lights, camera, **ref_options)
+        cpu_study = quad.render_reference(material, lights, camera, study=True,
                                                **ref_options)
         stats = compare_view(color.image, study.image, cpu.image, cpu_study.image,
                              texture_size, tolerances)

@@ -4,14 +4,13 @@ import click
 
 from surfmaps.material import inputs
 from surfmaps.files import resources
-from surfmaps.apply import models as apply
 from surfmaps.bake import scene as bake
 from surfmaps.cli.options import INPUT_FILE, resource_options
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
 from surfmaps.material.records import PRIMITIVES
 
-_FORMAT_CHOICES = bake.FORMATS + ("all",)
+_FORMAT_CHOICES = (*bake.FORMATS, "all")
 
 
 @click.command(help="Bake a scene (or one material on one mesh) into shader-ready assets: "
@@ -43,7 +42,7 @@ _FORMAT_CHOICES = bake.FORMATS + ("all",)
 @reports_errors
 def command(source, output, formats, mesh, no_validate, previews, verbose, root,
             allow_outside_root, as_json, quiet):
-    formats = bake.FORMATS if "all" in formats else (tuple(formats) or bake.DEFAULT_FORMATS)
+    formats = tuple(bake.FORMATS) if "all" in formats else (tuple(formats) or bake.DEFAULT_FORMATS)
     is_scene = inputs.toml_is_scene(source)  # the library's rule; the flags are ours to name
     if is_scene and mesh is not None:
         raise UsageError(f"{source}: --mesh goes with a material file, not a scene")
@@ -51,8 +50,8 @@ def command(source, output, formats, mesh, no_validate, previews, verbose, root,
         raise UsageError(f"{source}: a material file needs --mesh MESH (a mesh file or one of "
                          f"{', '.join(PRIMITIVES)})")
     policy = resources.policy_for(source, root, allow_outside_root)
-    scene = bake.load_bake_input(source, mesh, policy)
-    result = apply.bake_with_models(scene, output, formats, validate=not no_validate,
+    scene = inputs.load_bake_input(source, mesh, policy)
+    result = bake.bake_with_models(scene, output, formats, validate=not no_validate,
                                     previews=previews, policy=policy)
     quiet = quiet or as_json
     for warning in result.warnings:

@@ -19,6 +19,7 @@ from surfmaps.render import camera as cameras
 from surfmaps.render import asset_preview, preview
 from surfmaps.select.budget import load_input
 from surfmaps.material.surface import surface_map_for_material
+from surfmaps.files import atomic
 
 
 #: The largest picture (width x height) preview renders: 2^24 = 4096x4096. Measured peak RSS
@@ -115,7 +116,7 @@ def _output_for(output: str, name: str, count: int) -> str:
 def command(input_path, output, method, scale, invert, size, view, light_count, mesh,
             per_material, sheet, root, allow_outside_root, as_json, quiet):
     width, height = parse_size(size)
-    images.check_output(output)  # a missing or read-only folder fails before any render
+    atomic.check_output(output)  # a missing or read-only folder fails before any render
     policy = resources.policy_for(input_path, root, allow_outside_root)
     is_model = input_path.lower().endswith((".glb", ".gltf"))
     whole = not (sheet or per_material or mesh != "quad")

@@ -1,14 +1,15 @@
 """surfmaps tangents MESH -o OUT: per-vertex MikkTSpace-compatible tangents, written with the mesh.
 
-glTF in and glTF out edits the user's document (surfmaps.mesh.gltf_tangents): only TANGENT (and, at
-split vertices, the primitive's vertex data) changes. Other combinations go through
+glTF in and glTF out edits the user's document (surfmaps.gltf.edit with
+surfmaps.mesh.gltf_tangents): only TANGENT (and, at split vertices, the primitive's vertex data)
+changes. Other combinations go through
 surfmaps.mesh.meshes (bare geometry: .obj, .npz, or .glb from OBJ/PLY/.npz)."""
 
 import os
 
 import click
 
-from surfmaps.gltf import document as gltf_document, save as gltf_save
+from surfmaps.gltf import edit
 from surfmaps.mesh import gltf_tangents, meshes, tangents
 from surfmaps.files import resources
 from surfmaps.cli.options import INPUT_FILE, OUTPUT_FILE, resource_options
@@ -35,7 +36,7 @@ _OUTPUTS = (".glb", ".gltf", ".obj", ".npz")
               show_default=True,
               help="mikktspace (default): MikkTSpace rule for rule, what normal maps are baked "
                    "against; robust: relative degenerate-triangle thresholds, for maps not "
-                   "baked with MikkTSpace; compat: an alias of mikktspace.")
+                   "baked with MikkTSpace.")
 @click.option("--all", "all_primitives", is_flag=True,
               help="glTF: also give TANGENT to primitives whose material has no normal texture "
                    "(from TEXCOORD_0); by default they get none, since nothing reads it.")
@@ -55,10 +56,10 @@ def command(mesh, output, mode, all_primitives, overwrite, root, allow_outside_r
     policy = resources.policy_for(mesh, root, allow_outside_root)
     silent = quiet or as_json
     if os.path.splitext(mesh)[1].lower() in _GLTF and out_ext in _GLTF:
-        document = gltf_document.load(mesh, policy)
-        results = gltf_tangents.add_tangents(document, options, all_primitives=all_primitives,
-                                             overwrite=overwrite)
-        gltf_save.save(document, output)
+        (results,), _written = edit.edit_file(
+            mesh, output, [lambda document: gltf_tangents.add_tangents(
+                document, options, all_primitives=all_primitives, overwrite=overwrite)],
+            policy=policy)
         for result in results:
             log(result.summary(), quiet=silent)
             for note in result.notes:

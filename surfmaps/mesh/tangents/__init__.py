@@ -41,20 +41,15 @@ import numpy as np
 
 from surfmaps.errors import MeshError, UsageError
 from surfmaps.mesh.meshes import Mesh, area_weighted_normals
-from surfmaps.mesh.meshes import binormals  # noqa: F401  (B = w·cross(N, T), re-exported)
-from surfmaps.mesh.tangents.common import (FLT_MIN, _row_ids, orthonormal_tangent, unit_rows as _unit_rows)
-from surfmaps.mesh.tangents.common import weld_ids
+from surfmaps.mesh.tangents.common import _row_ids, orthonormal_tangent, unit_rows as _unit_rows
 from surfmaps.mesh.tangents.mikk import mikktspace
 from surfmaps.mesh.tangents.robust import robust_corners
 
-__all__ = ["MODES", "FLT_MIN", "TangentOptions", "TangentReport", "TangentResult", "PrimitiveTangents",
-           "compute", "weld", "binormals", "with_tangents", "primitive_tangents",
-           "orthonormal_tangent", "weld_ids"]
+__all__ = ["MODES", "TangentOptions", "TangentReport", "TangentResult", "PrimitiveTangents",
+           "compute", "weld", "with_tangents", "primitive_tangents"]
 
-#: The modes; "compat" (the old name of the MikkTSpace mode) is an alias of "mikktspace", kept
-#: so that saved command lines and scripts keep working.
-MODES = ("mikktspace", "robust", "compat")
-_ALIASES = {"compat": "mikktspace"}
+#: The modes.
+MODES = ("mikktspace", "robust")
 #: An input normal is reported as non-unit when its length is off by more than this.
 NORMAL_LENGTH_TOLERANCE = 1e-3
 #: The MikkTSpace mode uses a normal as given (as MikkTSpace does) when its length is within
@@ -69,14 +64,12 @@ class TangentOptions:
     """How tangents are computed.
 
     mode: "mikktspace" (default; MikkTSpace corner for corner) or "robust" (relative degeneracy
-    thresholds; see the module docstring for where each serves). "compat" is an old name of
-    "mikktspace".
+    thresholds; see the module docstring for where each serves).
     """
 
     mode: str = "mikktspace"
 
     def __post_init__(self):
-        object.__setattr__(self, "mode", _ALIASES.get(self.mode, self.mode))
         if self.mode not in MODES:
             raise UsageError(f"tangent mode: expected one of {', '.join(MODES)}, not "
                              f"{self.mode!r}")

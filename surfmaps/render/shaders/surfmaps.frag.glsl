@@ -41,9 +41,7 @@
 // Smallest attenuation denominator kc + kl*d + kq*d^2 (all-zero coefficients stay finite).
 #define SURFMAPS_MIN_ATTENUATION 1e-4
 
-#if defined(METHOD_STEEP) || defined(METHOD_POM) || defined(METHOD_RELIEF)
-#define SURFMAPS_MARCHING
-#endif
+// SURFMAPS_MARCHING (set by the plan from the method table): the method marches with a step count.
 
 in vec3 v_world_position;
 in vec3 v_normal;
@@ -224,7 +222,7 @@ float maxmip_child(float period, float i, float n, float c_child, float w_child,
 }
 
 // Entry root in [0, 1] of alpha t^2 + beta t + gamma (f goes from < 0 to >= 0), or -1.0:
-// the stable form of surfmaps.study.ground_truth.cell_root, linear when alpha is negligible.
+// the stable form of surfmaps.select.ground_truth.cell_root, linear when alpha is negligible.
 float maxmip_entry_root(float alpha, float beta, float gamma) {
     if (abs(alpha) <= 1e-7 * (abs(beta) + abs(gamma))) {
         return beta > 0.0 ? -gamma / beta : -1.0;
@@ -584,7 +582,7 @@ float maxmip_shadow_trace(vec2 origin, float h0, vec2 dir) {
 
 // maxmip's shadow of a disc light: the fraction of u_shadow_steps directions over the cone of
 // half-angle u_shadow_radius degrees around L that maxmip_shadow_trace finds unblocked, on the
-// equal-solid-angle spiral of surfmaps.study.ground_truth.disc_directions (same basis: e1 =
+// equal-solid-angle spiral of surfmaps.select.ground_truth.disc_directions (same basis: e1 =
 // normalize(L x helper), helper x unless |L.x| >= 0.9, e2 = L x e1). Directions at or under the
 // polygon's plane are blocked; the ray's run is L.xy / max(L.z, 1e-3) * scale per height.
 float maxmip_soft_shadow(vec2 uv, float h0, vec3 light_t) {

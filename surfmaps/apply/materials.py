@@ -25,20 +25,21 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 
-from surfmaps.gltf import document as gltf_document, save as gltf_save
+from surfmaps.gltf import document as gltf_document, edit, save as gltf_save
 from surfmaps.mesh import gltf_tangents
 from surfmaps.files import images
+from surfmaps.files.formats import PNG
 from surfmaps.material import plan as plan_module
 from surfmaps import validate as validate_module
-from surfmaps.bake import textures
-from surfmaps.bake.gltf import CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR, REPEAT
-from surfmaps.bake.gltf import parallax_extension
-from surfmaps.bake.scene import DEFAULT_FORMATS, BakeResult, bake_scene
+from surfmaps.gltf.document import CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR, REPEAT
+from surfmaps.material.parameters import parallax_extension
+from surfmaps.material.textures import texture_pixels
 from surfmaps.errors import RenderUnavailableError, UsageError
 from surfmaps.material.records import (AUTO, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PYRAMID_METHODS)
-from surfmaps.material.records import Material, Scene
+from surfmaps.material.records import Material
 from surfmaps.material.parameters import EXTENSION
 from surfmaps.select import budget
+from surfmaps.gltf import accessors
 
 
 @dataclass
@@ -102,7 +103,7 @@ def _add_uv_bounds(doc, materials: set[int]) -> None:
         faces = gltf_document.primitive_faces(doc, prim, label)
         if len(faces) == 0:
             continue
-        uv = gltf_document.read_accessor(doc, prim["attributes"]["TEXCOORD_0"])[faces.ravel()]
+        uv = accessors.read_accessor(doc, prim["attributes"]["TEXCOORD_0"])[faces.ravel()]
         bounds = {"uvBounds": [float(uv[:, 0].min()), float(uv[:, 0].max()),
                                float(uv[:, 1].min()), float(uv[:, 1].max())]}
         gltf_document.set_extension(doc, prim, EXTENSION, bounds)
@@ -114,7 +115,8 @@ def _add_uv_bounds(doc, materials: set[int]) -> None:
 def _png_bytes(texels) -> bytes:
     bits = 16 if texels.dtype.itemsize == 2 else 8
     with tempfile.TemporaryDirectory() as folder:
-        path = images.write_image(os.path.join(folder, "texture.png"), texels, bits=bits)
+        path = images.write_image(os.path.join(folder, "texture" + PNG.suffix), texels,
+                                  bits=bits)
         with open(path, "rb") as handle:
             return handle.read()
 
@@ -154,9 +156,15 @@ def prepare(model: str | os.PathLike, assignments: dict[str, Material], *,
             validate: bool = True, policy=None) -> PreparedModel:
     """Everything ``apply_materials`` does but the write: load, check, bake the textures,
     validate, edit the document in memory."""
+    doc, (result,) = edit.open_and_edit(
+        model, [lambda doc: _apply(doc, assignments, validate)], policy=policy)
+    return PreparedModel(doc=doc, result=result)
+
+
+def _apply(doc, assignments: dict[str, Material], validate: bool) -> ApplyResult:
+    """The edit ``prepare`` runs on the open document: check, bake, validate, change it."""
     started = time.perf_counter()
     result = ApplyResult()
-    doc = gltf_document.load(model, policy)
     if not assignments:
         raise UsageError("no material to apply", path=doc.path)
     chosen: dict[int, tuple[str, Material]] = {}
@@ -169,7 +177,7 @@ def prepare(model: str | os.PathLike, assignments: dict[str, Material], *,
     for index, (key, material) in chosen.items():
         plan = plan_module.needs(material, 1)
         source = plan_module.texture_sources(material, plan)["u_surface_map"]
-        baked[index] = (plan, textures.texture_pixels(source))
+        baked[index] = (plan, texture_pixels(source))
     result.seconds["textures"] = time.perf_counter() - started
 
     if validate:
@@ -188,7 +196,7 @@ def prepare(model: str | os.PathLike, assignments: dict[str, Material], *,
         plan, texels = baked[index]
         entry = doc.items("materials")[index]
         wrap = REPEAT if material.edges == "wrap" else CLAMP_TO_EDGE
-        image = gltf_document.add_image(doc, _png_bytes(texels), "image/png",
+        image = gltf_document.add_image(doc, _png_bytes(texels), PNG.mime_type,
                                         name=f"{material.name}_surfmaps")
         texture = gltf_document.add_texture(doc, image, {
             "magFilter": LINEAR, "minFilter": LINEAR_MIPMAP_LINEAR, "wrapS": wrap, "wrapT": wrap})
@@ -217,43 +225,4 @@ def prepare(model: str | os.PathLike, assignments: dict[str, Material], *,
             result.warnings.append(f"{report.label}: no tangents: {report.reason}")
     result.seconds["tangents"] = time.perf_counter() - start
     result.seconds["prepare"] = time.perf_counter() - started
-    return PreparedModel(doc=doc, result=result)
-
-
-# scenes with [[models]] -------------------------------------------------------------------
-
-
-def bake_with_models(scene: Scene, out_dir: str | os.PathLike,
-                     formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True,
-                     previews: bool = True, policy=None) -> BakeResult:
-    """``bake_scene`` for a scene that may also name ``[[models]]``: every model is loaded,
-    checked, applied and validated first, then the scene's meshes are baked (when it has any)
-    and each model is written as ``out_dir/<model stem>.<glb|gltf>`` for each glTF format
-    (``<stem>_model`` when that is the scene's own name); an .osgt is never made from a user's
-    model (listed in ``left_out``). policy: the surfmaps.files.resources.ResourcePolicy of every file
-    the scene and its models refer to. Returns the BakeResult with the models' files,
-    validation and warnings added."""
-    prepared = [(model, prepare(model.source,
-                                {gltf: scene.materials[name] for gltf, name in
-                                 model.apply.items()}, validate=validate, policy=policy))
-                for model in scene.models]
-    result = bake_scene(scene, out_dir, formats, validate=validate, previews=previews,
-                        policy=policy) if scene.meshes else BakeResult()
-    out_dir = os.fspath(out_dir)
-    os.makedirs(out_dir, exist_ok=True)
-    scene_stem = os.path.splitext(os.path.basename(scene.path or "scene"))[0]
-    for model, ready in prepared:
-        stem = os.path.splitext(os.path.basename(model.source))[0]
-        if stem == scene_stem and scene.meshes:
-            stem = f"{stem}_model"
-        for fmt in dict.fromkeys(formats):
-            if fmt == "osgt":
-                result.left_out.append(("osgt", f"model {model.source}",
-                                        "a user's glTF model is written as glTF only"))
-                continue
-            write(ready, os.path.join(out_dir, f"{stem}.{fmt}"))
-        result.outputs.extend(ready.result.outputs)
-        result.warnings.extend(f"{model.source}: {w}" for w in ready.result.warnings)
-        for key, report in ready.result.validation.items():
-            result.validation[f"{stem}:{key}"] = report
     return result
