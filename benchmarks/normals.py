@@ -8,7 +8,7 @@ Prints one table. For each size (default 2048² and 8192²):
     period, the finest detail where the filters differ) against its exact normals;
   * file to file (16-bit PNG height in -> 8-bit RGBA PNG out) as `surfmaps pack` runs it (its
     default edges "auto", the default PNG level): overlapped (decode beside compute and encode,
-    surfmaps/streaming.py) against the staged path (one stage after the other) in the same run,
+    surfmaps/maps/streaming.py) against the staged path (one stage after the other) in the same run,
     each stage's seconds, the output's size, and the decode and the encode alone (images.read_height
     of the source; images.write_image of the packed array to a new file);
   * baselines in the same run: the same RGBA arrays written with OpenImageIO's default PNG
@@ -117,7 +117,7 @@ def main(argv=None) -> None:
         images.write_image(source, height, bits=16, png_compression=6)
         target = os.path.join(workdir, f"packed_{size}.png")
         # As `surfmaps pack HEIGHT -o OUT` runs it: the command's default edges ("auto"), the
-        # default PNG level; overlapped (surfmaps/streaming.py) and, as the baseline in the same
+        # default PNG level; overlapped (surfmaps/maps/streaming.py) and, as the baseline in the same
         # run, staged (decode all, compute all, encode all), interleaved.
         file_options = normals.NormalOptions(edges=normals.FILE_EDGES_DEFAULT)
         runs = {True: [], False: []}
@@ -254,7 +254,7 @@ def _decode_pillow(path: str) -> np.ndarray:
 def _unfiltered_zlib1_png(path: str, packed: np.ndarray) -> None:
     """The PNG writer surfmaps had before ISA-L: filter None on every row, bands of ~8 MB
     deflated by zlib level 1 on all cores and joined by sync flushes (the same scheme as today's
-    surfmaps/_png.py, which supplies the Adler-32 combination)."""
+    surfmaps/files/png.py, which supplies the Adler-32 combination)."""
     from surfmaps.files import png as _png
 
     height, width, channels = packed.shape

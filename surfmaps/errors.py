@@ -86,7 +86,7 @@ class ValidationFailedError(SurfmapsError):
 class ResourceError(InputError):
     """A file reference (glTF URI, material or scene path) that the resource policy refuses:
     outside the root, a URI scheme, not a regular file, missing, or too large
-    (surfmaps/resources.py). The message never says whether a refused outside target exists."""
+    (surfmaps/files/resources.py). The message never says whether a refused outside target exists."""
 class ImageTooLargeError(ImageFormatError):
     """An image whose header declares more pixels than the pixel limit (checked before decoding)."""
 

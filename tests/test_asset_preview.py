@@ -116,7 +116,7 @@ def test_models_without_surfmaps_materials_normal_map_from_their_own_texture():
     asset = asset_preview.load_gltf_asset(f"{KHRONOS}/Lantern/Lantern.gltf")
     assert {p.material.method for p in asset.parts} == {"normal"}
     png = images.read_image(f"{KHRONOS}/Lantern/Lantern_normal.png").pixels
-    # the texels drawn are the file's, as images reads them (linear, never sRGB-decoded)
+    # the texels drawn are the file's, as surfmaps.files.images reads them (linear, never sRGB-decoded)
     assert np.array_equal(asset.parts[0].surface_map, png[..., :3].astype(np.float32))
     box = asset_preview.load_gltf_asset(f"{KHRONOS}/BoxTextured/BoxTextured.glb")
     assert box.parts[0].material.method == "blinn_phong"

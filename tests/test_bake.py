@@ -13,12 +13,12 @@ import pytest
 
 from surfmaps.files import images
 from surfmaps.material import plan
-from surfmaps.bake import gltf as gltf_writer
 from surfmaps.bake import osg
 from surfmaps.bake.scene import bake_scene
 from surfmaps.material.records import METHODS, Material, PointLight, Scene, SceneMesh
 from surfmaps.material import parameters
 from surfmaps.material import records
+from surfmaps.gltf import document
 
 #: Every method once, plus parallax methods with shadows and silhouettes switched on.
 VARIANTS = {method: {} for method in METHODS}
@@ -163,7 +163,7 @@ def test_gltf_shared_texture_is_one_texture_and_image(baked):
     assert "normalTexture" not in colour
     texture = doc["textures"][colour["pbrMetallicRoughness"]["baseColorTexture"]["index"]]
     sampler = doc["samplers"][texture["sampler"]]
-    assert sampler["wrapS"] == sampler["wrapT"] == gltf_writer.CLAMP_TO_EDGE
+    assert sampler["wrapS"] == sampler["wrapT"] == document.CLAMP_TO_EDGE
 
 
 def test_gltf_vertex_data_follows_the_conventions(baked):

@@ -27,7 +27,7 @@ from surfmaps.maps import convert, info, normals, packing
 from surfmaps.files import images
 from surfmaps.cli.main import cli
 from surfmaps.errors import ImageTooLargeError, ImageWriteError, InputError
-from surfmaps.files import atomic
+from surfmaps.files import atomic, oiio
 
 FLOAT32_MAX = float(np.finfo(np.float32).max)
 # Float normals: each of x, y, 1/|.| is a few float32 roundings (relative 6e-8 each) from the
@@ -214,7 +214,7 @@ def test_write_errors_name_the_output_not_the_temporary(tmp_path, monkeypatch):
     def failing(path, data, sample_type):
         raise RuntimeError(f"Could not open \"{path}\" (disk full)")
 
-    monkeypatch.setattr(images, "_write_with_oiio", failing)
+    monkeypatch.setattr(oiio, "write", failing)
     target = tmp_path / "out.tif"
     with pytest.raises(ImageWriteError) as caught:
         images.write_image(target, np.zeros((2, 2), np.float32), bits=16)

@@ -90,7 +90,7 @@ def test_architecture_states_the_contract():
     text = (REPO / "ARCHITECTURE.md").read_text(encoding="utf-8")
     section = text.split("## Layers", 1)[1].split("\n## ", 1)[0]
     rows = [line.split("|")[1:-1] for line in section.splitlines() if line.startswith("| `")]
-    stated = [" | ".join(re.findall(r"`([a-z_]+)/`", cells[0])) for cells in rows]
+    stated = [" | ".join(re.findall(r"`([a-z_]+)(?:/|\.py)`", cells[0])) for cells in rows]
     assert stated == _contract_layers()
 
 
@@ -118,6 +118,26 @@ def test_every_error_is_defined_once_and_in_the_readme_table():
             for m in re.finditer(r"^\| (\d+) \|[^|]*\|(.*)\|$", readme, re.M)}
     stated = {name: code for code, names in rows.items() for name in names}
     assert stated == {name: cls.exit_code for name, cls in defined.items()}
+
+
+def test_the_house_shape():
+    """Folders by family (issue 20's goals): at most 12 layers, one folder or errors.py each;
+    at most 2 loose modules beside __init__.py and errors.py; no module over 600 lines; no
+    alias module (``sys.modules[...] = ...``)."""
+    layers = _contract_layers()
+    assert len(layers) <= 12, layers
+    for layer in layers:
+        for name in layer.split(" | "):
+            assert (LIBRARY / name).is_dir() or (LIBRARY / f"{name}.py").is_file(), name
+    loose = sorted(p.name for p in LIBRARY.glob("*.py")
+                   if p.name not in ("__init__.py", "errors.py"))
+    assert len(loose) <= 2, loose
+    long = {str(p.relative_to(REPO)): n for p in _python_files(LIBRARY)
+            if (n := len(p.read_text(encoding="utf-8").splitlines())) > 600}
+    assert not long, long
+    aliases = [str(p.relative_to(REPO)) for p in _python_files(LIBRARY)
+               if re.search(r"sys\.modules\[[^]]*\]\s*=", p.read_text(encoding="utf-8"))]
+    assert not aliases, aliases
 
 
 def test_no_function_level_imports_of_our_own_modules():

@@ -17,9 +17,10 @@ SAMPLE_SCENE = SAMPLES / "scenes" / "sample.toml"
 
 
 
-def test_filters_and_edges_match_the_normal_map_module():
-    assert materials.FILTERS == normals.FILTERS
-    assert materials.EDGES == normals.EDGES
+def test_a_material_bakes_its_normals_with_the_normal_options_defaults():
+    material, options = Material(name="m"), normals.NormalOptions()
+    assert (material.scale, material.filter, material.edges, material.normal_convention) == \
+        (options.scale, options.filter, options.edges, options.convention)
 
 
 def test_sample_scene_loads_with_every_material_resolved():

@@ -1,4 +1,4 @@
-"""The overlapped file-to-file path (surfmaps/streaming.py) and the out-of-order PNG bands.
+"""The overlapped file-to-file path (surfmaps/maps/streaming.py) and the out-of-order PNG bands.
 
 The reference for every check is the staged path (decode all, compute all, encode all), whose
 own correctness is tested in test_normals/test_packing/test_png: the streamed outputs must hold

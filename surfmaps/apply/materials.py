@@ -26,7 +26,7 @@ import time
 from dataclasses import dataclass, field
 
 from surfmaps.gltf import document as gltf_document, edit, save as gltf_save
-from surfmaps.mesh import gltf_tangents
+from surfmaps.mesh import gltf_tangents, silhouette
 from surfmaps.files import images
 from surfmaps.files.formats import PNG
 from surfmaps.material import plan as plan_module
@@ -103,9 +103,9 @@ def _add_uv_bounds(doc, materials: set[int]) -> None:
         faces = gltf_document.primitive_faces(doc, prim, label)
         if len(faces) == 0:
             continue
-        uv = accessors.read_accessor(doc, prim["attributes"]["TEXCOORD_0"])[faces.ravel()]
-        bounds = {"uvBounds": [float(uv[:, 0].min()), float(uv[:, 0].max()),
-                               float(uv[:, 1].min()), float(uv[:, 1].max())]}
+        low, high = silhouette.used_uv_range(
+            accessors.read_accessor(doc, prim["attributes"]["TEXCOORD_0"]), faces, label)
+        bounds = {"uvBounds": [float(low[0]), float(high[0]), float(low[1]), float(high[1])]}
         gltf_document.set_extension(doc, prim, EXTENSION, bounds)
         extras = prim.get("extras") if isinstance(prim.get("extras"), dict) else {}
         extras[EXTENSION] = dict(bounds)

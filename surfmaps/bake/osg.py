@@ -14,7 +14,7 @@ object after an unknown or out-of-order field, docs/peers.md)::
           DrawElementsUInt TRIANGLES, VertexArray, NormalArray, TexCoordArrayList (uv, v up),
           VertexAttribArrayList: tangent (vec4, w = ±1) at location 6, binormal at 7, NULL pads
 
-Mesh translations are applied to the vertex positions. The shader_sources are the preview's
+Mesh translations are applied to the vertex positions. The shaders are the preview's
 (surfmaps.render.shader_sources, specialised with the material's defines) in the compatibility profile:
 the standard arrays arrive as gl_Vertex / gl_Normal / gl_MultiTexCoord0 and the per-frame
 matrices come from OSG's built-ins (gl_ModelViewMatrix, gl_ProjectionMatrix and the
@@ -489,11 +489,11 @@ def _read_stateset(stateset, ids, entry) -> None:
         if kind == "osg::Program":
             _, binding = _field(attribute, "AttribBinding")
             _, shader_block = _field(attribute, "Shaders")
-            shader_sources = {}
+            shaders = {}
             for _, shader in _objects(shader_block or [], ids):
                 type_tokens, _ = _field(shader, "Type")
                 _, source = _field(shader, "ShaderSource")
-                shader_sources[type_tokens[1] if type_tokens else "?"] = [
+                shaders[type_tokens[1] if type_tokens else "?"] = [
                     tokens[0] if tokens else "" for tokens, _ in (source or [])]
             entry["program"] = {
                 # raw tokens: a quoted attribute name is a different (wrong) name to OSG

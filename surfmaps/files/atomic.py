@@ -1,7 +1,7 @@
 """Atomic writes: a temporary file beside the target (its name within the file system's
 limit, the mode a plain open() would give), renamed over the target only when complete, and
-removed on any failure. Private to ``surfmaps.files.images``, which re-exports ``temporary_affixes``,
-``atomic_path`` and ``check_output``; it opens no image file itself.
+removed on any failure. Every file surfmaps writes goes through ``atomic_path`` (images through
+``surfmaps.files.images``); it opens no image file itself.
 """
 
 from __future__ import annotations

@@ -42,7 +42,7 @@ from surfmaps.errors import (
 _NONFINITE_POLICIES = ("reject", "clean", "keep")
 
 #: PNG compression levels: 0 stores, 1-3 deflate with ISA-L (fast), 4-9 with zlib (smallest,
-#: slow); see surfmaps/_png.py. The default is fast and no larger than OpenImageIO's default PNG.
+#: slow); see surfmaps/files/png.py. The default is fast and no larger than OpenImageIO's default PNG.
 PNG_LEVELS = tuple(_png.LEVELS)
 PNG_DEFAULT_LEVEL = _png.DEFAULT_LEVEL
 
@@ -446,7 +446,7 @@ def write_image(
     pixels: float arrays in [0, 1] are quantised for 8/16-bit output (see ``quantize``); uint8 /
     uint16 arrays of the matching depth are written as they are. bits: 8 or 16 (PNG, TIFF),
     "half" or "float" (EXR, TIFF). Linear data: no colour-space conversion, unassociated alpha.
-    PNG goes through a band-parallel encoder (standard PNG, see surfmaps/_png.py) at level
+    PNG goes through a band-parallel encoder (standard PNG, see surfmaps/files/png.py) at level
     ``png_compression`` (one of PNG_LEVELS: 0 stored, 1-3 ISA-L deflate, 4-9 zlib; higher is
     smaller and slower); other formats through OpenImageIO. Float data holding NaN/Inf (or
     values that overflow half) is refused with ImageWriteError before anything is written,

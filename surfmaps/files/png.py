@@ -1,7 +1,7 @@
 """A fast writer of standard PNG files: filtered rows, deflated in bands on all cores.
 
-Private to surfmaps.files.images. Why it exists: PNG encoding dominated the file-to-file pipeline
-(OpenImageIO's default settings and the zlib writer before this one: docs/architecture.md).
+The encoder of the PNG row of surfmaps.files.formats. Why it exists: PNG encoding dominated the file-to-file pipeline
+(OpenImageIO's default settings and the zlib writer before this one: ARCHITECTURE.md, "How it runs fast").
 Two things make it fast and small:
 
 * Row filters (PNG spec §9). Every row gets one of the five PNG filter types (None, Sub, Up,

@@ -5,7 +5,7 @@ every band, encode every band. On a large map the decode is the longest stage an
 core (a PNG's deflate stream and its row filters are sequential), so the other core waits. Here
 the decoder runs on its own thread (OpenImageIO releases the GIL) and fills the height map row
 band by row band, while worker threads compute and encode each band of the outputs as soon as
-the rows its filter reads have arrived (docs/architecture.md, "File to file in row bands").
+the rows its filter reads have arrived (ARCHITECTURE.md, "File to file in row bands").
 
 The result is the same pixels as the staged path, code for code: the same conversion of each
 decoded row, the same band formula (``packing.packed_band``), the same encoder per band. Only

@@ -32,7 +32,7 @@ from surfmaps.material.parameters import EXTENSION, read_gltf_fields
 
 #: The most pixels an image of an asset may declare in its header (2^28 = 16384²: far above a
 #: baked texture, while its float32 RGBA decode, 4 GiB, would still be refused). Checked before
-#: decoding, so a small PNG that inflates to gigabytes fails at once. (The images layer's general
+#: decoding, so a small PNG that inflates to gigabytes fails at once. (The image reader's general
 #: header-first limit is being added on another branch; this local check is the asset reader's.)
 MAX_IMAGE_PIXELS = 1 << 28
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"

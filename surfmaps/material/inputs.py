@@ -21,11 +21,7 @@ from dataclasses import dataclass, field, replace
 from surfmaps.material import gltf_read
 from surfmaps.files import resources
 from surfmaps.errors import ImageReadError, MaterialError, SurfmapsError, UsageError
-from surfmaps.material.records import (METHODS, PRIMITIVES, Camera, Material, PointLight, Scene, SceneMesh, load_material, load_scene)
-
-#: Method of a material made from a bare height map.
-DEFAULT_METHOD = "pom"
-
+from surfmaps.material.records import (DEFAULT_METHOD, METHODS, PRIMITIVES, Camera, Material, PointLight, Scene, SceneMesh, load_material, load_scene)
 
 def toml_is_scene(path) -> bool | None:
     """Whether the TOML file at ``path`` is a scene: it has a top-level ``materials`` table or

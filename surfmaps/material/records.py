@@ -33,7 +33,7 @@ from surfmaps.files import resources
 from surfmaps.mesh import scene_graph
 from surfmaps.material.toml_table import _as_number, _read_toml, _Table, _type_name
 from surfmaps.errors import MaterialError
-from surfmaps.maps.normals import CONVENTIONS
+from surfmaps.maps.normals import CONVENTIONS, EDGES, FILTERS, NormalOptions
 from surfmaps.mesh.primitives import NAMES as primitive_names
 
 
@@ -115,10 +115,10 @@ MAX_STEPS_BOUND = 256
 MAXMIP_ITERATIONS = 1 << 17
 #: Built-in mesh sources a scene may name instead of a file (surfmaps.mesh.primitives.NAMES).
 PRIMITIVES = primitive_names
-#: Normal-map gradient filters and edge modes (kept equal to surfmaps.maps.normals' lists by a test;
-#: not imported from there so that loading a material does not import OpenCV).
-FILTERS = ("central", "sobel3", "scharr", "sobel5")
-EDGES = ("wrap", "clamp")
+#: How a material's normal map is made when it sets nothing: the library's normal options.
+_NORMALS = NormalOptions()
+#: The method of a material that names none (a bare height map, too).
+DEFAULT_METHOD = "pom"
 
 
 @dataclass
@@ -150,11 +150,11 @@ class Material:
     """
 
     name: str
-    method: str = "pom"
+    method: str = DEFAULT_METHOD
     height_map: str | None = None
     base_color_map: str | None = None
     normal_map: str | None = None
-    scale: float = 0.05
+    scale: float = _NORMALS.scale
     bias: float | None = None
     iterations: int = 4
     min_steps: int = 8
@@ -165,12 +165,12 @@ class Material:
     shadow_steps: int = 8
     shadow_radius_deg: float = DEFAULT_SHADOW_RADIUS_DEG
     silhouettes: bool = False
-    filter: str = "central"
-    edges: str = "wrap"
+    filter: str = _NORMALS.filter
+    edges: str = _NORMALS.edges
     bits: int | str = 16
     bits_tolerance_deg: float = DEFAULT_BITS_TOLERANCE_DEG
     invert: bool = False
-    normal_convention: str = "opengl"
+    normal_convention: str = _NORMALS.convention
     shininess: float = 32.0
     ambient: tuple[float, float, float] = (0.1, 0.1, 0.1)
     diffuse: tuple[float, float, float] = (0.8, 0.8, 0.8)

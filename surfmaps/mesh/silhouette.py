@@ -85,24 +85,30 @@ def _make(uv_min: np.ndarray, uv_max: np.ndarray, name: str, triangles: int) -> 
                     outside_unit=outside, tiles=tiles, notes=notes)
 
 
-def _used_uvs(mesh: Mesh) -> np.ndarray:
-    faces = np.asarray(mesh.faces)
+def used_uv_range(uvs: np.ndarray, faces: np.ndarray, name: str = "mesh"
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """The silhouette rule (thesis 3.2, per mesh): (min, max) as (2,) float64 over the UVs
+    that the triangles use; vertices no triangle uses are ignored. uvs (V, 2) in either v
+    convention (the result is in the same one), faces (F, 3) indices. MeshError naming
+    ``name`` when there is no triangle."""
+    faces = np.asarray(faces)
     if faces.size == 0:
-        raise MeshError("no triangles: UV bounds need at least one", path=mesh.name or "mesh")
-    uvs = np.asarray(mesh.uvs, dtype=np.float64)
+        raise MeshError("no triangles: UV bounds need at least one", path=name)
+    uvs = np.asarray(uvs, dtype=np.float64)
     used = np.zeros(len(uvs), bool)
     used[faces.ravel()] = True
-    return uvs[used]
+    return uvs[used].min(axis=0), uvs[used].max(axis=0)
 
 
 def uv_bounds(mesh: Mesh) -> UVBounds:
-    """Bounds of every UV the mesh's triangles use (unused vertices are ignored).
+    """Bounds of every UV the mesh's triangles use (``used_uv_range``): what the bake writes,
+    the preview draws with and validation checks against.
 
     mesh.uvs (V,2) v up, mesh.faces (F,3). Returns UVBounds named after the mesh; raises
     MeshError for a mesh without triangles.
     """
-    uvs = _used_uvs(mesh)
-    return _make(uvs.min(axis=0), uvs.max(axis=0), mesh.name, len(mesh.faces))
+    low, high = used_uv_range(mesh.uvs, mesh.faces, mesh.name or "mesh")
+    return _make(low, high, mesh.name, len(mesh.faces))
 
 
 def mesh_bounds(meshes: list[Mesh]) -> list[UVBounds]:

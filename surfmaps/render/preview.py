@@ -28,6 +28,7 @@ from surfmaps.files import srgb
 from surfmaps.material import plan as plan_module
 from surfmaps.errors import UsageError
 from surfmaps.material.records import MAX_LIGHTS, PRIMITIVES, Camera, Material, PointLight
+from surfmaps.mesh import silhouette
 from surfmaps.mesh.meshes import Mesh
 from surfmaps.mesh.primitives import BUILDERS, flat_quad
 from surfmaps.render import camera as camera_module
@@ -82,14 +83,6 @@ class RenderResult:
                 "compile_ms": self.compile_ms, "shape": list(self.image.shape)}
 
 
-def uv_bounds(mesh: Mesh) -> tuple[float, float, float, float]:
-    """(u_min, u_max, v_min, v_max) over all of the mesh's UVs (thesis 3.2: per mesh, not per
-    polygon)."""
-    uv = np.asarray(mesh.uvs, dtype=np.float64)
-    return (float(uv[:, 0].min()), float(uv[:, 0].max()), float(uv[:, 1].min()),
-            float(uv[:, 1].max()))
-
-
 def material_uniforms(material: Material, lights, camera: Camera, mesh: Mesh,
                       bounds=None, aspect: float = 1.0, *, model=None) -> dict:
     """Every uniform value a program may read, by name (the program sets those it declares).
@@ -105,7 +98,8 @@ def material_uniforms(material: Material, lights, camera: Camera, mesh: Mesh,
         "u_camera_position": tuple(camera.position),
         **parameters.uniform_values(material),  # the material -> uniform table
         **parameters.light_uniform_values(lights),
-        "u_uv_bounds": tuple(bounds if bounds is not None else uv_bounds(mesh)),
+        "u_uv_bounds": tuple(bounds if bounds is not None
+                             else silhouette.uv_bounds(mesh).as_vec4()),
         **plan_module.TEXTURE_UNITS,
     }
     return values
@@ -324,7 +318,7 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
     surface_map: (H, W, 3|4) float in [0, 1], row 0 = top: RGB encoded normal, A height (see
     ``surface_map_from_height``); required by every normal-mapped method, 4 channels for the
     parallax ones. normal_convention: "opengl" or "directx" (green is negated on upload: the
-    shader_sources use OpenGL's +Y = +v). base_color_map: (H, W, C) sRGB-encoded texels (default: read
+    shaders use OpenGL's +Y = +v). base_color_map: (H, W, C) sRGB-encoded texels (default: read
     from ``material.base_color_map``), uploaded as GL_SRGB8_ALPHA8 (docs/colour.md).
     bounds: silhouette UV bounds (default: the mesh's).
     size: (width, height) in pixels. study: STUDY_MODE output (see module doc).
@@ -523,6 +517,6 @@ def mesh_for(name: str | None) -> Mesh:
 
 def to_display(image: np.ndarray) -> np.ndarray:
     """(H, W, 4) colour render -> (H, W, 3) float32 in [0, 1] for an 8-bit PNG: linear values
-    clamped (no gamma: the shader_sources write linear light, as the thesis' did), background black."""
+    clamped (no gamma: the shaders write linear light, as the thesis' did), background black."""
     rgb = np.where(image[..., 3:4] > 0.5, image[..., :3], 0.0)
     return np.clip(np.nan_to_num(rgb, nan=0.0), 0.0, 1.0).astype(np.float32)

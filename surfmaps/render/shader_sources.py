@@ -1,7 +1,7 @@
 """GLSL sources of the bundled shader library, specialised with a Plan's #defines.
 
-The library has one vertex and one fragment source (``shader_sources/surfmaps.vert.glsl``,
-``shader_sources/surfmaps.frag.glsl``, loaded with importlib.resources). A material gets only the code
+The library has one vertex and one fragment source (``shaders/surfmaps.vert.glsl``,
+``shaders/surfmaps.frag.glsl``, loaded with importlib.resources). A material gets only the code
 paths it uses: ``plan.needs(material).defines`` are inserted right after the ``#version`` line
 (docs/conventions.md, "Shaders"). The same text is what the glTF/OSG writers embed, so a baked asset
 and the preview run the same program::

@@ -141,8 +141,8 @@ def _other_methods(grid) -> tuple[MethodConfig, ...]:
 
 @dataclass
 class MeasureOptions:
-    """What ``measure_view`` measures (the defaults are the study's, surfmaps.study.runner.
-    StudyOptions, which has these fields and more). rays: (rows, cols) entry grid; methods:
+    """What ``measure_view`` measures (the study's StudyOptions extends it with its grid).
+    rays: (rows, cols) entry grid; methods:
     the configurations; light: (elevation, azimuth) degrees of the shadow light; shadow_steps:
     n_s of the thesis' soft shadow; soft_radius_deg / soft_samples: the disc light of the
     soft-shadow truth; max_cells: ground-truth walk bound; seed: of the stratified-jittered

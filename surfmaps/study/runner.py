@@ -14,15 +14,14 @@ from __future__ import annotations
 
 import time
 from concurrent.futures import Executor
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 
 from surfmaps import __version__
 from surfmaps.reference.sampling import SurfaceSampler
-from surfmaps.select import ground_truth as gt
 from surfmaps.select.measure import (
     AZIMUTHS_DEG,
     ELEVATIONS_DEG,
-    MethodConfig,
+    MeasureOptions,
     measure_view,
     method_grid,
     surface_map,
@@ -39,28 +38,19 @@ TRUTH_OF = {"smooth8": "smooth"}
 
 
 @dataclass
-class StudyOptions:
-    """What ``run`` measures. size: map size N (N × N texels); rays: (rows, cols) entry grid;
-    light: (elevation, azimuth) degrees of the shadow light; shadow_steps: n_s of the thesis'
-    soft shadow measured for every parallax method; soft_radius_deg / soft_samples: the disc
-    light of the soft-shadow truth; max_cells: ground-truth walk bound; seed: of the
-    stratified-jittered entry points (surfmaps.select.rays; recorded in the report's
-    options)."""
+class StudyOptions(MeasureOptions):
+    """What ``run`` measures: what every view measures (the fields of
+    surfmaps.select.measure.MeasureOptions: rays, methods, light, shadow steps, the soft-shadow
+    truth's disc light, the walk bound, the seed of the entry points, recorded in the report's
+    options) and the grid of the study. size: map size N (N × N texels); fields, samples,
+    elevations, azimuths, scales: the grid."""
 
     size: int = 256
-    rays: tuple[int, int] = (64, 64)
     fields: tuple[str, ...] = fields_module.SYNTHETIC_FIELDS
     samples: tuple[str, ...] = ()
     elevations: tuple[float, ...] = ELEVATIONS_DEG
     azimuths: tuple[float, ...] = AZIMUTHS_DEG
     scales: tuple[float, ...] = SCALES
-    methods: tuple[MethodConfig, ...] = field(default_factory=method_grid)
-    light: tuple[float, float] = (30.0, 135.0)
-    shadow_steps: int = 8
-    soft_radius_deg: float = 5.0
-    soft_samples: int = 8
-    max_cells: int = gt.MAX_CELLS
-    seed: int = 0
     #: GLSL study mode (surfmaps.study.glsl) on these fields at glsl_scale, every view.
     glsl: bool = False
     glsl_fields: tuple[str, ...] = ("smooth", "walls")

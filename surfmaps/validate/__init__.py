@@ -45,7 +45,7 @@ from surfmaps.material.surface import (
     surface_map_for_material,
 )
 from surfmaps.material import surface
-from surfmaps.mesh import primitives
+from surfmaps.mesh import primitives, silhouette
 from surfmaps.reference import quad
 
 #: The light validation uses when none is given: oblique, from the left and below (-x, -y),
@@ -270,7 +270,7 @@ def validate_material(material: Material, surface_map: np.ndarray | None = None,
             break
         report.defines = color.defines
         ref_options = dict(surface_map=surface_map, size=size, base_color_map=base_color_map,
-                           bounds=preview.uv_bounds(mesh))
+                           bounds=silhouette.uv_bounds(mesh).as_vec4())
         # through the package attribute: a test swaps in a skewed reference there
         cpu = quad.render_reference(material, lights, camera, **ref_options)
         cpu_study = quad.render_reference(material, lights, camera, study=True,
