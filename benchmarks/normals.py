@@ -255,7 +255,7 @@ def _unfiltered_zlib1_png(path: str, packed: np.ndarray) -> None:
     """The PNG writer surfmaps had before ISA-L: filter None on every row, bands of ~8 MB
     deflated by zlib level 1 on all cores and joined by sync flushes (the same scheme as today's
     surfmaps/files/png.py, which supplies the Adler-32 combination)."""
-    from surfmaps.files import png as _png
+    from surfmaps.files import png
 
     height, width, channels = packed.shape
     rows = np.zeros((height, 1 + width * channels), np.uint8)
@@ -274,7 +274,7 @@ def _unfiltered_zlib1_png(path: str, packed: np.ndarray) -> None:
         pieces = list(pool.map(band, starts))
     adler = 1
     for _, piece_adler, length in pieces:
-        adler = _png.adler32_combine(adler, piece_adler, length)
+        adler = png.adler32_combine(adler, piece_adler, length)
 
     def chunk(kind, payload):
         crc = zlib.crc32(payload, zlib.crc32(kind))

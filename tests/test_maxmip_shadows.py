@@ -11,7 +11,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import sys
 from dataclasses import replace
 
 import numpy as np
@@ -20,7 +19,8 @@ import pytest
 from surfmaps.files import images
 from surfmaps.material import plan
 from surfmaps.material.records import Material, PointLight, Scene, SceneMesh, load_material
-from surfmaps.reference import parallax
+from surfmaps.reference import _maxmip_walk, parallax
+from surfmaps.reference import maxmip as mm
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.study import fields
 from surfmaps.select import ground_truth as gt
@@ -30,8 +30,6 @@ from surfmaps.reference import _common
 from surfmaps.select import measure
 
 from conftest import error_of, write
-
-mm = sys.modules["surfmaps.reference.maxmip"]
 
 SIZE = 128
 SCALE = 0.05
@@ -62,7 +60,7 @@ def _start_ambiguous(height, uv, h0, light, scale, ours, truth) -> bool:
     its walk saw no entering crossing."""
     step, _ok = gt.light_step(light[None], scale)
     texel = uv * np.array(height.shape[::-1]) - 0.5
-    if (np.abs(texel - np.round(texel)) <= mm.CORNER_TEXELS).any():
+    if (np.abs(texel - np.round(texel)) <= _maxmip_walk.CORNER_TEXELS).any():
         return True
     eps = 1e-7
     f0 = gt.sample(height, uv) - h0

@@ -34,9 +34,7 @@ def test_wheel_holds_every_package_and_the_glsl_sources(tmp_path):
     wheel = next(tmp_path.glob("surfmaps-*.whl"))
     names = set(zipfile.ZipFile(wheel).namelist())
     on_disk = {str(p.relative_to(REPO)) for p in (REPO / "surfmaps").rglob("*.py")}
-    packaged = {n for n in names if n.endswith(".py") and not n.startswith("surfmaps/cli/")}
+    packaged = {n for n in names if n.endswith(".py")}
     assert on_disk <= packaged, on_disk - packaged
-    cli = {"surfmaps/cli/" + str(p.relative_to(REPO / "cli")) for p in (REPO / "cli").rglob("*.py")}
-    assert cli <= names, cli - names
     assert {"surfmaps/render/shaders/surfmaps.vert.glsl",
             "surfmaps/render/shaders/surfmaps.frag.glsl"} <= names

@@ -12,7 +12,7 @@ import pytest
 from click.testing import CliRunner
 
 from conftest import SAMPLES
-from surfmaps.files import png as _png, images
+from surfmaps.files import png, images
 from surfmaps.maps import normals, packing
 from surfmaps.cli.main import cli
 from surfmaps.errors import UsageError
@@ -22,7 +22,7 @@ def test_adler32_combine_matches_zlib():
     rng = np.random.default_rng(0)
     a = rng.integers(0, 256, 100_000, dtype=np.uint8).tobytes()
     b = rng.integers(0, 256, 77_777, dtype=np.uint8).tobytes()
-    combined = _png.adler32_combine(zlib.adler32(a), zlib.adler32(b), len(b))
+    combined = png.adler32_combine(zlib.adler32(a), zlib.adler32(b), len(b))
     assert combined == zlib.adler32(a + b)
 
 
@@ -46,7 +46,7 @@ def test_each_filter_follows_the_spec(kind):
     a[:, 2::5] = b[:, 2::5]
     x[0], a[1], b[2], c[3] = 0, 255, 0, 255
     out = np.empty_like(x)
-    _png.filter_tile(kind, x, a, b, c, out)
+    png.filter_tile(kind, x, a, b, c, out)
     assert np.array_equal(out, _spec_filter(kind, x, a, b, c))
 
 
@@ -103,11 +103,11 @@ def _decoded_by_every_reader(path, shape):
 def cycling_filters(monkeypatch):
     """Rows take the five filter types in turn (0, 1, 2, 3, 4, 0, ...), tiles are tiny and split
     rows, bands are short: every type, every switch between types, every tile edge is written."""
-    monkeypatch.setattr(_png, "choose_filters",
+    monkeypatch.setattr(png, "choose_filters",
                         lambda rows, start, stop, every_row:
                         ((rows.first_row + np.arange(start, stop)) % 5).astype(np.uint8))
-    monkeypatch.setattr(_png, "_TILE_BYTES", 40)
-    monkeypatch.setattr(_png, "_BAND_BYTES", 700)
+    monkeypatch.setattr(png, "_TILE_BYTES", 40)
+    monkeypatch.setattr(png, "_BAND_BYTES", 700)
 
 
 @pytest.mark.parametrize("dtype", [np.uint8, np.uint16])
@@ -118,7 +118,7 @@ def test_every_filter_type_decodes_bit_exactly(tmp_path, cycling_filters, dtype,
     codes = rng.integers(0, top + 1, (23, 19, channels)).astype(dtype)
     codes[5:12, :8] = codes[5:6, :8]  # smooth patches where the predictors differ from noise
     path = tmp_path / "f.png"
-    _png.write_png(str(path), codes, level=2)
+    png.write_png(str(path), codes, level=2)
     header, stream = _idat_stream(path.read_bytes())
     raw = zlib.decompress(stream)  # one valid zlib stream: header check, Adler-32 of the whole
     bpp = channels * codes.itemsize
@@ -129,14 +129,14 @@ def test_every_filter_type_decodes_bit_exactly(tmp_path, cycling_filters, dtype,
         assert np.array_equal(decoded, codes), reader
 
 
-@pytest.mark.parametrize("level", _png.LEVELS)
+@pytest.mark.parametrize("level", png.LEVELS)
 def test_every_level_decodes_bit_exactly(tmp_path, monkeypatch, level):
-    monkeypatch.setattr(_png, "_BAND_BYTES", 1000)  # dozens of independently deflated bands
+    monkeypatch.setattr(png, "_BAND_BYTES", 1000)  # dozens of independently deflated bands
     rng = np.random.default_rng(level)
     codes = rng.integers(0, 65536, (97, 61, 4)).astype(np.uint16)
     codes[:, 30:] = codes[:, 30:31] + np.arange(31, dtype=np.uint16)[:, None]  # smooth half
     path = tmp_path / "l.png"
-    _png.write_png(str(path), codes, level=level)
+    png.write_png(str(path), codes, level=level)
     _, stream = _idat_stream(path.read_bytes())
     zlib.decompress(stream)
     for reader, decoded in _decoded_by_every_reader(path, codes.shape):
@@ -146,10 +146,10 @@ def test_every_level_decodes_bit_exactly(tmp_path, monkeypatch, level):
 def test_level_zero_stores_the_rows_unfiltered(tmp_path):
     codes = np.random.default_rng(3).integers(0, 256, (40, 30, 3)).astype(np.uint8)
     path = tmp_path / "z.png"
-    _png.write_png(str(path), codes, level=0)
+    png.write_png(str(path), codes, level=0)
     rows = np.frombuffer(zlib.decompress(_idat_stream(path.read_bytes())[1]), np.uint8)
     rows = rows.reshape(40, 1 + 30 * 3)
-    assert (rows[:, 0] == _png.NONE).all() and np.array_equal(rows[:, 1:].reshape(codes.shape),
+    assert (rows[:, 0] == png.NONE).all() and np.array_equal(rows[:, 1:].reshape(codes.shape),
                                                               codes)
 
 
@@ -161,16 +161,16 @@ def _libpng_cost(filtered: np.ndarray) -> int:
 
 @pytest.mark.parametrize("every_row", [False, True])
 def test_each_group_gets_the_cheapest_type_of_its_sampled_row(monkeypatch, every_row):
-    monkeypatch.setattr(_png, "_TILE_BYTES", 64)  # costs summed over several column tiles
+    monkeypatch.setattr(png, "_TILE_BYTES", 64)  # costs summed over several column tiles
     rng = np.random.default_rng(6)
     row, col = np.mgrid[0:70, 0:50]
     codes = np.stack([(row * 3 + col) % 256, rng.integers(0, 256, row.shape),
                       np.where(row < 35, col, 7)], -1).astype(np.uint8)
     codes[40:55] = codes[40:41]  # identical rows
-    rows = _png._Rows(codes)
+    rows = png._Rows(codes)
     rows.fill(codes, 0, 70)
-    choice = _png.choose_filters(rows, 10, 70, every_row)
-    group = 1 if every_row else _png._GROUP_ROWS
+    choice = png.choose_filters(rows, 10, 70, every_row)
+    group = 1 if every_row else png._GROUP_ROWS
     padded = rows.padded
     for first in range(0, 60, group):
         sample = 10 + min(59, first + group // 2)
@@ -191,11 +191,11 @@ def test_mixed_stripes_get_paeth_and_repeated_rows_get_up(every_row):
     plane[:, 100:] = rng.integers(0, 256, (1, 100, 1))
     # Identical noisy rows: Up and Paeth both leave zeros; ties go to the lower type (Up).
     repeated = np.repeat(np.random.default_rng(4).integers(0, 256, (1, 200, 1)), 64, axis=0)
-    for codes, expected in ((plane, _png.PAETH), (repeated.astype(np.uint8), _png.UP)):
-        rows = _png._Rows(codes)
+    for codes, expected in ((plane, png.PAETH), (repeated.astype(np.uint8), png.UP)):
+        rows = png._Rows(codes)
         rows.fill(codes, 0, 64)
         # Row 0 lies under the zero row, where Up equals None and Paeth equals Sub: skip it.
-        assert (_png.choose_filters(rows, 0, 64, every_row)[1:] == expected).all()
+        assert (png.choose_filters(rows, 0, 64, every_row)[1:] == expected).all()
 
 
 def test_default_level_is_smaller_than_the_unfiltered_zlib_writer(tmp_path):

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps.files import png as _png, images
+from surfmaps.files import png, images
 from surfmaps.maps import convert, normals, streaming
 from surfmaps.maps import seams as seams_module
 from surfmaps.cli.main import cli
@@ -27,7 +27,7 @@ from test_png import _decoded_by_every_reader, _idat_stream
 def small_bands(monkeypatch):
     """Bands of a few rows and decoder calls of 7 rows: band edges, wrapped first and last
     bands and rows arriving mid-band all occur on a map of a few hundred rows."""
-    monkeypatch.setattr(_png, "_BAND_BYTES", 3000)
+    monkeypatch.setattr(png, "_BAND_BYTES", 3000)
     monkeypatch.setattr(streaming, "READ_ROWS", 7)
 
 
@@ -89,10 +89,10 @@ def test_streamed_png_is_standard_and_deterministic(tmp_path, small_bands):
     # later band's first row uses a filter that does not read the row above (None or Sub).
     raw = np.frombuffer(zlib.decompress(_idat_stream(first.read_bytes())[1]), np.uint8)
     kinds = raw.reshape(90, -1)[:, 0]
-    step = min(_png.rows_per_band(61, 4, np.uint8), -(-90 // streaming.MIN_BANDS))
+    step = min(png.rows_per_band(61, 4, np.uint8), -(-90 // streaming.MIN_BANDS))
     starts = list(range(1, 90, step))  # after the lead band of filter_radius("central") = 1 row
-    assert kinds[0] == _png.NONE and len(starts) > 5
-    assert set(kinds[starts].tolist()) <= {_png.NONE, _png.SUB}
+    assert kinds[0] == png.NONE and len(starts) > 5
+    assert set(kinds[starts].tolist()) <= {png.NONE, png.SUB}
     assert len(set(kinds.tolist())) > 2  # other rows choose freely
 
 
@@ -151,11 +151,11 @@ def test_commands_take_the_streamed_path_on_a_large_map(tmp_path, small_bands, m
 
 
 def test_png_bands_encoded_out_of_order_decode_exactly(tmp_path, monkeypatch):
-    monkeypatch.setattr(_png, "_BAND_BYTES", 500)
+    monkeypatch.setattr(png, "_BAND_BYTES", 500)
     rng = np.random.default_rng(3)
     codes = rng.integers(0, 65536, (41, 23, 2)).astype(np.uint16)
     codes[10:30] = codes[10:11] + np.arange(23, dtype=np.uint16)[:, None]  # Up/Paeth rows
-    bands = _png.PngBands(41, 23, 2, np.uint16, level=1)
+    bands = png.PngBands(41, 23, 2, np.uint16, level=1)
     assert len(bands.band_ranges) > 3
     with pytest.raises(ValueError, match="not encoded"):
         bands.write(str(tmp_path / "early.png"))
@@ -204,7 +204,7 @@ def _auto_case(tmp_path, kind):
 def test_auto_edges_match_the_staged_choice(tmp_path, small_bands, monkeypatch, kind, edges,
                                             redone):
     # The guess looks at the first 40 rows (2 bands of 20 rows plus the filter radius).
-    monkeypatch.setattr(_png, "_BAND_BYTES", 20 * (1 + 90 * 4))
+    monkeypatch.setattr(png, "_BAND_BYTES", 20 * (1 + 90 * 4))
     monkeypatch.setattr(streaming, "MIN_BANDS", 1)  # bands of 20 rows, not 160 / 32
     source = _auto_case(tmp_path, kind)
     options = normals.NormalOptions(edges="auto", scale=0.05)
@@ -241,13 +241,13 @@ def test_seam_sums_in_any_chunks_agree_with_seam_ratio():
 
 
 def test_png_bands_written_as_they_come_with_a_stored_lead_band(tmp_path, monkeypatch):
-    monkeypatch.setattr(_png, "_BAND_BYTES", 400)
+    monkeypatch.setattr(png, "_BAND_BYTES", 400)
     rng = np.random.default_rng(5)
     codes = rng.integers(0, 256, (57, 31, 4)).astype(np.uint8)
     codes[20:40] = codes[20:21]  # rows that Up would zero
     # The lead band is 2 rows, over 65,535 bytes wide in a second case: several stored blocks.
     for lead, wide in ((2, codes), (1, np.repeat(codes, 530, axis=1))):
-        bands = _png.PngBands(len(wide), wide.shape[1], 4, np.uint8, lead_rows=lead)
+        bands = png.PngBands(len(wide), wide.shape[1], 4, np.uint8, lead_rows=lead)
         assert bands.band_ranges[0] == (0, lead)
         path = tmp_path / f"grown{lead}.png"
         bands.open(str(path))

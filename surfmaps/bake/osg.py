@@ -498,7 +498,7 @@ def _read_stateset(stateset, ids, entry) -> None:
             entry["program"] = {
                 # raw tokens: a quoted attribute name is a different (wrong) name to OSG
                 "bindings": {_raw(tokens[0]): tokens[1] for tokens, _ in (binding or [])},
-                "shaders": shader_sources}
+                "shaders": shaders}
     _, texture_list = _field(stateset, "TextureAttributeList")
     for unit, (tokens, data) in enumerate(texture_list or []):
         for _, texture in _objects(data or [], ids):

@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from surfmaps.files import formats, oiio
-from surfmaps.files import png as _png
+from surfmaps.files import png
 from surfmaps.files.formats import WRITE_FORMATS
 from surfmaps.files.atomic import (
     _replace,
@@ -43,8 +43,8 @@ _NONFINITE_POLICIES = ("reject", "clean", "keep")
 
 #: PNG compression levels: 0 stores, 1-3 deflate with ISA-L (fast), 4-9 with zlib (smallest,
 #: slow); see surfmaps/files/png.py. The default is fast and no larger than OpenImageIO's default PNG.
-PNG_LEVELS = tuple(_png.LEVELS)
-PNG_DEFAULT_LEVEL = _png.DEFAULT_LEVEL
+PNG_LEVELS = tuple(png.LEVELS)
+PNG_DEFAULT_LEVEL = png.DEFAULT_LEVEL
 
 
 @dataclass(frozen=True)
@@ -484,7 +484,7 @@ def write_images(items, *, png_compression: int = PNG_DEFAULT_LEVEL) -> list[str
 
 @contextlib.contextmanager
 def png_band_files(items):
-    """Open PNGs that are written band by band as they are encoded (``_png.PngBands.open``),
+    """Open PNGs that are written band by band as they are encoded (``png.PngBands.open``),
     all or none: items are (path, bands). Inside the block each file grows on a temporary
     file beside its path; leaving it normally ends every file and renames each over its path;
     leaving it with an exception removes the temporaries and leaves every path as it was. An

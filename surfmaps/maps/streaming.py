@@ -11,7 +11,7 @@ The result is the same pixels as the staged path, code for code: the same conver
 decoded row, the same band formula (``packing.packed_band``), the same encoder per band. Only
 the PNG bytes differ: each band is deflated on its own and, since the band above may not be
 finished yet, its first row takes filter None or Sub; the first ``filter_radius`` rows are a
-stored band of their own, so that the file can be written while they wait (``_png.PngBands``).
+stored band of their own, so that the file can be written while they wait (``png.PngBands``).
 
 Used for what it can do exactly and no more: integer files of one or two channels (an RGB
 height map's gray-or-luminance rule looks at the whole image first), PNG outputs only, the
@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-from surfmaps.files import png as _png, images
+from surfmaps.files import png, images
 from surfmaps.maps import normals, packing, seams
 from surfmaps.errors import ImageWriteError
 
@@ -148,13 +148,13 @@ def height_to_pngs(path: str, *, normal_path: str | None, packed_path: str | Non
         dtype = np.uint8 if bits == 8 else np.uint16
         targets = [(target, channels) for target, channels in ((normal_path, 3), (packed_path, 4))
                    if target is not None]
-        band_rows = min(_png.rows_per_band(cols, max(c for _, c in targets), dtype),
+        band_rows = min(png.rows_per_band(cols, max(c for _, c in targets), dtype),
                         max(1, -(-rows // MIN_BANDS)))
         radius = normals.filter_radius(options.filter)
         # Band 0 is the first `radius` rows alone, stored: with wrap edges they read the map's
         # last rows, and a hole of known size for them lets every later band go to the file
         # as soon as it is encoded.
-        writers = {target: _png.PngBands(rows, cols, channels, dtype, level=png_compression,
+        writers = {target: png.PngBands(rows, cols, channels, dtype, level=png_compression,
                                          band_rows=band_rows, lead_rows=radius)
                    for target, channels in targets}
         ranges = next(iter(writers.values())).band_ranges
