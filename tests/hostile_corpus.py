@@ -118,6 +118,12 @@ def triangle_gltf(path: Path, *, buffer_uri: str | None = None, byte_length: int
     path.write_text(json.dumps(document))
 
 
+def obj_with_mtllib(path: Path, mtllib: str) -> None:
+    """A one-triangle OBJ with UVs and normals that names ``mtllib`` and uses its material."""
+    path.write_text(f"mtllib {mtllib}\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                    "vn 0 0 1\nusemtl m\nf 1/1/1 2/2/1 3/3/1\n")
+
+
 def material_toml(path: Path, height_map: str) -> None:
     path.write_text(f'method = "normal"\nheight_map = "{height_map}"\nscale = 0.05\n')
 
@@ -158,6 +164,18 @@ def build_cases(base: Path) -> list[Case]:
         cases.append(Case(f"tangents/buffer-{label}", ["tangents", name, "-o", f"out/{label}.glb"],
                           outputs=[f"out/{label}.glb"]))
         cases.append(Case(f"bounds/buffer-{label}", ["bounds", name]))
+    # An OBJ's mtllib, and the texture an MTL inside the root names (trimesh's own resolver
+    # would join them to the OBJ's folder): refused like every reference.
+    (outside / "secret.mtl").write_bytes(b"newmtl m\nKd 1 0 0\n# " + CANARY + b"\n")
+    (root / "escaping.mtl").write_text("newmtl m\nKd 1 0 0\nmap_Kd ../outside/secret_height.png\n")
+    for label, mtllib in {"mtllib-dotdot": "../outside/secret.mtl",
+                          "mtllib-absolute": str(outside / "secret.mtl"),
+                          "mtl-map-kd-dotdot": "escaping.mtl"}.items():
+        obj_with_mtllib(root / f"evil_{label}.obj", mtllib)
+        cases.append(Case(f"tangents/obj-{label}", ["tangents", f"evil_{label}.obj", "-o",
+                                                    f"out/{label}.glb"],
+                          outputs=[f"out/{label}.glb"]))
+        cases.append(Case(f"bounds/obj-{label}", ["bounds", f"evil_{label}.obj"]))
     for label, where in {"absolute": str(outside / "secret_height.png"),
                          "dotdot": "../outside/secret_height.png"}.items():
         material_toml(root / f"mat_{label}.toml", where)

@@ -107,3 +107,60 @@ def test_refusals_do_not_tell_whether_an_outside_file_exists(corpus):
     normalise = lambda run: run.stderr.decode().replace("present", "X").replace(  # noqa: E731
         "absent", "X").replace("secret.bin", "F").replace("no_such_file.bin", "F")
     assert normalise(present) == normalise(absent)
+
+
+@pytest.fixture(scope="module")
+def baked_osgt(tmp_path_factory):
+    """A surfmaps .osgt baked in ``root`` (its texture under root/baked/textures), and a
+    folder outside the root with a texture, and a FIFO that anything opening it would hang on."""
+    base = tmp_path_factory.mktemp("osgt")
+    root, outside = base / "root", base / "outside"
+    root.mkdir()
+    outside.mkdir()
+    hostile_corpus.height_png(root / "h_height.png")
+    hostile_corpus.material_toml(root / "m.toml", "h_height.png")
+    bake = run_cli(["bake", "m.toml", "-o", "baked", "--format", "osgt", "--no-validate",
+                    "--mesh", "quad", "-q"], root)
+    assert bake.returncode == 0, bake.stderr
+    hostile_corpus.png_with_canary(outside / "secret.png")
+    os.mkfifo(outside / "pipe.png")
+    return root, outside
+
+
+@pytest.mark.parametrize("file_name", ["../../outside/secret.png", "ABSOLUTE",
+                                       "../../outside/absent.png", "../../outside/pipe.png",
+                                       "../h_height.png/../../outside/secret.png"])
+def test_osgt_texture_file_names_outside_the_root_are_refused_unread(baked_osgt, file_name):
+    """An .osgt texture's FileName goes through the resource policy like a glTF image URI: an
+    escape is refused in one line, the same whether the target exists, is absent or is a FIFO
+    (opened, it would hang), and no picture is written."""
+    root, outside = baked_osgt
+    file_name = str(outside / "secret.png") if file_name == "ABSOLUTE" else file_name
+    text = (root / "baked/m.osgt").read_text()
+    assert text.count('FileName "textures/h_normal.png"') == 1
+    evil = root / "baked" / "evil.osgt"
+    evil.write_text(text.replace('"textures/h_normal.png"', f'"{file_name}"'))
+    try:
+        result = run_cli(["preview", "baked/evil.osgt", "-o", "picture.png"], root)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"{file_name}: opened the FIFO outside the root (hang)")
+    lines = result.stderr.decode().splitlines()
+    assert result.returncode == 1 and len(lines) == 1, lines
+    assert lines[0] == (f"surfmaps: baked/evil.osgt: quad: texture unit 0 FileName "
+                        f"'{file_name}': refers outside the root (nothing outside the input "
+                        f"folder is read)")
+    assert not (root / "picture.png").exists()
+
+
+def test_osgt_texture_inside_the_root_that_is_missing_or_a_fifo_is_one_line(baked_osgt):
+    """Inside the root, existence is the user's business: "not found"; a FIFO is "not a
+    regular file" and is never opened."""
+    root, _ = baked_osgt
+    os.mkfifo(root / "baked" / "fifo.png")
+    text = (root / "baked/m.osgt").read_text()
+    for name, words in (("textures/none.png", "not found"), ("fifo.png", "not a regular file")):
+        (root / "baked" / "evil.osgt").write_text(
+            text.replace('"textures/h_normal.png"', f'"{name}"'))
+        result = run_cli(["preview", "baked/evil.osgt", "-o", "picture.png"], root)
+        lines = result.stderr.decode().splitlines()
+        assert result.returncode == 1 and len(lines) == 1 and lines[0].endswith(words), lines

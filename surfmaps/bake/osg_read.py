@@ -7,7 +7,9 @@ DrawElementsUInt TRIANGLES), the method from the fragment program's ``METHOD_<NA
 (else ``normal`` by USE_NORMAL_MAP, else ``blinn_phong`` / ``phong`` by SPECULAR_BLINN), the
 flags SOFT_SHADOWS and SILHOUETTES, every material parameter from its osg::Uniform through ``surfmaps.material.parameters``,
 the edges from the surface texture's WRAP_S, the surface map (unit 0) and base colour map
-(unit 1) from their files beside the .osgt, and the lights from the ``u_light_*`` uniforms.
+(unit 1) from the files their ``FileName`` names, each resolved through the resource policy
+(``surfmaps.files.resources``: inside the root, a regular file, one refusal whether or not an
+outside target exists), and the lights from the ``u_light_*`` uniforms.
 The file holds no camera: the preview frames the asset. Only files this writer made are
 understood; anything else is an InputError naming the file.
 """
@@ -106,10 +108,14 @@ def _lights(entry: dict, path: str) -> list[PointLight] | None:
             for i in range(count)]
 
 
-def load_osgt_asset(path: str | os.PathLike) -> Asset:
+def load_osgt_asset(path: str | os.PathLike,
+                    policy: resources.ResourcePolicy | None = None) -> Asset:
     """The parts of a surfmaps .osgt (see the module doc), in scene coordinates, with the
-    file's lights and no camera. Raises InputError naming the file."""
+    file's lights and no camera. policy: the surfmaps.files.resources.ResourcePolicy its
+    texture files must satisfy (default ``resources.policy_for(path)``). Raises InputError
+    (ResourceError for a refused texture) naming the file."""
     path = os.fspath(path)
+    policy = policy or resources.policy_for(path)
     try:
         text = resources.read_bytes(path, name=path).decode("utf-8")
         geodes = osg.summary(text)
@@ -118,7 +124,6 @@ def load_osgt_asset(path: str | os.PathLike) -> Asset:
     except (UnicodeDecodeError, ValueError, KeyError, IndexError, TypeError) as error:
         raise InputError(f"cannot read .osgt: {type(error).__name__}: {error}",
                          path=path) from None
-    folder = os.path.dirname(os.path.abspath(path))
     parts, lights, maps = [], None, {}
     for name, entry in geodes.items():
         positions = _array(entry, "VertexArray", 0, 3, path, name)
@@ -147,7 +152,9 @@ def load_osgt_asset(path: str | os.PathLike) -> Asset:
             file = texture.get("file")
             if file is None:
                 continue
-            resolved = os.path.join(folder, file.strip('"'))
+            resolved = os.fspath(resources.resolve(
+                policy, path, file.strip('"'), what=f"{name}: texture unit {unit} FileName",
+                is_uri=False))
             if resolved not in maps:
                 maps[resolved] = images.read_image(resolved).pixels
             if unit == 0 and material.method in NORMAL_MAPPED_METHODS:

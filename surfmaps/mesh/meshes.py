@@ -76,7 +76,8 @@ def load(path: str | os.PathLike, *, policy=None) -> list[Mesh]:
     ``Mesh.tangents`` (glTF's w and ours mean the same handedness). Raises MeshError (message
     starting with the file) for a missing, unreadable or unusable file: no triangles, no UVs,
     NaN/Inf values, indices out of range. policy: the ``surfmaps.files.resources.ResourcePolicy`` that
-    a glTF's buffer URIs must satisfy (default: ``resources.policy_for(path)``).
+    every file the mesh file names must satisfy — a glTF's buffer URIs, an OBJ's ``mtllib`` and
+    the textures of its MTL, a PLY's ``TextureFile`` (default: ``resources.policy_for(path)``).
     """
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower()
@@ -91,7 +92,7 @@ def load(path: str | os.PathLike, *, policy=None) -> list[Mesh]:
         elif ext == ".npz":
             raw = _load_npz(path)
         else:
-            raw = _load_trimesh(path)
+            raw = _load_trimesh(path, policy or resources.policy_for(path))
     except SurfmapsError:
         raise
     except Exception as error:  # a corrupt file: say which, in one line
@@ -316,7 +317,33 @@ def check_obj_indices(text: str, path: str) -> None:
                             f"{counts[kind]} '{kind}' lines of the file", path=path)
 
 
-def _load_trimesh(path: str) -> list[Mesh]:
+class _PolicyResolver:
+    """trimesh's resolver for the files an OBJ (``mtllib``, an MTL's ``map_Kd``) or a PLY
+    (``TextureFile``) names: each through the resource policy and read bounded
+    (``surfmaps.files.resources``), never trimesh's own path join. A missing file inside the
+    root is left out, as trimesh does; a refusal is kept in ``refusal`` (trimesh swallows what a
+    resolver raises) for the loader to raise once trimesh returns."""
+
+    def __init__(self, policy: resources.ResourcePolicy, path: str):
+        self.policy, self.path, self.file_name = policy, path, os.path.basename(path)
+        self.refusal: SurfmapsError | None = None
+
+    def get(self, name: str) -> bytes:
+        """The bytes of the file ``name`` refers to (FileNotFoundError when it is missing)."""
+        try:
+            resolved = resources.resolve(self.policy, self.path, name.strip(),
+                                         what="referenced file", is_uri=False)
+            return resources.read_bytes(resolved, name=self.path)
+        except resources.ReferenceNotFoundError:
+            raise FileNotFoundError(name) from None
+        except SurfmapsError as error:
+            self.refusal = self.refusal or error
+            raise
+
+    __getitem__ = get
+
+
+def _load_trimesh(path: str, policy: resources.ResourcePolicy) -> list[Mesh]:
     import trimesh  # lazily
 
     if path.lower().endswith(".obj"):
@@ -325,7 +352,10 @@ def _load_trimesh(path: str) -> list[Mesh]:
     # split_objects: one mesh per OBJ object (trimesh merges objects otherwise); trimesh
     # returns groups sorted by name, not in file order.
     options = {"split_objects": True} if path.lower().endswith(".obj") else {}
-    loaded = trimesh.load(path, process=False, **options)
+    resolver = _PolicyResolver(policy, path)
+    loaded = trimesh.load(path, process=False, resolver=resolver, **options)
+    if resolver.refusal is not None:
+        raise resolver.refusal
     if isinstance(loaded, trimesh.Scene):
         items = list(loaded.geometry.items())
     else:

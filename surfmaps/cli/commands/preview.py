@@ -125,7 +125,7 @@ def command(input_path, output, method, scale, invert, size, view, light_count, 
             raise UsageError(f"{input_path}: an .osgt asset is previewed whole, as baked "
                              f"(no --per-material, --sheet, --mesh, --method, --scale or "
                              f"--invert)")
-        _whole_asset(input_path, osg_read.load_osgt_asset(input_path), output, view,
+        _whole_asset(input_path, osg_read.load_osgt_asset(input_path, policy), output, view,
                      light_count, (width, height), as_json, quiet)
         return
     if whole and is_model:
