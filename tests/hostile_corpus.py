@@ -176,6 +176,13 @@ def build_cases(base: Path) -> list[Case]:
                                                     f"out/{label}.glb"],
                           outputs=[f"out/{label}.glb"]))
         cases.append(Case(f"bounds/obj-{label}", ["bounds", f"evil_{label}.obj"]))
+    (root / "evil_texture.ply").write_text(
+        "ply\nformat ascii 1.0\ncomment TextureFile ../outside/secret_height.png\n"
+        "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        "property float texture_u\nproperty float texture_v\nelement face 1\n"
+        "property list uchar int vertex_indices\nend_header\n"
+        "0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n")
+    cases.append(Case("bounds/ply-texturefile-dotdot", ["bounds", "evil_texture.ply"]))
     for label, where in {"absolute": str(outside / "secret_height.png"),
                          "dotdot": "../outside/secret_height.png"}.items():
         material_toml(root / f"mat_{label}.toml", where)

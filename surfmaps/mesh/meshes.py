@@ -14,6 +14,7 @@ area-weighted vertex normals, and its ``notes`` say so.
 
 from __future__ import annotations
 
+import logging
 import os
 import re
 import tempfile
@@ -353,6 +354,11 @@ def _load_trimesh(path: str, policy: resources.ResourcePolicy) -> list[Mesh]:
     # returns groups sorted by name, not in file order.
     options = {"split_objects": True} if path.lower().endswith(".obj") else {}
     resolver = _PolicyResolver(policy, path)
+    # trimesh logs a refused or missing texture with a traceback through logging's last-resort
+    # handler (stderr); the one line about it is ours.
+    trimesh_log = logging.getLogger("trimesh")
+    if not trimesh_log.handlers:
+        trimesh_log.addHandler(logging.NullHandler())
     loaded = trimesh.load(path, process=False, resolver=resolver, **options)
     if resolver.refusal is not None:
         raise resolver.refusal
