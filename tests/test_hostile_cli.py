@@ -164,3 +164,80 @@ def test_osgt_texture_inside_the_root_that_is_missing_or_a_fifo_is_one_line(bake
         result = run_cli(["preview", "baked/evil.osgt", "-o", "picture.png"], root)
         lines = result.stderr.decode().splitlines()
         assert result.returncode == 1 and len(lines) == 1 and lines[0].endswith(words), lines
+
+
+# --- outputs that are not regular files (issue 21.3) ------------------------------------------
+
+def _make_special(path: Path, kind: str) -> None:
+    """A FIFO, a character device (a copy of /dev/null's numbers), a socket, or a link to a
+    FIFO at ``path``; skips where this machine does not let the test make it."""
+    import socket
+    import stat
+
+    if kind == "fifo":
+        os.mkfifo(path)
+    elif kind == "device":
+        try:
+            os.mknod(path, stat.S_IFCHR | 0o666, os.makedev(1, 3))
+        except PermissionError:
+            pytest.skip("cannot make a device node here (needs CAP_MKNOD)")
+    elif kind == "socket":
+        server = socket.socket(socket.AF_UNIX)
+        server.bind(str(path))
+        server.close()
+    else:
+        os.mkfifo(path.with_name("target_fifo"))
+        path.symlink_to("target_fifo")
+
+
+def _kind(path: Path) -> int:
+    import stat
+
+    return stat.S_IFMT(os.stat(path).st_mode)
+
+
+@pytest.mark.parametrize("kind", ["fifo", "device", "socket", "link-to-fifo"])
+@pytest.mark.parametrize("command", ["normal", "tangents-gltf", "tangents-bin", "bake-texture"])
+def test_outputs_that_exist_and_are_not_regular_files_are_never_replaced(tmp_path, kind, command):
+    """A device node, FIFO or socket named as an output (or behind a link) is refused in one
+    line before anything is written: it is still there, of its kind, and no temporary is left."""
+    root = tmp_path
+    hostile_corpus.height_png(root / "h_height.png")
+    hostile_corpus.material_toml(root / "m.toml", "h_height.png")
+    hostile_corpus.triangle_gltf(root / "t.gltf")
+    (root / "out/textures").mkdir(parents=True)
+    special, argv = {
+        "normal": ("out/n.png", ["normal", "h_height.png", "-o", "out/n.png"]),
+        "tangents-gltf": ("out/t.gltf", ["tangents", "t.gltf", "-o", "out/t.gltf"]),
+        "tangents-bin": ("out/t.bin", ["tangents", "t.gltf", "-o", "out/t.gltf"]),
+        "bake-texture": ("out/textures/h_normal.png",
+                         ["bake", "m.toml", "-o", "out", "--no-validate", "--mesh", "quad"]),
+    }[command]
+    _make_special(root / special, kind)
+    before = _kind(root / special)
+    try:
+        result = run_cli(argv, root)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"{command} onto a {kind}: opened it (hang)")
+    lines = result.stderr.decode().splitlines()
+    assert result.returncode == 1 and len(lines) == 1, lines
+    assert lines[0].startswith("surfmaps: ") and "not a regular file" in lines[0], lines
+    assert _kind(root / special) == before
+    left = [p.name for p in (root / "out").rglob("*")
+            if p.name.startswith(".") or p.suffix == ".tmp" or ".tmp." in p.name]
+    assert not left, left
+    if command != "bake-texture":
+        assert {p.name for p in (root / "out").iterdir()} <= {"textures", "target_fifo",
+                                                               Path(special).name}
+
+
+def test_a_link_to_a_regular_file_is_still_replaced(tmp_path):
+    """As before: a link to a regular file is replaced by the new file (the link's target is
+    left as it was)."""
+    hostile_corpus.height_png(tmp_path / "h_height.png")
+    (tmp_path / "old.png").write_bytes(b"old")
+    (tmp_path / "n.png").symlink_to("old.png")
+    result = run_cli(["normal", "h_height.png", "-o", "n.png"], tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert not (tmp_path / "n.png").is_symlink() and (tmp_path / "old.png").read_bytes() == b"old"
+    assert (tmp_path / "n.png").read_bytes().startswith(b"\x89PNG")

@@ -2,12 +2,19 @@
 limit, the mode a plain open() would give), renamed over the target only when complete, and
 removed on any failure. Every file surfmaps writes goes through ``atomic_path`` (images through
 ``surfmaps.files.images``); it opens no image file itself.
+
+Only a regular file (or a link to one, which the rename replaces as it replaces any name) or
+nothing is ever replaced: a target that exists as a device, FIFO or socket is refused before a
+temporary is made and again just before the rename (``check_replaceable``, which the other
+writers that rename into place call too), so ``-o /dev/null`` run as root cannot replace the
+system's.
 """
 
 from __future__ import annotations
 
 import contextlib
 import os
+import stat
 import tempfile
 
 from surfmaps.errors import ImageWriteError
@@ -42,10 +49,26 @@ def temporary_affixes(target: str | os.PathLike) -> tuple[str, str]:
     return f".{stem}.", suffix
 
 
+def check_replaceable(target: str | os.PathLike, error=ImageWriteError) -> None:
+    """Raise ``error`` naming ``target`` when it exists and is neither a regular file nor a
+    folder (whose own message is the caller's): a device, FIFO or socket, also behind a link.
+    Nothing there, a regular file, a link to one or a dangling link may be replaced."""
+    try:
+        mode = os.stat(target).st_mode
+    except (FileNotFoundError, NotADirectoryError):
+        return
+    except OSError as problem:
+        raise error(f"cannot write: {problem.strerror or problem}", path=target) from None
+    if not (stat.S_ISREG(mode) or stat.S_ISDIR(mode)):
+        raise error("exists and is not a regular file (a device, FIFO or socket is never "
+                    "replaced)", path=target)
+
+
 @contextlib.contextmanager
 def _temporary_beside(target: str):
     """A fresh temporary file path in target's folder (same ending), removed on exit unless it
-    was renamed away."""
+    was renamed away. A target that is not a regular file is refused first."""
+    check_replaceable(target)
     folder = os.path.dirname(os.path.abspath(target))
     if not os.path.isdir(folder):
         raise ImageWriteError("output folder does not exist", path=target)
@@ -66,6 +89,7 @@ def _temporary_beside(target: str):
 
 
 def _replace(temp: str, target: str) -> None:
+    check_replaceable(target)  # again: it may have been swapped while the file was computed
     try:
         os.replace(temp, target)
     except OSError as error:

@@ -18,6 +18,7 @@ import shutil
 import tempfile
 
 from surfmaps.errors import OutputError
+from surfmaps.files.atomic import check_replaceable
 
 
 def check_output_folder(folder: str | os.PathLike) -> str:
@@ -100,6 +101,7 @@ class StagedFolder:
                 if os.path.lexists(target):
                     if os.path.isdir(target) and not os.path.islink(target):
                         raise OutputError(f"{relative} exists and is a folder", path=self.folder)
+                    check_replaceable(target, OutputError)
                     keep = os.path.join(backup, relative)
                     os.makedirs(os.path.dirname(keep), exist_ok=True)
                     os.replace(target, keep)

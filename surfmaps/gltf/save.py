@@ -19,6 +19,7 @@ from pathlib import Path
 from urllib.parse import quote, unquote
 
 from surfmaps.files import formats, resources
+from surfmaps.files.atomic import check_replaceable
 from surfmaps.errors import MeshError, UsageError
 from surfmaps.gltf.accessors import GltfDocument
 
@@ -142,6 +143,7 @@ def _write_all(files: dict[str, bytes | Path], source_name: str) -> None:
     placed: list[str] = []
     try:
         for target, content in files.items():
+            check_replaceable(target)
             os.makedirs(os.path.dirname(target), exist_ok=True)
             handle, temp = tempfile.mkstemp(prefix=f".{os.path.basename(target)}.", suffix=".tmp",
                                             dir=os.path.dirname(target))
@@ -151,6 +153,7 @@ def _write_all(files: dict[str, bytes | Path], source_name: str) -> None:
                              else resources.read_bytes(content, name=source_name))
             os.chmod(temp, 0o666 & ~_umask())
         for temp, target in temps:  # the document (inserted last) is renamed last
+            check_replaceable(target)
             existed = os.path.exists(target)
             os.replace(temp, target)
             if not existed:
