@@ -90,6 +90,42 @@ def test_a_link_swapped_in_after_planning_is_refused_by_the_worker(tmp_path):
     assert result.reason.startswith(str(good)) and not (tmp_path / "out").exists()
 
 
+# --- links out of the output folder (issue 21.2) ----------------------------------------
+
+def test_a_mirrored_sub_folder_that_is_a_link_out_of_the_output_folder_is_refused(tmp_path):
+    """``batch lib -o lib/baked`` where lib/baked/sub is a link elsewhere: sub's jobs fail in
+    one line each, nothing lands (or is cleaned up) in the folder the link leads to, and the
+    other jobs are converted."""
+    lib, elsewhere = tmp_path / "lib", tmp_path / "elsewhere"
+    write_heights(lib, 1)
+    write_heights(lib / "sub", 2, prefix="s")
+    elsewhere.mkdir()
+    stale = elsewhere / ".s00_height_normal.abcdefgh.tmp.png"  # a run's leftover, by its name
+    stale.write_bytes(b"not ours")
+    (lib / "baked").mkdir()
+    os.symlink(elsewhere, lib / "baked" / "sub")
+    run = surfmaps("batch", lib, "-o", lib / "baked")
+    assert run.returncode == 1
+    errors = error_lines(run.stderr)
+    assert len(errors) == 2 and all(
+        line.endswith(f"{lib / 'baked'}: sub is a link that leads out of the output folder; "
+                      f"nothing is written through it") for line in errors), errors
+    assert sorted(p.name for p in elsewhere.iterdir()) == [stale.name]
+    assert visible(lib / "baked") == {"m00_height_normal.png"}
+    assert run.stderr.splitlines()[-1].startswith("1 converted, 0 up to date, 2 failed")
+
+
+def test_a_link_inside_the_output_folder_is_followed(tmp_path):
+    """A mirrored folder that is a link to another folder inside the output folder is fine."""
+    lib = tmp_path / "lib"
+    write_heights(lib / "sub", 1, prefix="s")
+    (tmp_path / "out/real").mkdir(parents=True)
+    os.symlink("real", tmp_path / "out" / "sub")
+    run = surfmaps("batch", lib, "-o", tmp_path / "out")
+    assert run.returncode == 0, run.stderr
+    assert (tmp_path / "out/real/s00_height_normal.png").is_file()
+
+
 # --- FIFOs and devices --------------------------------------------------------------------
 
 def test_fifos_are_refused_without_opening_them(tmp_path):

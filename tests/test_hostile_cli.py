@@ -241,3 +241,51 @@ def test_a_link_to_a_regular_file_is_still_replaced(tmp_path):
     assert result.returncode == 0, result.stderr
     assert not (tmp_path / "n.png").is_symlink() and (tmp_path / "old.png").read_bytes() == b"old"
     assert (tmp_path / "n.png").read_bytes().startswith(b"\x89PNG")
+
+
+# --- links out of the output folder (issue 21.2) ----------------------------------------------
+
+def _textured_gltf(folder: Path) -> None:
+    """t.gltf with an external image textures/a.png (a material's normalTexture)."""
+    (folder / "textures").mkdir(parents=True)
+    hostile_corpus.height_png(folder / "textures" / "a.png")
+
+    def add_image(document):
+        document.update(images=[{"uri": "textures/a.png"}], textures=[{"source": 0}],
+                        materials=[{"normalTexture": {"index": 0}}])
+        document["meshes"][0]["primitives"][0]["material"] = 0
+
+    hostile_corpus.triangle_gltf(folder / "t.gltf", mutate=add_image)
+
+
+@pytest.mark.parametrize("command", ["bake", "tangents"])
+def test_a_sub_folder_of_the_output_that_links_out_is_refused(tmp_path, command):
+    """``bake -o out`` / ``tangents t.gltf -o out/t.gltf`` with out/textures a link to a folder
+    elsewhere: one line, nothing written there or anywhere in out."""
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    hostile_corpus.height_png(tmp_path / "h_height.png")
+    hostile_corpus.material_toml(tmp_path / "m.toml", "h_height.png")
+    _textured_gltf(tmp_path / "in")
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "textures").symlink_to(elsewhere)
+    argv = (["bake", "m.toml", "-o", "out", "--no-validate", "--mesh", "quad"]
+            if command == "bake" else ["tangents", "in/t.gltf", "-o", "out/t.gltf"])
+    result = run_cli(argv, tmp_path)
+    lines = result.stderr.decode().splitlines()
+    assert result.returncode == 1 and len(lines) == 1, lines
+    assert lines[0].endswith(": textures is a link that leads out of the output folder; "
+                             "nothing is written through it"), lines
+    assert not list(elsewhere.iterdir())
+    assert [p.name for p in (tmp_path / "out").iterdir()] == ["textures"]
+
+
+def test_a_sub_folder_link_that_stays_inside_the_output_is_written_through(tmp_path):
+    hostile_corpus.height_png(tmp_path / "h_height.png")
+    hostile_corpus.material_toml(tmp_path / "m.toml", "h_height.png")
+    (tmp_path / "out" / "kept").mkdir(parents=True)
+    (tmp_path / "out" / "textures").symlink_to("kept")
+    result = run_cli(["bake", "m.toml", "-o", "out", "--no-validate", "--mesh", "quad"],
+                     tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert (tmp_path / "out" / "kept" / "h_normal.png").is_file()

@@ -19,7 +19,8 @@ from surfmaps.batch.jobs import (CANCELLED, DONE, FAILED, UP_TO_DATE, Job, JobRe
 from surfmaps.batch.manifest import Manifest, run_lock
 from surfmaps.batch.planning import BatchPlan
 from surfmaps.batch.worker import execute, init_worker
-from surfmaps.errors import Terminated, UsageError
+from surfmaps.errors import OutputError, Terminated, UsageError
+from surfmaps.files.outputs import check_within
 
 
 @dataclass
@@ -193,7 +194,7 @@ class _Run:
         os.makedirs(plan.output_root, exist_ok=True)
         if self.compact and manifest.journals:
             manifest.compact()  # fold in what an interrupted run finished
-        _remove_stale_temporaries(plan.jobs)
+        _remove_stale_temporaries(plan.jobs, plan.output_root)
         for job in plan.jobs:
             state, expected = manifest.check(job) if self.update else ("forced", None)
             if state == "current":
@@ -288,7 +289,7 @@ class _Run:
         if self.own_pool and self.pool is not None:
             self.pool.shutdown(wait=True, cancel_futures=True)
         if self.summary.interrupted:  # what a worker killed along with us left (SIGTERM, ...)
-            _remove_stale_temporaries(self.plan.jobs)
+            _remove_stale_temporaries(self.plan.jobs, self.plan.output_root)
         if self.compact:
             with contextlib.suppress(OSError):
                 Manifest.load(self.plan.output_root).compact()
@@ -340,11 +341,16 @@ def _sigterm_interrupts():
         signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
-def _remove_stale_temporaries(jobs) -> None:
-    """Delete temporary files (``io.atomic_path``'s ``.STEM.*.tmpEXT``) that a killed run left."""
+def _remove_stale_temporaries(jobs, output_root: str) -> None:
+    """Delete temporary files (``io.atomic_path``'s ``.STEM.*.tmpEXT``) that a killed run left,
+    in the output folders inside ``output_root`` (never through a link out of it)."""
     by_folder: dict[str, list[tuple[str, str]]] = {}
     for job in jobs:
         for path in job.outputs:
+            try:
+                check_within(output_root, path)
+            except OutputError:
+                continue
             stem, ext = os.path.splitext(os.path.basename(path))
             by_folder.setdefault(os.path.dirname(path), []).append((f".{stem}.", f".tmp{ext}"))
     for folder, patterns in by_folder.items():

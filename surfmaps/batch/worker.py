@@ -20,6 +20,7 @@ from surfmaps.batch.inputs import open_regular
 from surfmaps.batch.jobs import DONE, FAILED, UP_TO_DATE, Job, JobResult, one_line, relative
 from surfmaps.batch.manifest import JOURNAL_NAME, append_journal
 from surfmaps.errors import SurfmapsError
+from surfmaps.files.outputs import check_within
 
 
 def execute(job: Job, *, output_root: str, expected_sha256: str | None = None,
@@ -28,7 +29,8 @@ def execute(job: Job, *, output_root: str, expected_sha256: str | None = None,
 
     Never raises for a bad input (returns status "failed" with a one-line reason naming the
     file); KeyboardInterrupt and SystemExit pass through. Output folders are created as needed
-    and each output is written atomically. With ``journal``, a finished job appends its
+    (never through a link that leads out of ``output_root``: the job fails) and each output is
+    written atomically. With ``journal``, a finished job appends its
     manifest entry to ``output_root``'s journal (so a kill right after still counts it).
     """
     start = time.perf_counter()
@@ -45,6 +47,7 @@ def execute(job: Job, *, output_root: str, expected_sha256: str | None = None,
             result.outputs = list(job.outputs)
         else:
             for path in job.outputs:
+                check_within(output_root, path)
                 os.makedirs(os.path.dirname(path), exist_ok=True)
             converted = convert.height_to_maps(
                 job.input, normal_path=job.normal_path, packed_path=job.packed_path,

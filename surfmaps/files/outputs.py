@@ -43,6 +43,30 @@ def check_output_folder(folder: str | os.PathLike) -> str:
     return folder
 
 
+def check_within(folder: str | os.PathLike, path: str | os.PathLike) -> None:
+    """Refuse (OutputError naming ``folder``) to write ``path``, a path under the output folder
+    ``folder``, when a folder on its way out is a link (or a dangling one) that leads out of
+    ``folder``'s real path: what is written there must land inside the output folder. Folders
+    not made yet count as inside (they will be made there); a link that stays inside is fine.
+    Call before making the parent folders of ``path`` and before writing it."""
+    folder = os.path.abspath(os.fspath(folder))
+    real_root = os.path.realpath(folder)
+    probe = os.path.dirname(os.path.abspath(os.fspath(path)))
+    while probe != folder and not os.path.lexists(probe) and os.path.dirname(probe) != probe:
+        probe = os.path.dirname(probe)
+    real = os.path.realpath(probe)
+    if probe == folder or real == real_root or real.startswith(real_root.rstrip(os.sep) + os.sep):
+        return  # the output folder itself (made or not) or a folder that resolves inside it
+    link, step = probe, probe
+    while step != folder and os.path.dirname(step) != step:  # the outermost link on the way
+        if os.path.islink(step):
+            link = step
+        step = os.path.dirname(step)
+    where = os.path.relpath(link, folder)
+    raise OutputError(f"{where if where != '.' else link} is a link that leads out of the "
+                      f"output folder; nothing is written through it", path=folder)
+
+
 class StagedFolder:
     """Stage a job's files under ``folder`` and move them into place all or none.
 
@@ -86,6 +110,12 @@ class StagedFolder:
         failed move the moved files are removed, the previous ones restored, OutputError."""
         backup = os.path.join(self.stage, ".previous")
         relatives = self._staged_files()
+        for relative in relatives:  # before anything moves: a link out refuses the whole commit
+            try:
+                check_within(self.folder, os.path.join(self.folder, relative))
+            except OutputError:
+                self.discard()
+                raise
         moved, saved, made = [], [], []
         try:
             for relative in relatives:

@@ -20,6 +20,7 @@ from urllib.parse import quote, unquote
 
 from surfmaps.files import formats, resources
 from surfmaps.files.atomic import check_replaceable
+from surfmaps.files.outputs import check_within
 from surfmaps.errors import MeshError, UsageError
 from surfmaps.gltf.accessors import GltfDocument
 
@@ -105,7 +106,7 @@ def save(doc: GltfDocument, path: str | os.PathLike) -> list[str]:
         files[os.path.abspath(path)] = _glb_bytes(document, bytes(merged))
     else:
         files[os.path.abspath(path)] = (json.dumps(document, indent=2, ensure_ascii=False) + "\n").encode()
-    _write_all(files, doc.path)
+    _write_all(files, doc.path, folder)
     return list(files)
 
 
@@ -135,10 +136,13 @@ def _glb_bytes(document: dict, binary: bytes) -> bytes:
     return struct.pack("<III", _GLB_MAGIC, 2, 12 + len(chunks)) + chunks
 
 
-def _write_all(files: dict[str, bytes | Path], source_name: str) -> None:
+def _write_all(files: dict[str, bytes | Path], source_name: str, folder: str) -> None:
     """Write every file to a temporary name in its folder, then rename them all in order (the
-    document, inserted last, is renamed last). On failure no temporary file and no newly
-    created output is left behind."""
+    document, inserted last, is renamed last). Every file lands inside ``folder`` (the
+    document's): a sub-folder that is a link out of it is refused before anything is written.
+    On failure no temporary file and no newly created output is left behind."""
+    for target in files:
+        check_within(folder, target)
     temps: list[tuple[str, str]] = []
     placed: list[str] = []
     try:
