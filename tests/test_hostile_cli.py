@@ -289,3 +289,44 @@ def test_a_sub_folder_link_that_stays_inside_the_output_is_written_through(tmp_p
                      tmp_path)
     assert result.returncode == 0, result.stderr
     assert (tmp_path / "out" / "kept" / "h_normal.png").is_file()
+
+
+# --- written URIs never collide (issue 21.10) -------------------------------------------------
+
+def _gltf_with_image(path: Path, image_name: str) -> bytes:
+    """A one-triangle .gltf whose normalTexture is the PNG ``image_name`` beside it; returns
+    the PNG's bytes."""
+    hostile_corpus.height_png(path.parent / image_name)
+
+    def add_image(document):
+        document.update(images=[{"uri": image_name, "mimeType": "image/png"}],
+                        textures=[{"source": 0}], materials=[{"normalTexture": {"index": 0}}])
+        document["meshes"][0]["primitives"][0]["material"] = 0
+
+    hostile_corpus.triangle_gltf(path, mutate=add_image)
+    return (path.parent / image_name).read_bytes()
+
+
+@pytest.mark.parametrize("image_name, output", [("y.bin", "out/y.gltf"), ("y.gltf", "out/y.gltf"),
+                                                ("y.bin", "in/y.gltf")])
+def test_written_uris_never_collide(tmp_path, image_name, output):
+    """An image named like the output's own buffer (or the document itself) gets a name of its
+    own, copied or kept beside its input: every URI of the written document names a distinct
+    file holding what it should (the image's bytes unchanged, the buffer readable)."""
+    from surfmaps.gltf import document as gltf_document
+
+    (tmp_path / "in").mkdir()
+    (tmp_path / "out").mkdir()
+    picture = _gltf_with_image(tmp_path / "in" / "x.gltf", image_name)
+    result = run_cli(["tangents", "in/x.gltf", "-o", output], tmp_path)
+    assert result.returncode == 0, result.stderr
+    written = tmp_path / output
+    document = __import__("json").loads(written.read_text())
+    image_uri, buffer_uri = document["images"][0]["uri"], document["buffers"][0]["uri"]
+    paths = {written.resolve(), (written.parent / image_uri).resolve(),
+             (written.parent / buffer_uri).resolve()}
+    assert len(paths) == 3, (image_uri, buffer_uri)
+    assert (written.parent / image_uri).read_bytes() == picture
+    loaded = gltf_document.load(written)
+    assert len(loaded.buffers[0]) == document["buffers"][0]["byteLength"]
+    assert "TANGENT" in document["meshes"][0]["primitives"][0]["attributes"]

@@ -66,6 +66,8 @@ def save(doc: GltfDocument, path: str | os.PathLike) -> list[str]:
         merged.extend(b"\0" * (-len(merged) % 4))
         merged.extend(doc.appended)
     files: dict[str, bytes | Path] = {}  # final path -> bytes or a file to copy
+    kept: set[str] = set()  # images left where they are (the output beside the input)
+    copies: list[tuple[int, str, Path]] = []  # (image index, relative name, source file)
     images = document.get("images") or []
     for index, source in doc.image_files.items():
         if ext == ".glb":
@@ -84,13 +86,9 @@ def save(doc: GltfDocument, path: str | os.PathLike) -> list[str]:
             relative = _relative_target(unquote(images[index]["uri"]))
             target = os.path.normpath(os.path.join(folder, relative))
             if os.path.realpath(target) == str(source):
-                continue  # the output sits beside the input: the reference still holds
-            while target in files:
-                stem, suffix = os.path.splitext(relative)
-                relative = f"{stem}_{index}{suffix}"
-                target = os.path.normpath(os.path.join(folder, relative))
-            files[target] = source
-            images[index]["uri"] = quote(relative.replace(os.sep, "/"))
+                kept.add(target)  # the output sits beside the input: the reference still holds
+            else:
+                copies.append((index, relative, source))
     buffers = document.get("buffers") or []
     if merged:
         first = {k: v for k, v in (buffers[0] if buffers else {}).items() if k not in ("uri", "byteLength")}
@@ -98,16 +96,38 @@ def save(doc: GltfDocument, path: str | os.PathLike) -> list[str]:
         document["buffers"] = [first]
     else:
         document.pop("buffers", None)
+    # Every written URI names its own file: the document, its .bin, the images kept in place
+    # and the copied ones never share a name (an image called <stem>.bin is renamed, not lost).
+    taken = {os.path.abspath(path), *kept}
     if ext == ".gltf" and merged:
-        bin_name = os.path.splitext(os.path.basename(path))[0] + ".bin"
+        bin_name = _unused(os.path.splitext(os.path.basename(path))[0] + ".bin", folder, taken,
+                           "buffer")
+        taken.add(os.path.normpath(os.path.join(folder, bin_name)))
         document["buffers"][0]["uri"] = quote(bin_name)
         files[os.path.join(folder, bin_name)] = bytes(merged)
+    for index, relative, source in copies:
+        relative = _unused(relative, folder, taken, str(index))
+        target = os.path.normpath(os.path.join(folder, relative))
+        taken.add(target)
+        files[target] = source
+        images[index]["uri"] = quote(relative.replace(os.sep, "/"))
     if ext == ".glb":
         files[os.path.abspath(path)] = _glb_bytes(document, bytes(merged))
     else:
         files[os.path.abspath(path)] = (json.dumps(document, indent=2, ensure_ascii=False) + "\n").encode()
     _write_all(files, doc.path, folder)
     return list(files)
+
+
+def _unused(relative: str, folder: str, taken: set[str], tag: str) -> str:
+    """``relative``, or ``STEM_TAG.EXT`` (then ``STEM_TAG_2.EXT`` …) when its path in ``folder``
+    is already ``taken`` by another written or kept file."""
+    stem, suffix = os.path.splitext(relative)
+    candidate, count = relative, 1
+    while os.path.normpath(os.path.join(folder, candidate)) in taken:
+        candidate = f"{stem}_{tag}{suffix}" if count == 1 else f"{stem}_{tag}_{count}{suffix}"
+        count += 1
+    return candidate
 
 
 def _padded(length: int) -> int:
