@@ -330,3 +330,50 @@ def test_written_uris_never_collide(tmp_path, image_name, output):
     loaded = gltf_document.load(written)
     assert len(loaded.buffers[0]) == document["buffers"][0]["byteLength"]
     assert "TANGENT" in document["meshes"][0]["primitives"][0]["attributes"]
+
+
+# --- -o into a folder that does not exist yet (issue 21.16) -----------------------------------
+
+@pytest.mark.parametrize("output", ["new/deeper/y.gltf", "new/y.glb", "new/y.obj"])
+def test_tangents_and_apply_make_the_output_folder(tmp_path, output):
+    """As bake makes its output folder, tangents and apply make the folder ``-o`` names."""
+    def named_material(document):
+        document["materials"] = [{"name": "M"}]
+        document["meshes"][0]["primitives"][0]["material"] = 0
+
+    hostile_corpus.triangle_gltf(tmp_path / "t.gltf", mutate=named_material)
+    hostile_corpus.height_png(tmp_path / "h_height.png")
+    hostile_corpus.material_toml(tmp_path / "m.toml", "h_height.png")
+    tangents = run_cli(["tangents", "t.gltf", "-o", f"a/{output}"], tmp_path)
+    assert tangents.returncode == 0, tangents.stderr
+    assert (tmp_path / "a" / output).is_file()
+    if output.endswith(".obj"):
+        return
+    apply = run_cli(["apply", "t.gltf", "-m", "M=m.toml", "-o", f"b/{output}", "--no-validate"],
+                    tmp_path)
+    assert apply.returncode == 0, apply.stderr
+    assert (tmp_path / "b" / output).is_file()
+
+
+def test_an_output_folder_that_cannot_be_made_is_one_line(tmp_path):
+    hostile_corpus.triangle_gltf(tmp_path / "t.gltf")
+    (tmp_path / "file").write_text("a file, not a folder")
+    result = run_cli(["tangents", "t.gltf", "-o", "file/new/y.gltf"], tmp_path)
+    lines = result.stderr.decode().splitlines()
+    assert result.returncode == 1 and len(lines) == 1 and "cannot be made" in lines[0], lines
+
+
+def test_a_failed_save_removes_the_folders_it_made(tmp_path, monkeypatch):
+    """All or none: when the write fails, the folders made for it are gone again."""
+    from surfmaps.gltf import document as gltf_document, save as gltf_save
+
+    hostile_corpus.triangle_gltf(tmp_path / "t.gltf")
+    doc = gltf_document.load(tmp_path / "t.gltf")
+
+    def full_disk(*args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(gltf_save.os, "replace", full_disk)
+    with pytest.raises(OSError):
+        gltf_save.save(doc, tmp_path / "new" / "deeper" / "y.gltf")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["t.gltf"]

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 
 from surfmaps.gltf import document as gltf_document, edit, save as gltf_save
 from surfmaps.mesh import gltf_tangents, silhouette
-from surfmaps.files import images
+from surfmaps.files import images, outputs
 from surfmaps.files.formats import PNG
 from surfmaps.material import plan as plan_module
 from surfmaps import validate as validate_module
@@ -137,7 +137,10 @@ def apply_materials(model: str | os.PathLike, assignments: dict[str, Material],
 
     Raises UsageError (unknown material, a method with nothing to apply), MeshError /
     InputError (the model), ValidationFailedError (a preview disagrees with the reference;
-    nothing is written). Without an OpenGL context validation is skipped with a warning."""
+    nothing is written), OutputError before any work when ``output``'s folder cannot be made
+    (it is made when missing). Without an OpenGL context validation is skipped with a
+    warning."""
+    outputs.check_output_folder(os.path.dirname(os.path.abspath(os.fspath(output))))
     prepared = prepare(model, assignments, validate=validate, policy=policy)
     return write(prepared, output)
 

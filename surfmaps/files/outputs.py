@@ -12,6 +12,7 @@ folder is removed either way.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import shutil
@@ -41,6 +42,31 @@ def check_output_folder(folder: str | os.PathLike) -> str:
             f"cannot create the output folder ({probe} is not writable)"
         raise OutputError(what, path=folder)
     return folder
+
+
+@contextlib.contextmanager
+def folder_for(path: str | os.PathLike):
+    """Make the folder that will hold the output file ``path`` (and its missing parents), as a
+    bake makes its output folder, for the body of the ``with``; when the body fails, the
+    folders made here are removed again (those left empty). Yields the folder (absolute).
+    OutputError naming it when it cannot be made (``check_output_folder``'s rules)."""
+    folder = check_output_folder(os.path.dirname(os.path.abspath(os.fspath(path))))
+    made, probe = [], folder
+    while not os.path.lexists(probe):
+        made.append(probe)  # innermost first
+        probe = os.path.dirname(probe)
+    try:
+        os.makedirs(folder, exist_ok=True)
+    except OSError as error:
+        raise OutputError(f"cannot create the output folder ({error.strerror or error})",
+                          path=folder) from None
+    try:
+        yield folder
+    except BaseException:
+        for made_folder in made:
+            with _quiet():
+                os.rmdir(made_folder)
+        raise
 
 
 def check_within(folder: str | os.PathLike, path: str | os.PathLike) -> None:

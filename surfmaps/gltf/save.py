@@ -20,7 +20,7 @@ from urllib.parse import quote, unquote
 
 from surfmaps.files import formats, resources
 from surfmaps.files.atomic import check_replaceable
-from surfmaps.files.outputs import check_within
+from surfmaps.files.outputs import check_within, folder_for
 from surfmaps.errors import MeshError, UsageError
 from surfmaps.gltf.accessors import GltfDocument
 
@@ -35,17 +35,21 @@ def save(doc: GltfDocument, path: str | os.PathLike) -> list[str]:
     .glb: one binary chunk holding every buffer and every external image (embedded with its
     MIME type, bytes unchanged). .gltf: the buffers in one .bin beside it; external images are
     kept where they are when the output sits in the input's folder, else copied beside the
-    output (same relative path when it has no ``..``, else the file name). All or none: every
-    file goes to a temporary name first and is renamed into place only when all are written.
+    output (same relative path when it has no ``..``, else the file name). The output's folder
+    is made when it does not exist (``outputs.folder_for``: removed again if the save fails).
+    All or none: every file goes to a temporary name first and is renamed into place only when
+    all are written.
     """
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower()
     if ext not in (".glb", ".gltf"):
         raise UsageError(f"unsupported output format '{ext or path}' (expected .glb or .gltf)",
                          path=path)
-    folder = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(folder):
-        raise UsageError("output folder does not exist", path=path)
+    with folder_for(path) as folder:
+        return _save(doc, path, ext, folder)
+
+
+def _save(doc: GltfDocument, path: str, ext: str, folder: str) -> list[str]:
     document = json.loads(json.dumps(doc.json))  # the saved copy; doc itself is not changed
     merged = bytearray()
     starts = []

@@ -24,7 +24,7 @@ import numpy as np
 
 from surfmaps import __version__
 from surfmaps.gltf import document as gltf_document, save as gltf_save
-from surfmaps.files import resources
+from surfmaps.files import outputs, resources
 from surfmaps.mesh import scene_graph
 from surfmaps.errors import MeshError, SurfmapsError, UsageError
 from surfmaps.files.atomic import atomic_path
@@ -433,6 +433,7 @@ def save(meshes: list[Mesh] | Mesh, path: str | os.PathLike) -> None:
     keep every tangent seam, so a MikkTSpace reader recomputes the same frames).
     .npz: per mesh K: pK_positions, pK_normals, pK_uvs (v up), pK_faces, pK_tangents and
     pK_binormals (w·cross(N, T)) when present, pK_name, pK_material.
+    The output's folder is made when it does not exist (removed again if the write fails).
     Raises UsageError for another ending.
     """
     meshes = [meshes] if isinstance(meshes, Mesh) else list(meshes)
@@ -449,7 +450,7 @@ def save(meshes: list[Mesh] | Mesh, path: str | os.PathLike) -> None:
             document = gltf_document.load(staged, resources.policy_for(staged, root=folder))
         gltf_save.save(document, path)
         return
-    with atomic_path(path) as temp:
+    with outputs.folder_for(path), atomic_path(path) as temp:
         writers[ext](meshes, temp)
 
 
