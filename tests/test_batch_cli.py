@@ -3,6 +3,7 @@ progress only on a terminal, and interruption by SIGINT and SIGKILL."""
 
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 import pty
@@ -10,6 +11,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -172,20 +174,42 @@ def _slow_library(root: Path, count: int = 40, size: int = 384) -> None:
         images.write_image(root / f"s{i:02d}_height.png", height_field(i, size, size), bits=16)
 
 
-def _start_and_wait_for_outputs(lib: Path, out: Path, minimum: int) -> subprocess.Popen:
+#: The pipe the batch's --json lines go through: one page, the smallest a pipe can be.
+_PIPE_BYTES = 4096
+
+
+def _start_gated(lib: Path, out: Path, minimum: int):
+    """Start a batch of ``lib`` and read its first ``minimum`` job lines (each a finished job).
+
+    The gate: its stdout (--json, one flushed line per finished job) is a pipe of one page that
+    the test stops reading after those lines, so the batch blocks once a page of further lines
+    is unread. However loaded the machine, the batch cannot finish more than about
+    ``_PIPE_BYTES / line length`` jobs beyond what the test has read until the test reads
+    again: a signal sent now arrives mid-way, with jobs left to run. Returns the process and
+    the reader (the test reads the rest after signalling)."""
+    read_end, write_end = os.pipe()
+    fcntl.fcntl(write_end, fcntl.F_SETPIPE_SZ, _PIPE_BYTES)
     process = subprocess.Popen(SURFMAPS + ["batch", str(lib), "-o", str(out), "-j", "2",
                                            "--bits", "16", "--json"],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               stdout=write_end, stderr=subprocess.PIPE, text=True,
                                start_new_session=True)
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        if out.exists() and len([p for p in out.glob("*_normal.png")]) >= minimum:
-            return process
-        if process.poll() is not None:
-            pytest.fail(f"batch ended before it could be interrupted: {process.stderr.read()}")
-        time.sleep(0.01)
-    process.kill()
-    pytest.fail("no outputs appeared")
+    os.close(write_end)
+    reader = os.fdopen(read_end, "r", encoding="utf-8")
+    watchdog = threading.Timer(120, process.kill)  # a hung batch fails the test, not the suite
+    watchdog.start()
+    try:
+        for _ in range(minimum):
+            line = reader.readline()
+            if not line:
+                pytest.fail(f"batch ended before it could be interrupted: "
+                            f"{process.stderr.read()}")
+            # A job line is over 300 bytes, so a page holds at most 13 unread ones: with at most
+            # 2 × 2 jobs in flight and 2 × 2 more that drain lets finish, a stop now ends with
+            # at most 3 + 14 + 8 = 25 of the 40 done.
+            assert json.loads(line)["type"] == "job" and len(line) > 300, line
+    finally:
+        watchdog.cancel()
+    return process, reader
 
 
 def _check_complete_then_update(lib: Path, out: Path, total: int) -> None:
@@ -212,9 +236,11 @@ def _check_complete_then_update(lib: Path, out: Path, total: int) -> None:
 def test_sigint_stops_cleanly_and_update_finishes_exactly_the_rest(tmp_path):
     lib, out = tmp_path / "lib", tmp_path / "out"
     _slow_library(lib)
-    process = _start_and_wait_for_outputs(lib, out, minimum=3)
+    process, reader = _start_gated(lib, out, minimum=3)
     os.killpg(process.pid, signal.SIGINT)  # what Ctrl-C does: the whole foreground group
-    stdout, _ = process.communicate(timeout=60)
+    stdout = reader.read()  # opens the gate; to the end
+    reader.close()
+    process.communicate(timeout=60)
     assert process.returncode == 130
     summary = json_lines(stdout)[-1]
     assert summary["interrupted"] is True and summary["cancelled"] > 0
@@ -227,8 +253,9 @@ def test_sigint_stops_cleanly_and_update_finishes_exactly_the_rest(tmp_path):
 def test_sigkill_leaves_no_truncated_output_and_update_finishes_the_rest(tmp_path):
     lib, out = tmp_path / "lib", tmp_path / "out"
     _slow_library(lib)
-    process = _start_and_wait_for_outputs(lib, out, minimum=3)
+    process, reader = _start_gated(lib, out, minimum=3)
     os.killpg(process.pid, signal.SIGKILL)  # parent and workers, mid-write
+    reader.close()
     process.communicate(timeout=60)
     assert process.returncode == -signal.SIGKILL
     _check_complete_then_update(lib, out, total=40)

@@ -418,6 +418,55 @@ def test_sigterm_stops_like_ctrl_c_leaves_no_temporary_and_exits_143(tmp_path, t
     assert json.loads(again.stdout.splitlines()[-1])["done"] == 30 - len(present)
 
 
+class _SignalsInFinaliser:
+    """Sends SIGINT to this process from ``__del__``: where a raising handler's
+    KeyboardInterrupt is swallowed ("Exception ignored in ..."), losing the Ctrl-C."""
+
+    def __del__(self):
+        signal.raise_signal(signal.SIGINT)
+
+
+def test_a_ctrl_c_is_recorded_wherever_it_lands_and_a_second_one_gets_out():
+    """Interruptions records the first SIGINT/SIGTERM without raising (so it is not lost in a
+    finaliser nor cuts bookkeeping in half), raises on the second, and puts the previous
+    handlers back."""
+    before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+    with batch.scheduler.Interruptions() as interruptions:
+        _SignalsInFinaliser()  # made and dropped at once: __del__ runs here
+        assert interruptions.signal == "SIGINT"
+        with pytest.raises(batch.Terminated):
+            signal.raise_signal(signal.SIGTERM)
+        assert interruptions.signal == "SIGINT"  # the first one decides
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+    with batch.scheduler.Interruptions(raising=True) as interruptions:
+        with pytest.raises(batch.Terminated):
+            signal.raise_signal(signal.SIGTERM)
+    assert interruptions.signal == "SIGTERM"
+    with pytest.raises(KeyboardInterrupt):  # outside a run: Python's own Ctrl-C again
+        signal.raise_signal(signal.SIGINT)
+
+
+def test_a_ctrl_c_during_a_run_counts_every_finished_job(tmp_path):
+    """A Ctrl-C while the results are recorded (here: from the callback of the first, with the
+    pool's threads alive, which is where blocking the signal did not hold it): the run stops,
+    and its summary counts exactly the jobs the journal holds."""
+    write_heights(tmp_path / "lib", 12)
+    plan = batch.plan(tmp_path / "lib", tmp_path / "out")
+    seen = []
+
+    def interrupt_at_the_first(result):
+        seen.append(result)
+        if len(seen) == 1:
+            signal.raise_signal(signal.SIGINT)
+
+    summary = batch.run(plan, jobs=2, on_result=interrupt_at_the_first, compact=False)
+    assert summary.interrupted and summary.signal == "SIGINT" and summary.exit_code == 130
+    assert summary.cancelled > 0 and summary.done + summary.cancelled == 12
+    journaled = sum(len(path.read_text().splitlines())
+                    for path in (tmp_path / "out" / batch.JOURNAL_NAME).iterdir())
+    assert summary.done == journaled == len([r for r in seen if r.status == batch.DONE])
+
+
 def test_an_interrupted_manifest_compaction_leaves_no_temporary(tmp_path, monkeypatch):
     write_heights(tmp_path / "lib", 1)
     out = tmp_path / "out"

@@ -49,7 +49,7 @@ class Summary:
     def exit_code(self) -> int:
         """0 all good, 1 any job failed, 130 interrupted by Ctrl-C, 143 by SIGTERM."""
         if self.interrupted:
-            return 143 if self.signal == "SIGTERM" else 130
+            return EXIT_CODES[self.signal]
         return 1 if self.failed else 0
 
     def as_dict(self) -> dict:
@@ -85,9 +85,11 @@ def run(plan: BatchPlan, *, executor: cf.Executor | None = None, jobs: int = 0,
     process and do not hold its stdout/stderr (``worker.init_worker``).
     update: skip jobs whose manifest entry says they are done (see ``Manifest.check``).
     fail_fast: stop submitting after the first failure. on_result: called in this process
-    with each JobResult as it finishes (up-to-date skips included). Ctrl-C, and SIGTERM when
-    run on the main thread with SIGTERM's default handler in place, cancel what has not
-    started, let running jobs finish, remove temporaries and return with ``interrupted`` set.
+    with each JobResult as it finishes (up-to-date skips included). Ctrl-C and SIGTERM (run on
+    the main thread with Python's default handlers in place; see ``Interruptions``) are
+    recorded, never lost: the run stops submitting at the next finished job, cancels what has
+    not started, lets running jobs finish, removes temporaries and returns with
+    ``interrupted`` set; a second one gets out at once.
     compact: fold the journals into the manifest before and after (False for the many small
     ``--only`` runs of a render farm, which would otherwise each rewrite the whole manifest;
     their journal entries count all the same and the next full run folds them in).
@@ -101,9 +103,12 @@ def run(plan: BatchPlan, *, executor: cf.Executor | None = None, jobs: int = 0,
     state = _Run(plan, executor=executor, jobs=jobs, update=update, fail_fast=fail_fast,
                  on_result=on_result, max_in_flight=max_in_flight, compact=compact)
     held = run_lock(plan.output_root, shared=lock == "shared") if lock else contextlib.nullcontext()
-    with held, _sigterm_interrupts():
+    with held, Interruptions() as interruptions:
+        state.interruptions = interruptions
         state.run()
     summary = state.summary
+    if interruptions.signal is not None:  # at any moment of the run, also after its last job
+        summary.interrupted, summary.signal = True, interruptions.signal
     for result in sorted(state.results, key=lambda result: result.key):
         if result.status == DONE:
             summary.done += 1
@@ -155,6 +160,7 @@ class _Run:
         self.executor = executor
         self.pool = None
         self.stop = False
+        self.interruptions = Interruptions()  # run() sets the one it installed
 
     def run(self) -> None:
         """Go through the states until none is left; ``drain`` runs whatever happens."""
@@ -175,7 +181,11 @@ class _Run:
             self.on_result(result)
 
     def next_state(self):
-        """``submit`` while there is work and nothing stopped the run, else None."""
+        """``submit`` while there is work and nothing stopped the run (a failure under
+        fail-fast, a recorded Ctrl-C or SIGTERM), else None."""
+        if self.interruptions.signal is not None:
+            self.summary.interrupted, self.summary.signal = True, self.interruptions.signal
+            return None
         if (self.queue or self.suspects or self.in_flight) and not self.stop:
             return self.submit
         if self.stop and self.fail_fast and self.summary.stopped is None:
@@ -205,7 +215,7 @@ class _Run:
         if self.own_pool:
             self.workers = default_workers(self.jobs, len(self.queue))
             self.window = self.max_in_flight or 2 * self.workers
-        self.pool = _new_pool(self.workers) if self.own_pool and self.queue else self.executor
+        self.pool = worker_pool(self.workers) if self.own_pool and self.queue else self.executor
         self.stop = self.fail_fast and any(r.status == FAILED for r in self.results)
         return self.next_state()
 
@@ -224,10 +234,9 @@ class _Run:
         done, _ = cf.wait(self.in_flight, return_when=cf.FIRST_COMPLETED)
         broken = False
         for future in sorted(done, key=lambda f: self.in_flight[f][0][0].key):
-            # Taken from in_flight and recorded, or neither: a SIGTERM/Ctrl-C in between would
-            # lose a finished job's result (its file written, the summary not counting it).
-            with _signals_held():
-                broken = self._collect_one(future) or broken
+            # Taken from in_flight and recorded, or neither: a first Ctrl-C or SIGTERM only
+            # sets a flag (Interruptions), so it cannot land in between.
+            broken = self._collect_one(future) or broken
         if broken and self.own_pool:
             return self.recover
         if broken:
@@ -273,7 +282,7 @@ class _Run:
             self.suspects.append(item)
         self.in_flight.clear()
         self.pool.shutdown(wait=False, cancel_futures=True)
-        self.pool = _new_pool(self.workers)
+        self.pool = worker_pool(self.workers)
         return self.next_state()
 
     def drain(self) -> None:
@@ -305,40 +314,71 @@ def _checked(result: JobResult, state: str) -> JobResult:
     return result
 
 
-def _new_pool(workers: int) -> cf.ProcessPoolExecutor:
+def worker_pool(workers: int) -> cf.ProcessPoolExecutor:
+    """A process pool of ``workers`` whose workers die with this process, ignore Ctrl-C and
+    SIGTERM (this process decides) and do not hold its stdout/stderr (``worker.init_worker``).
+    The batch's own pool, and the study's."""
     return cf.ProcessPoolExecutor(max_workers=workers, initializer=init_worker,
                                   initargs=(workers, os.getpid()))
 
 
-@contextlib.contextmanager
-def _signals_held():
-    """Hold SIGINT and SIGTERM for a few bookkeeping statements: a signal that arrives meanwhile
-    is delivered (and raises) as soon as they are done, never between them."""
-    held = {signal.SIGINT, signal.SIGTERM}
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, held)
-    try:
-        yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+def kill_workers(pool: cf.ProcessPoolExecutor) -> None:
+    """End a ``worker_pool`` now, for work whose unfinished part is worth nothing (a study task
+    writes no file): cancel what has not started, SIGKILL its workers (they ignore SIGINT and
+    SIGTERM) and wait for them."""
+    processes = list(pool._processes.values())  # no public handle before Python 3.14
+    pool.shutdown(wait=False, cancel_futures=True)  # (which forgets the processes)
+    for process in processes:
+        with contextlib.suppress(OSError):
+            process.kill()
+    for process in processes:
+        process.join()
 
 
-def _raise_terminated(signum, frame):
-    raise Terminated()
+#: Exit status after each signal: 128 + its number, as a shell reports it.
+EXIT_CODES = {"SIGINT": 130, "SIGTERM": 143}
 
 
-@contextlib.contextmanager
-def _sigterm_interrupts():
-    """While the run lasts, SIGTERM raises Terminated (on the main thread, and only where no one
-    else has installed a SIGTERM handler); the previous handler is restored after."""
-    if threading.current_thread() is not threading.main_thread() or \
-            signal.getsignal(signal.SIGTERM) is not signal.SIG_DFL:
-        yield
-        return
-    signal.signal(signal.SIGTERM, _raise_terminated)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+class Interruptions:
+    """Ctrl-C (SIGINT) and SIGTERM while a ``with`` block lasts, recorded so none is lost.
+
+    On entry (on the main thread only), a handler is installed for each of the two signals whose
+    handler is still Python's default (``default_int_handler``, ``SIG_DFL``); on exit the
+    previous handlers come back. The first signal is recorded in ``signal`` ("SIGINT" or
+    "SIGTERM"). With ``raising`` it is also raised where the main thread is, as Ctrl-C does
+    (KeyboardInterrupt, or Terminated for SIGTERM): for work that can stop anywhere. Without,
+    nothing is raised and the caller looks at ``signal`` where stopping is safe: a handler runs
+    between any two bytecodes of the main thread, and blocking the signals there does not hold
+    them (the process's other threads, a pool's, take them), so a raising handler could cut any
+    bookkeeping in half. A second signal always raises: the way out now.
+    """
+
+    _SIGNALS = {"SIGINT": (signal.SIGINT, signal.default_int_handler),
+                "SIGTERM": (signal.SIGTERM, signal.SIG_DFL)}
+
+    def __init__(self, *, raising: bool = False):
+        self.raising = raising
+        self.signal: str | None = None
+        self._previous: dict[int, object] = {}
+
+    def __enter__(self) -> Interruptions:
+        if threading.current_thread() is threading.main_thread():
+            for number, default in self._SIGNALS.values():
+                if signal.getsignal(number) is default:
+                    self._previous[number] = signal.signal(number, self._received)
+        return self
+
+    def __exit__(self, kind, value, traceback) -> None:
+        for number, previous in self._previous.items():
+            signal.signal(number, previous)
+        self._previous.clear()
+
+    def _received(self, number, frame) -> None:
+        first = self.signal is None
+        name = signal.Signals(number).name
+        self.signal = self.signal or name
+        if self.raising or not first:
+            raise Terminated() if name == "SIGTERM" else KeyboardInterrupt()
 
 
 def _remove_stale_temporaries(jobs, output_root: str) -> None:
