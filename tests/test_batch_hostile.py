@@ -485,3 +485,85 @@ def test_an_interrupted_manifest_compaction_leaves_no_temporary(tmp_path, monkey
     monkeypatch.undo()
     batch.Manifest.load(out).compact()  # the journal was kept: nothing is lost
     assert "m00_height_normal.png" in batch.Manifest.load(out).entries
+
+
+# --- the study's workers are batch's (issue 21.4) -----------------------------------------
+
+def _state(pid: int) -> str | None:
+    """The /proc state letter of a process (None once it is gone or a zombie)."""
+    try:
+        text = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return None
+    state = text[text.rindex(")") + 2:].split()[0]
+    return None if state in ("Z", "X") else state
+
+
+def _start_study_with_workers_held(out: Path) -> tuple[subprocess.Popen, set[int]]:
+    """Start the full study on 2 workers and stop both workers (SIGSTOP) once they are there:
+    while they are stopped no task can finish, so the study is certainly still running when the
+    test signals it."""
+    process = subprocess.Popen(SURFMAPS + ["study", "-o", str(out), "-j", "2", "--no-plots"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               start_new_session=True)
+    deadline = time.monotonic() + 120
+    workers: set[int] = set()
+    while len(workers) < 2:
+        if process.poll() is not None or time.monotonic() > deadline:
+            process.kill()
+            pytest.fail(f"the study's workers did not appear: {process.stderr.read()}")
+        time.sleep(0.02)
+        workers = _group(process.pid) - {process.pid}
+    for pid in workers:
+        os.kill(pid, signal.SIGSTOP)
+    while any(_state(pid) not in ("T", "t") for pid in workers):  # until stopped (or a bug)
+        assert all(_state(pid) is not None for pid in workers), "a worker ended early"
+        time.sleep(0.01)
+    return process, workers
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_study_workers_die_with_a_killed_parent_and_let_go_of_its_pipes(tmp_path):
+    process, workers = _start_study_with_workers_held(tmp_path / "study")
+    try:
+        os.kill(process.pid, signal.SIGKILL)
+        process.wait(timeout=10)
+        for pid in workers:  # let the watchdog run too; PR_SET_PDEATHSIG has SIGKILLed them
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGCONT)
+        deadline = time.monotonic() + 10
+        assert _read_to_eof([process.stdout, process.stderr], deadline), \
+            "a worker still holds the study's stdout/stderr"
+        while any(_state(pid) for pid in workers) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not [pid for pid in workers if _state(pid)], "workers outlived the study"
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)
+        process.stdout.close()
+        process.stderr.close()
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+@pytest.mark.parametrize("how, code", [("SIGTERM", 143), ("SIGINT", 130)])
+def test_study_stops_on_sigterm_as_on_ctrl_c_ends_its_workers_and_writes_nothing(tmp_path, how,
+                                                                                  code):
+    """SIGTERM to the study (a CI timeout) is Ctrl-C (to the whole group): one line, exit
+    143 / 130, the workers ended, nothing in the output folder."""
+    out = tmp_path / "study"
+    process, workers = _start_study_with_workers_held(out)
+    try:
+        if how == "SIGTERM":
+            os.kill(process.pid, signal.SIGTERM)
+        else:
+            os.killpg(process.pid, signal.SIGINT)
+        stdout, stderr = process.communicate(timeout=60)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)
+    assert process.returncode == code
+    lines = stderr.decode().splitlines()
+    assert lines[-1] == f"surfmaps: {out}: study interrupted ({how}); no report written", lines
+    assert "Traceback" not in stderr.decode() and stdout == b""
+    assert not [pid for pid in workers if _state(pid)], "workers outlived the study"
+    assert not out.exists() or not list(out.iterdir())

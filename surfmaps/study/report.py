@@ -50,7 +50,7 @@ from collections import defaultdict
 
 import numpy as np
 
-from surfmaps.files import images
+from surfmaps.files import images, outputs
 from surfmaps.select.measure import worst_over_azimuths
 from surfmaps.study.runner import SCHEMA
 from surfmaps.files import atomic
@@ -66,31 +66,33 @@ EXTRA_COLOURS = ((240, 228, 66), (0, 0, 0), (150, 75, 0), (128, 0, 128))
 
 def write(report: dict, directory: str | os.PathLike, *, plots: bool = True) -> list[str]:
     """Write report.json, report.md and (plots) pareto_<field>_s<scale>.png into
-    ``directory`` (created if missing; nothing is written elsewhere). Returns the paths."""
-    directory = os.fspath(directory)
-    os.makedirs(directory, exist_ok=True)
-    paths = []
-    json_path = os.path.join(directory, "report.json")
-    with atomic.atomic_path(json_path) as temp:
-        with open(temp, "w", encoding="utf-8") as handle:
-            json.dump(report, handle, separators=(",", ":"), allow_nan=False,
-                      default=_jsonable)
-    paths.append(json_path)
-    plot_names = []
-    if plots:
-        for (field, scale), rows in sorted(_group(report["rows"], "field", "scale").items()):
-            name = f"pareto_{_slug(field)}_s{scale:g}.png"
-            images.write_image(os.path.join(directory, name), pareto_image(rows, field, scale),
-                           bits=8)
-            paths.append(os.path.join(directory, name))
-            plot_names.append(name)
-    md_path = os.path.join(directory, "report.md")
-    text = markdown(report, plot_names)
-    with atomic.atomic_path(md_path) as temp:
-        with open(temp, "w", encoding="utf-8") as handle:
-            handle.write(text)
-    paths.insert(1, md_path)
-    return paths
+    ``directory`` (created if missing; nothing is written elsewhere), all or none
+    (``outputs.StagedFolder``: an interrupted or failed write leaves what was there before).
+    Returns the paths."""
+    with outputs.StagedFolder(directory) as staged:
+        paths = []
+        json_path = staged.path("report.json")
+        with atomic.atomic_path(json_path) as temp:
+            with open(temp, "w", encoding="utf-8") as handle:
+                json.dump(report, handle, separators=(",", ":"), allow_nan=False,
+                          default=_jsonable)
+        paths.append(json_path)
+        plot_names = []
+        if plots:
+            for (field, scale), rows in sorted(_group(report["rows"], "field", "scale").items()):
+                name = f"pareto_{_slug(field)}_s{scale:g}.png"
+                images.write_image(staged.path(name), pareto_image(rows, field, scale), bits=8)
+                paths.append(staged.path(name))
+                plot_names.append(name)
+        md_path = staged.path("report.md")
+        text = markdown(report, plot_names)
+        with atomic.atomic_path(md_path) as temp:
+            with open(temp, "w", encoding="utf-8") as handle:
+                handle.write(text)
+        paths.insert(1, md_path)
+        finals = [staged.final(path) for path in paths]
+        staged.commit()
+    return finals
 
 
 def _jsonable(value):

@@ -2,13 +2,13 @@
 against the exact ground truth; writes report.json, report.md and Pareto plots into DIR."""
 
 import os
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 
 import click
 
+from surfmaps.batch.scheduler import EXIT_CODES, Interruptions, kill_workers, worker_pool
 from surfmaps.files import outputs
-from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
+from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, reports_errors
 from surfmaps.render.context import get_context
 from surfmaps.study import report as report_module
 from surfmaps.study import runner
@@ -59,12 +59,15 @@ def command(output, quick, size, rays, seed, jobs, no_plots, glsl, as_json, quie
 
     # never more workers than tasks or cores: -j 64 on 2 cores would only add memory and startup
     jobs = min(jobs, len(runner.tasks(options)), os.cpu_count() or 1)
-    if jobs > 1:
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
-            result = runner.run(options, executor=pool, progress=progress)
-    else:
-        result = runner.run(options, progress=progress)
-    paths = report_module.write(result, output, plots=not no_plots)
+    # Ctrl-C and SIGTERM stop it anywhere (nothing is written until the end; a half-written
+    # report's temporaries go with the exception) and end the workers at once; the workers are
+    # batch's: they die with this process and let go of its pipes.
+    with Interruptions(raising=True) as interruptions:
+        try:
+            result, paths = _run(options, jobs, progress, output, no_plots)
+        except KeyboardInterrupt:
+            fail(f"{output}: study interrupted ({interruptions.signal or 'SIGINT'}); no report "
+                 f"written", EXIT_CODES[interruptions.signal or "SIGINT"])
     failed = [case["name"] for case in result["stiff"] if not case["passed"]]
     nonfinite = (sum(row["nonfinite"] for row in result["rows"])
                  + sum(row.get("gl_nonfinite", 0) for row in result["glsl"]))
@@ -78,3 +81,19 @@ def command(output, quick, size, rays, seed, jobs, no_plots, glsl, as_json, quie
          f"stiff cases failed: {', '.join(failed) or 'none'}; non-finite values: {nonfinite}")
     if failed or nonfinite:
         raise SystemExit(1)
+
+
+def _run(options, jobs, progress, output, no_plots):
+    """The study on ``jobs`` workers (batch's pool, killed at once when interrupted), then its
+    report: (result, paths written)."""
+    if jobs > 1:
+        pool = worker_pool(jobs)
+        try:
+            result = runner.run(options, executor=pool, progress=progress)
+        except BaseException:
+            kill_workers(pool)
+            raise
+        pool.shutdown(wait=True)
+    else:
+        result = runner.run(options, progress=progress)
+    return result, report_module.write(result, output, plots=not no_plots)
