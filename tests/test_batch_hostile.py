@@ -90,6 +90,42 @@ def test_a_link_swapped_in_after_planning_is_refused_by_the_worker(tmp_path):
     assert result.reason.startswith(str(good)) and not (tmp_path / "out").exists()
 
 
+# --- links out of the output folder (issue 21.2) ----------------------------------------
+
+def test_a_mirrored_sub_folder_that_is_a_link_out_of_the_output_folder_is_refused(tmp_path):
+    """``batch lib -o lib/baked`` where lib/baked/sub is a link elsewhere: sub's jobs fail in
+    one line each, nothing lands (or is cleaned up) in the folder the link leads to, and the
+    other jobs are converted."""
+    lib, elsewhere = tmp_path / "lib", tmp_path / "elsewhere"
+    write_heights(lib, 1)
+    write_heights(lib / "sub", 2, prefix="s")
+    elsewhere.mkdir()
+    stale = elsewhere / ".s00_height_normal.abcdefgh.tmp.png"  # a run's leftover, by its name
+    stale.write_bytes(b"not ours")
+    (lib / "baked").mkdir()
+    os.symlink(elsewhere, lib / "baked" / "sub")
+    run = surfmaps("batch", lib, "-o", lib / "baked")
+    assert run.returncode == 1
+    errors = error_lines(run.stderr)
+    assert len(errors) == 2 and all(
+        line.endswith(f"{lib / 'baked'}: sub is a link that leads out of the output folder; "
+                      f"nothing is written through it") for line in errors), errors
+    assert sorted(p.name for p in elsewhere.iterdir()) == [stale.name]
+    assert visible(lib / "baked") == {"m00_height_normal.png"}
+    assert run.stderr.splitlines()[-1].startswith("1 converted, 0 up to date, 2 failed")
+
+
+def test_a_link_inside_the_output_folder_is_followed(tmp_path):
+    """A mirrored folder that is a link to another folder inside the output folder is fine."""
+    lib = tmp_path / "lib"
+    write_heights(lib / "sub", 1, prefix="s")
+    (tmp_path / "out/real").mkdir(parents=True)
+    os.symlink("real", tmp_path / "out" / "sub")
+    run = surfmaps("batch", lib, "-o", tmp_path / "out")
+    assert run.returncode == 0, run.stderr
+    assert (tmp_path / "out/real/s00_height_normal.png").is_file()
+
+
 # --- FIFOs and devices --------------------------------------------------------------------
 
 def test_fifos_are_refused_without_opening_them(tmp_path):
@@ -382,6 +418,55 @@ def test_sigterm_stops_like_ctrl_c_leaves_no_temporary_and_exits_143(tmp_path, t
     assert json.loads(again.stdout.splitlines()[-1])["done"] == 30 - len(present)
 
 
+class _SignalsInFinaliser:
+    """Sends SIGINT to this process from ``__del__``: where a raising handler's
+    KeyboardInterrupt is swallowed ("Exception ignored in ..."), losing the Ctrl-C."""
+
+    def __del__(self):
+        signal.raise_signal(signal.SIGINT)
+
+
+def test_a_ctrl_c_is_recorded_wherever_it_lands_and_a_second_one_gets_out():
+    """Interruptions records the first SIGINT/SIGTERM without raising (so it is not lost in a
+    finaliser nor cuts bookkeeping in half), raises on the second, and puts the previous
+    handlers back."""
+    before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+    with batch.scheduler.Interruptions() as interruptions:
+        _SignalsInFinaliser()  # made and dropped at once: __del__ runs here
+        assert interruptions.signal == "SIGINT"
+        with pytest.raises(Terminated):
+            signal.raise_signal(signal.SIGTERM)
+        assert interruptions.signal == "SIGINT"  # the first one decides
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+    with batch.scheduler.Interruptions(raising=True) as interruptions:
+        with pytest.raises(Terminated):
+            signal.raise_signal(signal.SIGTERM)
+    assert interruptions.signal == "SIGTERM"
+    with pytest.raises(KeyboardInterrupt):  # outside a run: Python's own Ctrl-C again
+        signal.raise_signal(signal.SIGINT)
+
+
+def test_a_ctrl_c_during_a_run_counts_every_finished_job(tmp_path):
+    """A Ctrl-C while the results are recorded (here: from the callback of the first, with the
+    pool's threads alive, which is where blocking the signal did not hold it): the run stops,
+    and its summary counts exactly the jobs the journal holds."""
+    write_heights(tmp_path / "lib", 12)
+    plan = batch.plan(tmp_path / "lib", tmp_path / "out")
+    seen = []
+
+    def interrupt_at_the_first(result):
+        seen.append(result)
+        if len(seen) == 1:
+            signal.raise_signal(signal.SIGINT)
+
+    summary = batch.run(plan, jobs=2, on_result=interrupt_at_the_first, compact=False)
+    assert summary.interrupted and summary.signal == "SIGINT" and summary.exit_code == 130
+    assert summary.cancelled > 0 and summary.done + summary.cancelled == 12
+    journaled = sum(len(path.read_text().splitlines())
+                    for path in (tmp_path / "out" / batch.JOURNAL_NAME).iterdir())
+    assert summary.done == journaled == len([r for r in seen if r.status == batch.DONE])
+
+
 def test_an_interrupted_manifest_compaction_leaves_no_temporary(tmp_path, monkeypatch):
     write_heights(tmp_path / "lib", 1)
     out = tmp_path / "out"
@@ -400,3 +485,85 @@ def test_an_interrupted_manifest_compaction_leaves_no_temporary(tmp_path, monkey
     monkeypatch.undo()
     batch.Manifest.load(out).compact()  # the journal was kept: nothing is lost
     assert "m00_height_normal.png" in batch.Manifest.load(out).entries
+
+
+# --- the study's workers are batch's (issue 21.4) -----------------------------------------
+
+def _state(pid: int) -> str | None:
+    """The /proc state letter of a process (None once it is gone or a zombie)."""
+    try:
+        text = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return None
+    state = text[text.rindex(")") + 2:].split()[0]
+    return None if state in ("Z", "X") else state
+
+
+def _start_study_with_workers_held(out: Path) -> tuple[subprocess.Popen, set[int]]:
+    """Start the full study on 2 workers and stop both workers (SIGSTOP) once they are there:
+    while they are stopped no task can finish, so the study is certainly still running when the
+    test signals it."""
+    process = subprocess.Popen(SURFMAPS + ["study", "-o", str(out), "-j", "2", "--no-plots"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               start_new_session=True)
+    deadline = time.monotonic() + 120
+    workers: set[int] = set()
+    while len(workers) < 2:
+        if process.poll() is not None or time.monotonic() > deadline:
+            process.kill()
+            pytest.fail(f"the study's workers did not appear: {process.stderr.read()}")
+        time.sleep(0.02)
+        workers = _group(process.pid) - {process.pid}
+    for pid in workers:
+        os.kill(pid, signal.SIGSTOP)
+    while any(_state(pid) not in ("T", "t") for pid in workers):  # until stopped (or a bug)
+        assert all(_state(pid) is not None for pid in workers), "a worker ended early"
+        time.sleep(0.01)
+    return process, workers
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_study_workers_die_with_a_killed_parent_and_let_go_of_its_pipes(tmp_path):
+    process, workers = _start_study_with_workers_held(tmp_path / "study")
+    try:
+        os.kill(process.pid, signal.SIGKILL)
+        process.wait(timeout=10)
+        for pid in workers:  # let the watchdog run too; PR_SET_PDEATHSIG has SIGKILLed them
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGCONT)
+        deadline = time.monotonic() + 10
+        assert _read_to_eof([process.stdout, process.stderr], deadline), \
+            "a worker still holds the study's stdout/stderr"
+        while any(_state(pid) for pid in workers) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not [pid for pid in workers if _state(pid)], "workers outlived the study"
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)
+        process.stdout.close()
+        process.stderr.close()
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+@pytest.mark.parametrize("how, code", [("SIGTERM", 143), ("SIGINT", 130)])
+def test_study_stops_on_sigterm_as_on_ctrl_c_ends_its_workers_and_writes_nothing(tmp_path, how,
+                                                                                  code):
+    """SIGTERM to the study (a CI timeout) is Ctrl-C (to the whole group): one line, exit
+    143 / 130, the workers ended, nothing in the output folder."""
+    out = tmp_path / "study"
+    process, workers = _start_study_with_workers_held(out)
+    try:
+        if how == "SIGTERM":
+            os.kill(process.pid, signal.SIGTERM)
+        else:
+            os.killpg(process.pid, signal.SIGINT)
+        stdout, stderr = process.communicate(timeout=60)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)
+    assert process.returncode == code
+    lines = stderr.decode().splitlines()
+    assert lines[-1] == f"surfmaps: {out}: study interrupted ({how}); no report written", lines
+    assert "Traceback" not in stderr.decode() and stdout == b""
+    assert not [pid for pid in workers if _state(pid)], "workers outlived the study"
+    assert not out.exists() or not list(out.iterdir())

@@ -12,12 +12,14 @@ folder is removed either way.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import shutil
 import tempfile
 
 from surfmaps.errors import OutputError
+from surfmaps.files.atomic import check_replaceable
 
 
 def check_output_folder(folder: str | os.PathLike) -> str:
@@ -40,6 +42,55 @@ def check_output_folder(folder: str | os.PathLike) -> str:
             f"cannot create the output folder ({probe} is not writable)"
         raise OutputError(what, path=folder)
     return folder
+
+
+@contextlib.contextmanager
+def folder_for(path: str | os.PathLike):
+    """Make the folder that will hold the output file ``path`` (and its missing parents), as a
+    bake makes its output folder, for the body of the ``with``; when the body fails, the
+    folders made here are removed again (those left empty). Yields the folder (absolute).
+    OutputError naming it when it cannot be made (``check_output_folder``'s rules)."""
+    folder = check_output_folder(os.path.dirname(os.path.abspath(os.fspath(path))))
+    made, probe = [], folder
+    while not os.path.lexists(probe):
+        made.append(probe)  # innermost first
+        probe = os.path.dirname(probe)
+    try:
+        os.makedirs(folder, exist_ok=True)
+    except OSError as error:
+        raise OutputError(f"cannot create the output folder ({error.strerror or error})",
+                          path=folder) from None
+    try:
+        yield folder
+    except BaseException:
+        for made_folder in made:
+            with _quiet():
+                os.rmdir(made_folder)
+        raise
+
+
+def check_within(folder: str | os.PathLike, path: str | os.PathLike) -> None:
+    """Refuse (OutputError naming ``folder``) to write ``path``, a path under the output folder
+    ``folder``, when a folder on its way out is a link (or a dangling one) that leads out of
+    ``folder``'s real path: what is written there must land inside the output folder. Folders
+    not made yet count as inside (they will be made there); a link that stays inside is fine.
+    Call before making the parent folders of ``path`` and before writing it."""
+    folder = os.path.abspath(os.fspath(folder))
+    real_root = os.path.realpath(folder)
+    probe = os.path.dirname(os.path.abspath(os.fspath(path)))
+    while probe != folder and not os.path.lexists(probe) and os.path.dirname(probe) != probe:
+        probe = os.path.dirname(probe)
+    real = os.path.realpath(probe)
+    if probe == folder or real == real_root or real.startswith(real_root.rstrip(os.sep) + os.sep):
+        return  # the output folder itself (made or not) or a folder that resolves inside it
+    link, step = probe, probe
+    while step != folder and os.path.dirname(step) != step:  # the outermost link on the way
+        if os.path.islink(step):
+            link = step
+        step = os.path.dirname(step)
+    where = os.path.relpath(link, folder)
+    raise OutputError(f"{where if where != '.' else link} is a link that leads out of the "
+                      f"output folder; nothing is written through it", path=folder)
 
 
 class StagedFolder:
@@ -85,6 +136,12 @@ class StagedFolder:
         failed move the moved files are removed, the previous ones restored, OutputError."""
         backup = os.path.join(self.stage, ".previous")
         relatives = self._staged_files()
+        for relative in relatives:  # before anything moves: a link out refuses the whole commit
+            try:
+                check_within(self.folder, os.path.join(self.folder, relative))
+            except OutputError:
+                self.discard()
+                raise
         moved, saved, made = [], [], []
         try:
             for relative in relatives:
@@ -100,6 +157,7 @@ class StagedFolder:
                 if os.path.lexists(target):
                     if os.path.isdir(target) and not os.path.islink(target):
                         raise OutputError(f"{relative} exists and is a folder", path=self.folder)
+                    check_replaceable(target, OutputError)
                     keep = os.path.join(backup, relative)
                     os.makedirs(os.path.dirname(keep), exist_ok=True)
                     os.replace(target, keep)

@@ -14,6 +14,7 @@ area-weighted vertex normals, and its ``notes`` say so.
 
 from __future__ import annotations
 
+import logging
 import os
 import re
 import tempfile
@@ -23,7 +24,7 @@ import numpy as np
 
 from surfmaps import __version__
 from surfmaps.gltf import document as gltf_document, save as gltf_save
-from surfmaps.files import resources
+from surfmaps.files import outputs, resources
 from surfmaps.mesh import scene_graph
 from surfmaps.errors import MeshError, SurfmapsError, UsageError
 from surfmaps.files.atomic import atomic_path
@@ -76,7 +77,8 @@ def load(path: str | os.PathLike, *, policy=None) -> list[Mesh]:
     ``Mesh.tangents`` (glTF's w and ours mean the same handedness). Raises MeshError (message
     starting with the file) for a missing, unreadable or unusable file: no triangles, no UVs,
     NaN/Inf values, indices out of range. policy: the ``surfmaps.files.resources.ResourcePolicy`` that
-    a glTF's buffer URIs must satisfy (default: ``resources.policy_for(path)``).
+    every file the mesh file names must satisfy — a glTF's buffer URIs, an OBJ's ``mtllib`` and
+    the textures of its MTL, a PLY's ``TextureFile`` (default: ``resources.policy_for(path)``).
     """
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower()
@@ -91,7 +93,7 @@ def load(path: str | os.PathLike, *, policy=None) -> list[Mesh]:
         elif ext == ".npz":
             raw = _load_npz(path)
         else:
-            raw = _load_trimesh(path)
+            raw = _load_trimesh(path, policy or resources.policy_for(path))
     except SurfmapsError:
         raise
     except Exception as error:  # a corrupt file: say which, in one line
@@ -316,7 +318,33 @@ def check_obj_indices(text: str, path: str) -> None:
                             f"{counts[kind]} '{kind}' lines of the file", path=path)
 
 
-def _load_trimesh(path: str) -> list[Mesh]:
+class _PolicyResolver:
+    """trimesh's resolver for the files an OBJ (``mtllib``, an MTL's ``map_Kd``) or a PLY
+    (``TextureFile``) names: each through the resource policy and read bounded
+    (``surfmaps.files.resources``), never trimesh's own path join. A missing file inside the
+    root is left out, as trimesh does; a refusal is kept in ``refusal`` (trimesh swallows what a
+    resolver raises) for the loader to raise once trimesh returns."""
+
+    def __init__(self, policy: resources.ResourcePolicy, path: str):
+        self.policy, self.path, self.file_name = policy, path, os.path.basename(path)
+        self.refusal: SurfmapsError | None = None
+
+    def get(self, name: str) -> bytes:
+        """The bytes of the file ``name`` refers to (FileNotFoundError when it is missing)."""
+        try:
+            resolved = resources.resolve(self.policy, self.path, name.strip(),
+                                         what="referenced file", is_uri=False)
+            return resources.read_bytes(resolved, name=self.path)
+        except resources.ReferenceNotFoundError:
+            raise FileNotFoundError(name) from None
+        except SurfmapsError as error:
+            self.refusal = self.refusal or error
+            raise
+
+    __getitem__ = get
+
+
+def _load_trimesh(path: str, policy: resources.ResourcePolicy) -> list[Mesh]:
     import trimesh  # lazily
 
     if path.lower().endswith(".obj"):
@@ -325,7 +353,15 @@ def _load_trimesh(path: str) -> list[Mesh]:
     # split_objects: one mesh per OBJ object (trimesh merges objects otherwise); trimesh
     # returns groups sorted by name, not in file order.
     options = {"split_objects": True} if path.lower().endswith(".obj") else {}
-    loaded = trimesh.load(path, process=False, **options)
+    resolver = _PolicyResolver(policy, path)
+    # trimesh logs a refused or missing texture with a traceback through logging's last-resort
+    # handler (stderr); the one line about it is ours.
+    trimesh_log = logging.getLogger("trimesh")
+    if not trimesh_log.handlers:
+        trimesh_log.addHandler(logging.NullHandler())
+    loaded = trimesh.load(path, process=False, resolver=resolver, **options)
+    if resolver.refusal is not None:
+        raise resolver.refusal
     if isinstance(loaded, trimesh.Scene):
         items = list(loaded.geometry.items())
     else:
@@ -397,6 +433,7 @@ def save(meshes: list[Mesh] | Mesh, path: str | os.PathLike) -> None:
     keep every tangent seam, so a MikkTSpace reader recomputes the same frames).
     .npz: per mesh K: pK_positions, pK_normals, pK_uvs (v up), pK_faces, pK_tangents and
     pK_binormals (w·cross(N, T)) when present, pK_name, pK_material.
+    The output's folder is made when it does not exist (removed again if the write fails).
     Raises UsageError for another ending.
     """
     meshes = [meshes] if isinstance(meshes, Mesh) else list(meshes)
@@ -413,7 +450,7 @@ def save(meshes: list[Mesh] | Mesh, path: str | os.PathLike) -> None:
             document = gltf_document.load(staged, resources.policy_for(staged, root=folder))
         gltf_save.save(document, path)
         return
-    with atomic_path(path) as temp:
+    with outputs.folder_for(path), atomic_path(path) as temp:
         writers[ext](meshes, temp)
 
 
