@@ -196,6 +196,31 @@ def build_cases(base: Path) -> list[Case]:
     cases.append(Case("bake/non-utf8-toml", ["bake", "latin1.toml", "-o", "out/latin1",
                                              "--no-validate"], outputs=["out/latin1"]))
 
+    # TOML nested 50,000 levels deep (issue 21, item 6): tomllib recurses once per level.
+    (root / "deep_array.toml").write_text('method = "normal"\nx = ' + "[" * 50000
+                                          + "]" * 50000 + "\n")
+    (root / "deep_table.toml").write_text('method = "normal"\nx = ' + "{a = " * 50000
+                                          + "}" * 50000 + "\n")
+    for label in ("array", "table"):
+        cases.append(Case(f"bake/deep-{label}-toml", ["bake", f"deep_{label}.toml", "-o",
+                                                      f"out/deep_{label}", "--no-validate"],
+                          outputs=[f"out/deep_{label}"]))
+    cases.append(Case("validate/deep-array-toml", ["validate", "deep_array.toml"]))
+    cases.append(Case("preview/deep-array-toml", ["preview", "deep_array.toml", "-o",
+                                                  "out/deep_preview.png"],
+                      outputs=["out/deep_preview.png"]))
+    deep_batch = root / "deep_batch"
+    deep_batch.mkdir()
+    height_png(deep_batch / "good_height.png")
+    (deep_batch / "deep.toml").write_text('height_map = "good_height.png"\nx = ' + "[" * 50000
+                                          + "]" * 50000 + "\n")
+    cases.append(Case("batch/deep-toml-fails-alone", ["batch", "deep_batch", "-o",
+                                                      "out/deep_batch"], batch=True))
+    # A PNG where a material TOML belongs (item 23): says what it is, not a UTF-8 error.
+    height_png(root / "image.toml", 8)
+    cases.append(Case("bake/png-named-as-toml", ["bake", "image.toml", "-o", "out/image",
+                                                 "--no-validate"], outputs=["out/image"]))
+
     def short_stride(document):
         document["bufferViews"][0]["byteStride"] = 4
 

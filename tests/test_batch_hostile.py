@@ -147,12 +147,12 @@ def test_a_non_utf8_material_toml_fails_alone(tmp_path):
                                       .encode("latin-1"))
     plan = batch.plan(lib, tmp_path / "out")  # raised UnicodeDecodeError before
     (problem,) = plan.problems
-    assert problem.path == str(lib / "latin1.toml") and "cannot read TOML" in problem.reason
-    assert "utf-8" in problem.reason and "\n" not in problem.reason
+    assert problem.path == str(lib / "latin1.toml")
+    assert problem.reason.startswith("not a TOML file: not UTF-8") and "\n" not in problem.reason
     run = surfmaps("batch", lib, "-o", tmp_path / "out")
     assert run.returncode == 1
     (line,) = error_lines(run.stderr)
-    assert line.startswith(f"surfmaps: {lib / 'latin1.toml'}: cannot read TOML")
+    assert line.startswith(f"surfmaps: {lib / 'latin1.toml'}: not a TOML file")
     assert run.stderr.splitlines()[-1].startswith("3 converted, 0 up to date, 1 failed")
 
 

@@ -154,6 +154,28 @@ def test_invalid_toml_and_missing_file(folder):
     assert error_of(load_scene, missing) == f"{missing}: no such file"
 
 
+@pytest.mark.parametrize("value", ["[" * 50000 + "]" * 50000,
+                                   "{a = " * 50000 + "}" * 50000])
+def test_deeply_nested_toml_is_one_error_not_a_recursion_error(folder, value):
+    # tomllib recurses once per level: 50,000 levels raised RecursionError (issue 21, item 6).
+    path = write(folder, "deep.toml", f'method = "normal"\nx = {value}\n')
+    for load in (load_material, load_scene):
+        assert error_of(load, path) == \
+            f"{path}: invalid TOML: arrays or inline tables nested too deeply"
+
+
+def test_a_binary_file_named_as_a_toml_says_what_it_is(folder):
+    png = os.path.join(folder, "material.toml")
+    with open(png, "wb") as handle:
+        handle.write((SAMPLES / "bricks_height.png").read_bytes())
+    assert error_of(load_material, png) == \
+        f"{png}: not a TOML file: it is a PNG image, not text"
+    latin = os.path.join(folder, "latin.toml")
+    with open(latin, "wb") as handle:
+        handle.write('name = "pierre à"\n'.encode("latin-1"))
+    assert error_of(load_material, latin) == f"{latin}: not a TOML file: not UTF-8 text (byte 15)"
+
+
 def test_as_dict_is_plain_data():
     scene = load_scene(SAMPLE_SCENE)
     data = materials.as_dict(scene)

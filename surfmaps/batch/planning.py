@@ -7,12 +7,11 @@ from __future__ import annotations
 import fnmatch
 import os
 import re
-import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from surfmaps.files import images, resources
-from surfmaps.material import records as materials
+from surfmaps.material import records as materials, toml_table
 from surfmaps.maps import normals
 from surfmaps.material.records import AUTO_BITS
 from surfmaps.material.surface import resolve_material_bits
@@ -285,12 +284,12 @@ def _plan_material(root, resolved_root, output_root, key, options, jobs, problem
     try:
         handle = open_regular(path, resolved_root)
         with os.fdopen(handle, "rb") as stream:
-            if "height_map" not in tomllib.loads(stream.read().decode("utf-8")):
+            if "height_map" not in toml_table.parse_toml(stream.read(), path):
                 return False
-    except InputError as error:
+    except InputError as error:  # refused, not UTF-8, invalid TOML, nested too deeply
         problems.append(Problem(path, error.reason))
         return True
-    except (OSError, ValueError) as error:  # ValueError: TOMLDecodeError, UnicodeDecodeError
+    except OSError as error:
         problems.append(Problem(path, f"cannot read TOML: {one_line(str(error))}"))
         return True
     try:

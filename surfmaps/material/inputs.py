@@ -15,10 +15,9 @@ down to every nested scene and material file.
 from __future__ import annotations
 
 import os
-import tomllib
 from dataclasses import dataclass, field, replace
 
-from surfmaps.material import gltf_read
+from surfmaps.material import gltf_read, toml_table
 from surfmaps.files import resources
 from surfmaps.errors import ImageReadError, MaterialError, SurfmapsError, UsageError
 from surfmaps.material.records import (METHODS, PRIMITIVES, Camera, Material, PointLight, Scene, SceneMesh, load_material, load_scene)
@@ -32,8 +31,8 @@ def toml_is_scene(path) -> bool | None:
     ``[[meshes]]`` (a material file has neither). None when it cannot be read or parsed (the
     loaders then report why, with the file's name)."""
     try:  # bounded and non-blocking: a FIFO named as the input cannot hang this check
-        data = tomllib.loads(resources.read_bytes(path).decode("utf-8"))
-    except (SurfmapsError, UnicodeDecodeError, tomllib.TOMLDecodeError):
+        data = toml_table.parse_toml(resources.read_bytes(path), os.fspath(path))
+    except SurfmapsError:
         return None
     return "meshes" in data or "materials" in data
 

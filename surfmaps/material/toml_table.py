@@ -1,7 +1,8 @@
-"""Reading a TOML file into typed values: ``_read_toml`` (bounded read, one-line errors) and
-``_Table``, a table being read whose getters name the file and key path on error (a
-MaterialError "FILE: KEY.PATH: problem"). Private to ``surfmaps.material.records``, whose loaders
-use it.
+"""Reading a TOML file into typed values: ``parse_toml`` (the one TOML parse of every reader:
+one-line errors, also for binary files and deep nesting), ``_read_toml`` (bounded read, then
+``parse_toml``) and ``_Table``, a table being read whose getters name the file and key path on
+error (a MaterialError "FILE: KEY.PATH: problem"). ``_read_toml`` and ``_Table`` are private to
+``surfmaps.material.records``, whose loaders use them.
 """
 
 from __future__ import annotations
@@ -157,6 +158,34 @@ def _describe(value) -> str:
     return _type_name(value)
 
 
+#: First bytes of binary files people name by mistake where a TOML file belongs, and what
+#: they are (the error says so instead of a UTF-8 decoding error).
+_BINARY_KINDS = ((b"\x89PNG\r\n\x1a\n", "a PNG image"), (b"\xff\xd8\xff", "a JPEG image"),
+                 (b"glTF", "a binary glTF (.glb) model"), (b"\xabKTX 20\xbb", "a KTX2 texture"),
+                 (b"v/1\x01", "an OpenEXR image"), (b"II*\x00", "a TIFF image"),
+                 (b"MM\x00*", "a TIFF image"))
+
+
+def parse_toml(data: bytes, path: str) -> dict:
+    """The TOML document in ``data`` (the bytes of the file at ``path``), or MaterialError
+    "path: problem", one line: binary data (naming what it looks like, e.g. "a PNG image"),
+    text that is not UTF-8, invalid TOML with its position, or arrays/inline tables nested too
+    deeply for the parser (tomllib recurses per level: 50,000 levels raise RecursionError)."""
+    if b"\x00" in data or any(data.startswith(magic) for magic, _ in _BINARY_KINDS):
+        kind = next((k for magic, k in _BINARY_KINDS if data.startswith(magic)), "binary data")
+        raise MaterialError(f"not a TOML file: it is {kind}, not text", path=path)
+    try:
+        return tomllib.loads(data.decode("utf-8"))
+    except UnicodeDecodeError as error:
+        raise MaterialError(f"not a TOML file: not UTF-8 text (byte {error.start})",
+                            path=path) from None
+    except tomllib.TOMLDecodeError as error:
+        raise MaterialError(f"invalid TOML: {error}", path=path) from None
+    except RecursionError:
+        raise MaterialError("invalid TOML: arrays or inline tables nested too deeply",
+                            path=path) from None
+
+
 def _read_toml(path: str | os.PathLike) -> tuple[dict, str]:
     path = os.fspath(path)
     if not os.path.exists(path):
@@ -164,8 +193,7 @@ def _read_toml(path: str | os.PathLike) -> tuple[dict, str]:
     if os.path.isdir(path):
         raise MaterialError("is a folder, not a TOML file", path=path)
     try:  # bounded, never blocks on a FIFO (surfmaps.files.resources.read_bytes)
-        return tomllib.loads(resources.read_bytes(path, name=path).decode("utf-8")), path
-    except tomllib.TOMLDecodeError as error:
-        raise MaterialError(f"invalid TOML: {error}", path=path) from None
-    except (OSError, UnicodeDecodeError) as error:
+        data = resources.read_bytes(path, name=path)
+    except OSError as error:
         raise MaterialError(f"cannot read: {error}", path=path) from None
+    return parse_toml(data, path), path
