@@ -363,8 +363,14 @@ def test_hostile_heights_write_unit_normals(maps, name, args):
     ("normal", ["nan.exr"], 1, ["nan.exr", "non-finite"]),
     ("normal", ["."], 1, ["is a folder"]),
     ("normal", ["missing.png"], 1, ["missing.png", "no such file"]),
-    ("normal", ["h.png", "--max-pixels", "lots"], 2, []),
+    ("normal", ["h.png", "--max-pixels", "lots"], 2, ["--max-pixels", "not 'lots'"]),
     ("normal", ["h.png", "--scale", "nan"], 2, ["scale"]),
+    # click's own errors are one line too (issue 21, item 9): they printed usage, hint, error
+    ("normal", ["h.png", "--max-pixels", "0"], 2, ["--max-pixels", "not '0'"]),
+    ("normal", ["h.png", "--png-level", "99"], 2, ["--png-level", "99 is not in the range"]),
+    ("pack", ["h.png", "--bits", "12"], 2, ["--bits", "'12'"]),
+    ("normal", ["h.png", "--no-such-option"], 2, ["No such option"]),
+    ("normal", ["h.png", "--depth", "1", "--texture-size", "0"], 2, ["texture size > 0"]),
 ])
 def test_refusals_are_one_line_with_their_exit_code_and_write_nothing(maps, command, args,
                                                                       code, fragments):
@@ -375,10 +381,7 @@ def test_refusals_are_one_line_with_their_exit_code_and_write_nothing(maps, comm
         result = invoke(command, *arguments)
     else:
         result = invoke(command, arguments[0], "-o", target, *arguments[1:])
-    if code == 2:
-        assert result.exit_code == 2 and "Traceback" not in result.output
-    else:
-        assert_one_line(result, code, *fragments)
+    assert_one_line(result, code, *fragments)
     assert list(out.iterdir()) == []
 
 
@@ -451,7 +454,7 @@ def test_render_sizes_and_views_are_bounded(maps, command, option, value):
     if command == "preview":
         args += ["-o", out / "p.png"]
     result = invoke(*args)
-    assert result.exit_code == 2, result.output
+    assert_one_line(result, 2)
     assert "render limit" in result.stderr or "ELEVATION" in result.stderr
     assert list(out.iterdir()) == []
 

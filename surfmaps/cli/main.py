@@ -14,6 +14,7 @@ import click
 
 from surfmaps import __version__
 from surfmaps.cli import commands as commands_package
+from surfmaps.cli.output import one_line_usage_errors
 
 
 def _command_modules() -> dict[str, str]:
@@ -25,6 +26,18 @@ def _command_modules() -> dict[str, str]:
 
 
 class LazyGroup(click.Group):
+    """The sub-commands of surfmaps.cli.commands, imported when they run; click's usage errors
+    (the group's and every command's) come out as one ``surfmaps:`` line
+    (``one_line_usage_errors``)."""
+
+    def make_context(self, info_name, args, parent=None, **extra):
+        with one_line_usage_errors():
+            return super().make_context(info_name, args, parent, **extra)
+
+    def invoke(self, ctx):
+        with one_line_usage_errors():
+            return super().invoke(ctx)
+
     def list_commands(self, ctx):
         return sorted(_command_modules())
 

@@ -3,6 +3,7 @@ library errors as one line ``surfmaps: <file>: <problem>`` with the error's exit
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import json
 import os
@@ -61,6 +62,20 @@ def _jsonable(value):
 def fail(message: str, code: int) -> None:
     click.echo(f"surfmaps: {message}", err=True)
     sys.exit(code)
+
+
+@contextlib.contextmanager
+def one_line_usage_errors():
+    """Click's own errors (a bad option value, a missing argument, an unknown option or
+    command) as one line ``surfmaps: <problem>`` and their exit code (2 for usage), like every
+    other refusal, instead of click's usage text, hint and "Error:" line. Help requested by
+    running a command without arguments is left to click."""
+    try:
+        yield
+    except click.exceptions.NoArgsIsHelpError:
+        raise
+    except click.ClickException as error:
+        fail(" ".join(error.format_message().split()), error.exit_code)
 
 
 def _first_argument() -> str | None:
