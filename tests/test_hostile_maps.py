@@ -417,6 +417,29 @@ def test_unpack_writes_both_maps_or_neither(maps):
                     "h.png", "not a folder")
 
 
+@pytest.mark.parametrize("bits", [8, 16, "half", "float"])
+def test_unpack_refuses_rgb_that_is_not_a_unit_normal(maps, bits):
+    # Unpacking copies the codes as stored: RGB 0 decodes to (-1, -1, -1), length sqrt(3),
+    # and was written as the normal map (issue 21, item 11).
+    folder, out = maps
+    suffix = ".png" if isinstance(bits, int) else ".exr"
+    packed = np.zeros((6, 5, 4), np.float32)
+    packed[..., :3] = 0.5
+    packed[..., 2] = 1.0  # (0, 0, 1): unit
+    packed[4, 3, :3] = 0.0
+    images.write_image(folder / f"z{suffix}", packed, bits=bits)
+    result = invoke("unpack", folder / f"z{suffix}", "-o", out / "split")
+    assert_one_line(result, 1, f"z{suffix}", "not a unit normal at 1 texels",
+                    "row 4, column 3, length 1.73")
+    assert list(out.iterdir()) == []
+    # a map surfmaps packed itself (unit within its codes' rounding) unpacks at every depth
+    assert invoke("pack", folder / "h.png", "-o", folder / f"p{suffix}", "--bits",
+                  bits).exit_code == 0
+    assert invoke("unpack", folder / f"p{suffix}", "-o", out / "ok").exit_code == 0
+    normal, tolerance = written_normals(out / "ok" / f"p_normal{suffix}")
+    assert np.abs(np.linalg.norm(normal, axis=-1) - 1).max() <= tolerance
+
+
 def test_info_reports_nonfinite_texels(maps):
     folder, _ = maps
     result = invoke("info", folder / "nan.exr")

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import math
 import os
 import time
 from dataclasses import dataclass, field
@@ -205,6 +206,33 @@ def _convert(height, image, existing, normal_path, packed_path, options, bits, m
     )
 
 
+def _unit_tolerance(bits: int | str) -> float:
+    """How far from 1 the length of a stored unit normal may be at ``bits`` (8, 16, "half",
+    "float"): a code c = round((n + 1) / 2 · (2^bits − 1)) moves each component of n by at most
+    1 / (2^bits − 1), so the length by at most √3 times that; half floats store (n + 1) / 2 in
+    [0.5, 1] to within 2^-12 (2^-11 in n), float32 to within 2^-24 (slack for a writer that
+    computed in float32: 1e-5)."""
+    step = {"half": 2.0 ** -11, "float": 1e-5 / math.sqrt(3)}.get(bits)
+    if step is None:
+        step = 1.0 / ((1 << int(bits)) - 1)
+    return math.sqrt(3) * step + 1e-6
+
+
+def _check_unit_normals(rgb: np.ndarray, bits: int | str, path: str) -> None:
+    """ImageFormatError naming ``path`` unless every texel of ``rgb`` (H, W, 3; values in
+    [0, 1] as read_image returns them) decodes (``v · 2 − 1``) to a normal of unit length
+    within ``_unit_tolerance(bits)``: RGB 0 is (−1, −1, −1), of length √3, and unpacking copies
+    codes as stored, so it would write it."""
+    signed = rgb.astype(np.float32) * np.float32(2) - np.float32(1)
+    length = np.sqrt(np.einsum("...i,...i->...", signed, signed))
+    bad = np.abs(length - 1) > _unit_tolerance(bits)
+    if bad.any():
+        row, column = (int(i) for i in np.argwhere(bad)[0])
+        raise ImageFormatError(f"RGB is not a unit normal at {int(bad.sum())} texels (first: row "
+                               f"{row}, column {column}, length {length[row, column]:.3g}): not "
+                               f"a packed normal map", path=path)
+
+
 def packed_to_maps(packed_path: str | os.PathLike, folder: str | os.PathLike, *,
                    max_pixels: int | None = images.DEFAULT_MAX_PIXELS,
                    png_compression: int = images.PNG_DEFAULT_LEVEL) -> list[str]:
@@ -215,7 +243,9 @@ def packed_to_maps(packed_path: str | os.PathLike, folder: str | os.PathLike, *,
     that type, else .png (8/16-bit) or .exr (half/float). The folder is created if missing.
     Both files are written or neither (``images.write_images``); a folder this call created is
     removed again when the writes fail. png_compression: the level of PNG outputs
-    (images.PNG_LEVELS). Returns [normal path, height path].
+    (images.PNG_LEVELS). A file whose RGB is not a unit normal at every texel (within its
+    codes' rounding) is refused (ImageFormatError), so no non-unit normal is written.
+    Returns [normal path, height path].
     """
     packed_path, folder = os.fspath(packed_path), os.fspath(folder)
     if os.path.exists(folder) and not os.path.isdir(folder):
@@ -251,6 +281,7 @@ def packed_to_maps(packed_path: str | os.PathLike, folder: str | os.PathLike, *,
                               path=folder) from None
     try:
         image = images.read_image(packed_path, max_pixels=max_pixels)
+        _check_unit_normals(image.pixels[:, :, :3], bits, packed_path)
         return images.write_images([(outputs[0], image.pixels[:, :, :3], bits),
                                 (outputs[1], image.pixels[:, :, 3], bits)],
                                png_compression=png_compression)
