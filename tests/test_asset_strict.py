@@ -183,6 +183,67 @@ def test_wrong_types_indices_and_missing_images_are_one_line(baked, edit, words)
     assert "\n" not in str(caught.value)
 
 
+def _second_node(document, **node):
+    document["nodes"].append({"mesh": 0, **node})
+    document["scenes"][0]["nodes"].append(len(document["nodes"]) - 1)
+
+
+@pytest.mark.parametrize("edit, words", [
+    (lambda d: d.update(scene="0"), 'scene "0" does not name one of the 1 scenes'),
+    (lambda d: d.update(scenes={"nodes": [0]}), "scenes must be an array of objects"),
+    (lambda d: d["scenes"][0].update(nodes="0"), "scenes[0].nodes must be an array"),
+    (lambda d: d["nodes"][0].update(matrix=[1, 2, 3]), "nodes[0].matrix must be 16 finite"),
+    (lambda d: d["nodes"][0].update(matrix=["1"] * 16), "nodes[0].matrix must be 16 finite"),
+    (lambda d: d["nodes"][0].update(rotation=[0, 0, "x", 1]), "nodes[0].rotation must be 4"),
+    (lambda d: d["nodes"][0].update(mesh="x"), 'nodes[0].mesh "x" does not name one of'),
+    (lambda d: d["nodes"][0].update(children=[7]), "nodes[0].children: 7 does not name"),
+    (lambda d: d["materials"][0].update(normalTexture=[0]), "normalTexture must be an object"),
+    (lambda d: d["materials"][0]["normalTexture"].update(texCoord=-1), "texCoord must be"),
+    (lambda d: d["materials"][0].update(pbrMetallicRoughness=[]),
+     "pbrMetallicRoughness must be an object"),
+    (lambda d: d["accessors"].append({"componentType": 5126, "type": "VEC3", "count": 10**19}),
+     "elements without a bufferView would take"),
+])
+def test_the_scene_graph_is_read_strictly_by_every_reader(baked, edit, words, tmp_path):
+    """The whole-asset preview read the scene graph outside the strict reader: these gave
+    TypeError, KeyError, ValueError, AttributeError or MemoryError tracebacks (issue 21,
+    item 7). Now gltf_document.load refuses them, one line, for every command."""
+    from surfmaps.gltf import document as gltf_document
+    from surfmaps.render import asset_preview
+
+    document = json.loads((baked / "s.gltf").read_text())
+    edit(document)
+    path = _write(baked, document)
+    for read in (gltf_document.load, asset_preview.load_gltf_asset,
+                 asset_preview.gltf_materials):
+        with pytest.raises(SurfmapsError) as caught:
+            read(path)
+        assert words in str(caught.value) and "\n" not in str(caught.value), caught.value
+    result = CliRunner().invoke(cli, ["preview", str(path), "-o", str(tmp_path / "p.png")])
+    assert result.exit_code == 1 and result.stderr.count("\n") == 1, result.stderr
+    assert words in result.stderr and not (tmp_path / "p.png").exists()
+
+
+@pytest.mark.parametrize("placement", [{"matrix": [0] * 16}, {"scale": [0, 0, 0]},
+                                       {"matrix": [1e308] * 16}])
+def test_singular_or_overflowing_world_matrices_are_left_out_of_the_preview(baked, placement):
+    """A node matrix of zeros (singular: its normal matrix, the inverse transpose, does not
+    exist) raised LinAlgError from the renderer; a zero scale is legal glTF and draws nothing,
+    so such a part is left out with a note, and a model of nothing else is one error."""
+    from surfmaps.render import asset_preview
+
+    document = json.loads((baked / "s.gltf").read_text())
+    document["nodes"][0].update(placement)
+    only = _write(baked, document)
+    with pytest.raises(InputError, match="no mesh node has a world matrix that can be drawn"):
+        asset_preview.load_gltf_asset(only)
+    _second_node(document, translation=[2, 0, 0])
+    asset = asset_preview.load_gltf_asset(_write(baked, document))
+    assert len(asset.parts) == 1
+    assert any(note.startswith("nodes[0]: its world matrix is singular") for note in asset.notes)
+    assert np.isfinite(asset_preview.world_points(asset)).all()
+
+
 def _png_header_only(width, height):
     def chunk(kind, data):
         return struct.pack(">I", len(data)) + kind + data + struct.pack(

@@ -238,6 +238,86 @@ def validate(doc: GltfDocument) -> None:
             raise doc.fail(f"meshes[{m}].primitives must be a non-empty array")
         for p, prim in enumerate(prims):
             _check_primitive(doc, f"meshes[{m}].primitives[{p}]", prim)
+    _check_scene_graph(doc)
+    for index, material in enumerate(doc.items("materials")):
+        _check_material_textures(doc, f"materials[{index}]", material)
+
+
+def _index_of(doc: GltfDocument, value, key: str, what: str) -> None:
+    """``value`` must index an entry of the document's ``key`` array (MeshError naming what)."""
+    if not _count(value, 0) or value >= len(doc.items(key)):
+        raise doc.fail(f"{what} {_shown(value)} does not name one of the {len(doc.items(key))} "
+                       f"{key}")
+
+
+def _shown(value) -> str:
+    text = json.dumps(value)
+    return text if len(text) <= 20 else text[:20] + "…"
+
+
+#: Node properties that hold a fixed number of finite numbers (glTF 2.0, 5.25).
+_NODE_NUMBERS = {"matrix": 16, "translation": 3, "rotation": 4, "scale": 3}
+
+
+def _check_scene_graph(doc: GltfDocument) -> None:
+    """``scene`` names a scene; ``scenes`` is an array of objects whose ``nodes`` name nodes;
+    every node's ``mesh``, ``skin``, ``camera`` and ``children`` name entries that exist, and
+    its ``matrix`` / ``translation`` / ``rotation`` / ``scale`` are 16 / 3 / 4 / 3 finite
+    numbers. (Cycles and nodes with two parents: surfmaps.mesh.scene_graph.world_matrices.)"""
+    scenes = doc.json.get("scenes", [])
+    if not isinstance(scenes, list) or len(_entries(scenes)) != len(scenes):
+        raise doc.fail("scenes must be an array of objects")
+    if "scene" in doc.json:
+        _index_of(doc, doc.json["scene"], "scenes", "scene")
+    for index, scene in enumerate(scenes):
+        roots = scene.get("nodes", [])
+        if not isinstance(roots, list):
+            raise doc.fail(f"scenes[{index}].nodes must be an array of node indices")
+        for root in roots:
+            _index_of(doc, root, "nodes", f"scenes[{index}].nodes:")
+    for index, node in enumerate(doc.items("nodes")):
+        what = f"nodes[{index}]"
+        for key, target in (("mesh", "meshes"), ("skin", "skins"), ("camera", "cameras")):
+            if key in node:
+                _index_of(doc, node[key], target, f"{what}.{key}")
+        children = node.get("children", [])
+        if not isinstance(children, list):
+            raise doc.fail(f"{what}.children must be an array of node indices")
+        for child in children:
+            _index_of(doc, child, "nodes", f"{what}.children:")
+        for key, length in _NODE_NUMBERS.items():
+            if key not in node:
+                continue
+            value = node[key]
+            if not (isinstance(value, list) and len(value) == length
+                    and all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                            and np.isfinite(v) for v in value)):
+                raise doc.fail(f"{what}.{key} must be {length} finite numbers")
+
+
+#: A material's textureInfo properties (glTF 2.0, 5.19, 5.22): key path -> name in messages.
+_TEXTURE_INFOS = (("normalTexture",), ("occlusionTexture",), ("emissiveTexture",),
+                  ("pbrMetallicRoughness", "baseColorTexture"),
+                  ("pbrMetallicRoughness", "metallicRoughnessTexture"))
+
+
+def _check_material_textures(doc: GltfDocument, what: str, material: dict) -> None:
+    """``pbrMetallicRoughness`` is an object, and each textureInfo of the material is an object
+    whose ``index`` names a texture and whose ``texCoord`` is a non-negative integer."""
+    if not isinstance(material.get("pbrMetallicRoughness", {}), dict):
+        raise doc.fail(f"{what}.pbrMetallicRoughness must be an object")
+    for path in _TEXTURE_INFOS:
+        holder, name = material, ".".join(path)
+        for key in path[:-1]:
+            holder = holder.get(key, {})
+        if path[-1] not in holder:
+            continue
+        info = holder[path[-1]]
+        if not isinstance(info, dict):
+            raise doc.fail(f"{what}.{name} must be an object")
+        _index_of(doc, info.get("index"), "textures", f"{what}.{name}.index")
+        if not _count(info.get("texCoord", 0), 0):
+            raise doc.fail(f"{what}.{name}.texCoord must be a non-negative integer")
 
 
 def _check_accessor(doc: GltfDocument, index: int) -> None:
@@ -271,6 +351,9 @@ def _check_accessor(doc: GltfDocument, index: int) -> None:
                            f"which holds {view['byteLength']}")
     elif "byteOffset" in accessor:
         raise doc.fail(f"{what} has a byteOffset but no bufferView")
+    elif count * size > resources.MAX_RESOURCE_BYTES:  # all zeros (or sparse): made in memory
+        raise doc.fail(f"{what}: {count} elements without a bufferView would take {count * size} "
+                       f"bytes, more than the {resources.MAX_RESOURCE_BYTES} allowed")
     sparse = accessor.get("sparse")
     if sparse is not None:
         sparse_count = sparse.get("count") if isinstance(sparse, dict) else None

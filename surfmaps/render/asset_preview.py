@@ -260,6 +260,10 @@ def load_gltf_asset(path, *, policy=None) -> Asset:
     with_tangents: dict = {}
     parts = []
     for item in placed:
+        if not _drawable(item.matrix):
+            notes.append(f"nodes[{item.node}]: its world matrix is singular (a zero scale) or "
+                         f"not finite; not drawn")
+            continue
         if item.material_index not in materials:
             materials[item.material_index] = gltf_material(doc, item.material_index, cache,
                                                            notes)
@@ -278,6 +282,9 @@ def load_gltf_asset(path, *, policy=None) -> Asset:
         parts.append(AssetPart(mesh=mesh, material=material,
                                model=Y_UP_TO_Z_UP @ item.matrix, surface_map=surface,
                                base_color_map=base))
+    if not parts:
+        raise InputError("no mesh node has a world matrix that can be drawn (each is singular "
+                         "or not finite)", path=path)
     if any(item.skinned for item in placed):
         notes.insert(0, "skinned meshes are drawn in their bind pose (no skinning)")
     asset = Asset(path=path, parts=parts, notes=list(dict.fromkeys(notes)))
@@ -285,6 +292,17 @@ def load_gltf_asset(path, *, policy=None) -> Asset:
     for part in asset.parts:
         part.model = fit @ part.model
     return asset
+
+
+def _drawable(matrix: np.ndarray) -> bool:
+    """Whether a (4, 4) world matrix places a mesh visibly: finite, and its linear part
+    invertible (the normal matrix is its inverse transpose; a zero scale, legal in glTF,
+    flattens the mesh to nothing), also after the points are moved by it (no overflow)."""
+    if not np.isfinite(matrix).all():
+        return False
+    with np.errstate(over="ignore", invalid="ignore"):
+        determinant = np.linalg.det(matrix[:3, :3])
+    return bool(np.isfinite(determinant) and determinant != 0.0)
 
 
 # scenes ------------------------------------------------------------------------------------
