@@ -45,7 +45,9 @@ def command(model, assignments, output, no_validate, root, allow_outside_root, a
     names = [name for name, _ in pairs]
     if len(set(names)) != len(names):
         raise UsageError("a material of the model is named twice with --material")
-    chosen = {name: load_material(path) for name, path in pairs}
+    # each material file's maps go through --root / --allow-outside-root like the model's files
+    chosen = {name: load_material(path, resources.policy_for(path, root, allow_outside_root))
+              for name, path in pairs}
     policy = resources.policy_for(model, root, allow_outside_root)
     result = apply.apply_materials(model, chosen, output, validate=not no_validate,
                                    policy=policy)
