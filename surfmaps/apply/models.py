@@ -20,6 +20,7 @@ repeat of the map over the model's UVs.
 
 from __future__ import annotations
 
+import copy
 import os
 import tempfile
 import time
@@ -111,6 +112,43 @@ def _add_uv_bounds(doc, materials: set[int]) -> None:
         prim["extras"] = extras
 
 
+def labelled(labels: list[str], shown: int = 3) -> str:
+    """Primitive labels as one short phrase: the label itself for one, else ``N primitives
+    (a, b, c and K more)`` (a warning per group, not per primitive)."""
+    if len(labels) == 1:
+        return labels[0]
+    more = f" and {len(labels) - shown} more" if len(labels) > shown else ""
+    return f"{len(labels)} primitives ({', '.join(labels[:shown])}{more})"
+
+
+def _split_off_primitives_without_uvs(doc, materials: set[int], warnings: list[str]) -> None:
+    """Primitives of the ``materials`` being applied that have no TEXCOORD_0 (the UV set the
+    applied normal and height textures are read with; a textured material on such a primitive
+    is an error to the Khronos validator) keep their material as it was: they are moved to a
+    copy of it, appended to ``materials``, with a warning per material. Raises UsageError when
+    none of a material's primitives has TEXCOORD_0 (there is nothing to apply it to)."""
+    entries = doc.items("materials")
+    without: dict[int, list] = {}
+    used: dict[int, int] = {}
+    for _m, _p, label, prim in gltf_document.primitives(doc):
+        index = prim.get("material")
+        if index in materials:
+            used[index] = used.get(index, 0) + 1
+            if "TEXCOORD_0" not in prim["attributes"]:
+                without.setdefault(index, []).append((label, prim))
+    for index, members in without.items():
+        name = entries[index].get("name") or f"materials[{index}]"
+        if len(members) == used[index]:
+            raise UsageError(f"{name}: none of its primitives has TEXCOORD_0, the UV set the "
+                             f"applied normal texture is read with", path=doc.path)
+        doc.json["materials"].append(copy.deepcopy(entries[index]))
+        kept = len(doc.json["materials"]) - 1
+        for _label, prim in members:
+            prim["material"] = kept
+        warnings.append(f"{labelled([label for label, _ in members])}: no TEXCOORD_0, so not "
+                        f"given {name!r}: it stays as it was there (a copy, materials[{kept}])")
+
+
 def _png_bytes(texels) -> bytes:
     bits = 16 if texels.dtype.itemsize == 2 else 8
     with tempfile.TemporaryDirectory() as folder:
@@ -184,6 +222,7 @@ def prepare(model: str | os.PathLike, assignments: dict[str, Material], *,
             validate_module.check(report)
         result.seconds["validate"] = time.perf_counter() - start
 
+    _split_off_primitives_without_uvs(doc, set(chosen), result.warnings)
     for index, (key, material) in chosen.items():
         plan, texels = baked[index]
         entry = doc.items("materials")[index]
@@ -212,9 +251,12 @@ def prepare(model: str | os.PathLike, assignments: dict[str, Material], *,
     _add_uv_bounds(doc, {i for i, (_k, m) in chosen.items() if m.silhouettes})
     start = time.perf_counter()
     result.tangents = gltf_tangents.add_tangents(doc, materials=set(chosen))
+    skipped: dict[str, list[str]] = {}
     for report in result.tangents:
         if report.status == "skipped" and report.reason != "not a material asked for":
-            result.warnings.append(f"{report.label}: no tangents: {report.reason}")
+            skipped.setdefault(report.reason, []).append(report.label)
+    result.warnings += [f"{labelled(labels)}: no tangents: {reason}"
+                        for reason, labels in skipped.items()]
     result.seconds["tangents"] = time.perf_counter() - start
     result.seconds["prepare"] = time.perf_counter() - started
     return PreparedModel(doc=doc, result=result)

@@ -26,6 +26,8 @@ from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
+from surfmaps.errors import ValidationFailedError
+from surfmaps.gltf import attributes, document as gltf_document
 from surfmaps.mesh import silhouette
 from surfmaps.reference.methods import METHOD_FUNCTIONS
 from surfmaps.reference.quad import trace_rays
@@ -59,6 +61,17 @@ class PartReport:
 
     def as_dict(self) -> dict:
         return asdict(self)
+
+
+def check_attributes(path, *, policy=None) -> None:
+    """Raise ValidationFailedError (one line: the first problem and how many more) when an
+    attribute a primitive's material reads has what the Khronos glTF validator calls an error
+    (``surfmaps.gltf.attributes.problems``: a missing TEXCOORD_n, a wrong accessor format, a
+    non-unit NORMAL or TANGENT, a TANGENT.w that is not ±1). policy: as ``gltf_document.load``."""
+    found = attributes.problems(gltf_document.load(path, policy))
+    if found:
+        more = f" (and {len(found) - 1} more attribute problems)" if len(found) > 1 else ""
+        raise ValidationFailedError(f"{found[0]}{more}", path=path)
 
 
 def traceable(part: asset_preview.AssetPart) -> bool:

@@ -42,6 +42,8 @@ def command(input_path, method, scale, invert, size, root, allow_outside_root, a
     policy = resources.policy_for(input_path, root, allow_outside_root)
     if input_path.lower().endswith((".glb", ".gltf")) and method is None and scale is None \
             and not invert:
+        # what the Khronos validator rejects in the attributes the materials read
+        asset_validate.check_attributes(input_path, policy=policy)
         # any glTF model: each material with its own maps (a surfmaps method, else normal
         # mapping from its normalTexture), per material on the quad
         found, notes = asset_preview.gltf_materials(input_path, policy=policy)
