@@ -244,6 +244,56 @@ def test_singular_or_overflowing_world_matrices_are_left_out_of_the_preview(bake
     assert np.isfinite(asset_preview.world_points(asset)).all()
 
 
+def _two_textured_materials(folder, second_image: bytes):
+    """A model of two grids side by side: material 0 normal-maps with a 1×1 PNG, material 1
+    with ``second_image`` (an image file beside the model)."""
+    import gltf_fixtures as gf
+
+    positions, normals, uvs, indices = gf.grid(2)
+    materials, extra = gf.normal_material()
+    (folder / "second.ktx2").write_bytes(second_image)
+    extra["images"].append({"uri": "second.ktx2"})
+    extra["textures"].append({"source": 1})
+    materials = [dict(materials[0], name="png"), {"name": "ktx", "normalTexture": {"index": 1}}]
+    moved = positions + np.float32([3, 0, 0])
+    doc, blob = gf.build([{"attributes": {"POSITION": p, "NORMAL": normals, "TEXCOORD_0": uvs},
+                           "indices": indices, "material": m}
+                          for m, p in enumerate((positions, moved))],
+                         materials=materials, extra=extra)
+    doc["nodes"] = [{"mesh": 0}]
+    return gf.write_gltf(folder, "two.gltf", doc, blob)
+
+
+#: The first bytes of a KTX2 file (its identifier), then some of a header.
+KTX2 = b"\xabKTX 20\xbb\r\n\x1a\n" + bytes(64)
+
+
+@pytest.mark.parametrize("image", [KTX2, b"\x89PNG\r\n\x1a\n-cut", b"RIFF\x00\x00\x00\x00WEBPVP8 "])
+def test_an_image_the_preview_cannot_decode_is_left_out_with_a_note(tmp_path, image):
+    """One KTX2 (or corrupt, or WebP) texture stopped the whole preview with exit 1 (issue 21,
+    item 13): that material is drawn without it (lit only) and the rest as usual."""
+    from surfmaps.render import asset_preview
+
+    path = _two_textured_materials(tmp_path, image)
+    asset = asset_preview.load_gltf_asset(path)
+    methods = sorted((part.material.name, part.material.method) for part in asset.parts)
+    assert methods == [("ktx", "blinn_phong"), ("png", "normal")]
+    (note,) = [n for n in asset.notes if "drawn without it" in n]
+    assert note.startswith("ktx.normalTexture: ") and "images[1]" in note, note
+    found, notes = asset_preview.gltf_materials(path)
+    assert [m.method for m, _s, _b in found] == ["normal", "blinn_phong"]
+    assert any("drawn without it" in n for n in notes)
+
+
+def test_an_undecodable_image_is_still_an_error_where_it_is_ours(baked):
+    """A baked surfmaps material's own surface texture is read strictly: one line."""
+    document = json.loads((baked / "s.gltf").read_text())
+    document["images"][0]["uri"] = "second.ktx2"
+    (baked / "second.ktx2").write_bytes(KTX2)
+    with pytest.raises(SurfmapsError, match="not a PNG or JPEG image"):
+        gltf_read.read_materials(_write(baked, document))
+
+
 def _png_header_only(width, height):
     def chunk(kind, data):
         return struct.pack(">I", len(data)) + kind + data + struct.pack(

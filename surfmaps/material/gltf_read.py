@@ -26,7 +26,7 @@ import numpy as np
 
 from surfmaps.gltf import document as gltf_document
 from surfmaps.files import images, resources
-from surfmaps.errors import InputError
+from surfmaps.errors import ImageReadError, ImageTooLargeError, InputError
 from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material
 from surfmaps.material.parameters import EXTENSION, read_gltf_fields
 
@@ -210,11 +210,12 @@ def texture_pixels(document, info: dict, what: str, *, cache: dict | None = None
 def check_image_header(data: bytes, *, name: str, max_pixels: int = MAX_IMAGE_PIXELS) -> str:
     """The file suffix (".png" / ".jpg") of an encoded PNG or JPEG image whose header
     declares width·height ≤ ``max_pixels``, read from the header alone (PNG: IHDR; JPEG: the
-    first start-of-frame marker) before anything is decoded. Raises InputError naming ``name``
-    for any other format, a truncated header, a zero side or too many pixels."""
+    first start-of-frame marker) before anything is decoded. Raises ImageReadError naming
+    ``name`` for any other format (KTX2, WebP …: not decodable here), a truncated header or a
+    zero side, ImageTooLargeError for too many pixels."""
     if data[:8] == _PNG_SIGNATURE:
         if len(data) < 24 or data[12:16] != b"IHDR":
-            raise InputError("truncated PNG (no IHDR header)", path=name)
+            raise ImageReadError("truncated PNG (no IHDR header)", path=name)
         width, height = struct.unpack(">II", data[16:24])
         suffix = ".png"
     elif data[:2] == b"\xff\xd8":
@@ -235,13 +236,13 @@ def check_image_header(data: bytes, *, name: str, max_pixels: int = MAX_IMAGE_PI
                 break
             position += 2 + length
         if width is None:
-            raise InputError("truncated JPEG (no frame header)", path=name)
+            raise ImageReadError("truncated JPEG (no frame header)", path=name)
         suffix = ".jpg"
     else:
-        raise InputError("not a PNG or JPEG image", path=name)
+        raise ImageReadError("not a PNG or JPEG image", path=name)
     if width == 0 or height == 0:
-        raise InputError(f"image of {width}x{height} pixels", path=name)
+        raise ImageReadError(f"image of {width}x{height} pixels", path=name)
     if width * height > max_pixels:
-        raise InputError(f"image of {width}x{height} pixels, more than the {max_pixels} "
-                         f"allowed", path=name)
+        raise ImageTooLargeError(f"image of {width}x{height} pixels, more than the {max_pixels} "
+                                 f"allowed", path=name)
     return suffix

@@ -28,7 +28,7 @@ from surfmaps.material import gltf_read
 from surfmaps.files import images
 from surfmaps.mesh import meshes, scene_graph, tangents
 from surfmaps.material import plan as plan_module
-from surfmaps.errors import InputError, UsageError
+from surfmaps.errors import ImageReadError, InputError, UsageError
 from surfmaps.material.inputs import PreviewInput
 from surfmaps.material.records import (METHODS, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PRIMITIVES, Camera, Material, PointLight)
 from surfmaps.mesh.meshes import Mesh
@@ -134,9 +134,11 @@ def default_lights(azimuth_deg: float = DEFAULT_VIEW[1], distance: float = 3.0
 
 
 def _texture_texels(doc, cache: dict, info, notes: list, what: str):
-    """(texels, repeat) of a textureInfo, or (None, True) without one or when its texture has
-    no PNG/JPEG source (noted). Read strictly by ``gltf_read.texture_pixels`` (indices,
-    header-first size check); what the preview cannot draw is noted."""
+    """(texels, repeat) of a textureInfo, or (None, True) without one, when its texture has no
+    PNG/JPEG source or when its image cannot be decoded (ImageReadError: KTX2, WebP, corrupt),
+    each noted. Read strictly by ``gltf_read.texture_pixels`` (indices, header-first size
+    check; references through the resource policy, which still refuses); what the preview
+    cannot draw is noted."""
     if not isinstance(info, dict) or "index" not in info:
         return None, True
     textures = doc.items("textures")
@@ -149,7 +151,11 @@ def _texture_texels(doc, cache: dict, info, notes: list, what: str):
         notes.append(f"{what}: uses TEXCOORD_{info['texCoord']}; the preview samples TEXCOORD_0")
     if "KHR_texture_transform" in (info.get("extensions") or {}):
         notes.append(f"{what}: KHR_texture_transform is not applied in the preview")
-    return gltf_read.texture_pixels(doc, info, what, cache=cache)
+    try:
+        return gltf_read.texture_pixels(doc, info, what, cache=cache)
+    except ImageReadError as error:  # KTX2, WebP, a corrupt file: the rest is still drawn
+        notes.append(f"{what}: {error.path}: {error.reason}; drawn without it")
+        return None, True
 
 
 def gltf_material(doc, index: int | None, cache: dict, notes: list
