@@ -92,7 +92,7 @@ BAD_SCENES = {
         source = "quad"
         material = "bricks"
         translation = "up"
-        """, "meshes[0].translation: must be a list of 3 numbers, not a string"),
+        """, "meshes[0].translation: must be 3 numbers in [-1e6, 1e6], not 'up'"),
     "missing map": ("""
         [materials.bricks]
         method = "relief"
@@ -109,7 +109,7 @@ BAD_SCENES = {
         material = "bricks"
         [[lights]]
         diffuse = [1, -1, 1]
-        """, "lights[0].diffuse: components must be ≥ 0.0"),
+        """, "lights[0].diffuse: must be 3 numbers in [0, 1000], not [1, -1, 1]"),
 }
 
 

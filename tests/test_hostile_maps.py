@@ -482,15 +482,18 @@ def test_render_sizes_and_views_are_bounded(maps, command, option, value):
     assert list(out.iterdir()) == []
 
 
-def test_bake_with_a_huge_scale_writes_unit_normals(tmp_path):
+def test_bake_with_the_largest_scale_writes_unit_normals_and_refuses_more(tmp_path):
+    # a material's scale is bounded (parameters.MAX_SCALE = 10); at the bound the normals of
+    # the bump chart's steepest slopes are still finite and unit, beyond it one line
     (tmp_path / "h.png").write_bytes((SAMPLES / "bump_chart_height.png").read_bytes())
-    (tmp_path / "m.toml").write_text(textwrap.dedent("""\
-        method = "normal"
-        height_map = "h.png"
-        scale = 1e30
-        bits = 16
-        """))
-    result = invoke("bake", tmp_path / "m.toml", "--mesh", "quad", "-o", tmp_path / "out",
+    for scale, name in (("10", "out"), ("1e30", "huge")):
+        (tmp_path / f"{name}.toml").write_text(textwrap.dedent(f"""\
+            method = "normal"
+            height_map = "h.png"
+            scale = {scale}
+            bits = 16
+            """))
+    result = invoke("bake", tmp_path / "out.toml", "--mesh", "quad", "-o", tmp_path / "out",
                     "--no-validate", "-q", "--format", "glb")
     assert result.exit_code == 0, result.stderr
     textures = list((tmp_path / "out" / "textures").iterdir())
@@ -498,6 +501,10 @@ def test_bake_with_a_huge_scale_writes_unit_normals(tmp_path):
     for texture in textures:
         normal, tolerance = written_normals(texture)
         assert np.abs(np.linalg.norm(normal, axis=-1) - 1).max() <= tolerance
+    refused = invoke("bake", tmp_path / "huge.toml", "--mesh", "quad", "-o", tmp_path / "huge",
+                     "--no-validate", "--format", "glb")
+    assert_one_line(refused, 1, "huge.toml: scale: must be a number in [0, 10], not 1e+30")
+    assert not (tmp_path / "huge").exists()
 
 
 # ---- a real process: exactly one stderr line, nothing from libpng or numpy ------------------------

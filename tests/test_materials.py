@@ -76,13 +76,15 @@ def test_scene_material_file_with_overrides(folder):
     ('method = "pom"\nheight_map = "h.png"\nmin_steps = 16\nmax_steps = 8\n', "max_steps",
      "must be ≥ min_steps"),
     ('method = "pom"\nheight_map = "h.png"\nmin_steps = "8"\n', "min_steps",
-     "must be an integer, not a string"),
+     "must be an integer in 1..256, not '8'"),
     ('method = "pom"\nheight_map = "h.png"\nshadows = 1\n', "shadows", "must be true or false"),
-    ('method = "pom"\nheight_map = "h.png"\nmax_steps = 1000\n', "max_steps", "must be in 1..256"),
-    ('method = "pom"\nheight_map = "h.png"\nscale = -0.1\n', "scale", "must be ≥ 0"),
+    ('method = "pom"\nheight_map = "h.png"\nmax_steps = 1000\n', "max_steps",
+     "must be an integer in 1..256, not 1000"),
+    ('method = "pom"\nheight_map = "h.png"\nscale = -0.1\n', "scale", "must be a number in [0, 10], not -0.1"),
     ('method = "pom"\nheight_map = "h.png"\ndiffuse = [1, 0]\n', "diffuse",
-     "must be a list of 3 numbers"),
-    ('method = "pom"\nheight_map = "h.png"\ndiffuse = [1, 0, 2]\n', "diffuse", "in [0.0, 1.0]"),
+     "must be 3 numbers in [0, 1], not [1, 0]"),
+    ('method = "pom"\nheight_map = "h.png"\ndiffuse = [1, 0, 2]\n', "diffuse",
+     "must be 3 numbers in [0, 1], not [1, 0, 2]"),
     ('method = "pom"\nheight_map = "missing.png"\n', "height_map", "no such file: missing.png"),
     ('method = "pom"\n', "height_map", "is missing: method pom reads a height map"),
     ('method = "pomm"\n', "method", "must be one of"),
@@ -118,12 +120,13 @@ def scene_text(extra="", material="[materials.bricks]\nmethod = \"pom\"\nheight_
     (scene_text("".join('[[lights]]\nposition = [0, 0, 1]\n' for _ in range(9))), "lights",
      "must hold 1..8 lights, not 9"),
     (scene_text('[[lights]]\nposition = [0, 0]\n'), "lights[0].position",
-     "must be a list of 3 numbers"),
+     "must be 3 numbers in [-1e6, 1e6], not [0, 0]"),
     (scene_text('[[lights]]\nconstant_attenuation = 0\n'), "lights[0].constant_attenuation",
      "must not all be 0"),
     (scene_text('[[lights]]\nlinear_attenuation = -1\n'), "lights[0].linear_attenuation",
-     "must be ≥ 0"),
-    (scene_text('[camera]\nfov_deg = 0\n'), "camera.fov_deg", "must be > 0"),
+     "must be a number in [0, 1e6], not -1"),
+    (scene_text('[camera]\nfov_deg = 0\n'), "camera.fov_deg",
+     "must be a number in (0, 179], not 0"),
     (scene_text('[camera]\nposition = [0, 0, 0]\n'), "camera.target", "must differ"),
     (scene_text('[camera]\nzoom = 2\n'), "camera.zoom", "unknown key"),
     (scene_text('[extra]\n'), "extra", "unknown key"),
@@ -144,7 +147,7 @@ def test_error_inside_an_included_material_file_names_that_file(folder):
                                                   meshes='[[meshes]]\nsource = "quad"\n'
                                                          'material = "b"\n'))
     message = error_of(load_scene, path)
-    assert message.startswith(f"{included}: max_steps: must be in 1..256"), message
+    assert message.startswith(f"{included}: max_steps: must be an integer in 1..256"), message
 
 
 def test_invalid_toml_and_missing_file(folder):
@@ -174,6 +177,45 @@ def test_a_binary_file_named_as_a_toml_says_what_it_is(folder):
     with open(latin, "wb") as handle:
         handle.write('name = "pierre à"\n'.encode("latin-1"))
     assert error_of(load_material, latin) == f"{latin}: not a TOML file: not UTF-8 text (byte 15)"
+
+
+def test_the_docs_range_table_is_the_one_table():
+    from surfmaps.material.parameters import RANGES
+
+    text = (SAMPLES.parent / "docs" / "materials.md").read_text(encoding="utf-8")
+    section = text.split("## Ranges", 1)[1].split("\n## ", 1)[0]
+    rows = [line.split("|")[1:3] for line in section.splitlines() if line.startswith("| `")]
+    assert {key.strip().strip("`"): value.strip() for key, value in rows} == \
+        {key: value.text() for key, value in RANGES.items()}
+
+
+def test_every_numeric_key_has_a_bounded_range_and_the_loader_uses_it(folder):
+    """Each material key of RANGES is refused one past each of its bounds, through the TOML
+    loader, with the table's own words (the loader holds no ranges of its own)."""
+    import math
+
+    from surfmaps.material.parameters import RANGES
+
+    material_keys = [k for k in RANGES if "." not in k and k not in ("depth", "texture_size")]
+    assert all(math.isfinite(r.low) and math.isfinite(r.high) for r in RANGES.values())
+    method = {"refinement_tolerance_texels": "relief", "shadow_radius_deg": "maxmip",
+              "error_budget": "auto", "budget_elevation_deg": "auto"}
+    extra = {"maxmip": "shadows = true\n", "auto": "error_budget = 1\n"}
+    for key in material_keys:
+        r = RANGES[key]
+        step = 1 if r.kind == "int" else max(abs(r.high), 1.0) * 1e-3
+        for outside in (r.low - step if not r.low_open else r.low,
+                        r.high + step if not r.high_open else r.high):
+            value = int(outside) if r.kind == "int" else outside
+            shown = f"[{value!r}, 0.5, 0.5]" if r.kind == "vec3" else repr(value)
+            m = method.get(key, "pom")
+            head = extra.get(m, "") if key != "error_budget" else ""
+            if key == "bits_tolerance_deg":
+                head = 'bits = "auto"\n'
+            path = write(folder, "m.toml", f'method = "{m}"\nheight_map = "h.png"\n{head}'
+                                           f"{key} = {shown}\n")
+            message = error_of(load_material, path)
+            assert message.startswith(f"{path}: {key}: must be {r.text()}, not "), message
 
 
 def test_as_dict_is_plain_data():

@@ -172,9 +172,10 @@ def test_toml_reads_the_tolerance_and_defaults_to_none(folder):
 
 
 @pytest.mark.parametrize("value, fragment", [
-    ("0", "must be > 0.0, not 0.0"), ("-0.5", "must be > 0.0, not -0.5"),
-    ('"0.1"', "must be a number, not a string"), ("inf", "must be finite"),
-    ("nan", "must be finite"), ("true", "must be a number, not a boolean")])
+    ("0", "must be a number in (0, 10000], not 0"),
+    ("-0.5", "must be a number in (0, 10000], not -0.5"),
+    ('"0.1"', "not '0.1'"), ("inf", "not inf"), ("nan", "not nan"), ("true", "not true"),
+    ("1e5", "not 100000.0")])
 def test_toml_bad_tolerance_names_file_and_key(folder, value, fragment):
     path = write(folder, "m.toml", f'method = "relief"\nheight_map = "h.png"\n'
                                    f'refinement_tolerance_texels = {value}\n')

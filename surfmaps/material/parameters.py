@@ -1,15 +1,23 @@
-"""The one material → shader-parameter table: each uniform a material's values feed, the
-Material field it comes from, its GLSL type, and its key in the glTF ``SURFMAPS_parallax``
-extension (docs/gltf-extension.md).
+"""The one table of material and scene values and the one material → shader-parameter table.
 
-Every reader and writer of material parameters goes through this table: the preview renderer's
-uniform values (``uniform_values``, ``light_uniform_values``), the OSG writer's osg::Uniform
-elements (the same values, flattened), the glTF writer's extension fields (``gltf_fields``)
-and the glTF reader's read-back (``read_gltf_fields``). A new parameter is one row here (and
-its uniform in surfmaps.material.plan's lists of what each method reads).
+``RANGES``: the type and range of every numeric key of a material or scene file (TOML key, or
+``lights.KEY`` / ``camera.KEY`` / ``meshes.KEY`` for a scene's), the one place a range is
+written. The TOML loader (surfmaps.material.records), the glTF writer (``gltf_fields``) and
+the glTF and OSG readers (``read_gltf_fields``) all check values with it, and every range is
+bounded, so that no value can make the work unbounded (``budget_elevation_deg`` 1e-300 made
+``method = "auto"`` trace rays of 10^300 texels).
 
-It sits just above surfmaps.material.records, below the input readers, so the baked-asset reader can
-use it; surfmaps.material.plan re-exports it with the rest of the shader contract.
+``PARAMETERS``: each uniform a material's values feed, the Material field it comes from and its
+key in the glTF ``SURFMAPS_parallax`` extension (docs/gltf-extension.md); its GLSL type is its
+field's kind in ``RANGES``. Every reader and writer of material parameters goes through it: the
+preview renderer's uniform values (``uniform_values``, ``light_uniform_values``), the OSG
+writer's osg::Uniform elements (the same values, flattened), the glTF writer's extension
+fields (``gltf_fields``) and the glTF reader's read-back (``read_gltf_fields``). A new parameter
+is one row in each table (and its uniform in surfmaps.material.plan's lists of what each method
+reads).
+
+It sits below surfmaps.material.records (whose loader reads ``RANGES``), so it imports nothing
+of the records: a material is read by attribute name.
 """
 
 from __future__ import annotations
@@ -18,10 +26,130 @@ import math
 from dataclasses import dataclass
 
 from surfmaps.errors import InputError
-from surfmaps.material.records import MAX_STEPS_BOUND, Material
 
 #: Name of the glTF material/primitive extension that carries the parallax data.
 EXTENSION = "SURFMAPS_parallax"
+
+#: Upper bound of every step or iteration count (the shaders' compile-time loop bound).
+MAX_STEPS_BOUND = 256
+#: Most binary-search steps of relief (docs/materials.md).
+MAX_REFINEMENT_STEPS = 32
+#: Deepest relief, in UV units (10 texture widths): deeper than any surface a parallax method
+#: can show, and it bounds the texels a view ray crosses, Λ = scale · N · cot(elevation).
+MAX_SCALE = 10.0
+#: Lowest elevation an error budget can be stated at (degrees): the study's lowest view
+#: (surfmaps.select.measure.ELEVATIONS_DEG). Λ grows as cot(elevation): at 1e-300° it is
+#: 10^302 texels and the measurement never ends.
+MIN_BUDGET_ELEVATION_DEG = 1.0
+#: Bound of world coordinates and of every other magnitude without a natural limit (light
+#: and camera positions, translations, depths): far beyond any scene, well inside float32.
+COORDINATE_BOUND = 1e6
+
+
+@dataclass(frozen=True)
+class Range:
+    """The type and range of one value: kind "int", "float" or "vec3" (three floats, each in
+    the range); low/high: the bounds, open at that end when ``low_open``/``high_open``."""
+
+    kind: str
+    low: float
+    high: float
+    low_open: bool = False
+    high_open: bool = False
+
+    def text(self) -> str:
+        """The range as the docs write it: ``an integer in 1..256``, ``a number in (0, 90)``,
+        ``3 numbers in [0, 1]``."""
+        if self.kind == "int":
+            return f"an integer in {int(self.low)}..{int(self.high)}"
+        interval = (f"{'(' if self.low_open else '['}{_bound(self.low)}, {_bound(self.high)}"
+                    f"{')' if self.high_open else ']'}")
+        return f"3 numbers in {interval}" if self.kind == "vec3" else f"a number in {interval}"
+
+    def contains(self, value: float) -> bool:
+        """Whether the finite number ``value`` lies in the range."""
+        low_fails = value <= self.low if self.low_open else value < self.low
+        high_fails = value >= self.high if self.high_open else value > self.high
+        return not (low_fails or high_fails)
+
+    def check(self, value):
+        """``value`` as the range's type (int, float, or a tuple of 3 floats) when it is of
+        that type, finite and in range; else ValueError ``must be <text>, not <value>``."""
+        items = value if self.kind == "vec3" else [value]
+        if self.kind == "vec3" and not (isinstance(value, (list, tuple)) and len(value) == 3):
+            items = None
+        numbers = [_finite(item) for item in items or [None]]
+        if any(n is None or not self.contains(n) or (self.kind == "int" and not n.is_integer())
+               for n in numbers):
+            raise ValueError(f"must be {self.text()}, not {_shown(value)}")
+        if self.kind == "int":
+            return int(numbers[0])
+        return tuple(numbers) if self.kind == "vec3" else numbers[0]
+
+
+def _bound(x: float) -> str:
+    """A bound as the docs write it: 10, 0.5, 1e6, -1e6."""
+    return f"{x:g}".replace("e+0", "e").replace("e+", "e").replace("e-0", "e-")
+
+
+def _finite(value) -> float | None:
+    """``value`` as a finite float, or None for a boolean, a non-number, NaN, ±inf or an
+    integer too large for a float."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return None
+    try:
+        number = float(value)
+    except OverflowError:
+        return None
+    return number if math.isfinite(number) else None
+
+
+def _steps(low: int = 1) -> Range:
+    return Range("int", low, MAX_STEPS_BOUND)
+
+
+_COLOUR = Range("vec3", 0.0, 1.0)
+_LIGHT_COLOUR = Range("vec3", 0.0, 1000.0)
+_POINT = Range("vec3", -COORDINATE_BOUND, COORDINATE_BOUND)
+_ATTENUATION = Range("float", 0.0, COORDINATE_BOUND)
+
+#: Every numeric key of a material or scene file -> its type and range (docs/materials.md).
+RANGES = {
+    "scale": Range("float", 0.0, MAX_SCALE),
+    "depth": Range("float", 0.0, COORDINATE_BOUND),
+    "texture_size": Range("float", 0.0, COORDINATE_BOUND, low_open=True),
+    "bias": Range("float", -MAX_SCALE, MAX_SCALE),
+    "iterations": _steps(),
+    "min_steps": _steps(),
+    "max_steps": _steps(),
+    "refinement_steps": Range("int", 0, MAX_REFINEMENT_STEPS),
+    # each bisection halves the bracket: the count stays ≤ refinement_steps at any tolerance
+    "refinement_tolerance_texels": Range("float", 0.0, 1e4, low_open=True),
+    "shadow_steps": _steps(),
+    "shadow_radius_deg": Range("float", 0.0, 90.0, low_open=True, high_open=True),
+    "bits_tolerance_deg": Range("float", 0.0, 90.0, low_open=True),
+    "shininess": Range("float", 0.0, 10000.0, low_open=True),
+    "ambient": _COLOUR,
+    "diffuse": _COLOUR,
+    "specular": _COLOUR,
+    "error_budget": Range("float", 0.0, 1e4, low_open=True),
+    "budget_elevation_deg": Range("float", MIN_BUDGET_ELEVATION_DEG, 90.0),
+    "lights.position": _POINT,
+    "lights.ambient": _LIGHT_COLOUR,
+    "lights.diffuse": _LIGHT_COLOUR,
+    "lights.specular": _LIGHT_COLOUR,
+    "lights.constant_attenuation": _ATTENUATION,
+    "lights.linear_attenuation": _ATTENUATION,
+    "lights.quadratic_attenuation": _ATTENUATION,
+    "camera.position": _POINT,
+    "camera.target": _POINT,
+    "camera.up": _POINT,
+    "camera.fov_deg": Range("float", 0.0, 179.0, low_open=True),
+    "meshes.translation": _POINT,
+    # each component: of a quaternion [x, y, z, w], Euler degrees [x, y, z], or a scale
+    "meshes.rotation": Range("float", -COORDINATE_BOUND, COORDINATE_BOUND),
+    "meshes.scale": Range("float", -COORDINATE_BOUND, COORDINATE_BOUND),
+}
 
 
 @dataclass(frozen=True)
@@ -29,57 +157,36 @@ class Parameter:
     """One material parameter a shader reads.
 
     uniform: GLSL uniform name; field: Material attribute holding the value (``effective_bias``
-    for the bias: None in a material means −scale/2); glsl: GLSL type ("float", "int",
-    "vec3"); gltf: key in the SURFMAPS_parallax object ("shadows.steps" = key of a nested
-    object), None when the extension does not carry it; stored: the Material field a read-back
-    sets (the field itself unless given); low/high: the documented range of the value
-    (docs/gltf-extension.md; the same bounds the material loader enforces), open at that end
-    when ``low_open``/``high_open``; None = unbounded (every value must still be finite)."""
+    for the bias: None in a material means −scale/2); gltf: key in the SURFMAPS_parallax
+    object ("shadows.steps" = key of a nested object), None when the extension does not carry
+    it; stored: the Material field a read-back sets and the key of its range in ``RANGES``
+    (the field itself unless given)."""
 
     uniform: str
     field: str
-    glsl: str
     gltf: str | None = None
     stored: str | None = None
-    low: float | None = None
-    high: float | None = None
-    low_open: bool = False
-    high_open: bool = False
-
-    def range_text(self) -> str:
-        """The range as the docs write it, e.g. ``an integer in 1..256``, ``a number > 0``."""
-        kind = "an integer" if self.glsl == "int" else "a number"
-        if self.glsl == "int" and self.low is not None and self.high is not None:
-            return f"{kind} in {int(self.low)}..{int(self.high)}"
-        if self.low is not None and self.high is not None:
-            return (f"{kind} in {'(' if self.low_open else '['}{self.low:g}, {self.high:g}"
-                    f"{')' if self.high_open else ']'}")
-        if self.low is not None:
-            return f"{kind} {'>' if self.low_open else '≥'} {self.low:g}"
-        return f"a finite {kind[2:] if kind.startswith('a ') else kind[3:]}"
-
-    def check(self, value) -> int | float:
-        """``value`` as the parameter's type when it is of that type and in range; else
-        ValueError with the expected range (``range_text``)."""
-        is_number = isinstance(value, (int, float)) and not isinstance(value, bool)
-        if self.glsl == "int":
-            is_number = is_number and float(value).is_integer()
-        if not is_number or not math.isfinite(value):
-            raise ValueError(f"must be {self.range_text()}, not {_shown(value)}")
-        value = int(value) if self.glsl == "int" else float(value)
-        low_fails = self.low is not None and (value <= self.low if self.low_open
-                                              else value < self.low)
-        high_fails = self.high is not None and (value >= self.high if self.high_open
-                                                else value > self.high)
-        if low_fails or high_fails:
-            raise ValueError(f"must be {self.range_text()}, not {_shown(value)}")
-        return value
 
     @property
     def target(self) -> str:
         return self.stored or self.field
 
-    def value(self, material: Material):
+    @property
+    def range(self) -> Range:
+        """The value's type and range (``RANGES``)."""
+        return RANGES[self.target]
+
+    @property
+    def glsl(self) -> str:
+        """The uniform's GLSL type: "int", "float" or "vec3" (its range's kind)."""
+        return self.range.kind
+
+    def check(self, value) -> int | float:
+        """``value`` as the parameter's type when it is of that type and in range; else
+        ValueError with the expected range (``Range.check``)."""
+        return self.range.check(value)
+
+    def value(self, material):
         """The value as the renderer sets it: tuple for vec3, int or float for scalars."""
         raw = getattr(material, self.field)
         if self.glsl == "vec3":
@@ -87,29 +194,22 @@ class Parameter:
         return int(raw) if self.glsl == "int" else float(raw)
 
 
-#: Most binary-search steps of relief (the material loader's bound, docs/materials.md).
-MAX_REFINEMENT_STEPS = 32
-
 #: Every material parameter, in the order the glTF extension lists its fields.
 PARAMETERS = (
-    Parameter("u_ambient", "ambient", "vec3"),
-    Parameter("u_diffuse", "diffuse", "vec3"),
-    Parameter("u_specular", "specular", "vec3"),
-    Parameter("u_shininess", "shininess", "float"),
-    Parameter("u_scale", "scale", "float", gltf="scale", low=0.0),
-    Parameter("u_bias", "effective_bias", "float", gltf="bias", stored="bias"),
-    Parameter("u_iterations", "iterations", "int", gltf="iterations", low=1,
-              high=MAX_STEPS_BOUND),
-    Parameter("u_min_steps", "min_steps", "int", gltf="minSteps", low=1, high=MAX_STEPS_BOUND),
-    Parameter("u_max_steps", "max_steps", "int", gltf="maxSteps", low=1, high=MAX_STEPS_BOUND),
-    Parameter("u_refinement_steps", "refinement_steps", "int", gltf="refinementSteps", low=0,
-              high=MAX_REFINEMENT_STEPS),
-    Parameter("u_refinement_tolerance", "refinement_tolerance_texels", "float",
-              gltf="refinementToleranceTexels", low=0.0, low_open=True),
-    Parameter("u_shadow_steps", "shadow_steps", "int", gltf="shadows.steps", low=1,
-              high=MAX_STEPS_BOUND),
-    Parameter("u_shadow_radius", "shadow_radius_deg", "float", gltf="shadows.radiusDeg",
-              low=0.0, high=90.0, low_open=True, high_open=True),
+    Parameter("u_ambient", "ambient"),
+    Parameter("u_diffuse", "diffuse"),
+    Parameter("u_specular", "specular"),
+    Parameter("u_shininess", "shininess"),
+    Parameter("u_scale", "scale", gltf="scale"),
+    Parameter("u_bias", "effective_bias", gltf="bias", stored="bias"),
+    Parameter("u_iterations", "iterations", gltf="iterations"),
+    Parameter("u_min_steps", "min_steps", gltf="minSteps"),
+    Parameter("u_max_steps", "max_steps", gltf="maxSteps"),
+    Parameter("u_refinement_steps", "refinement_steps", gltf="refinementSteps"),
+    Parameter("u_refinement_tolerance", "refinement_tolerance_texels",
+              gltf="refinementToleranceTexels"),
+    Parameter("u_shadow_steps", "shadow_steps", gltf="shadows.steps"),
+    Parameter("u_shadow_radius", "shadow_radius_deg", gltf="shadows.radiusDeg"),
 )
 BY_UNIFORM = {p.uniform: p for p in PARAMETERS}
 
@@ -124,7 +224,7 @@ LIGHT_UNIFORMS = {
 }
 
 
-def uniform_values(material: Material) -> dict:
+def uniform_values(material) -> dict:
     """uniform -> value of every material parameter (``Parameter.value``); the refinement
     tolerance only when the material sets one (None = exactly refinement_steps bisections)."""
     return {p.uniform: p.value(material) for p in PARAMETERS
@@ -136,7 +236,7 @@ def light_uniform_values(lights) -> dict:
     return {name: [tuple(get(light)) for light in lights] for name, get in LIGHT_UNIFORMS.items()}
 
 
-def gltf_fields(material: Material, uniforms) -> dict:
+def gltf_fields(material, uniforms) -> dict:
     """The SURFMAPS_parallax fields of ``material`` for a program reading ``uniforms``: each
     parameter with a glTF key whose uniform the program reads, in table order; "a.b" keys
     nest (``{"shadows": {"steps": 8}}``). A value outside its documented range (a material
@@ -158,12 +258,12 @@ def gltf_fields(material: Material, uniforms) -> dict:
 
 
 def _shown(value) -> str:
-    text = repr(value)
+    """The value in a message: as TOML and JSON write a boolean, else its repr, cut to 40."""
+    text = ("true" if value else "false") if isinstance(value, bool) else repr(value)
     return text if len(text) <= 40 else text[:40] + "…"
 
 
-def read_gltf_fields(fields: dict, material: Material, *, path=None,
-                     where: str = EXTENSION) -> Material:
+def read_gltf_fields(fields: dict, material, *, path=None, where: str = EXTENSION):
     """Set ``material``'s parameters from a SURFMAPS_parallax object (what ``gltf_fields``
     wrote; absent keys keep the material's defaults); a ``shadows`` object turns shadows on.
     Every value is checked against its documented range (``Parameter.check``;

@@ -26,7 +26,8 @@ from dataclasses import dataclass, field
 
 from surfmaps.errors import UsageError
 from surfmaps.material.surface import concrete_bits
-from surfmaps.material.records import (MARCHING_METHODS, MAX_LIGHTS, MAX_STEPS_BOUND,
+from surfmaps.material.parameters import MAX_STEPS_BOUND
+from surfmaps.material.records import (MARCHING_METHODS, MAX_LIGHTS,
                                        MAXMIP_ITERATIONS, METHOD_TABLE, METHODS,
                                        NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PYRAMID_METHODS,
                                        Material, Scene)

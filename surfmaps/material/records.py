@@ -31,6 +31,7 @@ from dataclasses import dataclass, field, fields
 
 from surfmaps.files import resources
 from surfmaps.mesh import scene_graph
+from surfmaps.material.parameters import MAX_STEPS_BOUND, RANGES
 from surfmaps.material.toml_table import _as_number, _read_toml, _Table, _type_name
 from surfmaps.errors import MaterialError
 from surfmaps.maps.normals import CONVENTIONS
@@ -103,8 +104,6 @@ MAX_LIGHTS = 8
 #: Half-angle (degrees) of maxmip's disc light (``shadow_radius_deg``), the study's soft-shadow
 #: truth's default (surfmaps.study.runner.StudyOptions.soft_radius_deg).
 DEFAULT_SHADOW_RADIUS_DEG = 5.0
-#: Upper bound of every step or iteration count (the shaders' compile-time loop bound).
-MAX_STEPS_BOUND = 256
 #: Compile-time cap of the maxmip traversal loop (docs/maxmip.md, "The traversal": its iteration budget). Each
 #: ray is allowed the iterations it can need, surfmaps.reference.maxmip.iteration_budget (about
 #: 2·(ℓx + ℓy) + 4·(W + H) cells, ℓ the texels crossed: a ray grazing a plateau cannot skip
@@ -288,35 +287,36 @@ def _material_from(table: _Table, default_name: str, base: Material | None = Non
         raise table.error("depth" if table.has("depth") else "texture_size",
                           "depth and texture_size go together")
     if table.has("depth"):
-        depth = table.number("depth", None, low=0.0)
-        size = table.number("texture_size", None, low=0.0, low_open=True)
+        depth = table.ranged("depth", None)
+        size = table.ranged("texture_size", None)
         scale = depth / size
+        try:
+            RANGES["scale"].check(scale)
+        except ValueError as error:
+            raise table.error("depth", f"depth / texture_size = scale {error}") from None
     else:
-        scale = table.number("scale", m.scale, low=0.0)
-    bias = table.number("bias", m.bias)
-    iterations = table.integer("iterations", m.iterations, 1, MAX_STEPS_BOUND)
-    min_steps = table.integer("min_steps", m.min_steps, 1, MAX_STEPS_BOUND)
-    max_steps = table.integer("max_steps", m.max_steps, 1, MAX_STEPS_BOUND)
+        scale = table.ranged("scale", m.scale)
+    bias = table.ranged("bias", m.bias)
+    iterations = table.ranged("iterations", m.iterations)
+    min_steps = table.ranged("min_steps", m.min_steps)
+    max_steps = table.ranged("max_steps", m.max_steps)
     if max_steps < min_steps:
         raise table.error("max_steps" if table.has("max_steps") else "min_steps",
                           f"must be ≥ min_steps (max_steps {max_steps} < min_steps {min_steps})"
                           if table.has("max_steps") else
                           f"must be ≤ max_steps (min_steps {min_steps} > max_steps {max_steps})")
-    refinement_steps = table.integer("refinement_steps", m.refinement_steps, 0, 32)
-    refinement_tolerance = table.number("refinement_tolerance_texels",
-                                        m.refinement_tolerance_texels, low=0.0, low_open=True)
+    refinement_steps = table.ranged("refinement_steps", m.refinement_steps)
+    refinement_tolerance = table.ranged("refinement_tolerance_texels",
+                                        m.refinement_tolerance_texels)
     if method != "relief":
         if table.has("refinement_tolerance_texels"):
             raise table.error("refinement_tolerance_texels",
                               f'goes with method = "relief" (its binary search), not {method!r}')
         refinement_tolerance = None  # a file's tolerance does not survive another method
     shadows = table.boolean("shadows", m.shadows)
-    shadow_steps = table.integer("shadow_steps", m.shadow_steps, 1, MAX_STEPS_BOUND)
-    shadow_radius = table.number("shadow_radius_deg", m.shadow_radius_deg, low=0.0,
-                                 low_open=True)
+    shadow_steps = table.ranged("shadow_steps", m.shadow_steps)
+    shadow_radius = table.ranged("shadow_radius_deg", m.shadow_radius_deg)
     if table.has("shadow_radius_deg"):
-        if shadow_radius >= 90.0:
-            raise table.error("shadow_radius_deg", f"must be < 90, not {shadow_radius}")
         if method != "maxmip" or not shadows:
             raise table.error("shadow_radius_deg",
                               f'goes with method = "maxmip" and shadows = true (its disc light), '
@@ -335,20 +335,18 @@ def _material_from(table: _Table, default_name: str, base: Material | None = Non
             table.integer("bits", m.bits, 8, 16)
         if bits not in (8, 16, AUTO_BITS):
             raise table.error("bits", f'must be 8 or 16, not {bits}')
-    bits_tolerance = table.number("bits_tolerance_deg", m.bits_tolerance_deg, low=0.0,
-                                  low_open=True, high=90.0)
+    bits_tolerance = table.ranged("bits_tolerance_deg", m.bits_tolerance_deg)
     if table.has("bits_tolerance_deg") and bits != AUTO_BITS:
         raise table.error("bits_tolerance_deg", f'goes with bits = "auto", not bits = {bits}')
     invert = table.boolean("invert", m.invert)
     normal_convention = table.string("normal_convention", m.normal_convention, CONVENTIONS)
-    shininess = table.number("shininess", m.shininess, low=0.0, low_open=True, high=10000.0)
-    colors = {key: table.vec3(key, getattr(m, key), low=0.0, high=1.0) for key in _COLOR_KEYS}
+    shininess = table.ranged("shininess", m.shininess)
+    colors = {key: table.ranged(key, getattr(m, key)) for key in _COLOR_KEYS}
     height_map = table.file("height_map") or m.height_map
     normal_map = table.file("normal_map") or m.normal_map
     base_color_map = table.file("base_color_map") or m.base_color_map
-    error_budget = table.number("error_budget", m.error_budget, low=0.0, low_open=True)
-    budget_elevation = table.number("budget_elevation_deg", m.budget_elevation_deg, low=0.0,
-                                    low_open=True, high=90.0)
+    error_budget = table.ranged("error_budget", m.error_budget)
+    budget_elevation = table.ranged("budget_elevation_deg", m.budget_elevation_deg)
     if method == AUTO and error_budget is None:
         raise table.error("error_budget" if not table.has("method") else "method",
                           'method = "auto" needs error_budget (the p95 UV error in texels '
@@ -461,7 +459,8 @@ def load_scene(path: str | os.PathLike, policy: resources.ResourcePolicy | None 
             raise table.error("material", f"names no material of this scene: {material!r} "
                                           f"(materials: {', '.join(materials)})")
         meshes.append(SceneMesh(source=source, material=material,
-                                translation=table.vec3("translation", (0.0, 0.0, 0.0)),
+                                translation=table.ranged("translation", (0.0, 0.0, 0.0),
+                                                         "meshes.translation"),
                                 name=table.string("name"), rotation=_rotation(table),
                                 scale=_scale(table)))
 
@@ -481,14 +480,7 @@ def load_scene(path: str | os.PathLike, policy: resources.ResourcePolicy | None 
 
 def _light_from(table: _Table) -> PointLight:
     d = PointLight()
-    values = {
-        "position": table.vec3("position", d.position),
-        "ambient": table.vec3("ambient", d.ambient, low=0.0),
-        "diffuse": table.vec3("diffuse", d.diffuse, low=0.0),
-        "specular": table.vec3("specular", d.specular, low=0.0),
-    }
-    for key in ("constant_attenuation", "linear_attenuation", "quadratic_attenuation"):
-        values[key] = table.number(key, getattr(d, key), low=0.0)
+    values = {key: table.ranged(key, getattr(d, key), f"lights.{key}") for key in _LIGHT_KEYS}
     if not any(values[k] > 0 for k in ("constant_attenuation", "linear_attenuation",
                                         "quadratic_attenuation")):
         raise table.error("constant_attenuation", "the three attenuation factors must not all "
@@ -498,10 +490,8 @@ def _light_from(table: _Table) -> PointLight:
 
 def _camera_from(table: _Table) -> Camera:
     d = Camera()
-    camera = Camera(position=table.vec3("position", d.position),
-                    target=table.vec3("target", d.target), up=table.vec3("up", d.up),
-                    fov_deg=table.number("fov_deg", d.fov_deg, low=0.0, low_open=True,
-                                         high=179.0))
+    camera = Camera(**{key: table.ranged(key, getattr(d, key), f"camera.{key}")
+                       for key in _CAMERA_KEYS})
     if camera.position == camera.target:
         raise table.error("target", "must differ from position")
     if not any(camera.up):
@@ -523,7 +513,7 @@ def as_dict(record) -> dict:
 def _rotation(table: _Table) -> tuple[float, float, float, float]:
     """A mesh's ``rotation``: 4 numbers = quaternion [x, y, z, w] (normalised; not zero),
     3 numbers = Euler degrees [x, y, z] about the fixed X, then Y, then Z axes."""
-    numbers = table.numbers("rotation", (3, 4))
+    numbers = table.numbers("rotation", (3, 4), RANGES["meshes.rotation"])
     if numbers is None:
         return (0.0, 0.0, 0.0, 1.0)
     if len(numbers) == 3:
@@ -539,9 +529,9 @@ def _rotation(table: _Table) -> tuple[float, float, float, float]:
 def _scale(table: _Table) -> tuple[float, float, float]:
     """A mesh's ``scale``: one number (uniform) or three, each non-zero."""
     if table.has("scale") and _as_number(table.data["scale"]) is not None:
-        value = (table.number("scale", 1.0),) * 3
+        value = (table.ranged("scale", 1.0, "meshes.scale"),) * 3
     else:
-        value = tuple(table.numbers("scale", (3,)) or (1.0, 1.0, 1.0))
+        value = tuple(table.numbers("scale", (3,), RANGES["meshes.scale"]) or (1.0, 1.0, 1.0))
     if any(v == 0 for v in value):
         raise table.error("scale", f"must be non-zero on every axis, not {list(value)}")
     return tuple(float(v) for v in value)

@@ -8,12 +8,12 @@ error (a MaterialError "FILE: KEY.PATH: problem"). ``_read_toml`` and ``_Table``
 from __future__ import annotations
 
 import difflib
-import math
 import os
 import tomllib
 
 from surfmaps.files import resources
 from surfmaps.errors import MaterialError
+from surfmaps.material.parameters import RANGES
 
 class _Table:
     """A TOML table being read: typed getters that name the file and key path on error."""
@@ -63,47 +63,30 @@ class _Table:
             raise self.error(key, f"must be in {low}..{high}, not {value}")
         return value
 
-    def number(self, key: str, default, *, low=None, high=None, low_open=False):
+    def ranged(self, key: str, default, range_key: str | None = None):
+        """The value of ``key`` (``default`` when absent) checked against its type and range in
+        the one table, ``surfmaps.material.parameters.RANGES[range_key or key]``: an int, a
+        float or a tuple of 3 floats; else "KEY: must be <range>, not <value>"."""
         if key not in self.data:
             return default
-        value = _as_number(self.data[key])
-        if value is None:
-            raise self.error(key, f"must be a number, not {_type_name(self.data[key])}")
-        if not math.isfinite(value):
-            raise self.error(key, "must be finite")
-        if low is not None and (value <= low if low_open else value < low):
-            raise self.error(key, f"must be {'>' if low_open else '≥'} {low}, not {value}")
-        if high is not None and value > high:
-            raise self.error(key, f"must be ≤ {high}, not {value}")
-        return value
+        try:
+            return RANGES[range_key or key].check(self.data[key])
+        except ValueError as error:
+            raise self.error(key, str(error)) from None
 
-    def vec3(self, key: str, default, *, low=None, high=None):
-        if key not in self.data:
-            return default
-        value = self.data[key]
-        numbers = [_as_number(v) for v in value] if isinstance(value, list) else None
-        if numbers is None or len(numbers) != 3 or any(n is None for n in numbers):
-            raise self.error(key, f"must be a list of 3 numbers, not {_describe(value)}")
-        if not all(math.isfinite(n) for n in numbers):
-            raise self.error(key, "must be finite")
-        for n in numbers:
-            if (low is not None and n < low) or (high is not None and n > high):
-                bounds = f"in [{low}, {high}]" if high is not None else f"≥ {low}"
-                raise self.error(key, f"components must be {bounds}, not {value}")
-        return tuple(numbers)
-
-    def numbers(self, key: str, counts: tuple[int, ...]):
-        """A list of finite numbers of one of the lengths ``counts``, or None when absent."""
+    def numbers(self, key: str, counts: tuple[int, ...], each):
+        """A list of numbers of one of the lengths ``counts``, each in the Range ``each`` (of
+        surfmaps.material.parameters.RANGES), or None when absent."""
         if key not in self.data:
             return None
         value = self.data[key]
-        numbers = [_as_number(v) for v in value] if isinstance(value, list) else None
-        if numbers is None or len(numbers) not in counts or any(n is None for n in numbers):
+        if not isinstance(value, list) or len(value) not in counts:
             raise self.error(key, f"must be a list of {' or '.join(map(str, counts))} numbers, "
                                   f"not {_describe(value)}")
-        if not all(math.isfinite(n) for n in numbers):
-            raise self.error(key, "must be finite")
-        return numbers
+        try:
+            return [each.check(v) for v in value]
+        except ValueError as error:
+            raise self.error(key, f"each of its numbers {error}") from None
 
     def file(self, key: str) -> str | None:
         """The regular file a path value names, through the resource policy (surfmaps.files.resources:

@@ -11,10 +11,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from surfmaps.material.parameters import MAX_STEPS_BOUND
+
 #: Smallest V.z (and L.z) divided by: 1e-3, about 0.057° of elevation.
 MIN_VZ = 1e-3
-#: Compile-time bound of every loop (surfmaps.material.records.MAX_STEPS_BOUND).
-MAX_STEPS_BOUND = 256
 #: Channel of the surface map holding the height (RGB = encoded normal).
 HEIGHT = 3
 
