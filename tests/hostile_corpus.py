@@ -221,6 +221,14 @@ def build_cases(base: Path) -> list[Case]:
     cases.append(Case("bake/png-named-as-toml", ["bake", "image.toml", "-o", "out/image",
                                                  "--no-validate"], outputs=["out/image"]))
 
+    # A numeric key without a bound (item 8): auto at 1e-300° traced rays of 10^302 texels.
+    height_png(root / "auto_height.png")
+    (root / "auto_tiny.toml").write_text('method = "auto"\nheight_map = "auto_height.png"\n'
+                                         'error_budget = 1\nbudget_elevation_deg = 1e-300\n')
+    cases.append(Case("bake/auto-elevation-1e-300", ["bake", "auto_tiny.toml", "--mesh", "quad",
+                                                     "-o", "out/auto_tiny", "--no-validate"],
+                      outputs=["out/auto_tiny"]))
+
     def short_stride(document):
         document["bufferViews"][0]["byteStride"] = 4
 
