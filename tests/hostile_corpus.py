@@ -127,6 +127,13 @@ def height_png(path: Path, size: int = 16) -> None:
     path.write_bytes(_png_bytes(size, size, b"".join(b"\x00" + r.tobytes() for r in ramp)))
 
 
+def zero_packed_png(path: Path) -> None:
+    """An 8x8 8-bit RGBA PNG of zeros: a 'packed map' whose RGB decodes to (−1, −1, −1)."""
+    from surfmaps.files import images
+
+    images.write_image(path, np.zeros((8, 8, 4), np.float32), bits=8)
+
+
 def float_exr(path: Path, values: np.ndarray) -> None:
     from surfmaps.files import images
 
@@ -228,6 +235,23 @@ def build_cases(base: Path) -> list[Case]:
     cases.append(Case("bake/auto-elevation-1e-300", ["bake", "auto_tiny.toml", "--mesh", "quad",
                                                      "-o", "out/auto_tiny", "--no-validate"],
                       outputs=["out/auto_tiny"]))
+
+    # The scene graph read outside the strict reader (item 7), click's three-line usage
+    # errors (item 9), an all-zero packed map unpacked into normals of length √3 (item 11).
+    triangle_gltf(root / "scene_string.gltf", mutate=lambda d: d.update(scene="0"))
+    triangle_gltf(root / "zero_matrix.gltf",
+                  mutate=lambda d: d["nodes"][0].update(matrix=[0] * 16))
+    for label in ("scene_string", "zero_matrix"):
+        cases.append(Case(f"preview/{label}", ["preview", f"{label}.gltf", "-o",
+                                                f"out/{label}.png"], exit_codes=(1, 3),
+                          outputs=[f"out/{label}.png"]))
+    for option, value in (("--max-pixels", "0"), ("--png-level", "99")):
+        cases.append(Case(f"normal/option{option}-{value}", ["normal", "ramp_height.png", "-o",
+                                                            "out/option.png", option, value],
+                          exit_codes=(2,), outputs=["out/option.png"]))
+    zero_packed_png(root / "zero_packed.png")
+    cases.append(Case("unpack/rgb-zero", ["unpack", "zero_packed.png", "-o", "out/unpacked"],
+                      outputs=["out/unpacked"]))
 
     def short_stride(document):
         document["bufferViews"][0]["byteStride"] = 4
