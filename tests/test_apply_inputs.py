@@ -21,6 +21,7 @@ from surfmaps.cli.main import cli
 from surfmaps.errors import UsageError
 from surfmaps.files import resources
 from surfmaps.gltf import attributes, document as gltf_document
+from surfmaps.mesh import gltf_tangents
 from surfmaps.material.records import load_material
 
 
@@ -100,12 +101,23 @@ def test_primitives_without_the_uv_set_keep_their_material_as_it_was(tmp_path):
     assert not (tmp_path / "bare.gltf").exists()
 
 
-def test_skipped_tangents_are_one_warning_per_reason():
+def test_skipped_primitives_are_one_line_per_reason(tmp_path):
     labels = [f"meshes[{i}].primitives[0]" for i in range(34)]
-    assert apply.labelled(labels[:1]) == labels[0]
-    assert apply.labelled(labels) == ("34 primitives (meshes[0].primitives[0], "
-                                      "meshes[1].primitives[0], meshes[2].primitives[0] and 31 "
-                                      "more)")
+    assert gltf_tangents.labelled(labels[:1]) == labels[0]
+    assert gltf_tangents.labelled(labels) == ("34 primitives (meshes[0].primitives[0], "
+                                              "meshes[1].primitives[0], meshes[2].primitives[0] "
+                                              "and 31 more)")
+    # the tangents command on a model of 34 primitives without UVs printed 34 such lines
+    positions, normals, _uvs, indices = gf.grid(1)
+    doc, blob = gf.build([{"attributes": {"POSITION": positions, "NORMAL": normals},
+                           "indices": indices} for _ in range(34)])
+    model = gf.write_gltf(tmp_path, "bare.gltf", doc, blob)
+    result = CliRunner().invoke(cli, ["tangents", str(model), "--all", "-o",
+                                      str(tmp_path / "out.gltf")])
+    assert result.exit_code == 0, result.stderr
+    skipped = [line for line in result.stderr.splitlines() if ": skipped (" in line]
+    assert len(skipped) == 1 and skipped[0].startswith("34 primitives (meshes[0].primitives[0], "
+                                                       "meshes[0].primitives[1], "), skipped
 
 
 def _textured(folder, mutate):

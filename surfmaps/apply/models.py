@@ -112,15 +112,6 @@ def _add_uv_bounds(doc, materials: set[int]) -> None:
         prim["extras"] = extras
 
 
-def labelled(labels: list[str], shown: int = 3) -> str:
-    """Primitive labels as one short phrase: the label itself for one, else ``N primitives
-    (a, b, c and K more)`` (a warning per group, not per primitive)."""
-    if len(labels) == 1:
-        return labels[0]
-    more = f" and {len(labels) - shown} more" if len(labels) > shown else ""
-    return f"{len(labels)} primitives ({', '.join(labels[:shown])}{more})"
-
-
 def _split_off_primitives_without_uvs(doc, materials: set[int], warnings: list[str]) -> None:
     """Primitives of the ``materials`` being applied that have no TEXCOORD_0 (the UV set the
     applied normal and height textures are read with; a textured material on such a primitive
@@ -145,8 +136,9 @@ def _split_off_primitives_without_uvs(doc, materials: set[int], warnings: list[s
         kept = len(doc.json["materials"]) - 1
         for _label, prim in members:
             prim["material"] = kept
-        warnings.append(f"{labelled([label for label, _ in members])}: no TEXCOORD_0, so not "
-                        f"given {name!r}: it stays as it was there (a copy, materials[{kept}])")
+        labels = gltf_tangents.labelled([label for label, _ in members])
+        warnings.append(f"{labels}: no TEXCOORD_0, so not given {name!r}: it stays as it was "
+                        f"there (a copy, materials[{kept}])")
 
 
 def _png_bytes(texels) -> bytes:
@@ -251,12 +243,9 @@ def prepare(model: str | os.PathLike, assignments: dict[str, Material], *,
     _add_uv_bounds(doc, {i for i, (_k, m) in chosen.items() if m.silhouettes})
     start = time.perf_counter()
     result.tangents = gltf_tangents.add_tangents(doc, materials=set(chosen))
-    skipped: dict[str, list[str]] = {}
-    for report in result.tangents:
-        if report.status == "skipped" and report.reason != "not a material asked for":
-            skipped.setdefault(report.reason, []).append(report.label)
-    result.warnings += [f"{labelled(labels)}: no tangents: {reason}"
-                        for reason, labels in skipped.items()]
+    result.warnings += [f"{labels}: no tangents: {reason}" for labels, reason in
+                        gltf_tangents.skipped_by_reason(result.tangents,
+                                                        ignore=("not a material asked for",))]
     result.seconds["tangents"] = time.perf_counter() - start
     result.seconds["prepare"] = time.perf_counter() - started
     return PreparedModel(doc=doc, result=result)

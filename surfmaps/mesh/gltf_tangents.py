@@ -42,6 +42,26 @@ from surfmaps.mesh.meshes import Mesh
 TRIANGLE_MODES = (4, 5, 6)
 
 
+def labelled(labels: list[str], shown: int = 3) -> str:
+    """Primitive labels as one short phrase: the label itself for one, else ``N primitives
+    (a, b, c and K more)`` (one line per group, not per primitive)."""
+    if len(labels) == 1:
+        return labels[0]
+    more = f" and {len(labels) - shown} more" if len(labels) > shown else ""
+    return f"{len(labels)} primitives ({', '.join(labels[:shown])}{more})"
+
+
+def skipped_by_reason(results, *, ignore: tuple[str, ...] = ()) -> list[tuple[str, str]]:
+    """(``labelled`` primitives, reason) per distinct reason a primitive of ``results``
+    (PrimitiveTangents) was skipped for, in first-seen order; reasons in ``ignore`` left out.
+    A model of 34 primitives without UVs is one line, not 34."""
+    groups: dict[str, list[str]] = {}
+    for result in results:
+        if result.status == "skipped" and result.reason not in ignore:
+            groups.setdefault(result.reason, []).append(result.label)
+    return [(labelled(labels), reason) for reason, labels in groups.items()]
+
+
 @dataclass
 class PrimitiveTangents:
     """What happened to one primitive. status: "computed" (TANGENT added), "replaced" (authored

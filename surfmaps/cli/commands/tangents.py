@@ -60,9 +60,12 @@ def command(mesh, output, mode, all_primitives, overwrite, root, allow_outside_r
                                              overwrite=overwrite)
         gltf_save.save(document, output)
         for result in results:
-            log(result.summary(), quiet=silent)
+            if result.status != "skipped":
+                log(result.summary(), quiet=silent)
             for note in result.notes:
                 log(f"  note: {note}", quiet=silent)
+        for labels, reason in gltf_tangents.skipped_by_reason(results):
+            log(f"{labels}: skipped ({reason})", quiet=silent)
         if any("no normal texture" in r.reason for r in results):
             log("  (--all gives TANGENT to primitives without a normal texture)", quiet=silent)
         if not any(r.status in ("computed", "replaced") for r in results):
