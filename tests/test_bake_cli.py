@@ -186,6 +186,11 @@ def test_default_bake_output_is_one_line_per_material(tmp_path):
     verbose = surfmaps("bake", SAMPLES / "scenes" / "sample.toml", "-o", tmp_path / "v",
                        "--no-validate", "-v")
     assert "left out (gltf) bump_chart: height channel" in verbose.stderr
+    # -v adds the details to the summary lines; it dropped them (issue 21, item 23)
+    detailed = verbose.stderr.splitlines()
+    assert [line.split(";")[0] for line in detailed[:len(names)]] == \
+        [line.split(";")[0] for line in lines[:len(names)]]
+    assert "(listed below)" in verbose.stderr and "-v lists them" not in verbose.stderr
     quiet = surfmaps("bake", SAMPLES / "scenes" / "sample.toml", "-o", tmp_path / "q",
                      "--no-validate", "-q")
     assert quiet.stderr == ""

@@ -57,19 +57,18 @@ def command(source, output, formats, mesh, no_validate, previews, verbose, root,
     quiet = quiet or as_json
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet)
+    for summary in result.material_summaries():
+        log(_summary_line(summary, verbose), quiet=quiet)
     if verbose:
         _log_details(result, quiet)
-    else:
-        for summary in result.material_summaries():
-            log(_summary_line(summary), quiet=quiet)
     log(f"{source} → {', '.join(result.outputs)} (+{len(result.textures)} textures)", quiet=quiet)
     emit(result, as_json=as_json,
          human="\n".join(result.outputs + result.textures), quiet=quiet)
 
 
-def _summary_line(summary: dict) -> str:
+def _summary_line(summary: dict, verbose: bool = False) -> str:
     """One line per material: method, textures with their depth and what the other depth would
-    cost, validation, how many items were left out."""
+    cost, validation, how many items were left out (listed below it with ``verbose``)."""
     parts = [f"{summary['name']}: {summary['method']}"]
     if summary["auto"]:
         parts[0] += f" (auto: p95 ≤ {summary['auto']['error_texels']:.3g} texels)"
@@ -89,7 +88,8 @@ def _summary_line(summary: dict) -> str:
     if summary["validated"] is not None:
         parts.append("validated" if summary["validated"] else "validation FAILED")
     if summary["left_out"]:
-        parts.append(f"{summary['left_out']} items left out (-v lists them)")
+        parts.append(f"{summary['left_out']} items left out "
+                     f"({'listed below' if verbose else '-v lists them'})")
     return "; ".join(parts)
 
 
