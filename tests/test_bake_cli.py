@@ -169,6 +169,11 @@ def test_bake_writes_previews_and_validation_report_next_to_the_asset(tmp_path):
     assert report and all(entry["passed"] for entry in report.values())
     previews = sorted((tmp_path / "out" / "previews").glob("*.png"))
     assert len(previews) >= len(report)
+    # pictures to look at, at the preview's size, not the 128² views validation compares
+    from surfmaps.files import images
+    from surfmaps.render.preview import PICTURE_SIZE
+
+    assert all(images.read_image(p).pixels.shape[1::-1] == PICTURE_SIZE for p in previews)
 
 
 def test_default_bake_output_is_one_line_per_material(tmp_path):

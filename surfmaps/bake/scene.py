@@ -31,6 +31,7 @@ from surfmaps.errors import RenderUnavailableError, UsageError
 from surfmaps.material.inputs import load_bake_input  # noqa: F401  (re-exported: the bake's input)
 from surfmaps.material.records import AUTO, AUTO_BITS, PRIMITIVES, Material, Scene, SceneMesh
 from surfmaps.mesh.meshes import Mesh
+from surfmaps.render import preview
 from surfmaps.select import budget
 from surfmaps.material.surface import resolve_material_bits, supplied_normal_warning
 
@@ -363,7 +364,8 @@ def _validate_materials(scene: Scene, scene_plan, pixels: dict, result: BakeResu
         try:
             report = validate_module.validate_material(scene.materials[name], surface,
                                                        base_color_map=base,
-                                                       keep_images=keep_images)
+                                                       keep_images=keep_images,
+                                                       picture_size=preview.PICTURE_SIZE)
         except RenderUnavailableError as error:
             result.warnings.append(f"validation skipped (no OpenGL): {error}")
             return reports

@@ -349,7 +349,7 @@ def load_scene_asset(scene, *, surface_maps: dict | None = None) -> Asset:
 
 
 def render_asset(asset: Asset, *, view: tuple[float, float] | None = None, lights=None,
-                 size=(512, 512), frames: int = 1, mipmaps: bool = True, ctx=None
+                 size=preview.PICTURE_SIZE, frames: int = 1, mipmaps: bool = True, ctx=None
                  ) -> tuple[preview.RenderResult, Camera]:
     """Render every part of ``asset`` in one picture; returns (RenderResult, the camera used).
 

@@ -44,6 +44,9 @@ from surfmaps.material.surface import (
 #: Clear colour of colour renders (alpha 0 = not covered) and of study renders (fetches -1).
 BACKGROUND = (0.0, 0.0, 0.0, 0.0)
 STUDY_BACKGROUND = (0.0, 0.0, 0.0, -1.0)
+#: Size (width, height) of a picture for people to look at: ``surfmaps preview``'s default and
+#: the bake's ``previews/`` (its validation compares smaller views, validate.DEFAULT_SIZE).
+PICTURE_SIZE = (512, 512)
 
 
 @dataclass
@@ -365,7 +368,7 @@ def render(mesh: Mesh, material: Material, lights=None, camera: Camera | None = 
             resource.release()
 
 
-def render_scene(scene, camera: Camera | None = None, *, lights=None, size=(512, 512),
+def render_scene(scene, camera: Camera | None = None, *, lights=None, size=PICTURE_SIZE,
                  frames: int = 1, mipmaps: bool = True, surface_maps: dict | None = None,
                  ctx=None) -> RenderResult:
     """Render every mesh of a ``surfmaps.material.records.Scene`` with its material in one picture.
@@ -411,7 +414,7 @@ def render_scene(scene, camera: Camera | None = None, *, lights=None, size=(512,
             resource.release()
 
 
-def render_parts(parts, camera: Camera, lights, *, size=(512, 512), frames: int = 1,
+def render_parts(parts, camera: Camera, lights, *, size=PICTURE_SIZE, frames: int = 1,
                  mipmaps: bool = True, study: bool = False, ctx=None) -> RenderResult:
     """Render several meshes in one picture, each with its own material, model matrix and maps.
 

@@ -224,14 +224,18 @@ def convergence(gpu_flag, gpu_covered, reference_flag, tolerances: Tolerances,
 def validate_material(material: Material, surface_map: np.ndarray | None = None, *,
                       lights=None, views=None, size=DEFAULT_SIZE,
                       tolerances: Tolerances = Tolerances(), keep_images: bool = False,
-                      base_color_map: np.ndarray | None = None) -> ValidationReport:
+                      base_color_map: np.ndarray | None = None,
+                      picture_size=None) -> ValidationReport:
     """Render ``material`` on the flat quad at ``views`` and compare with the CPU reference.
 
     surface_map: (H, W, 3|4) float in [0, 1] or integer codes (what the bake wrote), row 0 =
     top; default: built from the material's files (``surface_map_for_material``).
     lights: PointLight list (default DEFAULT_LIGHTS). views: (elevation_deg, azimuth_deg)
     pairs (default render.camera.STANDARD_VIEWS, including 10° elevation). size: (W, H) pixels.
-    keep_images: keep the GPU/reference images in ``report.images`` (for preview PNGs).
+    keep_images: keep the GPU/reference images in ``report.images`` (for preview PNGs), and
+    under "picture" the GPU view rendered again at ``picture_size`` (default ``size``): the
+    bake's previews are pictures to look at (render.preview.PICTURE_SIZE), larger than the
+    views it compares.
     Returns a ValidationReport (it never raises on a failed comparison: see ``check``).
     Raises RenderUnavailableError when no OpenGL context can be made.
     """
@@ -281,8 +285,13 @@ def validate_material(material: Material, surface_map: np.ndarray | None = None,
         report.views.append(ViewReport(elevation_deg=float(elevation), azimuth_deg=float(azimuth),
                                        frame_ms=color.frame_ms, **stats))
         if keep_images:
+            picture = color.image
+            if picture_size is not None and tuple(picture_size) != tuple(size):
+                picture = preview.render(mesh, material, lights, camera,
+                                         **dict(options, size=picture_size)).image
             report.images[(elevation, azimuth)] = {"gpu": color.image, "reference":
-                                                   cpu.image, "study": study.image}
+                                                   cpu.image, "study": study.image,
+                                                   "picture": picture}
     report.passed = not report.failures and all(view.passed for view in report.views)
     report.elapsed_s = time.perf_counter() - started
     return report
@@ -301,14 +310,15 @@ def check(report: ValidationReport) -> ValidationReport:
 
 
 def write_previews(report: ValidationReport, folder, stem: str | None = None) -> list[str]:
-    """Write the GPU picture of every view of a ``validate_material(..., keep_images=True)``
-    report as ``{stem}_preview_{elevation}_{azimuth}.png`` (8-bit, linear values clamped) into
+    """Write the GPU picture (``picture``: at validate_material's ``picture_size``) of every
+    view of a ``validate_material(..., keep_images=True)`` report as
+    ``{stem}_preview_{elevation}_{azimuth}.png`` (8-bit, linear values clamped) into
     ``folder``; returns the paths written (none when the report kept no images)."""
     stem = stem or report.material
     paths = []
     for (elevation, azimuth), pictures in report.images.items():
         path = os.path.join(os.fspath(folder),
                             f"{stem}_preview_{elevation:g}_{azimuth:g}.png")
-        images.write_image(path, preview.to_display(pictures["gpu"]), bits=8)
+        images.write_image(path, preview.to_display(pictures["picture"]), bits=8)
         paths.append(path)
     return paths

@@ -91,7 +91,7 @@ def _output_for(output: str, name: str, count: int) -> str:
 @click.option("--scale", type=float, default=None,
               help="Override the relief depth in UV units (drives normals and parallax).")
 @invert_option
-@click.option("--size", default="512x512", show_default=True,
+@click.option("--size", default="{}x{}".format(*preview.PICTURE_SIZE), show_default=True,
               help="Picture size WxH (each side up to 8192, at most 4096x4096 pixels: "
                    "about 86 bytes of memory per pixel).")
 @click.option("--view", default=None,
