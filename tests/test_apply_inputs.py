@@ -210,3 +210,28 @@ def test_the_khronos_validator_agrees(tmp_path):
         folder.mkdir()
         assert code in _khronos_errors(_textured(folder, mutate)), mutate.__name__
     assert _khronos_errors(_textured(tmp_path, lambda doc, arrays: None)) == []
+
+
+@pytest.mark.gl
+def test_validate_of_a_model_reports_each_material_and_part_as_it_goes(tmp_path):
+    """validate printed nothing until the whole model was done (issue 21, item 23): one
+    stderr line per material and per part view, numbered, before the summary."""
+    model = _model(tmp_path, uv_on=(True, True))
+    path = _material_elsewhere(tmp_path)
+    material = load_material(path, resources.policy_for(path, tmp_path))
+    apply.apply_materials(model, {"M": material}, tmp_path / "out.gltf", validate=False)
+    result = CliRunner().invoke(cli, ["validate", str(tmp_path / "out.gltf"), "--size", "24x24",
+                                      "--json"])
+    if result.exit_code == 3:
+        pytest.skip("no OpenGL context here")
+    assert result.exit_code == 0, result.stderr
+    reports = json.loads(result.stdout)
+    parts = [r for r in reports if "part" in r]
+    quiet = CliRunner().invoke(cli, ["validate", str(tmp_path / "out.gltf"), "--size", "24x24"])
+    lines = quiet.stderr.splitlines()
+    materials = [line for line in lines if ": material " in line]
+    views = [line for line in lines if ": part view " in line]
+    assert len(materials) == len(reports) - len(parts) and len(views) == len(parts) > 0
+    assert views[0].split(": part view ")[1].startswith(f"1/{len(parts)} ")
+    assert all(line.endswith(": PASS") for line in materials + views)
+    assert lines[-1].endswith("part view(s) of the whole model")

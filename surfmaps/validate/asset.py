@@ -80,13 +80,16 @@ def traceable(part: asset_preview.AssetPart) -> bool:
 
 
 def validate_asset(asset: asset_preview.Asset, *, views=DEFAULT_VIEWS, size=(128, 128),
-                   tolerances: Tolerances = Tolerances(), ctx=None) -> list[PartReport]:
+                   tolerances: Tolerances = Tolerances(), ctx=None,
+                   progress=None) -> list[PartReport]:
     """A PartReport per traceable part and view (see the module doc); views are (elevation,
-    azimuth) degrees framing the whole asset (``asset_preview.asset_camera``). Raises
-    RenderUnavailableError without an OpenGL context."""
+    azimuth) degrees framing the whole asset (``asset_preview.asset_camera``). progress:
+    called as ``progress(report, done, total)`` after each part view (a model's check takes
+    a while). Raises RenderUnavailableError without an OpenGL context."""
     ctx = ctx or get_context()
     lights = asset.lights or asset_preview.default_lights()
     reports = []
+    total = len(views) * sum(traceable(part) for part in asset.parts)
     for view in views:
         camera = asset_preview.asset_camera(asset, tuple(view), size)
         for index, part in enumerate(asset.parts):
@@ -100,6 +103,8 @@ def validate_asset(asset: asset_preview.Asset, *, views=DEFAULT_VIEWS, size=(128
                 camera, lights, size=size, mipmaps=False, study=True, ctx=ctx)
             reports.append(_compare(index, replace(part, material=material), tuple(view), gl,
                                     tolerances))
+            if progress is not None:
+                progress(reports[-1], len(reports), total)
     return reports
 
 

@@ -49,12 +49,22 @@ def command(input_path, method, scale, invert, size, root, allow_outside_root, a
         found, notes = asset_preview.gltf_materials(input_path, policy=policy)
         for note in notes:
             log(f"{input_path}: {note}", quiet=quiet or as_json)
-        reports = [validate.validate_material(material, surface, size=(width, height),
-                                              base_color_map=base)
-                   for material, surface, base in found]
+        reports = []
+        for material, surface, base in found:  # progress on stderr: a model takes a while
+            reports.append(validate.validate_material(material, surface, size=(width, height),
+                                                      base_color_map=base))
+            log(f"{input_path}: material {len(reports)}/{len(found)} {material.name}: "
+                f"{_verdict(reports[-1].passed)}", quiet=quiet or as_json)
+
+        def part_done(report, done, total):
+            log(f"{input_path}: part view {done}/{total} {report.mesh} [{report.material}] "
+                f"{report.view[0]:g}°/{report.view[1]:g}°: {_verdict(report.passed)}",
+                quiet=quiet or as_json)
+
         # and the whole model as placed: each traceable part against the reference
         reports += asset_validate.validate_asset(
-            asset_preview.load_gltf_asset(input_path, policy=policy), size=(width, height))
+            asset_preview.load_gltf_asset(input_path, policy=policy), size=(width, height),
+            progress=part_done)
     else:
         loaded = load_input(input_path, method=method, scale=scale, invert=invert or None,
                             policy=policy)
@@ -71,6 +81,10 @@ def command(input_path, method, scale, invert, size, root, allow_outside_root, a
     log(f"{input_path}: {len(reports) - parts} material(s) passed"
         + (f", and {parts} part view(s) of the whole model" if parts else ""),
         quiet=quiet or as_json)
+
+
+def _verdict(passed: bool) -> str:
+    return "PASS" if passed else "FAIL"
 
 
 def _summary(report) -> str:
