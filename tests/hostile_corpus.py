@@ -133,6 +133,13 @@ def height_png(path: Path, size: int = 16) -> None:
     path.write_bytes(_png_bytes(size, size, b"".join(b"\x00" + r.tobytes() for r in ramp)))
 
 
+def zero_packed_png(path: Path) -> None:
+    """An 8x8 8-bit RGBA PNG of zeros: a 'packed map' whose RGB decodes to (−1, −1, −1)."""
+    from surfmaps.files import images
+
+    images.write_image(path, np.zeros((8, 8, 4), np.float32), bits=8)
+
+
 def float_exr(path: Path, values: np.ndarray) -> None:
     from surfmaps.files import images
 
@@ -220,6 +227,56 @@ def build_cases(base: Path) -> list[Case]:
     (root / "latin1.toml").write_bytes('method = "normal"\n# caf\xe9\n'.encode("latin-1"))
     cases.append(Case("bake/non-utf8-toml", ["bake", "latin1.toml", "-o", "out/latin1",
                                              "--no-validate"], outputs=["out/latin1"]))
+
+    # TOML nested 50,000 levels deep (issue 21, item 6): tomllib recurses once per level.
+    (root / "deep_array.toml").write_text('method = "normal"\nx = ' + "[" * 50000
+                                          + "]" * 50000 + "\n")
+    (root / "deep_table.toml").write_text('method = "normal"\nx = ' + "{a = " * 50000
+                                          + "}" * 50000 + "\n")
+    for label in ("array", "table"):
+        cases.append(Case(f"bake/deep-{label}-toml", ["bake", f"deep_{label}.toml", "-o",
+                                                      f"out/deep_{label}", "--no-validate"],
+                          outputs=[f"out/deep_{label}"]))
+    cases.append(Case("validate/deep-array-toml", ["validate", "deep_array.toml"]))
+    cases.append(Case("preview/deep-array-toml", ["preview", "deep_array.toml", "-o",
+                                                  "out/deep_preview.png"],
+                      outputs=["out/deep_preview.png"]))
+    deep_batch = root / "deep_batch"
+    deep_batch.mkdir()
+    height_png(deep_batch / "good_height.png")
+    (deep_batch / "deep.toml").write_text('height_map = "good_height.png"\nx = ' + "[" * 50000
+                                          + "]" * 50000 + "\n")
+    cases.append(Case("batch/deep-toml-fails-alone", ["batch", "deep_batch", "-o",
+                                                      "out/deep_batch"], batch=True))
+    # A PNG where a material TOML belongs (item 23): says what it is, not a UTF-8 error.
+    height_png(root / "image.toml", 8)
+    cases.append(Case("bake/png-named-as-toml", ["bake", "image.toml", "-o", "out/image",
+                                                 "--no-validate"], outputs=["out/image"]))
+
+    # A numeric key without a bound (item 8): auto at 1e-300° traced rays of 10^302 texels.
+    height_png(root / "auto_height.png")
+    (root / "auto_tiny.toml").write_text('method = "auto"\nheight_map = "auto_height.png"\n'
+                                         'error_budget = 1\nbudget_elevation_deg = 1e-300\n')
+    cases.append(Case("bake/auto-elevation-1e-300", ["bake", "auto_tiny.toml", "--mesh", "quad",
+                                                     "-o", "out/auto_tiny", "--no-validate"],
+                      outputs=["out/auto_tiny"]))
+
+    # The scene graph read outside the strict reader (item 7), click's three-line usage
+    # errors (item 9), an all-zero packed map unpacked into normals of length √3 (item 11).
+    triangle_gltf(root / "scene_string.gltf", mutate=lambda d: d.update(scene="0"))
+    triangle_gltf(root / "zero_matrix.gltf",
+                  mutate=lambda d: d["nodes"][0].update(matrix=[0] * 16))
+    for label in ("scene_string", "zero_matrix"):
+        cases.append(Case(f"preview/{label}", ["preview", f"{label}.gltf", "-o",
+                                                f"out/{label}.png"], exit_codes=(1, 3),
+                          outputs=[f"out/{label}.png"]))
+    for option, value in (("--max-pixels", "0"), ("--png-level", "99")):
+        cases.append(Case(f"normal/option{option}-{value}", ["normal", "ramp_height.png", "-o",
+                                                            "out/option.png", option, value],
+                          exit_codes=(2,), outputs=["out/option.png"]))
+    zero_packed_png(root / "zero_packed.png")
+    cases.append(Case("unpack/rgb-zero", ["unpack", "zero_packed.png", "-o", "out/unpacked"],
+                      outputs=["out/unpacked"]))
 
     def short_stride(document):
         document["bufferViews"][0]["byteStride"] = 4

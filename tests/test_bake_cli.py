@@ -92,7 +92,7 @@ BAD_SCENES = {
         source = "quad"
         material = "bricks"
         translation = "up"
-        """, "meshes[0].translation: must be a list of 3 numbers, not a string"),
+        """, "meshes[0].translation: must be 3 numbers in [-1e6, 1e6], not 'up'"),
     "missing map": ("""
         [materials.bricks]
         method = "relief"
@@ -109,7 +109,7 @@ BAD_SCENES = {
         material = "bricks"
         [[lights]]
         diffuse = [1, -1, 1]
-        """, "lights[0].diffuse: components must be ≥ 0.0"),
+        """, "lights[0].diffuse: must be 3 numbers in [0, 1000], not [1, -1, 1]"),
 }
 
 
@@ -169,6 +169,11 @@ def test_bake_writes_previews_and_validation_report_next_to_the_asset(tmp_path):
     assert report and all(entry["passed"] for entry in report.values())
     previews = sorted((tmp_path / "out" / "previews").glob("*.png"))
     assert len(previews) >= len(report)
+    # pictures to look at, at the preview's size, not the 128² views validation compares
+    from surfmaps.files import images
+    from surfmaps.render.preview import PICTURE_SIZE
+
+    assert all(images.read_image(p).pixels.shape[1::-1] == PICTURE_SIZE for p in previews)
 
 
 def test_default_bake_output_is_one_line_per_material(tmp_path):
@@ -186,6 +191,11 @@ def test_default_bake_output_is_one_line_per_material(tmp_path):
     verbose = surfmaps("bake", SAMPLES / "scenes" / "sample.toml", "-o", tmp_path / "v",
                        "--no-validate", "-v")
     assert "left out (gltf) bump_chart: height channel" in verbose.stderr
+    # -v adds the details to the summary lines; it dropped them (issue 21, item 23)
+    detailed = verbose.stderr.splitlines()
+    assert [line.split(";")[0] for line in detailed[:len(names)]] == \
+        [line.split(";")[0] for line in lines[:len(names)]]
+    assert "(listed below)" in verbose.stderr and "-v lists them" not in verbose.stderr
     quiet = surfmaps("bake", SAMPLES / "scenes" / "sample.toml", "-o", tmp_path / "q",
                      "--no-validate", "-q")
     assert quiet.stderr == ""

@@ -364,8 +364,14 @@ def test_hostile_heights_write_unit_normals(maps, name, args):
     ("normal", ["nan.exr"], 1, ["nan.exr", "non-finite"]),
     ("normal", ["."], 1, ["is a folder"]),
     ("normal", ["missing.png"], 1, ["missing.png", "no such file"]),
-    ("normal", ["h.png", "--max-pixels", "lots"], 2, []),
+    ("normal", ["h.png", "--max-pixels", "lots"], 2, ["--max-pixels", "not 'lots'"]),
     ("normal", ["h.png", "--scale", "nan"], 2, ["scale"]),
+    # click's own errors are one line too (issue 21, item 9): they printed usage, hint, error
+    ("normal", ["h.png", "--max-pixels", "0"], 2, ["--max-pixels", "not '0'"]),
+    ("normal", ["h.png", "--png-level", "99"], 2, ["--png-level", "99 is not in the range"]),
+    ("pack", ["h.png", "--bits", "12"], 2, ["--bits", "'12'"]),
+    ("normal", ["h.png", "--no-such-option"], 2, ["No such option"]),
+    ("normal", ["h.png", "--depth", "1", "--texture-size", "0"], 2, ["texture size > 0"]),
 ])
 def test_refusals_are_one_line_with_their_exit_code_and_write_nothing(maps, command, args,
                                                                       code, fragments):
@@ -376,10 +382,7 @@ def test_refusals_are_one_line_with_their_exit_code_and_write_nothing(maps, comm
         result = invoke(command, *arguments)
     else:
         result = invoke(command, arguments[0], "-o", target, *arguments[1:])
-    if code == 2:
-        assert result.exit_code == 2 and "Traceback" not in result.output
-    else:
-        assert_one_line(result, code, *fragments)
+    assert_one_line(result, code, *fragments)
     assert list(out.iterdir()) == []
 
 
@@ -413,6 +416,29 @@ def test_unpack_writes_both_maps_or_neither(maps):
     assert sorted(p.name for p in out.iterdir()) == ["p_height.png"]
     assert_one_line(invoke("unpack", folder / "p.png", "-o", folder / "h.png"), 1,
                     "h.png", "not a folder")
+
+
+@pytest.mark.parametrize("bits", [8, 16, "half", "float"])
+def test_unpack_refuses_rgb_that_is_not_a_unit_normal(maps, bits):
+    # Unpacking copies the codes as stored: RGB 0 decodes to (-1, -1, -1), length sqrt(3),
+    # and was written as the normal map (issue 21, item 11).
+    folder, out = maps
+    suffix = ".png" if isinstance(bits, int) else ".exr"
+    packed = np.zeros((6, 5, 4), np.float32)
+    packed[..., :3] = 0.5
+    packed[..., 2] = 1.0  # (0, 0, 1): unit
+    packed[4, 3, :3] = 0.0
+    images.write_image(folder / f"z{suffix}", packed, bits=bits)
+    result = invoke("unpack", folder / f"z{suffix}", "-o", out / "split")
+    assert_one_line(result, 1, f"z{suffix}", "not a unit normal at 1 texels",
+                    "row 4, column 3, length 1.73")
+    assert list(out.iterdir()) == []
+    # a map surfmaps packed itself (unit within its codes' rounding) unpacks at every depth
+    assert invoke("pack", folder / "h.png", "-o", folder / f"p{suffix}", "--bits",
+                  bits).exit_code == 0
+    assert invoke("unpack", folder / f"p{suffix}", "-o", out / "ok").exit_code == 0
+    normal, tolerance = written_normals(out / "ok" / f"p_normal{suffix}")
+    assert np.abs(np.linalg.norm(normal, axis=-1) - 1).max() <= tolerance
 
 
 def test_info_reports_nonfinite_texels(maps):
@@ -452,20 +478,23 @@ def test_render_sizes_and_views_are_bounded(maps, command, option, value):
     if command == "preview":
         args += ["-o", out / "p.png"]
     result = invoke(*args)
-    assert result.exit_code == 2, result.output
+    assert_one_line(result, 2)
     assert "render limit" in result.stderr or "ELEVATION" in result.stderr
     assert list(out.iterdir()) == []
 
 
-def test_bake_with_a_huge_scale_writes_unit_normals(tmp_path):
+def test_bake_with_the_largest_scale_writes_unit_normals_and_refuses_more(tmp_path):
+    # a material's scale is bounded (parameters.MAX_SCALE = 10); at the bound the normals of
+    # the bump chart's steepest slopes are still finite and unit, beyond it one line
     (tmp_path / "h.png").write_bytes((SAMPLES / "bump_chart_height.png").read_bytes())
-    (tmp_path / "m.toml").write_text(textwrap.dedent("""\
-        method = "normal"
-        height_map = "h.png"
-        scale = 1e30
-        bits = 16
-        """))
-    result = invoke("bake", tmp_path / "m.toml", "--mesh", "quad", "-o", tmp_path / "out",
+    for scale, name in (("10", "out"), ("1e30", "huge")):
+        (tmp_path / f"{name}.toml").write_text(textwrap.dedent(f"""\
+            method = "normal"
+            height_map = "h.png"
+            scale = {scale}
+            bits = 16
+            """))
+    result = invoke("bake", tmp_path / "out.toml", "--mesh", "quad", "-o", tmp_path / "out",
                     "--no-validate", "-q", "--format", "glb")
     assert result.exit_code == 0, result.stderr
     textures = list((tmp_path / "out" / "textures").iterdir())
@@ -473,6 +502,10 @@ def test_bake_with_a_huge_scale_writes_unit_normals(tmp_path):
     for texture in textures:
         normal, tolerance = written_normals(texture)
         assert np.abs(np.linalg.norm(normal, axis=-1) - 1).max() <= tolerance
+    refused = invoke("bake", tmp_path / "huge.toml", "--mesh", "quad", "-o", tmp_path / "huge",
+                     "--no-validate", "--format", "glb")
+    assert_one_line(refused, 1, "huge.toml: scale: must be a number in [0, 10], not 1e+30")
+    assert not (tmp_path / "huge").exists()
 
 
 # ---- a real process: exactly one stderr line, nothing from libpng or numpy ------------------------

@@ -14,7 +14,7 @@ from surfmaps.reference import parallax as ref
 from surfmaps.reference.quad import quad_view, render_reference
 from surfmaps.reference.sampling import SurfaceSampler, bilinear
 from surfmaps.reference.shading import shade
-from surfmaps.reference import _common
+from surfmaps.material import parameters
 
 
 def _surface(height, normal=(0.0, 0.0, 1.0)):
@@ -92,7 +92,7 @@ def test_iterative_on_a_flat_field_moves_by_n_times_h_prime(constant_half):
 def test_step_count_mix_has_more_steps_at_grazing_views():
     steps = ref.step_count(np.array([1.0, 0.0, -0.5, 2.0, 0.5]), 8, 32)
     assert steps.tolist() == [8, 32, 32, 8, 20]
-    assert ref.step_count(np.array([0.0]), 0, 10_000)[0] == _common.MAX_STEPS_BOUND
+    assert ref.step_count(np.array([0.0]), 0, 10_000)[0] == parameters.MAX_STEPS_BOUND
     assert ref.step_count(np.array([1.0]), -5, -5)[0] == 1
 
 
@@ -228,7 +228,7 @@ def test_every_method_is_finite_on_extreme_views_scales_steps_and_constant_maps(
                 result = methods.METHOD_FUNCTIONS[method](uv, views, sampler, m)
                 assert np.isfinite(result.uv).all() and np.isfinite(result.depth).all()
                 # maxmip's loop has its own compile-time bound (materials.MAXMIP_ITERATIONS)
-                bound = MAXMIP_ITERATIONS + 1 if method == "maxmip" else 2 * _common.MAX_STEPS_BOUND
+                bound = MAXMIP_ITERATIONS + 1 if method == "maxmip" else 2 * parameters.MAX_STEPS_BOUND
                 assert (result.fetches <= bound + 2).all()
                 shadow = ref.soft_shadow(result.uv, result.surface[:, 3], views, sampler, m)
                 assert np.isfinite(shadow).all() and (shadow >= 0).all() and (shadow <= 1).all()

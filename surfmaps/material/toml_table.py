@@ -1,18 +1,19 @@
-"""Reading a TOML file into typed values: ``_read_toml`` (bounded read, one-line errors) and
-``_Table``, a table being read whose getters name the file and key path on error (a
-MaterialError "FILE: KEY.PATH: problem"). Private to ``surfmaps.material.records``, whose loaders
-use it.
+"""Reading a TOML file into typed values: ``parse_toml`` (the one TOML parse of every reader:
+one-line errors, also for binary files and deep nesting), ``_read_toml`` (bounded read, then
+``parse_toml``) and ``_Table``, a table being read whose getters name the file and key path on
+error (a MaterialError "FILE: KEY.PATH: problem"). ``_read_toml`` and ``_Table`` are private to
+``surfmaps.material.records``, whose loaders use them.
 """
 
 from __future__ import annotations
 
 import difflib
-import math
 import os
 import tomllib
 
 from surfmaps.files import resources
 from surfmaps.errors import MaterialError, ReferenceNotFoundError
+from surfmaps.material.parameters import RANGES
 
 class _Table:
     """A TOML table being read: typed getters that name the file and key path on error."""
@@ -62,47 +63,30 @@ class _Table:
             raise self.error(key, f"must be in {low}..{high}, not {value}")
         return value
 
-    def number(self, key: str, default, *, low=None, high=None, low_open=False):
+    def ranged(self, key: str, default, range_key: str | None = None):
+        """The value of ``key`` (``default`` when absent) checked against its type and range in
+        the one table, ``surfmaps.material.parameters.RANGES[range_key or key]``: an int, a
+        float or a tuple of 3 floats; else "KEY: must be <range>, not <value>"."""
         if key not in self.data:
             return default
-        value = _as_number(self.data[key])
-        if value is None:
-            raise self.error(key, f"must be a number, not {_type_name(self.data[key])}")
-        if not math.isfinite(value):
-            raise self.error(key, "must be finite")
-        if low is not None and (value <= low if low_open else value < low):
-            raise self.error(key, f"must be {'>' if low_open else '≥'} {low}, not {value}")
-        if high is not None and value > high:
-            raise self.error(key, f"must be ≤ {high}, not {value}")
-        return value
+        try:
+            return RANGES[range_key or key].check(self.data[key])
+        except ValueError as error:
+            raise self.error(key, str(error)) from None
 
-    def vec3(self, key: str, default, *, low=None, high=None):
-        if key not in self.data:
-            return default
-        value = self.data[key]
-        numbers = [_as_number(v) for v in value] if isinstance(value, list) else None
-        if numbers is None or len(numbers) != 3 or any(n is None for n in numbers):
-            raise self.error(key, f"must be a list of 3 numbers, not {_describe(value)}")
-        if not all(math.isfinite(n) for n in numbers):
-            raise self.error(key, "must be finite")
-        for n in numbers:
-            if (low is not None and n < low) or (high is not None and n > high):
-                bounds = f"in [{low}, {high}]" if high is not None else f"≥ {low}"
-                raise self.error(key, f"components must be {bounds}, not {value}")
-        return tuple(numbers)
-
-    def numbers(self, key: str, counts: tuple[int, ...]):
-        """A list of finite numbers of one of the lengths ``counts``, or None when absent."""
+    def numbers(self, key: str, counts: tuple[int, ...], each):
+        """A list of numbers of one of the lengths ``counts``, each in the Range ``each`` (of
+        surfmaps.material.parameters.RANGES), or None when absent."""
         if key not in self.data:
             return None
         value = self.data[key]
-        numbers = [_as_number(v) for v in value] if isinstance(value, list) else None
-        if numbers is None or len(numbers) not in counts or any(n is None for n in numbers):
+        if not isinstance(value, list) or len(value) not in counts:
             raise self.error(key, f"must be a list of {' or '.join(map(str, counts))} numbers, "
                                   f"not {_describe(value)}")
-        if not all(math.isfinite(n) for n in numbers):
-            raise self.error(key, "must be finite")
-        return numbers
+        try:
+            return [each.check(v) for v in value]
+        except ValueError as error:
+            raise self.error(key, f"each of its numbers {error}") from None
 
     def file(self, key: str) -> str | None:
         """The regular file a path value names, through the resource policy (surfmaps.files.resources:
@@ -157,6 +141,34 @@ def _describe(value) -> str:
     return _type_name(value)
 
 
+#: First bytes of binary files people name by mistake where a TOML file belongs, and what
+#: they are (the error says so instead of a UTF-8 decoding error).
+_BINARY_KINDS = ((b"\x89PNG\r\n\x1a\n", "a PNG image"), (b"\xff\xd8\xff", "a JPEG image"),
+                 (b"glTF", "a binary glTF (.glb) model"), (b"\xabKTX 20\xbb", "a KTX2 texture"),
+                 (b"v/1\x01", "an OpenEXR image"), (b"II*\x00", "a TIFF image"),
+                 (b"MM\x00*", "a TIFF image"))
+
+
+def parse_toml(data: bytes, path: str) -> dict:
+    """The TOML document in ``data`` (the bytes of the file at ``path``), or MaterialError
+    "path: problem", one line: binary data (naming what it looks like, e.g. "a PNG image"),
+    text that is not UTF-8, invalid TOML with its position, or arrays/inline tables nested too
+    deeply for the parser (tomllib recurses per level: 50,000 levels raise RecursionError)."""
+    if b"\x00" in data or any(data.startswith(magic) for magic, _ in _BINARY_KINDS):
+        kind = next((k for magic, k in _BINARY_KINDS if data.startswith(magic)), "binary data")
+        raise MaterialError(f"not a TOML file: it is {kind}, not text", path=path)
+    try:
+        return tomllib.loads(data.decode("utf-8"))
+    except UnicodeDecodeError as error:
+        raise MaterialError(f"not a TOML file: not UTF-8 text (byte {error.start})",
+                            path=path) from None
+    except tomllib.TOMLDecodeError as error:
+        raise MaterialError(f"invalid TOML: {error}", path=path) from None
+    except RecursionError:
+        raise MaterialError("invalid TOML: arrays or inline tables nested too deeply",
+                            path=path) from None
+
+
 def _read_toml(path: str | os.PathLike) -> tuple[dict, str]:
     path = os.fspath(path)
     if not os.path.exists(path):
@@ -164,8 +176,7 @@ def _read_toml(path: str | os.PathLike) -> tuple[dict, str]:
     if os.path.isdir(path):
         raise MaterialError("is a folder, not a TOML file", path=path)
     try:  # bounded, never blocks on a FIFO (surfmaps.files.resources.read_bytes)
-        return tomllib.loads(resources.read_bytes(path, name=path).decode("utf-8")), path
-    except tomllib.TOMLDecodeError as error:
-        raise MaterialError(f"invalid TOML: {error}", path=path) from None
-    except (OSError, UnicodeDecodeError) as error:
+        data = resources.read_bytes(path, name=path)
+    except OSError as error:
         raise MaterialError(f"cannot read: {error}", path=path) from None
+    return parse_toml(data, path), path

@@ -29,6 +29,7 @@ from surfmaps.mesh import scene_graph
 from surfmaps.errors import MeshError, SurfmapsError, UsageError
 from surfmaps.files.atomic import atomic_path
 from surfmaps.gltf import accessors
+from surfmaps import errors
 
 
 @dataclass
@@ -335,7 +336,7 @@ class _PolicyResolver:
             resolved = resources.resolve(self.policy, self.path, name.strip(),
                                          what="referenced file", is_uri=False)
             return resources.read_bytes(resolved, name=self.path)
-        except resources.ReferenceNotFoundError:
+        except errors.ReferenceNotFoundError:
             raise FileNotFoundError(name) from None
         except SurfmapsError as error:
             self.refusal = self.refusal or error

@@ -27,7 +27,7 @@ from surfmaps.gltf import document as gltf_document
 from surfmaps.material import gltf_read
 from surfmaps.mesh import meshes, scene_graph, tangents
 from surfmaps.material import plan as plan_module
-from surfmaps.errors import InputError, UsageError
+from surfmaps.errors import ImageReadError, InputError, UsageError
 from surfmaps.material.inputs import PreviewInput
 from surfmaps.material.records import (METHODS, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PRIMITIVES, Camera, Material, PointLight)
 from surfmaps.mesh.meshes import Mesh
@@ -132,9 +132,11 @@ def default_lights(azimuth_deg: float = DEFAULT_VIEW[1], distance: float = 3.0
 
 
 def _texture_texels(doc, cache: dict, info, notes: list, what: str):
-    """(texels, repeat) of a textureInfo, or (None, True) without one or when its texture has
-    no PNG/JPEG source (noted). Read strictly by ``gltf_read.texture_pixels`` (indices,
-    header-first size check); what the preview cannot draw is noted."""
+    """(texels, repeat) of a textureInfo, or (None, True) without one, when its texture has no
+    PNG/JPEG source or when its image cannot be decoded (ImageReadError: KTX2, WebP, corrupt),
+    each noted. Read strictly by ``gltf_read.texture_pixels`` (indices, header-first size
+    check; references through the resource policy, which still refuses); what the preview
+    cannot draw is noted."""
     if not isinstance(info, dict) or "index" not in info:
         return None, True
     textures = doc.items("textures")
@@ -147,7 +149,11 @@ def _texture_texels(doc, cache: dict, info, notes: list, what: str):
         notes.append(f"{what}: uses TEXCOORD_{info['texCoord']}; the preview samples TEXCOORD_0")
     if "KHR_texture_transform" in (info.get("extensions") or {}):
         notes.append(f"{what}: KHR_texture_transform is not applied in the preview")
-    return gltf_read.texture_pixels(doc, info, what, cache=cache)
+    try:
+        return gltf_read.texture_pixels(doc, info, what, cache=cache)
+    except ImageReadError as error:  # KTX2, WebP, a corrupt file: the rest is still drawn
+        notes.append(f"{what}: {error.path}: {error.reason}; drawn without it")
+        return None, True
 
 
 def gltf_material(doc, index: int | None, cache: dict, notes: list
@@ -258,6 +264,10 @@ def load_gltf_asset(path, *, policy=None) -> Asset:
     with_tangents: dict = {}
     parts = []
     for item in placed:
+        if not _drawable(item.matrix):
+            notes.append(f"nodes[{item.node}]: its world matrix is singular (a zero scale) or "
+                         f"not finite; not drawn")
+            continue
         if item.material_index not in materials:
             materials[item.material_index] = gltf_material(doc, item.material_index, cache,
                                                            notes)
@@ -276,6 +286,9 @@ def load_gltf_asset(path, *, policy=None) -> Asset:
         parts.append(AssetPart(mesh=mesh, material=material,
                                model=Y_UP_TO_Z_UP @ item.matrix, surface_map=surface,
                                base_color_map=base))
+    if not parts:
+        raise InputError("no mesh node has a world matrix that can be drawn (each is singular "
+                         "or not finite)", path=path)
     if any(item.skinned for item in placed):
         notes.insert(0, "skinned meshes are drawn in their bind pose (no skinning)")
     asset = Asset(path=path, parts=parts, notes=list(dict.fromkeys(notes)))
@@ -283,6 +296,17 @@ def load_gltf_asset(path, *, policy=None) -> Asset:
     for part in asset.parts:
         part.model = fit @ part.model
     return asset
+
+
+def _drawable(matrix: np.ndarray) -> bool:
+    """Whether a (4, 4) world matrix places a mesh visibly: finite, and its linear part
+    invertible (the normal matrix is its inverse transpose; a zero scale, legal in glTF,
+    flattens the mesh to nothing), also after the points are moved by it (no overflow)."""
+    if not np.isfinite(matrix).all():
+        return False
+    with np.errstate(over="ignore", invalid="ignore"):
+        determinant = np.linalg.det(matrix[:3, :3])
+    return bool(np.isfinite(determinant) and determinant != 0.0)
 
 
 # scenes ------------------------------------------------------------------------------------
@@ -323,7 +347,7 @@ def load_scene_asset(scene, *, surface_maps: dict | None = None) -> Asset:
 
 
 def render_asset(asset: Asset, *, view: tuple[float, float] | None = None, lights=None,
-                 size=(512, 512), frames: int = 1, mipmaps: bool = True, ctx=None
+                 size=preview.PICTURE_SIZE, frames: int = 1, mipmaps: bool = True, ctx=None
                  ) -> tuple[preview.RenderResult, Camera]:
     """Render every part of ``asset`` in one picture; returns (RenderResult, the camera used).
 

@@ -26,6 +26,8 @@ from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
+from surfmaps.errors import ValidationFailedError
+from surfmaps.gltf import attributes, document as gltf_document
 from surfmaps.mesh import silhouette
 from surfmaps.reference.methods import METHOD_FUNCTIONS
 from surfmaps.reference.quad import trace_rays
@@ -61,19 +63,33 @@ class PartReport:
         return asdict(self)
 
 
+def check_attributes(path, *, policy=None) -> None:
+    """Raise ValidationFailedError (one line: the first problem and how many more) when an
+    attribute a primitive's material reads has what the Khronos glTF validator calls an error
+    (``surfmaps.gltf.attributes.problems``: a missing TEXCOORD_n, a wrong accessor format, a
+    non-unit NORMAL or TANGENT, a TANGENT.w that is not ±1). policy: as ``gltf_document.load``."""
+    found = attributes.problems(gltf_document.load(path, policy))
+    if found:
+        more = f" (and {len(found) - 1} more attribute problems)" if len(found) > 1 else ""
+        raise ValidationFailedError(f"{found[0]}{more}", path=path)
+
+
 def traceable(part: asset_preview.AssetPart) -> bool:
     """Whether the CPU reference traces this part's method (it has a surface map)."""
     return part.material.method in METHOD_FUNCTIONS and part.surface_map is not None
 
 
 def validate_asset(asset: asset_preview.Asset, *, views=DEFAULT_VIEWS, size=(128, 128),
-                   tolerances: Tolerances = Tolerances(), ctx=None) -> list[PartReport]:
+                   tolerances: Tolerances = Tolerances(), ctx=None,
+                   progress=None) -> list[PartReport]:
     """A PartReport per traceable part and view (see the module doc); views are (elevation,
-    azimuth) degrees framing the whole asset (``asset_preview.asset_camera``). Raises
-    RenderUnavailableError without an OpenGL context."""
+    azimuth) degrees framing the whole asset (``asset_preview.asset_camera``). progress:
+    called as ``progress(report, done, total)`` after each part view (a model's check takes
+    a while). Raises RenderUnavailableError without an OpenGL context."""
     ctx = ctx or get_context()
     lights = asset.lights or asset_preview.default_lights()
     reports = []
+    total = len(views) * sum(traceable(part) for part in asset.parts)
     for view in views:
         camera = asset_preview.asset_camera(asset, tuple(view), size)
         for index, part in enumerate(asset.parts):
@@ -87,6 +103,8 @@ def validate_asset(asset: asset_preview.Asset, *, views=DEFAULT_VIEWS, size=(128
                 camera, lights, size=size, mipmaps=False, study=True, ctx=ctx)
             reports.append(_compare(index, replace(part, material=material), tuple(view), gl,
                                     tolerances))
+            if progress is not None:
+                progress(reports[-1], len(reports), total)
     return reports
 
 
