@@ -11,7 +11,27 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 SAMPLES = REPO / "sample_textures"
-PEER_DATA = REPO.parent / "shared" / "peer-data"
+# The reference models (PROVENANCE.md there) live beside the repository, never in it; a
+# checkout elsewhere names them with SURFMAPS_PEER_DATA. Tests that read them skip without them.
+PEER_DATA = Path(os.environ.get("SURFMAPS_PEER_DATA") or REPO.parent / "shared" / "peer-data")
+KHRONOS = PEER_DATA / "khronos"
+
+
+def needs_peer_data(*paths):
+    """A skipif marker for a test that reads these files or folders of the peer data."""
+    missing = [Path(p) for p in paths if not Path(p).exists()]
+    return pytest.mark.skipif(bool(missing), reason=(
+        f"peer data {missing[0]} absent (../shared/peer-data beside the repository, or "
+        "SURFMAPS_PEER_DATA)" if missing else "peer data present"))
+
+
+def khronos_models():
+    """The Khronos models (.glb/.gltf) as pytest params named by stem; without the peer data, one
+    param that skips with the reason (an empty parameter set would not say why)."""
+    found = sorted(p for p in KHRONOS.glob("*/*") if p.suffix in (".glb", ".gltf"))
+    if found:
+        return [pytest.param(p, id=p.stem) for p in found]
+    return [pytest.param(KHRONOS, id="khronos", marks=needs_peer_data(KHRONOS))]
 
 
 def texel_grid(rows: int, cols: int):

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from conftest import PEER_DATA, REPO, SAMPLES
+from conftest import KHRONOS, REPO, SAMPLES, needs_peer_data
 from surfmaps.gltf import document as gd
 from surfmaps.gltf import save as gltf_save
 from surfmaps.files import images
@@ -24,13 +24,12 @@ from surfmaps.material.records import load_material
 from surfmaps.material.parameters import EXTENSION
 from surfmaps.render import asset_preview
 
-KHRONOS = PEER_DATA / "khronos"
 BOX = KHRONOS / "BoxTextured" / "BoxTextured.glb"
 LANTERN = KHRONOS / "Lantern" / "Lantern.gltf"
 BRICKS = SAMPLES / "scenes" / "materials" / "bricks.toml"
 VALIDATOR = REPO / "tests" / "peers" / "node_modules" / "gltf-validator"
 
-pytestmark = pytest.mark.skipif(not BOX.is_file(), reason="Khronos sample models not here")
+pytestmark = needs_peer_data(BOX, LANTERN)
 
 
 def _khronos(*files):

@@ -11,13 +11,12 @@ from __future__ import annotations
 
 import json
 import math
-import os
 
 import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from conftest import SAMPLES
+from conftest import KHRONOS, SAMPLES, needs_peer_data
 from surfmaps.gltf import document as gltf_document, save as gltf_save
 from surfmaps.files import images
 from surfmaps.mesh import meshes
@@ -29,11 +28,10 @@ from surfmaps.material.inputs import load_bake_input
 from surfmaps.material.records import PARALLAX_METHODS, load_scene
 from surfmaps.render import asset_preview
 
-KHRONOS = "/work/shared/peer-data/khronos"
 MODELS = ["CesiumMan/CesiumMan.glb", "Lantern/Lantern.gltf", "BoxTextured/BoxTextured.glb"]
 PIXELS = 1.5
 
-pytestmark = pytest.mark.skipif(not os.path.isdir(KHRONOS), reason="Khronos models not here")
+pytestmark = needs_peer_data(*(KHRONOS / m for m in MODELS))
 
 
 def _render(asset, **options):

@@ -8,7 +8,7 @@ from dataclasses import replace
 import pytest
 from click.testing import CliRunner
 
-from conftest import PEER_DATA, SAMPLES
+from conftest import KHRONOS, SAMPLES, needs_peer_data
 from surfmaps.validate import asset as asset_validate
 from surfmaps.apply import models as apply
 from surfmaps.cli.main import cli
@@ -16,11 +16,11 @@ from surfmaps.errors import RenderUnavailableError
 from surfmaps.material.records import load_material
 from surfmaps.render import asset_preview, preview
 
-BOX = PEER_DATA / "khronos" / "BoxTextured" / "BoxTextured.glb"
-LANTERN = PEER_DATA / "khronos" / "Lantern" / "Lantern.gltf"
+BOX = KHRONOS / "BoxTextured" / "BoxTextured.glb"
+LANTERN = KHRONOS / "Lantern" / "Lantern.gltf"
 BRICKS = SAMPLES / "scenes" / "materials" / "bricks.toml"
 
-pytestmark = pytest.mark.skipif(not BOX.is_file(), reason="Khronos sample models not here")
+pytestmark = needs_peer_data(BOX, LANTERN)
 
 
 @pytest.fixture(scope="module")

@@ -18,7 +18,7 @@ from surfmaps.bake import osg
 from surfmaps.bake.scene import bake_scene
 from surfmaps.material.records import load_scene
 
-from conftest import PEER_DATA, REPO, SAMPLES
+from conftest import KHRONOS, REPO, SAMPLES, needs_peer_data
 from test_bake import variant_scene
 
 PEERS = REPO / "tests" / "peers"
@@ -229,12 +229,12 @@ def test_sample_scene_renders_in_openscenegraph_without_glsl_errors(sample, tmp_
     assert covered.mean() > 0.1  # the meshes were drawn by the program, not dropped
 
 
-MIRROR = PEER_DATA / "khronos" / "NormalTangentMirrorTest" / "NormalTangentMirrorTest.glb"
+MIRROR = KHRONOS / "NormalTangentMirrorTest" / "NormalTangentMirrorTest.glb"
 
 
 @needs_validator
 @needs_osgconv
-@pytest.mark.skipif(not MIRROR.is_file(), reason=f"{MIRROR} not present")
+@needs_peer_data(MIRROR)
 def test_material_on_a_real_mesh_file_passes_both_peers(tmp_path):
     from surfmaps.bake.scene import bake_material
     from surfmaps.material.records import load_material

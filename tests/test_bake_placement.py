@@ -5,14 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import PEER_DATA, SAMPLES, write
+from conftest import KHRONOS, SAMPLES, needs_peer_data, write
 from surfmaps.mesh import meshes, scene_graph
 from surfmaps.files import resources
 from surfmaps.bake import _geometry  # the private adapter, tested directly
 from surfmaps.bake.scene import bake_scene
 from surfmaps.material.inputs import load_bake_input
 
-LANTERN = PEER_DATA / "khronos" / "Lantern" / "Lantern.gltf"
+LANTERN = KHRONOS / "Lantern" / "Lantern.gltf"
 BRICKS = SAMPLES / "scenes" / "materials" / "bricks.toml"
 
 
@@ -39,7 +39,7 @@ def test_rotated_scaled_quad_is_baked_in_place(tmp_path):
     assert np.allclose(mesh.tangents, [1, 0, 0, 1], atol=1e-5)  # u still along +x
 
 
-@pytest.mark.skipif(not LANTERN.is_file(), reason="Khronos Lantern not here")
+@needs_peer_data(LANTERN)
 def test_mesh_file_nodes_are_baked_in_world_space(tmp_path):
     trimesh = pytest.importorskip("trimesh")
     bake_scene(load_bake_input(str(BRICKS), str(LANTERN)), tmp_path, ("glb",),

@@ -15,11 +15,13 @@ from surfmaps.gltf import save as gltf_save
 from surfmaps.cli.main import cli
 from surfmaps.errors import MeshError
 
-from conftest import PEER_DATA, REPO
+from conftest import KHRONOS, REPO, khronos_models, needs_peer_data
 from gltf_fixtures import build, grid, write_glb, write_gltf
 
 VALIDATOR = REPO / "tests" / "peers" / "node_modules" / "gltf-validator"
-MODELS = sorted(p for p in (PEER_DATA / "khronos").glob("*/*") if p.suffix in (".glb", ".gltf"))
+MODELS = sorted(p for p in KHRONOS.glob("*/*") if p.suffix in (".glb", ".gltf"))
+LANTERN = KHRONOS / "Lantern"
+BOX = KHRONOS / "BoxTextured" / "BoxTextured.glb"
 needs_validator = pytest.mark.skipif(
     shutil.which("node") is None or not VALIDATOR.is_dir(),
     reason="gltf-validator not installed (run `npm ci` in tests/peers; .ci/run does)")
@@ -88,7 +90,7 @@ def assert_only_tangents_differ(source, result):
 
 
 @pytest.mark.parametrize("flags", [(), ("--all", "--overwrite")], ids=["default", "all-overwrite"])
-@pytest.mark.parametrize("model", MODELS, ids=[p.stem for p in MODELS])
+@pytest.mark.parametrize("model", khronos_models())
 def test_tangents_round_trip_keeps_everything_but_tangents(tmp_path, model, flags):
     outputs = []
     for ext in (".glb", ".gltf"):
@@ -117,6 +119,7 @@ def test_tangents_round_trip_keeps_everything_but_tangents(tmp_path, model, flag
             assert e <= errors and w <= warnings and c <= codes, (report["file"], c - codes)
 
 
+@needs_peer_data(KHRONOS)
 def test_the_shared_models_cover_what_the_check_needs():
     """The round trip above means something only if the models carry the features."""
     docs = {p.stem: gd.load(p) for p in MODELS}
@@ -128,8 +131,9 @@ def test_the_shared_models_cover_what_the_check_needs():
                for d in docs.values())
 
 
+@needs_peer_data(LANTERN)
 def test_gltf_output_beside_its_input_keeps_image_references(tmp_path):
-    source = PEER_DATA / "khronos" / "Lantern"
+    source = LANTERN
     for item in source.iterdir():
         shutil.copy(item, tmp_path / item.name)
     result = run("tangents", tmp_path / "Lantern.gltf", "-o", tmp_path / "Lantern_t.gltf", "--overwrite")
@@ -142,15 +146,16 @@ def test_gltf_output_beside_its_input_keeps_image_references(tmp_path):
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no temporary left
 
 
+@needs_peer_data(LANTERN)
 def test_gltf_output_elsewhere_copies_images(tmp_path):
     (tmp_path / "out").mkdir()
-    result = run("tangents", PEER_DATA / "khronos" / "Lantern" / "Lantern.gltf", "-o",
+    result = run("tangents", LANTERN / "Lantern.gltf", "-o",
                  tmp_path / "out" / "l.gltf")
     assert result.exit_code == 0, result.output
     for name in ("Lantern_normal.png", "Lantern_emissive.png", "l.bin", "l.gltf"):
         assert (tmp_path / "out" / name).is_file()
     assert (tmp_path / "out" / "Lantern_normal.png").read_bytes() == \
-        (PEER_DATA / "khronos" / "Lantern" / "Lantern_normal.png").read_bytes()
+        (LANTERN / "Lantern_normal.png").read_bytes()
 
 
 # --- malformed input: refused, one line naming the file ------------------------------------
@@ -351,11 +356,12 @@ def test_randomly_mistyped_documents_fail_with_one_clean_error(tmp_path):
             assert str(error).startswith(str(path)) and "\n" not in str(error)
 
 
+@needs_peer_data(BOX, LANTERN)
 def test_material_edits_touch_only_the_material(tmp_path):
     """add or replace normalTexture / our extension on one material of a real model."""
-    source = PEER_DATA / "khronos" / "BoxTextured" / "BoxTextured.glb"
+    source = BOX
     doc = gd.load(source)
-    png = (PEER_DATA / "khronos" / "Lantern" / "Lantern_baseColor.png").read_bytes()
+    png = (LANTERN / "Lantern_baseColor.png").read_bytes()
     image = gd.add_image(doc, png, "image/png", name="surface")
     texture = gd.add_texture(doc, image, {"wrapS": 10497, "wrapT": 10497})
     gd.set_normal_texture(doc, 0, texture, scale=0.5)

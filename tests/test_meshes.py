@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import shutil
 import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,8 +14,8 @@ from surfmaps.mesh import meshes, primitives, tangents
 from surfmaps.errors import MeshError, UsageError
 from surfmaps.mesh.meshes import Mesh
 
-REPO = Path(__file__).resolve().parents[1]
-KHRONOS = REPO.parent / "shared" / "peer-data" / "khronos"
+from conftest import KHRONOS, REPO
+
 VALIDATOR = REPO / "tests" / "peers" / "node_modules" / "gltf-validator"
 
 TWO_MATERIAL_OBJ = """\
@@ -40,7 +39,8 @@ f 1/5 3/3 4/4
 def khronos_file(model):
     path = KHRONOS / model / f"{model}.glb"
     if not path.is_file():
-        pytest.skip(f"{path} is not there (shared/peer-data beside the repository)")
+        pytest.skip(f"peer data {path} absent (../shared/peer-data beside the repository, or "
+                    "SURFMAPS_PEER_DATA)")
     return path
 
 

@@ -1,6 +1,5 @@
 """fit_normal_settings: recover scale, invert and green convention from a supplied normal map."""
 
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -9,8 +8,9 @@ from surfmaps.files import images
 from surfmaps.maps import normals
 from surfmaps.maps.normal_fit import fit_normal_settings
 
-PARALLAX_CUBE = Path(__file__).resolve().parents[1].parent / "shared" / "peer-data" / "bevy" \
-    / "parallax_cube"
+from conftest import PEER_DATA, needs_peer_data
+
+PARALLAX_CUBE = PEER_DATA / "bevy" / "parallax_cube"
 
 
 def analytic_field(size=256):
@@ -77,7 +77,7 @@ def test_non_finite_or_misshapen_normals_are_refused():
         fit_normal_settings(height, np.zeros((16, 16), np.float32))
 
 
-@pytest.mark.skipif(not PARALLAX_CUBE.is_dir(), reason="peer data ../shared/peer-data absent")
+@needs_peer_data(PARALLAX_CUBE)
 def test_bevy_depth_map_is_recognised_and_the_fit_is_what_the_pipeline_renders():
     source, _ = images.read_height(PARALLAX_CUBE / "cube_depth.png")
     shipped = normals.decode(images.read_image(PARALLAX_CUBE / "cube_normal.png").pixels[..., :3])
@@ -172,7 +172,7 @@ def test_green_check_gives_no_verdict_on_flat_or_separable_maps():
     assert check_green_convention(separable).convention is None
 
 
-@pytest.mark.skipif(not PARALLAX_CUBE.is_dir(), reason="peer data ../shared/peer-data absent")
+@needs_peer_data(PARALLAX_CUBE)
 def test_green_check_reads_bevy_normal_map_as_opengl():
     from surfmaps.maps.normal_fit import check_green_convention
 

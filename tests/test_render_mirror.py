@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import os
 import tempfile
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,12 +14,13 @@ import pytest
 from surfmaps.material.records import Camera, Material, PointLight
 from surfmaps.render import context, preview
 
-MODEL = (Path(__file__).resolve().parents[2] / "shared" / "peer-data" / "khronos"
-         / "NormalTangentMirrorTest" / "NormalTangentMirrorTest.glb")
+from conftest import KHRONOS, needs_peer_data
+
+MODEL = KHRONOS / "NormalTangentMirrorTest" / "NormalTangentMirrorTest.glb"
 
 pytestmark = [
     pytest.mark.skipif(not context.available(), reason="no OpenGL 3.3 context (EGL)"),
-    pytest.mark.skipif(not MODEL.exists(), reason=f"{MODEL} not present"),
+    needs_peer_data(MODEL),
 ]
 
 SIZE = (384, 384)

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 
 import numpy as np
 import pytest
@@ -13,7 +12,8 @@ from surfmaps.mesh import meshes, scene_graph
 from surfmaps.errors import MeshError, MaterialError
 from surfmaps.material.records import load_scene
 
-KHRONOS = "/work/shared/peer-data/khronos"
+from conftest import KHRONOS, needs_peer_data
+
 # float64 compositions of a few exact rotations: equal to ~1e-15; 1e-12 leaves room.
 EXACT = 1e-12
 
@@ -79,7 +79,7 @@ def test_directions_follow_the_inverse_transpose_and_zero_scale_is_defined():
     assert np.array_equal(out, [[0, 0, 0]]) and np.all(np.isfinite(out))
 
 
-@pytest.mark.skipif(not os.path.isdir(KHRONOS), reason="Khronos sample models not here")
+@needs_peer_data(KHRONOS / "Lantern" / "Lantern.gltf")
 def test_lantern_world_matrices_equal_trimesh_scene_graph():
     trimesh = pytest.importorskip("trimesh")
     path = f"{KHRONOS}/Lantern/Lantern.gltf"

@@ -14,7 +14,8 @@ from surfmaps.errors import MeshError, UsageError
 from surfmaps.mesh.meshes import Mesh
 from surfmaps.mesh.tangents import TangentOptions
 
-KHRONOS = Path(__file__).resolve().parents[1].parent / "shared" / "peer-data" / "khronos"
+from conftest import KHRONOS
+
 MODELS = ("NormalTangentTest", "NormalTangentMirrorTest")
 
 
@@ -324,7 +325,8 @@ def test_report_as_dict_is_json_ready():
 def khronos(model):
     folder = KHRONOS / model
     if not (folder / "mikktspace_corner_tangents.npz").is_file():
-        pytest.skip(f"{folder} is not there (shared/peer-data beside the repository)")
+        pytest.skip(f"peer data {folder} absent (../shared/peer-data beside the repository, or "
+                    "SURFMAPS_PEER_DATA)")
     return folder
 
 

@@ -26,7 +26,8 @@ from surfmaps.files import resources
 from surfmaps.mesh.meshes import Mesh
 from surfmaps.mesh.tangents import TangentOptions
 
-KHRONOS = Path(__file__).resolve().parents[1].parent / "shared" / "peer-data" / "khronos"
+from conftest import khronos_models
+
 MIKK = Path(__file__).resolve().parent / "peers" / "mikktspace"
 
 
@@ -67,12 +68,6 @@ def assert_matches(ours, reference, normals, faces):
 
 # --- the Khronos models -----------------------------------------------------------------------
 
-def model_files():
-    if not KHRONOS.is_dir():
-        return []
-    return sorted(p for p in KHRONOS.glob("*/*") if p.suffix in (".glb", ".gltf"))
-
-
 def raw_primitives(path):
     """(name, positions, normals, texcoords as stored (v down), faces) of every triangle
     primitive with NORMAL and TEXCOORD_0, read without the loader's v flip (through the glTF
@@ -92,7 +87,7 @@ def raw_primitives(path):
                gltf_document.triangles(indices, mode))
 
 
-@pytest.mark.parametrize("path", model_files(), ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", khronos_models())
 def test_every_gltf_primitive_matches_npm_mikktspace(path):
     # The glTF way (gltf-transform's): MikkTSpace on the texture coordinates as stored, w negated.
     count = 0
@@ -107,7 +102,7 @@ def test_every_gltf_primitive_matches_npm_mikktspace(path):
         pytest.skip(f"{path.name}: no triangle primitive with NORMAL and TEXCOORD_0")
 
 
-@pytest.mark.parametrize("path", model_files(), ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", khronos_models())
 def test_every_loaded_mesh_matches_npm_mikktspace(path):
     # The library's meshes (v up, generated normals where the file has none) against npm
     # mikktspace on the same arrays.
