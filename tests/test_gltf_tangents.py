@@ -19,6 +19,7 @@ from click.testing import CliRunner
 
 from surfmaps.gltf import document as gd
 from surfmaps.mesh import gltf_tangents as gt
+from surfmaps.mesh.tangents import primitive_tangents
 from surfmaps.cli.main import cli
 
 from conftest import REPO
@@ -226,7 +227,45 @@ def test_texture_transform_matrix_and_uvs():
                                atol=1e-15)
     assert gt.texture_transform_matrix(None) is None
     uv = gt.tangent_uvs(np.float32([[0.25, 0.0]]), np.array([[0.0, 1.0], [-1.0, 0.0]]))
-    np.testing.assert_allclose(uv, [[0.0, 1.25]])  # (0.25, 0) → (0, −0.25), then v → 1 − v
+    np.testing.assert_allclose(uv, [[0.0, -0.25]])  # (0.25, 0) → (0, −0.25), still v down
+    stored = np.float32([[0.1, 0.7]])
+    np.testing.assert_array_equal(gt.tangent_uvs(stored, None), stored)  # bit for bit
+
+
+# Three float32 UVs on one line as stored (v down): twice their area is exactly 0, but after
+# v → 1 − v (float32) it is 9.3e-10, a triangle with a UV footprint and a handedness of its own.
+COLLINEAR_AS_STORED = [[0.765625, 0.03959287703037262], [0.78125, 0.0448787696659565],
+                       [0.796875, 0.050164662301540375]]
+
+
+def test_tangents_run_mikktspace_on_the_stored_uvs(tmp_path):
+    """MikkTSpace on the file's own v-down values (glTF tools' way), not on 1 − v: which triangles
+    have zero UV area, and so the handedness of their corners, must be MikkTSpace's."""
+    stored = np.float32(COLLINEAR_AS_STORED)
+    t21, t31 = stored[1] - stored[0], stored[2] - stored[0]
+    assert t21[0] * t31[1] - t21[1] * t31[0] == 0
+    flipped = stored * np.float32([1, -1]) + np.float32([0, 1])
+    f21, f31 = flipped[1] - flipped[0], flipped[2] - flipped[0]
+    assert f21[0] * f31[1] - f21[1] * f31[0] != 0  # the case the flip got wrong
+    positions, normals, uvs, indices = grid(2)
+    faces = indices.reshape(-1, 3)
+    uvs[faces[3]] = stored  # one triangle's corners get those UVs (its vertices are its own below)
+    corners = faces.ravel()
+    positions, normals, uvs = positions[corners], normals[corners], uvs[corners]
+    indices = np.arange(len(corners), dtype=np.uint32)
+    materials, extra = normal_material()
+    doc, blob = build([{"attributes": {"POSITION": positions, "NORMAL": normals, "TEXCOORD_0": uvs},
+                        "indices": indices, "material": 0}], materials=materials, extra=extra)
+    out, (entry,) = tangent_run(tmp_path, doc, blob)
+    assert entry["degenerate_triangles"]["reasons"]["zero_uv_area"] == 1  # as MikkTSpace sees it
+    # Corner for corner what MikkTSpace on the stored values gives (primitive_tangents, which
+    # tests/test_tangents_mikk.py holds against npm mikktspace), w the glTF way.
+    expected = primitive_tangents(positions, normals, uvs, indices)
+    written = gd.load(out)
+    prim = written.json["meshes"][0]["primitives"][0]
+    corners = gd.read_accessor(written, prim["indices"]).ravel()
+    np.testing.assert_array_equal(gd.read_accessor(written, prim["attributes"]["TANGENT"])[corners],
+                                  expected.tangents[expected.indices])
 
 
 def test_compare_tangents_hand_computed():

@@ -103,6 +103,27 @@ def test_every_gltf_primitive_matches_npm_mikktspace(path):
 
 
 @pytest.mark.parametrize("path", khronos_models())
+def test_the_tangents_command_writes_npm_mikktspace_at_every_corner(path):
+    # What `surfmaps tangents x.glb --all --overwrite` writes (per vertex, split where needed),
+    # read back per corner, against MikkTSpace on the file's own UVs (glTF tools' way).
+    from surfmaps.mesh import gltf_tangents
+
+    before = list(raw_primitives(path))
+    if not before:
+        pytest.skip(f"{path.name}: no triangle primitive with NORMAL and TEXCOORD_0")
+    doc = gltf_document.load(path, resources.policy_for(path, allow_outside=True))
+    gltf_tangents.add_tangents(doc, all_primitives=True, overwrite=True)
+    written = {label: prim for _, _, label, prim in gltf_document.primitives(doc)}
+    for name, positions, normals, texcoords, faces in before:
+        reference = npm(positions, normals, texcoords, faces)
+        reference[..., 3] *= -1
+        prim = written[name.split(":", 1)[1]]
+        out_faces = gltf_document.primitive_faces(doc, prim, name)
+        ours = gltf_document.read_accessor(doc, prim["attributes"]["TANGENT"])[out_faces]
+        assert_matches(ours, reference, normals, faces)
+
+
+@pytest.mark.parametrize("path", khronos_models())
 def test_every_loaded_mesh_matches_npm_mikktspace(path):
     # The library's meshes (v up, generated normals where the file has none) against npm
     # mikktspace on the same arrays.

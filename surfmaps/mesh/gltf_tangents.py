@@ -13,8 +13,10 @@ For each primitive of a ``gltf_document.GltfDocument``:
 - under ``KHR_texture_transform`` the tangents are computed from the UVs the normal map is
   actually sampled with: ``uv' = T·R·S·uv`` in glTF's v-down UV space, with
   ``R = [[cos r, sin r], [−sin r, cos r]]`` and ``S = diag(scale)`` (docs/tangents.md gives the
-  rule and why this sign); the offset T does not change a tangent. Then v is flipped (v up) as
-  everywhere else in the library;
+  rule and why this sign); the offset T does not change a tangent. MikkTSpace then runs on
+  those v-down values with w negated, as glTF tools run it (``tangents.compute(..., v_down=True)``):
+  no ``v → 1 − v`` first, whose float32 rounding would move which triangles have exactly zero
+  UV area, and with them the handedness of their corners;
 - an authored TANGENT is kept unless ``overwrite``; either way the report gives, per corner, the
   angle between the authored and the recomputed tangent (p50/p95/max) and the share of corners
   whose handedness w agrees.
@@ -100,14 +102,12 @@ def texture_transform_matrix(transform: dict | None) -> np.ndarray | None:
 
 
 def tangent_uvs(uv_gltf: np.ndarray, linear: np.ndarray | None) -> np.ndarray:
-    """Library (v-up) UVs that the normal map is sampled with: ``linear @ uv`` in glTF's v-down
-    space (offset omitted: it moves no tangent), then ``v → 1 − v``. (V,2) float32."""
-    uv = np.asarray(uv_gltf, np.float64)
-    if linear is not None:
-        uv = uv @ linear.T
-    out = uv.astype(np.float32)
-    out[:, 1] = 1 - out[:, 1]
-    return out
+    """The glTF (v-down) UVs that the normal map is sampled with: ``linear @ uv`` (offset
+    omitted: it moves no tangent), or the stored values unchanged when there is no transform,
+    so that MikkTSpace sees the file's own float32 values. (V,2) float32."""
+    if linear is None:
+        return np.asarray(uv_gltf, np.float32)
+    return (np.asarray(uv_gltf, np.float64) @ linear.T).astype(np.float32)
 
 
 def compare_tangents(authored: np.ndarray, corners: np.ndarray, faces: np.ndarray) -> dict:
@@ -205,7 +205,7 @@ def _primitive(doc, label, prim, options, all_primitives, overwrite, references)
                 normals=_attribute(doc, prim, "NORMAL", "VEC3", label),
                 uvs=tangent_uvs(_attribute(doc, prim, uv_name, "VEC2", label), linear),
                 faces=faces.astype(np.int32), name=f"{os.path.basename(doc.path)}:{label}")
-    result = tangents.compute(mesh, options)
+    result = tangents.compute(mesh, options, v_down=True)
     outcome = PrimitiveTangents(label, "computed", texcoord=texcoord, transformed=linear is not None,
                                 report=result.report, notes=list(result.report.notes))
     if "TANGENT" in attributes:
