@@ -37,15 +37,6 @@ def angle_deg(a, b):
     return np.degrees(np.arctan2(np.linalg.norm(np.cross(a, b), axis=-1), np.sum(a * b, -1)))
 
 
-def mikktspace_initial(result, faces):
-    """Corners left in MikkTSpace's initial space (+X, w = −1: no triangle gave a tangent);
-    the MikkTSpace mode keeps it, so it is ⟂ N only by chance."""
-    if result.report.mode != "mikktspace":
-        return np.zeros(np.shape(faces), bool)
-    return (np.isin(faces, result.report.fallback_vertices)
-            & np.all(result.corner_tangents == np.float32([1, 0, 0, -1]), axis=-1))
-
-
 def assert_valid_frames(result, normals, faces, given=None):
     """given: the input normals, where they may differ from ``normals`` (the unit ones)."""
     t = result.corner_tangents
@@ -56,7 +47,7 @@ def assert_valid_frames(result, normals, faces, given=None):
     length = np.linalg.norm(n, axis=1, keepdims=True)
     n = n / length
     perpendicular = np.abs(np.sum(t[..., :3] * n[faces], -1))
-    checked = ~mikktspace_initial(result, faces)
+    checked = np.ones(np.shape(faces), bool)
     if result.report.mode == "mikktspace":
         # MikkTSpace projects with the normal as given (v − (n·v)n), which is a projection
         # only for |n| = 1; normals within tangents.UNIT_AS_GIVEN of unit are used as given.
@@ -75,6 +66,21 @@ def test_right_triangle_tangent_is_du_direction():
     r = tangents.compute(m)
     np.testing.assert_allclose(r.corner_tangents[0], [[1, 0, 0, 1]] * 3, atol=1e-7)
     assert r.report.degenerate_triangle_count == 0 and r.report.mirrored_triangle_count == 0
+
+
+@pytest.mark.parametrize("mode", tangents.MODES)
+def test_vertex_of_degenerate_triangles_only_gets_a_tangent_across_its_normal(mode):
+    # Vertex 3 is used only by a triangle with two corners at one position (MARK_DEGENERATE),
+    # and its normal is +X: MikkTSpace's initial +X would be a singular frame (B = N × T = 0).
+    m = mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], [[0, 0], [1, 0], [0, 1], [0.5, 0.5]],
+             [[0, 1, 2], [3, 3, 0]])
+    m.normals[3] = (1, 0, 0)
+    r = tangents.compute(m, TangentOptions(mode))
+    t = r.corner_tangents[1, 0]
+    assert abs(np.dot(t[:3], [1, 0, 0])) < 1e-6 and abs(np.linalg.norm(t[:3]) - 1) < 1e-6
+    assert 3 in r.report.fallback_vertices
+    if mode != "robust":
+        assert t[3] == -1  # MikkTSpace's w there
 
 
 def test_rotated_uvs_tangent_follows_u():
@@ -396,8 +402,7 @@ def test_property_frames_are_always_valid(m, mode):
     np.testing.assert_array_equal(out.tangents[out.faces], r.corner_tangents)
     np.testing.assert_array_equal(out.positions[out.faces], m.positions[m.faces])
     b = tangents.binormals(r.normals[m.faces].reshape(-1, 3), r.corner_tangents.reshape(-1, 4))
-    framed = ~mikktspace_initial(r, m.faces).ravel()  # N × (+X) is unit only where N ⟂ X
-    np.testing.assert_allclose(np.linalg.norm(b[framed], axis=1), 1, atol=1e-5)
+    np.testing.assert_allclose(np.linalg.norm(b, axis=1), 1, atol=1e-5)  # no singular frame
 
 
 @settings(max_examples=60, deadline=None)

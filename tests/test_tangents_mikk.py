@@ -52,10 +52,12 @@ def angle_deg(a, b):
 
 def assert_matches(ours, reference, normals, faces):
     """Every corner: the issue's gates where MikkTSpace has a tangent; where it wrote a zero
-    vector, ours is the defined fallback (unit, ⟂ N) with MikkTSpace's w."""
+    vector or its initial +X, ours is the defined fallback (unit, ⟂ N) with MikkTSpace's w."""
     ours, reference = np.asarray(ours), np.asarray(reference)
     assert ours.shape == reference.shape
-    angle = angle_deg(ours[..., :3], reference[..., :3]).ravel()
+    angle = angle_deg(ours[..., :3], reference[..., :3])
+    angle[np.all(reference[..., :3] == np.float32([1, 0, 0]), axis=-1)] = 0  # ⟂ N below
+    angle = angle.ravel()
     assert np.percentile(angle, 95) < 0.001, np.percentile(angle, 95)
     assert angle.max() < 0.01, (angle.max(), np.unravel_index(angle.argmax(), ours.shape[:2]))
     np.testing.assert_array_equal(ours[..., 3], reference[..., 3])
@@ -163,16 +165,19 @@ def check(mesh):
     reference = npm(mesh.positions, mesh.normals, mesh.uvs, mesh.faces)
     result = tangents.compute(mesh)
     angle = angle_deg(result.corner_tangents[..., :3], reference[..., :3])  # 0 against a zero vector
-    assert angle.max() < 0.01
+    initial = np.all(reference == np.float32([1, 0, 0, -1]), axis=-1)
+    assert angle[~initial].max() < 0.01
     np.testing.assert_array_equal(result.corner_tangents[..., 3], reference[..., 3])
-    # Where MikkTSpace wrote a zero tangent, ours is unit and ⟂ N instead; its initial +X stays.
+    # Where MikkTSpace wrote a zero tangent or its initial +X (which may lie along N), ours is
+    # unit and ⟂ N instead: +X itself where that is ⟂ N.
     t = result.corner_tangents[..., :3]
     np.testing.assert_allclose(np.linalg.norm(t, axis=-1), 1, atol=1e-5)
     zero = np.linalg.norm(reference[..., :3], axis=-1) < 0.5
     n = mesh.normals[mesh.faces]
-    assert np.abs(np.sum(t * n, -1))[zero].max(initial=0) < 1e-5
-    initial = np.all(reference == np.float32([1, 0, 0, -1]), axis=-1)
-    assert np.abs(np.sum(t * n, -1))[~initial].max() < 1e-4
+    assert np.abs(np.sum(t * n, -1))[zero | initial].max(initial=0) < 1e-5
+    assert np.abs(np.sum(t * n, -1)).max() < 1e-4
+    along = initial & (n[..., 0] == 0)
+    np.testing.assert_array_equal(t[along], np.tile(np.float32([1, 0, 0]), (int(along.sum()), 1)))
     return result, reference
 
 

@@ -20,9 +20,9 @@ Per vertex, two modes (docs/tangents.md):
     DegenEpilogue. A normal map baked against MikkTSpace tangents shows no seam. Where no
     triangle gives MikkTSpace a tangent, it writes its initial space, +X with w = −1 (a corner
     of a zero-UV-area triangle that no group reaches; a vertex used only by degenerate
-    triangles): kept as it is (unit, the bakers' frame, but not ⟂ N), or a zero vector (a
-    group whose contributions vanish): replaced by +X made ⟂ N, or Duff et al.'s tangent
-    (2017) where N ∥ X, with MikkTSpace's w. Both are listed as fallback vertices.
+    triangles), or a zero vector (a group whose contributions vanish). Both become +X made
+    ⟂ N (unchanged where +X already is), or Duff et al.'s tangent (2017) where N ∥ X, with
+    MikkTSpace's w, so no frame is singular; both are listed as fallback vertices.
 ``robust``
     ``surfmaps.mesh.tangents.robust``: the same weighting with relative degeneracy thresholds, so
     float32 slivers cannot steer a vertex. For tangents of maps that were not baked against
@@ -258,10 +258,9 @@ def compute(mesh: Mesh, options: TangentOptions = TangentOptions(), *, v_down: b
         fallback = ~raw.framed.ravel()
         flat = corner_tangents.reshape(-1, 4)
         unframed = np.flatnonzero(fallback)  # few: the squared lengths of those only
-        rows = flat[unframed]  # (k, 4) rows: the same (16-byte) strides einsum saw on all rows
-        zero = unframed[np.einsum("ij,ij->i", rows[:, :3], rows[:, :3]) < 0.25]
-        if len(zero):  # MikkTSpace's zero vectors; its initial +X (w = −1) stays as it is
-            flat[zero, :3] = _fallback_tangents(normals[faces.ravel()[zero]])
+        if len(unframed):  # MikkTSpace's zero vectors and its initial +X (w = −1), which may
+            # lie along N: +X made ⟂ N (the same +X where it already is), w kept
+            flat[unframed, :3] = _fallback_tangents(normals[faces.ravel()[unframed]])
         # A group whose vOs lies along the normal: MikkTSpace normalises rounding noise there and
         # may leave the tangent plane; ours is then projected into it (or the fallback).
         check = np.flatnonzero(raw.suspect.ravel())
