@@ -174,3 +174,79 @@ def test_a_height_reaches_the_shader_unchanged(bits):
     shift = np.abs(view[:, :2] / view[:, 2:3]).max() * material.scale \
         * (stored - float(srgb.to_linear(stored)))
     assert shift > 5e-3  # an sRGB-decoded height would fail the comparison above
+
+
+# --- preview pictures: sRGB-encoded for display, and the file says so (issue 21 item 12) ------
+
+def _png_chunks(path):
+    """(type, data) of every chunk of a PNG file, parsed by hand (PNG spec §5.3)."""
+    import struct
+
+    data = open(path, "rb").read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    chunks, at = [], 8
+    while at < len(data):
+        (length,), kind = struct.unpack(">I", data[at:at + 4]), data[at + 4:at + 8]
+        chunks.append((kind, data[at + 8:at + 8 + length]))
+        at += 12 + length
+    return chunks
+
+
+def test_display_pictures_are_srgb_encoded_and_linear_on_request():
+    # A render of linear light 0.2140411 (= to_linear(0.5), by hand above) shows as code 128 on a
+    # display: round(0.5 · 255) = 128 (127.5 rounds up); linear, as round(0.2140 · 255) = 55.
+    image = np.zeros((2, 2, 4), np.float32)
+    image[..., :3], image[..., 3] = 0.2140411, 1.0
+    image[1, 1, 3] = 0.0  # background: black either way
+    shown = preview.to_display(image)
+    np.testing.assert_allclose(shown[0, 0], 0.5, atol=1e-7)
+    assert np.all(shown[1, 1] == 0)
+    np.testing.assert_allclose(preview.to_display(image, linear=True)[0, 0], 0.2140411, atol=1e-7)
+
+
+@pytest.mark.parametrize("srgb_flag", [True, False])
+def test_a_display_png_carries_the_srgb_chunk_and_a_map_none(tmp_path, srgb_flag):
+    from surfmaps.files import images
+
+    path = str(tmp_path / "p.png")
+    images.write_image(path, np.full((4, 4, 3), 0.5, np.float32), bits=8, srgb=srgb_flag)
+    kinds = [kind for kind, _ in _png_chunks(path)]
+    if srgb_flag:  # after IHDR and before the image data; intent 0, gAMA 45455 (1/2.2)
+        assert kinds[:3] == [b"IHDR", b"sRGB", b"gAMA"]
+        assert dict(_png_chunks(path))[b"sRGB"] == b"\x00"
+        assert dict(_png_chunks(path))[b"gAMA"] == (45455).to_bytes(4, "big")
+    else:
+        assert b"sRGB" not in kinds and b"gAMA" not in kinds and b"iCCP" not in kinds
+    # an independent reader (Pillow's PNG decoder) sees the same codes and the chunks' meaning
+    image = pytest.importorskip("PIL.Image").open(path)
+    assert np.all(np.asarray(image) == 128)
+    assert ("srgb" in image.info) == srgb_flag
+    if srgb_flag:
+        assert image.info["srgb"] == 0 and abs(image.info["gamma"] - 1 / 2.2) < 1e-5
+
+
+@needs_gl
+def test_preview_command_writes_srgb_and_linear_pictures(tmp_path):
+    from click.testing import CliRunner
+
+    from surfmaps.cli.main import cli
+    from surfmaps.files import images
+
+    height = tmp_path / "flat_height.png"
+    images.write_image(str(height), np.full((16, 16), 0.5, np.float32), bits=8)
+    pictures = {}
+    for name, flags in (("shown", []), ("linear", ["--linear"])):
+        out = tmp_path / f"{name}.png"
+        result = CliRunner().invoke(cli, ["preview", str(height), "-o", str(out), "--method",
+                                          "normal", "--size", "32x32", *flags])
+        assert result.exit_code == 0, result.output
+        pictures[name] = images.read_image(str(out)).pixels[..., :3].astype(np.float64)
+        assert (b"sRGB" in dict(_png_chunks(out))) == (name == "shown")
+    lit = pictures["linear"] > 2 / 255  # pixels the render lit (not the black background)
+    assert lit.mean() > 0.2
+    # The displayed picture is the sRGB encoding of the linear one, to the 8-bit steps of both
+    # (one code of the linear picture spans up to 12.92 codes near black, so compare where the
+    # linear value is above 0.05: there d(encode)/dx ≤ 2.3, one linear code ≤ 2.3 codes shown).
+    bright = pictures["linear"] > 0.05
+    expected = srgb.from_linear(pictures["linear"][bright])
+    assert np.abs(pictures["shown"][bright] - expected).max() <= 3.5 / 255

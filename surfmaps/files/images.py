@@ -544,6 +544,7 @@ def write_image(
     bits: int | str = 8,
     png_compression: int = PNG_DEFAULT_LEVEL,
     allow_nonfinite: bool = False,
+    srgb: bool = False,
 ) -> str:
     """Write (H, W) or (H, W, C) pixels atomically; returns the path written.
 
@@ -555,13 +556,15 @@ def write_image(
     smaller and slower); other formats through OpenImageIO. Float data holding NaN/Inf (or
     values that overflow half) is refused with ImageWriteError before anything is written,
     unless allow_nonfinite (float files only: for making test fixtures of broken files). Every
-    write error names ``path``, never the temporary file.
+    write error names ``path``, never the temporary file. srgb: the pixels are already
+    sRGB-encoded colour (a picture for display, not a map): the file says so (PNG: an sRGB
+    chunk; other formats: OpenImageIO's colour space "sRGB"); nothing is converted here.
     """
     path = os.fspath(path)
     _check_png_level(png_compression)
     data, sample_type = _prepare(path, pixels, bits, allow_nonfinite)
     with atomic_path(path) as temp:
-        _write_file(path, temp, data, sample_type, png_compression)
+        _write_file(path, temp, data, sample_type, png_compression, srgb)
     return path
 
 
@@ -633,14 +636,14 @@ def _all_or_none(jobs) -> list[str]:
 
 
 def _write_file(path: str, temp: str, data: np.ndarray, sample_type: str,
-                png_compression: int) -> None:
+                png_compression: int, srgb: bool = False) -> None:
     """Encode ``data`` into the file ``temp``; errors name ``path`` (the real output)."""
     try:
         if Path(path).suffix.lower() == ".png":
-            _png.write_png(temp, data, level=png_compression)
+            _png.write_png(temp, data, level=png_compression, srgb=srgb)
         else:
             with _quiet_native_stderr():
-                _write_with_oiio(temp, data, sample_type)
+                _write_with_oiio(temp, data, sample_type, srgb)
     except MemoryError:
         raise ImageWriteError("not enough memory to encode it", path=path) from None
     except (OSError, RuntimeError, ImageWriteError) as error:
@@ -660,14 +663,14 @@ def _encode_samples(array: np.ndarray, sample_type: str) -> np.ndarray:
     return array.astype(np.float32, copy=False)  # a float32 map is written as it is, no copy
 
 
-def _write_with_oiio(path: str, data: np.ndarray, sample_type: str) -> None:
+def _write_with_oiio(path: str, data: np.ndarray, sample_type: str, srgb: bool = False) -> None:
     oiio = _oiio()
     height, width, channels = data.shape
     type_desc = {"uint8": oiio.UINT8, "uint16": oiio.UINT16, "half": oiio.HALF,
                  "float": oiio.FLOAT}[sample_type]
     spec = oiio.ImageSpec(width, height, channels, type_desc)
     spec.attribute("oiio:UnassociatedAlpha", 1)
-    spec.attribute("oiio:ColorSpace", "Raw")
+    spec.attribute("oiio:ColorSpace", "sRGB" if srgb else "Raw")
     if path.lower().endswith(".exr"):
         spec.attribute("compression", "zip")
     output = oiio.ImageOutput.create(path)

@@ -302,11 +302,13 @@ def _check_level(level: int) -> None:
 
 
 def write_png(path: str, samples: np.ndarray, *, level: int = DEFAULT_LEVEL,
-              workers: int | None = None) -> None:
+              workers: int | None = None, srgb: bool = False) -> None:
     """Write (H, W, C) uint8 or uint16 samples as a PNG file at ``path`` (not atomic by itself).
 
     level: 0 (stored) .. 9; 1-3 deflate with ISA-L, 4-9 with zlib (see the module docstring).
-    workers: threads (default: all cores).
+    workers: threads (default: all cores). srgb: the samples are sRGB-encoded colour (a picture
+    for display): the file says so with an sRGB chunk and the gAMA chunk the PNG spec (§11.3.3.5)
+    asks to go with it; without, no colour chunk (maps are linear data).
     """
     _check_samples(samples)
     _check_level(level)
@@ -322,13 +324,14 @@ def write_png(path: str, samples: np.ndarray, *, level: int = DEFAULT_LEVEL,
 
     with ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1) as pool, \
             open(path, "wb") as handle:
-        _write_stream(handle, samples.shape, samples.dtype, level, pool.map(encode, bands))
+        _write_stream(handle, samples.shape, samples.dtype, level, pool.map(encode, bands),
+                      srgb)
 
 
-def _write_stream(handle, shape, dtype, level: int, pieces) -> None:
+def _write_stream(handle, shape, dtype, level: int, pieces, srgb: bool = False) -> None:
     """Signature, IHDR, the zlib stream from band pieces (in order; an iterator may still be
     producing later ones while earlier ones are written), its Adler-32, IEND."""
-    _write_head(handle, shape, dtype, level)
+    _write_head(handle, shape, dtype, level, srgb)
     written = []
     for body, crc, band_adler, band_length in pieces:
         _write_chunk(handle, b"IDAT", body, crc)
@@ -336,13 +339,23 @@ def _write_stream(handle, shape, dtype, level: int, pieces) -> None:
     _write_tail(handle, written)
 
 
-def _write_head(handle, shape, dtype, level: int) -> None:
-    """Signature, IHDR and the zlib stream's header (its own IDAT chunk)."""
+#: sRGB chunk data: rendering intent 0 (perceptual); gAMA: 1/2.2 × 100000, the value the PNG
+#: spec (§11.3.3.5) gives for an sRGB image.
+SRGB_INTENT = b"\x00"
+SRGB_GAMMA = 45455
+
+
+def _write_head(handle, shape, dtype, level: int, srgb: bool = False) -> None:
+    """Signature, IHDR (then sRGB and gAMA when ``srgb``) and the zlib stream's header (its own
+    IDAT chunk)."""
     height, width, channels = shape
     bit_depth = 8 if np.dtype(dtype) == np.uint8 else 16
     header = struct.pack(">IIBBBBB", width, height, bit_depth, _COLOR_TYPES[channels], 0, 0, 0)
     handle.write(_SIGNATURE)
     _write_chunk(handle, b"IHDR", header)
+    if srgb:
+        _write_chunk(handle, b"sRGB", SRGB_INTENT)
+        _write_chunk(handle, b"gAMA", struct.pack(">I", SRGB_GAMMA))
     _write_chunk(handle, b"IDAT", _zlib_header(level))
 
 

@@ -523,8 +523,12 @@ def mesh_for(name: str | None) -> Mesh:
     return mesh
 
 
-def to_display(image: np.ndarray) -> np.ndarray:
-    """(H, W, 4) colour render -> (H, W, 3) float32 in [0, 1] for an 8-bit PNG: linear values
-    clamped (no gamma: the shader_sources write linear light, as the thesis' did), background black."""
+def to_display(image: np.ndarray, linear: bool = False) -> np.ndarray:
+    """(H, W, 4) colour render -> (H, W, 3) float32 in [0, 1] for an 8-bit picture, background
+    black. The shaders write linear light (what the validation compares); a display shows
+    sRGB-encoded values (IEC 61966-2-1, ``srgb.from_linear``, as glTF viewers encode their
+    framebuffers), so that is the default; ``linear``: the linear values clamped, for analysis.
+    A picture written from it should say which (``images.write_image(..., srgb=not linear)``)."""
     rgb = np.where(image[..., 3:4] > 0.5, image[..., :3], 0.0)
-    return np.clip(np.nan_to_num(rgb, nan=0.0), 0.0, 1.0).astype(np.float32)
+    rgb = np.clip(np.nan_to_num(rgb, nan=0.0), 0.0, 1.0)
+    return (rgb if linear else srgb.from_linear(rgb)).astype(np.float32)

@@ -302,13 +302,14 @@ def check(report: ValidationReport) -> ValidationReport:
 
 def write_previews(report: ValidationReport, folder, stem: str | None = None) -> list[str]:
     """Write the GPU picture of every view of a ``validate_material(..., keep_images=True)``
-    report as ``{stem}_preview_{elevation}_{azimuth}.png`` (8-bit, linear values clamped) into
-    ``folder``; returns the paths written (none when the report kept no images)."""
+    report as ``{stem}_preview_{elevation}_{azimuth}.png`` (8-bit, sRGB-encoded for display and
+    marked so; the comparisons ran on the linear values) into ``folder``; returns the paths
+    written (none when the report kept no images)."""
     stem = stem or report.material
     paths = []
     for (elevation, azimuth), pictures in report.images.items():
         path = os.path.join(os.fspath(folder),
                             f"{stem}_preview_{elevation:g}_{azimuth:g}.png")
-        images.write_image(path, preview.to_display(pictures["gpu"]), bits=8)
+        images.write_image(path, preview.to_display(pictures["gpu"]), bits=8, srgb=True)
         paths.append(path)
     return paths

@@ -85,7 +85,8 @@ def _output_for(output: str, name: str, count: int) -> str:
                     "can be made.")
 @click.argument("input_path", metavar="INPUT", type=click.Path())
 @click.option("-o", "--output", required=True, type=click.Path(),
-              help="Picture to write (.png, 8-bit, linear values clamped to [0, 1]).")
+              help="Picture to write (.png, 8-bit, sRGB-encoded for display and marked so; "
+                   "see --linear).")
 @click.option("--method", type=click.Choice(METHODS), default=None,
               help="Override the material's method (a bare height map defaults to pom).")
 @click.option("--scale", type=float, default=None,
@@ -108,12 +109,15 @@ def _output_for(output: str, name: str, count: int) -> str:
 @click.option("--per-material", is_flag=True,
               help="A scene or model: one picture per material on --mesh, not the whole asset.")
 @click.option("--sheet", is_flag=True, help="One cell per method, side by side.")
+@click.option("--linear", is_flag=True,
+              help="Write the rendered linear light, clamped to [0, 1], with no display "
+                   "encoding (for analysis: what validation compares).")
 @resource_options
 @json_option
 @quiet_option
 @reports_errors
 def command(input_path, output, method, scale, invert, size, view, light_count, mesh,
-            per_material, sheet, root, allow_outside_root, as_json, quiet):
+            per_material, sheet, linear, root, allow_outside_root, as_json, quiet):
     width, height = parse_size(size)
     images.check_output(output)  # a missing or read-only folder fails before any render
     policy = resources.policy_for(input_path, root, allow_outside_root)
@@ -125,7 +129,7 @@ def command(input_path, output, method, scale, invert, size, view, light_count, 
                              f"(no --per-material, --sheet, --mesh, --method, --scale or "
                              f"--invert)")
         _whole_asset(input_path, osg_read.load_osgt_asset(input_path), output, view,
-                     light_count, (width, height), as_json, quiet)
+                     light_count, (width, height), linear, as_json, quiet)
         return
     if whole and is_model:
         if method is not None or scale is not None or invert:
@@ -133,7 +137,7 @@ def command(input_path, output, method, scale, invert, size, view, light_count, 
                              f"whole model (a baked asset or anyone's); add --per-material "
                              f"for a surfmaps-baked asset's materials")
         _whole_asset(input_path, asset_preview.load_gltf_asset(input_path, policy=policy),
-                     output, view, light_count, (width, height), as_json, quiet)
+                     output, view, light_count, (width, height), linear, as_json, quiet)
         return
     if is_model and method is None and scale is None and not invert:
         loaded = asset_preview.model_input(input_path, policy=policy)  # any model, its own maps
@@ -146,7 +150,7 @@ def command(input_path, output, method, scale, invert, size, view, light_count, 
     if loaded.scene is not None and whole:
         # a scene: all its meshes in one picture, from its camera unless --view is given
         _whole_asset(input_path, asset_preview.load_scene_asset(loaded.scene), output, view,
-                     light_count, (width, height), as_json, quiet)
+                     light_count, (width, height), linear, as_json, quiet)
         return
     geometry = preview.mesh_for(mesh)
     if sheet:  # checked before any picture is written
@@ -177,7 +181,7 @@ def command(input_path, output, method, scale, invert, size, view, light_count, 
             render = preview.render(geometry, material, lights, camera, surface_map=surface,
                                     size=(width, height), mipmaps=True, base_color_map=base)
             image, renders = render.image, [render]
-        images.write_image(path, preview.to_display(image), bits=8)
+        images.write_image(path, preview.to_display(image, linear), bits=8, srgb=not linear)
         entry = {"material": material.name, "output": path, "renderer": renders[0].renderer,
                  "frames": [{"method": m, "frame_ms": r.frame_ms, "defines": r.defines}
                             for m, r in zip(methods if sheet else [material.method], renders)]}
@@ -188,14 +192,15 @@ def command(input_path, output, method, scale, invert, size, view, light_count, 
     emit(results, as_json=as_json, human="\n".join(r["output"] for r in results), quiet=quiet)
 
 
-def _whole_asset(input_path, asset, output, view, light_count, size, as_json, quiet) -> None:
-    """Render a whole scene or model into ``output`` and report it."""
+def _whole_asset(input_path, asset, output, view, light_count, size, linear, as_json,
+                 quiet) -> None:
+    """Render a whole scene or model into ``output`` (sRGB-encoded, or ``linear``) and report it."""
     lights = None
     if light_count:
         lights = preview.ring_lights(light_count)
     result, camera = asset_preview.render_asset(
         asset, view=parse_view(view) if view else None, lights=lights, size=size)
-    images.write_image(output, preview.to_display(result.image), bits=8)
+    images.write_image(output, preview.to_display(result.image, linear), bits=8, srgb=not linear)
     for note in asset.notes:
         log(f"{input_path}: {note}", quiet=quiet or as_json)
     log(f"{input_path} → {output} ({len(asset.parts)} meshes, {result.frame_ms:.1f} ms; "
