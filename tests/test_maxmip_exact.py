@@ -236,3 +236,23 @@ def test_validate_threshold_on_the_flags():
     assert len(failures) == 2 and "did not converge" in failures[0]
     assert convergence(np.full((2, 2), -1.0), np.ones((2, 2), bool), None, Tolerances(),
                        []) == {"nonconverged_gpu": 0.0, "nonconverged_reference": 0.0}
+
+
+@pytest.mark.parametrize("alpha_ratio", [5e-8, 1e-9, 1e-12, -5e-8, -1e-10])
+@pytest.mark.parametrize("beta,gamma", [(1.0, -0.5), (0.3, -0.29), (2.0, -1e-3)])
+def test_entry_root_of_a_nearly_flat_patch_is_the_exact_root(alpha_ratio, beta, gamma):
+    """A nearly flat patch (|α| tiny next to |β| + |γ|): the walk's root is the quadratic's own,
+    not the linear −γ/β (which is α·t²/β off: 1.9e-8 cell for the first case), to float64
+    rounding. The exact root comes from decimal arithmetic at 50 digits, an independent
+    evaluation of t = 2|γ| / (β + √(β² − 4αγ)) (the entry root for β > 0, γ < 0, either sign of α)."""
+    from decimal import Decimal, getcontext
+
+    from surfmaps.reference._maxmip_walk import entry_root
+
+    alpha = alpha_ratio * (abs(beta) + abs(gamma))
+    getcontext().prec = 50
+    a, b, c = Decimal(alpha), Decimal(beta), Decimal(gamma)
+    exact = float(-2 * c / (b + (b * b - 4 * a * c).sqrt()))
+    root = float(entry_root(alpha, beta, gamma))
+    # float64: a few ulps of a root ≤ 1 (the stable form has no cancellation here)
+    assert abs(root - exact) <= 1e-15, (root, exact, root - exact)

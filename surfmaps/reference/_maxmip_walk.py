@@ -18,9 +18,12 @@ from surfmaps.material.records import MAXMIP_ITERATIONS
 #: ray never makes). Before the entry it is harmless: an entry root in [−slack, 0) with
 #: f(0) < 0 needs both roots there (α < 0), so |f(0)| ≤ |α|·slack² ≤ 1e-12 height units.
 ROOT_SLACK = 1e-6
-#: |α| ≤ LINEAR_EPS·(|β| + |γ|) is solved as linear (the shader's threshold; the quadratic's
-#: other root is then far outside the cell, so float64 and float32 agree).
-LINEAR_EPS = 1e-7
+#: |α| ≤ LINEAR_EPS·(|β| + |γ|) is solved as linear. Dropping α moves the root by about
+#: |α|·t²/|β| (cell units), so float64 takes only an α that cannot change a float64 root:
+#: 1e-15, as surfmaps.study.ground_truth does; the stable quadratic form below is exact for
+#: any larger α. (The shader keeps 1e-7, below its own float32 rounding; with 1e-7 here the
+#: CPU walk was up to 1.4e-7 texel off on nearly flat patches, issue 21.)
+LINEAR_EPS = 1e-15
 
 #: The corner rule (texels): a ray whose two exits from a cell are this close crosses both
 #: edges at once — the order of two nearly equal exits is below float32 resolution, and a
@@ -58,7 +61,8 @@ START_LEVEL_DROP = 3
 def entry_root(alpha, beta, gamma) -> np.ndarray:
     """The root of α t² + β t + γ where f goes from < 0 to ≥ 0 (the larger root for α > 0,
     the smaller for α < 0, −γ/β for a rising linear f), NaN where there is none. The stable
-    form of surfmaps.study.ground_truth.cell_root, with the shader's linear threshold."""
+    form of surfmaps.study.ground_truth.cell_root; linear only where α is below float64's
+    resolution of the root (LINEAR_EPS)."""
     alpha, beta, gamma = (np.asarray(a, dtype=np.float64) for a in (alpha, beta, gamma))
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         disc = beta * beta - 4.0 * alpha * gamma
