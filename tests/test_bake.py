@@ -276,6 +276,32 @@ def test_osgt_header_and_shared_objects(baked):
     assert text.count('FileName "textures/wave_normal_height.png"') == 1
 
 
+def test_osgt_is_z_up_with_the_lights_turned_along(baked):
+    """OSG's convention is z up: the root is a MatrixTransform taking the y-up scene to z-up,
+    (x, y, z) → (x, −z, y) (+90° about x), vertices stay in scene coordinates under it, and the
+    light positions (world space in the shader) are written turned the same way."""
+    scene, out, _ = baked
+    with open(os.path.join(out, "variants.osgt"), encoding="utf-8") as handle:
+        text = handle.read()
+    assert text.split("{", 1)[0].split()[-1] == "osg::MatrixTransform"
+    m = osg.root_matrix(text)
+    # row vectors (v' = v·M): +y → +z, +z → −y, +x stays, no translation
+    np.testing.assert_array_equal(np.array([0, 1, 0, 1]) @ m, [0, 0, 1, 1])
+    np.testing.assert_array_equal(np.array([0, 0, 1, 1]) @ m, [0, -1, 0, 1])
+    np.testing.assert_array_equal(np.array([1, 0, 0, 1]) @ m, [1, 0, 0, 1])
+    lit = [e for e in osg.summary(text).values() if "u_light_position" in e["uniforms"]]
+    assert lit and scene.lights
+    for entry in lit:
+        written = np.array(entry["uniforms"]["u_light_position"]["values"], float).reshape(-1, 3)
+        by_hand = [(x, -z, y) for x, y, z in (light.position for light in scene.lights)]
+        np.testing.assert_allclose(written, by_hand, rtol=1e-7)  # float32, 9 digits
+    from surfmaps.bake import osg_read
+
+    back = osg_read.load_osgt_asset(os.path.join(out, "variants.osgt"))
+    np.testing.assert_allclose([light.position for light in back.lights],
+                               [light.position for light in scene.lights], rtol=1e-6, atol=1e-6)
+
+
 def test_osg_shaders_map_attributes_and_matrices_to_osg_builtins():
     m = Material(name="m", method="pom", height_map="/h.png", shadows=True, silhouettes=True)
     vertex, fragment = osg.osg_shader_sources(plan.needs(m, 2, target="osgt"))

@@ -122,8 +122,14 @@ def osg_round_trip(path, work):
 
 def compare_round_trip(path, work):
     with open(path, encoding="utf-8") as handle:
-        written = osg.summary(handle.read())
-    read_back = osg.summary(osg_round_trip(path, work))
+        text = handle.read()
+    written = osg.summary(text)
+    back = osg_round_trip(path, work)
+    read_back = osg.summary(back)
+    # the root transform to OSG's z-up survives, as the writer's exact matrix
+    assert back.split("{", 1)[0].split()[-1] == "osg::MatrixTransform"
+    np.testing.assert_array_equal(osg.root_matrix(back), osg.Y_UP_TO_Z_UP)
+    np.testing.assert_array_equal(osg.root_matrix(text), osg.Y_UP_TO_Z_UP)
     assert list(read_back) == list(written)
     for name in written:
         for field in ("program", "uniforms", "textures", "arrays", "primitives"):
@@ -175,13 +181,15 @@ needs_capture = pytest.mark.skipif(
 
 
 def osg_frame(path, work, size=192):
-    """Render ``path`` in OSG offscreen (Y-up scene turned to face OSG's -Y viewer) -> RGB."""
+    """Render ``path`` in OSG offscreen from its default camera -> RGB. No ``.rot`` turn: the
+    file is z-up itself (its root MatrixTransform), so the default camera (looking along +y,
+    +z up) sees the scene's front, as a glTF viewer sees the y-up glTF."""
     from surfmaps.files import images
 
     png = os.path.join(work, "frame.png")
     run = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 640x480x24", "osgautocapture",
                           "--window", "0", "0", str(size), str(size), "--filename", png,
-                          f"{path}.90,0,0.rot"], capture_output=True, text=True, timeout=120,
+                          str(path)], capture_output=True, text=True, timeout=120,
                          env=dict(os.environ, OSG_NOTIFY_LEVEL="WARN"))
     log = run.stdout + run.stderr
     assert run.returncode == 0 and os.path.isfile(png), log

@@ -220,6 +220,8 @@ def test_preview_and_osg_uniform_values_come_from_the_same_table():
               **parameters.light_uniform_values(scene.lights)}
     for name, value in values.items():
         _type, count, flat = osg.uniform_values(name, material, scene)
+        if name == "u_light_position":  # world space: OSG's z-up world, (x, y, z) → (x, −z, y)
+            value = [(x, -z, y) for x, y, z in value]
         expected = [float(x) for x in (value if isinstance(value, (tuple, list)) else [value])
                     for x in (x if isinstance(x, tuple) else [x])]
         assert flat == expected, name

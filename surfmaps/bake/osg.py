@@ -4,7 +4,7 @@ Layout written (field names and order follow OSG 3.6's serializers, src/osgWrapp
 osg/*.cpp; the .osgt reader matches fields in that order and silently skips the rest of an
 object after an unknown or out-of-order field, docs/peers.md)::
 
-    osg::Group "scene"
+    osg::MatrixTransform "scene"   Matrix Y_UP_TO_Z_UP: the y-up scene into OSG's z-up world
       osg::Geode "mesh"          StateSet = the material (shared by UniqueID between meshes)
         StateSet: osg::Program (AttribBinding a_tangent 6 [a_binormal 7], vertex + fragment
                   osg::Shader), Texture2D per texture unit (image by relative file name,
@@ -14,7 +14,11 @@ object after an unknown or out-of-order field, docs/peers.md)::
           DrawElementsUInt TRIANGLES, VertexArray, NormalArray, TexCoordArrayList (uv, v up),
           VertexAttribArrayList: tangent (vec4, w = ±1) at location 6, binormal at 7, NULL pads
 
-Mesh translations are applied to the vertex positions. The shader_sources are the preview's
+Mesh translations are applied to the vertex positions, in the scene's (glTF's) y-up
+coordinates; the root transform turns them into OpenSceneGraph's z-up convention (osgviewer's
+default camera looks along +y with +z up, so a y-up scene seen there without it is viewed from
+below). The shader's world space is then z-up, so the light positions are written turned the
+same way (``to_osg_world``). The shader_sources are the preview's
 (surfmaps.render.shader_sources, specialised with the material's defines) in the compatibility profile:
 the standard arrays arrive as gl_Vertex / gl_Normal / gl_MultiTexCoord0 and the per-frame
 matrices come from OSG's built-ins (gl_ModelViewMatrix, gl_ProjectionMatrix and the
@@ -41,6 +45,17 @@ from surfmaps.files.srgb import GL_SRGB8_ALPHA8
 
 TANGENT_LOCATION = 6
 BINORMAL_LOCATION = 7
+#: The root MatrixTransform's matrix, as OSG stores it (row vectors: v' = v·M): +90° about x,
+#: (x, y, z) → (x, −z, y), so the scene's +y (up) becomes OSG's +z (up) and its +z (toward a
+#: glTF viewer's default camera) OSG's −y (toward osgviewer's).
+Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, -1.0, 0.0, 0.0],
+                         [0.0, 0.0, 0.0, 1.0]])
+
+
+def to_osg_world(points) -> np.ndarray:
+    """Scene (y-up) points (n, 3) in OSG's world under the root transform: (x, −z, y), float64."""
+    points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    return points @ Y_UP_TO_Z_UP[:3, :3]
 #: OSG Uniform type enum of each GLSL type we write.
 OSG_UNIFORM_TYPES = {"float": "FLOAT", "vec3": "FLOAT_VEC3", "vec4": "FLOAT_VEC4",
                      "vec3[]": "FLOAT_VEC3", "int": "INT", "sampler2D": "SAMPLER_2D"}
@@ -129,7 +144,9 @@ def uniform_values(name: str, material, scene, mesh=None) -> tuple[str, int, lis
         return "SAMPLER_2D", 1, [TEXTURE_UNITS[name]]
     if name == "u_uv_bounds":
         return "FLOAT_VEC4", 1, [float(x) for x in mesh.uv_bounds]
-    if name in LIGHT_UNIFORMS:
+    if name == "u_light_position":  # world space: OSG's z-up world (the root transform's)
+        values = to_osg_world([light.position for light in lights]).ravel().tolist()
+    elif name in LIGHT_UNIFORMS:
         values = [x for light in lights for x in LIGHT_UNIFORMS[name](light)]
     else:
         value = BY_UNIFORM[name].value(material)
@@ -337,7 +354,7 @@ def render(baked) -> str:
     w = _Writer()
     w.lines += ["#Ascii Scene ", "#Version 161 ", f"#Generator surfmaps {__version__} ", ""]
     scene = baked.scene
-    w.open("osg::Group")
+    w.open("osg::MatrixTransform")
     w.unique_id()
     w.line(f"Name {_quote(os.path.splitext(os.path.basename(scene.path or 'scene'))[0])} ")
     w.open(f"Children {len(baked.meshes)}")
@@ -360,6 +377,10 @@ def render(baked) -> str:
         _write_geometry(w, item, baked.plan.plans[item.material])
         w.close()
         w.close()
+    w.close()
+    w.open("Matrix")  # after Children: the order of OSG's MatrixTransform serializer
+    for row in Y_UP_TO_Z_UP:
+        w.line(" ".join(_fmt(x) for x in row) + " ")
     w.close()
     w.close()
     return w.text()
@@ -456,6 +477,22 @@ def _objects(block: list, ids: dict) -> list:
 
 def _value_list(children: list) -> list[str]:
     return [t for tokens, _ in children for t in tokens]
+
+
+def root_matrix(text: str) -> np.ndarray:
+    """The (4, 4) float64 Matrix of the file's root MatrixTransform, as OSG stores it (row
+    vectors), or the identity for a root Group. ValueError when the matrix is malformed."""
+    for kind, block in _objects(parse(text), {}):
+        if kind != "osg::MatrixTransform":
+            continue
+        _, rows = _field(block, "Matrix")
+        if rows is None:
+            return np.eye(4)
+        matrix = np.array([[float(x) for x in tokens] for tokens, _ in rows], dtype=np.float64)
+        if matrix.shape != (4, 4) or not np.all(np.isfinite(matrix)):
+            raise ValueError(f"root Matrix is not 4x4 finite numbers ({matrix.shape})")
+        return matrix
+    return np.eye(4)
 
 
 def summary(text: str) -> dict:

@@ -8,6 +8,9 @@ DrawElementsUInt TRIANGLES), the method from the fragment program's ``METHOD_<NA
 flags SOFT_SHADOWS and SILHOUETTES, every material parameter from its osg::Uniform through ``surfmaps.material.parameters``,
 the edges from the surface texture's WRAP_S, the surface map (unit 0) and base colour map
 (unit 1) from their files beside the .osgt, and the lights from the ``u_light_*`` uniforms.
+The root MatrixTransform (the writer's y-up → z-up turn, ``osg.Y_UP_TO_Z_UP``) is undone: the
+parts come back in the scene's y-up coordinates, as a glTF of the same scene, and the light
+positions (written in OSG's z-up world) are turned back with its inverse.
 The file holds no camera: the preview frames the asset. Only files this writer made are
 understood; anything else is an InputError naming the file.
 """
@@ -82,7 +85,9 @@ def _material(name: str, entry: dict, path: str) -> Material:
     return material
 
 
-def _lights(entry: dict, path: str) -> list[PointLight] | None:
+def _lights(entry: dict, path: str, to_scene: np.ndarray) -> list[PointLight] | None:
+    """The lights of a Geode's uniforms; ``to_scene`` (4, 4) row-vector matrix from the file's
+    world to scene coordinates (the inverse of its root transform)."""
     uniforms = entry["uniforms"]
     if "u_light_position" not in uniforms:
         return None
@@ -94,6 +99,10 @@ def _lights(entry: dict, path: str) -> list[PointLight] | None:
         return _numbers(uniforms[key]["values"], path, key).reshape(-1, 3)[:count]
 
     position = get("u_light_position", None)
+    position = np.column_stack([position, np.ones(len(position))]) @ to_scene
+    if not np.all(np.isfinite(position)) or np.any(np.abs(position[:, 3] - 1) > 1e-9):
+        raise InputError("the root transform is not affine", path=path)
+    position = position[:, :3]
     ambient = get("u_light_ambient", (0.1, 0.1, 0.1))
     diffuse = get("u_light_diffuse", (1.0, 1.0, 1.0))
     specular = get("u_light_specular", (1.0, 1.0, 1.0))
@@ -113,6 +122,10 @@ def load_osgt_asset(path: str | os.PathLike) -> Asset:
     try:
         text = resources.read_bytes(path, name=path).decode("utf-8")
         geodes = osg.summary(text)
+        matrix = osg.root_matrix(text)
+        if abs(np.linalg.det(matrix[:3, :3])) < 1e-12:
+            raise ValueError("the root Matrix is singular")
+        to_scene = np.linalg.inv(matrix)
     except SurfmapsError:
         raise
     except (UnicodeDecodeError, ValueError, KeyError, IndexError, TypeError) as error:
@@ -160,7 +173,7 @@ def load_osgt_asset(path: str | os.PathLike) -> Asset:
         if material.method in NORMAL_MAPPED_METHODS and (surface is None or tangents is None):
             raise InputError(f"{name}: method {material.method} without its surface texture or "
                              f"tangents", path=path)
-        lights = lights or _lights(entry, path)
+        lights = lights or _lights(entry, path, to_scene)
         parts.append(AssetPart(mesh=mesh, material=material, model=np.eye(4),
                                surface_map=surface, base_color_map=base))
     if not parts:
