@@ -8,6 +8,7 @@ import json
 import textwrap
 from dataclasses import replace
 
+import numpy as np
 import pytest
 
 from surfmaps.material import plan
@@ -260,3 +261,59 @@ def test_preview_and_validate_inputs_resolve_auto_too(tmp_path):
     trusted = resources.policy_for(material, allow_outside=True)  # the repo's sample map
     (loaded,) = load_input(material, policy=trusted).materials
     assert loaded.method in METHODS
+
+
+# ------------------------------------------------------------------------------------------
+# Every azimuth (issue 21 item 19)
+
+def sawtooth_terraces(size: int = 64, teeth: int = 16):
+    """Relief along u only: h = frac(teeth·u), cliffs all facing one way; constant along v, so
+    not symmetric under a 90° turn (a view along v sees no relief change, one along u every
+    cliff)."""
+    u = (np.arange(size) + 0.5) / size
+    return np.tile(((u * teeth) % 1.0).astype(np.float32), (size, 1))
+
+
+def fresh_uniform_p95(height, material, elevation, count, seed):
+    """p95 UV error (texels) of ``material``'s CPU tracer on ``count`` fresh rays with uniform
+    entry points and uniform azimuths over the circle, against the brute-force oracle
+    (tests/bilinear_oracle.py, which shares no code with the ground truth auto measures with)."""
+    from bilinear_oracle import first_hit_depth
+    from surfmaps.reference import methods as reference
+    from surfmaps.reference.sampling import SurfaceSampler
+    from surfmaps.select import measure
+
+    rows, cols = height.shape
+    rng = np.random.default_rng(seed)
+    uv = rng.random((count, 2))
+    azimuth = np.radians(rng.random(count) * 360.0)
+    e = np.radians(elevation)
+    view = np.stack([np.sin(azimuth) * np.cos(e), -np.cos(azimuth) * np.cos(e),
+                     np.full(count, np.sin(e))], -1)
+    run = -view[:, :2] / view[:, 2:] * material.scale  # uv moved over the whole depth
+    depth = first_hit_depth(np.ascontiguousarray(height[::-1], dtype=np.float64),
+                            uv[:, 0] * cols - 0.5, uv[:, 1] * rows - 0.5,
+                            run[:, 0] * cols, run[:, 1] * rows)
+    truth = uv + run * depth[:, None]
+    result = reference.METHOD_FUNCTIONS[material.method](
+        uv, view, SurfaceSampler(measure.surface_map(height, material.scale)), material)
+    delta = (np.asarray(result.uv) - truth) * (cols, rows)
+    delta = (delta + (cols / 2, rows / 2)) % (cols, rows) - (cols / 2, rows / 2)  # it tiles
+    return float(np.percentile(np.hypot(delta[:, 0], delta[:, 1]), 95))
+
+
+@pytest.mark.slow
+def test_auto_meets_its_budget_at_every_azimuth_on_relief_along_one_axis():
+    """Until issue 21 auto measured the azimuths 0° and 45° only: on these terraces it chose
+    pom-12 (p95 0.375 texel there) whose p95 over uniformly random azimuths is 2.8 texels at
+    20°. Now every azimuth is measured (a view whose rays each have their own uniform
+    azimuth, besides 0° and 45°), and the choice meets the budget on fresh rays with uniform
+    azimuths at every elevation at and above 20°."""
+    height = sawtooth_terraces()
+    material = Material(name="terraces", method="auto", height_map="terraces.png", scale=0.05,
+                        error_budget=BUDGET, budget_elevation_deg=ELEVATION)
+    concrete, choice = budget.resolve_material(material, height=height)
+    assert choice.error_texels <= BUDGET
+    for elevation in (e for e in runner.ELEVATIONS_DEG if e >= ELEVATION):
+        # 800 fresh rays: the p95's own sampling error is a few % of the rays' spread
+        assert fresh_uniform_p95(height, concrete, elevation, 800, 7) <= BUDGET, elevation

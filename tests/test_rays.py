@@ -202,3 +202,14 @@ def test_the_study_records_its_seed_and_the_seed_moves_the_rays():
                                replace(small, seed=seed))[1][0]["uv_error_texels"]["p95"]
            for seed in (5, 5, 6)]
     assert p95[0] == p95[1] != p95[2]
+
+
+def test_azimuths_of_a_sector_are_uniform_in_it_and_reproducible():
+    from scipy.stats import kstest
+
+    a = rays.azimuths(4000, 90.0, 90.0, seed=5)
+    assert a.min() >= 45.0 and a.max() < 135.0
+    assert kstest((a - 45.0) / 90.0, "uniform").pvalue > 0.01  # uniform over the sector
+    np.testing.assert_array_equal(a, rays.azimuths(4000, 90.0, 90.0, seed=5))  # same seed
+    assert not np.array_equal(a - 90.0, rays.azimuths(4000, 180.0, 90.0, seed=5) - 180.0)
+    np.testing.assert_array_equal(rays.azimuths(3, 30.0, 0.0, seed=5), [30.0, 30.0, 30.0])

@@ -6,6 +6,18 @@ budget is stated at, keep the configurations whose worst-azimuth p95 UV error is
 budget at that elevation and at every measured elevation above it, and pick the one with the
 fewest fetches per pixel at that elevation (the 8×4 group maximum by default: what a GPU pays).
 
+The budget promises every view at and above the elevation, so ``method = "auto"`` measures
+VIEWS per elevation: the axis and diagonal views 0° and 45° (where relief aligned with the
+texel grid is at its worst: a checkerboard seen along its rows), each an orthographic view,
+and one view of every azimuth, whose rays each have their own azimuth, independent and
+uniform over the circle (surfmaps.select.rays.azimuths), at the same stratified entry points.
+A configuration passes where each view's p95 (or its bound) is within the budget; the
+every-azimuth view's is then a bound on the p95 over uniformly random entry points and
+azimuths (its rays are independent, each uniform over its entry stratum and the circle, so
+the order-statistic argument of surfmaps.select.rays holds). Until issue 21 only 0° and 45°
+were measured: relief that runs along one axis (terraces, cliffs facing one way) was then
+up to 16× over budget at 90°.
+
 ``resolve_material`` (what the baker calls) screens every configuration on the point p95 of
 32² stratified-jittered rays per view (surfmaps.select.rays), then accepts a configuration
 only where the 95 % upper confidence bound on its p95 (the distribution-free order-statistic
@@ -30,6 +42,11 @@ from surfmaps.select import rays as rays_module
 from surfmaps.select.measure import worst_over_azimuths
 from surfmaps.material.surface import material_height  # noqa: F401  (re-exported: part of the auto API)
 from surfmaps.material.surface import resolve_material_bits
+
+#: The views ``method = "auto"`` measures at each elevation, as (azimuth, span) in degrees:
+#: span 0 is one orthographic view at that azimuth, span 360 every azimuth (each ray its own,
+#: uniform over the circle; module doc).
+VIEWS = ((0.0, 0.0), (45.0, 0.0), (0.0, 360.0))
 
 
 @dataclass
@@ -69,9 +86,15 @@ def cheapest(rows, *, field_name: str, scale: float, budget_texels: float,
     fetches; methods: restrict to these method names. A missing or None statistic (too few
     valid rays for a bound) never meets the budget. Raises ValueError when the rows have
     no data at ``elevation_deg`` for that field and scale."""
-    merged = worst_over_azimuths([r for r in rows if r["field"] == field_name
-                                  and r["scale"] == scale
-                                  and (methods is None or r["method"] in methods)])
+    rows = [r for r in rows if r["field"] == field_name and r["scale"] == scale
+            and (methods is None or r["method"] in methods)]
+    merged = worst_over_azimuths(rows)
+    # the statistic's worst over the azimuths (or sectors) of each (label, elevation): not the
+    # statistic of the row with the worst p95, which need not be the worst upper bound
+    worst_of: dict = {}
+    for r in rows:
+        key = (r["label"], r["elevation_deg"])
+        worst_of[key] = max(worst_of.get(key, float("-inf")), _statistic(r, statistic))
     labels = sorted({k[2] for k in merged})
     if not any(k[3] == elevation_deg for k in merged):
         raise ValueError(f"no study rows for {field_name} at scale {scale:g} and "
@@ -82,7 +105,8 @@ def cheapest(rows, *, field_name: str, scale: float, budget_texels: float,
         if at is None:
             continue
         above = [r for k, r in merged.items() if k[2] == label and k[3] >= elevation_deg]
-        worst = max(_statistic(r, statistic) for r in above)
+        worst = max(worst_of[(label, k[3])] for k in merged
+                    if k[2] == label and k[3] >= elevation_deg)
         p95 = max(r["uv_error_texels"]["p95"] for r in above)
         spend = at["fetches"].get(cost, at["fetches"]["mean"])
         candidates.append((spend, worst, label, at, p95))
@@ -114,16 +138,16 @@ def _statistic(row, statistic: str) -> float:
 
 
 def choose_for_height(height, scale: float, *, budget_texels: float, elevation_deg: float,
-                      configs=None, rays: int = 32, azimuths=(0.0, 45.0),
-                      elevations=None, cost: str = "group_max_mean", seed: int = 0,
+                      configs=None, rays: int = 32, views=VIEWS, elevations=None, cost: str = "group_max_mean", seed: int = 0,
                       statistic: str = "p95") -> Choice:
     """Measure ``configs`` (default: measure.method_grid()) on this height map at the stated
     elevation and every study elevation above it, then pick with ``cheapest``.
 
     height (H, W) in [0, 1] (the material's own map; tiling for maxmip, any size),
     scale its relief depth, rays² stratified-jittered entry points per view from ``seed``
-    (the same for every view); statistic: "p95" (point estimate) or "p95_upper" (its 95 %
-    upper confidence bound). About 1–3 s at 256² on one core.
+    (the same for every view); views: (azimuth, span) pairs (VIEWS: the axis and diagonal
+    views and every azimuth, module doc); statistic: "p95" (point estimate) or "p95_upper"
+    (its 95 % upper confidence bound), worst over the views. About 2–5 s at 256² on one core.
     This is what a baker would call for ``method = "auto"`` with ``error_budget`` (texels) at
     ``elevation_deg``; the returned Choice lists what it left out and why."""
     height = np.asarray(height, dtype=np.float32)
@@ -137,11 +161,12 @@ def choose_for_height(height, scale: float, *, budget_texels: float, elevation_d
     sampler = SurfaceSampler(measure.surface_map(height, scale))
     rows = []
     for elevation in elevations:
-        for azimuth in azimuths:
+        for azimuth, span in views:
             _truth, part = measure.measure_view(height, height, sampler, scale, elevation,
-                                               azimuth, options)
+                                               azimuth, options, span)
             rows += [{"field": "material", "scale": scale, "elevation_deg": elevation,
-                      "azimuth_deg": azimuth, **row} for row in part]
+                      "azimuth_deg": azimuth, "azimuth_span_deg": span, **row}
+                     for row in part]
     choice = cheapest(rows, field_name="material", scale=scale, budget_texels=budget_texels,
                       elevation_deg=elevation_deg, cost=cost, statistic=statistic)
     choice.seeds, choice.rays = {"choose": int(seed)}, {"choose": int(rays) ** 2}
@@ -194,13 +219,13 @@ def auto_configs(material, size: int, configs=None) -> tuple:
 
 
 def resolve_material(material, *, rays: int = 32, confirm_rays: int | None = 64,
-                     azimuths=(0.0, 45.0), configs=None, height=None, batch: int = 4,
-                     seed: int = 0):
+                     views=VIEWS, configs=None, height=None, batch: int = 4, seed: int = 0):
     """(concrete Material, Choice) for a ``method = "auto"`` material.
 
     Measures ``auto_configs`` on the material's own height map (``material_height``; or
     ``height`` when given) at ``budget_elevation_deg`` and every study elevation above it
-    with rays² entry points per view (``choose_for_height``) and returns a copy of the
+    with rays² entry points per view (``choose_for_height``; ``views`` as there, in both
+    passes) and returns a copy of the
     material with the chosen method and the chosen configuration's parameters (bias, steps,
     iterations, refinement steps and texel tolerance as measured), ``error_budget`` kept for
     the record.
@@ -213,9 +238,9 @@ def resolve_material(material, *, rays: int = 32, confirm_rays: int | None = 64,
     is within the budget; the first batch with one accepted gives the choice (its error, the
     bound, and fetches are the confirm pass's). Each candidate the confirm pass tests whose
     true p95 exceeds the budget at some view is accepted with probability ≤ 5 %. None skips
-    the confirmation (the choice is then the screen's point p95 alone). About 1–5 s at 512²
-    (32² + 64²) on one core. A material whose method is not "auto" comes back unchanged with
-    Choice None. Raises MaterialError when no configuration meets the budget."""
+    the confirmation (the choice is then the screen's point p95 alone). About 2–10 s at 512²
+    (32² + 64² per view) on one core. A material whose method is not "auto" comes back
+    unchanged with Choice None. Raises MaterialError when no configuration meets the budget."""
     if material.method != AUTO:
         return material, None
     if material.error_budget is None or not material.error_budget > 0:
@@ -229,9 +254,9 @@ def resolve_material(material, *, rays: int = 32, confirm_rays: int | None = 64,
     chosen_from = auto_configs(material, height.shape[1], configs)
     choice = choose_for_height(height, material.scale, budget_texels=material.error_budget,
                                elevation_deg=material.budget_elevation_deg,
-                               configs=chosen_from, rays=rays, azimuths=azimuths, seed=seed)
+                               configs=chosen_from, rays=rays, views=views, seed=seed)
     if choice.method is not None and confirm_rays:
-        choice = _confirm(height, material, choice, chosen_from, confirm_rays, azimuths, batch,
+        choice = _confirm(height, material, choice, chosen_from, confirm_rays, views, batch,
                           rays_module.derived_seed(seed, 1), screen=(seed, rays))
     if choice.method is None:
         best = min((c for c in choice.left_out if c["error"] is not None),
@@ -262,18 +287,20 @@ def auto_report(material, choice, seconds: float | None = None) -> dict:
             "method": choice.method, "params": choice.params,
             "error_texels": choice.error_texels, "p95_texels": choice.p95_texels,
             "fetches": choice.fetches,
-            "statistic": f"{statistic}, worst azimuth, at and above the elevation",
+            "statistic": f"{statistic}, worst of the views 0°, 45° and every azimuth, at "
+                         f"and above the elevation",
             "cost": "fetches per pixel, mean of 8x4 group maxima",
             "rays": "stratified-jittered entry points", "seeds": choice.seeds,
             "rays_per_view": choice.rays, "seconds": seconds, "left_out": choice.left_out}
 
 
-def _confirm(height, material, coarse: Choice, configs, rays: int, azimuths, batch: int,
+def _confirm(height, material, coarse: Choice, configs, rays: int, views, batch: int,
              seed: int, screen: tuple) -> Choice:
     """Re-measure the coarse pass's within-budget candidates (cheapest first, ``batch`` at a
     time) on rays² fresh rays from ``seed`` and return the first batch's choice whose p95
     upper bound meets the budget; the others are left out with the confirm pass's reason.
-    Choice(None) when none does. screen: (seed, rays per side) of the coarse pass."""
+    Choice(None) when none does. views: (azimuth, span) pairs, as the screen measured;
+    screen: (seed, rays per side) of the coarse pass."""
     seeds = {"screen": int(screen[0]), "confirm": int(seed)}
     counts = {"screen": int(screen[1]) ** 2, "confirm": int(rays) ** 2}
     by_label = {c.label: c for c in configs}
@@ -285,7 +312,7 @@ def _confirm(height, material, coarse: Choice, configs, rays: int, azimuths, bat
         fine = choose_for_height(height, material.scale, budget_texels=material.error_budget,
                                  elevation_deg=material.budget_elevation_deg,
                                  configs=[by_label[label] for label in labels], rays=rays,
-                                 azimuths=azimuths, seed=seed, statistic="p95_upper")
+                                 views=views, seed=seed, statistic="p95_upper")
         fine.seeds, fine.rays = seeds, counts
         if fine.method is not None:
             rest = [item for item in coarse.left_out if item["label"] not in labels]

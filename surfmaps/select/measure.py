@@ -186,20 +186,36 @@ def surface_map(height: np.ndarray, scale: float) -> np.ndarray:
     return surface_map_from_height(height, scale)
 
 
+def view_vectors(elevation_deg: float, azimuths_deg) -> np.ndarray:
+    """``view_vector`` of one elevation and each of (n,) azimuths: (n, 3) float64."""
+    e = math.radians(elevation_deg)
+    a = np.radians(np.asarray(azimuths_deg, dtype=np.float64))
+    return np.stack([np.sin(a) * math.cos(e), -np.cos(a) * math.cos(e),
+                     np.full(a.shape, math.sin(e))], axis=-1)
+
+
 def measure_view(height: np.ndarray, truth_height: np.ndarray, sampler: SurfaceSampler,
                  scale: float, elevation: float, azimuth: float,
-                 options) -> tuple[dict, list[dict]]:
+                 options, azimuth_span: float = 0.0) -> tuple[dict, list[dict]]:
     """Ground truth and every method of ``options.methods`` for one view of one field.
 
     options: a MeasureOptions, or anything with its fields (surfmaps.study.runner's
     StudyOptions).
     height: what the methods sample (through ``sampler``); truth_height: the surface they
     should find (usually the same array). The rays enter at ``entry_points(*options.rays,
-    options.seed)``. Returns (truth summary, method rows)."""
+    options.seed)``. azimuth_span (degrees): 0 is one orthographic view at ``azimuth`` (the
+    study's); > 0 a view *sector*: each ray its own azimuth, uniform in azimuth ± span/2
+    (``rays.azimuths``, from the same seed), so the statistics are those of every view of the
+    sector (``method = "auto"``). Returns (truth summary, method rows)."""
     rows, cols = options.rays
-    uv = entry_points(rows, cols, getattr(options, "seed", 0))  # options without one: seed 0
-    view_one = view_vector(elevation, azimuth)
-    view = np.tile(view_one, (len(uv), 1))
+    seed = getattr(options, "seed", 0)  # options without one: seed 0
+    uv = entry_points(rows, cols, seed)
+    if azimuth_span:
+        view = view_vectors(elevation, rays.azimuths(len(uv), azimuth, azimuth_span, seed))
+        view_one = view
+    else:
+        view_one = view_vector(elevation, azimuth)
+        view = np.tile(view_one, (len(uv), 1))
     start = time.perf_counter()
     truth = gt.first_hit(truth_height, uv, view_one, scale, max_cells=options.max_cells)
     truth_ms = (time.perf_counter() - start) * 1e3

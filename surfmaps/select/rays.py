@@ -53,6 +53,21 @@ def stratified(rows: int, cols: int, seed: int) -> np.ndarray:
     return np.stack([u, v], axis=1)
 
 
+def azimuths(count: int, centre_deg: float, span_deg: float, seed: int) -> np.ndarray:
+    """(count,) float64 azimuths (degrees), each uniform in [centre − span/2, centre + span/2),
+    independently, from a generator seeded by (``seed``, the centre): one azimuth per ray of a
+    view of several azimuths (span 360: every azimuth, ``method = "auto"``,
+    surfmaps.select.budget). Independent, so that with the stratified entry points each ray is
+    uniform over its stratum and the span, independently of the others: the order-statistic
+    bound (module doc) then bounds the quantile over uniform entries and azimuths. span 0
+    gives the centre for every ray."""
+    if not span_deg:
+        return np.full(int(count), float(centre_deg))
+    key = int(round(float(centre_deg) * 1e6)) % (1 << 63)
+    jitter = np.random.default_rng(np.random.SeedSequence([int(seed), 2, key])).random(int(count))
+    return float(centre_deg) + float(span_deg) * (jitter - 0.5)
+
+
 def order_statistic(n: int, quantile: float = QUANTILE, alpha: float = ALPHA) -> int | None:
     """The 1-based rank k of the order statistic that bounds the ``quantile`` of n samples
     from above with confidence 1 − alpha (module doc): the smallest k ≤ n with
