@@ -250,3 +250,38 @@ def test_preview_command_writes_srgb_and_linear_pictures(tmp_path):
     bright = pictures["linear"] > 0.05
     expected = srgb.from_linear(pictures["linear"][bright])
     assert np.abs(pictures["shown"][bright] - expected).max() <= 3.5 / 255
+
+
+@needs_gl
+def test_asset_preview_adds_a_models_emissive_light(tmp_path):
+    """glTF emissiveFactor × emissiveTexture is added to the lit colour, unlit: a quad with
+    emissiveFactor (1, 0.5, 0.25) is brighter by exactly that (linear) than the same quad
+    without; with factor 1 and a grey emissiveTexture of code 128, by LINEAR_OF_128 (the sRGB
+    texture decodes it; llvmpipe's decode is within 1.2e-3 of the curve, docs/colour.md)."""
+    import sys
+
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
+    from gltf_fixtures import build, grid, write_glb
+
+    from surfmaps.files import images
+    from surfmaps.render import asset_preview
+
+    images.write_image(str(tmp_path / "grey.png"), np.full((4, 4, 3), 128, np.uint8), bits=8)
+    positions, normals, uvs, indices = grid(1)
+    pictures = {}
+    for name, material in (("dark", {}), ("glow", {"emissiveFactor": [1.0, 0.5, 0.25]}),
+                           ("mapped", {"emissiveFactor": [1.0, 1.0, 1.0],
+                                       "emissiveTexture": {"index": 0}})):
+        doc, blob = build([{"attributes": {"POSITION": positions, "NORMAL": normals,
+                                           "TEXCOORD_0": uvs}, "indices": indices,
+                            "material": 0}], materials=[material],
+                          extra={"textures": [{"source": 0}], "images": [{"uri": "grey.png"}]})
+        asset = asset_preview.load_gltf_asset(write_glb(tmp_path / f"{name}.glb", doc, blob))
+        result, _ = asset_preview.render_asset(asset, view=(0.0, 0.0), size=(32, 32))  # its front
+        pictures[name] = result.image
+    covered = pictures["dark"][..., 3] > 0.5
+    assert covered.mean() > 0.3
+    glow = (pictures["glow"] - pictures["dark"])[covered][:, :3]
+    np.testing.assert_allclose(glow, np.tile([1.0, 0.5, 0.25], (len(glow), 1)), atol=1e-5)
+    mapped = (pictures["mapped"] - pictures["dark"])[covered][:, :3]
+    np.testing.assert_allclose(mapped, LINEAR_OF_128, atol=1.2e-3)

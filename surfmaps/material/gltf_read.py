@@ -162,6 +162,11 @@ def colour_factor(value, what: str, path: str) -> tuple[float, float, float]:
     return _numbers(value, 4, what, path, low=0.0, high=1.0)[:3]
 
 
+def emissive_factor(value, what: str, path: str) -> tuple[float, float, float]:
+    """A glTF emissiveFactor (RGB, finite, in [0, 1]); InputError otherwise."""
+    return _numbers(value, 3, what, path, low=0.0, high=1.0)
+
+
 def _index(value, array: list, what: str, path: str) -> int:
     """``value`` as an index into ``array``, else one InputError line."""
     if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value < len(array):

@@ -6,7 +6,8 @@ placed by the node's world matrix (``surfmaps.mesh.scene_graph``). A material th
 surfmaps method (``extras.surfmaps``) keeps it, with its ``SURFMAPS_parallax`` parameters and
 the RGBA texels behind its ``normalTexture``; any other material is drawn with method
 ``normal`` from its own ``normalTexture`` (RGB), or ``blinn_phong`` without one, and its
-``baseColorFactor`` / ``baseColorTexture`` as diffuse colour. Skinned meshes are drawn in their
+``baseColorFactor`` / ``baseColorTexture`` as diffuse colour; ``emissiveFactor`` ×
+``emissiveTexture`` is added unlit (``gltf_emissive``). Skinned meshes are drawn in their
 bind pose: the mesh's own vertices placed by its node's world matrix, no joint matrices.
 
 The preview world is z-up (``surfmaps.render.camera``): a glTF model (y-up, spec 3.4) is turned
@@ -48,13 +49,16 @@ _CLAMP_TO_EDGE = 33071
 class AssetPart:
     """One mesh to draw: the Mesh in its own space, its material, the model matrix (4, 4)
     float64 into the preview world, and its surface map (H, W, 3|4) / base colour (H, W, 3)
-    float32 texels in [0, 1] (None where the method reads none)."""
+    float32 texels in [0, 1] (None where the method reads none); emissive: None, or (factor
+    (3,) linear RGB, sRGB-encoded texels (H, W, 3) or None), the light it gives off
+    (``gltf_emissive``)."""
 
     mesh: Mesh
     material: Material
     model: np.ndarray
     surface_map: np.ndarray | None = None
     base_color_map: np.ndarray | None = None
+    emissive: tuple | None = None
 
 
 @dataclass
@@ -215,6 +219,30 @@ def gltf_material(doc, index: int | None, cache: dict, notes: list
     return material, surface, base
 
 
+def gltf_emissive(doc, index: int | None, cache: dict, notes: list) -> tuple | None:
+    """The light glTF material ``index`` gives off: (emissiveFactor (3,) float64, linear RGB,
+    emissiveTexture texels (H, W, 3) float32 as stored, sRGB-encoded, or None), or None when
+    it emits nothing (no material, or emissiveFactor absent or zero: the spec's default is
+    black, which a texture alone does not change). Drawn unlit, added to the lit colour, as
+    glTF viewers do; KHR_materials_emissive_strength is noted and drawn as 1."""
+    if index is None:
+        return None
+    entry = doc.items("materials")[index]
+    name = entry.get("name") or f"material{index}"
+    factor = entry.get("emissiveFactor")
+    if factor is None:
+        return None
+    rgb = np.asarray(gltf_read.emissive_factor(factor, f"materials[{index}].emissiveFactor",
+                                               doc.path), dtype=np.float64)
+    if not rgb.any():
+        return None
+    if "KHR_materials_emissive_strength" in (entry.get("extensions") or {}):
+        notes.append(f"{name}: KHR_materials_emissive_strength is drawn as 1")
+    texels, _ = _texture_texels(doc, cache, entry.get("emissiveTexture"), notes,
+                                f"{name}.emissiveTexture")
+    return rgb, None if texels is None else as_rgb(texels)
+
+
 def gltf_materials(path, *, policy=None) -> tuple[list[tuple[Material, np.ndarray | None,
                                                              np.ndarray | None]], list[str]]:
     """Every material of a glTF model as ``gltf_material`` reads it, in index order:
@@ -257,13 +285,17 @@ def load_gltf_asset(path, *, policy=None) -> Asset:
     notes: list[str] = []
     cache: dict = {}
     materials: dict = {}
+    emissives: dict = {}
     with_tangents: dict = {}
     parts = []
     for item in placed:
         if item.material_index not in materials:
             materials[item.material_index] = gltf_material(doc, item.material_index, cache,
                                                            notes)
+            emissives[item.material_index] = gltf_emissive(doc, item.material_index, cache,
+                                                           notes)
         material, surface, base = materials[item.material_index]
+        emissive = emissives[item.material_index]
         mesh = item.mesh
         notes.extend(f"{mesh.name}: {note}" for note in mesh.notes)
         if any("no texture coordinates" in note for note in mesh.notes) and (
@@ -271,13 +303,14 @@ def load_gltf_asset(path, *, policy=None) -> Asset:
             # nothing to sample the maps with: lit with the material's colours only
             material, surface, base = replace(material, method="blinn_phong",
                                               base_color_map=None), None, None
+            emissive = None if emissive is None else (emissive[0], None)
         if material.method in NORMAL_MAPPED_METHODS and mesh.tangents is None:
             if id(mesh) not in with_tangents:  # one MikkTSpace run per primitive
                 with_tangents[id(mesh)] = tangents.with_tangents(mesh)[0]
             mesh = with_tangents[id(mesh)]
         parts.append(AssetPart(mesh=mesh, material=material,
                                model=Y_UP_TO_Z_UP @ item.matrix, surface_map=surface,
-                               base_color_map=base))
+                               base_color_map=base, emissive=emissive))
     if any(item.skinned for item in placed):
         notes.insert(0, "skinned meshes are drawn in their bind pose (no skinning)")
     asset = Asset(path=path, parts=parts, notes=list(dict.fromkeys(notes)))
@@ -348,7 +381,8 @@ def render_asset(asset: Asset, *, view: tuple[float, float] | None = None, light
             centre, radius = bounding_sphere(points)
             lights = [_moved(light, centre, radius) for light in default_lights(azimuth)]
     result = preview.render_parts(
-        [(p.mesh, p.material, p.model, p.surface_map, p.base_color_map) for p in asset.parts],
+        [(p.mesh, p.material, p.model, p.surface_map, p.base_color_map, p.emissive)
+         for p in asset.parts],
         camera, lights, size=(width, height), frames=frames, mipmaps=mipmaps, ctx=ctx)
     return result, camera
 

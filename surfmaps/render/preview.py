@@ -189,14 +189,26 @@ class _Drawable:
     compile_ms: float
 
 
+#: Texture unit of a glTF model's emissiveTexture (preview only: the plan's units are 0–2).
+EMISSIVE_UNIT = 3
+
+
 def _prepare(ctx, mesh: Mesh, material: Material, lights, camera: Camera, *, surface_map,
              base_color_map, bounds, aspect, study, lighting, normal_convention, mipmaps,
-             resources: list, model=None, surface_bits: int | None = None) -> _Drawable:
+             resources: list, model=None, surface_bits: int | None = None,
+             emissive=None) -> _Drawable:
     """Compile (cached) and upload what drawing ``mesh`` with ``material`` needs; every GL
-    object made is appended to ``resources`` (the caller releases them)."""
+    object made is appended to ``resources`` (the caller releases them). emissive: None, or
+    (factor (3,) linear RGB, texels (H, W, C) sRGB-encoded in [0, 1] or None): light the
+    surface gives off, added unlit (glTF's emissiveFactor × emissiveTexture)."""
     the_plan = plan_module.needs(material, len(lights), lighting=lighting)
+    defines = the_plan.defines
+    if emissive is not None:
+        defines = {**defines, "USE_EMISSIVE": None}
+        if emissive[1] is not None:
+            defines["USE_EMISSIVE_MAP"] = None
     started = time.perf_counter()
-    program = shader_sources.compile_program(ctx, the_plan.defines, study=study)
+    program = shader_sources.compile_program(ctx, defines, study=study)
     compile_ms = (time.perf_counter() - started) * 1000.0
     textures = []
     if "u_surface_map" in the_plan.textures:
@@ -235,6 +247,14 @@ def _prepare(ctx, mesh: Mesh, material: Material, lights, camera: Camera, *, sur
         raise UsageError(f"{mesh.name or 'mesh'}: method {material.method} needs tangents")
 
     values = material_uniforms(material, lights, camera, mesh, bounds, aspect, model=model)
+    if emissive is not None:
+        values["u_emissive"] = tuple(float(x) for x in np.clip(
+            np.nan_to_num(np.asarray(emissive[0], np.float64), nan=0.0), 0.0, 1.0))
+        if emissive[1] is not None:
+            glow = _srgb_texture(ctx, base_color_codes(emissive[1]), mipmaps, _repeats(material))
+            resources.append(glow)
+            textures.append((glow, EMISSIVE_UNIT))
+            values["u_emissive_map"] = EMISSIVE_UNIT
     arrays = {"a_position": mesh.positions, "a_normal": mesh.normals, "a_uv": mesh.uvs,
               "a_tangent": mesh.tangents}
     if mesh.tangents is not None:
@@ -416,7 +436,8 @@ def render_parts(parts, camera: Camera, lights, *, size=(512, 512), frames: int 
     """Render several meshes in one picture, each with its own material, model matrix and maps.
 
     parts: iterable of (Mesh, Material, model (4, 4) float64 or None, surface map (H, W, 3|4)
-    or None, base colour map (H, W, C) or None); maps as in ``render``. lights: up to 8
+    or None, base colour map (H, W, C) or None[, emissive]); maps as in ``render``; emissive
+    (optional): None or (factor (3,) linear, sRGB texels or None), see ``_prepare``. lights: up to 8
     PointLight. study: STUDY_MODE output with the ray inputs, as ``render``. ``defines`` of the
     result is the first part's; ``frame_ms`` covers all parts.
     """
@@ -428,8 +449,9 @@ def render_parts(parts, camera: Camera, lights, *, size=(512, 512), frames: int 
         drawables = [_prepare(ctx, mesh, material, lights, camera, surface_map=surface,
                               base_color_map=base, bounds=None, aspect=width / height,
                               study=study, lighting=None, normal_convention="opengl",
-                              mipmaps=mipmaps, resources=resources, model=model)
-                     for mesh, material, model, surface, base in parts]
+                              mipmaps=mipmaps, resources=resources, model=model,
+                              emissive=extra[0] if extra else None)
+                     for mesh, material, model, surface, base, *extra in parts]
         if not drawables:
             raise UsageError("nothing to draw")
         image, times, rays = _frames(ctx, drawables, (width, height), study, frames, resources)

@@ -6,6 +6,7 @@
 //   METHOD_RELIEF | METHOD_MAXMIP, MAX_STEPS_BOUND, MAXMIP_ITERATIONS, SOFT_SHADOWS,
 //   MAXMIP_SHADOWS (maxmip: the light rays traced through the pyramid, a disc light),
 //   SILHOUETTES, USE_BASE_COLOR_MAP, REFINEMENT_TOLERANCE (relief: stop bisecting by texels);
+//   USE_EMISSIVE [USE_EMISSIVE_MAP] (renderer option, glTF models' emissive light);
 //   STUDY_MODE (renderer option): write (final uv, ray depth, fetch count) instead of colour,
 //   and the ray's inputs as the fragment computed them (entry uv, tangent-space view) to
 //   attachments 1 and 2, so the CPU reference can trace from the very same float32 inputs.
@@ -71,6 +72,14 @@ uniform sampler2D u_surface_map;
 #endif
 #ifdef USE_BASE_COLOR_MAP
 uniform sampler2D u_base_color_map;
+#endif
+#ifdef USE_EMISSIVE
+// glTF emissiveFactor (linear RGB) times emissiveTexture (an sRGB texture, decoded per texel
+// like the base colour), added unlit.
+uniform vec3 u_emissive;
+#ifdef USE_EMISSIVE_MAP
+uniform sampler2D u_emissive_map;
+#endif
 #endif
 #if defined(USE_HEIGHT) || defined(SOFT_SHADOWS)
 uniform float u_scale;
@@ -861,6 +870,13 @@ void main() {
         lit += attenuation * shadow * (diffuse + specular);
     }
     vec3 color = u_ambient * base_color * ambient_light + lit;
+#ifdef USE_EMISSIVE
+    vec3 emissive = u_emissive;
+#ifdef USE_EMISSIVE_MAP
+    emissive *= textureGrad(u_emissive_map, uv, g_duv_dx, g_duv_dy).rgb;
+#endif
+    color += emissive;
+#endif
 #ifdef STUDY_MODE
     o_color = vec4(uv, depth, g_fetches);
     o_study_entry = vec4(v_uv, g_converged, 1.0);
