@@ -27,7 +27,8 @@ from surfmaps.mesh.meshes import Mesh
 from surfmaps.mesh.tangents import TangentOptions
 from surfmaps.gltf import accessors
 
-KHRONOS = Path(__file__).resolve().parents[1].parent / "shared" / "peer-data" / "khronos"
+from conftest import khronos_models
+
 MIKK = Path(__file__).resolve().parent / "peers" / "mikktspace"
 
 
@@ -52,10 +53,12 @@ def angle_deg(a, b):
 
 def assert_matches(ours, reference, normals, faces):
     """Every corner: the issue's gates where MikkTSpace has a tangent; where it wrote a zero
-    vector, ours is the defined fallback (unit, ⟂ N) with MikkTSpace's w."""
+    vector or its initial +X, ours is the defined fallback (unit, ⟂ N) with MikkTSpace's w."""
     ours, reference = np.asarray(ours), np.asarray(reference)
     assert ours.shape == reference.shape
-    angle = angle_deg(ours[..., :3], reference[..., :3]).ravel()
+    angle = angle_deg(ours[..., :3], reference[..., :3])
+    angle[np.all(reference[..., :3] == np.float32([1, 0, 0]), axis=-1)] = 0  # ⟂ N below
+    angle = angle.ravel()
     assert np.percentile(angle, 95) < 0.001, np.percentile(angle, 95)
     assert angle.max() < 0.01, (angle.max(), np.unravel_index(angle.argmax(), ours.shape[:2]))
     np.testing.assert_array_equal(ours[..., 3], reference[..., 3])
@@ -67,12 +70,6 @@ def assert_matches(ours, reference, normals, faces):
 
 
 # --- the Khronos models -----------------------------------------------------------------------
-
-def model_files():
-    if not KHRONOS.is_dir():
-        return []
-    return sorted(p for p in KHRONOS.glob("*/*") if p.suffix in (".glb", ".gltf"))
-
 
 def raw_primitives(path):
     """(name, positions, normals, texcoords as stored (v down), faces) of every triangle
@@ -93,7 +90,7 @@ def raw_primitives(path):
                gltf_document.triangles(indices, mode))
 
 
-@pytest.mark.parametrize("path", model_files(), ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", khronos_models())
 def test_every_gltf_primitive_matches_npm_mikktspace(path):
     # The glTF way (gltf-transform's): MikkTSpace on the texture coordinates as stored, w negated.
     count = 0
@@ -108,7 +105,28 @@ def test_every_gltf_primitive_matches_npm_mikktspace(path):
         pytest.skip(f"{path.name}: no triangle primitive with NORMAL and TEXCOORD_0")
 
 
-@pytest.mark.parametrize("path", model_files(), ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", khronos_models())
+def test_the_tangents_command_writes_npm_mikktspace_at_every_corner(path):
+    # What `surfmaps tangents x.glb --all --overwrite` writes (per vertex, split where needed),
+    # read back per corner, against MikkTSpace on the file's own UVs (glTF tools' way).
+    from surfmaps.mesh import gltf_tangents
+
+    before = list(raw_primitives(path))
+    if not before:
+        pytest.skip(f"{path.name}: no triangle primitive with NORMAL and TEXCOORD_0")
+    doc = gltf_document.load(path, resources.policy_for(path, allow_outside=True))
+    gltf_tangents.add_tangents(doc, all_primitives=True, overwrite=True)
+    written = {label: prim for _, _, label, prim in gltf_document.primitives(doc)}
+    for name, positions, normals, texcoords, faces in before:
+        reference = npm(positions, normals, texcoords, faces)
+        reference[..., 3] *= -1
+        prim = written[name.split(":", 1)[1]]
+        out_faces = gltf_document.primitive_faces(doc, prim, name)
+        ours = accessors.read_accessor(doc, prim["attributes"]["TANGENT"])[out_faces]
+        assert_matches(ours, reference, normals, faces)
+
+
+@pytest.mark.parametrize("path", khronos_models())
 def test_every_loaded_mesh_matches_npm_mikktspace(path):
     # The library's meshes (v up, generated normals where the file has none) against npm
     # mikktspace on the same arrays.
@@ -148,16 +166,19 @@ def check(mesh):
     reference = npm(mesh.positions, mesh.normals, mesh.uvs, mesh.faces)
     result = tangents.compute(mesh)
     angle = angle_deg(result.corner_tangents[..., :3], reference[..., :3])  # 0 against a zero vector
-    assert angle.max() < 0.01
+    initial = np.all(reference == np.float32([1, 0, 0, -1]), axis=-1)
+    assert angle[~initial].max() < 0.01
     np.testing.assert_array_equal(result.corner_tangents[..., 3], reference[..., 3])
-    # Where MikkTSpace wrote a zero tangent, ours is unit and ⟂ N instead; its initial +X stays.
+    # Where MikkTSpace wrote a zero tangent or its initial +X (which may lie along N), ours is
+    # unit and ⟂ N instead: +X itself where that is ⟂ N.
     t = result.corner_tangents[..., :3]
     np.testing.assert_allclose(np.linalg.norm(t, axis=-1), 1, atol=1e-5)
     zero = np.linalg.norm(reference[..., :3], axis=-1) < 0.5
     n = mesh.normals[mesh.faces]
-    assert np.abs(np.sum(t * n, -1))[zero].max(initial=0) < 1e-5
-    initial = np.all(reference == np.float32([1, 0, 0, -1]), axis=-1)
-    assert np.abs(np.sum(t * n, -1))[~initial].max() < 1e-4
+    assert np.abs(np.sum(t * n, -1))[zero | initial].max(initial=0) < 1e-5
+    assert np.abs(np.sum(t * n, -1)).max() < 1e-4
+    along = initial & (n[..., 0] == 0)
+    np.testing.assert_array_equal(t[along], np.tile(np.float32([1, 0, 0]), (int(along.sum()), 1)))
     return result, reference
 
 

@@ -29,8 +29,9 @@ class TextureFormat:
     mime_type: its media type; signatures: how its files begin, alternatives of (offset, bytes)
     pairs that must all match; sample_types: the sample types it is written with ("uint8", "uint16", "half",
     "float"), () when surfmaps only reads it (or copies its bytes); encode: ``encode(path,
-    data, sample_type, png_level)`` writes (H, W, C) samples of ``sample_type`` into ``path``
-    (None when not written); decoder: the library that reads its pixels (None: surfmaps keeps
+    data, sample_type, png_level, srgb)`` writes (H, W, C) samples of ``sample_type`` into
+    ``path``, marked as sRGB-encoded when ``srgb`` (pictures; maps are linear) (None when not
+    written); decoder: the library that reads its pixels (None: surfmaps keeps
     and copies such files but reads no pixels from them).
     """
 
@@ -39,7 +40,7 @@ class TextureFormat:
     mime_type: str
     signatures: tuple[tuple[tuple[int, bytes], ...], ...]
     sample_types: tuple[str, ...] = ()
-    encode: Callable[[str, np.ndarray, str, int], None] | None = None
+    encode: Callable[[str, np.ndarray, str, int, bool], None] | None = None
     decoder: str | None = "OpenImageIO"
 
     def matches(self, data: bytes) -> bool:
@@ -53,13 +54,15 @@ class TextureFormat:
         return self.suffixes[0]
 
 
-def _encode_png(path: str, data: np.ndarray, _sample_type: str, level: int) -> None:
-    png.write_png(path, data, level=level)
+def _encode_png(path: str, data: np.ndarray, _sample_type: str, level: int,
+                srgb: bool) -> None:
+    png.write_png(path, data, level=level, srgb=srgb)
 
 
-def _encode_oiio(path: str, data: np.ndarray, sample_type: str, _level: int) -> None:
+def _encode_oiio(path: str, data: np.ndarray, sample_type: str, _level: int,
+                 srgb: bool) -> None:
     with oiio.quiet_native_stderr():
-        oiio.write(path, data, sample_type)
+        oiio.write(path, data, sample_type, srgb)
 
 
 def _starts(magic: bytes) -> tuple[tuple[int, bytes], ...]:

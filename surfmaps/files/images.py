@@ -440,6 +440,7 @@ def write_image(
     bits: int | str = 8,
     png_compression: int = PNG_DEFAULT_LEVEL,
     allow_nonfinite: bool = False,
+    srgb: bool = False,
 ) -> str:
     """Write (H, W) or (H, W, C) pixels atomically; returns the path written.
 
@@ -451,13 +452,15 @@ def write_image(
     smaller and slower); other formats through OpenImageIO. Float data holding NaN/Inf (or
     values that overflow half) is refused with ImageWriteError before anything is written,
     unless allow_nonfinite (float files only: for making test fixtures of broken files). Every
-    write error names ``path``, never the temporary file.
+    write error names ``path``, never the temporary file. srgb: the pixels are already
+    sRGB-encoded colour (a picture for display, not a map): the file says so (PNG: an sRGB
+    chunk; other formats: OpenImageIO's colour space "sRGB"); nothing is converted here.
     """
     path = os.fspath(path)
     _check_png_level(png_compression)
     data, sample_type = _prepare(path, pixels, bits, allow_nonfinite)
     with atomic_path(path) as temp:
-        _write_file(path, temp, data, sample_type, png_compression)
+        _write_file(path, temp, data, sample_type, png_compression, srgb)
     return path
 
 
@@ -529,10 +532,10 @@ def _all_or_none(jobs) -> list[str]:
 
 
 def _write_file(path: str, temp: str, data: np.ndarray, sample_type: str,
-                png_compression: int) -> None:
+                png_compression: int, srgb: bool = False) -> None:
     """Encode ``data`` into the file ``temp``; errors name ``path`` (the real output)."""
     try:
-        formats.for_path(path).encode(temp, data, sample_type, png_compression)
+        formats.for_path(path).encode(temp, data, sample_type, png_compression, srgb)
     except MemoryError:
         raise ImageWriteError("not enough memory to encode it", path=path) from None
     except (OSError, RuntimeError, ImageWriteError) as error:

@@ -95,17 +95,18 @@ def open_input(path: str):
     return image_input
 
 
-def write(path: str, data: np.ndarray, sample_type: str) -> None:
+def write(path: str, data: np.ndarray, sample_type: str, srgb: bool = False) -> None:
     """Encode (H, W, C) ``data`` of ``sample_type`` ("uint8", "uint16", "half", "float") into
-    ``path`` in the format its suffix names (EXR: zip compression). RuntimeError with OIIO's
-    one-line reason when it fails."""
+    ``path`` in the format its suffix names (EXR: zip compression), its colour space "sRGB"
+    when ``srgb`` (a picture for people), else "Raw" (data). RuntimeError with OIIO's one-line
+    reason when it fails."""
     oiio = module()
     height, width, channels = data.shape
     type_desc = {"uint8": oiio.UINT8, "uint16": oiio.UINT16, "half": oiio.HALF,
                  "float": oiio.FLOAT}[sample_type]
     spec = oiio.ImageSpec(width, height, channels, type_desc)
     spec.attribute("oiio:UnassociatedAlpha", 1)
-    spec.attribute("oiio:ColorSpace", "Raw")
+    spec.attribute("oiio:ColorSpace", "sRGB" if srgb else "Raw")
     if path.lower().endswith(".exr"):
         spec.attribute("compression", "zip")
     output = oiio.ImageOutput.create(path)
