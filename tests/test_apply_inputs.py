@@ -16,7 +16,7 @@ from click.testing import CliRunner
 
 import gltf_fixtures as gf
 from conftest import REPO, SAMPLES
-from surfmaps.apply import models as apply
+from surfmaps.apply import materials as apply
 from surfmaps.cli.main import cli
 from surfmaps.errors import UsageError
 from surfmaps.files import resources
