@@ -85,12 +85,16 @@ def validate_asset(asset: asset_preview.Asset, *, views=DEFAULT_VIEWS, size=(128
             gl = preview.render_parts(
                 [(part.mesh, material, part.model, part.surface_map, part.base_color_map)],
                 camera, lights, size=size, mipmaps=False, study=True, ctx=ctx)
-            reports.append(_compare(index, replace(part, material=material), tuple(view), gl,
+            reports.append(compare_study(index, replace(part, material=material), tuple(view), gl,
                                     tolerances))
     return reports
 
 
-def _compare(index, part, view, gl, tolerances: Tolerances) -> PartReport:
+def compare_study(index, part, view, gl, tolerances: Tolerances) -> PartReport:
+    """``part`` (drawn alone or not: only its covered pixels count) at ``view`` against the
+    reference traced from ``gl``'s own ray inputs: ``gl.image`` (H, W, 4) study output (u',
+    v', depth, fetches; fetches < −0.5 = not this part), ``gl.study_entry_uv`` (H, W, 2),
+    ``gl.study_view`` (H, W, 3). Also the three.js plugin's check (surfmaps.viewer_validate)."""
     covered = gl.image[..., 3] > -0.5
     nonfinite = int((~np.isfinite(gl.image[covered])).sum()
                     + (~np.isfinite(gl.study_entry_uv[covered])).sum()

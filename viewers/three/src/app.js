@@ -1,0 +1,331 @@
+// The page `surfmaps view`, `surfmaps preview --viewer three` and `surfmaps validate --viewer
+// three` load (surfmaps/render/browser.py serves it on 127.0.0.1 with job.json beside it).
+//
+// job.json: { mode: "view" | "preview" | "validate", asset: URL, size: [w, h],
+//   world: 4x4 row-major matrix from glTF's frame into surfmaps' z-up preview world,
+//   cameras: [{ position, target, up, fov_deg }], lights: [{ position, diffuse, ambient }],
+//   frames: frames timed per picture }
+// Results go back by POST: /log (console messages), /data/NAME (raw bytes), /done (a JSON
+// summary). Float outputs are Float32Array rows bottom first, as WebGL reads them.
+
+import {
+	AmbientLight,
+	Color,
+	FloatType,
+	GLSL3,
+	Group,
+	Matrix4,
+	Mesh,
+	NoToneMapping,
+	OrthographicCamera,
+	PerspectiveCamera,
+	PlaneGeometry,
+	PointLight,
+	RGBAFormat,
+	Scene,
+	ShaderMaterial,
+	SRGBColorSpace,
+	Vector3,
+	WebGLRenderer,
+	WebGLRenderTarget,
+	REVISION,
+} from 'three';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { DEBUG_ENTRY, DEBUG_OFF, DEBUG_TRACE, DEBUG_VIEW, SurfmapsParallaxExtension } from './index.js';
+
+function post( path, body, type = 'application/json' ) {
+
+	return fetch( path, { method: 'POST', body, headers: { 'Content-Type': type } } );
+
+}
+
+// Every console warning and error (and uncaught exception) goes to the harness, which fails a
+// validation on any.
+const pendingLogs = [];
+for ( const level of [ 'warn', 'error' ] ) {
+
+	const original = console[ level ].bind( console );
+	console[ level ] = ( ...args ) => {
+
+		original( ...args );
+		pendingLogs.push( post( '/log', JSON.stringify( { level, text: args.map( String ).join( ' ' ) } ) ) );
+
+	};
+
+}
+
+window.addEventListener( 'error', ( event ) => console.error( 'uncaught: ' + event.message ) );
+window.addEventListener( 'unhandledrejection', ( event ) => console.error( 'unhandled rejection: ' + ( event.reason && event.reason.stack || event.reason ) ) );
+
+function surfmapsCamera( spec, aspect ) {
+
+	const camera = new PerspectiveCamera( spec.fov_deg, aspect, 0.01, 100 );
+	camera.position.fromArray( spec.position );
+	camera.up.fromArray( spec.up );
+	camera.lookAt( new Vector3().fromArray( spec.target ) );
+	camera.updateMatrixWorld();
+	return camera;
+
+}
+
+function addLights( scene, lights ) {
+
+	// surfmaps' point lights, as three.js lights: Lambert's 1/pi folded into the intensity and
+	// no distance falloff (the preview attenuates by its own coefficients; a picture, not a check).
+	const ambient = new Color( 0, 0, 0 );
+	for ( const spec of lights ) {
+
+		const light = new PointLight( new Color().fromArray( spec.diffuse ), Math.PI, 0, 0 );
+		light.position.fromArray( spec.position );
+		scene.add( light );
+		ambient.add( new Color().fromArray( spec.ambient ) );
+
+	}
+
+	scene.add( new AmbientLight( ambient, Math.PI ) );
+
+}
+
+async function loadAsset( job, options ) {
+
+	const loader = new GLTFLoader();
+	let plugin = null;
+	loader.register( ( parser ) => ( plugin = new SurfmapsParallaxExtension( parser, options ) ) );
+	const gltf = await loader.loadAsync( job.asset );
+	const root = new Group();
+	root.matrixAutoUpdate = false;
+	root.matrix.copy( new Matrix4().fromArray( job.world ).transpose() );
+	root.add( gltf.scene );
+	return { gltf, root, plugin };
+
+}
+
+function median( values ) {
+
+	const sorted = [ ...values ].sort( ( a, b ) => a - b );
+	return sorted[ Math.floor( sorted.length / 2 ) ];
+
+}
+
+// Median wall clock of draw + a one-pixel read-back (which waits for the frame: Chromium's
+// gl.finish() returns before its GPU process has drawn), after a warm-up frame that compiles.
+function timedRender( renderer, scene, camera, frames ) {
+
+	const gl = renderer.getContext();
+	const pixel = new Uint8Array( 4 );
+	const sync = () => gl.readPixels( 0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel );
+	renderer.render( scene, camera );
+	sync();
+	const times = [];
+	for ( let i = 0; i < frames; i ++ ) {
+
+		const start = performance.now();
+		renderer.render( scene, camera );
+		sync();
+		times.push( performance.now() - start );
+
+	}
+
+	return median( times );
+
+}
+
+// The texels WebGL holds for a texture, row 0 = the image's top row (three.js uploads glTF
+// images top row first): what the plugin's trace really samples.
+function readTexels( renderer, texture ) {
+
+	const width = texture.image.width;
+	const height = texture.image.height;
+	const target = new WebGLRenderTarget( width, height, { type: FloatType, format: RGBAFormat, depthBuffer: false } );
+	const material = new ShaderMaterial( {
+		glslVersion: GLSL3,
+		uniforms: { source: { value: texture } },
+		vertexShader: 'void main() { gl_Position = vec4( position.xy * 2.0, 0.0, 1.0 ); }',
+		fragmentShader: 'uniform sampler2D source; out vec4 colour;\n'
+			+ 'void main() { colour = texelFetch( source, ivec2( gl_FragCoord.xy ), 0 ); }',
+	} );
+	const scene = new Scene();
+	scene.add( new Mesh( new PlaneGeometry( 1, 1 ), material ) );
+	renderer.setRenderTarget( target );
+	renderer.render( scene, new OrthographicCamera() );
+	const pixels = new Float32Array( width * height * 4 );
+	renderer.readRenderTargetPixels( target, 0, 0, width, height, pixels );
+	renderer.setRenderTarget( null );
+	target.dispose();
+	material.dispose();
+	return { width, height, pixels };
+
+}
+
+async function validate( job, renderer ) {
+
+	const { root, plugin } = await loadAsset( job, { mipmaps: false } );
+	const scene = new Scene();
+	scene.add( root );
+	addLights( scene, job.lights );
+	const [ width, height ] = job.size;
+	const target = new WebGLRenderTarget( width, height, { type: FloatType, format: RGBAFormat } );
+	const pixels = new Float32Array( width * height * 4 );
+	renderer.setClearColor( 0x000000, 0 );
+	for ( const [ index, spec ] of job.cameras.entries() ) {
+
+		const camera = surfmapsCamera( spec, width / height );
+		for ( const mode of [ DEBUG_TRACE, DEBUG_ENTRY, DEBUG_VIEW ] ) {
+
+			plugin.setDebug( mode );
+			renderer.setRenderTarget( target );
+			renderer.clear();
+			renderer.render( scene, camera );
+			renderer.readRenderTargetPixels( target, 0, 0, width, height, pixels );
+			await post( `/data/view${index}_pass${mode}`, pixels, 'application/octet-stream' );
+
+		}
+
+	}
+
+	plugin.setDebug( DEBUG_OFF );
+	renderer.setRenderTarget( null );
+	const records = [];
+	for ( const record of plugin.records ) {
+
+		const texels = readTexels( renderer, record.uniforms.u_surface_map.value );
+		await post( `/data/surface${record.part}`, texels.pixels, 'application/octet-stream' );
+		records.push( { part: record.part, material: record.gltfMaterial, name: record.name,
+			method: record.method, bounds: record.bounds, width: texels.width, height: texels.height } );
+
+	}
+
+	return { records };
+
+}
+
+async function preview( job, renderer ) {
+
+	const { root, plugin } = await loadAsset( job, {} );
+	const scene = new Scene();
+	scene.add( root );
+	addLights( scene, job.lights );
+	const [ width, height ] = job.size;
+	const camera = surfmapsCamera( job.cameras[ 0 ], width / height );
+	const frameMs = timedRender( renderer, scene, camera, job.frames );
+	const gl = renderer.getContext();
+	const pixels = new Uint8Array( width * height * 4 );
+	gl.readPixels( 0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels );
+	await post( '/data/colour', pixels, 'application/octet-stream' );
+	return { frame_ms: frameMs, materials: plugin.records.map( ( r ) => ( { name: r.name, method: r.method } ) ) };
+
+}
+
+async function view( job, renderer ) {
+
+	const { root, plugin } = await loadAsset( job, {} );
+	const scene = new Scene();
+	scene.add( root );
+	addLights( scene, job.lights );
+	const camera = surfmapsCamera( job.cameras[ 0 ], window.innerWidth / window.innerHeight );
+	const controls = new OrbitControls( camera, renderer.domElement );
+	controls.target.fromArray( job.cameras[ 0 ].target );
+	controls.update();
+	const panel = document.getElementById( 'panel' );
+	const key = scene.children.find( ( child ) => child.isPointLight );
+	const lightRow = document.createElement( 'label' );
+	lightRow.textContent = 'light azimuth ';
+	const azimuth = document.createElement( 'input' );
+	Object.assign( azimuth, { type: 'range', min: - 180, max: 180, value: 0 } );
+	const start = key ? key.position.clone() : null;
+	azimuth.addEventListener( 'input', () => {
+
+		if ( ! key ) return;
+		key.position.copy( start ).applyAxisAngle( new Vector3( 0, 0, 1 ), azimuth.value * Math.PI / 180 );
+
+	} );
+	lightRow.append( azimuth );
+	panel.append( lightRow );
+	for ( const record of plugin.records ) {
+
+		const row = document.createElement( 'div' );
+		const toggle = document.createElement( 'input' );
+		toggle.type = 'checkbox';
+		toggle.checked = true;
+		const original = record.material.onBeforeCompile;
+		const defines = { ...record.material.defines };
+		toggle.addEventListener( 'change', () => {
+
+			// off: the material as three.js made it (its plain normal map)
+			record.material.onBeforeCompile = toggle.checked ? original : () => {};
+			record.material.defines = toggle.checked ? { ...defines } : {};
+			record.material.customProgramCacheKey = () => ( toggle.checked ? 'surfmaps' : 'plain' );
+			record.material.needsUpdate = true;
+
+		} );
+		row.append( toggle, ` ${record.name}: ${record.method}` );
+		for ( const name of [ 'u_min_steps', 'u_max_steps' ] ) {
+
+			const uniform = record.uniforms[ name ];
+			if ( ! uniform ) continue;
+			const steps = document.createElement( 'input' );
+			Object.assign( steps, { type: 'number', min: 1, max: 256, value: uniform.value, title: name } );
+			steps.addEventListener( 'input', () => {
+
+				uniform.value = Math.max( 1, Math.min( 256, Math.round( Number( steps.value ) ) || 1 ) );
+
+			} );
+			row.append( ` ${name.slice( 2 )} `, steps );
+
+		}
+
+		panel.append( row );
+
+	}
+
+	window.addEventListener( 'resize', () => {
+
+		renderer.setSize( window.innerWidth, window.innerHeight );
+		camera.aspect = window.innerWidth / window.innerHeight;
+		camera.updateProjectionMatrix();
+
+	} );
+	renderer.setAnimationLoop( () => {
+
+		controls.update();
+		renderer.render( scene, camera );
+
+	} );
+	return { materials: plugin.records.map( ( r ) => ( { name: r.name, method: r.method } ) ) };
+
+}
+
+async function main() {
+
+	const job = await ( await fetch( 'job.json' ) ).json();
+	const interactive = job.mode === 'view';
+	const [ width, height ] = interactive ? [ window.innerWidth, window.innerHeight ] : job.size;
+	const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: ! interactive } );
+	renderer.setPixelRatio( 1 );
+	renderer.setSize( width, height );
+	renderer.toneMapping = NoToneMapping;
+	renderer.outputColorSpace = SRGBColorSpace;
+	document.body.append( renderer.domElement );
+	const run = { view, preview, validate }[ job.mode ];
+	const summary = await run( job, renderer );
+	await Promise.all( pendingLogs );
+	await post( '/done', JSON.stringify( { ok: true, three: REVISION, renderer: rendererName( renderer ), ...summary } ) );
+
+}
+
+function rendererName( renderer ) {
+
+	const gl = renderer.getContext();
+	const info = gl.getExtension( 'WEBGL_debug_renderer_info' );
+	return info ? gl.getParameter( info.UNMASKED_RENDERER_WEBGL ) : gl.getParameter( gl.RENDERER );
+
+}
+
+main().catch( async ( error ) => {
+
+	console.error( 'surfmaps viewer: ' + ( error && error.stack || error ) );
+	await Promise.all( pendingLogs );
+	await post( '/done', JSON.stringify( { ok: false, error: String( error && error.message || error ) } ) );
+
+} );
