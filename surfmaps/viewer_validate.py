@@ -71,11 +71,12 @@ def _part_for(asset: asset_preview.Asset, record: three_viewer.ThreeRecord):
 
 
 def validate_three(path: str, *, views=asset_validate.DEFAULT_VIEWS, size=(128, 128),
-                   tolerances: Tolerances = Tolerances(), timeout: float = 300.0
-                   ) -> ThreeValidation:
-    """The check of the module doc for the glTF asset at ``path``. Raises
-    RenderUnavailableError (exit code 3) without Chromium or when the page fails."""
-    asset = asset_preview.load_gltf_asset(path)
+                   tolerances: Tolerances = Tolerances(), policy=None,
+                   timeout: float = 300.0) -> ThreeValidation:
+    """The check of the module doc for the glTF asset at ``path`` (policy: which files it may
+    refer to, surfmaps.resources). Raises RenderUnavailableError (exit code 3) without
+    Chromium or when the page fails."""
+    asset = asset_preview.load_gltf_asset(path, policy=policy)
     studies, records, page = three_viewer.study_three(path, asset, views, size=size,
                                                       timeout=timeout)
     reports = []

@@ -82,15 +82,17 @@ def sample_heights():
     return sorted(SAMPLES.glob("*_height.png"))
 
 
-# --- Markers: gl, peers, slow (registered in pyproject.toml; CONTRIBUTING.md, "Test lanes") ---
-# A test needs OpenGL or a peer tool when one of its skipif markers (its own or its module's)
-# skips for want of one, or when it carries the marker explicitly (tests that skip from inside
-# their body). `pytest -m "not gl and not peers"` is then the fast lane.
+# --- Markers: gl, peers, browser, slow (pyproject.toml; CONTRIBUTING.md, "Test lanes") ---
+# A test needs OpenGL, a peer tool or headless Chromium when one of its skipif markers (its own
+# or its module's) skips for want of one, or when it carries the marker explicitly (tests that
+# skip from inside their body). Chromium is an external tool too: a browser test is also a
+# peers test, so `pytest -m "not gl and not peers"` is still the fast lane.
 
 #: Words of a skip reason that name an OpenGL context / an external tool.
 GL_REASON_WORDS = ("opengl",)
 PEER_REASON_WORDS = ("gltf-validator", "osgconv", "osgautocapture", "xvfb", "glslang",
                      "mikktspace", "nvcompress", "node")
+BROWSER_REASON_WORDS = ("chromium",)
 #: Fixtures that create an OpenGL context.
 GL_FIXTURES = ("ctx", "walls_gate_rows")
 #: What SURFMAPS_GL_BACKEND is set to when a run deselects the gl tests: a moderngl backend
@@ -114,6 +116,9 @@ def pytest_collection_modifyitems(config, items):
                 any(f in fixtures for f in GL_FIXTURES):
             item.add_marker(pytest.mark.gl)
         if any(w in r for r in reasons for w in PEER_REASON_WORDS):
+            item.add_marker(pytest.mark.peers)
+        if any(w in r for r in reasons for w in BROWSER_REASON_WORDS):
+            item.add_marker(pytest.mark.browser)
             item.add_marker(pytest.mark.peers)
 
 

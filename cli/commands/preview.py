@@ -16,7 +16,7 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
 from surfmaps.errors import UsageError
 from surfmaps.materials import METHODS, PRIMITIVES, PYRAMID_METHODS
 from surfmaps.render import camera as cameras
-from surfmaps.render import asset_preview, preview
+from surfmaps.render import asset_preview, preview, three_viewer
 from surfmaps.select.budget import load_input
 from surfmaps.surface import surface_map_for_material
 
@@ -64,6 +64,10 @@ def parse_view(value: str) -> tuple[float, float]:
     return parts[0], parts[1]
 
 
+#: The renderers preview (and validate) can check an asset in.
+VIEWERS = ("glsl", "three")
+
+
 def _output_for(output: str, name: str, count: int) -> str:
     if count == 1:
         return output
@@ -108,17 +112,29 @@ def _output_for(output: str, name: str, count: int) -> str:
 @click.option("--per-material", is_flag=True,
               help="A scene or model: one picture per material on --mesh, not the whole asset.")
 @click.option("--sheet", is_flag=True, help="One cell per method, side by side.")
+@click.option("--viewer", type=click.Choice(VIEWERS), default="glsl", show_default=True,
+              help="glsl: surfmaps' own renderer; three: a whole glTF model through the "
+                   "three.js SURFMAPS_parallax plugin in headless Chromium (three.js' PBR "
+                   "shading, the same camera and lights; exit code 3 without Chromium).")
 @resource_options
 @json_option
 @quiet_option
 @reports_errors
 def command(input_path, output, method, scale, invert, size, view, light_count, mesh,
-            per_material, sheet, root, allow_outside_root, as_json, quiet):
+            per_material, sheet, viewer, root, allow_outside_root, as_json, quiet):
     width, height = parse_size(size)
     io.check_output(output)  # a missing or read-only folder fails before any render
     policy = resources.policy_for(input_path, root, allow_outside_root)
     is_model = input_path.lower().endswith((".glb", ".gltf"))
     whole = not (sheet or per_material or mesh != "quad")
+    if viewer == "three":
+        if not (is_model and whole) or method is not None or scale is not None or invert:
+            raise UsageError(f"{input_path}: --viewer three previews a whole glTF model as "
+                             f"baked (no --per-material, --sheet, --mesh, --method, --scale "
+                             f"or --invert)")
+        _three_preview(input_path, policy, output, view, light_count, (width, height),
+                       as_json, quiet)
+        return
     if input_path.lower().endswith(".osgt"):
         if not whole or method is not None or scale is not None or invert:
             raise UsageError(f"{input_path}: an .osgt asset is previewed whole, as baked "
@@ -204,4 +220,24 @@ def _whole_asset(input_path, asset, output, view, light_count, size, as_json, qu
            "frame_ms": result.frame_ms, "meshes": len(asset.parts), "notes": asset.notes,
            "camera": {"position": list(camera.position), "target": list(camera.target),
                       "fov_deg": camera.fov_deg}}],
+         as_json=as_json, human=output, quiet=quiet)
+
+
+def _three_preview(input_path, policy, output, view, light_count, size, as_json,
+                   quiet) -> None:
+    """A whole glTF model through the three.js plugin in headless Chromium."""
+    image, page = three_viewer.preview_three(
+        input_path, policy=policy, view=parse_view(view) if view else None,
+        lights=preview.ring_lights(light_count) if light_count else None, size=size)
+    io.write_image(output, image, bits=8)
+    renderer = page.summary.get("renderer", "")
+    for entry in page.logs:
+        log(f"{input_path}: browser {entry.get('level')}: {entry.get('text')}",
+            quiet=quiet or as_json)
+    log(f"{input_path} → {output} (three.js {page.summary.get('three')}, "
+        f"{page.summary.get('frame_ms', float('nan')):.1f} ms; {renderer})",
+        quiet=quiet or as_json)
+    emit([{"scene": input_path, "output": output, "viewer": "three", "renderer": renderer,
+           "three": page.summary.get("three"), "frame_ms": page.summary.get("frame_ms"),
+           "materials": page.summary.get("materials", []), "console": page.logs}],
          as_json=as_json, human=output, quiet=quiet)

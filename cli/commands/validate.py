@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import click
 
-from surfmaps import asset_validate, resources, validate
+from surfmaps import asset_validate, resources, validate, viewer_validate
 from surfmaps.materials import METHODS
 from surfmaps.render import asset_preview
 from surfmaps.select.budget import load_input
-from surfmaps.cli.commands.preview import MAX_VALIDATE_PIXELS, parse_size
+from surfmaps.cli.commands.preview import MAX_VALIDATE_PIXELS, VIEWERS, parse_size
 from surfmaps.cli.options import invert_option, resource_options
 from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, reports_errors
+from surfmaps.errors import UsageError
 
 
 @click.command(help="Render each material of INPUT (a height map, a material TOML, a scene "
@@ -31,13 +32,23 @@ from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, repo
 @click.option("--size", default="128x128", show_default=True,
               help="Render size WxH of each view (each side up to 8192, at most 2048x2048 "
                    "pixels: a view and its CPU reference take about 730 bytes per pixel).")
+@click.option("--viewer", type=click.Choice(VIEWERS), default="glsl", show_default=True,
+              help="three: check a glTF model through the three.js SURFMAPS_parallax plugin in "
+                   "headless Chromium instead: per material and view of the whole model, the "
+                   "plugin's traced uv, fetch counts and silhouettes against the CPU reference "
+                   "under the same gates, and no console warning or error (exit code 3 "
+                   "without Chromium).")
 @resource_options
 @json_option
 @quiet_option
 @reports_errors
-def command(input_path, method, scale, invert, size, root, allow_outside_root, as_json, quiet):
+def command(input_path, method, scale, invert, size, viewer, root, allow_outside_root, as_json,
+            quiet):
     width, height = parse_size(size, MAX_VALIDATE_PIXELS)
     policy = resources.policy_for(input_path, root, allow_outside_root)
+    if viewer == "three":
+        _three(input_path, policy, (width, height), method, scale, invert, as_json, quiet)
+        return
     if input_path.lower().endswith((".glb", ".gltf")) and method is None and scale is None \
             and not invert:
         # any glTF model: each material with its own maps (a surfmaps method, else normal
@@ -76,3 +87,26 @@ def _summary(report) -> str:
             f"{report.view[0]:g}°/{report.view[1]:g}°: {report.pixels} pixels, fetches equal "
             f"{100 * report.fetch_agreement:.2f} %, uv p99 {report.uv_p99_texels:.2e} texel: "
             + ("PASS" if report.passed else "FAIL: " + "; ".join(report.failures)))
+
+
+def _three(input_path, policy, size, method, scale, invert, as_json, quiet) -> None:
+    """validate --viewer three: the plugin in headless Chromium (surfmaps.viewer_validate)."""
+    if not input_path.lower().endswith((".glb", ".gltf")) or method is not None \
+            or scale is not None or invert:
+        raise UsageError(f"{input_path}: --viewer three checks a glTF model as baked (no "
+                         f"--method, --scale or --invert)")
+    result = viewer_validate.validate_three(input_path, size=size, policy=policy)
+    human = [_summary(r) for r in result.reports]
+    human += [f"console {line}" for line in result.console]
+    emit(result, as_json=as_json, human="\n".join(human), quiet=quiet)
+    if not result.reports:
+        fail(f"{input_path}: no material with SURFMAPS_parallax for the three.js plugin to "
+             f"trace", 4)
+    failed = list(dict.fromkeys(r.material for r in result.reports if not r.passed))
+    if result.console:
+        failed.append(f"{len(result.console)} console warning(s)/error(s)")
+    if failed:
+        fail(f"{input_path}: three.js validation failed for {', '.join(failed)}", 4)
+    log(f"{input_path}: {len(result.reports)} material view(s) passed through the three.js "
+        f"plugin ({result.three and 'three.js r' + result.three}; {result.renderer})",
+        quiet=quiet or as_json)

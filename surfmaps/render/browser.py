@@ -81,9 +81,10 @@ class PageResult:
 
 class PageServer:
     """The page, the asset's folder and job.json on 127.0.0.1 (port 0 = a free one), in a
-    background thread; ``url`` is the page's address. Use as a context manager."""
+    background thread; ``url`` is the page's address. Use as a context manager. on_post:
+    called with ("log", {level, text}) and ("done", summary) as the page posts them."""
 
-    def __init__(self, asset: str, job: dict, port: int = 0):
+    def __init__(self, asset: str, job: dict, port: int = 0, on_post=None):
         self.asset_folder = os.path.dirname(os.path.abspath(asset))
         self.asset_name = os.path.basename(asset)
         self.job = dict(job, asset="asset/" + self.asset_name)
@@ -92,6 +93,7 @@ class PageServer:
         self.logs: list[dict] = []
         self.summary: dict | None = None
         self.done = threading.Event()
+        self.on_post = on_post or (lambda kind, payload: None)
         try:
             self.httpd = ThreadingHTTPServer(("127.0.0.1", port), self._handler())
         except OSError as error:
@@ -165,11 +167,13 @@ class PageServer:
                 path = urlsplit(self.path).path
                 if path == "/log":
                     server.logs.append(json.loads(body))
+                    server.on_post("log", server.logs[-1])
                 elif path.startswith("/data/"):
                     server.data[path[len("/data/"):]] = body
                 elif path == "/done":
                     server.summary = json.loads(body)
                     server.done.set()
+                    server.on_post("done", server.summary)
                 else:
                     self._send(404, b"not found", "text/plain")
                     return
@@ -185,38 +189,64 @@ def chromium_command(binary: str, url: str, profile: str, size=(800, 600)) -> li
             url]
 
 
+class Chromium:
+    """Headless Chromium on ``url`` with a fresh profile, as a context manager: its stderr
+    lines collect in ``stderr``; leaving stops it and its helpers and removes the profile.
+    RenderUnavailableError (exit code 3) when no Chromium is installed."""
+
+    def __init__(self, url: str, what: str):
+        self.binary = find_chromium()
+        if self.binary is None:
+            raise RenderUnavailableError(f"{what}: no Chromium to run the three.js viewer in "
+                                         f"(Debian: apt-get install chromium; or set "
+                                         f"SURFMAPS_CHROMIUM)")
+        self.url = url
+        self.stderr: list[str] = []
+
+    def __enter__(self) -> Chromium:
+        self._profile = tempfile.TemporaryDirectory(prefix="surfmaps-chromium-")
+        self.process = subprocess.Popen(
+            chromium_command(self.binary, self.url, self._profile.name),
+            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+            start_new_session=True)
+        self._reader = threading.Thread(target=lambda: self.stderr.extend(
+            line.decode("utf-8", "replace") for line in self.process.stderr), daemon=True)
+        self._reader.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        _stop(self.process)
+        self._reader.join(timeout=5)
+        self._profile.cleanup()
+
+    def last_line(self) -> str:
+        return next((line.strip() for line in reversed(self.stderr) if line.strip()), "")
+
+    def console(self) -> list[dict]:
+        """The browser's own console warnings and errors in its log (WebGL's messages reach
+        the console without going through console.warn): ``:CONSOLE`` lines that are not the
+        page's console.warn/error calls (those are posted)."""
+        return [{"level": "browser", "text": line.strip()} for line in self.stderr
+                if ":CONSOLE" in line and ("WARNING" in line or "ERROR" in line)
+                and "/viewer.js" not in line]
+
+
 def run_headless(asset: str, job: dict, *, timeout: float = DEFAULT_TIMEOUT) -> PageResult:
     """Run the page on ``job`` for ``asset`` in headless Chromium until it posts /done.
 
     RenderUnavailableError (exit code 3) when no Chromium is installed, or when the page
     does not finish within ``timeout`` seconds or Chromium exits first (its last stderr line
     in the message)."""
-    binary = find_chromium()
-    if binary is None:
-        raise RenderUnavailableError(f"{asset}: no Chromium to run the three.js viewer in "
-                                     f"(Debian: apt-get install chromium; or set "
-                                     f"SURFMAPS_CHROMIUM)")
-    with PageServer(asset, job) as server, tempfile.TemporaryDirectory(
-            prefix="surfmaps-chromium-") as profile:
-        process = subprocess.Popen(chromium_command(binary, server.url, profile),
-                                   stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                                   stderr=subprocess.PIPE, start_new_session=True)
-        stderr: list[str] = []
-        reader = threading.Thread(target=lambda: stderr.extend(
-            line.decode("utf-8", "replace") for line in process.stderr), daemon=True)
-        reader.start()
-        try:
-            finished = _wait(server, process, timeout)
-        finally:
-            _stop(process)
-            reader.join(timeout=5)
+    with PageServer(asset, job) as server:
+        with Chromium(server.url, asset) as chromium:
+            finished = _wait(server, chromium.process, timeout)
         if not finished:
-            last = next((line.strip() for line in reversed(stderr) if line.strip()), "")
+            last = chromium.last_line()
             raise RenderUnavailableError(
                 f"{asset}: the three.js viewer did not finish in headless Chromium within "
                 f"{timeout:g} s" + (f" ({last})" if last else ""))
-        logs = list(server.logs) + _console_lines(stderr)
-        return PageResult(summary=server.summary or {}, data=dict(server.data), logs=logs)
+        return PageResult(summary=server.summary or {}, data=dict(server.data),
+                          logs=list(server.logs) + chromium.console())
 
 
 def _wait(server: PageServer, process: subprocess.Popen, timeout: float) -> bool:
@@ -243,15 +273,3 @@ def _stop(process: subprocess.Popen) -> None:
             except ProcessLookupError:
                 pass
             process.wait()
-
-
-def _console_lines(stderr: list[str]) -> list[dict]:
-    """The browser's own console warnings and errors in Chromium's log (WebGL's messages
-    reach the console without going through console.warn): lines with ``:CONSOLE`` that are
-    not the page's console.warn/error calls already posted."""
-    found = []
-    for line in stderr:
-        if ":CONSOLE" in line and ("WARNING" in line or "ERROR" in line) \
-                and "/viewer.js" not in line:
-            found.append({"level": "browser", "text": line.strip()})
-    return found

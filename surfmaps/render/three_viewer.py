@@ -87,10 +87,11 @@ def _floats(data: bytes, width: int, height: int) -> np.ndarray:
 
 
 def preview_three(path: str, *, view=None, lights=None, size=(512, 512), frames: int = 5,
-                  timeout: float = browser.DEFAULT_TIMEOUT):
+                  policy=None, timeout: float = browser.DEFAULT_TIMEOUT):
     """(image (H, W, 3) float32 in [0, 1] as displayed (sRGB codes / 255), PageResult) of
-    the asset at ``view`` (None: ``asset_camera``'s default)."""
-    asset = asset_preview.load_gltf_asset(path)
+    the asset at ``view`` (None: ``asset_camera``'s default). policy: which files the asset
+    may refer to (surfmaps.resources; checked as the asset is read here)."""
+    asset = asset_preview.load_gltf_asset(path, policy=policy)
     result = _checked(path, browser.run_headless(
         path, job(path, asset, "preview", size=size, views=(view,), lights=lights,
                   frames=frames), timeout=timeout))
