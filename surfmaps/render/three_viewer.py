@@ -57,10 +57,10 @@ def world_matrix(path: str, asset: asset_preview.Asset) -> np.ndarray:
 
 
 def job(path: str, asset: asset_preview.Asset, mode: str, *, size=(512, 512), views=(None,),
-        lights=None, frames: int = 5) -> dict:
+        lights=None, frames: int = 5, plugin: bool = True) -> dict:
     """The page's job.json (viewers/three/src/app.js) for ``asset`` loaded from ``path``:
     one camera per view (``asset_preview.asset_camera``), the lights (default: the asset's,
-    else ``asset_preview.default_lights``)."""
+    else ``asset_preview.default_lights``); plugin False loads it with GLTFLoader alone."""
     lights = lights or asset.lights or asset_preview.default_lights()
     cameras = []
     for view in views:
@@ -71,7 +71,7 @@ def job(path: str, asset: asset_preview.Asset, mode: str, *, size=(512, 512), vi
             "world": world_matrix(path, asset).ravel().tolist(), "cameras": cameras,
             "lights": [{"position": list(light.position), "diffuse": list(light.diffuse),
                         "ambient": list(light.ambient)} for light in lights],
-            "frames": int(frames)}
+            "frames": int(frames), "plugin": bool(plugin)}
 
 
 def _checked(path: str, result: browser.PageResult) -> browser.PageResult:
@@ -87,14 +87,15 @@ def _floats(data: bytes, width: int, height: int) -> np.ndarray:
 
 
 def preview_three(path: str, *, view=None, lights=None, size=(512, 512), frames: int = 5,
-                  policy=None, timeout: float = browser.DEFAULT_TIMEOUT):
+                  policy=None, plugin: bool = True, timeout: float = browser.DEFAULT_TIMEOUT):
     """(image (H, W, 3) float32 in [0, 1] as displayed (sRGB codes / 255), PageResult) of
     the asset at ``view`` (None: ``asset_camera``'s default). policy: which files the asset
-    may refer to (surfmaps.resources; checked as the asset is read here)."""
+    may refer to (surfmaps.resources; checked as the asset is read here); plugin False:
+    GLTFLoader alone, for comparison."""
     asset = asset_preview.load_gltf_asset(path, policy=policy)
     result = _checked(path, browser.run_headless(
         path, job(path, asset, "preview", size=size, views=(view,), lights=lights,
-                  frames=frames), timeout=timeout))
+                  frames=frames, plugin=plugin), timeout=timeout))
     width, height = int(size[0]), int(size[1])
     codes = np.frombuffer(result.data["colour"], dtype=np.uint8).reshape(height, width, 4)
     return codes[::-1, :, :3].astype(np.float32) / 255.0, result

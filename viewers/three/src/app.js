@@ -4,7 +4,7 @@
 // job.json: { mode: "view" | "preview" | "validate", asset: URL, size: [w, h],
 //   world: 4x4 row-major matrix from glTF's frame into surfmaps' z-up preview world,
 //   cameras: [{ position, target, up, fov_deg }], lights: [{ position, diffuse, ambient }],
-//   frames: frames timed per picture }
+//   frames: frames timed per picture, plugin: false to load without the plugin }
 // Results go back by POST: /log (console messages), /data/NAME (raw bytes), /done (a JSON
 // summary). Float outputs are Float32Array rows bottom first, as WebGL reads them.
 
@@ -91,7 +91,7 @@ async function loadAsset( job, options ) {
 
 	const loader = new GLTFLoader();
 	let plugin = null;
-	loader.register( ( parser ) => ( plugin = new SurfmapsParallaxExtension( parser, options ) ) );
+	if ( job.plugin !== false ) loader.register( ( parser ) => ( plugin = new SurfmapsParallaxExtension( parser, options ) ) );
 	const gltf = await loader.loadAsync( job.asset );
 	const root = new Group();
 	root.matrixAutoUpdate = false;
@@ -213,7 +213,8 @@ async function preview( job, renderer ) {
 	const pixels = new Uint8Array( width * height * 4 );
 	gl.readPixels( 0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels );
 	await post( '/data/colour', pixels, 'application/octet-stream' );
-	return { frame_ms: frameMs, materials: plugin.records.map( ( r ) => ( { name: r.name, method: r.method } ) ) };
+	const records = plugin ? plugin.records : [];
+	return { frame_ms: frameMs, materials: records.map( ( r ) => ( { name: r.name, method: r.method } ) ) };
 
 }
 
