@@ -345,3 +345,25 @@ def test_chromium_missing_is_exit_code_3(every_method, monkeypatch):
     result = run_cli("validate", every_method, "--viewer", "three", check=False)
     assert result.returncode == 3
     assert result.stderr.strip().splitlines()[-1].startswith(f"surfmaps: {every_method}: no Chromium")
+
+
+@needs_chromium
+def test_missing_tangents_are_computed_as_surfmaps_does(tmp_path):
+    """A primitive without TANGENT gets npm mikktspace's (in the bundle): the tangent-space
+    view the plugin traces with is the one of the asset's own, surfmaps-written MikkTSpace
+    TANGENT, pixel for pixel."""
+    asset = bake_scene(tmp_path / "e", {"m": EVERY_METHOD["m_steep"]}, fmt="gltf")
+    doc = json.loads(asset.read_text())
+    del doc["meshes"][0]["primitives"][0]["attributes"]["TANGENT"]
+    bare = asset.with_name("bare.gltf")
+    bare.write_text(json.dumps(doc))
+    views = []
+    for path in (asset, bare):
+        studies, records, page = three_viewer.study_three(str(path), load_gltf_asset(str(path)),
+                                                          [(25.0, 40.0)], size=(96, 96))
+        assert page.logs == [] and len(records) == 1
+        views.append(studies[0])
+    mine = np.abs(views[0].entry[..., 3] + 1) < 0.5
+    assert mine.sum() > 500
+    assert np.array_equal(mine, np.abs(views[1].entry[..., 3] + 1) < 0.5)
+    assert np.abs(views[0].view_t[mine] - views[1].view_t[mine]).max() < 1e-4

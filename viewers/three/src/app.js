@@ -32,6 +32,7 @@ import {
 } from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import * as mikktspace from 'mikktspace';
 import { DEBUG_ENTRY, DEBUG_OFF, DEBUG_TRACE, DEBUG_VIEW, SurfmapsParallaxExtension } from './index.js';
 
 function post( path, body, type = 'application/json' ) {
@@ -91,7 +92,7 @@ async function loadAsset( job, options ) {
 
 	const loader = new GLTFLoader();
 	let plugin = null;
-	if ( job.plugin !== false ) loader.register( ( parser ) => ( plugin = new SurfmapsParallaxExtension( parser, options ) ) );
+	if ( job.plugin !== false ) loader.register( ( parser ) => ( plugin = new SurfmapsParallaxExtension( parser, { mikktspace, ...options } ) ) );
 	const gltf = await loader.loadAsync( job.asset );
 	const root = new Group();
 	root.matrixAutoUpdate = false;

@@ -20,6 +20,7 @@ import {
 	Texture,
 	Vector4,
 } from 'three';
+import { computeMikkTSpaceTangents } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { extension, fragmentPars, parameters, variants } from './generated.js';
 
 export const SURFMAPS_PARALLAX = extension;
@@ -73,7 +74,9 @@ function variantOf( ext ) {
 export class SurfmapsParallaxExtension {
 
 	// options: mipmaps (default true: the surface map is sampled as three.js samples the normal
-	// map; false: level 0 only, as surfmaps' validation renders), debug (a DEBUG_* output).
+	// map; false: level 0 only, as surfmaps' validation renders), debug (a DEBUG_* output),
+	// mikktspace (npm mikktspace's module: tangents for a primitive without TANGENT, computed
+	// as surfmaps and the glTF spec compute them; without it such a primitive is left alone).
 	constructor( parser, options = {} ) {
 
 		this.parser = parser;
@@ -120,6 +123,13 @@ export class SurfmapsParallaxExtension {
 
 				}
 
+				if ( ! object.geometry.attributes.tangent && this.options.mikktspace && object.material.normalMap
+					&& object.material.normalMap.channel === 0 ) {
+
+					computeMikkTSpaceTangents( object.geometry, { isReady: true, ...this.options.mikktspace } );
+
+				}
+
 				const problem = this._unsupported( def, ext, object );
 				if ( problem ) {
 
@@ -161,7 +171,7 @@ export class SurfmapsParallaxExtension {
 		if ( height.index !== normal.index || ( height.channel ?? 3 ) !== 3
 			|| ( height.texCoord ?? 0 ) !== ( normal.texCoord ?? 0 ) ) return 'the height is not in the normal texture\'s alpha';
 		if ( ! mesh.material.normalMap ) return 'three.js made no normal map';
-		if ( ! mesh.geometry.attributes.tangent ) return 'the primitive has no TANGENT (surfmaps tangents writes MikkTSpace ones)';
+		if ( ! mesh.geometry.attributes.tangent ) return 'the primitive has no TANGENT (surfmaps tangents writes MikkTSpace ones; or give the plugin npm mikktspace, for a normal texture on TEXCOORD_0)';
 		return null;
 
 	}
