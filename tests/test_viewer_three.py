@@ -114,6 +114,9 @@ def test_three_version_and_licence_are_named_once_each_place():
     assert lock["packages"]["node_modules/three"]["version"] == version
     assert f"three.js {version}" in (BUNDLE / "viewer.js").read_text()[:300]
     assert "MIT License" in (BUNDLE / "LICENSE-three.txt").read_text()
+    assert "MIT License" in (BUNDLE / "LICENSE-mikktspace.txt").read_text()
+    assert lock["packages"]["node_modules/mikktspace"]["version"] == \
+        package["devDependencies"]["mikktspace"]
     assert (BUNDLE / "viewer.js").stat().st_size < 2 << 20
 
 

@@ -55,9 +55,10 @@ await build( {
 	target: 'es2020',
 	legalComments: 'none',
 	plugins: [ wasmModules ],
-	banner: { js: `// surfmaps three.js viewer: the SURFMAPS_parallax plugin with three.js ${three.version} (MIT, LICENSE-three.txt). Built by viewers/three/scripts/build.mjs.` },
+	banner: { js: `// surfmaps three.js viewer: the SURFMAPS_parallax plugin with three.js ${three.version} (MIT, LICENSE-three.txt) and npm mikktspace (MIT, LICENSE-mikktspace.txt). Built by viewers/three/scripts/build.mjs.` },
 	outfile: temporary,
 } );
 renameSync( temporary, join( out, 'viewer.js' ) );
 copyFileSync( join( here, '..', 'node_modules', 'three', 'LICENSE' ), join( out, 'LICENSE-three.txt' ) );
+copyFileSync( join( here, '..', 'node_modules', 'mikktspace', 'LICENSE' ), join( out, 'LICENSE-mikktspace.txt' ) );
 writeFileSync( join( out, 'three-version.txt' ), three.version + '\n' );
