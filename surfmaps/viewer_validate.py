@@ -19,7 +19,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from surfmaps import asset_validate, silhouette
+from surfmaps import asset_validate, gltf_document, silhouette
 from surfmaps.render import asset_preview, three_viewer
 from surfmaps.validate import Tolerances
 
@@ -27,9 +27,9 @@ from surfmaps.validate import Tolerances
 @dataclass
 class ThreeValidation:
     """reports: an ``asset_validate.PartReport`` per patched material and view; console: the
-    page's warnings and errors; renderer: WebGL's renderer string; texel_codes: per material,
-    the largest difference between the asset's surface texels and WebGL's, in 8-bit codes
-    (16-bit PNGs arrive as 8 bits); unpatched: materials the plugin left alone."""
+    page's warnings and errors; renderer: WebGL's renderer string; three: three.js' REVISION;
+    texel_codes: per material, the largest difference between the asset's surface texels and
+    WebGL's, in 8-bit codes (a browser decodes a 16-bit PNG to 8 bits)."""
 
     reports: list
     console: list = field(default_factory=list)
@@ -56,18 +56,29 @@ class _Study:
     study_view: np.ndarray
 
 
-def _part_for(asset: asset_preview.Asset, record: three_viewer.ThreeRecord):
-    """The asset part drawn with ``record``'s material (and uv bounds, with silhouettes)."""
+def _part_for(asset: asset_preview.Asset, doc, record: three_viewer.ThreeRecord):
+    """The asset part drawn with ``record``'s glTF material (read as load_gltf_asset reads
+    it) and, with silhouettes, its uv bounds; None when there is none."""
+    material = asset_preview.gltf_material(doc, record.material, {}, [])[0]
     for part in asset.parts:
-        if part.material.name != record.name:
+        if part.material != material:
             continue
         if record.bounds is None or not part.material.silhouettes:
             return part
         u0, u1, v0, v1 = silhouette.uv_bounds(part.mesh).as_vec4()
-        b = record.bounds
-        if np.allclose([u0, u1, 1 - v1, 1 - v0], b, atol=1e-6):
+        if np.allclose([u0, u1, 1 - v1, 1 - v0], record.bounds, atol=1e-6):
             return part
     return None
+
+
+def _unmatched(record: three_viewer.ThreeRecord, view) -> asset_validate.PartReport:
+    """A failing report for a material the plugin patched that no part of the asset has."""
+    return asset_validate.PartReport(
+        part=record.part, mesh="", material=record.name or f"materials[{record.material}]",
+        method=record.method, view=tuple(view), pixels=0, fetch_agreement=0.0,
+        uv_p99_texels=0.0, uv_max_texels=0.0, nonfinite=0, kept_mismatch=0.0, passed=False,
+        failures=["the plugin patched a material (with these uv bounds) that no part of the "
+                  "asset has"])
 
 
 def validate_three(path: str, *, views=asset_validate.DEFAULT_VIEWS, size=(128, 128),
@@ -77,13 +88,15 @@ def validate_three(path: str, *, views=asset_validate.DEFAULT_VIEWS, size=(128, 
     refer to, surfmaps.resources). Raises RenderUnavailableError (exit code 3) without
     Chromium or when the page fails."""
     asset = asset_preview.load_gltf_asset(path, policy=policy)
+    doc = gltf_document.load(path, policy)
     studies, records, page = three_viewer.study_three(path, asset, views, size=size,
                                                       timeout=timeout)
     reports = []
     texel_codes = {}
     for record in records:
-        part = _part_for(asset, record)
+        part = _part_for(asset, doc, record)
         if part is None or part.surface_map is None:
+            reports.extend(_unmatched(record, study.view) for study in studies)
             continue
         surface = record.surface
         if part.surface_map.shape == surface.shape:

@@ -370,3 +370,41 @@ def test_missing_tangents_are_computed_as_surfmaps_does(tmp_path):
     assert mine.sum() > 500
     assert np.array_equal(mine, np.abs(views[1].entry[..., 3] + 1) < 0.5)
     assert np.abs(views[0].view_t[mine] - views[1].view_t[mine]).max() < 1e-4
+
+
+@needs_chromium
+def test_a_console_warning_fails_the_validation(tmp_path):
+    """An extension the plugin cannot draw (the height in another channel) is left to three.js
+    with a console warning, and that fails validate --viewer three (exit code 4)."""
+    asset = bake_scene(tmp_path / "f", {"m": EVERY_METHOD["m_parallax"],
+                                        "n": EVERY_METHOD["m_steep"]}, fmt="gltf")
+    doc = json.loads(asset.read_text())
+    for owner in ("extensions", "extras"):
+        doc["materials"][0][owner]["SURFMAPS_parallax"]["heightTexture"]["channel"] = 0
+    odd = asset.with_name("odd.gltf")
+    odd.write_text(json.dumps(doc))
+    result = run_cli("validate", odd, "--viewer", "three", "--json", check=False)
+    assert result.returncode == 4
+    report = json.loads(result.stdout)
+    assert report["reports"] and all(r["passed"] for r in report["reports"])  # n is fine
+    assert len(report["console"]) == 1
+    assert "the height is not in the normal texture's alpha" in report["console"][0]
+    assert "1 console warning(s)/error(s)" in result.stderr
+
+
+@needs_chromium
+def test_the_gates_catch_a_shifted_trace(every_method, monkeypatch):
+    """The comparison is not vacuous: the plugin's traced uv moved by 0.05 texel fails."""
+    real = three_viewer.study_three
+
+    def shifted(*args, **kwargs):
+        studies, records, page = real(*args, **kwargs)
+        for study in studies:
+            study.trace[..., 0] += np.float32(0.05 / 128)  # the waves map is 128 texels wide
+        return studies, records, page
+
+    monkeypatch.setattr(three_viewer, "study_three", shifted)
+    result = validate_three(str(every_method))
+    waves = [r for r in result.reports if r.material != "m_offset" and r.material != "m_pom"]
+    assert waves and not any(r.passed for r in waves)
+    assert all(any("uv p99" in f for f in r.failures) for r in waves)

@@ -108,5 +108,4 @@ def _three(input_path, policy, size, method, scale, invert, as_json, quiet) -> N
     if failed:
         fail(f"{input_path}: three.js validation failed for {', '.join(failed)}", 4)
     log(f"{input_path}: {len(result.reports)} material view(s) passed through the three.js "
-        f"plugin ({result.three and 'three.js r' + result.three}; {result.renderer})",
-        quiet=quiet or as_json)
+        f"plugin (three.js r{result.three}; {result.renderer})", quiet=quiet or as_json)
