@@ -408,3 +408,34 @@ def test_the_gates_catch_a_shifted_trace(every_method, monkeypatch):
     waves = [r for r in result.reports if r.material != "m_offset" and r.material != "m_pom"]
     assert waves and not any(r.passed for r in waves)
     assert all(any("uv p99" in f for f in r.failures) for r in waves)
+
+
+@needs_chromium
+def test_the_trace_moves_the_other_maps_through_their_own_transforms(tmp_path):
+    """Base colour map untransformed, normal texture scaled 2× and offset: the base colour is
+    read at the traced point, raw uv' = (traced normal uv − offset) / 2 (each map's own
+    KHR_texture_transform)."""
+    colour = np.stack([_waves(), 1 - _waves(), np.full((128, 128), 0.5, np.float32)], axis=2)
+    (tmp_path / "g").mkdir()
+    io.write_image(tmp_path / "g" / "colour.png", colour, bits=8)
+    keys = dict(EVERY_METHOD["m_pom"][3], base_color_map="colour.png")
+    asset = bake_scene(tmp_path / "g", {"m": ("pom", "quad", "waves.png", keys)}, fmt="gltf")
+    doc = json.loads(asset.read_text())
+    material = doc["materials"][0]
+    assert "baseColorTexture" in material["pbrMetallicRoughness"]
+    material["normalTexture"]["extensions"] = {"KHR_texture_transform": {
+        "scale": [2.0, 2.0], "offset": [0.25, 0.0]}}
+    doc.setdefault("extensionsUsed", []).append("KHR_texture_transform")
+    moved = asset.with_name("moved.gltf")
+    moved.write_text(json.dumps(doc))
+    studies, records, page = three_viewer.study_three(str(moved), load_gltf_asset(str(moved)),
+                                                      [(35.0, 25.0)], size=(96, 96))
+    assert page.logs == [] and len(records) == 1
+    study = studies[0]
+    mine = np.abs(study.entry[..., 3] + 1) < 0.5
+    traced = study.trace[mine][:, :2].astype(np.float64)
+    traced_down = np.stack([traced[:, 0], 1 - traced[:, 1]], axis=1)
+    expected = (traced_down - [0.25, 0.0]) / 2
+    shift = np.abs(traced - study.entry[mine][:, :2]).max()
+    assert shift > 1e-3  # the trace moved the normal texture's uv
+    assert np.abs(study.map_uv[mine][:, :2] - expected).max() < 1e-5

@@ -25,12 +25,14 @@ from surfmaps.render import asset_preview, browser
 class ThreeStudy:
     """One view of the plugin's debug outputs, each (H, W, 4) float32 with row 0 = top:
     trace (u', v' (v up), depth, fetches), entry (u, v (v up), converged, −part id; ≥ 0 =
-    background or a material without the extension), view (tangent-space view, 1)."""
+    background or a material without the extension), view (tangent-space view, 1), map (the
+    base colour map's uv as the trace moved it, v down as three.js samples it; 0 without)."""
 
     view: tuple[float, float]
     trace: np.ndarray
     entry: np.ndarray
     view_t: np.ndarray
+    map_uv: np.ndarray
 
 
 @dataclass
@@ -111,7 +113,8 @@ def study_three(path: str, asset: asset_preview.Asset, views, *, size=(128, 128)
     studies = [ThreeStudy(view=tuple(view),
                           trace=_floats(result.data[f"view{i}_pass1"], width, height),
                           entry=_floats(result.data[f"view{i}_pass2"], width, height),
-                          view_t=_floats(result.data[f"view{i}_pass3"], width, height))
+                          view_t=_floats(result.data[f"view{i}_pass3"], width, height),
+                          map_uv=_floats(result.data[f"view{i}_pass4"], width, height))
                for i, view in enumerate(views)]
     records = [ThreeRecord(part=r["part"], material=r["material"], name=r["name"],
                            method=r["method"], bounds=r["bounds"],

@@ -33,7 +33,7 @@ import {
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import * as mikktspace from 'mikktspace';
-import { DEBUG_ENTRY, DEBUG_OFF, DEBUG_TRACE, DEBUG_VIEW, SurfmapsParallaxExtension } from './index.js';
+import { DEBUG_ENTRY, DEBUG_MAP, DEBUG_OFF, DEBUG_TRACE, DEBUG_VIEW, SurfmapsParallaxExtension } from './index.js';
 
 function post( path, body, type = 'application/json' ) {
 
@@ -172,7 +172,7 @@ async function validate( job, renderer ) {
 	for ( const [ index, spec ] of job.cameras.entries() ) {
 
 		const camera = surfmapsCamera( spec, width / height );
-		for ( const mode of [ DEBUG_TRACE, DEBUG_ENTRY, DEBUG_VIEW ] ) {
+		for ( const mode of [ DEBUG_TRACE, DEBUG_ENTRY, DEBUG_VIEW, DEBUG_MAP ] ) {
 
 			plugin.setDebug( mode );
 			renderer.setRenderTarget( target );

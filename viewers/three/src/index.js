@@ -30,6 +30,7 @@ export const DEBUG_OFF = 0;
 export const DEBUG_TRACE = 1; // (u', v' (v up), ray depth, texture fetches)
 export const DEBUG_ENTRY = 2; // (entry u, entry v (v up), maxmip converged flag, -part id)
 export const DEBUG_VIEW = 3; // (tangent-space unit view vector, 1)
+export const DEBUG_MAP = 4; // (the base colour map's uv as moved by the trace (v down), 0, 1); 0 without a map
 
 // Texture maps of MeshStandardMaterial / MeshPhysicalMaterial whose uv the trace moves.
 const MAPS = [ 'map', 'alphaMap', 'aoMap', 'emissiveMap', 'metalnessMap', 'roughnessMap',
@@ -327,6 +328,7 @@ function patchFragment( source, maps ) {
 		'if ( surfmaps_debug == 1 ) gl_FragColor = vec4( surfmaps_uv, surfmaps_depth, g_fetches );',
 		'if ( surfmaps_debug == 2 ) gl_FragColor = vec4( surfmaps_entry_uv, g_converged, - surfmaps_part );',
 		'if ( surfmaps_debug == 3 ) gl_FragColor = vec4( g_view_t, 1.0 );',
+		`if ( surfmaps_debug == 4 ) gl_FragColor = vec4( ${maps.includes( 'map' ) ? 'vMapUv' : 'vec2( 0.0 )'}, 0.0, 1.0 );`,
 	].join( '\n' );
 	source = replaceOnce( source, 'void main() {', pars + '\nvoid main() {' );
 	source = replaceOnce( source, '#include <map_fragment>', trace );
