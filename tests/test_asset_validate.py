@@ -64,7 +64,8 @@ def test_the_check_fails_when_the_trace_differs(bricks_box):
     except RenderUnavailableError:
         pytest.skip("no OpenGL context here")
     deeper = replace(part, material=replace(material, scale=2 * material.scale))
-    report = asset_validate._compare(0, deeper, (20.0, 30.0), gl, asset_validate.Tolerances())
+    report = asset_validate.compare_study(0, deeper, (20.0, 30.0), gl,
+                                          asset_validate.Tolerances())
     assert not report.passed and report.failures
 
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import base64
 import json
-import os
 import shutil
 import signal
 import struct
@@ -347,7 +346,8 @@ def test_chromium_missing_is_exit_code_3(every_method, monkeypatch):
     monkeypatch.setenv("SURFMAPS_CHROMIUM", "surfmaps-no-such-chromium")
     result = run_cli("validate", every_method, "--viewer", "three", check=False)
     assert result.returncode == 3
-    assert result.stderr.strip().splitlines()[-1].startswith(f"surfmaps: {every_method}: no Chromium")
+    last = result.stderr.strip().splitlines()[-1]
+    assert last.startswith(f"surfmaps: {every_method}: no Chromium")
 
 
 @needs_chromium
