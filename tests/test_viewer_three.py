@@ -253,11 +253,11 @@ def test_relief_is_drawn_at_grazing_views_only(tmp_path):
                                                      frames=1)[0]
                           for path in (str(asset), plain)]
     relief, flat = pictures[(0.0, 0.0)]
-    centre = np.abs(relief - flat)[60:68, 60:68]
+    centre = np.abs(relief - flat)[60:68, 60:68, :3]
     assert centre.mean() < 2 / 255 and centre.max() <= 6 / 255
     relief, flat = pictures[(75.0, 0.0)]
-    covered = (relief.max(axis=2) > 0) | (flat.max(axis=2) > 0)
-    grazing = np.abs(relief - flat)[covered].mean()
+    covered = (relief[..., 3] > 0.5) | (flat[..., 3] > 0.5)
+    grazing = np.abs(relief - flat)[..., :3][covered].mean()
     assert grazing > 0.04 and grazing > 10 * centre.mean()
 
 
@@ -439,3 +439,22 @@ def test_the_trace_moves_the_other_maps_through_their_own_transforms(tmp_path):
     shift = np.abs(traced - study.entry[mine][:, :2]).max()
     assert shift > 1e-3  # the trace moved the normal texture's uv
     assert np.abs(study.map_uv[mine][:, :2] - expected).max() < 1e-5
+
+
+@needs_chromium
+def test_preview_three_draws_the_glsl_previews_view(every_method):
+    """--viewer three frames the asset as the GLSL preview does: the same pixels covered (up to
+    the silhouettes and edge pixels' float rounding)."""
+    pytest.importorskip("moderngl")
+    from surfmaps.errors import RenderUnavailableError
+    from surfmaps.render import asset_preview
+    asset = load_gltf_asset(str(every_method))
+    try:
+        glsl, _ = asset_preview.render_asset(asset, view=(25.0, 35.0), size=(128, 96))
+    except RenderUnavailableError:
+        pytest.skip("no OpenGL context here")
+    three, _ = three_viewer.preview_three(str(every_method), view=(25.0, 35.0), size=(128, 96),
+                                          frames=1)
+    glsl_covered, three_covered = glsl.image[..., 3] > 0.5, three[..., 3] > 0.5
+    assert glsl_covered.sum() > 1000
+    assert (glsl_covered != three_covered).mean() < 0.002  # measured: 2 of 12288 pixels

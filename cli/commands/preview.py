@@ -229,7 +229,7 @@ def _three_preview(input_path, policy, output, view, light_count, size, as_json,
     image, page = three_viewer.preview_three(
         input_path, policy=policy, view=parse_view(view) if view else None,
         lights=preview.ring_lights(light_count) if light_count else None, size=size)
-    io.write_image(output, image, bits=8)
+    io.write_image(output, image[..., :3], bits=8)
     renderer = page.summary.get("renderer", "")
     for entry in page.logs:
         log(f"{input_path}: browser {entry.get('level')}: {entry.get('text')}",

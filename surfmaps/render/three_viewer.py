@@ -90,7 +90,8 @@ def _floats(data: bytes, width: int, height: int) -> np.ndarray:
 
 def preview_three(path: str, *, view=None, lights=None, size=(512, 512), frames: int = 5,
                   policy=None, plugin: bool = True, timeout: float = browser.DEFAULT_TIMEOUT):
-    """(image (H, W, 3) float32 in [0, 1] as displayed (sRGB codes / 255), PageResult) of
+    """(image (H, W, 4) float32 in [0, 1]: RGB as displayed (sRGB codes / 255), alpha 1 where
+    the asset covers the pixel, else 0; PageResult) of
     the asset at ``view`` (None: ``asset_camera``'s default). policy: which files the asset
     may refer to (surfmaps.resources; checked as the asset is read here); plugin False:
     GLTFLoader alone, for comparison."""
@@ -100,7 +101,7 @@ def preview_three(path: str, *, view=None, lights=None, size=(512, 512), frames:
                   frames=frames, plugin=plugin), timeout=timeout))
     width, height = int(size[0]), int(size[1])
     codes = np.frombuffer(result.data["colour"], dtype=np.uint8).reshape(height, width, 4)
-    return codes[::-1, :, :3].astype(np.float32) / 255.0, result
+    return codes[::-1].astype(np.float32) / 255.0, result
 
 
 def study_three(path: str, asset: asset_preview.Asset, views, *, size=(128, 128),

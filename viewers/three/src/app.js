@@ -209,6 +209,7 @@ async function preview( job, renderer ) {
 	addLights( scene, job.lights );
 	const [ width, height ] = job.size;
 	const camera = surfmapsCamera( job.cameras[ 0 ], width / height );
+	renderer.setClearColor( 0x000000, 0 ); // alpha = coverage
 	const frameMs = timedRender( renderer, scene, camera, job.frames );
 	const gl = renderer.getContext();
 	const pixels = new Uint8Array( width * height * 4 );
