@@ -458,3 +458,26 @@ def test_preview_three_draws_the_glsl_previews_view(every_method):
     glsl_covered, three_covered = glsl.image[..., 3] > 0.5, three[..., 3] > 0.5
     assert glsl_covered.sum() > 1000
     assert (glsl_covered != three_covered).mean() < 0.002  # measured: 2 of 12288 pixels
+
+
+@needs_chromium
+def test_morphed_mesh(tmp_path):
+    """A morph target (positions moved along the normal, weight 0.7): three.js morphs positions
+    and normals and the plugin's trace still matches the reference."""
+    asset = bake_scene(tmp_path / "h", {"m": EVERY_METHOD["m_relief"]}, fmt="gltf")
+    doc = json.loads(asset.read_text())
+    primitive = doc["meshes"][0]["primitives"][0]
+    count = doc["accessors"][primitive["attributes"]["POSITION"]]["count"]
+    delta = np.zeros((count, 3), np.float32)
+    delta[:, 1] = 0.2 * np.sin(np.arange(count))  # a different lift per vertex
+    view = _add_buffer(doc, delta.tobytes())
+    doc["accessors"].append({"bufferView": view, "componentType": 5126, "count": count,
+                             "type": "VEC3", "min": delta.min(axis=0).tolist(),
+                             "max": delta.max(axis=0).tolist()})
+    primitive["targets"] = [{"POSITION": len(doc["accessors"]) - 1}]
+    doc["meshes"][0]["weights"] = [0.7]
+    morphed = asset.with_name("morphed.gltf")
+    morphed.write_text(json.dumps(doc))
+    result = validate_three(str(morphed), size=(96, 96))
+    assert result.console == [] and result.reports
+    assert all(r.passed for r in result.reports), [r.failures for r in result.reports]
