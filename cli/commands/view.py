@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 import time
 import webbrowser
 
@@ -20,7 +21,7 @@ from surfmaps.render import asset_preview, browser, three_viewer
                     "inside surfmaps: no network needed), orbit controls, the key light's "
                     "direction, and per material the method on or off and its step counts. "
                     "Prints the URL on stdout; the page's console warnings and errors go to "
-                    "stderr. Ctrl-C stops the server.")
+                    "stderr. Ctrl-C (or SIGTERM) stops the server.")
 @click.argument("input_path", metavar="ASSET", type=click.Path())
 @click.option("--port", type=click.IntRange(0, 65535), default=0, show_default=True,
               help="Port on 127.0.0.1 (0: a free one).")
@@ -53,8 +54,19 @@ def command(input_path, port, no_browser, view_angles, quiet, root, allow_outsid
         log(f"{input_path}: serving on {server.url} (Ctrl-C stops)", quiet=quiet)
         if not no_browser:
             webbrowser.open(server.url)
+        previous = signal.signal(signal.SIGTERM, _terminated)
         try:
             while True:
                 time.sleep(1.0)
-        except KeyboardInterrupt:
+        except (KeyboardInterrupt, _Stopped):
             log(f"{input_path}: stopped", quiet=quiet)
+        finally:
+            signal.signal(signal.SIGTERM, previous)
+
+
+class _Stopped(Exception):
+    """SIGTERM arrived: stop serving, as Ctrl-C does."""
+
+
+def _terminated(signum, frame):
+    raise _Stopped()

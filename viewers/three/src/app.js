@@ -25,6 +25,7 @@ import {
 	Scene,
 	ShaderMaterial,
 	SRGBColorSpace,
+	Vector2,
 	Vector3,
 	WebGLRenderer,
 	WebGLRenderTarget,
@@ -231,20 +232,35 @@ async function view( job, renderer ) {
 	controls.target.fromArray( job.cameras[ 0 ].target );
 	controls.update();
 	const panel = document.getElementById( 'panel' );
+	// The key light (the first), turned about the target: azimuth about the world's z (up), then
+	// elevation above the target's horizon.
 	const key = scene.children.find( ( child ) => child.isPointLight );
-	const lightRow = document.createElement( 'label' );
-	lightRow.textContent = 'light azimuth ';
-	const azimuth = document.createElement( 'input' );
-	Object.assign( azimuth, { type: 'range', min: - 180, max: 180, value: 0 } );
-	const start = key ? key.position.clone() : null;
-	azimuth.addEventListener( 'input', () => {
+	const target = new Vector3().fromArray( job.cameras[ 0 ].target );
+	const offset = key ? key.position.clone().sub( target ) : new Vector3( 0, 0, 1 );
+	const radius = offset.length();
+	const angles = { azimuth: Math.atan2( offset.x, - offset.y ) * 180 / Math.PI,
+		elevation: Math.asin( offset.z / radius ) * 180 / Math.PI };
+	for ( const [ name, low, high ] of [ [ 'azimuth', - 180, 180 ], [ 'elevation', - 10, 90 ] ] ) {
 
-		if ( ! key ) return;
-		key.position.copy( start ).applyAxisAngle( new Vector3( 0, 0, 1 ), azimuth.value * Math.PI / 180 );
+		const label = document.createElement( 'label' );
+		label.textContent = ` light ${name} `;
+		const slider = document.createElement( 'input' );
+		Object.assign( slider, { type: 'range', min: low, max: high, value: angles[ name ] } );
+		slider.addEventListener( 'input', () => {
 
-	} );
-	lightRow.append( azimuth );
-	panel.append( lightRow );
+			angles[ name ] = Number( slider.value );
+			if ( ! key ) return;
+			const a = angles.azimuth * Math.PI / 180;
+			const e = angles.elevation * Math.PI / 180;
+			key.position.set( Math.sin( a ) * Math.cos( e ), - Math.cos( a ) * Math.cos( e ), Math.sin( e ) )
+				.multiplyScalar( radius ).add( target );
+
+		} );
+		label.append( slider );
+		panel.append( label );
+
+	}
+
 	for ( const record of plugin.records ) {
 
 		const row = document.createElement( 'div' );
@@ -282,14 +298,17 @@ async function view( job, renderer ) {
 
 	}
 
-	window.addEventListener( 'resize', () => {
-
-		renderer.setSize( window.innerWidth, window.innerHeight );
-		camera.aspect = window.innerWidth / window.innerHeight;
-		camera.updateProjectionMatrix();
-
-	} );
 	renderer.setAnimationLoop( () => {
+
+		// follow the window (checked every frame: a resize can come before any listener would)
+		const size = renderer.getSize( new Vector2() );
+		if ( size.x !== window.innerWidth || size.y !== window.innerHeight ) {
+
+			renderer.setSize( window.innerWidth, window.innerHeight );
+			camera.aspect = window.innerWidth / window.innerHeight;
+			camera.updateProjectionMatrix();
+
+		}
 
 		controls.update();
 		renderer.render( scene, camera );
