@@ -442,6 +442,7 @@ def test_the_trace_moves_the_other_maps_through_their_own_transforms(tmp_path):
 
 
 @needs_chromium
+@pytest.mark.gl
 def test_preview_three_draws_the_glsl_previews_view(every_method):
     """--viewer three frames the asset as the GLSL preview does: the same pixels covered (up to
     the silhouettes and edge pixels' float rounding)."""
