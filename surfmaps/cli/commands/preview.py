@@ -16,7 +16,7 @@ from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_er
 from surfmaps.errors import UsageError
 from surfmaps.material.records import METHODS, PRIMITIVES, PYRAMID_METHODS
 from surfmaps.render import camera as cameras
-from surfmaps.render import asset_preview, preview
+from surfmaps.render import asset_preview, preview, three_viewer
 from surfmaps.select.budget import load_input
 from surfmaps.material.surface import surface_map_for_material
 from surfmaps.files import atomic
@@ -63,6 +63,10 @@ def parse_view(value: str) -> tuple[float, float]:
     if len(parts) != 2 or not -90 <= parts[0] <= 90 or not math.isfinite(parts[1]):
         raise click.BadParameter(f"expected ELEVATION[,AZIMUTH] in degrees, not {value!r}")
     return parts[0], parts[1]
+
+
+#: The renderers preview (and validate) can check an asset in.
+VIEWERS = ("glsl", "three")
 
 
 def _output_for(output: str, name: str, count: int) -> str:
@@ -113,17 +117,29 @@ def _output_for(output: str, name: str, count: int) -> str:
 @click.option("--linear", is_flag=True,
               help="Write the rendered linear light, clamped to [0, 1], with no display "
                    "encoding (for analysis: what validation compares).")
+@click.option("--viewer", type=click.Choice(VIEWERS), default="glsl", show_default=True,
+              help="glsl: surfmaps' own renderer; three: a whole glTF model through the "
+                   "three.js SURFMAPS_parallax plugin in headless Chromium (three.js' PBR "
+                   "shading, the same camera and lights; exit code 3 without Chromium).")
 @resource_options
 @json_option
 @quiet_option
 @reports_errors
 def command(input_path, output, method, scale, invert, size, view, light_count, mesh,
-            per_material, sheet, linear, root, allow_outside_root, as_json, quiet):
+            per_material, sheet, linear, viewer, root, allow_outside_root, as_json, quiet):
     width, height = parse_size(size)
     atomic.check_output(output)  # a missing or read-only folder fails before any render
     policy = resources.policy_for(input_path, root, allow_outside_root)
     is_model = input_path.lower().endswith((".glb", ".gltf"))
     whole = not (sheet or per_material or mesh != "quad")
+    if viewer == "three":
+        if not (is_model and whole) or method is not None or scale is not None or invert:
+            raise UsageError(f"{input_path}: --viewer three previews a whole glTF model as "
+                             f"baked (no --per-material, --sheet, --mesh, --method, --scale "
+                             f"or --invert)")
+        _three_preview(input_path, policy, output, view, light_count, (width, height),
+                       as_json, quiet)
+        return
     if input_path.lower().endswith(".osgt"):
         if not whole or method is not None or scale is not None or invert:
             raise UsageError(f"{input_path}: an .osgt asset is previewed whole, as baked "
@@ -210,4 +226,24 @@ def _whole_asset(input_path, asset, output, view, light_count, size, linear, as_
            "frame_ms": result.frame_ms, "meshes": len(asset.parts), "notes": asset.notes,
            "camera": {"position": list(camera.position), "target": list(camera.target),
                       "fov_deg": camera.fov_deg}}],
+         as_json=as_json, human=output, quiet=quiet)
+
+
+def _three_preview(input_path, policy, output, view, light_count, size, as_json,
+                   quiet) -> None:
+    """A whole glTF model through the three.js plugin in headless Chromium."""
+    image, page = three_viewer.preview_three(
+        input_path, policy=policy, view=parse_view(view) if view else None,
+        lights=preview.ring_lights(light_count) if light_count else None, size=size)
+    images.write_image(output, image[..., :3], bits=8, srgb=True)  # three.js encodes sRGB
+    renderer = page.summary.get("renderer", "")
+    for entry in page.logs:
+        log(f"{input_path}: browser {entry.get('level')}: {entry.get('text')}",
+            quiet=quiet or as_json)
+    log(f"{input_path} → {output} (three.js {page.summary.get('three')}, "
+        f"{page.summary.get('frame_ms', float('nan')):.1f} ms; {renderer})",
+        quiet=quiet or as_json)
+    emit([{"scene": input_path, "output": output, "viewer": "three", "renderer": renderer,
+           "three": page.summary.get("three"), "frame_ms": page.summary.get("frame_ms"),
+           "materials": page.summary.get("materials", []), "console": page.logs}],
          as_json=as_json, human=output, quiet=quiet)
