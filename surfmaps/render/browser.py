@@ -141,7 +141,18 @@ class PageServer:
                 self.end_headers()
                 self.wfile.write(body)
 
+            def _from_this_page(self) -> bool:
+                """Only a page loaded from this server's own address is answered (a Host of
+                another name is a DNS-rebinding page trying to read the asset's folder)."""
+                port = server.httpd.server_address[1]
+                if self.headers.get("Host") in (f"127.0.0.1:{port}", f"localhost:{port}"):
+                    return True
+                self._send(403, b"forbidden", "text/plain")
+                return False
+
             def do_GET(self):
+                if not self._from_this_page():
+                    return
                 path = unquote(urlsplit(self.path).path)
                 if path == "/job.json":
                     self._send(200, json.dumps(server.job).encode(), _TYPES[".json"])
@@ -159,6 +170,8 @@ class PageServer:
                 self._send(200, body, kind)
 
             def do_POST(self):
+                if not self._from_this_page():
+                    return
                 length = int(self.headers.get("Content-Length") or 0)
                 if length > MAX_POST_BYTES:
                     self._send(413, b"too large", "text/plain")
