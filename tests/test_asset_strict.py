@@ -294,6 +294,27 @@ def test_an_undecodable_image_is_still_an_error_where_it_is_ours(baked):
         gltf_read.read_materials(_write(baked, document))
 
 
+@pytest.mark.parametrize("uniform, value, words", [
+    ("u_max_steps", "100000000", "u_max_steps: must be an integer in 1..256, not 100000000"),
+    ("u_scale", "1e30", "u_scale: must be a number in [0, 10], not 1e+30"),
+])
+def test_baked_osgt_uniforms_are_checked_against_the_one_table(tmp_path, uniform, value, words):
+    """The OSG reader set any uniform value it found (1e8 steps, a scale of 1e30); it checks
+    them with parameters.RANGES now, as the TOML loader and the glTF reader do."""
+    from surfmaps.bake import osg_read
+
+    _bake(tmp_path, formats=("osgt",))
+    (path,) = (tmp_path / "out").glob("*.osgt")
+    text = path.read_text()
+    start = text.index("{", text.index(f'Name "{uniform}"')) + 1
+    bad = tmp_path / "out" / "bad.osgt"
+    bad.write_text(text[:start] + f"\n {value} \n" + text[text.index("}", start):])
+    assert osg_read.load_osgt_asset(path).parts  # the baked one reads
+    with pytest.raises(InputError) as caught:
+        osg_read.load_osgt_asset(bad)
+    assert words in str(caught.value) and "\n" not in str(caught.value)
+
+
 def _png_header_only(width, height):
     def chunk(kind, data):
         return struct.pack(">I", len(data)) + kind + data + struct.pack(

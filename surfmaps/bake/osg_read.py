@@ -71,12 +71,14 @@ def _material(name: str, entry: dict, path: str) -> Material:
             continue
         values = _numbers(data["values"], path, f"{name}.{uniform}")
         if parameter.glsl == "vec3":
-            value = tuple(float(v) for v in values[:3])
-        elif parameter.glsl == "int":
-            value = int(round(float(values[0])))
+            value = [float(v) for v in values[:3]]
         else:
-            value = float(values[0])
-        setattr(material, parameter.target, value)
+            value = float(values[0]) if len(values) else None
+            value = round(value) if parameter.glsl == "int" and value is not None else value
+        try:  # the range of the one table (parameters.RANGES), as every reader checks it
+            setattr(material, parameter.target, parameter.check(value))
+        except ValueError as error:
+            raise InputError(f"{name}.{uniform}: {error}", path=path) from None
     surface = entry["textures"].get(0) or {}
     material.edges = "wrap" if surface.get("WRAP_S") in (None, "REPEAT") else "clamp"
     return material

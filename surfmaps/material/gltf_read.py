@@ -28,7 +28,7 @@ from surfmaps.gltf import document as gltf_document
 from surfmaps.files import images, resources
 from surfmaps.errors import ImageReadError, ImageTooLargeError, InputError
 from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material
-from surfmaps.material.parameters import EXTENSION, read_gltf_fields
+from surfmaps.material.parameters import EXTENSION, RANGES, read_gltf_fields
 
 _CLAMP_TO_EDGE = 33071
 #: The most pixels an image of an asset may declare in its header (2^28 = 16384²: far above a
@@ -121,17 +121,12 @@ def read_material(document, index: int, entry) -> AssetMaterial:
     if "baseColorFactor" in pbr:
         material.diffuse = _numbers(pbr["baseColorFactor"], 4, f"{where}.pbrMetallicRoughness."
                                     "baseColorFactor", path, low=0.0, high=1.0)[:3]
-    for key in ("ambient", "specular"):
+    for key in ("ambient", "specular", "shininess"):  # the ranges of parameters.RANGES
         if key in record:
-            setattr(material, key, _numbers(record[key], 3, f"{where}.extras.surfmaps.{key}",
-                                            path, low=0.0, high=1.0))
-    if "shininess" in record:
-        shininess = record["shininess"]
-        if (isinstance(shininess, bool) or not isinstance(shininess, (int, float))
-                or not 0.0 < shininess <= 10000.0):
-            raise InputError(f"{where}.extras.surfmaps.shininess: must be a number in "
-                             f"(0, 10000]", path=path)
-        material.shininess = float(shininess)
+            try:
+                setattr(material, key, RANGES[key].check(record[key]))
+            except ValueError as error:
+                raise InputError(f"{where}.extras.surfmaps.{key}: {error}", path=path) from None
     read_gltf_fields(parallax, material, path=path, where=parallax_where)  # the parameter table
     material.silhouettes = bool(parallax.get("silhouettes", False))
     surface = base = None
