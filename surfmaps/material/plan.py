@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 from surfmaps.errors import UsageError
 from surfmaps.material.surface import concrete_bits
-from surfmaps.material.parameters import MAX_STEPS_BOUND
+from surfmaps.material.parameters import MAX_STEPS_BOUND, PARAMETERS
 from surfmaps.material.records import (MARCHING_METHODS, MAX_LIGHTS,
                                        MAXMIP_ITERATIONS, METHOD_TABLE, METHODS,
                                        NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PYRAMID_METHODS,
@@ -60,22 +60,20 @@ UNIFORMS_SILHOUETTES = ("u_uv_bounds",)
 #: Uniforms the renderer sets every frame from the camera and the node's transform: a baked
 #: asset stores no value for them (OSG maps them to its built-ins, glTF to its node/camera).
 UNIFORMS_FRAME = ("u_model", "u_view", "u_projection", "u_normal_matrix", "u_camera_position")
-#: GLSL type of every uniform and attribute name above (arrays of LIGHT_COUNT for u_light_*).
+#: GLSL type of every uniform and attribute name above (arrays of LIGHT_COUNT for u_light_*);
+#: a material parameter's is its kind in the one table (parameters.PARAMETERS / RANGES: step
+#: and iteration counts are ints, the shaders clamp and mix them in float).
 GLSL_TYPES = {
     "a_position": "vec3", "a_normal": "vec3", "a_uv": "vec2", "a_tangent": "vec4",
     "a_binormal": "vec3",
     "u_model": "mat4", "u_view": "mat4", "u_projection": "mat4", "u_normal_matrix": "mat3",
-    "u_camera_position": "vec3", "u_ambient": "vec3", "u_diffuse": "vec3", "u_specular": "vec3",
-    "u_shininess": "float",
+    "u_camera_position": "vec3",
     "u_light_position": "vec3[]", "u_light_ambient": "vec3[]", "u_light_diffuse": "vec3[]",
     "u_light_specular": "vec3[]", "u_light_attenuation": "vec3[]",
     "u_surface_map": "sampler2D", "u_base_color_map": "sampler2D",
     "u_height_pyramid": "sampler2D",
-    # step and iteration counts are ints (the shaders clamp and mix them in float)
-    "u_scale": "float", "u_bias": "float", "u_iterations": "int", "u_min_steps": "int",
-    "u_max_steps": "int", "u_refinement_steps": "int", "u_shadow_steps": "int",
-    "u_refinement_tolerance": "float", "u_shadow_radius": "float",
     "u_uv_bounds": "vec4",
+    **{parameter.uniform: parameter.glsl for parameter in PARAMETERS},
 }
 #: Texture unit of each texture name (OSG Texture2D unit, sampler uniform value).
 TEXTURE_UNITS = {"u_surface_map": 0, "u_base_color_map": 1, "u_height_pyramid": 2}
