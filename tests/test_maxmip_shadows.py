@@ -188,11 +188,11 @@ def test_toml_field_and_errors(folder):
             ('method = "maxmip"\nheight_map = "h.png"\nshadow_radius_deg = 3\n',
              "shadows = false"),
             ('method = "maxmip"\nheight_map = "h.png"\nshadows = true\nshadow_radius_deg = 90\n',
-             "must be < 90"),
+             "must be a number in (0, 90), not 90"),
             ('method = "maxmip"\nheight_map = "h.png"\nshadows = true\nshadow_radius_deg = 0\n',
-             "must be > 0"),
+             "must be a number in (0, 90), not 0"),
             ('method = "maxmip"\nheight_map = "h.png"\nshadows = true\n'
-             'shadow_radius_deg = "5"\n', "must be a number")]:
+             'shadow_radius_deg = "5"\n', "must be a number in (0, 90), not '5'")]:
         path = write(folder, "e.toml", body)
         message = error_of(load_material, path)
         assert message.startswith(f"{path}: shadow_radius_deg: "), message
