@@ -18,7 +18,7 @@ import gltf_fixtures as gf
 from conftest import REPO, SAMPLES
 from surfmaps.apply import models as apply
 from surfmaps.cli.main import cli
-from surfmaps.errors import UsageError
+from surfmaps.errors import InputError, UsageError
 from surfmaps.files import resources
 from surfmaps.gltf import attributes, document as gltf_document
 from surfmaps.mesh import gltf_tangents
@@ -235,3 +235,27 @@ def test_validate_of_a_model_reports_each_material_and_part_as_it_goes(tmp_path)
     assert views[0].split(": part view ")[1].startswith(f"1/{len(parts)} ")
     assert all(line.endswith(": PASS") for line in materials + views)
     assert lines[-1].endswith("part view(s) of the whole model")
+
+
+def test_apply_refuses_an_output_that_would_gain_a_validator_error(tmp_path, monkeypatch):
+    """The safety net: whatever apply adds (here a TANGENT with w = 0, as a broken tangent
+    writer would make) is checked with attributes.problems against the input's own."""
+    model = _model(tmp_path, uv_on=(True,))
+    path = _material_elsewhere(tmp_path)
+    material = load_material(path, resources.policy_for(path, tmp_path))
+    real = gltf_tangents.add_tangents
+
+    def zero_w(doc, **kwargs):
+        reports = real(doc, **kwargs)
+        prim = doc.items("meshes")[0]["primitives"][0]
+        tangents = gltf_document.read_accessor(doc, prim["attributes"]["TANGENT"]).copy()
+        tangents[:, 3] = 0.0
+        gltf_document.set_accessor(doc, prim["attributes"]["TANGENT"], tangents, "VEC4")
+        return reports
+
+    monkeypatch.setattr(gltf_tangents, "add_tangents", zero_w)
+    with pytest.raises(InputError) as caught:
+        apply.apply_materials(model, {"M": material}, tmp_path / "out.gltf", validate=False)
+    assert "applying would make an invalid glTF: meshes[0].primitives[0]: TANGENT: " in \
+        str(caught.value)
+    assert not (tmp_path / "out.gltf").exists()

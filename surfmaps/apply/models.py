@@ -26,7 +26,7 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 
-from surfmaps.gltf import document as gltf_document, save as gltf_save
+from surfmaps.gltf import attributes, document as gltf_document, save as gltf_save
 from surfmaps.mesh import gltf_tangents
 from surfmaps.files import images
 from surfmaps.material import plan as plan_module
@@ -35,7 +35,7 @@ from surfmaps.bake import textures
 from surfmaps.bake.gltf import CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR, REPEAT
 from surfmaps.bake.gltf import parallax_extension
 from surfmaps.bake.scene import DEFAULT_FORMATS, BakeResult, bake_scene
-from surfmaps.errors import RenderUnavailableError, UsageError
+from surfmaps.errors import InputError, RenderUnavailableError, UsageError
 from surfmaps.material.records import (AUTO, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PYRAMID_METHODS)
 from surfmaps.material.records import Material, Scene
 from surfmaps.material.parameters import EXTENSION
@@ -189,6 +189,7 @@ def prepare(model: str | os.PathLike, assignments: dict[str, Material], *,
     doc = gltf_document.load(model, policy)
     if not assignments:
         raise UsageError("no material to apply", path=doc.path)
+    problems_before = set(attributes.problems(doc))
     chosen: dict[int, tuple[str, Material]] = {}
     for key, material in assignments.items():
         index = material_index(doc, key)
@@ -247,6 +248,12 @@ def prepare(model: str | os.PathLike, assignments: dict[str, Material], *,
                         gltf_tangents.skipped_by_reason(result.tangents,
                                                         ignore=("not a material asked for",))]
     result.seconds["tangents"] = time.perf_counter() - start
+    # the safety net of "no output gains a validator error its input did not have"
+    gained = [p for p in attributes.problems(doc) if p not in problems_before]
+    if gained:
+        more = f" (and {len(gained) - 1} more)" if len(gained) > 1 else ""
+        raise InputError(f"applying would make an invalid glTF: {gained[0]}{more}",
+                         path=doc.path)
     result.seconds["prepare"] = time.perf_counter() - started
     return PreparedModel(doc=doc, result=result)
 

@@ -8,9 +8,9 @@ validator rejects (issue 21, item 15):
   ``TEXCOORD_<texCoord>``, which the primitive must have;
 - MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT: TEXCOORD_n is VEC2 FLOAT or normalised
   UNSIGNED_BYTE / UNSIGNED_SHORT, NORMAL VEC3 FLOAT, TANGENT VEC4 FLOAT (glTF 2.0, 3.7.2.1);
-- ACCESSOR_VECTOR3_NON_UNIT and ACCESSOR_INVALID_SIGN, where the material has a normal
-  texture (the tangent frame it is read in): every NORMAL and TANGENT.xyz of unit length
-  within ``UNIT_LENGTH_THRESHOLD`` and TANGENT.w exactly ±1.
+- ACCESSOR_VECTOR3_NON_UNIT and ACCESSOR_INVALID_SIGN (the tangent frame a normal texture
+  is read in; the validator checks every primitive's): every NORMAL and TANGENT.xyz of unit
+  length within ``UNIT_LENGTH_THRESHOLD`` and TANGENT.w exactly ±1.
 """
 
 from __future__ import annotations
@@ -47,17 +47,16 @@ def texture_bindings(material: dict) -> dict[str, int]:
 
 
 def problems(doc: gltf_document.GltfDocument) -> list[str]:
-    """Every validator error in the attributes that the primitives' materials read (see the
-    module doc), one line each: ``meshes[m].primitives[p]: …``. ``doc`` is a loaded document
+    """Every validator error of the module doc in the primitives' attributes (the UV sets
+    their materials' textures need; NORMAL, TANGENT, TEXCOORD formats and values), one line
+    each: ``meshes[m].primitives[p]: …``. ``doc`` is a loaded document
     (indices and accessors already checked by ``gltf_document.load``)."""
     materials = doc.items("materials")
     accessors = doc.items("accessors")
     found = []
     for _m, _p, label, prim in gltf_document.primitives(doc):
         index = prim.get("material")
-        if index is None:
-            continue
-        bindings = texture_bindings(materials[index])
+        bindings = {} if index is None else texture_bindings(materials[index])
         attributes = prim["attributes"]
         for binding, tex_coord in bindings.items():
             if f"TEXCOORD_{tex_coord}" not in attributes:
@@ -75,7 +74,7 @@ def problems(doc: gltf_document.GltfDocument) -> list[str]:
                 found.append(f"{label}: {name} is {accessor['type']} of component type "
                              f"{component}{' normalised' if accessor.get('normalized') else ''}, "
                              f"not a valid {name} format")
-            elif family in ("NORMAL", "TANGENT") and "normalTexture" in bindings:
+            elif family in ("NORMAL", "TANGENT"):
                 found += _unit_problems(doc, label, name, accessor_index)
     return found
 
