@@ -179,7 +179,17 @@ def test_validate_fails_what_the_khronos_validator_rejects(tmp_path, mutate, wor
     assert words in result.stderr
 
 
+def _quantized_uvs(doc, arrays):
+    """Non-normalised UNSIGNED_SHORT UVs in a file that uses KHR_mesh_quantization: valid."""
+    _integer_uvs(doc, arrays)
+    if doc is not None:
+        doc["extensionsUsed"] = doc["extensionsRequired"] = ["KHR_mesh_quantization"]
+
+
 def test_the_untouched_model_has_no_attribute_problems(tmp_path):
+    quantized = tmp_path / "quantized"
+    quantized.mkdir()
+    assert attributes.problems(gltf_document.load(_textured(quantized, _quantized_uvs))) == []
     path = _textured(tmp_path, lambda doc, arrays: None)
     assert attributes.problems(gltf_document.load(path)) == []
     doc = json.loads(path.read_text())
@@ -210,6 +220,8 @@ def test_the_khronos_validator_agrees(tmp_path):
         folder.mkdir()
         assert code in _khronos_errors(_textured(folder, mutate)), mutate.__name__
     assert _khronos_errors(_textured(tmp_path, lambda doc, arrays: None)) == []
+    (tmp_path / "quantized").mkdir()
+    assert _khronos_errors(_textured(tmp_path / "quantized", _quantized_uvs)) == []
 
 
 @pytest.mark.gl

@@ -7,7 +7,8 @@ validator rejects (issue 21, item 15):
   ``metallicRoughnessTexture``, ``SURFMAPS_parallax.heightTexture``) is read with
   ``TEXCOORD_<texCoord>``, which the primitive must have;
 - MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT: TEXCOORD_n is VEC2 FLOAT or normalised
-  UNSIGNED_BYTE / UNSIGNED_SHORT, NORMAL VEC3 FLOAT, TANGENT VEC4 FLOAT (glTF 2.0, 3.7.2.1);
+  UNSIGNED_BYTE / UNSIGNED_SHORT, NORMAL VEC3 FLOAT, TANGENT VEC4 FLOAT (glTF 2.0, 3.7.2.1),
+  plus the integer formats KHR_mesh_quantization allows in a file that uses it;
 - ACCESSOR_VECTOR3_NON_UNIT and ACCESSOR_INVALID_SIGN (the tangent frame a normal texture
   is read in; the validator checks every primitive's): every NORMAL and TANGENT.xyz of unit
   length within ``UNIT_LENGTH_THRESHOLD`` and TANGENT.w exactly ±1.
@@ -24,9 +25,17 @@ from surfmaps.gltf.accessors import FLOAT
 #: unitLengthThresholdVec3, "slightly greater than the maximum error from signed 8-bit
 #: quantization").
 UNIT_LENGTH_THRESHOLD = 0.00674
-_UNSIGNED_BYTE, _UNSIGNED_SHORT = 5121, 5123
-_FORMATS = {"NORMAL": ("VEC3", {FLOAT: False}), "TANGENT": ("VEC4", {FLOAT: False}),
-            "TEXCOORD": ("VEC2", {FLOAT: False, _UNSIGNED_BYTE: True, _UNSIGNED_SHORT: True})}
+_BYTE, _UNSIGNED_BYTE, _SHORT, _UNSIGNED_SHORT = 5120, 5121, 5122, 5123
+_EITHER = (False, True)
+#: attribute family -> (type, component type -> the allowed ``normalized`` values): core glTF
+#: 2.0 (3.7.2.1), and what KHR_mesh_quantization adds when the file uses it.
+_FORMATS = {"NORMAL": ("VEC3", {FLOAT: (False,)}), "TANGENT": ("VEC4", {FLOAT: (False,)}),
+            "TEXCOORD": ("VEC2", {FLOAT: (False,), _UNSIGNED_BYTE: (True,),
+                                  _UNSIGNED_SHORT: (True,)})}
+_QUANTIZED = {"NORMAL": {_BYTE: (True,), _SHORT: (True,)},
+              "TANGENT": {_BYTE: (True,), _SHORT: (True,)},
+              "TEXCOORD": {_BYTE: _EITHER, _UNSIGNED_BYTE: _EITHER, _SHORT: _EITHER,
+                           _UNSIGNED_SHORT: _EITHER}}
 _TEXTURES = (("normalTexture",), ("occlusionTexture",), ("emissiveTexture",),
              ("pbrMetallicRoughness", "baseColorTexture"),
              ("pbrMetallicRoughness", "metallicRoughnessTexture"),
@@ -53,6 +62,7 @@ def problems(doc: gltf_document.GltfDocument) -> list[str]:
     (indices and accessors already checked by ``gltf_document.load``)."""
     materials = doc.items("materials")
     accessors = doc.items("accessors")
+    quantized = "KHR_mesh_quantization" in (doc.json.get("extensionsUsed") or [])
     found = []
     for _m, _p, label, prim in gltf_document.primitives(doc):
         index = prim.get("material")
@@ -67,10 +77,12 @@ def problems(doc: gltf_document.GltfDocument) -> list[str]:
             if family not in _FORMATS:
                 continue
             kind, components = _FORMATS[family]
+            if quantized:
+                components = {**components, **_QUANTIZED[family]}
             accessor = accessors[accessor_index]
             component = accessor["componentType"]
             if accessor["type"] != kind or component not in components or \
-                    bool(accessor.get("normalized", False)) != components[component]:
+                    bool(accessor.get("normalized", False)) not in components[component]:
                 found.append(f"{label}: {name} is {accessor['type']} of component type "
                              f"{component}{' normalised' if accessor.get('normalized') else ''}, "
                              f"not a valid {name} format")
