@@ -249,6 +249,18 @@ def build_cases(base: Path) -> list[Case]:
         cases.append(Case(f"normal/option{option}-{value}", ["normal", "ramp_height.png", "-o",
                                                             "out/option.png", option, value],
                           exit_codes=(2,), outputs=["out/option.png"]))
+    # One texture the preview cannot decode (item 13): drawn without it, not exit 1.
+    (root / "texture.ktx2").write_bytes(b"\xabKTX 20\xbb\r\n\x1a\n" + bytes(64))
+
+    def ktx2_texture(document):
+        document["materials"] = [{"name": "m", "normalTexture": {"index": 0}}]
+        document["textures"] = [{"source": 0}]
+        document["images"] = [{"uri": "texture.ktx2"}]
+        document["meshes"][0]["primitives"][0]["material"] = 0
+
+    triangle_gltf(root / "ktx2_texture.gltf", mutate=ktx2_texture)
+    cases.append(Case("preview/ktx2-texture", ["preview", "ktx2_texture.gltf", "-o",
+                                               "out/ktx2.png"], exit_codes=(0, 3)))
     zero_packed_png(root / "zero_packed.png")
     cases.append(Case("unpack/rgb-zero", ["unpack", "zero_packed.png", "-o", "out/unpacked"],
                       outputs=["out/unpacked"]))
