@@ -26,7 +26,7 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 
-from surfmaps.gltf import document as gltf_document, edit, save as gltf_save
+from surfmaps.gltf import attributes, document as gltf_document, edit, save as gltf_save
 from surfmaps.mesh import gltf_tangents, silhouette
 from surfmaps.files import images, outputs
 from surfmaps.files.formats import PNG
@@ -35,7 +35,7 @@ from surfmaps import validate as validate_module
 from surfmaps.gltf.document import CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR, REPEAT
 from surfmaps.material.parameters import parallax_extension
 from surfmaps.material.textures import texture_pixels
-from surfmaps.errors import RenderUnavailableError, UsageError
+from surfmaps.errors import InputError, RenderUnavailableError, UsageError
 from surfmaps.material.records import (AUTO, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PYRAMID_METHODS)
 from surfmaps.material.records import Material
 from surfmaps.material.parameters import EXTENSION
@@ -200,6 +200,7 @@ def _apply(doc, assignments: dict[str, Material], validate: bool) -> ApplyResult
     result = ApplyResult()
     if not assignments:
         raise UsageError("no material to apply", path=doc.path)
+    problems_before = set(attributes.problems(doc))
     chosen: dict[int, tuple[str, Material]] = {}
     for key, material in assignments.items():
         index = material_index(doc, key)
@@ -258,5 +259,11 @@ def _apply(doc, assignments: dict[str, Material], validate: bool) -> ApplyResult
                         gltf_tangents.skipped_by_reason(result.tangents,
                                                         ignore=("not a material asked for",))]
     result.seconds["tangents"] = time.perf_counter() - start
+    # the safety net of "no output gains a validator error its input did not have"
+    gained = [p for p in attributes.problems(doc) if p not in problems_before]
+    if gained:
+        more = f" (and {len(gained) - 1} more)" if len(gained) > 1 else ""
+        raise InputError(f"applying would make an invalid glTF: {gained[0]}{more}",
+                         path=doc.path)
     result.seconds["prepare"] = time.perf_counter() - started
     return result

@@ -7,10 +7,11 @@ validator rejects (issue 21, item 15):
   ``metallicRoughnessTexture``, ``SURFMAPS_parallax.heightTexture``) is read with
   ``TEXCOORD_<texCoord>``, which the primitive must have;
 - MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT: TEXCOORD_n is VEC2 FLOAT or normalised
-  UNSIGNED_BYTE / UNSIGNED_SHORT, NORMAL VEC3 FLOAT, TANGENT VEC4 FLOAT (glTF 2.0, 3.7.2.1);
-- ACCESSOR_VECTOR3_NON_UNIT and ACCESSOR_INVALID_SIGN, where the material has a normal
-  texture (the tangent frame it is read in): every NORMAL and TANGENT.xyz of unit length
-  within ``UNIT_LENGTH_THRESHOLD`` and TANGENT.w exactly ±1.
+  UNSIGNED_BYTE / UNSIGNED_SHORT, NORMAL VEC3 FLOAT, TANGENT VEC4 FLOAT (glTF 2.0, 3.7.2.1),
+  plus the integer formats KHR_mesh_quantization allows in a file that uses it;
+- ACCESSOR_VECTOR3_NON_UNIT and ACCESSOR_INVALID_SIGN (the tangent frame a normal texture
+  is read in; the validator checks every primitive's): every NORMAL and TANGENT.xyz of unit
+  length within ``UNIT_LENGTH_THRESHOLD`` and TANGENT.w exactly ±1.
 """
 
 from __future__ import annotations
@@ -24,9 +25,17 @@ from surfmaps.gltf.accessors import FLOAT, GltfDocument, read_accessor
 #: unitLengthThresholdVec3, "slightly greater than the maximum error from signed 8-bit
 #: quantization").
 UNIT_LENGTH_THRESHOLD = 0.00674
-_UNSIGNED_BYTE, _UNSIGNED_SHORT = 5121, 5123
-_FORMATS = {"NORMAL": ("VEC3", {FLOAT: False}), "TANGENT": ("VEC4", {FLOAT: False}),
-            "TEXCOORD": ("VEC2", {FLOAT: False, _UNSIGNED_BYTE: True, _UNSIGNED_SHORT: True})}
+_BYTE, _UNSIGNED_BYTE, _SHORT, _UNSIGNED_SHORT = 5120, 5121, 5122, 5123
+_EITHER = (False, True)
+#: attribute family -> (type, component type -> the allowed ``normalized`` values): core glTF
+#: 2.0 (3.7.2.1), and what KHR_mesh_quantization adds when the file uses it.
+_FORMATS = {"NORMAL": ("VEC3", {FLOAT: (False,)}), "TANGENT": ("VEC4", {FLOAT: (False,)}),
+            "TEXCOORD": ("VEC2", {FLOAT: (False,), _UNSIGNED_BYTE: (True,),
+                                  _UNSIGNED_SHORT: (True,)})}
+_QUANTIZED = {"NORMAL": {_BYTE: (True,), _SHORT: (True,)},
+              "TANGENT": {_BYTE: (True,), _SHORT: (True,)},
+              "TEXCOORD": {_BYTE: _EITHER, _UNSIGNED_BYTE: _EITHER, _SHORT: _EITHER,
+                           _UNSIGNED_SHORT: _EITHER}}
 _TEXTURES = (("normalTexture",), ("occlusionTexture",), ("emissiveTexture",),
              ("pbrMetallicRoughness", "baseColorTexture"),
              ("pbrMetallicRoughness", "metallicRoughnessTexture"),
@@ -47,17 +56,17 @@ def texture_bindings(material: dict) -> dict[str, int]:
 
 
 def problems(doc: GltfDocument) -> list[str]:
-    """Every validator error in the attributes that the primitives' materials read (see the
-    module doc), one line each: ``meshes[m].primitives[p]: …``. ``doc`` is a loaded document
+    """Every validator error of the module doc in the primitives' attributes (the UV sets
+    their materials' textures need; NORMAL, TANGENT, TEXCOORD formats and values), one line
+    each: ``meshes[m].primitives[p]: …``. ``doc`` is a loaded document
     (indices and accessors already checked by ``gltf_document.load``)."""
     materials = doc.items("materials")
     accessors = doc.items("accessors")
+    quantized = "KHR_mesh_quantization" in (doc.json.get("extensionsUsed") or [])
     found = []
     for _m, _p, label, prim in gltf_document.primitives(doc):
         index = prim.get("material")
-        if index is None:
-            continue
-        bindings = texture_bindings(materials[index])
+        bindings = {} if index is None else texture_bindings(materials[index])
         attributes = prim["attributes"]
         for binding, tex_coord in bindings.items():
             if f"TEXCOORD_{tex_coord}" not in attributes:
@@ -68,14 +77,16 @@ def problems(doc: GltfDocument) -> list[str]:
             if family not in _FORMATS:
                 continue
             kind, components = _FORMATS[family]
+            if quantized:
+                components = {**components, **_QUANTIZED[family]}
             accessor = accessors[accessor_index]
             component = accessor["componentType"]
             if accessor["type"] != kind or component not in components or \
-                    bool(accessor.get("normalized", False)) != components[component]:
+                    bool(accessor.get("normalized", False)) not in components[component]:
                 found.append(f"{label}: {name} is {accessor['type']} of component type "
                              f"{component}{' normalised' if accessor.get('normalized') else ''}, "
                              f"not a valid {name} format")
-            elif family in ("NORMAL", "TANGENT") and "normalTexture" in bindings:
+            elif family in ("NORMAL", "TANGENT"):
                 found += _unit_problems(doc, label, name, accessor_index)
     return found
 

@@ -26,9 +26,8 @@ import os
 from dataclasses import dataclass, field
 
 from surfmaps.errors import UsageError
-from surfmaps.material.parameters import PARAMETERS
 from surfmaps.material.surface import concrete_bits
-from surfmaps.material.parameters import MAX_STEPS_BOUND
+from surfmaps.material.parameters import MAX_STEPS_BOUND, PARAMETERS
 from surfmaps.material.records import (MARCHING_METHODS, MAX_LIGHTS,
                                        MAXMIP_ITERATIONS, METHOD_TABLE, METHODS,
                                        NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PYRAMID_METHODS,
@@ -62,7 +61,9 @@ UNIFORMS_SILHOUETTES = ("u_uv_bounds",)
 #: Uniforms the renderer sets every frame from the camera and the node's transform: a baked
 #: asset stores no value for them (OSG maps them to its built-ins, glTF to its node/camera).
 UNIFORMS_FRAME = ("u_model", "u_view", "u_projection", "u_normal_matrix", "u_camera_position")
-#: GLSL type of every uniform and attribute name above (arrays of LIGHT_COUNT for u_light_*).
+#: GLSL type of every uniform and attribute name above (arrays of LIGHT_COUNT for u_light_*);
+#: a material parameter's is its kind in the one table (parameters.PARAMETERS / RANGES: step
+#: and iteration counts are ints, the shaders clamp and mix them in float).
 GLSL_TYPES = {
     "a_position": "vec3", "a_normal": "vec3", "a_uv": "vec2", "a_tangent": "vec4",
     "a_binormal": "vec3",
@@ -73,6 +74,8 @@ GLSL_TYPES = {
     "u_surface_map": "sampler2D", "u_base_color_map": "sampler2D",
     "u_height_pyramid": "sampler2D",
     "u_uv_bounds": "vec4",
+    # the preview's glTF emissive light (a renderer option, never baked)
+    "u_emissive": "vec3", "u_emissive_map": "sampler2D",
     # the material's own parameters have their types in their table
     **{p.uniform: p.glsl for p in PARAMETERS},
 }

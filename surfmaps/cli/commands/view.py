@@ -12,7 +12,7 @@ from surfmaps.files import resources
 from surfmaps.cli.commands.preview import parse_view
 from surfmaps.cli.options import resource_options
 from surfmaps.cli.output import log, reports_errors
-from surfmaps.errors import UsageError
+from surfmaps.errors import Terminated, UsageError
 from surfmaps.render import asset_preview, browser, three_viewer
 
 
@@ -58,15 +58,11 @@ def command(input_path, port, no_browser, view_angles, quiet, root, allow_outsid
         try:
             while True:
                 time.sleep(1.0)
-        except (KeyboardInterrupt, _Stopped):
+        except KeyboardInterrupt:  # Ctrl-C, or SIGTERM as errors.Terminated
             log(f"{input_path}: stopped", quiet=quiet)
         finally:
             signal.signal(signal.SIGTERM, previous)
 
 
-class _Stopped(Exception):
-    """SIGTERM arrived: stop serving, as Ctrl-C does."""
-
-
 def _terminated(signum, frame):
-    raise _Stopped()
+    raise Terminated()
