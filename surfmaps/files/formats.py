@@ -42,6 +42,8 @@ class TextureFormat:
     sample_types: tuple[str, ...] = ()
     encode: Callable[[str, np.ndarray, str, int, bool], None] | None = None
     decoder: str | None = "OpenImageIO"
+    #: What a person calls a file of it ("a PNG image"), for messages.
+    description: str = ""
 
     def matches(self, data: bytes) -> bool:
         """Whether ``data`` (a file's first bytes) begins as a file of this format does."""
@@ -74,18 +76,20 @@ def _starts(magic: bytes) -> tuple[tuple[int, bytes], ...]:
 #: user's glTF are kept as they are.
 TEXTURE_FORMATS = {f.name: f for f in (
     TextureFormat("png", (".png",), "image/png", (_starts(b"\x89PNG\r\n\x1a\n"),),
-                  ("uint8", "uint16"), _encode_png),
+                  ("uint8", "uint16"), _encode_png, description="a PNG image"),
     TextureFormat("tiff", (".tif", ".tiff"), "image/tiff",
                   (_starts(b"II*\x00"), _starts(b"MM\x00*")),
-                  ("uint8", "uint16", "half", "float"), _encode_oiio),
+                  ("uint8", "uint16", "half", "float"), _encode_oiio, description="a TIFF image"),
     TextureFormat("exr", (".exr",), "image/x-exr", (_starts(b"v/1\x01"),), ("half", "float"),
-                  _encode_oiio),
-    TextureFormat("jpeg", (".jpg", ".jpeg"), "image/jpeg", (_starts(b"\xff\xd8\xff"),)),
-    TextureFormat("tga", (".tga",), "image/x-tga", ()),
+                  _encode_oiio,
+                  description="an OpenEXR image"),
+    TextureFormat("jpeg", (".jpg", ".jpeg"), "image/jpeg", (_starts(b"\xff\xd8\xff"),),
+                  description="a JPEG image"),
+    TextureFormat("tga", (".tga",), "image/x-tga", (), description="a TGA image"),
     TextureFormat("ktx2", (".ktx2",), "image/ktx2", (_starts(b"\xabKTX 20\xbb"),),
-                  decoder=None),
+                  decoder=None, description="a KTX2 texture"),
     TextureFormat("webp", (".webp",), "image/webp", (((0, b"RIFF"), (8, b"WEBP")),),
-                  decoder=None),
+                  decoder=None, description="a WebP image"),
 )}
 
 #: The format surfmaps writes textures in.

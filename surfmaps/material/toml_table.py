@@ -11,7 +11,7 @@ import difflib
 import os
 import tomllib
 
-from surfmaps.files import resources
+from surfmaps.files import formats, resources
 from surfmaps.errors import MaterialError, ReferenceNotFoundError
 from surfmaps.material.parameters import RANGES
 
@@ -141,12 +141,20 @@ def _describe(value) -> str:
     return _type_name(value)
 
 
-#: First bytes of binary files people name by mistake where a TOML file belongs, and what
-#: they are (the error says so instead of a UTF-8 decoding error).
-_BINARY_KINDS = ((b"\x89PNG\r\n\x1a\n", "a PNG image"), (b"\xff\xd8\xff", "a JPEG image"),
-                 (b"glTF", "a binary glTF (.glb) model"), (b"\xabKTX 20\xbb", "a KTX2 texture"),
-                 (b"v/1\x01", "an OpenEXR image"), (b"II*\x00", "a TIFF image"),
-                 (b"MM\x00*", "a TIFF image"))
+#: The first bytes of a binary glTF, the one kind of file people name by mistake where a TOML
+#: file belongs that is not in the texture-format table.
+_GLB_MAGIC = b"glTF"
+
+
+def _binary_kind(data: bytes) -> str | None:
+    """What binary ``data`` looks like ("a PNG image", by surfmaps.files.formats' signatures),
+    or None when it is not binary."""
+    texture_format = formats.of_bytes(data)
+    if texture_format is not None:
+        return texture_format.description
+    if data.startswith(_GLB_MAGIC):
+        return "a binary glTF (.glb) model"
+    return "binary data" if b"\x00" in data else None
 
 
 def parse_toml(data: bytes, path: str) -> dict:
@@ -154,8 +162,8 @@ def parse_toml(data: bytes, path: str) -> dict:
     "path: problem", one line: binary data (naming what it looks like, e.g. "a PNG image"),
     text that is not UTF-8, invalid TOML with its position, or arrays/inline tables nested too
     deeply for the parser (tomllib recurses per level: 50,000 levels raise RecursionError)."""
-    if b"\x00" in data or any(data.startswith(magic) for magic, _ in _BINARY_KINDS):
-        kind = next((k for magic, k in _BINARY_KINDS if data.startswith(magic)), "binary data")
+    kind = _binary_kind(data)
+    if kind is not None:
         raise MaterialError(f"not a TOML file: it is {kind}, not text", path=path)
     try:
         return tomllib.loads(data.decode("utf-8"))
