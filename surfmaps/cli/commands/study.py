@@ -23,9 +23,10 @@ from surfmaps.study import runner
 @click.option("-o", "--output", required=True, type=click.Path(file_okay=False),
               help="Folder for report.json, report.md and the plots (created if missing).")
 @click.option("--quick", is_flag=True,
-              help="Small grid (64² maps, 3 fields + 1 sample, 3 elevations): about a minute.")
+              help="Small grid (256² maps, 32² rays, 5 fields + 1 sample, elevations "
+                   "45/10/5/2/1° × azimuths 0/45°, scale 0.05): under a minute.")
 @click.option("--size", type=click.IntRange(4, 4096), default=None,
-              help="Map size N (N×N texels); default 256, or 64 with --quick.")
+              help="Map size N (N×N texels); default 256, with or without --quick.")
 @click.option("--rays", type=click.IntRange(8, 1024), default=None,
               help="Entry grid side (rays per view = rays², one jittered ray per grid cell); "
                    "default 64, or 32 with --quick.")
