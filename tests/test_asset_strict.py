@@ -333,3 +333,41 @@ def test_a_successful_rebake_replaces_every_output(tmp_path):
     assert set(second) == set(first) and second["s.gltf"] != first["s.gltf"]
     assert all(os.path.isfile(p) for p in result.outputs + result.textures)
     assert not [p for p in (tmp_path / "out").iterdir() if p.name.startswith(".")]
+
+
+@pytest.mark.parametrize("factor", ["white", [1, 2, 0], [0.5, "x", 0], [1, 1], [True, 0, 0],
+                                    ["__1e400__", 0, 0]])
+def test_a_malformed_emissive_factor_is_one_line(baked, factor):
+    """The whole-asset preview draws emissiveFactor (issue 21 item 12): read strictly."""
+    from surfmaps.render import asset_preview
+
+    document = json.loads((baked / "s.gltf").read_text())
+    document["materials"][0]["emissiveFactor"] = factor
+    path = _write(baked, document)
+    with pytest.raises(SurfmapsError, match="emissiveFactor") as caught:
+        asset_preview.load_gltf_asset(path)
+    assert "\n" not in str(caught.value) and str(caught.value).startswith(str(path))
+
+
+@pytest.mark.parametrize("rows", [
+    ["0 0 0 0"] * 4,                                   # singular: no scene coordinates
+    ["1 0 0 0", "0 0 1 0", "0 -1 0 0"],                # three rows
+    ["1 0 0 0", "0 x 1 0", "0 -1 0 0", "0 0 0 1"],     # not a number
+    ["1 0 0 0", "0 0 1 0", "0 -1 0 0", "0 0 1 0"],     # projective: not affine
+    ["1 0 0 0", "0 0 1 0", "0 -1 0 0", "0 0 0 1e400"],  # overflows to Inf
+])
+def test_a_malformed_osgt_root_matrix_is_one_line(tmp_path, rows):
+    """The .osgt's root MatrixTransform (OSG's z-up, issue 21 item 18) read back strictly."""
+    import re
+
+    from surfmaps.bake import osg_read
+
+    _bake(tmp_path, formats=("osgt",))
+    path = tmp_path / "out" / "s.osgt"
+    text = path.read_text()
+    text = re.sub(r"Matrix \{\n(.*?)\n  \}", "Matrix {\n" + "\n".join(rows) + "\n  }", text,
+                  flags=re.S)
+    path.write_text(text)
+    with pytest.raises(SurfmapsError) as caught:
+        osg_read.load_osgt_asset(path)
+    assert "\n" not in str(caught.value) and str(caught.value).startswith(str(path))
