@@ -210,7 +210,7 @@ def test_output_names_up_to_255_bytes_are_written(tmp_path, length):
 
 
 def test_write_errors_name_the_output_not_the_temporary(tmp_path, monkeypatch):
-    def failing(path, data, sample_type):
+    def failing(path, data, sample_type, *_colour):
         raise RuntimeError(f"Could not open \"{path}\" (disk full)")
 
     monkeypatch.setattr(images, "_write_with_oiio", failing)
