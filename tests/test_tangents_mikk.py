@@ -361,3 +361,49 @@ def test_weld_groups_rows_like_numpy_unique():
     np.testing.assert_array_equal(ids2, ids)
     np.testing.assert_array_equal(first2, np.sort(first))
     assert weld_ids(np.arange(12, dtype=np.float32).reshape(4, 3))[0] is None  # all distinct
+
+
+def _squashed_grid(rng, n=12):
+    """A bumpy n×n grid whose UVs have 30 vertices squashed to ~1e-5 of a cell from a
+    neighbour's and 10 put on a neighbour's v exactly: (positions, normals, uvs, faces)."""
+    y, x = np.mgrid[0:n, 0:n].astype(np.float32)
+    positions = np.stack([x, y, 0.3 * np.sin(x * 0.7 + y)], -1).reshape(-1, 3).astype(np.float32)
+    normals = np.tile(np.float32([0, 0, 1]), (len(positions), 1)) + rng.normal(
+        0, 0.2, (len(positions), 3)).astype(np.float32)
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    uvs = (np.stack([x / n, y / n], -1).reshape(-1, 2) * 0.37 + 0.31).astype(np.float32)
+    squashed = rng.choice(n * n, 30, replace=False)
+    uvs[squashed] = uvs[squashed - 1] + rng.normal(0, 1e-5, (30, 2)).astype(np.float32)
+    collinear = rng.choice(n * n, 10, replace=False)
+    uvs[collinear, 1] = uvs[np.maximum(collinear - 1, 0), 1]
+    quads = [(j * n + i, j * n + i + 1, (j + 1) * n + i + 1, (j + 1) * n + i)
+             for j in range(n - 1) for i in range(n - 1)]
+    faces = np.array([t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))], np.uint32)
+    return positions, normals.astype(np.float32), uvs, faces
+
+
+def test_the_tangents_command_matches_npm_mikktspace_on_near_degenerate_uvs(tmp_path):
+    """UV triangles squashed to ~1e-5 of their size and exactly collinear ones, 20 primitives
+    written as a glTF and run through the tangents command's own path: MikkTSpace on the
+    stored float32 values, so every corner agrees with npm mikktspace, handedness included
+    (through 1 − v first, as before issue 21: 7 of their 14,520 corners had the other
+    handedness and one was turned 179°)."""
+    from gltf_fixtures import build, write_glb
+
+    from surfmaps.mesh import gltf_tangents
+
+    rng = np.random.default_rng(5)
+    grids = [_squashed_grid(rng) for _ in range(20)]
+    doc, blob = build([{"attributes": {"POSITION": p, "NORMAL": nrm, "TEXCOORD_0": uv},
+                        "indices": f.ravel()} for p, nrm, uv, f in grids])
+    path = write_glb(tmp_path / "squashed.glb", doc, blob)
+    document = gltf_document.load(path, resources.policy_for(path, allow_outside=True))
+    gltf_tangents.add_tangents(document, all_primitives=True)
+    written = list(gltf_document.primitives(document))
+    assert len(written) == len(grids)
+    for (positions, normals, uvs, faces), (_, _, label, prim) in zip(grids, written):
+        ours = gltf_document.read_accessor(document, prim["attributes"]["TANGENT"])[
+            gltf_document.primitive_faces(document, prim, label)]
+        reference = npm(positions, normals, uvs, faces)
+        reference[..., 3] *= -1  # glTF's w
+        assert_matches(ours, reference, normals, faces.astype(np.int64))
