@@ -17,8 +17,10 @@ PEER_DATA_NAMES = re.compile(r"\b(KHRONOS|PEER_DATA)\b")
 
 @pytest.mark.slow
 def test_peer_data_tests_skip_with_a_reason_when_the_folder_is_absent(tmp_path):
+    # test_readme.py runs every README command (minutes) and only copies the Bevy cube's
+    # maps when they are there (its lines then skip by the file check): left out here
     files = sorted(str(p) for p in (REPO / "tests").glob("test_*.py")
-                   if p.name != "test_fresh_clone.py"
+                   if p.name not in ("test_fresh_clone.py", "test_readme.py")
                    and PEER_DATA_NAMES.search(p.read_text(encoding="utf-8")))
     assert len(files) >= 10  # the search found the files that read the peer data
     env = dict(os.environ, SURFMAPS_PEER_DATA=str(tmp_path / "missing"))

@@ -244,7 +244,8 @@ def test_entry_root_of_a_nearly_flat_patch_is_the_exact_root(alpha_ratio, beta, 
     """A nearly flat patch (|α| tiny next to |β| + |γ|): the walk's root is the quadratic's own,
     not the linear −γ/β (which is α·t²/β off: 1.9e-8 cell for the first case), to float64
     rounding. The exact root comes from decimal arithmetic at 50 digits, an independent
-    evaluation of t = 2|γ| / (β + √(β² − 4αγ)) (the entry root for β > 0, γ < 0, either sign of α)."""
+    evaluation of t = 2|γ| / (β + √(β² − 4αγ)) (the entry root for β > 0, γ < 0, either sign
+    of α)."""
     from decimal import Decimal, getcontext
 
     from surfmaps.reference._maxmip_walk import entry_root

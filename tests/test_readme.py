@@ -7,8 +7,8 @@ reason, where it needs what this run lacks: OpenGL (the fast lane has none), GNU
 Dask scheduler, a file of the reader's own that neither the repository nor an earlier line
 provides (the Bevy cube's maps come from ../shared/peer-data when it is there; "a user's
 model", ``model.glb`` and ``model.gltf``, is built here: a grid whose material ``Wall_Mat``
-has a normal texture), or minutes (the full study grid). ``pip install`` and the test command itself are not
-run from inside the tests. The README's TOML block must be the sample bricks material.
+has a normal texture), or minutes (the full study grid). ``pip install`` and the test
+command itself are not run from inside the tests. The README's TOML block must be the sample bricks material.
 """
 
 from __future__ import annotations

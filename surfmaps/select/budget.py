@@ -138,7 +138,8 @@ def _statistic(row, statistic: str) -> float:
 
 
 def choose_for_height(height, scale: float, *, budget_texels: float, elevation_deg: float,
-                      configs=None, rays: int = 32, views=VIEWS, elevations=None, cost: str = "group_max_mean", seed: int = 0,
+                      configs=None, rays: int = 32, views=VIEWS, elevations=None,
+                      cost: str = "group_max_mean", seed: int = 0,
                       statistic: str = "p95") -> Choice:
     """Measure ``configs`` (default: measure.method_grid()) on this height map at the stated
     elevation and every study elevation above it, then pick with ``cheapest``.
