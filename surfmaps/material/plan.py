@@ -75,6 +75,8 @@ GLSL_TYPES = {
     "u_max_steps": "int", "u_refinement_steps": "int", "u_shadow_steps": "int",
     "u_refinement_tolerance": "float", "u_shadow_radius": "float",
     "u_uv_bounds": "vec4",
+    # renderer only (USE_EMISSIVE): a glTF model's emissive light in the preview, never baked
+    "u_emissive": "vec3", "u_emissive_map": "sampler2D",
 }
 #: Texture unit of each texture name (OSG Texture2D unit, sampler uniform value).
 TEXTURE_UNITS = {"u_surface_map": 0, "u_base_color_map": 1, "u_height_pyramid": 2}
