@@ -437,8 +437,8 @@ def render_parts(parts, camera: Camera, lights, *, size=(512, 512), frames: int 
 
     parts: iterable of (Mesh, Material, model (4, 4) float64 or None, surface map (H, W, 3|4)
     or None, base colour map (H, W, C) or None[, emissive]); maps as in ``render``; emissive
-    (optional): None or (factor (3,) linear, sRGB texels or None), see ``_prepare``. lights: up to 8
-    PointLight. study: STUDY_MODE output with the ray inputs, as ``render``. ``defines`` of the
+    (optional): None or (factor (3,) linear, sRGB texels or None), see ``_prepare``. lights:
+    up to 8 PointLight. study: STUDY_MODE output with the ray inputs, as ``render``. ``defines`` of the
     result is the first part's; ``frame_ms`` covers all parts.
     """
     lights = list(lights) if lights else [PointLight()]
