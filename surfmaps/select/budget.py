@@ -16,9 +16,8 @@ every-azimuth view's is then a bound on the p95 over uniformly random entry poin
 azimuths (its rays are independent, each uniform over its entry stratum and the circle, so
 the order-statistic argument of surfmaps.select.rays holds). Costs are averaged over the
 three views; in the every-azimuth view neighbouring rays look different ways, so its 8×4
-group maxima are higher than a GPU's pixel groups see for methods whose fetches vary with the
-azimuth (maxmip, early-stopping refinement), not for fixed step counts: a conservative tilt
-against the former. Until issue 21 only 0° and 45°
+group maxima can be higher than those of a GPU's pixel groups, which share a view (not
+measured per method). Until issue 21 only 0° and 45°
 were measured: relief that runs along one axis (terraces, cliffs facing one way) was then
 up to 16× over budget at 90°.
 
