@@ -74,7 +74,7 @@ GLSL_TYPES = {
     "u_surface_map": "sampler2D", "u_base_color_map": "sampler2D",
     "u_height_pyramid": "sampler2D",
     "u_uv_bounds": "vec4",
-    # the preview's glTF emissive light (a renderer option, never baked)
+    # renderer only (USE_EMISSIVE): a glTF model's emissive light in the preview, never baked
     "u_emissive": "vec3", "u_emissive_map": "sampler2D",
     # the material's own parameters have their types in their table
     **{p.uniform: p.glsl for p in PARAMETERS},

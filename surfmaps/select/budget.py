@@ -14,7 +14,10 @@ uniform over the circle (surfmaps.select.rays.azimuths), at the same stratified 
 A configuration passes where each view's p95 (or its bound) is within the budget; the
 every-azimuth view's is then a bound on the p95 over uniformly random entry points and
 azimuths (its rays are independent, each uniform over its entry stratum and the circle, so
-the order-statistic argument of surfmaps.select.rays holds). Until issue 21 only 0° and 45°
+the order-statistic argument of surfmaps.select.rays holds). Costs are averaged over the
+three views; in the every-azimuth view neighbouring rays look different ways, so its 8×4
+group maxima can be higher than those of a GPU's pixel groups, which share a view (not
+measured per method). Until issue 21 only 0° and 45°
 were measured: relief that runs along one axis (terraces, cliffs facing one way) was then
 up to 16× over budget at 90°.
 
@@ -138,7 +141,8 @@ def _statistic(row, statistic: str) -> float:
 
 
 def choose_for_height(height, scale: float, *, budget_texels: float, elevation_deg: float,
-                      configs=None, rays: int = 32, views=VIEWS, elevations=None, cost: str = "group_max_mean", seed: int = 0,
+                      configs=None, rays: int = 32, views=VIEWS, elevations=None,
+                      cost: str = "group_max_mean", seed: int = 0,
                       statistic: str = "p95") -> Choice:
     """Measure ``configs`` (default: measure.method_grid()) on this height map at the stated
     elevation and every study elevation above it, then pick with ``cheapest``.
