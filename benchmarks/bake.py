@@ -19,10 +19,10 @@ import sys
 import tempfile
 import time
 
-from surfmaps.maps import convert, normals
 from surfmaps.bake.scene import bake_scene
-from surfmaps.material.records import load_scene
+from surfmaps.maps import convert, normals
 from surfmaps.material.plan import scene_plan
+from surfmaps.material.records import load_scene
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 

@@ -21,10 +21,10 @@ from surfmaps.material.records import Material
 from surfmaps.reference import parallax
 from surfmaps.reference.maxmip import maxmip
 from surfmaps.reference.sampling import SurfaceSampler
-from surfmaps.select import metrics
-from surfmaps.study import fields
 from surfmaps.select import ground_truth as gt
+from surfmaps.select import metrics
 from surfmaps.select.measure import entry_grid, surface_map, view_vector
+from surfmaps.study import fields
 
 
 def field_set():

@@ -41,8 +41,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
-from surfmaps.maps import convert, normals, packing  # noqa: E402
 from surfmaps.files import images
+from surfmaps.maps import convert, normals, packing  # noqa: E402
 
 
 def realistic_height(size: int, seed: int = 0) -> np.ndarray:

@@ -19,11 +19,11 @@ from dataclasses import replace
 
 import numpy as np
 
+from surfmaps.material import surface as surface_module
 from surfmaps.material.records import Camera, Material, PointLight
+from surfmaps.mesh import primitives
 from surfmaps.render import preview
 from surfmaps.render.context import get_context, renderer_name
-from surfmaps.material import surface as surface_module
-from surfmaps.mesh import primitives
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SAMPLE = os.path.join(HERE, "..", "sample_textures", "rock_height.png")

@@ -18,9 +18,9 @@ import time
 
 import numpy as np
 
-from surfmaps.study import fields
 from surfmaps.select import ground_truth as gt
 from surfmaps.select.measure import entry_grid, view_vector
+from surfmaps.study import fields
 
 
 def main(argv=None) -> int:

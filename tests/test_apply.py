@@ -11,19 +11,20 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from conftest import KHRONOS, REPO, SAMPLES, needs_peer_data
-from surfmaps.gltf import document as gd
-from surfmaps.gltf import save as gltf_save
-from surfmaps.files import images
-from surfmaps.material import plan as plan_module
 from surfmaps.apply import materials as apply
-from surfmaps.material import textures
 from surfmaps.cli.main import cli
 from surfmaps.errors import UsageError
-from surfmaps.material.records import load_material
-from surfmaps.material.parameters import EXTENSION
-from surfmaps.render import asset_preview
+from surfmaps.files import images
 from surfmaps.gltf import accessors
+from surfmaps.gltf import document as gd
+from surfmaps.gltf import save as gltf_save
+from surfmaps.material import plan as plan_module
+from surfmaps.material import textures
+from surfmaps.material.parameters import EXTENSION
+from surfmaps.material.records import load_material
+from surfmaps.render import asset_preview
+
+from conftest import KHRONOS, REPO, SAMPLES, needs_peer_data
 
 BOX = KHRONOS / "BoxTextured" / "BoxTextured.glb"
 LANTERN = KHRONOS / "Lantern" / "Lantern.gltf"

@@ -14,17 +14,17 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-import gltf_fixtures as gf
-from conftest import REPO, SAMPLES
 from surfmaps.apply import materials as apply
 from surfmaps.cli.main import cli
 from surfmaps.errors import InputError, UsageError
 from surfmaps.files import resources
-from surfmaps.gltf import attributes, document as gltf_document
-from surfmaps.mesh import gltf_tangents
+from surfmaps.gltf import accessors, attributes
+from surfmaps.gltf import document as gltf_document
 from surfmaps.material.records import load_material
-from surfmaps.gltf import accessors
+from surfmaps.mesh import gltf_tangents
 
+import gltf_fixtures as gf
+from conftest import REPO, SAMPLES
 
 VALIDATOR = REPO / "tests" / "peers" / "node_modules" / "gltf-validator"
 

@@ -8,15 +8,16 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from conftest import SAMPLES
-from surfmaps.files import images
-from surfmaps.material import gltf_read
 from surfmaps.bake.scene import bake_scene
-from surfmaps.material.inputs import load_bake_input
 from surfmaps.cli.main import cli
 from surfmaps.errors import InputError
+from surfmaps.files import images
+from surfmaps.material import gltf_read
+from surfmaps.material.inputs import load_bake_input
 from surfmaps.material.records import PARALLAX_METHODS
 from surfmaps.render import asset_preview
+
+from conftest import SAMPLES
 
 
 @pytest.fixture(scope="module")

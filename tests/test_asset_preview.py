@@ -16,17 +16,19 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from conftest import KHRONOS, SAMPLES, needs_peer_data
-from surfmaps.gltf import document as gltf_document, save as gltf_save
-from surfmaps.files import images
-from surfmaps.mesh import meshes
 from surfmaps.bake import osg_read
 from surfmaps.bake.scene import bake_scene
 from surfmaps.cli.main import cli
 from surfmaps.errors import MeshError, RenderUnavailableError
+from surfmaps.files import images
+from surfmaps.gltf import document as gltf_document
+from surfmaps.gltf import save as gltf_save
 from surfmaps.material.inputs import load_bake_input
 from surfmaps.material.records import PARALLAX_METHODS, load_scene
+from surfmaps.mesh import meshes
 from surfmaps.render import asset_preview
+
+from conftest import KHRONOS, SAMPLES, needs_peer_data
 
 MODELS = ["CesiumMan/CesiumMan.glb", "Lantern/Lantern.gltf", "BoxTextured/BoxTextured.glb"]
 PIXELS = 1.5

@@ -16,12 +16,12 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps.material import gltf_read, inputs
-from surfmaps.files import images
 from surfmaps import validate
 from surfmaps.bake import scene as bake
 from surfmaps.cli.main import cli
 from surfmaps.errors import InputError, OutputError, SurfmapsError
+from surfmaps.files import images
+from surfmaps.material import gltf_read, inputs
 from surfmaps.material.records import Material, Scene, SceneMesh
 
 

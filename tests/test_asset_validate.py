@@ -8,14 +8,15 @@ from dataclasses import replace
 import pytest
 from click.testing import CliRunner
 
-from conftest import KHRONOS, SAMPLES, needs_peer_data
-from surfmaps.validate import asset as asset_validate
+from surfmaps import validate
 from surfmaps.apply import materials as apply
 from surfmaps.cli.main import cli
 from surfmaps.errors import RenderUnavailableError
 from surfmaps.material.records import load_material
 from surfmaps.render import asset_preview, preview
-from surfmaps import validate
+from surfmaps.validate import asset as asset_validate
+
+from conftest import KHRONOS, SAMPLES, needs_peer_data
 
 BOX = KHRONOS / "BoxTextured" / "BoxTextured.glb"
 LANTERN = KHRONOS / "Lantern" / "Lantern.gltf"

@@ -11,14 +11,12 @@ import subprocess
 import numpy as np
 import pytest
 
-from surfmaps.files import images
-from surfmaps.material import plan
 from surfmaps.bake import osg
 from surfmaps.bake.scene import bake_scene
-from surfmaps.material.records import METHODS, Material, PointLight, Scene, SceneMesh
-from surfmaps.material import parameters
-from surfmaps.material import records
+from surfmaps.files import images
 from surfmaps.gltf import document
+from surfmaps.material import parameters, plan, records
+from surfmaps.material.records import METHODS, Material, PointLight, Scene, SceneMesh
 
 #: Every method once, plus parallax methods with shadows and silhouettes switched on.
 VARIANTS = {method: {} for method in METHODS}

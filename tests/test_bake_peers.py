@@ -13,13 +13,13 @@ import subprocess
 
 import numpy as np
 import pytest
+from test_bake import variant_scene
 
 from surfmaps.bake import osg
 from surfmaps.bake.scene import bake_scene
 from surfmaps.material.records import load_scene
 
 from conftest import KHRONOS, REPO, SAMPLES, needs_peer_data
-from test_bake import variant_scene
 
 PEERS = REPO / "tests" / "peers"
 VALIDATOR = PEERS / "node_modules" / "gltf-validator"

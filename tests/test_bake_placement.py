@@ -5,12 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import KHRONOS, SAMPLES, needs_peer_data, write
-from surfmaps.mesh import meshes, scene_graph
-from surfmaps.files import resources
 from surfmaps.bake import _geometry  # the private adapter, tested directly
 from surfmaps.bake.scene import bake_scene
+from surfmaps.files import resources
 from surfmaps.material.inputs import load_bake_input
+from surfmaps.mesh import meshes, scene_graph
+
+from conftest import KHRONOS, SAMPLES, needs_peer_data, write
 
 LANTERN = KHRONOS / "Lantern" / "Lantern.gltf"
 BRICKS = SAMPLES / "scenes" / "materials" / "bricks.toml"

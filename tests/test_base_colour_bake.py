@@ -12,16 +12,21 @@ from dataclasses import replace
 import cv2
 import numpy as np
 import pytest
+from test_bake_peers import (
+    assert_clean,
+    compare_round_trip,
+    needs_osgconv,
+    needs_validator,
+    validate,
+)
 
-from surfmaps.material import gltf_read, plan
-from surfmaps.files import images, srgb
 from surfmaps.bake import osg
 from surfmaps.bake.scene import bake_scene
+from surfmaps.files import images, srgb
+from surfmaps.material import gltf_read, plan
 from surfmaps.material.records import load_scene
 
 from conftest import SAMPLES
-from test_bake_peers import (assert_clean, compare_round_trip, needs_osgconv, needs_validator,
-                             validate)
 
 BASE_UNIT = plan.TEXTURE_UNITS["u_base_color_map"]
 

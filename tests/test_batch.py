@@ -10,9 +10,10 @@ from pathlib import Path
 import pytest
 
 from surfmaps import __version__, batch
+from surfmaps.errors import UsageError
 from surfmaps.files import images
 from surfmaps.maps import convert, normals
-from surfmaps.errors import UsageError
+
 from test_batch_tree import height_field, make_tree
 
 

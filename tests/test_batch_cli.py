@@ -19,6 +19,7 @@ import pytest
 
 from surfmaps import batch
 from surfmaps.files import images
+
 from test_batch_tree import height_field, make_tree
 
 SURFMAPS = [sys.executable, "-m", "surfmaps.cli.main"]

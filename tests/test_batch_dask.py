@@ -6,9 +6,10 @@ import json
 from pathlib import Path
 
 import pytest
+from test_batch import write_heights
 
 from surfmaps import batch
-from test_batch import write_heights
+
 from test_batch_tree import make_tree
 
 distributed = pytest.importorskip("dask.distributed", reason="needs surfmaps[distributed]")

@@ -5,8 +5,8 @@ import numpy as np
 from click.testing import CliRunner
 
 from surfmaps import batch
-from surfmaps.files import images
 from surfmaps.cli.main import cli
+from surfmaps.files import images
 
 
 def bumps(size=32):

@@ -19,11 +19,12 @@ import time
 from pathlib import Path
 
 import pytest
+from test_batch import write_heights
 
 from surfmaps import batch
 from surfmaps.errors import BatchLockedError, Terminated
 from surfmaps.files import images
-from test_batch import write_heights
+
 from test_batch_tree import height_field
 
 SURFMAPS = [sys.executable, "-m", "surfmaps.cli.main"]

@@ -11,16 +11,14 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from surfmaps.material import plan
-from surfmaps.files import resources
 from surfmaps.bake.scene import bake_scene
-from surfmaps.material.inputs import load_bake_input
 from surfmaps.errors import MaterialError, UsageError
+from surfmaps.files import resources
+from surfmaps.material import plan, surface
+from surfmaps.material.inputs import load_bake_input
 from surfmaps.material.records import AUTO, METHODS, Material, load_material, load_scene
-from surfmaps.select import budget
+from surfmaps.select import budget, measure
 from surfmaps.study import runner
-from surfmaps.material import surface
-from surfmaps.select import measure
 
 from conftest import SAMPLES, error_of, write
 
@@ -289,10 +287,11 @@ def fresh_uniform_p95(height, material, elevation, count, seed):
     """p95 UV error (texels) of ``material``'s CPU tracer on ``count`` fresh rays with uniform
     entry points and uniform azimuths over the circle, against the brute-force oracle
     (tests/bilinear_oracle.py, which shares no code with the ground truth auto measures with)."""
-    from bilinear_oracle import first_hit_depth
     from surfmaps.reference import methods as reference
     from surfmaps.reference.sampling import SurfaceSampler
     from surfmaps.select import measure
+
+    from bilinear_oracle import first_hit_depth
 
     rows, cols = height.shape
     rng = np.random.default_rng(seed)

@@ -10,10 +10,11 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from conftest import SAMPLES
+from surfmaps.cli.main import cli
 from surfmaps.files import images
 from surfmaps.maps import normals
-from surfmaps.cli.main import cli
+
+from conftest import SAMPLES
 
 
 def run(*args):

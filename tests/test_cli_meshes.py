@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps.mesh import meshes, primitives
 from surfmaps.cli.main import cli
+from surfmaps.mesh import meshes, primitives
 
 
 def run(*args):

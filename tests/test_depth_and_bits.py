@@ -4,11 +4,11 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps.files import images
-from surfmaps.maps import normals
 from surfmaps.bake.scene import bake_scene
 from surfmaps.cli.main import cli
 from surfmaps.errors import MaterialError
+from surfmaps.files import images
+from surfmaps.maps import normals
 from surfmaps.material.inputs import load_bake_input
 from surfmaps.material.records import load_material
 

@@ -9,11 +9,12 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from conftest import sine_field
-from surfmaps.files import images
-from surfmaps.maps import normals, packing
 from surfmaps.cli.main import cli
 from surfmaps.errors import UsageError
+from surfmaps.files import images
+from surfmaps.maps import normals, packing
+
+from conftest import sine_field
 
 SIZE = 64
 SCALE = 0.05

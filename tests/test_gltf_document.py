@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps.gltf import document as gd
-from surfmaps.gltf import save as gltf_save
 from surfmaps.cli.main import cli
 from surfmaps.errors import MeshError
 from surfmaps.gltf import accessors
+from surfmaps.gltf import document as gd
+from surfmaps.gltf import save as gltf_save
 
 from conftest import KHRONOS, REPO, khronos_models, needs_peer_data
 from gltf_fixtures import build, grid, write_glb, write_gltf
@@ -319,8 +319,9 @@ def test_randomly_mistyped_documents_fail_with_one_clean_error(tmp_path):
     import copy
     import random
 
-    from surfmaps.mesh import gltf_tangents, meshes
     from surfmaps.errors import SurfmapsError
+    from surfmaps.mesh import gltf_tangents, meshes
+
     from gltf_fixtures import normal_material
 
     positions, normals, uvs, indices = grid(2)

@@ -17,11 +17,11 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
+from surfmaps.cli.main import cli
+from surfmaps.gltf import accessors
 from surfmaps.gltf import document as gd
 from surfmaps.mesh import gltf_tangents as gt
 from surfmaps.mesh.tangents import primitive_tangents
-from surfmaps.cli.main import cli
-from surfmaps.gltf import accessors
 
 from conftest import REPO
 from gltf_fixtures import build, grid, normal_material, write_glb

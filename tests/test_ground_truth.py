@@ -13,8 +13,8 @@ import math
 import numpy as np
 import pytest
 
-from surfmaps.study import fields
 from surfmaps.select import ground_truth as gt
+from surfmaps.study import fields
 
 
 def view_vector(elevation_deg, azimuth_deg=0.0):

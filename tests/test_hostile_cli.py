@@ -365,7 +365,8 @@ def test_an_output_folder_that_cannot_be_made_is_one_line(tmp_path):
 
 def test_a_failed_save_removes_the_folders_it_made(tmp_path, monkeypatch):
     """All or none: when the write fails, the folders made for it are gone again."""
-    from surfmaps.gltf import document as gltf_document, save as gltf_save
+    from surfmaps.gltf import document as gltf_document
+    from surfmaps.gltf import save as gltf_save
 
     hostile_corpus.triangle_gltf(tmp_path / "t.gltf")
     doc = gltf_document.load(tmp_path / "t.gltf")

@@ -22,12 +22,12 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
-from conftest import SAMPLES
-from surfmaps.maps import convert, info, normals, packing
-from surfmaps.files import images
 from surfmaps.cli.main import cli
 from surfmaps.errors import ImageTooLargeError, ImageWriteError, InputError
-from surfmaps.files import atomic, oiio
+from surfmaps.files import atomic, images, oiio
+from surfmaps.maps import convert, info, normals, packing
+
+from conftest import SAMPLES
 
 FLOAT32_MAX = float(np.finfo(np.float32).max)
 # Float normals: each of x, y, 1/|.| is a few float32 roundings (relative 6e-8 each) from the

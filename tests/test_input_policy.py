@@ -14,10 +14,10 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps.material import inputs
-from surfmaps.files import images, resources
 from surfmaps.cli.main import cli
 from surfmaps.errors import ResourceError, SurfmapsError
+from surfmaps.files import images, resources
+from surfmaps.material import inputs
 
 #: (field, TOML text with {value}, a valid outside target's file name, how to make it)
 FIELDS = {

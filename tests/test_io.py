@@ -8,9 +8,8 @@ import numpy as np
 import OpenImageIO as oiio
 import pytest
 
-from surfmaps.files import images
 from surfmaps.errors import ImageFormatError, ImageReadError, NonFiniteError, UsageError
-from surfmaps.files import atomic
+from surfmaps.files import atomic, images
 
 
 def _codes(shape, bits, seed=0):

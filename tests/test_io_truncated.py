@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps.files import images
 from surfmaps.cli.main import cli
 from surfmaps.errors import ImageReadError
+from surfmaps.files import images
 
 
 def _jpeg_bytes() -> bytes:

@@ -254,8 +254,8 @@ def test_the_parameter_table_round_trips_through_the_gltf_fields():
 
 
 def test_preview_and_osg_uniform_values_come_from_the_same_table():
-    from surfmaps.material import parameters
     from surfmaps.bake import osg
+    from surfmaps.material import parameters
     from surfmaps.material.records import Material, PointLight, Scene
 
     material = Material(name="m", method="pom", scale=0.04, diffuse=(0.5, 0.25, 0.125))

@@ -6,9 +6,9 @@ import os
 
 import pytest
 
-from surfmaps.material import records as materials
-from surfmaps.maps import normals
 from surfmaps.files import resources
+from surfmaps.maps import normals
+from surfmaps.material import records as materials
 from surfmaps.material.records import Material, load_material, load_scene
 
 from conftest import SAMPLES, error_of, write

@@ -5,14 +5,13 @@ import pytest
 
 from surfmaps.errors import UsageError
 from surfmaps.material.records import MAXMIP_ITERATIONS, Material
-from surfmaps.reference import methods, parallax
+from surfmaps.reference import _maxmip_walk, methods, parallax
 from surfmaps.reference.maxmip import maxmip
 from surfmaps.reference.sampling import SurfaceSampler
-from surfmaps.select import metrics
-from surfmaps.study import fields
 from surfmaps.select import ground_truth as gt
+from surfmaps.select import metrics
 from surfmaps.select.measure import entry_grid, surface_map, view_vector
-from surfmaps.reference import _maxmip_walk
+from surfmaps.study import fields
 
 SIZE = 256
 SCALE = 0.05

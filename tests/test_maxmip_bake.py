@@ -10,12 +10,12 @@ import os
 import numpy as np
 import pytest
 
-from surfmaps.files import images
-from surfmaps.material import plan
-from surfmaps.maps import pyramid
 from surfmaps.bake import osg
 from surfmaps.bake.scene import bake_scene
 from surfmaps.errors import UsageError
+from surfmaps.files import images
+from surfmaps.maps import pyramid
+from surfmaps.material import plan
 from surfmaps.material.records import Material, Scene, SceneMesh
 
 

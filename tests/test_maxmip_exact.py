@@ -20,15 +20,16 @@ import math
 import numpy as np
 import pytest
 
-from bilinear_oracle import first_hit_depth
 from surfmaps.errors import InputError, NonFiniteError
 from surfmaps.material.records import MAXMIP_ITERATIONS, Material
+from surfmaps.reference import _maxmip_walk
 from surfmaps.reference import maxmip as mm
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import ground_truth as gt
-from surfmaps.study.fields import checker, fbm, spikes  # the study's own exactness fields
 from surfmaps.select.measure import surface_map
-from surfmaps.reference import _maxmip_walk
+from surfmaps.study.fields import checker, fbm, spikes  # the study's own exactness fields
+
+from bilinear_oracle import first_hit_depth
 
 TOLERANCE_TEXELS = 1e-3
 

@@ -13,14 +13,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from test_maxmip_exact import checker, spikes, terrace
 
-from bilinear_oracle import first_hit_depth
+from surfmaps.material import surface as surface_module
 from surfmaps.material.records import Material
+from surfmaps.mesh import primitives
 from surfmaps.render import camera as cameras
 from surfmaps.render import context, preview
-from surfmaps.material import surface as surface_module
-from surfmaps.mesh import primitives
-from test_maxmip_exact import checker, spikes, terrace
+
+from bilinear_oracle import first_hit_depth
 
 pytestmark = pytest.mark.skipif(not context.available(),
                                 reason="no OpenGL 3.3 context (EGL) on this machine")

@@ -15,13 +15,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from surfmaps.material import surface as surface_module
 from surfmaps.material.records import Material
+from surfmaps.mesh import primitives
 from surfmaps.render import camera as cameras
 from surfmaps.render import context, preview
-from surfmaps.study import fields, glsl
-from surfmaps.material import surface as surface_module
-from surfmaps.mesh import primitives
 from surfmaps.select import measure
+from surfmaps.study import fields, glsl
 
 pytestmark = pytest.mark.skipif(not context.available(),
                                 reason="no OpenGL 3.3 context (EGL) on this machine")
@@ -128,8 +128,8 @@ def test_contact_sheet_of_a_clamped_decal_leaves_maxmip_out(tmp_path):
     """maxmip needs a tiling map: the sheet of a clamp-edged material shows the other methods."""
     from click.testing import CliRunner
 
-    from surfmaps.files import images
     from surfmaps.cli.main import cli
+    from surfmaps.files import images
     from surfmaps.material.records import METHODS
 
     height = tmp_path / "decal_height.png"

@@ -18,16 +18,15 @@ import pytest
 
 from surfmaps.files import images
 from surfmaps.material import plan
+from surfmaps.material import surface as surface_module
 from surfmaps.material.records import Material, PointLight, Scene, SceneMesh, load_material
-from surfmaps.reference import _maxmip_walk, parallax
+from surfmaps.mesh import primitives
+from surfmaps.reference import _common, _maxmip_walk, parallax
 from surfmaps.reference import maxmip as mm
 from surfmaps.reference.sampling import SurfaceSampler
-from surfmaps.study import fields
 from surfmaps.select import ground_truth as gt
-from surfmaps.material import surface as surface_module
-from surfmaps.mesh import primitives
-from surfmaps.reference import _common
 from surfmaps.select import measure
+from surfmaps.study import fields
 
 from conftest import error_of, write
 
@@ -213,9 +212,9 @@ def test_plan_compiles_only_the_pyramid_shadow_for_maxmip():
 
 
 def test_bake_round_trip(tmp_path):
-    from surfmaps.material import gltf_read
     from surfmaps.bake import osg
     from surfmaps.bake.scene import bake_scene
+    from surfmaps.material import gltf_read
 
     folder = str(tmp_path)
     row, col = np.mgrid[0:32, 0:32].astype(np.float32)
@@ -249,9 +248,9 @@ def test_bake_round_trip(tmp_path):
 
 
 def test_reference_render_uses_the_pyramid_shadow():
+    from surfmaps.material.surface import surface_map_from_height
     from surfmaps.reference.quad import render_reference
     from surfmaps.render import camera as cameras
-    from surfmaps.material.surface import surface_map_from_height
 
     height = fields.make("walls", 64)
     surface = surface_map_from_height(height, 0.1)

@@ -9,9 +9,9 @@ import subprocess
 import numpy as np
 import pytest
 
+from surfmaps.errors import MeshError, UsageError
 from surfmaps.gltf import document as gltf_document
 from surfmaps.mesh import meshes, primitives, tangents
-from surfmaps.errors import MeshError, UsageError
 from surfmaps.mesh.meshes import Mesh
 
 from conftest import KHRONOS, REPO

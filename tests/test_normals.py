@@ -8,11 +8,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from conftest import analytic_normals, gaussian_field, sine_field
-from surfmaps.maps import normals
 from surfmaps.errors import UsageError
+from surfmaps.maps import normals
 from surfmaps.maps.normals import NormalOptions
 from surfmaps.maps.packing import angle_between_deg
+
+from conftest import analytic_normals, gaussian_field, sine_field
 
 # Frequency responses of each filter on sin(w x): (derivative factor relative to the true
 # derivative w cos(w x), smoothing factor across the other axis). Derived by summing the kernel

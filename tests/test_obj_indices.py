@@ -2,8 +2,8 @@
 
 import pytest
 
-from surfmaps.mesh import meshes
 from surfmaps.errors import MeshError
+from surfmaps.mesh import meshes
 
 HEADER = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n"
 

@@ -5,9 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import sine_field
-from surfmaps.maps import normals, packing
 from surfmaps.errors import UsageError
+from surfmaps.maps import normals, packing
+
+from conftest import sine_field
 
 
 def _maps(rows=64, cols=48, seed=0):

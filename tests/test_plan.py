@@ -6,8 +6,8 @@ import re
 
 import pytest
 
-from surfmaps.material import plan
 from surfmaps.errors import UsageError
+from surfmaps.material import plan
 from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material, Scene, SceneMesh
 
 

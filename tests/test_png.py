@@ -11,11 +11,12 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from conftest import SAMPLES
-from surfmaps.files import png, images
-from surfmaps.maps import normals, packing
 from surfmaps.cli.main import cli
 from surfmaps.errors import UsageError
+from surfmaps.files import images, png
+from surfmaps.maps import normals, packing
+
+from conftest import SAMPLES
 
 
 def test_adler32_combine_matches_zlib():

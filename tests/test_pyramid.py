@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from surfmaps.maps import pyramid
 from surfmaps.errors import UsageError
+from surfmaps.maps import pyramid
 from surfmaps.reference.sampling import bilinear
 
 

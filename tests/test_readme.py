@@ -24,10 +24,11 @@ import tomllib
 import pytest
 from click.testing import CliRunner
 
-from conftest import PEER_DATA, REPO, SAMPLES
-from gltf_fixtures import build, grid, normal_material, write_glb, write_gltf
 from surfmaps.cli.main import cli
 from surfmaps.render import context
+
+from conftest import PEER_DATA, REPO, SAMPLES
+from gltf_fixtures import build, grid, normal_material, write_glb, write_gltf
 
 README = (REPO / "README.md").read_text(encoding="utf-8")
 BLOCKS = re.findall(r"```sh\n(.*?)```", README, flags=re.S)

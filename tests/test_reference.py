@@ -8,13 +8,13 @@ import math
 import numpy as np
 import pytest
 
+from surfmaps.material import parameters
 from surfmaps.material.records import MAXMIP_ITERATIONS, Camera, Material, PointLight
 from surfmaps.reference import methods
 from surfmaps.reference import parallax as ref
 from surfmaps.reference.quad import quad_view, render_reference
 from surfmaps.reference.sampling import SurfaceSampler, bilinear
 from surfmaps.reference.shading import shade
-from surfmaps.material import parameters
 
 
 def _surface(height, normal=(0.0, 0.0, 1.0)):

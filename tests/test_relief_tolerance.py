@@ -20,14 +20,15 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from conftest import error_of, write
 from surfmaps.material import plan
+from surfmaps.material import surface as surface_module
 from surfmaps.material.records import Material, load_material, load_scene
+from surfmaps.mesh import primitives
 from surfmaps.reference import parallax as ref
 from surfmaps.reference.sampling import SurfaceSampler
-from surfmaps.material import surface as surface_module
-from surfmaps.mesh import primitives
 from surfmaps.select import measure
+
+from conftest import error_of, write
 
 
 def _relief(tolerance, *, steps=8, refinement=8, scale=0.05, **kw):
@@ -361,10 +362,10 @@ def test_glsl_stays_finite_at_extreme_views():
 # --- bake round trip --------------------------------------------------------------------------
 
 def test_bake_carries_the_tolerance_and_reads_it_back(tmp_path):
-    from surfmaps.files import images
-    from surfmaps.material import gltf_read
     from surfmaps.bake import osg
     from surfmaps.bake.scene import bake_scene
+    from surfmaps.files import images
+    from surfmaps.material import gltf_read
     from surfmaps.material.records import PointLight, Scene, SceneMesh
 
     row, col = np.mgrid[0:32, 0:32].astype(np.float32)

@@ -13,11 +13,11 @@ import numpy as np
 import pytest
 
 from surfmaps.maps import normals
+from surfmaps.material import surface as surface_module
 from surfmaps.material.records import Camera, Material, PointLight
+from surfmaps.mesh import primitives
 from surfmaps.render import camera as cameras
 from surfmaps.render import context, preview
-from surfmaps.material import surface as surface_module
-from surfmaps.mesh import primitives
 
 SAMPLES = Path(__file__).resolve().parents[1] / "sample_textures"
 

@@ -17,12 +17,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import SAMPLES, sine_field
 from surfmaps import validate
-from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material, PointLight
-from surfmaps.render import context, preview
 from surfmaps.material import surface as surface_module
+from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material, PointLight
 from surfmaps.mesh import primitives
+from surfmaps.render import context, preview
+
+from conftest import SAMPLES, sine_field
 
 pytestmark = pytest.mark.skipif(not context.available(),
                                 reason="no OpenGL 3.3 context (EGL) on this machine")

@@ -14,10 +14,10 @@ import math
 import numpy as np
 import pytest
 
-from surfmaps.material.records import NORMAL_MAPPED_METHODS, Camera, Material, PointLight
-from surfmaps.render import context, preview
 from surfmaps.material import surface as surface_module
+from surfmaps.material.records import NORMAL_MAPPED_METHODS, Camera, Material, PointLight
 from surfmaps.mesh import primitives
+from surfmaps.render import context, preview
 
 pytestmark = pytest.mark.skipif(not context.available(),
                                 reason="no OpenGL 3.3 context (EGL) on this machine")

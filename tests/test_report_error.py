@@ -8,8 +8,9 @@ import re
 import pytest
 from click.testing import CliRunner
 
-from conftest import SAMPLES
 from surfmaps.cli.main import cli
+
+from conftest import SAMPLES
 
 
 def _run(*args):

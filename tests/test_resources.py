@@ -15,9 +15,9 @@ import sys
 import pytest
 from click.testing import CliRunner
 
-from surfmaps.files import resources
 from surfmaps.cli.main import cli
 from surfmaps.errors import ResourceError
+from surfmaps.files import resources
 
 from gltf_fixtures import build, grid, normal_material, write_glb, write_gltf
 

@@ -8,9 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from surfmaps.mesh import meshes, scene_graph
-from surfmaps.errors import MeshError, MaterialError
+from surfmaps.errors import MaterialError, MeshError
 from surfmaps.material.records import load_scene
+from surfmaps.mesh import meshes, scene_graph
 
 from conftest import KHRONOS, needs_peer_data
 

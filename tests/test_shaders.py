@@ -10,8 +10,8 @@ import sys
 
 import pytest
 
-from surfmaps.material import plan
 from surfmaps.errors import ShaderCompileError, UsageError
+from surfmaps.material import plan
 from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material
 from surfmaps.render import shader_sources
 

@@ -7,8 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from surfmaps.mesh import primitives, silhouette
 from surfmaps.errors import MeshError, UsageError
+from surfmaps.mesh import primitives, silhouette
 from surfmaps.mesh.meshes import Mesh
 
 

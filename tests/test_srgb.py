@@ -9,11 +9,11 @@ import pytest
 
 from surfmaps.files import srgb
 from surfmaps.material.records import Camera, Material, PointLight
+from surfmaps.material.surface import base_color_codes, base_color_linear
+from surfmaps.mesh import primitives
 from surfmaps.reference.quad import render_reference
 from surfmaps.render import camera as cameras
 from surfmaps.render import context, preview
-from surfmaps.material.surface import base_color_codes, base_color_linear
-from surfmaps.mesh import primitives
 
 needs_gl = pytest.mark.skipif(not context.available(),
                               reason="no OpenGL 3.3 context (EGL) on this machine")
@@ -262,10 +262,10 @@ def test_asset_preview_adds_a_models_emissive_light(tmp_path):
     import sys
 
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
-    from gltf_fixtures import build, grid, write_glb
-
     from surfmaps.files import images
     from surfmaps.render import asset_preview
+
+    from gltf_fixtures import build, grid, write_glb
 
     images.write_image(str(tmp_path / "grey.png"), np.full((4, 4, 3), 128, np.uint8), bits=8)
     positions, normals, uvs, indices = grid(1)

@@ -14,13 +14,13 @@ import zlib
 import numpy as np
 import pytest
 from click.testing import CliRunner
+from test_png import _decoded_by_every_reader, _idat_stream
 
-from surfmaps.files import png, images
-from surfmaps.maps import convert, normals, streaming
-from surfmaps.maps import seams as seams_module
 from surfmaps.cli.main import cli
 from surfmaps.errors import ImageReadError
-from test_png import _decoded_by_every_reader, _idat_stream
+from surfmaps.files import images, png
+from surfmaps.maps import convert, normals, streaming
+from surfmaps.maps import seams as seams_module
 
 
 @pytest.fixture

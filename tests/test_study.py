@@ -11,11 +11,9 @@ import pytest
 from click.testing import CliRunner
 
 from surfmaps.reference.sampling import SurfaceSampler
-from surfmaps.select import metrics
-from surfmaps.study import fields, report, runner
 from surfmaps.select import ground_truth as gt
-from surfmaps.select import measure
-
+from surfmaps.select import measure, metrics
+from surfmaps.study import fields, report, runner
 
 QUICK_OPTIONS = runner.quick_options
 

@@ -9,11 +9,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from surfmaps.mesh import meshes, primitives, tangents
 from surfmaps.errors import MeshError, UsageError
+from surfmaps.mesh import meshes, primitives, tangents
 from surfmaps.mesh.meshes import Mesh
-from surfmaps.mesh.tangents import TangentOptions
-from surfmaps.mesh.tangents import common
+from surfmaps.mesh.tangents import TangentOptions, common
 
 from conftest import KHRONOS
 

@@ -20,12 +20,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from surfmaps.files import resources
+from surfmaps.gltf import accessors
 from surfmaps.gltf import document as gltf_document
 from surfmaps.mesh import meshes, primitives, tangents
-from surfmaps.files import resources
 from surfmaps.mesh.meshes import Mesh
 from surfmaps.mesh.tangents import TangentOptions
-from surfmaps.gltf import accessors
 
 from conftest import khronos_models
 
@@ -327,7 +327,9 @@ def test_chunks_and_threads_change_no_bit(monkeypatch):
     # Every per-corner value is elementwise and every group sum adds in corner order, so the
     # result must be bit-identical for any chunk size and thread count (exact comparison: a
     # chunk boundary or a race would show as a differing bit, or as a wrong group).
-    from surfmaps.mesh.tangents import (common as tangents_common, mikk as tangents_mikk, mikk_graph as tangents_mikk_graph)
+    from surfmaps.mesh.tangents import common as tangents_common
+    from surfmaps.mesh.tangents import mikk as tangents_mikk
+    from surfmaps.mesh.tangents import mikk_graph as tangents_mikk_graph
 
     positions, normals, uvs, faces = _awkward_mesh()
     reference = tangents_mikk.mikktspace(positions, normals, uvs, faces)
@@ -389,9 +391,9 @@ def test_the_tangents_command_matches_npm_mikktspace_on_near_degenerate_uvs(tmp_
     stored float32 values, so every corner agrees with npm mikktspace, handedness included
     (through 1 − v first, as before issue 21: 7 of their 14,520 corners had the other
     handedness and one was turned 179°)."""
-    from gltf_fixtures import build, write_glb
-
     from surfmaps.mesh import gltf_tangents
+
+    from gltf_fixtures import build, write_glb
 
     rng = np.random.default_rng(5)
     grids = [_squashed_grid(rng) for _ in range(20)]

@@ -12,13 +12,13 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from surfmaps.files import images
 from surfmaps import validate
 from surfmaps.cli.main import cli
 from surfmaps.errors import ValidationFailedError
+from surfmaps.files import images
+from surfmaps.material import surface
 from surfmaps.material.records import Material
 from surfmaps.render import context
-from surfmaps.material import surface
 
 needs_gl = pytest.mark.skipif(not context.available(),
                               reason="no OpenGL 3.3 context (EGL) on this machine")

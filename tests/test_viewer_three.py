@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from surfmaps.files import images
 from surfmaps.errors import UsageError
+from surfmaps.files import images
 from surfmaps.material.records import PARALLAX_METHODS
 from surfmaps.render import browser, shader_sources, three_glsl, three_viewer
 from surfmaps.render.asset_preview import load_gltf_asset

@@ -26,21 +26,26 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 
-from surfmaps.gltf import attributes, document as gltf_document, edit, save as gltf_save
-from surfmaps.mesh import gltf_tangents, silhouette
+from surfmaps import validate as validate_module
+from surfmaps.errors import InputError, RenderUnavailableError, UsageError
 from surfmaps.files import images, outputs
 from surfmaps.files.formats import PNG
-from surfmaps.material import plan as plan_module
-from surfmaps import validate as validate_module
+from surfmaps.gltf import accessors, attributes, edit
+from surfmaps.gltf import document as gltf_document
+from surfmaps.gltf import save as gltf_save
 from surfmaps.gltf.document import CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR, REPEAT
-from surfmaps.material.parameters import parallax_extension
+from surfmaps.material import plan as plan_module
+from surfmaps.material.parameters import EXTENSION, parallax_extension
+from surfmaps.material.records import (
+    AUTO,
+    NORMAL_MAPPED_METHODS,
+    PARALLAX_METHODS,
+    PYRAMID_METHODS,
+    Material,
+)
 from surfmaps.material.textures import texture_pixels
-from surfmaps.errors import InputError, RenderUnavailableError, UsageError
-from surfmaps.material.records import (AUTO, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PYRAMID_METHODS)
-from surfmaps.material.records import Material
-from surfmaps.material.parameters import EXTENSION
+from surfmaps.mesh import gltf_tangents, silhouette
 from surfmaps.select import budget
-from surfmaps.gltf import accessors
 
 
 @dataclass

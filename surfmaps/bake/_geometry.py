@@ -13,7 +13,6 @@ from surfmaps.mesh import meshes, primitives, scene_graph, silhouette, tangents
 from surfmaps.mesh.meshes import Mesh
 
 
-
 def primitive(name: str) -> Mesh:
     """A built-in mesh: "quad", "cube", "cylinder" or "sphere" (see surfmaps.mesh.primitives)."""
     mesh = primitives.BUILDERS[name]()

@@ -30,10 +30,11 @@ from surfmaps import __version__
 from surfmaps.files import formats
 from surfmaps.files.atomic import atomic_path
 from surfmaps.files.formats import PNG
-from surfmaps.material.records import PARALLAX_METHODS, Material
 from surfmaps.gltf.document import CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR, REPEAT
-from surfmaps.material.parameters import EXTENSION, gltf_uv_bounds, parallax_extension
 from surfmaps.maps.pyramid import ATLAS_LAYOUT
+from surfmaps.material.parameters import EXTENSION, gltf_uv_bounds, parallax_extension
+from surfmaps.material.records import PARALLAX_METHODS, Material
+
 #: glTF sampler enums.
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
 FLOAT, UNSIGNED_SHORT, UNSIGNED_INT = 5126, 5123, 5125

@@ -37,11 +37,11 @@ import numpy as np
 from surfmaps import __version__
 from surfmaps.errors import UsageError
 from surfmaps.files.atomic import atomic_path
-from surfmaps.mesh.meshes import binormals
+from surfmaps.files.srgb import GL_SRGB8_ALPHA8
 from surfmaps.material.parameters import BY_UNIFORM, LIGHT_UNIFORMS
 from surfmaps.material.plan import GLSL_TYPES, TEXTURE_UNITS, Plan
+from surfmaps.mesh.meshes import binormals
 from surfmaps.render import shader_sources
-from surfmaps.files.srgb import GL_SRGB8_ALPHA8
 
 TANGENT_LOCATION = 6
 BINORMAL_LOCATION = 7

@@ -23,15 +23,20 @@ import os
 
 import numpy as np
 
-from surfmaps.files import images, resources
 from surfmaps.bake import osg
 from surfmaps.errors import InputError, SurfmapsError
-from surfmaps.material.records import METHODS, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, Material
-from surfmaps.material.records import PointLight
-from surfmaps.mesh.meshes import Mesh
+from surfmaps.files import images, resources
 from surfmaps.material.parameters import BY_UNIFORM
-from surfmaps.render.asset_preview import Asset, AssetPart
+from surfmaps.material.records import (
+    METHODS,
+    NORMAL_MAPPED_METHODS,
+    PARALLAX_METHODS,
+    Material,
+    PointLight,
+)
 from surfmaps.material.surface import as_float_map, as_rgb
+from surfmaps.mesh.meshes import Mesh
+from surfmaps.render.asset_preview import Asset, AssetPart
 
 #: Generic vertex attribute location of the tangent (the writer's AttribBinding).
 TANGENT_LOCATION = 6

@@ -21,20 +21,21 @@ import os
 import time
 from dataclasses import dataclass, field, replace
 
-from surfmaps.apply import materials as apply_materials
-from surfmaps.files import outputs, resources
-from surfmaps.material import plan as plan_module
 from surfmaps import validate as validate_module
+from surfmaps.apply import materials as apply_materials
 from surfmaps.bake import _geometry, textures
 from surfmaps.bake import gltf as gltf_writer
 from surfmaps.bake import osg as osg_writer
 from surfmaps.errors import OutputError, RenderUnavailableError, UsageError
+from surfmaps.files import outputs, resources
+from surfmaps.material import plan as plan_module
 from surfmaps.material.records import AUTO, AUTO_BITS, PRIMITIVES, Material, Scene, SceneMesh
+from surfmaps.material.surface import resolve_material_bits, supplied_normal_warning
+from surfmaps.material.textures import texture_pixels
 from surfmaps.mesh.meshes import Mesh
 from surfmaps.render import preview
 from surfmaps.select import budget
-from surfmaps.material.surface import resolve_material_bits, supplied_normal_warning
-from surfmaps.material.textures import texture_pixels
+
 
 @dataclass(frozen=True)
 class AssetFormat:

@@ -14,9 +14,9 @@ import os
 
 import numpy as np
 
-from surfmaps.maps import encoding_choice
 from surfmaps.files import formats, images
 from surfmaps.files.formats import PNG, TEXTURE_FORMATS
+from surfmaps.maps import encoding_choice
 from surfmaps.material.plan import TextureSource
 from surfmaps.material.surface import material_floats
 

@@ -30,10 +30,23 @@ from __future__ import annotations
 from surfmaps.batch.executors import executor_from_url
 from surfmaps.batch.farm import emit_commands
 from surfmaps.batch.jobs import CANCELLED, DONE, FAILED, UP_TO_DATE, Job, JobResult, Problem
-from surfmaps.batch.manifest import (JOURNAL_NAME, MANIFEST_NAME, RUN_LOCK_NAME,
-                                     Manifest, file_sha256)
-from surfmaps.batch.planning import (DEFAULT_TEMPLATE, DEPTH_HINTS, HEIGHT_HINTS, TEMPLATE_FIELDS,
-                                     BatchOptions, BatchPlan, height_hint, plan)
+from surfmaps.batch.manifest import (
+                                     JOURNAL_NAME,
+                                     MANIFEST_NAME,
+                                     RUN_LOCK_NAME,
+                                     Manifest,
+                                     file_sha256,
+)
+from surfmaps.batch.planning import (
+                                     DEFAULT_TEMPLATE,
+                                     DEPTH_HINTS,
+                                     HEIGHT_HINTS,
+                                     TEMPLATE_FIELDS,
+                                     BatchOptions,
+                                     BatchPlan,
+                                     height_hint,
+                                     plan,
+)
 from surfmaps.batch.scheduler import Summary, default_workers, run
 from surfmaps.batch.worker import execute
 

@@ -7,10 +7,10 @@ from __future__ import annotations
 import os
 import shlex
 
-from surfmaps.files import images
 from surfmaps.batch.jobs import relative
 from surfmaps.batch.manifest import Manifest
 from surfmaps.batch.planning import BatchPlan
+from surfmaps.files import images
 
 
 def emit_commands(plan: BatchPlan, *, update: bool = False) -> list[str]:

@@ -19,7 +19,6 @@ from surfmaps import __version__
 from surfmaps.batch.jobs import Job, relative
 from surfmaps.errors import BatchLockedError
 
-
 #: The manifest file and the journal folder, both in the output folder.
 MANIFEST_NAME = ".surfmaps-batch.json"
 JOURNAL_NAME = ".surfmaps-batch.journal"

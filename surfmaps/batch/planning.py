@@ -10,14 +10,15 @@ import re
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from surfmaps.files import formats, images, resources
-from surfmaps.material import records as materials, toml_table
-from surfmaps.maps import normals
-from surfmaps.material.records import AUTO_BITS
-from surfmaps.material.surface import resolve_material_bits
 from surfmaps.batch.inputs import open_regular, real_root, refusal
 from surfmaps.batch.jobs import Job, Problem, one_line, relative
 from surfmaps.errors import InputError, MissingInputError, SurfmapsError, UsageError
+from surfmaps.files import formats, images, resources
+from surfmaps.maps import normals
+from surfmaps.material import records as materials
+from surfmaps.material import toml_table
+from surfmaps.material.records import AUTO_BITS
+from surfmaps.material.surface import resolve_material_bits
 
 #: Name endings (of the file name without its extension, case-insensitive) that mark height maps.
 HEIGHT_HINTS = ("_height", "_disp", "_displacement", "_bump", "_h", "_depth")

@@ -14,8 +14,16 @@ import time
 from collections import deque
 from dataclasses import dataclass, field
 
-from surfmaps.batch.jobs import (CANCELLED, DONE, FAILED, UP_TO_DATE, Job, JobResult, one_line,
-                                 relative)
+from surfmaps.batch.jobs import (
+    CANCELLED,
+    DONE,
+    FAILED,
+    UP_TO_DATE,
+    Job,
+    JobResult,
+    one_line,
+    relative,
+)
 from surfmaps.batch.manifest import Manifest, run_lock
 from surfmaps.batch.planning import BatchPlan
 from surfmaps.batch.worker import execute, init_worker

@@ -15,12 +15,12 @@ import threading
 import time
 
 from surfmaps import __version__
-from surfmaps.maps import convert
 from surfmaps.batch.inputs import open_regular
 from surfmaps.batch.jobs import DONE, FAILED, UP_TO_DATE, Job, JobResult, one_line, relative
 from surfmaps.batch.manifest import JOURNAL_NAME, append_journal
 from surfmaps.errors import SurfmapsError
 from surfmaps.files.outputs import check_within
+from surfmaps.maps import convert
 
 
 def execute(job: Job, *, output_root: str, expected_sha256: str | None = None,

@@ -19,6 +19,7 @@ import tempfile
 
 from surfmaps.errors import ImageWriteError
 
+
 def _current_umask() -> int:
     mask = os.umask(0)
     os.umask(mask)

@@ -22,14 +22,6 @@ from pathlib import Path
 
 import numpy as np
 
-from surfmaps.files import formats, oiio
-from surfmaps.files import png
-from surfmaps.files.formats import WRITE_FORMATS
-from surfmaps.files.atomic import (
-    _replace,
-    _temporary_beside,
-    atomic_path,
-)
 from surfmaps.errors import (
     ImageFormatError,
     ImageReadError,
@@ -38,6 +30,13 @@ from surfmaps.errors import (
     NonFiniteError,
     UsageError,
 )
+from surfmaps.files import formats, oiio, png
+from surfmaps.files.atomic import (
+    _replace,
+    _temporary_beside,
+    atomic_path,
+)
+from surfmaps.files.formats import WRITE_FORMATS
 
 _NONFINITE_POLICIES = ("reject", "clean", "keep")
 

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from surfmaps.files import resources
 from surfmaps.errors import MeshError, UsageError
+from surfmaps.files import resources
 
 COMPONENT_DTYPES = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16,
                     5125: np.uint32, 5126: np.float32}

@@ -36,8 +36,8 @@ import struct
 
 import numpy as np
 
-from surfmaps.files import resources
 from surfmaps.errors import MeshError
+from surfmaps.files import resources
 from surfmaps.gltf.accessors import (
     COMPONENT_DTYPES,
     COMPONENT_NAMES,

@@ -18,10 +18,10 @@ import tempfile
 from pathlib import Path
 from urllib.parse import quote, unquote
 
+from surfmaps.errors import MeshError, UsageError
 from surfmaps.files import formats, resources
 from surfmaps.files.atomic import check_replaceable
 from surfmaps.files.outputs import check_within, folder_for
-from surfmaps.errors import MeshError, UsageError
 from surfmaps.gltf.accessors import GltfDocument
 
 _GLB_MAGIC, _JSON_CHUNK, _BIN_CHUNK = 0x46546C67, 0x4E4F534A, 0x004E4942

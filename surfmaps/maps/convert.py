@@ -15,10 +15,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from surfmaps.files import formats, images
-from surfmaps.maps import normals, packing, seams, streaming
 from surfmaps.errors import ImageFormatError, ImageWriteError, InputError, UsageError
-from surfmaps.files import atomic
+from surfmaps.files import atomic, formats, images
+from surfmaps.maps import normals, packing, seams, streaming
 
 
 @dataclass

@@ -21,9 +21,9 @@ from dataclasses import dataclass
 import numpy as np
 from skimage.metrics import structural_similarity
 
+from surfmaps.errors import UsageError
 from surfmaps.files import images
 from surfmaps.maps import packing
-from surfmaps.errors import UsageError
 
 #: Bit depths a packed PNG texture can take, smallest first.
 BIT_DEPTHS = (8, 16)

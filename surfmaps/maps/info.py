@@ -7,6 +7,7 @@ import numpy as np
 from surfmaps.files.images import Image
 from surfmaps.maps.seams import SEAM_TOLERANCE, seam_ratio
 
+
 def describe(image: Image) -> dict:
     """A plain dict describing ``image`` (JSON-ready).
 

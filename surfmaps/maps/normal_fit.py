@@ -26,8 +26,8 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
-from surfmaps.files import images
 from surfmaps.errors import InputError, UsageError
+from surfmaps.files import images
 from surfmaps.maps.normals import CONVENTIONS, EDGES, FILTERS, decode, gradients, normalize
 
 #: At most this many texels (a regular subsample) enter each error evaluation: the statistics

@@ -24,9 +24,9 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from surfmaps.maps import seams
 from surfmaps.errors import InputError, UsageError
 from surfmaps.files.images import quantize
+from surfmaps.maps import seams
 
 FILTERS = ("central", "sobel3", "scharr", "sobel5")
 EDGES = ("wrap", "clamp")

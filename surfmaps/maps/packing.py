@@ -10,9 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from surfmaps.maps import normals as normals_module
 from surfmaps.errors import InputError, UsageError
 from surfmaps.files.images import quantize
+from surfmaps.maps import normals as normals_module
 
 
 @dataclass(frozen=True)

@@ -32,9 +32,9 @@ from pathlib import Path
 
 import numpy as np
 
-from surfmaps.files import png, images
-from surfmaps.maps import normals, packing, seams
 from surfmaps.errors import ImageWriteError
+from surfmaps.files import images, png
+from surfmaps.maps import normals, packing, seams
 
 #: Maps smaller than this (width x height) take the staged path: their stages take a fraction
 #: of a second (2048²: 0.27 s), and a batch already keeps every core busy with one file per

@@ -24,11 +24,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from surfmaps.gltf import document as gltf_document
-from surfmaps.files import images, resources
 from surfmaps.errors import ImageReadError, ImageTooLargeError, InputError
-from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material
+from surfmaps.files import images, resources
+from surfmaps.gltf import document as gltf_document
 from surfmaps.material.parameters import EXTENSION, RANGES, read_gltf_fields
+from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material
 
 #: The most pixels an image of an asset may declare in its header (2^28 = 16384²: far above a
 #: baked texture, while its float32 RGBA decode, 4 GiB, would still be refused). Checked before

@@ -17,10 +17,22 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, field, replace
 
-from surfmaps.material import gltf_read, toml_table
-from surfmaps.files import resources
 from surfmaps.errors import ImageReadError, MaterialError, SurfmapsError, UsageError
-from surfmaps.material.records import (DEFAULT_METHOD, METHODS, PRIMITIVES, Camera, Material, PointLight, Scene, SceneMesh, load_material, load_scene)
+from surfmaps.files import resources
+from surfmaps.material import gltf_read, toml_table
+from surfmaps.material.records import (
+    DEFAULT_METHOD,
+    METHODS,
+    PRIMITIVES,
+    Camera,
+    Material,
+    PointLight,
+    Scene,
+    SceneMesh,
+    load_material,
+    load_scene,
+)
+
 
 def toml_is_scene(path) -> bool | None:
     """Whether the TOML file at ``path`` is a scene: it has a top-level ``materials`` table or

@@ -26,12 +26,20 @@ import os
 from dataclasses import dataclass, field
 
 from surfmaps.errors import UsageError
-from surfmaps.material.surface import concrete_bits
 from surfmaps.material.parameters import MAX_STEPS_BOUND, PARAMETERS
-from surfmaps.material.records import (MARCHING_METHODS, MAX_LIGHTS,
-                                       MAXMIP_ITERATIONS, METHOD_TABLE, METHODS,
-                                       NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PYRAMID_METHODS,
-                                       Material, Scene)
+from surfmaps.material.records import (
+    MARCHING_METHODS,
+    MAX_LIGHTS,
+    MAXMIP_ITERATIONS,
+    METHOD_TABLE,
+    METHODS,
+    NORMAL_MAPPED_METHODS,
+    PARALLAX_METHODS,
+    PYRAMID_METHODS,
+    Material,
+    Scene,
+)
+from surfmaps.material.surface import concrete_bits
 
 #: Target formats of a bake. None = no file format (the preview renderer).
 TARGETS = ("gltf", "osgt")

@@ -29,14 +29,13 @@ import math
 import os
 from dataclasses import dataclass, field, fields
 
+from surfmaps.errors import MaterialError
 from surfmaps.files import resources
-from surfmaps.mesh import scene_graph
+from surfmaps.maps.normals import CONVENTIONS, EDGES, FILTERS, NormalOptions
 from surfmaps.material.parameters import RANGES
 from surfmaps.material.toml_table import _as_number, _read_toml, _Table, _type_name
-from surfmaps.errors import MaterialError
-from surfmaps.maps.normals import CONVENTIONS, EDGES, FILTERS, NormalOptions
+from surfmaps.mesh import scene_graph
 from surfmaps.mesh.primitives import NAMES as primitive_names
-
 
 
 @dataclass(frozen=True)

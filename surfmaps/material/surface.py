@@ -16,10 +16,16 @@ from dataclasses import replace
 
 import numpy as np
 
-from surfmaps.maps import encoding_choice, normal_fit, normals
-from surfmaps.files import images, srgb
 from surfmaps.errors import UsageError
-from surfmaps.material.records import (AUTO, AUTO_BITS, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, Material)
+from surfmaps.files import images, srgb
+from surfmaps.maps import encoding_choice, normal_fit, normals
+from surfmaps.material.records import (
+    AUTO,
+    AUTO_BITS,
+    NORMAL_MAPPED_METHODS,
+    PARALLAX_METHODS,
+    Material,
+)
 
 
 def normal_options(source) -> normals.NormalOptions:

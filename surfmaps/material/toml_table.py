@@ -11,9 +11,10 @@ import difflib
 import os
 import tomllib
 
-from surfmaps.files import formats, resources
 from surfmaps.errors import MaterialError, ReferenceNotFoundError
+from surfmaps.files import formats, resources
 from surfmaps.material.parameters import RANGES
+
 
 class _Table:
     """A TOML table being read: typed getters that name the file and key path on error."""

@@ -36,11 +36,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from surfmaps.errors import MeshError
+from surfmaps.gltf import accessors
 from surfmaps.gltf import document as gd
 from surfmaps.mesh import tangents
-from surfmaps.errors import MeshError
 from surfmaps.mesh.meshes import Mesh
-from surfmaps.gltf import accessors
 
 TRIANGLE_MODES = (4, 5, 6)
 

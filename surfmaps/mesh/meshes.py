@@ -22,14 +22,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from surfmaps import __version__
-from surfmaps.gltf import document as gltf_document, save as gltf_save
-from surfmaps.files import outputs, resources
-from surfmaps.mesh import scene_graph
+from surfmaps import __version__, errors
 from surfmaps.errors import MeshError, SurfmapsError, UsageError
+from surfmaps.files import outputs, resources
 from surfmaps.files.atomic import atomic_path
 from surfmaps.gltf import accessors
-from surfmaps import errors
+from surfmaps.gltf import document as gltf_document
+from surfmaps.gltf import save as gltf_save
+from surfmaps.mesh import scene_graph
 
 
 @dataclass

@@ -71,8 +71,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from surfmaps.maps import pyramid as pyramid_module
 from surfmaps.errors import InputError, UsageError
+from surfmaps.maps import pyramid as pyramid_module
 from surfmaps.material.records import MAXMIP_ITERATIONS
 from surfmaps.reference._common import MIN_VZ, ParallaxResult, clamp_count
 from surfmaps.reference._common import finish as _finish

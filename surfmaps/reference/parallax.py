@@ -34,8 +34,8 @@ import numpy as np
 # The result record, the robust constants and the helpers that the maxmip tracer shares live
 # in surfmaps.reference._common; re-exported here, where callers have always found them.
 from surfmaps.errors import InputError
-from surfmaps.reference._common import HEIGHT, MIN_VZ, ParallaxResult, decode_normal
 from surfmaps.material.parameters import MAX_STEPS_BOUND
+from surfmaps.reference._common import HEIGHT, MIN_VZ, ParallaxResult, decode_normal
 from surfmaps.reference._common import clamp_count as _clamp_count
 from surfmaps.reference._common import finish as _finish
 from surfmaps.reference.sampling import SurfaceSampler

@@ -19,11 +19,11 @@ import numpy as np
 
 from surfmaps.errors import InputError
 from surfmaps.material.records import PARALLAX_METHODS, Camera, Material, PointLight
+from surfmaps.material.surface import base_color_linear
 from surfmaps.reference import methods
 from surfmaps.reference._common import decode_normal
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.reference.shading import shade
-from surfmaps.material.surface import base_color_linear
 
 #: Background of colour images (alpha 0) and of study images (fetches −1), as the renderer's.
 BACKGROUND = (0.0, 0.0, 0.0, 0.0)

@@ -24,17 +24,25 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from surfmaps.errors import ImageReadError, InputError, UsageError
 from surfmaps.gltf import document as gltf_document
 from surfmaps.material import gltf_read
-from surfmaps.mesh import meshes, scene_graph, tangents
 from surfmaps.material import plan as plan_module
-from surfmaps.errors import ImageReadError, InputError, UsageError
 from surfmaps.material.inputs import PreviewInput
-from surfmaps.material.records import (METHODS, NORMAL_MAPPED_METHODS, PARALLAX_METHODS, PRIMITIVES, Camera, Material, PointLight)
+from surfmaps.material.records import (
+    METHODS,
+    NORMAL_MAPPED_METHODS,
+    PARALLAX_METHODS,
+    PRIMITIVES,
+    Camera,
+    Material,
+    PointLight,
+)
+from surfmaps.material.surface import as_float_map, as_rgb, surface_map_for_material
+from surfmaps.mesh import meshes, scene_graph, tangents
 from surfmaps.mesh.meshes import Mesh
 from surfmaps.render import camera as camera_module
 from surfmaps.render import preview
-from surfmaps.material.surface import as_float_map, as_rgb, surface_map_for_material
 
 #: glTF's y-up frame -> the preview's z-up frame: +90° about x (y -> z, z -> -y).
 Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, -1.0, 0.0], [0.0, 1.0, 0.0, 0.0],

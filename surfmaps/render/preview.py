@@ -21,24 +21,23 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from surfmaps.mesh import meshes, tangents
-from surfmaps.material import parameters
-from surfmaps.maps import pyramid
-from surfmaps.files import srgb
-from surfmaps.material import plan as plan_module
 from surfmaps.errors import UsageError
+from surfmaps.files import srgb
+from surfmaps.maps import pyramid
+from surfmaps.material import parameters
+from surfmaps.material import plan as plan_module
 from surfmaps.material.records import MAX_LIGHTS, PRIMITIVES, Camera, Material, PointLight
-from surfmaps.mesh import silhouette
-from surfmaps.mesh.meshes import Mesh
-from surfmaps.mesh.primitives import BUILDERS, flat_quad
-from surfmaps.render import camera as camera_module
-from surfmaps.render import shader_sources
-from surfmaps.render.context import get_context, renderer_name
 from surfmaps.material.surface import (
     base_color_codes,
     base_color_for_material,
     surface_map_for_material,
 )
+from surfmaps.mesh import meshes, silhouette, tangents
+from surfmaps.mesh.meshes import Mesh
+from surfmaps.mesh.primitives import BUILDERS, flat_quad
+from surfmaps.render import camera as camera_module
+from surfmaps.render import shader_sources
+from surfmaps.render.context import get_context, renderer_name
 
 #: Clear colour of colour renders (alpha 0 = not covered) and of study renders (fetches -1).
 BACKGROUND = (0.0, 0.0, 0.0, 0.0)

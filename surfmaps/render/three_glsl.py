@@ -29,8 +29,8 @@ from __future__ import annotations
 import json
 from itertools import product
 
-from surfmaps.material import parameters, plan
 from surfmaps.errors import UsageError
+from surfmaps.material import parameters, plan
 from surfmaps.material.records import PARALLAX_METHODS, Material
 from surfmaps.render import shader_sources
 

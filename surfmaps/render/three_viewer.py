@@ -16,8 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from surfmaps.mesh import meshes
 from surfmaps.errors import RenderUnavailableError, UsageError
+from surfmaps.mesh import meshes
 from surfmaps.render import asset_preview, browser
 
 

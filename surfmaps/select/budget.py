@@ -36,15 +36,14 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from surfmaps.material import inputs
 from surfmaps.errors import MaterialError
+from surfmaps.material import inputs
 from surfmaps.material.records import AUTO, AUTO_BITS, PYRAMID_METHODS
+from surfmaps.material.surface import material_height, resolve_material_bits
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import measure
 from surfmaps.select import rays as rays_module
 from surfmaps.select.measure import worst_over_azimuths
-from surfmaps.material.surface import material_height
-from surfmaps.material.surface import resolve_material_bits
 
 #: The views ``method = "auto"`` measures at each elevation, as (azimuth, span) in degrees:
 #: span 0 is one orthographic view at that azimuth, span 360 every azimuth (each ray its own,

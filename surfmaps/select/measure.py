@@ -22,13 +22,13 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from surfmaps.material import parameters
 from surfmaps.material.records import PYRAMID_METHODS, Material
+from surfmaps.material.surface import surface_map_from_height
 from surfmaps.reference import methods as reference
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import ground_truth as gt
 from surfmaps.select import metrics, rays
-from surfmaps.material.surface import surface_map_from_height
-from surfmaps.material import parameters
 
 ELEVATIONS_DEG = (90.0, 60.0, 45.0, 30.0, 20.0, 10.0, 5.0, 3.0, 2.0, 1.0)
 AZIMUTHS_DEG = (0.0, 45.0)

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from surfmaps.mesh import primitives
 from surfmaps.reference.quad import quad_view, render_reference, trace_rays
 from surfmaps.render import camera as camera_module
 from surfmaps.render import preview
@@ -35,7 +36,6 @@ from surfmaps.render.context import get_context, renderer_name
 from surfmaps.select import ground_truth as gt
 from surfmaps.select import metrics
 from surfmaps.select.measure import surface_map
-from surfmaps.mesh import primitives
 
 
 def pixel_agreement(uv_a, fetches_a, uv_b, fetches_b, shape) -> tuple[np.ndarray, np.ndarray]:

@@ -50,10 +50,9 @@ from collections import defaultdict
 
 import numpy as np
 
-from surfmaps.files import images, outputs
+from surfmaps.files import atomic, images, outputs
 from surfmaps.select.measure import worst_over_azimuths
 from surfmaps.study.runner import SCHEMA
-from surfmaps.files import atomic
 
 #: Elevations shown as columns of the Markdown error tables (those present in the run).
 TABLE_ELEVATIONS = (90.0, 45.0, 20.0, 10.0, 5.0, 2.0, 1.0)

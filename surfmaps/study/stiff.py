@@ -15,13 +15,13 @@ from typing import Callable
 import numpy as np
 
 from surfmaps.material.records import Material
+from surfmaps.material.surface import surface_map_from_height
 from surfmaps.reference import methods as reference
 from surfmaps.reference import parallax
 from surfmaps.reference.sampling import SurfaceSampler
 from surfmaps.select import ground_truth as gt
 from surfmaps.select import metrics
 from surfmaps.study import fields
-from surfmaps.material.surface import surface_map_from_height
 
 SIZE = 32
 RAYS = 8  # RAYS × RAYS entry points

@@ -34,19 +34,19 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from surfmaps.files import images
 from surfmaps.errors import ShaderCompileError, UsageError, ValidationFailedError
+from surfmaps.files import images
+from surfmaps.material import surface
 from surfmaps.material.records import METHODS, Material, PointLight
-from surfmaps.render import camera as camera_module
-from surfmaps.render import preview
-from surfmaps.render.context import get_context, renderer_name
 from surfmaps.material.surface import (
     as_float_map,
     surface_map_for_material,
 )
-from surfmaps.material import surface
 from surfmaps.mesh import primitives, silhouette
 from surfmaps.reference import quad
+from surfmaps.render import camera as camera_module
+from surfmaps.render import preview
+from surfmaps.render.context import get_context, renderer_name
 
 #: The light validation uses when none is given: oblique, from the left and below (-x, -y),
 #: so relief shading and self-shadowing show in every view.

@@ -27,12 +27,12 @@ from dataclasses import asdict, dataclass, field, replace
 import numpy as np
 
 from surfmaps.errors import ValidationFailedError
-from surfmaps.gltf import attributes, document as gltf_document
+from surfmaps.gltf import attributes
+from surfmaps.gltf import document as gltf_document
 from surfmaps.mesh import silhouette
 from surfmaps.reference.methods import METHOD_FUNCTIONS
 from surfmaps.reference.quad import trace_rays
-from surfmaps.render import asset_preview
-from surfmaps.render import preview
+from surfmaps.render import asset_preview, preview
 from surfmaps.render.context import get_context, renderer_name
 from surfmaps.validate import Tolerances
 

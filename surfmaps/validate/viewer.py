@@ -19,11 +19,11 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from surfmaps.validate import asset as asset_validate
 from surfmaps.gltf import document as gltf_document
 from surfmaps.mesh import silhouette
 from surfmaps.render import asset_preview, three_viewer
 from surfmaps.validate import Tolerances
+from surfmaps.validate import asset as asset_validate
 
 
 @dataclass

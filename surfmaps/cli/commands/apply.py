@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import click
 
-from surfmaps.files import resources
 from surfmaps.apply import materials as apply
 from surfmaps.cli.options import resource_options
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
+from surfmaps.files import resources
 from surfmaps.material.records import load_material
 
 

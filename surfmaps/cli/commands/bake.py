@@ -2,12 +2,12 @@
 
 import click
 
-from surfmaps.material import inputs
-from surfmaps.files import resources
 from surfmaps.bake import scene as bake
 from surfmaps.cli.options import INPUT_FILE, resource_options
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
+from surfmaps.files import resources
+from surfmaps.material import inputs
 from surfmaps.material.records import PRIMITIVES
 
 _FORMAT_CHOICES = (*bake.FORMATS, "all")

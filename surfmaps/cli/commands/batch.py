@@ -9,9 +9,15 @@ import time
 import click
 
 from surfmaps import batch
-from surfmaps.cli.options import (INPUT_FILE, bits_option, build_normal_options,
-                                   invert_option, normal_map_options, parse_bits,
-                                   png_level_option)
+from surfmaps.cli.options import (
+    INPUT_FILE,
+    bits_option,
+    build_normal_options,
+    invert_option,
+    normal_map_options,
+    parse_bits,
+    png_level_option,
+)
 from surfmaps.cli.output import json_option, log, quiet_option, reports_errors
 
 

@@ -2,10 +2,10 @@
 
 import click
 
-from surfmaps.mesh import meshes, silhouette
-from surfmaps.files import resources
 from surfmaps.cli.options import INPUT_FILE, resource_options
 from surfmaps.cli.output import emit, json_option, reports_errors
+from surfmaps.files import resources
+from surfmaps.mesh import meshes, silhouette
 
 
 @click.command(help=(

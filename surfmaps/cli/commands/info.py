@@ -3,10 +3,10 @@ the settings that reproduce a supplied normal map from FILE."""
 
 import click
 
-from surfmaps.maps import info, normal_fit, normals
-from surfmaps.files import images
 from surfmaps.cli.options import INPUT_FILE, max_pixels_option
 from surfmaps.cli.output import emit, json_option, reports_errors
+from surfmaps.files import images
+from surfmaps.maps import info, normal_fit, normals
 
 
 def _values(values) -> str:

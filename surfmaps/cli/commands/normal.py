@@ -2,12 +2,26 @@
 
 import click
 
+from surfmaps.cli.options import (
+    INPUT_FILE,
+    OUTPUT_FILE,
+    bits_option,
+    build_normal_options,
+    invert_option,
+    max_pixels_option,
+    normal_map_options,
+    parse_bits,
+    png_level_option,
+)
+from surfmaps.cli.output import (
+    emit,
+    json_option,
+    log,
+    quantization_table,
+    quiet_option,
+    reports_errors,
+)
 from surfmaps.maps import convert, normals
-from surfmaps.cli.options import (INPUT_FILE, OUTPUT_FILE, bits_option, build_normal_options,
-                                  invert_option, max_pixels_option, normal_map_options,
-                                  parse_bits, png_level_option)
-from surfmaps.cli.output import (emit, json_option, log, quantization_table, quiet_option,
-                                 reports_errors)
 
 
 @click.command(help="Turn a height map into a tangent-space normal map (RGB).")

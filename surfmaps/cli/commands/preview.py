@@ -4,23 +4,20 @@ from __future__ import annotations
 
 import math
 import os
+from dataclasses import replace
 
 import click
 
-from dataclasses import replace
-
-from surfmaps.files import images, resources
 from surfmaps.bake import osg_read
 from surfmaps.cli.options import invert_option, resource_options
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
+from surfmaps.files import atomic, images, resources
 from surfmaps.material.records import METHODS, PRIMITIVES, PYRAMID_METHODS
-from surfmaps.render import camera as cameras
-from surfmaps.render import asset_preview, preview, three_viewer
-from surfmaps.select.budget import load_input
 from surfmaps.material.surface import surface_map_for_material
-from surfmaps.files import atomic
-
+from surfmaps.render import asset_preview, preview, three_viewer
+from surfmaps.render import camera as cameras
+from surfmaps.select.budget import load_input
 
 #: The largest picture (width x height) preview renders: 2^24 = 4096x4096. Measured peak RSS
 #: (bricks, pom, llvmpipe): 0.51 GB at 2048^2, 1.44 GB at 4096^2 (about 86 bytes per pixel:

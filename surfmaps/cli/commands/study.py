@@ -7,8 +7,8 @@ from dataclasses import replace
 import click
 
 from surfmaps.batch.scheduler import EXIT_CODES, Interruptions, kill_workers, worker_pool
-from surfmaps.files import outputs
 from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, reports_errors
+from surfmaps.files import outputs
 from surfmaps.render.context import get_context
 from surfmaps.study import report as report_module
 from surfmaps.study import runner

@@ -9,12 +9,12 @@ import os
 
 import click
 
-from surfmaps.gltf import edit
-from surfmaps.mesh import gltf_tangents, meshes, tangents
-from surfmaps.files import resources
 from surfmaps.cli.options import INPUT_FILE, OUTPUT_FILE, resource_options
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
+from surfmaps.files import resources
+from surfmaps.gltf import edit
+from surfmaps.mesh import gltf_tangents, meshes, tangents
 
 _GLTF = (".glb", ".gltf")
 _OUTPUTS = (".glb", ".gltf", ".obj", ".npz")

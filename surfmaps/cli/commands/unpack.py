@@ -2,9 +2,9 @@
 
 import click
 
-from surfmaps.maps import convert
 from surfmaps.cli.options import INPUT_FILE, max_pixels_option, png_level_option
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
+from surfmaps.maps import convert
 
 
 @click.command(help="Split a packed RGBA map into NAME_normal and NAME_height files in DIR, "

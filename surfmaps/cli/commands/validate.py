@@ -4,17 +4,17 @@ from __future__ import annotations
 
 import click
 
-from surfmaps.validate import asset as asset_validate
-from surfmaps.files import resources
 from surfmaps import validate
-from surfmaps.material.records import METHODS
-from surfmaps.validate import viewer as viewer_validate
-from surfmaps.render import asset_preview
-from surfmaps.select.budget import load_input
 from surfmaps.cli.commands.preview import MAX_VALIDATE_PIXELS, VIEWERS, parse_size
 from surfmaps.cli.options import invert_option, resource_options
 from surfmaps.cli.output import emit, fail, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
+from surfmaps.files import resources
+from surfmaps.material.records import METHODS
+from surfmaps.render import asset_preview
+from surfmaps.select.budget import load_input
+from surfmaps.validate import asset as asset_validate
+from surfmaps.validate import viewer as viewer_validate
 
 
 @click.command(help="Render each material of INPUT (a height map, a material TOML, a scene "

@@ -8,11 +8,11 @@ import webbrowser
 
 import click
 
-from surfmaps.files import resources
 from surfmaps.cli.commands.preview import parse_view
 from surfmaps.cli.options import resource_options
 from surfmaps.cli.output import log, reports_errors
 from surfmaps.errors import Terminated, UsageError
+from surfmaps.files import resources
 from surfmaps.render import asset_preview, browser, three_viewer
 
 

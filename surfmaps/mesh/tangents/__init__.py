@@ -41,7 +41,8 @@ import numpy as np
 
 from surfmaps.errors import MeshError, UsageError
 from surfmaps.mesh.meshes import Mesh, area_weighted_normals
-from surfmaps.mesh.tangents.common import _row_ids, orthonormal_tangent, unit_rows as _unit_rows
+from surfmaps.mesh.tangents.common import _row_ids, orthonormal_tangent
+from surfmaps.mesh.tangents.common import unit_rows as _unit_rows
 from surfmaps.mesh.tangents.mikk import mikktspace
 from surfmaps.mesh.tangents.robust import robust_corners
 

@@ -47,7 +47,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from surfmaps.mesh.tangents.common import FLT_MIN as _FLT_MIN, map_on_threads, weld_ids
+from surfmaps.mesh.tangents.common import FLT_MIN as _FLT_MIN
+from surfmaps.mesh.tangents.common import map_on_threads, weld_ids
 from surfmaps.mesh.tangents.mikk_graph import _components, _neighbours, _replay_groups
 
 #: MikkTSpace's NotZero(): |x| > FLT_MIN (float32).

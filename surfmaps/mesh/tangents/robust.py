@@ -15,10 +15,11 @@ takes the other handedness' tangent, else the fallback ⟂ N with w = +1.
 
 from __future__ import annotations
 
-
 import numpy as np
 
-from surfmaps.mesh.tangents.common import (FLT_MIN, dot as _dot, map_on_threads, orthonormal_tangent, unit_rows as _unit_rows, weld_ids)
+from surfmaps.mesh.tangents.common import FLT_MIN, map_on_threads, orthonormal_tangent, weld_ids
+from surfmaps.mesh.tangents.common import dot as _dot
+from surfmaps.mesh.tangents.common import unit_rows as _unit_rows
 
 #: Relative thresholds (see the module docstring).
 ROBUST_POSITION_EPS = 1e-6
