@@ -178,7 +178,7 @@ def _slow_library(root: Path, count: int = 40, size: int = 384) -> None:
 _PIPE_BYTES = 4096
 
 
-def _start_gated(lib: Path, out: Path, minimum: int):
+def start_gated(lib: Path, out: Path, minimum: int):
     """Start a batch of ``lib`` and read its first ``minimum`` job lines (each a finished job).
 
     The gate: its stdout (--json, one flushed line per finished job) is a pipe of one page that
@@ -205,7 +205,7 @@ def _start_gated(lib: Path, out: Path, minimum: int):
                             f"{process.stderr.read()}")
             # A job line is over 300 bytes, so a page holds at most 13 unread ones: with at most
             # 2 × 2 jobs in flight and 2 × 2 more that drain lets finish, a stop now ends with
-            # at most 3 + 14 + 8 = 25 of the 40 done.
+            # at most minimum + 14 + 8 done (25 of this file's 40, 24 of test_batch_hostile's 30).
             assert json.loads(line)["type"] == "job" and len(line) > 300, line
     finally:
         watchdog.cancel()
@@ -236,7 +236,7 @@ def _check_complete_then_update(lib: Path, out: Path, total: int) -> None:
 def test_sigint_stops_cleanly_and_update_finishes_exactly_the_rest(tmp_path):
     lib, out = tmp_path / "lib", tmp_path / "out"
     _slow_library(lib)
-    process, reader = _start_gated(lib, out, minimum=3)
+    process, reader = start_gated(lib, out, minimum=3)
     os.killpg(process.pid, signal.SIGINT)  # what Ctrl-C does: the whole foreground group
     stdout = reader.read()  # opens the gate; to the end
     reader.close()
@@ -253,7 +253,7 @@ def test_sigint_stops_cleanly_and_update_finishes_exactly_the_rest(tmp_path):
 def test_sigkill_leaves_no_truncated_output_and_update_finishes_the_rest(tmp_path):
     lib, out = tmp_path / "lib", tmp_path / "out"
     _slow_library(lib)
-    process, reader = _start_gated(lib, out, minimum=3)
+    process, reader = start_gated(lib, out, minimum=3)
     os.killpg(process.pid, signal.SIGKILL)  # parent and workers, mid-write
     reader.close()
     process.communicate(timeout=60)

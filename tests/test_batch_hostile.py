@@ -24,6 +24,7 @@ from surfmaps import batch
 from surfmaps.errors import BatchLockedError, Terminated
 from surfmaps.files import images
 from test_batch import write_heights
+from test_batch_cli import start_gated
 from test_batch_tree import height_field
 
 SURFMAPS = [sys.executable, "-m", "surfmaps.cli.main"]
@@ -322,22 +323,6 @@ def _slow_library(root: Path, count: int = 30, size: int = 384) -> None:
         images.write_image(root / f"s{i:02d}_height.png", height_field(i, size, size), bits=16)
 
 
-def _start(lib: Path, out: Path) -> subprocess.Popen:
-    process = subprocess.Popen(SURFMAPS + ["batch", str(lib), "-o", str(out), "-j", "2",
-                                           "--bits", "16", "--json"],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               start_new_session=True)
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        if len(list(out.glob("*_normal.png"))) >= 2:
-            return process
-        if process.poll() is not None:
-            pytest.fail(f"batch ended before the test could stop it: {process.stderr.read()}")
-        time.sleep(0.01)
-    process.kill()
-    pytest.fail("no outputs appeared")
-
-
 def _group(pgid: int) -> set[int]:
     """Live (not zombie) processes of a process group, from /proc."""
     members = set()
@@ -370,14 +355,14 @@ def _read_to_eof(streams, deadline: float) -> bool:
 def test_workers_die_with_a_killed_parent_and_let_go_of_its_pipes(tmp_path):
     lib, out = tmp_path / "lib", tmp_path / "out"
     _slow_library(lib)
-    process = _start(lib, out)
+    process, stdout = start_gated(lib, out, minimum=2)  # held mid-way: workers alive
     try:
         workers = _group(process.pid) - {process.pid}
         assert workers, "no pool workers found"
         os.kill(process.pid, signal.SIGKILL)  # the parent only, as the OOM killer does
         process.wait(timeout=10)
         deadline = time.monotonic() + 5
-        assert _read_to_eof([process.stdout, process.stderr], deadline), \
+        assert _read_to_eof([stdout, process.stderr], deadline), \
             "stdout/stderr still open 5 s after the parent was killed"
         while _group(process.pid) and time.monotonic() < deadline:
             time.sleep(0.05)
@@ -385,7 +370,7 @@ def test_workers_die_with_a_killed_parent_and_let_go_of_its_pipes(tmp_path):
     finally:
         with contextlib.suppress(ProcessLookupError):
             os.killpg(process.pid, signal.SIGKILL)
-        process.stdout.close()
+        stdout.close()
         process.stderr.close()
 
 
@@ -393,13 +378,15 @@ def test_workers_die_with_a_killed_parent_and_let_go_of_its_pipes(tmp_path):
 def test_sigterm_stops_like_ctrl_c_leaves_no_temporary_and_exits_143(tmp_path, to_group):
     lib, out = tmp_path / "lib", tmp_path / "out"
     _slow_library(lib)
-    process = _start(lib, out)
+    process, reader = start_gated(lib, out, minimum=2)  # held mid-way, whatever the load
     try:
         if to_group:  # a CI timeout: the whole group, workers mid-write included
             os.killpg(process.pid, signal.SIGTERM)
         else:  # Kubernetes: the container's main process
             os.kill(process.pid, signal.SIGTERM)
-        stdout, _ = process.communicate(timeout=60)
+        stdout = reader.read()  # opens the gate; to the end
+        reader.close()
+        process.communicate(timeout=60)
     finally:
         with contextlib.suppress(ProcessLookupError):
             os.killpg(process.pid, signal.SIGKILL)
