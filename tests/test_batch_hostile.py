@@ -116,6 +116,30 @@ def test_a_mirrored_sub_folder_that_is_a_link_out_of_the_output_folder_is_refuse
     assert run.stderr.splitlines()[-1].startswith("1 converted, 0 up to date, 2 failed")
 
 
+@pytest.mark.parametrize("planted", [batch.MANIFEST_NAME, ".surfmaps-batch.lock",
+                                     f"{batch.JOURNAL_NAME}/x.jsonl"])
+def test_fifos_planted_as_the_manifest_lock_or_journal_neither_hang_nor_are_replaced(tmp_path,
+                                                                                    planted):
+    """``batch lib -o lib/baked`` where the input folder holds FIFOs under the names the batch
+    keeps in its output folder: nothing blocks on them (read without blocking, locks opened
+    O_NONBLOCK), and a FIFO manifest is refused before any work instead of replaced."""
+    lib = tmp_path / "lib"
+    write_heights(lib, 1)
+    fifo = lib / "baked" / planted
+    fifo.parent.mkdir(parents=True)
+    os.mkfifo(fifo)
+    run = surfmaps("batch", lib, "-o", lib / "baked")  # (a timeout if anything opens it)
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+    if planted == batch.MANIFEST_NAME:
+        assert run.returncode == 1 and error_lines(run.stderr) == [
+            f"surfmaps: {fifo}: exists and is not a regular file (a device, FIFO or socket is "
+            f"never replaced)"]
+        assert not visible(lib / "baked")
+    else:
+        assert run.returncode == 0, run.stderr
+        assert visible(lib / "baked") == {"m00_height_normal.png"}
+
+
 def test_a_link_inside_the_output_folder_is_followed(tmp_path):
     """A mirrored folder that is a link to another folder inside the output folder is fine."""
     lib = tmp_path / "lib"
@@ -413,30 +437,42 @@ class _SignalsInFinaliser:
         signal.raise_signal(signal.SIGINT)
 
 
-def test_a_ctrl_c_is_recorded_wherever_it_lands_and_a_second_one_gets_out():
-    """Interruptions records the first SIGINT/SIGTERM without raising (so it is not lost in a
-    finaliser nor cuts bookkeeping in half), raises on the second, and puts the previous
-    handlers back."""
+def test_a_ctrl_c_is_raised_held_or_recorded_and_never_lost():
+    """Interruptions raises a first SIGINT/SIGTERM where the program is, holds it to the end of
+    a ``held()`` block, keeps a record when Python swallows the raise (in a finaliser), raises a
+    second one at once, and puts the previous handlers back."""
     before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
     with batch.scheduler.Interruptions() as interruptions:
-        _SignalsInFinaliser()  # made and dropped at once: __del__ runs here
-        assert interruptions.signal == "SIGINT"
-        with pytest.raises(Terminated):
-            signal.raise_signal(signal.SIGTERM)
-        assert interruptions.signal == "SIGINT"  # the first one decides
-    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
-    with batch.scheduler.Interruptions(raising=True) as interruptions:
         with pytest.raises(Terminated):
             signal.raise_signal(signal.SIGTERM)
     assert interruptions.signal == "SIGTERM"
-    with pytest.raises(KeyboardInterrupt):  # outside a run: Python's own Ctrl-C again
+    with batch.scheduler.Interruptions() as interruptions:
+        _SignalsInFinaliser()  # made and dropped at once: __del__ runs here, the raise is lost
+        assert interruptions.signal == "SIGINT"
+        with pytest.raises(Terminated):  # a second one gets out, even from a held block
+            with interruptions.held():
+                signal.raise_signal(signal.SIGTERM)
+        assert interruptions.signal == "SIGINT"  # the first one decides
+    steps = []
+    with batch.scheduler.Interruptions() as interruptions:
+        with pytest.raises(KeyboardInterrupt):
+            with interruptions.held():
+                signal.raise_signal(signal.SIGINT)
+                steps.append("the rest of the block ran")
+        assert steps == ["the rest of the block ran"]
+    with batch.scheduler.Interruptions() as interruptions:
+        with interruptions.held(then_raise=False):
+            signal.raise_signal(signal.SIGINT)
+        assert interruptions.signal == "SIGINT"  # left to the caller
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+    with pytest.raises(KeyboardInterrupt):  # outside: Python's own Ctrl-C again
         signal.raise_signal(signal.SIGINT)
 
 
 def test_a_ctrl_c_during_a_run_counts_every_finished_job(tmp_path):
-    """A Ctrl-C while the results are recorded (here: from the callback of the first, with the
-    pool's threads alive, which is where blocking the signal did not hold it): the run stops,
-    and its summary counts exactly the jobs the journal holds."""
+    """A Ctrl-C while a result is recorded (here: from the callback of the first, with the
+    pool's threads alive, where blocking the signal did not hold it): the run stops, and its
+    summary counts exactly the jobs the journal holds."""
     write_heights(tmp_path / "lib", 12)
     plan = batch.plan(tmp_path / "lib", tmp_path / "out")
     seen = []

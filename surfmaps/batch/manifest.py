@@ -14,10 +14,13 @@ import json
 import os
 import socket
 import threading
+from stat import S_ISREG
 
 from surfmaps import __version__
 from surfmaps.batch.jobs import Job, relative
-from surfmaps.errors import BatchLockedError
+from surfmaps.errors import BatchLockedError, ResourceError
+from surfmaps.files import resources
+from surfmaps.files.atomic import atomic_path
 
 
 #: The manifest file and the journal folder, both in the output folder.
@@ -72,28 +75,28 @@ class Manifest:
 
     @classmethod
     def load(cls, output_root: str | os.PathLike) -> Manifest:
-        """Read the manifest and any journals (read-only). Unreadable parts count as empty."""
+        """Read the manifest and any journals (read-only). Unreadable parts count as empty, and
+        so does anything there that is not a regular file (read without ever blocking on a
+        FIFO: ``resources.read_bytes``; a journal must be a regular file, not a link)."""
         output_root = os.path.abspath(os.fspath(output_root))
         entries = {}
-        with contextlib.suppress(OSError, ValueError):
-            with open(os.path.join(output_root, MANIFEST_NAME), encoding="utf-8") as handle:
-                document = json.load(handle)
+        with contextlib.suppress(OSError, ValueError, AttributeError, ResourceError):
+            document = json.loads(resources.read_bytes(os.path.join(output_root, MANIFEST_NAME)))
             if isinstance(document.get("entries"), dict):
                 entries.update(document["entries"])
         journals = []
         folder = os.path.join(output_root, JOURNAL_NAME)
         with contextlib.suppress(OSError):
             journals = sorted(os.path.join(folder, name) for name in os.listdir(folder)
-                              if name.endswith(".jsonl"))
+                              if name.endswith(".jsonl") and _regular(os.path.join(folder, name)))
         journal_entries = []
         for journal in journals:
-            with contextlib.suppress(OSError):
-                with open(journal, encoding="utf-8") as handle:
-                    for line in handle:
-                        with contextlib.suppress(ValueError):  # a torn last line
-                            record = json.loads(line)
-                            if isinstance(record, dict) and "output" in record:
-                                journal_entries.append(record)
+            with contextlib.suppress(ResourceError):
+                for line in resources.read_bytes(journal).splitlines():
+                    with contextlib.suppress(ValueError):  # a torn last line
+                        record = json.loads(line)
+                        if isinstance(record, dict) and "output" in record:
+                            journal_entries.append(record)
         for record in sorted(journal_entries, key=lambda record: record.get("hashed_at_ns", 0)):
             entries[record.pop("output")] = record
         return cls(output_root, entries, tuple(journals))
@@ -144,16 +147,12 @@ class Manifest:
             self.entries.update(current.entries)
             document = {"tool": "surfmaps", "version": __version__,
                         "entries": dict(sorted(self.entries.items()))}
-            temp = f"{self.path}.{os.getpid()}.tmp"
-            try:
+            # a signal or a full disk leaves no temporary; a manifest that is not a regular
+            # file (a FIFO planted in an output folder inside the input) is refused, not replaced
+            with atomic_path(self.path) as temp:
                 with open(temp, "w", encoding="utf-8") as handle:
                     json.dump(document, handle, indent=1, sort_keys=True)
                     handle.write("\n")
-                os.replace(temp, self.path)
-            except BaseException:  # a signal or a full disk: no temporary is left behind
-                with contextlib.suppress(OSError):
-                    os.remove(temp)
-                raise
             for journal_file in current.journals:
                 with contextlib.suppress(OSError):
                     os.remove(journal_file)
@@ -161,16 +160,27 @@ class Manifest:
                 os.rmdir(self.journal_dir)
 
 
+def _regular(path: str) -> bool:
+    try:
+        return S_ISREG(os.lstat(path).st_mode)
+    except OSError:
+        return False
+
+
 @contextlib.contextmanager
 def _locked(path: str):
     import fcntl
 
-    with open(path, "a") as handle:
+    # O_RDWR | O_NONBLOCK: opening never blocks, even where a FIFO was planted under the name
+    handle = os.open(path, os.O_RDWR | os.O_CREAT | os.O_NONBLOCK | os.O_CLOEXEC, 0o644)
+    try:
         fcntl.flock(handle, fcntl.LOCK_EX)
         try:
             yield
         finally:
             fcntl.flock(handle, fcntl.LOCK_UN)
+    finally:
+        os.close(handle)
 
 
 @contextlib.contextmanager

@@ -16,10 +16,11 @@ from dataclasses import dataclass, field
 
 from surfmaps.batch.jobs import (CANCELLED, DONE, FAILED, UP_TO_DATE, Job, JobResult, one_line,
                                  relative)
-from surfmaps.batch.manifest import Manifest, run_lock
+from surfmaps.batch.manifest import MANIFEST_NAME, Manifest, run_lock
 from surfmaps.batch.planning import BatchPlan
 from surfmaps.batch.worker import execute, init_worker
 from surfmaps.errors import OutputError, Terminated, UsageError
+from surfmaps.files.atomic import check_replaceable
 from surfmaps.files.outputs import check_within
 
 
@@ -86,10 +87,11 @@ def run(plan: BatchPlan, *, executor: cf.Executor | None = None, jobs: int = 0,
     update: skip jobs whose manifest entry says they are done (see ``Manifest.check``).
     fail_fast: stop submitting after the first failure. on_result: called in this process
     with each JobResult as it finishes (up-to-date skips included). Ctrl-C and SIGTERM (run on
-    the main thread with Python's default handlers in place; see ``Interruptions``) are
-    recorded, never lost: the run stops submitting at the next finished job, cancels what has
-    not started, lets running jobs finish, removes temporaries and returns with
-    ``interrupted`` set; a second one gets out at once.
+    the main thread with Python's default handlers in place; see ``Interruptions``) stop the
+    run where it is, but never while a finished job is being recorded, and are never lost
+    (also one that arrives during the final clean-up): what has not started is cancelled,
+    running jobs finish, temporaries are removed and the run returns with ``interrupted`` set;
+    a second one gets out at once.
     compact: fold the journals into the manifest before and after (False for the many small
     ``--only`` runs of a render farm, which would otherwise each rewrite the whole manifest;
     their journal entries count all the same and the next full run folds them in).
@@ -99,6 +101,9 @@ def run(plan: BatchPlan, *, executor: cf.Executor | None = None, jobs: int = 0,
     """
     if lock not in ("exclusive", "shared", None):
         raise UsageError(f"lock must be 'exclusive', 'shared' or None, not {lock!r}")
+    # before any work: a manifest that is not a regular file is never replaced (the output
+    # folder may lie inside an untrusted input folder)
+    check_replaceable(os.path.join(plan.output_root, MANIFEST_NAME), OutputError)
     started = time.perf_counter()
     state = _Run(plan, executor=executor, jobs=jobs, update=update, fail_fast=fail_fast,
                  on_result=on_result, max_in_flight=max_in_flight, compact=compact)
@@ -167,12 +172,17 @@ class _Run:
         try:
             state = self.start
             while state is not None:
-                state = state()
+                # A state is never cut in half (a job taken from the queue but not yet in
+                # flight, a result taken from in_flight but not yet recorded, would be lost):
+                # a first signal stops the run between two states, or while it waits (collect).
+                with self.interruptions.held():
+                    state = state()
         except KeyboardInterrupt as interruption:
             self.summary.interrupted = True
             self.summary.signal = "SIGTERM" if isinstance(interruption, Terminated) else "SIGINT"
-        finally:
-            self.drain()
+        finally:  # a first signal now is recorded (the summary says so), not raised
+            with self.interruptions.held(then_raise=False):
+                self.drain()
 
     def finish(self, result: JobResult) -> None:
         """Record one result and hand it to ``on_result``."""
@@ -231,11 +241,10 @@ class _Run:
         return self.collect
 
     def collect(self):
-        done, _ = cf.wait(self.in_flight, return_when=cf.FIRST_COMPLETED)
+        with self.interruptions.unheld():  # the wait is where a first signal may stop the run
+            done, _ = cf.wait(self.in_flight, return_when=cf.FIRST_COMPLETED)
         broken = False
         for future in sorted(done, key=lambda f: self.in_flight[f][0][0].key):
-            # Taken from in_flight and recorded, or neither: a first Ctrl-C or SIGTERM only
-            # sets a flag (Interruptions), so it cannot land in between.
             broken = self._collect_one(future) or broken
         if broken and self.own_pool:
             return self.recover
@@ -340,25 +349,29 @@ EXIT_CODES = {"SIGINT": 130, "SIGTERM": 143}
 
 
 class Interruptions:
-    """Ctrl-C (SIGINT) and SIGTERM while a ``with`` block lasts, recorded so none is lost.
+    """Ctrl-C (SIGINT) and SIGTERM while a ``with`` block lasts: raised as Ctrl-C is, never
+    in the middle of what ``held()`` protects, and never lost.
 
     On entry (on the main thread only), a handler is installed for each of the two signals whose
     handler is still Python's default (``default_int_handler``, ``SIG_DFL``); on exit the
-    previous handlers come back. The first signal is recorded in ``signal`` ("SIGINT" or
-    "SIGTERM"). With ``raising`` it is also raised where the main thread is, as Ctrl-C does
-    (KeyboardInterrupt, or Terminated for SIGTERM): for work that can stop anywhere. Without,
-    nothing is raised and the caller looks at ``signal`` where stopping is safe: a handler runs
-    between any two bytecodes of the main thread, and blocking the signals there does not hold
-    them (the process's other threads, a pool's, take them), so a raising handler could cut any
-    bookkeeping in half. A second signal always raises: the way out now.
+    previous handlers come back. The handler records the first signal in ``signal`` ("SIGINT"
+    or "SIGTERM") and raises it where the main thread is (KeyboardInterrupt, or Terminated for
+    SIGTERM), so a blocked read or wait is left at once. Inside ``held()`` it only records it;
+    the block raises it when it ends (or, with ``then_raise=False``, leaves it to the caller),
+    except in the stretches it marks ``unheld()`` (its waits).
+    Blocking the signals with ``pthread_sigmask`` does not protect a block: the process's other
+    threads (a pool's) take them and the main thread still runs the handler in the middle. A
+    raise that Python swallows (a handler that runs inside a finaliser: "Exception ignored")
+    still leaves the record, so callers look at ``signal`` too. A second signal always raises,
+    held or not: the way out now.
     """
 
     _SIGNALS = {"SIGINT": (signal.SIGINT, signal.default_int_handler),
                 "SIGTERM": (signal.SIGTERM, signal.SIG_DFL)}
 
-    def __init__(self, *, raising: bool = False):
-        self.raising = raising
+    def __init__(self):
         self.signal: str | None = None
+        self._holding = 0
         self._previous: dict[int, object] = {}
 
     def __enter__(self) -> Interruptions:
@@ -373,12 +386,41 @@ class Interruptions:
             signal.signal(number, previous)
         self._previous.clear()
 
+    @contextlib.contextmanager
+    def held(self, *, then_raise: bool = True):
+        """A block a first signal does not cut: it is recorded, and raised when the block ends
+        (``then_raise``) if it arrived during it."""
+        before = self.signal
+        self._holding += 1
+        try:
+            yield
+        finally:
+            self._holding -= 1
+        if then_raise and before is None and self.signal is not None:
+            raise self._exception(self.signal)
+
+    @contextlib.contextmanager
+    def unheld(self):
+        """Inside a ``held()`` block, a stretch (a wait) where a first signal raises at once,
+        as outside it; one recorded just before is raised on entry."""
+        if self.signal is not None and self._holding:
+            raise self._exception(self.signal)
+        holding, self._holding = self._holding, 0
+        try:
+            yield
+        finally:
+            self._holding = holding
+
+    @staticmethod
+    def _exception(name: str) -> KeyboardInterrupt:
+        return Terminated() if name == "SIGTERM" else KeyboardInterrupt()
+
     def _received(self, number, frame) -> None:
-        first = self.signal is None
         name = signal.Signals(number).name
-        self.signal = self.signal or name
-        if self.raising or not first:
-            raise Terminated() if name == "SIGTERM" else KeyboardInterrupt()
+        if self.signal is not None or not self._holding:
+            self.signal = self.signal or name
+            raise self._exception(name)
+        self.signal = name
 
 
 def _remove_stale_temporaries(jobs, output_root: str) -> None:

@@ -63,7 +63,7 @@ def command(output, quick, size, rays, seed, jobs, no_plots, glsl, as_json, quie
     # Ctrl-C and SIGTERM stop it anywhere (nothing is written until the end; a half-written
     # report's temporaries go with the exception) and end the workers at once; the workers are
     # batch's: they die with this process and let go of its pipes.
-    with Interruptions(raising=True) as interruptions:
+    with Interruptions() as interruptions:
         try:
             result, paths = _run(options, jobs, progress, output, no_plots)
         except KeyboardInterrupt:
