@@ -437,6 +437,7 @@ class _SignalsInFinaliser:
         signal.raise_signal(signal.SIGINT)
 
 
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")  # on purpose
 def test_a_ctrl_c_is_raised_held_or_recorded_and_never_lost():
     """Interruptions raises a first SIGINT/SIGTERM where the program is, holds it to the end of
     a ``held()`` block, keeps a record when Python swallows the raise (in a finaliser), raises a
