@@ -19,12 +19,13 @@ import time
 from pathlib import Path
 
 import pytest
-from test_batch import write_heights
 
 from surfmaps import batch
 from surfmaps.errors import BatchLockedError, Terminated
 from surfmaps.files import images
 
+from test_batch import write_heights
+from test_batch_cli import start_gated
 from test_batch_tree import height_field
 
 SURFMAPS = [sys.executable, "-m", "surfmaps.cli.main"]
@@ -114,6 +115,30 @@ def test_a_mirrored_sub_folder_that_is_a_link_out_of_the_output_folder_is_refuse
     assert sorted(p.name for p in elsewhere.iterdir()) == [stale.name]
     assert visible(lib / "baked") == {"m00_height_normal.png"}
     assert run.stderr.splitlines()[-1].startswith("1 converted, 0 up to date, 2 failed")
+
+
+@pytest.mark.parametrize("planted", [batch.MANIFEST_NAME, ".surfmaps-batch.lock",
+                                     f"{batch.JOURNAL_NAME}/x.jsonl"])
+def test_fifos_planted_as_the_manifest_lock_or_journal_neither_hang_nor_are_replaced(tmp_path,
+                                                                                    planted):
+    """``batch lib -o lib/baked`` where the input folder holds FIFOs under the names the batch
+    keeps in its output folder: nothing blocks on them (read without blocking, locks opened
+    O_NONBLOCK), and a FIFO manifest is refused before any work instead of replaced."""
+    lib = tmp_path / "lib"
+    write_heights(lib, 1)
+    fifo = lib / "baked" / planted
+    fifo.parent.mkdir(parents=True)
+    os.mkfifo(fifo)
+    run = surfmaps("batch", lib, "-o", lib / "baked")  # (a timeout if anything opens it)
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+    if planted == batch.MANIFEST_NAME:
+        assert run.returncode == 1 and error_lines(run.stderr) == [
+            f"surfmaps: {fifo}: exists and is not a regular file (a device, FIFO or socket is "
+            f"never replaced)"]
+        assert not visible(lib / "baked")
+    else:
+        assert run.returncode == 0, run.stderr
+        assert visible(lib / "baked") == {"m00_height_normal.png"}
 
 
 def test_a_link_inside_the_output_folder_is_followed(tmp_path):
@@ -323,22 +348,6 @@ def _slow_library(root: Path, count: int = 30, size: int = 384) -> None:
         images.write_image(root / f"s{i:02d}_height.png", height_field(i, size, size), bits=16)
 
 
-def _start(lib: Path, out: Path) -> subprocess.Popen:
-    process = subprocess.Popen(SURFMAPS + ["batch", str(lib), "-o", str(out), "-j", "2",
-                                           "--bits", "16", "--json"],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               start_new_session=True)
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        if len(list(out.glob("*_normal.png"))) >= 2:
-            return process
-        if process.poll() is not None:
-            pytest.fail(f"batch ended before the test could stop it: {process.stderr.read()}")
-        time.sleep(0.01)
-    process.kill()
-    pytest.fail("no outputs appeared")
-
-
 def _group(pgid: int) -> set[int]:
     """Live (not zombie) processes of a process group, from /proc."""
     members = set()
@@ -371,14 +380,14 @@ def _read_to_eof(streams, deadline: float) -> bool:
 def test_workers_die_with_a_killed_parent_and_let_go_of_its_pipes(tmp_path):
     lib, out = tmp_path / "lib", tmp_path / "out"
     _slow_library(lib)
-    process = _start(lib, out)
+    process, stdout = start_gated(lib, out, minimum=2)  # held mid-way: workers alive
     try:
         workers = _group(process.pid) - {process.pid}
         assert workers, "no pool workers found"
         os.kill(process.pid, signal.SIGKILL)  # the parent only, as the OOM killer does
         process.wait(timeout=10)
         deadline = time.monotonic() + 5
-        assert _read_to_eof([process.stdout, process.stderr], deadline), \
+        assert _read_to_eof([stdout, process.stderr], deadline), \
             "stdout/stderr still open 5 s after the parent was killed"
         while _group(process.pid) and time.monotonic() < deadline:
             time.sleep(0.05)
@@ -386,7 +395,7 @@ def test_workers_die_with_a_killed_parent_and_let_go_of_its_pipes(tmp_path):
     finally:
         with contextlib.suppress(ProcessLookupError):
             os.killpg(process.pid, signal.SIGKILL)
-        process.stdout.close()
+        stdout.close()
         process.stderr.close()
 
 
@@ -394,13 +403,15 @@ def test_workers_die_with_a_killed_parent_and_let_go_of_its_pipes(tmp_path):
 def test_sigterm_stops_like_ctrl_c_leaves_no_temporary_and_exits_143(tmp_path, to_group):
     lib, out = tmp_path / "lib", tmp_path / "out"
     _slow_library(lib)
-    process = _start(lib, out)
+    process, reader = start_gated(lib, out, minimum=2)  # held mid-way, whatever the load
     try:
         if to_group:  # a CI timeout: the whole group, workers mid-write included
             os.killpg(process.pid, signal.SIGTERM)
         else:  # Kubernetes: the container's main process
             os.kill(process.pid, signal.SIGTERM)
-        stdout, _ = process.communicate(timeout=60)
+        stdout = reader.read()  # opens the gate; to the end
+        reader.close()
+        process.communicate(timeout=60)
     finally:
         with contextlib.suppress(ProcessLookupError):
             os.killpg(process.pid, signal.SIGKILL)
@@ -427,30 +438,43 @@ class _SignalsInFinaliser:
         signal.raise_signal(signal.SIGINT)
 
 
-def test_a_ctrl_c_is_recorded_wherever_it_lands_and_a_second_one_gets_out():
-    """Interruptions records the first SIGINT/SIGTERM without raising (so it is not lost in a
-    finaliser nor cuts bookkeeping in half), raises on the second, and puts the previous
-    handlers back."""
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")  # on purpose
+def test_a_ctrl_c_is_raised_held_or_recorded_and_never_lost():
+    """Interruptions raises a first SIGINT/SIGTERM where the program is, holds it to the end of
+    a ``held()`` block, keeps a record when Python swallows the raise (in a finaliser), raises a
+    second one at once, and puts the previous handlers back."""
     before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
     with batch.scheduler.Interruptions() as interruptions:
-        _SignalsInFinaliser()  # made and dropped at once: __del__ runs here
-        assert interruptions.signal == "SIGINT"
-        with pytest.raises(Terminated):
-            signal.raise_signal(signal.SIGTERM)
-        assert interruptions.signal == "SIGINT"  # the first one decides
-    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
-    with batch.scheduler.Interruptions(raising=True) as interruptions:
         with pytest.raises(Terminated):
             signal.raise_signal(signal.SIGTERM)
     assert interruptions.signal == "SIGTERM"
-    with pytest.raises(KeyboardInterrupt):  # outside a run: Python's own Ctrl-C again
+    with batch.scheduler.Interruptions() as interruptions:
+        _SignalsInFinaliser()  # made and dropped at once: __del__ runs here, the raise is lost
+        assert interruptions.signal == "SIGINT"
+        with pytest.raises(Terminated):  # a second one gets out, even from a held block
+            with interruptions.held():
+                signal.raise_signal(signal.SIGTERM)
+        assert interruptions.signal == "SIGINT"  # the first one decides
+    steps = []
+    with batch.scheduler.Interruptions() as interruptions:
+        with pytest.raises(KeyboardInterrupt):
+            with interruptions.held():
+                signal.raise_signal(signal.SIGINT)
+                steps.append("the rest of the block ran")
+        assert steps == ["the rest of the block ran"]
+    with batch.scheduler.Interruptions() as interruptions:
+        with interruptions.held(then_raise=False):
+            signal.raise_signal(signal.SIGINT)
+        assert interruptions.signal == "SIGINT"  # left to the caller
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+    with pytest.raises(KeyboardInterrupt):  # outside: Python's own Ctrl-C again
         signal.raise_signal(signal.SIGINT)
 
 
 def test_a_ctrl_c_during_a_run_counts_every_finished_job(tmp_path):
-    """A Ctrl-C while the results are recorded (here: from the callback of the first, with the
-    pool's threads alive, which is where blocking the signal did not hold it): the run stops,
-    and its summary counts exactly the jobs the journal holds."""
+    """A Ctrl-C while a result is recorded (here: from the callback of the first, with the
+    pool's threads alive, where blocking the signal did not hold it): the run stops, and its
+    summary counts exactly the jobs the journal holds."""
     write_heights(tmp_path / "lib", 12)
     plan = batch.plan(tmp_path / "lib", tmp_path / "out")
     seen = []

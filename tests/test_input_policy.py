@@ -184,7 +184,7 @@ def test_nested_material_file_uses_the_scenes_policy(tree):
     """A material file inside the root whose own map escapes is refused (the scene's policy
     travels into it), and with the root widened it is read."""
     root, outside = tree
-    (root / "mat.toml").write_text(f'method = "pom"\nheight_map = "../outside/secret_height.png"\n')
+    (root / "mat.toml").write_text('method = "pom"\nheight_map = "../outside/secret_height.png"\n')
     path = _write_input(root, "file", "mat.toml")
     with pytest.raises(ResourceError, match=r"mat\.toml: height_map .*refers outside the root"):
         inputs.load_bake_input(str(path))
