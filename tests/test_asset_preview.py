@@ -203,3 +203,4 @@ def test_a_model_without_uvs_is_drawn_untextured(tmp_path):
     _assert_box_matches(result.image, asset_preview.world_points(asset), camera)
     with pytest.raises(MeshError, match="no texture coordinates"):
         meshes.load_placed(tmp_path / "bare.glb")  # the bake still needs them
+

@@ -8,12 +8,13 @@ import numpy as np
 import pytest
 
 from surfmaps.files import srgb
+from surfmaps.gltf.accessors import GltfDocument
 from surfmaps.material.records import Camera, Material, PointLight
 from surfmaps.material.surface import base_color_codes, base_color_linear
 from surfmaps.mesh import primitives
 from surfmaps.reference.quad import render_reference
+from surfmaps.render import asset_preview, context, preview
 from surfmaps.render import camera as cameras
-from surfmaps.render import context, preview
 
 needs_gl = pytest.mark.skipif(not context.available(),
                               reason="no OpenGL 3.3 context (EGL) on this machine")
@@ -262,10 +263,10 @@ def test_asset_preview_adds_a_models_emissive_light(tmp_path):
     import sys
 
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
+    from gltf_fixtures import build, grid, write_glb
+
     from surfmaps.files import images
     from surfmaps.render import asset_preview
-
-    from gltf_fixtures import build, grid, write_glb
 
     images.write_image(str(tmp_path / "grey.png"), np.full((4, 4, 3), 128, np.uint8), bits=8)
     positions, normals, uvs, indices = grid(1)
@@ -286,3 +287,18 @@ def test_asset_preview_adds_a_models_emissive_light(tmp_path):
     np.testing.assert_allclose(glow, np.tile([1.0, 0.5, 0.25], (len(glow), 1)), atol=1e-5)
     mapped = (pictures["mapped"] - pictures["dark"])[covered][:, :3]
     np.testing.assert_allclose(mapped, LINEAR_OF_128, atol=1.2e-3)
+
+
+def test_a_gltf_material_is_drawn_with_gltf_defaults():
+    """A model's own material: diffuse is its baseColorFactor, [1, 1, 1] when it gives none
+    (glTF 2.0's default, not Material's 0.8), and ambient light is reflected by that base colour
+    (glTF has no ambient colour; three.js' AmbientLight does the same), so a preview is as
+    bright as the model in a glTF viewer."""
+    doc = GltfDocument.__new__(GltfDocument)
+    doc.json = {"materials": [{"name": "plain"},
+                              {"pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.25, 1, 1]}}]}
+    doc.path = "model.gltf"
+    plain, _, _ = asset_preview.gltf_material(doc, 0, {}, [])
+    assert plain.diffuse == (1.0, 1.0, 1.0) and plain.ambient == plain.diffuse
+    tinted, _, _ = asset_preview.gltf_material(doc, 1, {}, [])
+    assert tuple(tinted.diffuse) == (0.5, 0.25, 1.0) and tinted.ambient == tinted.diffuse

@@ -22,6 +22,8 @@ from surfmaps.render import browser, shader_sources, three_glsl, three_viewer
 from surfmaps.render.asset_preview import load_gltf_asset
 from surfmaps.validate.viewer import validate_three
 
+from conftest import KHRONOS
+
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "viewers" / "three"
 BUNDLE = ROOT / "surfmaps" / "render" / "three"
@@ -482,3 +484,28 @@ def test_morphed_mesh(tmp_path):
     result = validate_three(str(morphed), size=(96, 96))
     assert result.console == [] and result.reports
     assert all(r.passed for r in result.reports), [r.failures for r in result.reports]
+
+
+#: Public sample models whose own glTF materials the brightness check draws.
+BRIGHTNESS_MODELS = ("BoxTextured", "CesiumMan", "Fox")
+
+
+@needs_chromium
+@pytest.mark.slow
+@pytest.mark.parametrize("name", BRIGHTNESS_MODELS)
+def test_the_preview_is_as_bright_as_three_js(tmp_path, name):
+    """The GLSL whole-asset preview of a public model (sRGB-encoded, its materials with glTF's
+    defaults) has the mean brightness of the same view in three.js through the plugin page,
+    within 10 % (measured 0.98–1.01; before the glTF defaults it was 0.77–0.84)."""
+    model = KHRONOS / name / f"{name}.glb"
+    if not model.exists():
+        pytest.skip(f"peer data {model} absent (../shared/peer-data, or SURFMAPS_PEER_DATA)")
+    means = []
+    for viewer in ("glsl", "three"):
+        out = tmp_path / f"{viewer}.png"
+        run_cli("preview", model, "-o", out, "--view", "15,30", "--viewer", viewer,
+                "--allow-outside-root", "-q")
+        rgb = images.read_image(out).pixels[..., :3] * 255.0
+        covered = rgb.sum(axis=-1) > 0
+        means.append(float(rgb[covered].mean()))
+    assert abs(means[0] / means[1] - 1.0) <= 0.10, means

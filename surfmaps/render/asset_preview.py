@@ -142,6 +142,9 @@ def default_lights(azimuth_deg: float = DEFAULT_VIEW[1], distance: float = 3.0
 
 # glTF models -------------------------------------------------------------------------------
 
+#: baseColorFactor of a glTF material that gives none (glTF 2.0, 5.22.2): the texture as it is.
+GLTF_BASE_COLOR_FACTOR = (1.0, 1.0, 1.0)
+
 
 def _texture_texels(doc, cache: dict, info, notes: list, what: str):
     """(texels, repeat) of a textureInfo, or (None, True) without one, when its texture has no
@@ -209,6 +212,12 @@ def gltf_material(doc, index: int | None, cache: dict, notes: list
         material.diffuse = gltf_read.colour_factor(factor, f"materials[{index}]."
                                                    "pbrMetallicRoughness.baseColorFactor",
                                                    doc.path)
+    elif record.get("method") not in METHODS:
+        material.diffuse = GLTF_BASE_COLOR_FACTOR  # glTF's default, not Material's 0.8
+    if record.get("method") not in METHODS:
+        # glTF has no ambient colour: ambient light is reflected by the base colour, as
+        # three.js' AmbientLight does with a standard material
+        material.ambient = material.diffuse
     surface = None
     if material.method in NORMAL_MAPPED_METHODS:
         if normal_texels is None:
