@@ -1,0 +1,212 @@
+"""surfmaps/mip_chains.py against hand-computed answers (docs/mips.md)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from surfmaps import mip_chains as mc
+from surfmaps.errors import ImageFormatError, UsageError
+
+
+def _ggx_scalar(n, r, light, view):
+    """Independent scalar GGX (D · Smith height-correlated V · Schlick F · n·l), plain math."""
+    n = np.asarray(n, float) / np.linalg.norm(n)
+    light = np.asarray(light, float)
+    view = np.asarray(view, float)
+    h = (light + view) / np.linalg.norm(light + view)
+    nl, nv, nh, vh = float(n @ light), float(n @ view), float(n @ h), float(view @ h)
+    if nl <= 0 or nv <= 0:
+        return 0.0
+    a = max(r, mc.MIN_ROUGHNESS) ** 2
+    d = a * a / (math.pi * (nh * nh * (a * a - 1) + 1) ** 2)
+    lam_v = nl * math.sqrt(nv * nv * (1 - a * a) + a * a)
+    lam_l = nv * math.sqrt(nl * nl * (1 - a * a) + a * a)
+    vis = 0.5 / (lam_v + lam_l)
+    f = 0.04 + 0.96 * (1 - vh) ** 5
+    return d * vis * f * nl
+
+
+def test_level_sizes_floor_halving_any_shape():
+    assert mc.level_sizes(512, 512)[-1] == (1, 1) and len(mc.level_sizes(512, 512)) == 10
+    assert mc.level_sizes(5, 7) == [(5, 7), (2, 3), (1, 1)]
+    assert mc.level_sizes(348, 348)[:4] == [(348, 348), (174, 174), (87, 87), (43, 43)]
+    sizes = mc.level_sizes(1000, 4096)
+    assert len(sizes) == 13 and sizes[10] == (1, 4) and sizes[-1] == (1, 1)
+    assert mc.level_sizes(1, 1) == [(1, 1)]
+    with pytest.raises(UsageError):
+        mc.level_sizes(0, 4)
+
+
+def test_footprint_mean_odd_size_by_hand():
+    values = np.array([1.0, 2.0, 4.0, 8.0, 16.0])[:, None]
+    # 5 -> 2: texel 0 covers [0, 2.5): 1 + 2 + half of 4; texel 1 covers [2.5, 5).
+    got = mc.footprint_mean(values, (2, 1))[:, 0]
+    np.testing.assert_allclose(got, [(1 + 2 + 2) / 2.5, (2 + 8 + 16) / 2.5], rtol=1e-14)
+
+
+@pytest.mark.parametrize("shape, size", [((37, 23), (9, 5)), ((8, 6), (4, 3)), ((5, 7), (1, 1)),
+                                         ((348, 10), (87, 2))])
+def test_footprint_mean_matches_upsampled_block_mean(shape, size):
+    # Independent answer: repeat every texel h (w) times so each footprint is a whole block of
+    # H (W) rows (columns), then take plain block means.
+    rng = np.random.default_rng(3)
+    values = rng.random(shape + (2,))
+    h, w = size
+    big = np.repeat(np.repeat(values, h, axis=0), w, axis=1)
+    blocks = big.reshape(h, shape[0], w, shape[1], 2).mean(axis=(1, 3))
+    np.testing.assert_allclose(mc.footprint_mean(values, size), blocks, rtol=1e-12, atol=1e-13)
+
+
+def test_ggx_matches_independent_scalar_formula():
+    lights, views = mc.light_view_pairs()
+    assert lights.shape == (24, 3)
+    rng = np.random.default_rng(5)
+    normals = mc._normalize(rng.normal(0, 0.4, (6, 3)).astype(np.float32) + [0, 0, 1])
+    rough = np.array([0.045, 0.1, 0.3, 0.5, 0.8, 1.0], np.float32)
+    got = mc.ggx_specular(normals, rough)
+    want = np.array([[_ggx_scalar(n, r, l, v) for l, v in zip(lights, views)]
+                     for n, r in zip(normals, rough)])
+    # float32 evaluation: near the peak d = 1 − (n·h)²(1 − α²) cancels, so float32's 6e-8
+    # grows by 1/d (up to ~1e3 here): 1e-4 relative.
+    np.testing.assert_allclose(got, want, rtol=1e-4, atol=1e-6)
+    assert np.all(np.isfinite(got)) and got.min() >= 0
+
+
+def test_flat_map_keeps_roughness_under_every_rule():
+    normal = np.zeros((12, 20, 3), np.float32)
+    normal[..., 2] = 1
+    for rule in mc.RULES:
+        chain = mc.build_chain(normal, 0.4, rule=rule)
+        assert [lv.size for lv in chain.levels] == mc.level_sizes(12, 20)
+        for level in chain.levels:
+            # Anchors: κ = ∞ gives r exactly. The fit: golden search ends within ~1e-3 of the
+            # optimum (bracket 0.21 × 0.618^10 ≈ 2e-3 wide).
+            tol = 2e-3 if rule == "surfmaps" else 1e-6
+            np.testing.assert_allclose(level.roughness, 0.4, atol=tol)
+            np.testing.assert_allclose(level.normal[..., 2], 1.0, atol=1e-6)
+
+
+def _checker(n1, n2, shape=(8, 8)):
+    rows, cols = np.indices(shape)
+    pick = ((rows + cols) % 2 == 0)[..., None]
+    return np.where(pick, np.asarray(n1, np.float32), np.asarray(n2, np.float32))
+
+
+def test_two_normal_checker_truth_and_anchors_by_hand():
+    n1 = mc._normalize(np.array([0.3, 0.0, 1.0], np.float32))
+    n2 = mc._normalize(np.array([-0.3, 0.0, 1.0], np.float32))
+    normal = _checker(n1, n2)
+    r = 0.3
+    base = mc.roughness_map(r, normal.shape[:2])
+    levels = mc.footprint_levels(normal, base)
+    truth = mc.ground_truth(normal, base, [levels[1].size])[0]
+    # Every 2×2 footprint holds two of each normal: the truth is the plain mean of the two.
+    lights, views = mc.light_view_pairs()
+    by_hand = np.array([0.5 * (_ggx_scalar(n1, r, l, v) + _ggx_scalar(n2, r, l, v))
+                        for l, v in zip(lights, views)])
+    # float32 lobes against the float64 scalar formula (tolerance as in the GGX test).
+    np.testing.assert_allclose(truth, np.broadcast_to(by_hand, truth.shape), rtol=1e-4,
+                               atol=1e-7)
+    # Mean normal (0, 0, z1), length ρ = n1.z; κ and the anchors by hand.
+    rho = float(n1[2])
+    np.testing.assert_allclose(levels[1].mean_length, rho, rtol=1e-6)
+    np.testing.assert_allclose(levels[1].normal[..., 2], 1.0, atol=1e-7)
+    kappa = (3 * rho - rho ** 3) / (1 - rho * rho)
+    expect = {
+        "renormalize": r,
+        "filament_source": math.sqrt(r * r + 2 / kappa),
+        "filament_released": math.sqrt(r * r + min(0.5 / kappa, 0.04)),
+        "hdrp": math.sqrt(math.sqrt(min(r ** 4 + 0.5 / kappa, 1.0))),
+        "godot": math.sqrt(r * r + min(0.75 / kappa, 0.16)),
+    }
+    for rule, want in expect.items():
+        np.testing.assert_allclose(mc.anchor_roughness(rule, levels[1]), min(want, 1.0),
+                                   rtol=1e-5, err_msg=rule)
+
+
+def test_truth_against_itself_is_zero():
+    rng = np.random.default_rng(9)
+    normal = mc._normalize(rng.normal(0, 0.3, (9, 11, 3)).astype(np.float32) + [0, 0, 1])
+    rough = mc.roughness_map(rng.uniform(0.2, 0.7, (9, 11)), (9, 11))
+    truth = mc.ground_truth(normal, rough, [(9, 11)])[0]
+    assert mc.level_error(normal, rough, truth) == 0.0
+    # A constant map: every level's truth is its one lobe; renormalise-only is exact.
+    flat = np.broadcast_to(n := mc._normalize(np.array([0.2, -0.1, 1.0], np.float32)),
+                           (9, 11, 3)).copy()
+    chain = mc.build_chain(flat, 0.35, rule="renormalize")
+    truths = mc.ground_truth(flat, mc.roughness_map(0.35, (9, 11)),
+                             [lv.size for lv in chain.levels])
+    for level, truth in zip(chain.levels, truths):
+        assert mc.level_error(level.normal, level.roughness, truth) < 1e-6
+    assert np.allclose(chain.levels[-1].normal, n, atol=1e-6)
+
+
+def test_fit_recovers_a_single_lobe():
+    lights, views = mc.fit_pairs()
+    n = mc._normalize(np.array([[[0.25, 0.1, 1.0]]], np.float32))
+    for r in (0.12, 0.55, 0.9):
+        truth = mc.ggx_specular(n, r, lights, views)
+        got = mc.fit_roughness(n, truth, None, lights, views)
+        assert abs(float(got[0, 0]) - r) < 2e-3, (r, got)
+        # Starting 2.6° off: the fit never ends worse than where it started, and a broad lobe
+        # (which the pairs pin down) comes back to within the last compass step (0.03 ≈ 1.7°).
+        # A sharp one (r = 0.12, α ≈ 0.014) falls between the 72 pairs, which cannot place it
+        # to a degree; only "no worse" holds there.
+        tilted = mc._normalize(n + np.array([0.04, -0.02, 0.0], np.float32))
+        n_fit, r_fit = mc.fit_lobes(tilted, truth, None, lights, views)
+        r_start = mc.fit_roughness(tilted, truth, None, lights, views)
+        assert (mc.level_error(n_fit, r_fit, truth, lights, views)
+                <= mc.level_error(tilted, r_start, truth, lights, views))
+        if r >= 0.5:
+            angle = math.degrees(math.acos(min(1.0, float(np.sum(n_fit * n)))))
+            assert angle < 1.5 and abs(float(r_fit[0, 0]) - r) < 0.02, (r, angle, r_fit)
+
+
+def test_two_normal_checker_fit_is_no_worse_than_any_anchor():
+    n1 = mc._normalize(np.array([0.5, 0.0, 1.0], np.float32))
+    n2 = mc._normalize(np.array([-0.5, 0.2, 1.0], np.float32))
+    normal = _checker(n1, n2, (6, 10))
+    lights, views = mc.light_view_pairs()
+    chain = mc.build_chain(normal, 0.25, rule="surfmaps", lights=lights, views=views)
+    base = mc.roughness_map(0.25, normal.shape[:2])
+    levels = mc.footprint_levels(normal, base)
+    truths = mc.ground_truth(normal, base, [lv.size for lv in levels[1:]], lights, views)
+    for i, truth in enumerate(truths, 1):
+        ours = mc.level_error(chain.levels[i].normal, chain.levels[i].roughness, truth)
+        for rule in mc.ANCHOR_RULES:
+            theirs = mc.level_error(levels[i].normal, mc.anchor_roughness(rule, levels[i]), truth)
+            assert ours <= theirs + 1e-6, (i, rule, ours, theirs)
+
+
+def test_non_square_npot_chain_is_finite_and_unit():
+    rng = np.random.default_rng(2)
+    normal = mc._normalize(rng.normal(0, 0.5, (13, 6, 3)).astype(np.float32) + [0, 0, 1])
+    rough = rng.uniform(0.1, 0.9, (13, 6)).astype(np.float32)
+    for rule in mc.RULES:
+        chain = mc.build_chain(normal, rough, rule=rule)
+        assert [lv.size for lv in chain.levels] == [(13, 6), (6, 3), (3, 1), (1, 1)]
+        for level in chain.levels:
+            assert np.all(np.isfinite(level.normal)) and np.all(np.isfinite(level.roughness))
+            np.testing.assert_allclose(np.linalg.norm(level.normal, axis=-1), 1.0, atol=1e-6)
+            assert level.normal[..., 2].min() > 0
+            assert level.roughness.min() >= mc.MIN_ROUGHNESS and level.roughness.max() <= 1
+
+
+def test_inputs_texture_codes_orm_and_errors():
+    codes = np.zeros((4, 4, 4), np.float32)
+    codes[..., :3] = [0.5, 0.5, 1.0]  # flat normal as a texture (packed: A ignored)
+    np.testing.assert_allclose(mc.unit_normals(codes, encoded=True)[..., 2], 1.0)
+    orm = np.zeros((4, 4, 3), np.float32)
+    orm[..., 1] = 0.6
+    np.testing.assert_allclose(mc.roughness_map(orm, (4, 4)), 0.6)
+    with pytest.raises(ImageFormatError):
+        mc.roughness_map(np.zeros((3, 4)), (4, 4))
+    with pytest.raises(UsageError):
+        mc.roughness_map(1.5, (4, 4))
+    with pytest.raises(ImageFormatError):
+        mc.unit_normals(np.full((2, 2, 3), np.nan))
+    with pytest.raises(UsageError):
+        mc.build_chain(codes, 0.5, rule="nope")
