@@ -87,37 +87,53 @@ def level_sizes(height: int, width: int) -> list[tuple[int, int]]:
     return [(max(1, height >> i), max(1, width >> i)) for i in range(count)]
 
 
-def _reduce_axis(values: np.ndarray, axis: int, n_out: int) -> np.ndarray:
-    """Area-weighted footprint means along one axis: output j is the mean of the piecewise
-    constant function ``values`` over ``[j·n/n_out, (j+1)·n/n_out)`` (module doc), computed
-    from the float64 running integral so each output costs O(1) whatever its width."""
-    n = values.shape[axis]
-    if n_out == n:
-        return values.astype(np.float64, copy=False)
+def _integral(values: np.ndarray, axis: int) -> np.ndarray:
+    """The float64 running integral of ``values`` along ``axis`` with a leading 0, moved to
+    axis 0: shape (n + 1, ...)."""
     moved = np.moveaxis(values, axis, 0)
-    integral = np.zeros((n + 1,) + moved.shape[1:], np.float64)
+    integral = np.zeros((moved.shape[0] + 1,) + moved.shape[1:], np.float64)
     np.cumsum(moved, axis=0, dtype=np.float64, out=integral[1:])
+    return integral
+
+
+def _gather(integral: np.ndarray, values0: np.ndarray, n_out: int) -> np.ndarray:
+    """Area-weighted footprint means along axis 0 from its running integral: output j is the
+    mean of the piecewise constant ``values0`` (axis 0 of length n) over
+    ``[j·n/n_out, (j+1)·n/n_out)`` (module doc), each output O(1) whatever its width."""
+    n = values0.shape[0]
+    if n_out == n:
+        return values0.astype(np.float64)
     # Boundaries j·n/n_out as exact integer ratios: whole part and fraction.
     scaled = np.arange(n_out + 1, dtype=np.int64) * n
     whole = scaled // n_out
     frac = (scaled - whole * n_out) / n_out
     inside = np.minimum(whole, n - 1)
-    shape = (-1,) + (1,) * (moved.ndim - 1)
-    at = integral[whole] + frac.reshape(shape) * moved[inside].astype(np.float64)
-    means = (at[1:] - at[:-1]) * (n_out / n)
-    return np.moveaxis(means, 0, axis)
+    shape = (-1,) + (1,) * (values0.ndim - 1)
+    at = integral[whole] + frac.reshape(shape) * values0[inside].astype(np.float64)
+    return (at[1:] - at[:-1]) * (n_out / n)
+
+
+def footprint_means(values: np.ndarray, sizes) -> list[np.ndarray]:
+    """Footprint means of a per-texel quantity for several levels at once.
+
+    values: (H, W) or (H, W, C), any real dtype. sizes: the (h, w) of each level wanted
+    (``level_sizes``). Returns float64 (h, w[, C]) per size: each level texel's area-weighted
+    mean over its footprint (module doc, "Level sizes and footprints"), exact for constants
+    (the weights sum to 1). The row integral is taken once for all sizes.
+    """
+    rows_integral = _integral(values, 0)
+    out = []
+    for h, w in sizes:
+        rows = _gather(rows_integral, values, h)  # (h, W, ...)
+        cols = np.moveaxis(rows, 1, 0)
+        means = _gather(_integral(rows, 1), cols, w)  # (w, h, ...)
+        out.append(np.moveaxis(means, 0, 1))
+    return out
 
 
 def footprint_mean(values: np.ndarray, size: tuple[int, int]) -> np.ndarray:
-    """Footprint means of a per-texel quantity for one level.
-
-    values: (H, W) or (H, W, C), any real dtype. size: (h, w) of the level (``level_sizes``).
-    Returns float64 (h, w[, C]): each level texel's area-weighted mean over its footprint
-    (module doc, "Level sizes and footprints"). Exact for constants (weights sum to 1).
-    """
-    h, w = size
-    rows = _reduce_axis(values, 0, h)
-    return _reduce_axis(rows, 1, w)
+    """``footprint_means`` for one level: float64 (h, w[, C])."""
+    return footprint_means(values, [size])[0]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -266,9 +282,11 @@ def _specular(normal, roughness, pairs: _Pairs) -> np.ndarray:
     lead = normal.shape[:-1]
     flat = normal.reshape(-1, 3)
     r = np.broadcast_to(np.asarray(roughness, np.float32), lead).reshape(-1, 1)
-    out = np.empty((flat.shape[0], pairs.light.shape[0]), np.float32)
-    for start in range(0, flat.shape[0], _CHUNK):
-        part = slice(start, start + _CHUNK)
+    k = pairs.light.shape[0]
+    out = np.empty((flat.shape[0], k), np.float32)
+    chunk = max(256, _CHUNK * 72 // max(k, 1))  # about the fit's (N, K) block size
+    for start in range(0, flat.shape[0], chunk):
+        part = slice(start, start + chunk)
         out[part] = _lobe(*_cosines(flat[part], pairs), r[part])
     return out.reshape(lead + (pairs.light.shape[0],))
 
@@ -351,17 +369,17 @@ class Level:
 def footprint_levels(normal: np.ndarray, roughness: np.ndarray) -> list[Level]:
     """Every level's renormalised mean normal and footprint facts, roughness = the mean base
     roughness (the ``renormalize`` rule). normal (H, W, 3) unit float32, roughness (H, W)."""
-    levels = []
-    for size in level_sizes(*roughness.shape):
-        if size == roughness.shape:
-            ones = np.ones(size, np.float32)
-            levels.append(Level(normal.copy(), roughness.copy(), ones, roughness.copy(),
-                                roughness * roughness))
-            continue
-        mean = footprint_mean(normal, size)
+    sizes = level_sizes(*roughness.shape)
+    ones = np.ones(sizes[0], np.float32)
+    levels = [Level(normal.copy(), roughness.copy(), ones, roughness.copy(),
+                    roughness * roughness)]
+    stacked = np.concatenate([normal, roughness[..., None], (roughness * roughness)[..., None]],
+                             axis=2)
+    for size, means in zip(sizes[1:], footprint_means(stacked, sizes[1:])):
+        mean = means[..., :3]
         length = np.linalg.norm(mean, axis=-1)
-        mean_r = footprint_mean(roughness, size).astype(np.float32)
-        mean_a = footprint_mean(roughness * roughness, size).astype(np.float32)
+        mean_r = means[..., 3].astype(np.float32)
+        mean_a = means[..., 4].astype(np.float32)
         levels.append(Level(_normalize(mean.astype(np.float32)), mean_r.copy(),
                             np.minimum(length, 1.0).astype(np.float32), mean_r, mean_a))
     return levels
@@ -397,7 +415,7 @@ def anchor_roughness(rule: str, level: Level) -> np.ndarray:
 
 
 def ground_truth(normal: np.ndarray, roughness: np.ndarray, sizes, lights=None, views=None,
-                 *, pair_block: int = 4) -> list[np.ndarray]:
+                 *, pair_block: int = 8) -> list[np.ndarray]:
     """The truth of each level in ``sizes``: (h, w, K) float32 footprint means of the base
     texels' ``ggx_specular`` (their own normal and base roughness). Works through the pairs
     ``pair_block`` at a time, so memory stays at about H·W·pair_block·8 bytes."""
@@ -407,8 +425,8 @@ def ground_truth(normal: np.ndarray, roughness: np.ndarray, sizes, lights=None, 
     for first in range(0, k, pair_block):
         block = slice(first, first + pair_block)
         spec = _specular(normal, roughness, pairs.subset(block))
-        for truth, size in zip(truths, sizes):
-            truth[..., block] = footprint_mean(spec, size)
+        for truth, mean in zip(truths, footprint_means(spec, sizes)):
+            truth[..., block] = mean
         del spec
     return truths
 
@@ -467,6 +485,9 @@ def _fit_r(cos, truth, start, grid, iterations):
 
 NORMAL_STEPS = (0.24, 0.12, 0.06, 0.03)
 """Compass-search step lengths of the normal fit (tangent-plane offsets, ≈ radians of tilt)."""
+NORMAL_STEPS_LEVEL1 = (0.06, 0.03)
+"""Level 1's shorter search: a 2 × 2 footprint's best lobe sits close to its mean normal, and
+level 1 holds three quarters of a chain's texels (measured: the long search gains < 1 % there)."""
 
 _TILTS = tuple(np.array(v, np.float32) for v in ((1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0)))
 
@@ -480,17 +501,16 @@ def _fit_block(n, t, start, pairs, fit_normal, grid, iterations, normal_steps):
     for step in normal_steps:
         for tilt in _TILTS:
             cand = _normalize(n + np.float32(step) * tilt)
-            ok = cand[:, 2:3] > 0.05
-            lo = np.maximum(r - 0.06, MIN_ROUGHNESS)
-            hi = np.minimum(r + 0.06, 1.0)
-            r_c, f_c = _golden(_cosines(cand, pairs), t, lo, hi, 4)
-            better = ok & (f_c < f)
+            # Each tilt with its own roughness (a tilt tested at the old roughness is often
+            # refused, or taken too far: measured worse on held-out pairs).
+            r_c, f_c = _golden(_cosines(cand, pairs), t, np.maximum(r - 0.06, MIN_ROUGHNESS),
+                               np.minimum(r + 0.06, 1.0), 3)
+            better = (cand[:, 2:3] > 0.05) & (f_c < f)
             n = np.where(better, cand, n)
             r = np.where(better, r_c, r)
             f = np.where(better, f_c, f)
-    lo = np.maximum(r - 0.02, MIN_ROUGHNESS)
-    hi = np.minimum(r + 0.02, 1.0)
-    r_c, f_c = _golden(_cosines(n, pairs), t, lo, hi, 5)
+    r_c, f_c = _golden(_cosines(n, pairs), t, np.maximum(r - 0.02, MIN_ROUGHNESS),
+                       np.minimum(r + 0.02, 1.0), 4)
     return n, np.where(f_c < f, r_c, r)[:, 0]
 
 
@@ -587,7 +607,8 @@ def build_chain(normal: np.ndarray, roughness=0.5, *, rule: str = "surfmaps", li
         if rule == "surfmaps":
             start = anchor_roughness("filament_source", level)
             n, r = fit_lobes(level.normal, truths[i], start, lights, views,
-                             fit_normal=fit_normal)
+                             fit_normal=fit_normal,
+                             normal_steps=NORMAL_STEPS_LEVEL1 if i == 0 else NORMAL_STEPS)
         else:
             r = anchor_roughness(rule, level)
         out.append(Level(n, r, level.mean_length, level.mean_roughness, level.mean_alpha))

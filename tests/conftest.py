@@ -90,7 +90,7 @@ def sample_heights():
 #: Words of a skip reason that name an OpenGL context / an external tool.
 GL_REASON_WORDS = ("opengl",)
 PEER_REASON_WORDS = ("gltf-validator", "osgconv", "osgautocapture", "xvfb", "glslang",
-                     "mikktspace", "nvcompress", "node")
+                     "mikktspace", "nvcompress", "node", "basisu")
 #: Fixtures that create an OpenGL context.
 GL_FIXTURES = ("ctx", "walls_gate_rows")
 #: What SURFMAPS_GL_BACKEND is set to when a run deselects the gl tests: a moderngl backend
