@@ -70,7 +70,7 @@ F0 = 0.04
 RULES = ("surfmaps", "renormalize", "filament_source", "filament_released", "hdrp", "godot")
 ANCHOR_RULES = RULES[1:]
 
-_CHUNK = 2048  # texels per vectorised block: (N, K) temporaries of ~0.6 MB stay in cache (3-4x
+_CHUNK = 1536  # texels per vectorised block: (N, K) temporaries of ~0.6 MB stay in cache (3-4x
 # faster than 64 Ki-texel blocks, measured)
 
 
@@ -162,13 +162,16 @@ def light_view_pairs() -> tuple[np.ndarray, np.ndarray]:
 
 
 def fit_pairs() -> tuple[np.ndarray, np.ndarray]:
-    """The denser pair set the ``surfmaps`` rule fits against: (lights (72, 3), views (72, 3)).
+    """The pair set the ``surfmaps`` rule fits against: (lights (104, 3), views (104, 3)).
 
-    Views at elevations 80°, 60°, 40° and 20°, six azimuths each (60° apart, each ring turned
-    15°); per view three lights: the mirror direction and two flanks (12° higher and 20°
-    around one way, 12° lower and 20° around the other). Fitting a lobe to 72 pairs rather than
-    to the 24 it is scored on keeps the fit from tuning itself to the scoring set: on pairs
-    neither set contains it scores as well as on the 24 (docs/mips.md, "Held-out pairs").
+    72 structured pairs: views at elevations 80°, 60°, 40° and 20°, six azimuths each (60°
+    apart, each ring turned 15°), each with three lights: the mirror direction and two flanks
+    (12° higher and 20° around one way, 12° lower and 20° around the other). Then 32 random
+    pairs drawn like ``held_out_pairs`` but from another seed (7). Fitting to more, and more
+    varied, pairs than the 24 a level is scored on keeps the fit from tuning itself to the
+    scoring set: measured on pairs neither set holds, the 72 structured pairs alone left one
+    level of one map 1.4x worse than the best anchor, the 104 none (docs/mips.md, "Held-out
+    pairs").
     """
     lights, views = [], []
     for ring, elevation in enumerate((80.0, 60.0, 40.0, 20.0)):
@@ -180,7 +183,30 @@ def fit_pairs() -> tuple[np.ndarray, np.ndarray]:
                            (max(elevation - 12.0, 5.0), azimuth + 160.0)):
                 views.append(view)
                 lights.append(_direction(le, la))
-    return np.array(lights), np.array(views)
+    extra_lights, extra_views = held_out_pairs(32, seed=7)
+    return (np.concatenate([np.array(lights), extra_lights]),
+            np.concatenate([np.array(views), extra_views]))
+
+
+def held_out_pairs(count: int = 48, seed: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs neither ``light_view_pairs`` nor ``fit_pairs`` contains, for checking that a fit
+    did not tune itself to its pairs: (lights (count, 3), views (count, 3)) float64 unit.
+
+    Views uniform in cos(elevation) ∈ [0.2, 1] (elevations 11.5° to 90°) and azimuth; each
+    light the view's mirror direction plus a Gaussian offset of σ = 0.25 per component
+    (reflected into the upper hemisphere, lifted by 0.1, renormalised), so the pairs sample
+    highlights and their flanks at random. numpy's default_rng(seed): the same pairs on every
+    machine.
+    """
+    rng = np.random.default_rng(seed)
+    z = rng.uniform(0.2, 1.0, count)
+    azimuth = rng.uniform(0.0, 2.0 * np.pi, count)
+    s = np.sqrt(1.0 - z * z)
+    views = np.stack([s * np.cos(azimuth), s * np.sin(azimuth), z], 1)
+    lights = views * np.array([-1.0, -1.0, 1.0]) + rng.normal(0.0, 0.25, (count, 3))
+    lights[:, 2] = np.abs(lights[:, 2]) + 0.1
+    lights /= np.linalg.norm(lights, axis=1, keepdims=True)
+    return lights, views
 
 
 def _direction(elevation_deg: float, azimuth_deg: float) -> np.ndarray:
@@ -284,7 +310,7 @@ def _specular(normal, roughness, pairs: _Pairs) -> np.ndarray:
     r = np.broadcast_to(np.asarray(roughness, np.float32), lead).reshape(-1, 1)
     k = pairs.light.shape[0]
     out = np.empty((flat.shape[0], k), np.float32)
-    chunk = max(256, _CHUNK * 72 // max(k, 1))  # about the fit's (N, K) block size
+    chunk = max(256, _CHUNK * 104 // max(k, 1))  # about the fit's (N, K) block size
     for start in range(0, flat.shape[0], chunk):
         part = slice(start, start + chunk)
         out[part] = _lobe(*_cosines(flat[part], pairs), r[part])
@@ -415,7 +441,7 @@ def anchor_roughness(rule: str, level: Level) -> np.ndarray:
 
 
 def ground_truth(normal: np.ndarray, roughness: np.ndarray, sizes, lights=None, views=None,
-                 *, pair_block: int = 8) -> list[np.ndarray]:
+                 *, pair_block: int = 4) -> list[np.ndarray]:
     """The truth of each level in ``sizes``: (h, w, K) float32 footprint means of the base
     texels' ``ggx_specular`` (their own normal and base roughness). Works through the pairs
     ``pair_block`` at a time, so memory stays at about H·W·pair_block·8 bytes."""

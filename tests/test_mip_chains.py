@@ -153,7 +153,7 @@ def test_fit_recovers_a_single_lobe():
         assert abs(float(got[0, 0]) - r) < 2e-3, (r, got)
         # Starting 2.6° off: the fit never ends worse than where it started, and a broad lobe
         # (which the pairs pin down) comes back to within the last compass step (0.03 ≈ 1.7°).
-        # A sharp one (r = 0.12, α ≈ 0.014) falls between the 72 pairs, which cannot place it
+        # A sharp one (r = 0.12, α ≈ 0.014) falls between the fit pairs, which cannot place it
         # to a degree; only "no worse" holds there.
         tilted = mc._normalize(n + np.array([0.04, -0.02, 0.0], np.float32))
         n_fit, r_fit = mc.fit_lobes(tilted, truth, None, lights, views)

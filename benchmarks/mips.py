@@ -1,0 +1,235 @@
+"""Mip-chain error per level for every rule on real normal maps, the time of `surfmaps mips`,
+and KTX2 size against PNG (docs/mips.md).
+
+    python3 benchmarks/mips.py [--size 512] [--roughness 0.3] [--time-size 4096]
+                               [--json out.json] [--svg plot.svg] [--quick]
+
+Maps: the five sample height maps turned into normals at their materials' scales
+(sample_textures/scenes/materials/*.toml), Bevy's parallax-cube normal map (348², not a power
+of two) and the Lantern's normal map (Khronos; a ``--size`` crop of its 2048²), each with a
+constant base roughness. For each map and level ≥ 1: the relative L1 error
+(``mip_chains.level_error``) of each anchor rule and of surfmaps' fitted lobes against the
+ground truth on the 24 scoring pairs (``light_view_pairs``), the same on 48 held-out pairs
+neither the scoring nor the fitting set holds (``held_out_pairs``), and the best single
+roughness per texel with the mean normal kept (exhaustive search over 128 values: the issue's
+"best lobe"). Last rows: wall time of ``surfmaps mips`` on a ``--time-size``² map (the
+cobblestones normal map tiled), with ``--rule renormalize`` in the same run as the baseline,
+and the KTX2 file sizes next to the PNGs of level 0.
+
+One Markdown table; ratios are against the best anchor of the same map and level.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+from surfmaps import io, mip_chains as mc, normals
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SAMPLES = os.path.join(REPO, "sample_textures")
+# ../shared/peer-data beside the checkout (CONTRIBUTING.md); from a worktree one level deeper.
+PEER = next((p for p in (os.path.join(os.path.dirname(REPO), "shared", "peer-data"),
+                         os.path.join(os.path.dirname(os.path.dirname(REPO)), "shared",
+                                      "peer-data")) if os.path.isdir(p)),
+            os.path.join(os.path.dirname(REPO), "shared", "peer-data"))
+BEVY = os.path.join(PEER, "bevy", "parallax_cube", "cube_normal.png")
+LANTERN = os.path.join(PEER, "khronos", "Lantern", "Lantern_normal.png")
+MAPS = ("bricks", "cobblestones", "rock", "wood_planks", "bump_chart")
+
+
+def _scale(name: str) -> float:
+    text = open(os.path.join(SAMPLES, "scenes", "materials", f"{name}.toml")).read()
+    match = re.search(r"^scale\s*=\s*([0-9.]+)", text, re.M)
+    if match:
+        return float(match.group(1))
+    depth = float(re.search(r"^depth\s*=\s*([0-9.]+)", text, re.M).group(1))
+    size = float(re.search(r"^texture_size\s*=\s*([0-9.]+)", text, re.M).group(1))
+    return depth / size
+
+
+def sample_normal(name: str, size: int) -> np.ndarray:
+    height, _ = io.read_height(os.path.join(SAMPLES, f"{name}_height.png"))
+    normal = normals.from_height(height, normals.NormalOptions(scale=_scale(name)))
+    return normal[:size, :size]
+
+
+def maps(size: int, quick: bool) -> dict:
+    out = {name: sample_normal(name, size) for name in (MAPS[:2] if quick else MAPS)}
+    if os.path.isfile(BEVY):
+        out["bevy_cube"] = mc.unit_normals(io.read_image(BEVY).pixels, encoded=True)
+    if os.path.isfile(LANTERN) and not quick:
+        pixels = io.read_image(LANTERN).pixels
+        h, w = pixels.shape[:2]
+        top, left = (h - size) // 2, (w - size) // 2
+        out["lantern"] = mc.unit_normals(pixels[top:top + size, left:left + size],
+                                         encoded=True)
+    return out
+
+
+def measure_map(normal: np.ndarray, roughness: float) -> list[dict]:
+    """Per level ≥ 1: every rule's error on the scoring and the held-out pairs, the best
+    mean-normal roughness, and the seconds the surfmaps chain took."""
+    base = mc.roughness_map(roughness, normal.shape[:2])
+    levels = mc.footprint_levels(normal, base)
+    sizes = [lv.size for lv in levels[1:]]
+    start = time.perf_counter()
+    chain = mc.build_chain(normal, base, rule="surfmaps", levels=levels)
+    fit_seconds = time.perf_counter() - start
+    held = mc.held_out_pairs()
+    truths = mc.ground_truth(normal, base, sizes)
+    held_truths = mc.ground_truth(normal, base, sizes, *held)
+    rows = []
+    for i, (level, truth, held_truth) in enumerate(zip(levels[1:], truths, held_truths), 1):
+        row = {"level": i, "size": level.size, "score": {}, "held": {}}
+        for rule in mc.ANCHOR_RULES:
+            r = mc.anchor_roughness(rule, level)
+            row["score"][rule] = mc.level_error(level.normal, r, truth)
+            row["held"][rule] = mc.level_error(level.normal, r, held_truth, *held)
+        ours = chain.levels[i]
+        row["score"]["surfmaps"] = mc.level_error(ours.normal, ours.roughness, truth)
+        row["held"]["surfmaps"] = mc.level_error(ours.normal, ours.roughness, held_truth, *held)
+        best_r = mc.best_lobe_roughness(level.normal, truth, samples=128)
+        row["best_lobe"] = mc.level_error(level.normal, best_r, truth)
+        rows.append(row)
+    rows[0]["fit_seconds"] = fit_seconds
+    return rows
+
+
+def time_cli(size: int, folder: str) -> dict:
+    """Wall seconds of `surfmaps mips` on a size² tiled map for the surfmaps rule and the
+    renormalise-only baseline, and the file sizes."""
+    tile = sample_normal("cobblestones", 512)
+    reps = -(-size // 512)
+    big = np.tile(tile, (reps, reps, 1))[:size, :size]
+    png8 = os.path.join(folder, "big8.png")
+    png16 = os.path.join(folder, "big16.png")
+    io.write_image(png8, normals.encode(big, 8), bits=8)
+    io.write_image(png16, normals.encode(big, 16), bits=16)
+    out = {"size": size, "png8_bytes": os.path.getsize(png8),
+           "png16_bytes": os.path.getsize(png16)}
+    for rule in ("renormalize", "surfmaps"):
+        target = os.path.join(folder, f"{rule}.ktx2")
+        start = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "surfmaps.cli.main", "mips", png8, "-o", target,
+                        "--rule", rule, "--roughness", "0.3", "-q"], check=True)
+        out[f"{rule}_seconds"] = time.perf_counter() - start
+        out[f"{rule}_ktx2_bytes"] = os.path.getsize(target)
+        out[f"{rule}_roughness_ktx2_bytes"] = os.path.getsize(target.replace(".ktx2",
+                                                                            "_roughness.ktx2"))
+    return out
+
+
+def _svg(results: dict, path: str) -> None:
+    """Median (over maps) scoring error per level for each rule, log scale, as SVG."""
+    rules = list(mc.ANCHOR_RULES) + ["surfmaps"]
+    depth = max(len(rows) for rows in results.values())
+    med = {rule: [statistics.median(rows[i]["score"][rule] for rows in results.values()
+                                    if len(rows) > i) for i in range(depth)] for rule in rules}
+    width, height, pad = 640, 360, 50
+    lo, hi = np.log10(min(min(v) for v in med.values()) * 0.8), np.log10(
+        max(max(v) for v in med.values()) * 1.2)
+    x = lambda i: pad + (width - 2 * pad) * i / max(depth - 1, 1)
+    y = lambda e: height - pad - (height - 2 * pad) * (np.log10(e) - lo) / (hi - lo)
+    colours = ["#888", "#d62728", "#ff7f0e", "#9467bd", "#2ca02c", "#1f77b4"]
+    parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
+             'font-family="sans-serif" font-size="11">',
+             f'<rect width="{width}" height="{height}" fill="white"/>',
+             f'<text x="{pad}" y="20">median relative L1 error per level (log scale), '
+             f'{len(results)} maps</text>']
+    for i in range(depth):
+        parts.append(f'<text x="{x(i) - 4:.0f}" y="{height - pad + 16}">{i + 1}</text>')
+    for e in (0.01, 0.03, 0.1, 0.3, 1.0):
+        if lo <= np.log10(e) <= hi:
+            parts.append(f'<line x1="{pad}" x2="{width - pad}" y1="{y(e):.1f}" y2="{y(e):.1f}" '
+                         'stroke="#eee"/>')
+            parts.append(f'<text x="8" y="{y(e) + 4:.1f}">{e:g}</text>')
+    for k, rule in enumerate(rules):
+        points = " ".join(f"{x(i):.1f},{y(v):.1f}" for i, v in enumerate(med[rule]))
+        parts.append(f'<polyline points="{points}" fill="none" stroke="{colours[k]}" '
+                     f'stroke-width="{3 if rule == "surfmaps" else 1.5}"/>')
+        parts.append(f'<text x="{width - pad + 4 - 120}" y="{40 + 14 * k}" '
+                     f'fill="{colours[k]}">{rule}</text>')
+    parts.append(f'<text x="{width / 2 - 20:.0f}" y="{height - 8}">level</text></svg>')
+    with open(path, "w") as handle:
+        handle.write("\n".join(parts))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--size", type=int, default=512, help="crop of each map (texels)")
+    parser.add_argument("--roughness", type=float, default=0.3)
+    parser.add_argument("--time-size", type=int, default=4096)
+    parser.add_argument("--json", help="write every number here")
+    parser.add_argument("--svg", help="write the error-per-level plot here")
+    parser.add_argument("--quick", action="store_true", help="three maps, 1024² timing")
+    args = parser.parse_args()
+    if args.quick:
+        args.time_size = min(args.time_size, 1024)
+    results = {name: measure_map(normal, args.roughness)
+               for name, normal in maps(args.size, args.quick).items()}
+    with tempfile.TemporaryDirectory() as folder:
+        timing = time_cli(args.time_size, folder)
+    rules = list(mc.ANCHOR_RULES)
+    head = ["map", "level", "size"] + rules + ["best anchor", "surfmaps", "anchor/surfmaps",
+                                              "best lobe (r only)", "held-out: best anchor",
+                                              "held-out: surfmaps", "held-out ratio"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    ratios, held_ratios, wins, total, lobe_ok = [], [], 0, 0, 0
+    for name, rows in results.items():
+        for row in rows:
+            best = min(row["score"][r] for r in rules)
+            held_best = min(row["held"][r] for r in rules)
+            ours, held_ours = row["score"]["surfmaps"], row["held"]["surfmaps"]
+            ratios.append(best / max(ours, 1e-12))
+            held_ratios.append(held_best / max(held_ours, 1e-12))
+            total += 1
+            wins += ours < best and held_ours < held_best
+            lobe_ok += ours <= 1.15 * row["best_lobe"]
+            h, w = row["size"]
+            lines.append("| " + " | ".join(
+                [name, str(row["level"]), f"{w}x{h}"] + [f"{row['score'][r]:.3f}" for r in rules]
+                + [f"{best:.3f}", f"**{ours:.3f}**", f"{best / max(ours, 1e-12):.2f}x",
+                   f"{row['best_lobe']:.3f}", f"{held_best:.3f}", f"{held_ours:.3f}",
+                   f"{held_best / max(held_ours, 1e-12):.2f}x"]) + " |")
+    blank = [""] * (len(head) - 3)
+    lines.append("| **all** | median | | " + " | ".join(
+        [""] * len(rules) + ["", "", f"**{statistics.median(ratios):.2f}x**", "", "", "",
+                             f"**{statistics.median(held_ratios):.2f}x**"]) + " |")
+    lines.append(f"| **all** | below every anchor (both pair sets) | {wins}/{total} | "
+                 + " | ".join(blank) + " |")
+    lines.append(f"| **all** | within 15 % of best r-only lobe | {lobe_ok}/{total} | "
+                 + " | ".join(blank) + " |")
+    t = timing
+    lines.append(f"| time {t['size']}² | renormalize (baseline) | {t['renormalize_seconds']:.1f} s"
+                 " | " + " | ".join(blank) + " |")
+    lines.append(f"| time {t['size']}² | surfmaps | {t['surfmaps_seconds']:.1f} s "
+                 f"({t['surfmaps_seconds'] / t['renormalize_seconds']:.1f}x) | "
+                 + " | ".join(blank) + " |")
+    lines.append(f"| size {t['size']}² | normal KTX2 / PNG 8-bit / PNG 16-bit | "
+                 f"{t['surfmaps_ktx2_bytes'] / 1e6:.2f} / {t['png8_bytes'] / 1e6:.2f} / "
+                 f"{t['png16_bytes'] / 1e6:.2f} MB | " + " | ".join(blank) + " |")
+    lines.append(f"| size {t['size']}² | roughness KTX2 (surfmaps / renormalize) | "
+                 f"{t['surfmaps_roughness_ktx2_bytes'] / 1e6:.2f} / "
+                 f"{t['renormalize_roughness_ktx2_bytes'] / 1e6:.2f} MB | "
+                 + " | ".join(blank) + " |")
+    print("\n".join(lines))
+    if args.json:
+        with open(args.json, "w") as handle:
+            json.dump({"maps": results, "timing": timing, "roughness": args.roughness,
+                       "size": args.size}, handle, indent=1)
+    if args.svg:
+        _svg(results, args.svg)
+
+
+if __name__ == "__main__":
+    main()
