@@ -518,23 +518,38 @@ level 1 holds three quarters of a chain's texels (measured: the long search gain
 _TILTS = tuple(np.array(v, np.float32) for v in ((1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0)))
 
 
+def _halves(cos, truth, roughness):
+    """The L1 objective split over the even and the odd pairs: (N, 2)."""
+    s = _lobe(*cos, roughness)
+    s -= truth
+    np.abs(s, out=s)
+    return np.stack([np.sum(s[:, 0::2], axis=1), np.sum(s[:, 1::2], axis=1)], axis=1)
+
+
 def _fit_block(n, t, start, pairs, fit_normal, grid, iterations, normal_steps):
     """``fit_lobes`` on one block of texels: n (N, 3), t (N, K), start (N, 1) or None."""
     cos = _cosines(n, pairs)
     r, f = _fit_r(cos, t, start, grid, iterations)
     if not fit_normal:
         return n, r[:, 0]
+    halves = _halves(cos, t, r)
     for step in normal_steps:
         for tilt in _TILTS:
             cand = _normalize(n + np.float32(step) * tilt)
+            cos_c = _cosines(cand, pairs)
             # Each tilt with its own roughness (a tilt tested at the old roughness is often
             # refused, or taken too far: measured worse on held-out pairs).
-            r_c, f_c = _golden(_cosines(cand, pairs), t, np.maximum(r - 0.06, MIN_ROUGHNESS),
+            r_c, f_c = _golden(cos_c, t, np.maximum(r - 0.06, MIN_ROUGHNESS),
                                np.minimum(r + 0.06, 1.0), 3)
-            better = (cand[:, 2:3] > 0.05) & (f_c < f)
+            # Kept only where it helps the even and the odd pairs alike: a tilt that buys its
+            # gain from half of the pairs is tuning itself to them (held-out pairs got worse).
+            h_c = _halves(cos_c, t, r_c)
+            better = ((cand[:, 2:3] > 0.05) & (f_c < f)
+                      & np.all(h_c <= halves, axis=1, keepdims=True))
             n = np.where(better, cand, n)
             r = np.where(better, r_c, r)
             f = np.where(better, f_c, f)
+            halves = np.where(better, h_c, halves)
     r_c, f_c = _golden(_cosines(n, pairs), t, np.maximum(r - 0.02, MIN_ROUGHNESS),
                        np.minimum(r + 0.02, 1.0), 4)
     return n, np.where(f_c < f, r_c, r)[:, 0]
@@ -632,8 +647,11 @@ def build_chain(normal: np.ndarray, roughness=0.5, *, rule: str = "surfmaps", li
         n = level.normal
         if rule == "surfmaps":
             start = anchor_roughness("filament_source", level)
+            # Level 1 (three quarters of the texels): a coarse roughness grid and a short
+            # normal search; the small levels can afford a fine grid (the L1 objective can
+            # have a second dip a coarse grid steps over).
             n, r = fit_lobes(level.normal, truths[i], start, lights, views,
-                             fit_normal=fit_normal,
+                             fit_normal=fit_normal, grid=8 if i == 0 else 32,
                              normal_steps=NORMAL_STEPS_LEVEL1 if i == 0 else NORMAL_STEPS)
         else:
             r = anchor_roughness(rule, level)

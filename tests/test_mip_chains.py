@@ -152,7 +152,7 @@ def test_fit_recovers_a_single_lobe():
         got = mc.fit_roughness(n, truth, None, lights, views)
         assert abs(float(got[0, 0]) - r) < 2e-3, (r, got)
         # Starting 2.6° off: the fit never ends worse than where it started, and a broad lobe
-        # (which the pairs pin down) comes back to within the last compass step (0.03 ≈ 1.7°).
+        # (which the pairs pin down) comes back to within the last compass step (0.03 rad ≈ 1.72°).
         # A sharp one (r = 0.12, α ≈ 0.014) falls between the fit pairs, which cannot place it
         # to a degree; only "no worse" holds there.
         tilted = mc._normalize(n + np.array([0.04, -0.02, 0.0], np.float32))
@@ -162,7 +162,7 @@ def test_fit_recovers_a_single_lobe():
                 <= mc.level_error(tilted, r_start, truth, lights, views))
         if r >= 0.5:
             angle = math.degrees(math.acos(min(1.0, float(np.sum(n_fit * n)))))
-            assert angle < 1.5 and abs(float(r_fit[0, 0]) - r) < 0.02, (r, angle, r_fit)
+            assert angle < 1.8 and abs(float(r_fit[0, 0]) - r) < 0.02, (r, angle, r_fit)
 
 
 def test_two_normal_checker_fit_is_no_worse_than_any_anchor():
