@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from surfmaps import io
+from surfmaps import io, outputs
 from surfmaps._io_atomic import atomic_path
 from surfmaps.errors import ImageFormatError, ImageReadError, ImageWriteError, SurfmapsError
 
@@ -325,3 +325,126 @@ def transcode(data: bytes, level: int, target: str = "rgba8", *, name: str = "KT
     if target == "rgba8":
         return raw.reshape(image.height, image.width, 4)
     return raw.tobytes()
+
+
+def decode_bc5(blocks: bytes, width: int, height: int) -> np.ndarray:
+    """Decode BC5 (two BC4 channels, red then green) blocks to (height, width, 2) uint8.
+
+    Each 8-byte BC4 block: endpoints e0, e1, then sixteen 3-bit indices (little-endian, row
+    by row). e0 > e1: eight values, e0, e1 and six interpolations ((7 − i)·e0 + i·e1) / 7;
+    else six interpolations, 0 and 255 (Direct3D BC4 UNORM, rounded to nearest here, as most
+    decoders do)."""
+    columns, rows = -(-width // 4), -(-height // 4)
+    raw = np.frombuffer(blocks, np.uint8)[:rows * columns * 16].reshape(rows, columns, 2, 8)
+    e0 = raw[..., 0].astype(np.int32)
+    e1 = raw[..., 1].astype(np.int32)
+    bits = np.zeros(raw.shape[:3], np.uint64)
+    for k in range(6):
+        bits |= raw[..., 2 + k].astype(np.uint64) << np.uint64(8 * k)
+    index = ((bits[..., None] >> (np.arange(16, dtype=np.uint64) * np.uint64(3)))
+             & np.uint64(7)).astype(np.int32)  # (rows, cols, 2, 16)
+    i = np.arange(8)
+    eight = np.where(i == 0, e0[..., None], np.where(
+        i == 1, e1[..., None], ((8 - i) * e0[..., None] + (i - 1) * e1[..., None] + 3) // 7))
+    six = np.where(i == 0, e0[..., None], np.where(i == 1, e1[..., None], np.where(
+        i < 6, ((6 - i) * e0[..., None] + (i - 1) * e1[..., None] + 2) // 5,
+        np.where(i == 6, 0, 255))))
+    palette = np.where((e0 > e1)[..., None], eight, six)  # (rows, cols, 2, 8)
+    values = np.take_along_axis(palette, index, axis=3)  # (rows, cols, 2, 16)
+    image = values.reshape(rows, columns, 2, 4, 4).transpose(0, 3, 1, 4, 2)
+    return image.reshape(rows * 4, columns * 4, 2)[:height, :width].astype(np.uint8)
+
+
+def describe(path: str | os.PathLike, *, normal_map: bool | None = None) -> dict:
+    """What a KTX2 file holds and what a GPU will see of it (``surfmaps info FILE.ktx2``).
+
+    Returns a dict: size, codec, transfer ("linear"/"sRGB"), channels, supercompression, the
+    key/value data, per level its size and bytes, and — when opengl-basisu is installed — per
+    level the unit-length error of the RGBA8 transcode read as a normal (mean |1 − |2c − 1||)
+    and the angle between the RGBA8 and the BC5 transcodes' normals (p95 and max, degrees;
+    z rebuilt from x, y as a BC5 reader must). ``warnings`` lists the known faults: sRGB
+    transfer on what looks like a normal map, levels missing below the full chain, a base size
+    not a multiple of 4, and RGB UASTC whose BC5 transcode loses green (BC5 takes red and
+    alpha: green comes out 1 everywhere). normal_map: force (True/False) the "is it a normal
+    map" guess, which otherwise is "the RGBA8 level 0 decodes to near-unit vectors".
+    """
+    path = os.fspath(path)
+    with open(path, "rb") if os.path.isfile(path) else _missing(path) as handle:
+        data = handle.read()
+    header = parse_header(data, name=path)
+    full = max(header.width, header.height).bit_length()
+    out = {"path": path, "width": header.width, "height": header.height,
+           "codec": header.codec, "transfer": {TRANSFER_LINEAR: "linear",
+                                               TRANSFER_SRGB: "sRGB"}.get(header.transfer,
+                                                                         str(header.transfer)),
+           "channels": header.channels,
+           "supercompression": {0: "none", 1: "BasisLZ", 2: "zstd", 3: "zlib"}.get(
+               header.supercompression, str(header.supercompression)),
+           "key_values": header.key_values, "levels": [], "warnings": []}
+    for i, entry in enumerate(header.levels):
+        w, h = header.level_size(i)
+        out["levels"].append({"level": i, "width": w, "height": h, "bytes": entry.length})
+    if len(header.levels) < full:
+        out["warnings"].append(f"{len(header.levels)} of {full} levels: a viewer makes the "
+                               "missing ones itself (by plain averaging)")
+    if header.width % 4 or header.height % 4:
+        out["warnings"].append("base size not a multiple of 4 (KHR_texture_basisu needs it)")
+    try:
+        import opengl_basisu  # noqa: F401 (only to know whether transcoding is possible)
+    except ImportError:
+        out["transcoder"] = None
+        return out
+    out["transcoder"] = "opengl-basisu"
+    looks_normal = normal_map
+    for i, level in enumerate(out["levels"]):
+        rgba = transcode(data, i, "rgba8", name=path).astype(np.float32) / 255.0
+        vec = rgba[..., :3] * 2.0 - 1.0
+        length = np.linalg.norm(vec, axis=-1)
+        level["unit_length_error"] = float(np.mean(np.abs(1.0 - length)))
+        if looks_normal is None and i == 0:
+            looks_normal = bool(level["unit_length_error"] < 0.05 and np.mean(vec[..., 2]) > 0.3)
+        if header.codec == "UASTC":
+            bc5 = decode_bc5(transcode(data, i, "bc5", name=path), level["width"],
+                             level["height"]).astype(np.float32) / 255.0
+            xy = bc5 * 2.0 - 1.0
+            z = np.sqrt(np.clip(1.0 - np.sum(xy * xy, axis=-1), 0.0, 1.0))
+            from_bc5 = np.concatenate([xy, z[..., None]], axis=-1)
+            from_rgba = vec / np.maximum(length[..., None], 1e-6)
+            cos = np.clip(np.sum(from_bc5 / np.maximum(np.linalg.norm(
+                from_bc5, axis=-1, keepdims=True), 1e-6) * from_rgba, axis=-1), -1.0, 1.0)
+            angle = np.degrees(np.arccos(cos))
+            level["bc5_vs_rgba8_deg"] = {"p95": float(np.percentile(angle, 95)),
+                                         "max": float(angle.max())}
+            level["bc5_green_mean"] = float(bc5[..., 1].mean())
+    out["normal_map"] = looks_normal
+    if looks_normal and header.transfer == TRANSFER_SRGB:
+        out["warnings"].append("sRGB transfer on a normal map: the GPU will decode it as "
+                               "colour and bend every normal")
+    if looks_normal and header.codec == "UASTC" and header.channels == "RGB" and \
+            out["levels"] and out["levels"][0].get("bc5_green_mean", 0) > 0.98:
+        out["warnings"].append("RGB UASTC normal map: transcoded to BC5 its green is 1 "
+                               "everywhere (BC5 takes red and alpha); choose BC7 or RGBA8, "
+                               "or encode the map as RG (XY in RRRG)")
+    return out
+
+
+def _missing(path: str):
+    raise ImageReadError("no such file", path=path)
+
+
+def unpack_levels(path: str | os.PathLike, folder: str | os.PathLike) -> list[str]:
+    """Write every level of a KTX2 file, transcoded to RGBA8 by opengl-basisu, as an 8-bit PNG
+    ``NAME_L<i>.png`` in ``folder`` (RGB for RGB data, RGBA when the file has alpha), all or
+    none. Returns the paths written."""
+    path = os.fspath(path)
+    with open(path, "rb") if os.path.isfile(path) else _missing(path) as handle:
+        data = handle.read()
+    header = parse_header(data, name=path)
+    name = os.path.splitext(os.path.basename(path))[0]
+    keep = 4 if "A" in header.channels or header.channels == "RRRG" else 3
+    with outputs.StagedFolder(folder) as staged:
+        for i in range(len(header.levels)):
+            rgba = transcode(data, i, "rgba8", name=path)
+            io.write_image(staged.path(f"{name}_L{i}.png"), np.ascontiguousarray(rgba[..., :keep]),
+                           bits=8)
+        return staged.commit()

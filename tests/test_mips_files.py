@@ -198,3 +198,44 @@ def test_cli_gltf_in_place(tmp_path, fallback):
                               str(model), str(out)], capture_output=True, text=True, timeout=120)
         before, after = [json.loads(line)["issues"] for line in run.stdout.splitlines()]
         assert after["numErrors"] == before["numErrors"] == 0
+
+
+def test_decode_bc5_by_hand():
+    # One 4x4 block per channel. Red: e0 = 200 > e1 = 100 (eight values), every index 2:
+    # (6·200 + 1·100) / 7 = 185.7 -> 186. Green: e0 = 10 <= e1 = 250 (six values + 0, 255),
+    # texel 0 index 7 (255), texel 1 index 6 (0), the rest index 3: (3·10 + 2·250) / 5 = 106.
+    red_indices = sum(2 << (3 * t) for t in range(16))
+    red = bytes([200, 100]) + red_indices.to_bytes(6, "little")
+    green_indices = 7 | (6 << 3) | sum(3 << (3 * t) for t in range(2, 16))
+    green = bytes([10, 250]) + green_indices.to_bytes(6, "little")
+    image = ktx2.decode_bc5(red + green, 4, 4)
+    assert image.shape == (4, 4, 2)
+    assert np.all(image[..., 0] == 186)
+    assert image[0, 0, 1] == 255 and image[0, 1, 1] == 0
+    assert np.all(image.reshape(16, 2)[2:, 1] == 106)
+
+
+@needs_basisu
+def test_info_and_unpack_ktx2(tmp_path):
+    pytest.importorskip("opengl_basisu", reason="opengl-basisu transcoder")
+    chain = mip_chains.build_chain(_bumpy(8, 16), 0.4, rule="renormalize")
+    path = ktx2.encode_levels(tmp_path / "n.ktx2", [normals.encode(lv.normal, 8)
+                                                    for lv in chain.levels])
+    result = CliRunner().invoke(cli, ["info", str(path), "--json"])
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    assert report["codec"] == "UASTC" and report["transfer"] == "linear"
+    assert [lv["width"] for lv in report["levels"]] == [16, 8, 4, 2, 1]
+    assert report["normal_map"] is True
+    # The known fault, reproduced: RGB UASTC -> BC5 has green = 1 everywhere.
+    assert report["levels"][0]["bc5_green_mean"] == 1.0
+    assert any("BC5" in w for w in report["warnings"])
+    # A file with levels missing says so.
+    short = ktx2.encode_levels(tmp_path / "short.ktx2", [normals.encode(chain.levels[0].normal,
+                                                                        8)])
+    assert any("1 of 5 levels" in w for w in ktx2.describe(short)["warnings"])
+    result = CliRunner().invoke(cli, ["unpack", str(path), "-o", str(tmp_path / "u")])
+    assert result.exit_code == 0, result.output
+    assert sorted(p.name for p in (tmp_path / "u").iterdir()) == [f"n_L{i}.png" for i in range(5)]
+    level = io.read_image(tmp_path / "u" / "n_L1.png")
+    assert level.pixels.shape == (4, 8, 3)

@@ -3,7 +3,7 @@ the settings that reproduce a supplied normal map from FILE."""
 
 import click
 
-from surfmaps import info, io, normal_fit, normals
+from surfmaps import info, io, ktx2, normal_fit, normals
 from surfmaps.cli.options import INPUT_FILE, max_pixels_option
 from surfmaps.cli.output import emit, json_option, reports_errors
 
@@ -26,6 +26,10 @@ def _values(values) -> str:
 @json_option
 @reports_errors
 def command(file, normal_map, fit_filters, max_pixels, as_json):
+    if str(file).lower().endswith(".ktx2"):
+        description = ktx2.describe(file)
+        emit(description, as_json=as_json, human="\n".join(_ktx2_lines(description)))
+        return
     description = info.describe(io.read_image(file, nonfinite="keep", max_pixels=max_pixels))
     lines = [
         f"{description['path']}: {description['width']}x{description['height']}, "
@@ -69,4 +73,22 @@ def _fit_lines(normal_map, fit, edges):
         lines.append("    FILE is a depth map (white = deep): height = 1 - depth")
     if flat is not None:
         lines.append(f"    (a flat map would be {flat.mean_deg:.2f}° off on average)")
+    return lines
+
+
+def _ktx2_lines(d):
+    lines = [f"{d['path']}: KTX2 {d['width']}x{d['height']}, {d['codec']} {d['channels']}, "
+             f"{d['transfer']} transfer, {d['supercompression']} supercompression, "
+             f"{len(d['levels'])} level(s)"]
+    for level in d["levels"]:
+        text = f"  level {level['level']}: {level['width']}x{level['height']}, {level['bytes']} B"
+        if "unit_length_error" in level:
+            text += f", RGBA8 |n| error {level['unit_length_error']:.4f}"
+        if "bc5_vs_rgba8_deg" in level:
+            text += (f", BC5 vs RGBA8 p95 {level['bc5_vs_rgba8_deg']['p95']:.1f}° "
+                     f"max {level['bc5_vs_rgba8_deg']['max']:.1f}°")
+        lines.append(text)
+    if d.get("transcoder") is None:
+        lines.append("  (install opengl-basisu to see what each GPU format decodes to)")
+    lines += [f"  warning: {w}" for w in d["warnings"]]
     return lines
