@@ -129,6 +129,25 @@ def time_cli(size: int, folder: str) -> dict:
     return out
 
 
+def uastc_level0_error(normal: np.ndarray, folder: str) -> dict:
+    """p50/p95/max angle (degrees) between a map's level-0 normals and their UASTC encoding
+    read back through opengl-basisu (RGBA8), next to 8-bit quantisation alone."""
+    from surfmaps import ktx2
+
+    h, w = (normal.shape[0] // 4) * 4, (normal.shape[1] // 4) * 4
+    normal = normal[:h, :w]
+    codes = normals.encode(normal, 8)
+    path = ktx2.encode_levels(os.path.join(folder, "level0.ktx2"), [codes])
+    back = normals.decode(ktx2.transcode(open(path, "rb").read(), 0)[..., :3])
+
+    def stats(other):
+        angle = np.degrees(np.arccos(np.clip(np.sum(other * normal, -1), -1.0, 1.0)))
+        return {"p50": float(np.percentile(angle, 50)), "p95": float(np.percentile(angle, 95)),
+                "max": float(angle.max())}
+
+    return {"uastc": stats(back), "codes8": stats(normals.decode(codes))}
+
+
 def _svg(results: dict, path: str) -> None:
     """Median (over maps) scoring error per level for each rule, log scale, as SVG."""
     rules = list(mc.ANCHOR_RULES) + ["surfmaps"]
@@ -179,6 +198,8 @@ def main() -> None:
                for name, normal in maps(args.size, args.quick).items()}
     with tempfile.TemporaryDirectory() as folder:
         timing = time_cli(args.time_size, folder)
+        uastc = {name: uastc_level0_error(normal, folder)
+                 for name, normal in maps(args.size, args.quick).items()}
     rules = list(mc.ANCHOR_RULES)
     head = ["map", "level", "size"] + rules + ["best anchor", "surfmaps", "anchor/surfmaps",
                                               "best lobe (r only)", "held-out: best anchor",
@@ -222,10 +243,16 @@ def main() -> None:
                  f"{t['surfmaps_roughness_ktx2_bytes'] / 1e6:.2f} / "
                  f"{t['renormalize_roughness_ktx2_bytes'] / 1e6:.2f} MB | "
                  + " | ".join(blank) + " |")
+    for name, u in uastc.items():
+        lines.append(f"| uastc {name} | level-0 angle p50 / p95 / max (8-bit codes alone) | "
+                     f"{u['uastc']['p50']:.2f} / {u['uastc']['p95']:.2f} / {u['uastc']['max']:.1f}° "
+                     f"({u['codes8']['p50']:.2f} / {u['codes8']['p95']:.2f} / "
+                     f"{u['codes8']['max']:.2f}°) | " + " | ".join(blank) + " |")
     print("\n".join(lines))
     if args.json:
         with open(args.json, "w") as handle:
-            json.dump({"maps": results, "timing": timing, "roughness": args.roughness,
+            json.dump({"maps": results, "timing": timing, "uastc": uastc,
+                       "roughness": args.roughness,
                        "size": args.size}, handle, indent=1)
     if args.svg:
         _svg(results, args.svg)

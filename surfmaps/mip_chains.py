@@ -170,8 +170,8 @@ def fit_pairs() -> tuple[np.ndarray, np.ndarray]:
     pairs drawn like ``held_out_pairs`` but from another seed (7). Fitting to more, and more
     varied, pairs than the 24 a level is scored on keeps the fit from tuning itself to the
     scoring set: measured on pairs neither set holds, the 72 structured pairs alone left one
-    level of one map 1.4x worse than the best anchor, the 104 none (docs/mips.md, "Held-out
-    pairs").
+    level of one map 1.4x worse than the best anchor, the 104 none
+    (docs/mips.md, "Ground truth").
     """
     lights, views = [], []
     for ring, elevation in enumerate((80.0, 60.0, 40.0, 20.0)):
