@@ -251,25 +251,24 @@ def _encode_one(basisu: str, png: str, out: str, uastc_level: int) -> bytes:
         return handle.read()
 
 
-def encode_levels(path: str | os.PathLike, levels: list, *, uastc_level: int = 2,
-                  what: str = "texture") -> str:
-    """Write a KTX2 file (UASTC, linear transfer, zstd) holding exactly ``levels``.
+def encode_levels_bytes(levels: list, *, uastc_level: int = 2, what: str = "texture",
+                        name: str = "KTX2 output") -> bytes:
+    """The bytes of a KTX2 file (UASTC, linear transfer, zstd) holding exactly ``levels``.
 
-    levels: level 0 first, each (h, w, 3) uint8 codes (or float in [0, 1], quantised), sized
-    ``max(1, H >> i) × max(1, W >> i)`` down to 1 × 1 (``mip_chains.level_sizes``). Linear
-    data: basisu runs with -linear (no sRGB metrics, transfer function linear in the DFD,
-    checked after encoding). uastc_level: basisu's 0–4 (2 is its default). The file is written
-    atomically; returns its path. ImageFormatError when the base size is not a multiple of 4
-    (KHR_texture_basisu) or the chain is malformed; EncoderUnavailableError without basisu.
+    levels: level 0 first, each (h, w, 3) uint8 codes (or float in [0, 1], quantised; (h, w)
+    is repeated into gray RGB), sized ``max(1, H >> i) × max(1, W >> i)`` down to 1 × 1
+    (``mip_chains.level_sizes``). Linear data: basisu runs with -linear (no sRGB metrics,
+    transfer function linear in the DFD, checked after encoding). uastc_level: basisu's 0–4
+    (2 is its default). ImageFormatError (naming ``name``) when the base size is not a multiple
+    of 4 (KHR_texture_basisu) or the chain is malformed; EncoderUnavailableError without basisu.
     """
-    path = os.fspath(path)
     if not levels:
-        raise ImageFormatError(f"{what}: no levels to write", path=path)
+        raise ImageFormatError(f"{what}: no levels to write", path=name)
     height, width = levels[0].shape[:2]
     if width % 4 or height % 4:
         raise ImageFormatError(
             f"{what} is {width} x {height}: KTX2 for glTF (KHR_texture_basisu) needs a width "
-            "and height that are multiples of 4; resize it first", path=path)
+            "and height that are multiples of 4; resize it first", path=name)
     basisu = find_basisu()
     singles = []
     with tempfile.TemporaryDirectory(prefix="surfmaps-ktx2-") as work:
@@ -284,10 +283,16 @@ def encode_levels(path: str | os.PathLike, levels: list, *, uastc_level: int = 2
             singles.append(_encode_one(basisu, png, os.path.join(work, f"level{i}.ktx2"),
                                        uastc_level))
     data = assemble(singles, writer=f"surfmaps (basisu {BASISU_VERSION}, one level at a time)")
-    header = parse_header(data, name=path)
+    header = parse_header(data, name=name)
     if header.transfer != TRANSFER_LINEAR or header.color_model != MODEL_UASTC:
         raise ImageWriteError(f"basisu wrote transfer {header.transfer}, model "
-                              f"{header.color_model}: expected linear UASTC", path=path)
+                              f"{header.color_model}: expected linear UASTC", path=name)
+    return data
+
+
+def write_bytes(path: str | os.PathLike, data: bytes) -> str:
+    """Write ``data`` to ``path`` atomically (``_io_atomic.atomic_path``); returns the path."""
+    path = os.fspath(path)
     try:
         with atomic_path(path) as temp:
             with open(temp, "wb") as handle:
@@ -295,6 +300,14 @@ def encode_levels(path: str | os.PathLike, levels: list, *, uastc_level: int = 2
     except OSError as error:
         raise ImageWriteError(error.strerror or str(error), path=path) from None
     return path
+
+
+def encode_levels(path: str | os.PathLike, levels: list, *, uastc_level: int = 2,
+                  what: str = "texture") -> str:
+    """``encode_levels_bytes`` written to ``path`` atomically; returns the path."""
+    path = os.fspath(path)
+    return write_bytes(path, encode_levels_bytes(levels, uastc_level=uastc_level, what=what,
+                                                 name=path))
 
 
 # ---------------------------------------------------------------------------------------------

@@ -62,8 +62,9 @@ def texture_chain(texture: str, roughness="0.5", *, rule: str = "surfmaps",
     if value is None:
         rough_pixels = _read(os.fspath(roughness), max_pixels)
         try:
+            # RGB(A): the G channel (ORM / metallicRoughness); gray or gray + alpha: gray.
             base = mip_chains.roughness_map(
-                rough_pixels if rough_pixels.shape[2] > 1 else rough_pixels[..., 0],
+                rough_pixels if rough_pixels.shape[2] >= 3 else rough_pixels[..., 0],
                 normal.shape[:2])
         except InputError as error:
             raise type(error)(error.reason, path=os.fspath(roughness)) from None
@@ -103,14 +104,19 @@ def roughness_path(normal_path: str) -> str:
 
 def write_ktx2_pair(chain: TextureChain, path: str, *, uastc_level: int = 2) -> list[str]:
     """Write the normal chain to ``path`` and the roughness chain (gray RGB) beside it
-    (``roughness_path``), each a UASTC KTX2 with every level; returns both paths. The normal
-    file is written only after both encoded (each write is atomic)."""
+    (``roughness_path``), each a UASTC KTX2 with every level; returns both paths. Both are
+    encoded before either is written (each write atomic)."""
     normal_levels = [normal_codes(lv, 8) for lv in chain.levels]
     rough_levels = [np.repeat(roughness_codes(lv, 8)[..., None], 3, axis=2)
                     for lv in chain.levels]
     second = roughness_path(path)
-    ktx2.encode_levels(second, rough_levels, uastc_level=uastc_level, what="roughness map")
-    ktx2.encode_levels(path, normal_levels, uastc_level=uastc_level, what="normal map")
+    rough = ktx2.encode_levels_bytes(rough_levels, uastc_level=uastc_level,
+                                     what="roughness map", name=second)
+    normal = ktx2.encode_levels_bytes(normal_levels, uastc_level=uastc_level, what="normal map",
+                                      name=path)
+    # Both encoded before either is written: a failed encode leaves neither file.
+    ktx2.write_bytes(second, rough)
+    ktx2.write_bytes(path, normal)
     return [path, second]
 
 
@@ -179,16 +185,7 @@ def _texture_pixels(doc, texture_index: int, what: str) -> tuple[np.ndarray, int
 
 
 def _ktx2_bytes(levels: list, what: str, uastc_level: int) -> bytes:
-    import tempfile
-
-    handle, temp = tempfile.mkstemp(suffix=".ktx2")
-    os.close(handle)
-    try:
-        ktx2.encode_levels(temp, levels, uastc_level=uastc_level, what=what)
-        with open(temp, "rb") as stream:
-            return stream.read()
-    finally:
-        os.remove(temp)
+    return ktx2.encode_levels_bytes(levels, uastc_level=uastc_level, what=what)
 
 
 def _attach(doc, texture_index: int, image_index: int, fallback: bool) -> None:
