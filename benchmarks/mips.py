@@ -148,6 +148,31 @@ def uastc_level0_error(normal: np.ndarray, folder: str) -> dict:
     return {"uastc": stats(back), "codes8": stats(normals.decode(codes))}
 
 
+def strip(normal: np.ndarray, roughness: float, level: int, path: str, *, scale: int = 4) -> None:
+    """A picture of one level as a distant view sees it, under one light/view pair (view 45°
+    up, light at its mirror): truth (the footprint mean of the full-resolution highlight) |
+    renormalise-only | surfmaps, side by side, each level texel drawn as scale × scale pixels,
+    tone-mapped x / (1 + x) on a shared exposure. 8-bit PNG."""
+    base = mc.roughness_map(roughness, normal.shape[:2])
+    chain = mc.build_chain(normal, base, rule="surfmaps")
+    levels = mc.footprint_levels(normal, base)
+    lights, views = mc.light_view_pairs()
+    pick = slice(8, 9)  # the 45° ring's first view, mirror light
+    light, view = lights[pick], views[pick]
+    size = levels[level].size
+    truth = mc.ground_truth(normal, base, [size], light, view)[0][..., 0]
+    plain = mc.ggx_specular(levels[level].normal, levels[level].roughness, light, view)[..., 0]
+    ours = mc.ggx_specular(chain.levels[level].normal, chain.levels[level].roughness, light,
+                           view)[..., 0]
+    exposure = 1.0 / max(float(np.percentile(truth, 99)), 1e-6)
+    panels = []
+    for image in (truth, plain, ours):
+        mapped = (image * exposure) / (1.0 + image * exposure)
+        panels.append(np.kron(mapped, np.ones((scale, scale), np.float32)))
+        panels.append(np.ones((panels[-1].shape[0], 4), np.float32))
+    io.write_image(path, np.clip(np.concatenate(panels[:-1], axis=1), 0, 1), bits=8)
+
+
 def _svg(results: dict, path: str) -> None:
     """Median (over maps) scoring error per level for each rule, log scale, as SVG."""
     rules = list(mc.ANCHOR_RULES) + ["surfmaps"]
