@@ -119,15 +119,27 @@ def footprint_means(values: np.ndarray, sizes) -> list[np.ndarray]:
     values: (H, W) or (H, W, C), any real dtype. sizes: the (h, w) of each level wanted
     (``level_sizes``). Returns float64 (h, w[, C]) per size: each level texel's area-weighted
     mean over its footprint (module doc, "Level sizes and footprints"), exact for constants
-    (the weights sum to 1). The row integral is taken once for all sizes.
+    (the weights sum to 1). Where a level is exactly half the one before (both sizes even),
+    its means are the 2 × 2 means of that level's (the footprints nest); elsewhere they come
+    from the base map's running integrals, taken once for all sizes.
     """
-    rows_integral = _integral(values, 0)
+    rows_integral = None
     out = []
+    prev, prev_size = values, values.shape[:2]
     for h, w in sizes:
-        rows = _gather(rows_integral, values, h)  # (h, W, ...)
-        cols = np.moveaxis(rows, 1, 0)
-        means = _gather(_integral(rows, 1), cols, w)  # (w, h, ...)
-        out.append(np.moveaxis(means, 0, 1))
+        if prev_size == (2 * h, 2 * w):
+            # Exact halving: the footprint is the union of four footprints of the level
+            # above (or four base texels), so its mean is theirs; 4x cheaper than the integral.
+            shape = (h, 2, w, 2) + prev.shape[2:]
+            means = prev.reshape(shape).mean(axis=(1, 3), dtype=np.float64)
+        else:
+            if rows_integral is None:
+                rows_integral = _integral(values, 0)
+            rows = _gather(rows_integral, values, h)  # (h, W, ...)
+            cols = np.moveaxis(rows, 1, 0)
+            means = np.moveaxis(_gather(_integral(rows, 1), cols, w), 0, 1)
+        out.append(means)
+        prev, prev_size = means, (h, w)
     return out
 
 

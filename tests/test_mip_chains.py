@@ -60,6 +60,18 @@ def test_footprint_mean_matches_upsampled_block_mean(shape, size):
     np.testing.assert_allclose(mc.footprint_mean(values, size), blocks, rtol=1e-12, atol=1e-13)
 
 
+@pytest.mark.parametrize("shape", [(12, 20), (24, 9), (16, 16)])
+def test_footprint_means_of_a_whole_chain(shape):
+    # Halving levels take the 2 × 2 shortcut, odd ones the integral: both against the
+    # upsampled block means, level by level.
+    values = np.random.default_rng(8).random(shape + (3,))
+    sizes = mc.level_sizes(*shape)[1:]
+    for (h, w), got in zip(sizes, mc.footprint_means(values, sizes)):
+        big = np.repeat(np.repeat(values, h, axis=0), w, axis=1)
+        want = big.reshape(h, shape[0], w, shape[1], 3).mean(axis=(1, 3))
+        np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-13)
+
+
 def test_ggx_matches_independent_scalar_formula():
     lights, views = mc.light_view_pairs()
     assert lights.shape == (24, 3)
