@@ -251,6 +251,16 @@ def _encode_one(basisu: str, png: str, out: str, uastc_level: int) -> bytes:
         return handle.read()
 
 
+def check_size(width: int, height: int, *, what: str = "texture",
+               name: str = "KTX2 output") -> None:
+    """ImageFormatError (naming ``name``) unless width and height are multiples of 4, as
+    KHR_texture_basisu requires of a KTX2 texture's base level."""
+    if width % 4 or height % 4:
+        raise ImageFormatError(
+            f"{what} is {width} x {height}: KTX2 for glTF (KHR_texture_basisu) needs a width "
+            "and height that are multiples of 4; resize it first", path=name)
+
+
 def encode_levels_bytes(levels: list, *, uastc_level: int = 2, what: str = "texture",
                         name: str = "KTX2 output") -> bytes:
     """The bytes of a KTX2 file (UASTC, linear transfer, zstd) holding exactly ``levels``.
@@ -265,10 +275,7 @@ def encode_levels_bytes(levels: list, *, uastc_level: int = 2, what: str = "text
     if not levels:
         raise ImageFormatError(f"{what}: no levels to write", path=name)
     height, width = levels[0].shape[:2]
-    if width % 4 or height % 4:
-        raise ImageFormatError(
-            f"{what} is {width} x {height}: KTX2 for glTF (KHR_texture_basisu) needs a width "
-            "and height that are multiples of 4; resize it first", path=name)
+    check_size(width, height, what=what, name=name)
     basisu = find_basisu()
     singles = []
     with tempfile.TemporaryDirectory(prefix="surfmaps-ktx2-") as work:

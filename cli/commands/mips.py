@@ -5,7 +5,7 @@ import os
 
 import click
 
-from surfmaps import gltf_document, gltf_save, io, mip_chains, mips, resources
+from surfmaps import gltf_document, gltf_save, io, ktx2, mip_chains, mips, resources
 from surfmaps.cli.options import INPUT_FILE, OUTPUT_FILE, max_pixels_option, resource_options
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
@@ -65,6 +65,8 @@ def command(source, output, roughness, rule, no_fallback, uastc_level, root, all
             raise UsageError("output must be a .ktx2 file or a folder (ending with /)",
                              path=output)
         io.check_output(output)
+        header = io.read_header(source, max_pixels=max_pixels)  # refuse before the long fit
+        ktx2.check_size(header.width, header.height, what="normal map", name=output)
     chain = mips.texture_chain(source, roughness, rule=rule, max_pixels=max_pixels)
     if to_folder:
         written = mips.write_png_levels(chain, output)
