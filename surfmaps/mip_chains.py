@@ -632,7 +632,7 @@ class Chain:
 
 def build_chain(normal: np.ndarray, roughness=0.5, *, rule: str = "surfmaps", lights=None,
                 views=None, levels: list | None = None, truths: list | None = None,
-                fit_normal: bool = True) -> Chain:
+                fit_normal: bool = True, fast: bool = False) -> Chain:
     """Every level of the normal and roughness chains of a map, by one rule (module doc).
 
     normal: (H, W, 3) unit vectors (``unit_normals`` decodes a texture, RGB or packed RGBA).
@@ -640,7 +640,9 @@ def build_chain(normal: np.ndarray, roughness=0.5, *, rule: str = "surfmaps", li
     rule: one of RULES. lights / views: the pairs the ``surfmaps`` rule fits to (default
     ``fit_pairs``); levels / truths: precomputed ``footprint_levels`` / ``ground_truth`` with
     those pairs (to build several rules from one pass). fit_normal: whether the ``surfmaps``
-    rule also fits the normal (``fit_lobes``). Level 0 is the input itself; level i ≥ 1 holds
+    rule also fits the normal (``fit_lobes``); fast: not on level 1, which holds three
+    quarters of the texels (about 2.5x faster; level 1's error then sits between the full fit's
+    and the best anchor's, docs/mips.md, "Results"). Level 0 is the input itself; level i ≥ 1 holds
     the renormalised footprint-mean normal (anchors) or the fitted lobe (``surfmaps``) and the
     rule's roughness. Never NaN; every normal written is unit length.
     """
@@ -663,7 +665,8 @@ def build_chain(normal: np.ndarray, roughness=0.5, *, rule: str = "surfmaps", li
             # normal search; the small levels can afford a fine grid (the L1 objective can
             # have a second dip a coarse grid steps over).
             n, r = fit_lobes(level.normal, truths[i], start, lights, views,
-                             fit_normal=fit_normal, grid=8 if i == 0 else 32,
+                             fit_normal=fit_normal and not (fast and i == 0),
+                             grid=8 if i == 0 else 32,
                              normal_steps=NORMAL_STEPS_LEVEL1 if i == 0 else NORMAL_STEPS)
         else:
             r = anchor_roughness(rule, level)

@@ -44,14 +44,14 @@ def _read(path: str, max_pixels) -> np.ndarray:
     return io.read_image(path, max_pixels=max_pixels).pixels
 
 
-def texture_chain(texture: str, roughness="0.5", *, rule: str = "surfmaps",
+def texture_chain(texture: str, roughness="0.5", *, rule: str = "surfmaps", fast: bool = False,
                   max_pixels=io.DEFAULT_MAX_PIXELS) -> TextureChain:
     """Read a normal map and a roughness and build its chain.
 
     texture: a normal map file (RGB codes, or a packed RGBA map whose RGB is the normal).
     roughness: a number in [0, 1] (as text or float) or a file: one channel, or the G channel
     of an RGB(A) file (glTF metallicRoughness / ORM), the normal map's size. rule: one of
-    ``mip_chains.RULES``.
+    ``mip_chains.RULES``; fast: ``mip_chains.build_chain``'s (no normal fit on level 1).
     """
     pixels = _read(texture, max_pixels)
     if pixels.shape[2] < 3:
@@ -73,7 +73,7 @@ def texture_chain(texture: str, roughness="0.5", *, rule: str = "surfmaps",
             base = mip_chains.roughness_map(value, normal.shape[:2])
         except UsageError as error:
             raise UsageError(error.reason, path=texture) from None
-    chain = mip_chains.build_chain(normal, base, rule=rule)
+    chain = mip_chains.build_chain(normal, base, rule=rule, fast=fast)
     return TextureChain(chain, os.path.splitext(os.path.basename(texture))[0])
 
 
@@ -196,7 +196,7 @@ def _attach(doc, texture_index: int, image_index: int, fallback: bool) -> None:
         texture.pop("source", None)
 
 
-def add_ktx2_mips(doc, *, fallback: bool = True, rule: str = "surfmaps",
+def add_ktx2_mips(doc, *, fallback: bool = True, rule: str = "surfmaps", fast: bool = False,
                   uastc_level: int = 2) -> list[MaterialResult]:
     """Give every material's normal texture and metallicRoughness texture a KTX2 (UASTC)
     version holding the chains of ``rule``, through KHR_texture_basisu (module doc).
@@ -210,6 +210,7 @@ def add_ktx2_mips(doc, *, fallback: bool = True, rule: str = "surfmaps",
     is left as it was (status "skipped", with the reason). Each texture is converted once, for
     the first material that uses it (a note names the others). fallback: keep the PNG/JPEG as
     the texture's ``source``; without it the source is removed and the extension required.
+    fast: ``mip_chains.build_chain``'s (no normal fit on level 1).
     """
     results = []
     done: dict[int, int] = {}
@@ -258,7 +259,7 @@ def add_ktx2_mips(doc, *, fallback: bool = True, rule: str = "surfmaps",
             base = mip_chains.roughness_map(min(max(factor, 0.0), 1.0), (height, width))
             result.notes.append("no metallicRoughness texture: the constant roughness "
                                 f"{factor:g} is what the normal chain was fitted to")
-        chain = mip_chains.build_chain(normal, base, rule=rule)
+        chain = mip_chains.build_chain(normal, base, rule=rule, fast=fast)
         stored = []
         for level in chain.levels:
             n = level.normal.copy()

@@ -222,3 +222,18 @@ def test_inputs_texture_codes_orm_and_errors():
         mc.unit_normals(np.full((2, 2, 3), np.nan))
     with pytest.raises(UsageError):
         mc.build_chain(codes, 0.5, rule="nope")
+
+
+def test_fast_keeps_level1_mean_normal_and_is_no_worse_than_renormalize():
+    rng = np.random.default_rng(12)
+    normal = mc._normalize(rng.normal(0, 0.3, (16, 16, 3)).astype(np.float32) + [0, 0, 1])
+    fast = mc.build_chain(normal, 0.3, fast=True)
+    plain = mc.build_chain(normal, 0.3, rule="renormalize")
+    # The mean normal, renormalised once more (a few ulps).
+    np.testing.assert_allclose(fast.levels[1].normal, plain.levels[1].normal, atol=1e-7)
+    lights, views = mc.fit_pairs()
+    base = mc.roughness_map(0.3, (16, 16))
+    truth = mc.ground_truth(normal, base, [(8, 8)], lights, views)[0]
+    assert (mc.level_error(fast.levels[1].normal, fast.levels[1].roughness, truth, lights, views)
+            <= mc.level_error(plain.levels[1].normal, plain.levels[1].roughness, truth, lights,
+                              views))

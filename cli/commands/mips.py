@@ -32,6 +32,9 @@ _GLTF = (".glb", ".gltf")
               show_default=True,
               help="How lower levels get their roughness: surfmaps (fitted), or one of the "
                    "engines' rules, for comparison (docs/mips.md).")
+@click.option("--fast", is_flag=True,
+              help="Fit only the roughness (not the normal) on level 1, three quarters of the "
+                   "texels: about 2.5x faster, level 1 less exact (docs/mips.md).")
 @click.option("--no-fallback", is_flag=True,
               help="glTF: drop the PNG/JPEG source and require KHR_texture_basisu.")
 @click.option("--uastc-level", type=click.IntRange(0, 4), default=2, show_default=True,
@@ -41,8 +44,8 @@ _GLTF = (".glb", ".gltf")
 @json_option
 @quiet_option
 @reports_errors
-def command(source, output, roughness, rule, no_fallback, uastc_level, root, allow_outside_root,
-            max_pixels, as_json, quiet):
+def command(source, output, roughness, rule, fast, no_fallback, uastc_level, root,
+            allow_outside_root, max_pixels, as_json, quiet):
     silent = quiet or as_json
     ext = os.path.splitext(source)[1].lower()
     if ext in _GLTF:
@@ -50,7 +53,7 @@ def command(source, output, roughness, rule, no_fallback, uastc_level, root, all
             raise UsageError("a glTF source needs a .glb or .gltf output", path=output)
         policy = resources.policy_for(source, root, allow_outside_root)
         document = gltf_document.load(source, policy)
-        results = mips.add_ktx2_mips(document, fallback=not no_fallback, rule=rule,
+        results = mips.add_ktx2_mips(document, fallback=not no_fallback, rule=rule, fast=fast,
                                      uastc_level=uastc_level)
         written = gltf_save.save(document, output)
         for result in results:
@@ -67,7 +70,7 @@ def command(source, output, roughness, rule, no_fallback, uastc_level, root, all
         io.check_output(output)
         header = io.read_header(source, max_pixels=max_pixels)  # refuse before the long fit
         ktx2.check_size(header.width, header.height, what="normal map", name=output)
-    chain = mips.texture_chain(source, roughness, rule=rule, max_pixels=max_pixels)
+    chain = mips.texture_chain(source, roughness, rule=rule, fast=fast, max_pixels=max_pixels)
     if to_folder:
         written = mips.write_png_levels(chain, output)
     else:
