@@ -45,9 +45,12 @@ base roughness:
   normal filtering, variance ``1/(4κ)`` doubled, on the GGX alpha; no cap here).
 - ``godot``: ``r = sqrt(r̄² + min(0.75/κ, 0.16))`` (Godot's roughness-from-normal import:
   variance ``1/(4κ)``, tripled, capped at ``0.4²``).
-- ``surfmaps``: per texel, the roughness that minimises that texel's own L1 error against the
-  truth, found offline (``fit_roughness``): a coarse grid that includes the vMF (Filament
-  source) value, then golden-section search inside the best grid bracket.
+- ``surfmaps``: per texel, the single GGX lobe (normal and roughness) that minimises that
+  texel's own L1 error against the truth on the 104 ``fit_pairs`` (not the 24 it is scored
+  on), found offline (``fit_lobes``): a roughness grid that includes the vMF (Filament source)
+  value, golden-section search inside the best grid bracket, then a compass search of the
+  normal from the footprint mean, each tilt kept only where it helps the even and the odd
+  pairs alike.
 """
 
 from __future__ import annotations
