@@ -111,7 +111,7 @@ def sample_heights():
 #: Words of a skip reason that name an OpenGL context / an external tool.
 GL_REASON_WORDS = ("opengl",)
 PEER_REASON_WORDS = ("gltf-validator", "osgconv", "osgautocapture", "xvfb", "glslang",
-                     "mikktspace", "nvcompress", "node")
+                     "mikktspace", "nvcompress", "node", "basisu")
 BROWSER_REASON_WORDS = ("chromium",)
 #: Fixtures that create an OpenGL context.
 GL_FIXTURES = ("ctx", "walls_gate_rows")

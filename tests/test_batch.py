@@ -323,7 +323,7 @@ def test_a_killed_runs_temporary_files_are_removed_and_others_kept(tmp_path):
     write_heights(tmp_path / "lib", 1)
     out = tmp_path / "out"
     out.mkdir()
-    stale = out / ".m00_height_normal.abcd1234.tmp.png"  # as images.atomic_path names them
+    stale = out / ".m00_height_normal.abcd1234.tmp.png"  # as files.atomic.atomic_path names them
     other = out / ".m00_height_normal.v2.abcd1234.tmp.png"  # another output's, left alone
     stale.write_bytes(b"\x89PNG half")
     other.write_bytes(b"\x89PNG half")

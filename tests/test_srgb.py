@@ -263,10 +263,10 @@ def test_asset_preview_adds_a_models_emissive_light(tmp_path):
     import sys
 
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
-    from gltf_fixtures import build, grid, write_glb
-
     from surfmaps.files import images
     from surfmaps.render import asset_preview
+
+    from gltf_fixtures import build, grid, write_glb
 
     images.write_image(str(tmp_path / "grey.png"), np.full((4, 4, 3), 128, np.uint8), bits=8)
     positions, normals, uvs, indices = grid(1)

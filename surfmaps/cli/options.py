@@ -11,7 +11,7 @@ from surfmaps.maps import normals
 #: unreadable file is reported by the library (one line naming it, exit 1), not as a usage
 #: error (exit 2, which is for malformed options only).
 INPUT_FILE = click.Path()
-#: The type of every output-file option: images.check_output checks it before any long computation.
+#: The type of every output-file option: files.atomic.check_output checks it before any long computation.
 OUTPUT_FILE = click.Path()
 
 

@@ -2,7 +2,7 @@
 
 All input buffers are merged into one output buffer (a GLB holds one binary chunk), each input
 buffer starting on a 4-byte boundary so every accessor keeps its alignment; buffer-view offsets
-move with them and nothing else changes. Data added by ``gltf_document.add_accessor`` follows.
+move with them and nothing else changes. Data added by ``accessors.add_accessor`` follows.
 Image bytes are never re-encoded: a .glb embeds external images as buffer views (MIME type from
 the image or sniffed from its magic bytes); a .gltf keeps external images where they are when
 it is written beside its input, and copies them beside itself otherwise.

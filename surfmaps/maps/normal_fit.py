@@ -28,7 +28,14 @@ import numpy as np
 
 from surfmaps.errors import InputError, UsageError
 from surfmaps.files import images
-from surfmaps.maps.normals import CONVENTIONS, EDGES, FILTERS, decode, gradients, normalize
+from surfmaps.maps.normals import (
+    CONVENTIONS,
+    EDGES,
+    FILTERS,
+    decode,
+    gradients,
+    normalize,
+)
 
 #: At most this many texels (a regular subsample) enter each error evaluation: the statistics
 #: of a quarter-million angles are stable to far better than the 0.1° the report prints.
