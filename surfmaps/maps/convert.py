@@ -6,7 +6,6 @@ record with what was written and how long each stage took (decode, compute, enco
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import math
 import os
@@ -16,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from surfmaps.errors import ImageFormatError, ImageWriteError, InputError, UsageError
-from surfmaps.files import atomic, formats, images
+from surfmaps.files import atomic, formats, images, outputs
 from surfmaps.maps import normals, packing, seams, streaming
 
 
@@ -265,28 +264,17 @@ def packed_to_maps(packed_path: str | os.PathLike, folder: str | os.PathLike, *,
     sample_type = {8: "uint8", 16: "uint16"}.get(bits, bits)
     if sample_type not in formats.WRITE_FORMATS.get(ext.lower(), ()):
         ext = fallback
-    outputs = [os.path.join(folder, f"{stem}_normal{ext}"),
+    targets = [os.path.join(folder, f"{stem}_normal{ext}"),
                os.path.join(folder, f"{stem}_height{ext}")]
-    for output in outputs:
-        if images.same_file(output, packed_path):
+    for target in targets:
+        if images.same_file(target, packed_path):
             raise InputError("is also the input: writing it would destroy the source",
-                             path=output)
+                             path=target)
         if os.path.isdir(folder):
-            atomic.check_output(output)  # before decoding (a missing folder is made below)
-    created = not os.path.isdir(folder)
-    try:
-        os.makedirs(folder, exist_ok=True)
-    except OSError as error:
-        raise ImageWriteError(f"cannot create the folder: {error.strerror or error}",
-                              path=folder) from None
-    try:
+            atomic.check_output(target)  # before decoding (a missing folder is made below)
+    with outputs.folder_for(targets[0]):  # made, and removed again if the unpack fails
         image = images.read_image(packed_path, max_pixels=max_pixels)
         _check_unit_normals(image.pixels[:, :, :3], bits, packed_path)
-        return images.write_images([(outputs[0], image.pixels[:, :, :3], bits),
-                                (outputs[1], image.pixels[:, :, 3], bits)],
-                               png_compression=png_compression)
-    except BaseException:
-        if created:
-            with contextlib.suppress(OSError):
-                os.rmdir(folder)
-        raise
+        return images.write_images([(targets[0], image.pixels[:, :, :3], bits),
+                                    (targets[1], image.pixels[:, :, 3], bits)],
+                                   png_compression=png_compression)
