@@ -19,6 +19,7 @@ from __future__ import annotations
 import json
 import os
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 from surfmaps import validate as validate_module
@@ -29,7 +30,14 @@ from surfmaps.bake import osg as osg_writer
 from surfmaps.errors import OutputError, RenderUnavailableError, UsageError
 from surfmaps.files import outputs, resources
 from surfmaps.material import plan as plan_module
-from surfmaps.material.records import AUTO, AUTO_BITS, PRIMITIVES, Material, Scene, SceneMesh
+from surfmaps.material.records import (
+    AUTO,
+    AUTO_BITS,
+    PRIMITIVES,
+    Material,
+    Scene,
+    SceneMesh,
+)
 from surfmaps.material.surface import resolve_material_bits, supplied_normal_warning
 from surfmaps.material.textures import texture_pixels
 from surfmaps.mesh.meshes import Mesh
@@ -44,7 +52,7 @@ class AssetFormat:
     file is ``<scene stem>.<name>``."""
 
     target: str
-    write: object
+    write: Callable[[BakedScene, str], list[str]]
 
 
 #: Output formats by name: binary glTF, glTF JSON + .bin + textures, OpenSceneGraph ASCII.

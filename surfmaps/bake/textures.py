@@ -59,15 +59,16 @@ def texture_file_names(sources: list[TextureSource]) -> dict[TextureSource, str]
 
 def write_textures(pixels: dict[TextureSource, np.ndarray], names: dict[TextureSource, str],
                    out_dir: str) -> list[str]:
-    """Write each source's texels once as ``out_dir/names[source]`` (a ".jpg" name: the
-    source file's bytes, unchanged); returns the paths."""
+    """Write each source's texels once as ``out_dir/names[source]`` (a JPEG name, as
+    ``texture_file_names`` gives a copied base colour: the source file's bytes, unchanged);
+    returns the paths."""
     written = []
     if pixels:
         os.makedirs(os.path.join(out_dir, TEXTURE_FOLDER), exist_ok=True)
     for source, texels in pixels.items():
-        if names[source].endswith(".jpg"):
+        if formats.for_path(names[source]) is TEXTURE_FORMATS["jpeg"]:
             written.append(images.copy_file(source.base_color_map,
-                                        os.path.join(out_dir, names[source])))
+                                            os.path.join(out_dir, names[source])))
             continue
         bits = 16 if texels.dtype == np.uint16 else 8
         written.append(images.write_image(os.path.join(out_dir, names[source]), texels, bits=bits))
