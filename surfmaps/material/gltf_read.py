@@ -26,16 +26,15 @@ import numpy as np
 
 from surfmaps.errors import ImageReadError, ImageTooLargeError, InputError
 from surfmaps.files import images, resources
+from surfmaps.files.formats import PNG, TEXTURE_FORMATS
 from surfmaps.gltf import document as gltf_document
 from surfmaps.material.parameters import EXTENSION, RANGES, read_gltf_fields
 from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material
 
-#: The most pixels an image of an asset may declare in its header (2^28 = 16384²: far above a
-#: baked texture, while its float32 RGBA decode, 4 GiB, would still be refused). Checked before
-#: decoding, so a small PNG that inflates to gigabytes fails at once. (The image reader's general
-#: header-first limit is being added on another branch; this local check is the asset reader's.)
-MAX_IMAGE_PIXELS = 1 << 28
-_PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+#: The most pixels an image of an asset may declare in its header: the image reader's own limit
+#: (2^28 = 16384²). Checked from the PNG/JPEG header in the asset's bytes before anything is
+#: decoded, so a small PNG that inflates to gigabytes fails at once.
+MAX_IMAGE_PIXELS = images.DEFAULT_MAX_PIXELS
 #: JPEG start-of-frame markers (baseline, progressive, lossless …; not DHT/JPG/DAC).
 _JPEG_SOF = frozenset(range(0xC0, 0xD0)) - {0xC4, 0xC8, 0xCC}
 
@@ -212,11 +211,11 @@ def check_image_header(data: bytes, *, name: str, max_pixels: int = MAX_IMAGE_PI
     first start-of-frame marker) before anything is decoded. Raises ImageReadError naming
     ``name`` for any other format (KTX2, WebP …: not decodable here), a truncated header or a
     zero side, ImageTooLargeError for too many pixels."""
-    if data[:8] == _PNG_SIGNATURE:
+    if PNG.matches(data):
         if len(data) < 24 or data[12:16] != b"IHDR":
             raise ImageReadError("truncated PNG (no IHDR header)", path=name)
         width, height = struct.unpack(">II", data[16:24])
-        suffix = ".png"
+        suffix = PNG.suffix
     elif data[:2] == b"\xff\xd8":
         width = height = None
         position = 2
@@ -236,7 +235,7 @@ def check_image_header(data: bytes, *, name: str, max_pixels: int = MAX_IMAGE_PI
             position += 2 + length
         if width is None:
             raise ImageReadError("truncated JPEG (no frame header)", path=name)
-        suffix = ".jpg"
+        suffix = TEXTURE_FORMATS["jpeg"].suffix
     else:
         raise ImageReadError("not a PNG or JPEG image", path=name)
     if width == 0 or height == 0:
