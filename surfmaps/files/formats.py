@@ -75,7 +75,7 @@ def _starts(magic: bytes) -> tuple[tuple[int, bytes], ...]:
 #: bakes, never re-encoded; TGA is read only (it has no signature); KTX2 and WebP images of a
 #: user's glTF are kept as they are.
 TEXTURE_FORMATS = {f.name: f for f in (
-    TextureFormat("png", (".png",), "image/png", (_starts(b"\x89PNG\r\n\x1a\n"),),
+    TextureFormat("png", (".png",), "image/png", (_starts(png.SIGNATURE),),
                   ("uint8", "uint16"), _encode_png, description="a PNG image"),
     TextureFormat("tiff", (".tif", ".tiff"), "image/tiff",
                   (_starts(b"II*\x00"), _starts(b"MM\x00*")),

@@ -34,7 +34,8 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 from isal import isal_zlib
 
-_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+#: The eight bytes every PNG file starts with (PNG spec §5.2).
+SIGNATURE = b"\x89PNG\r\n\x1a\n"
 _COLOR_TYPES = {1: 0, 2: 4, 3: 2, 4: 6}  # channels -> PNG colour type
 _BAND_BYTES = 8 << 20  # rows per band chosen so a band holds about this many bytes
 _TILE_BYTES = 64 << 10  # filters run on tiles of about this size (they stay in the L2 cache)
@@ -350,7 +351,7 @@ def _write_head(handle, shape, dtype, level: int, srgb: bool = False) -> None:
     height, width, channels = shape
     bit_depth = 8 if np.dtype(dtype) == np.uint8 else 16
     header = struct.pack(">IIBBBBB", width, height, bit_depth, _COLOR_TYPES[channels], 0, 0, 0)
-    handle.write(_SIGNATURE)
+    handle.write(SIGNATURE)
     _write_chunk(handle, b"IHDR", header)
     if srgb:
         _write_chunk(handle, b"sRGB", SRGB_INTENT)
