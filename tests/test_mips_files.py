@@ -69,16 +69,13 @@ def test_assemble_by_hand():
 
 
 @needs_basisu
-def test_encode_levels_round_trip_through_the_transcoder():
+def test_encode_levels_round_trip_through_the_transcoder(tmp_path):
     opengl_basisu = pytest.importorskip("opengl_basisu", reason="opengl-basisu transcoder")
     assert opengl_basisu
     chain = mip_chains.build_chain(_bumpy(), 0.4, rule="renormalize")
     levels = [normals.encode(lv.normal, 8) for lv in chain.levels]
-    path = ktx2.encode_levels(str(REPO / "out-test-mips.ktx2"), levels)
-    try:
-        data = open(path, "rb").read()
-    finally:
-        (REPO / "out-test-mips.ktx2").unlink()
+    path = ktx2.encode_levels(tmp_path / "mips.ktx2", levels)
+    data = open(path, "rb").read()
     header = ktx2.parse_header(data)
     assert [header.level_size(i) for i in range(len(header.levels))] == \
         [(w, h) for h, w in mip_chains.level_sizes(16, 24)]

@@ -14,6 +14,12 @@ extension on the primitive; it is listed in ``extensionsUsed`` and never in
 under ``extras`` for tools that drop unknown extensions (glTF-Transform). Schema:
 docs/gltf-extension.md. References: glTF 2.0 specification, sections 3.6 (buffers), 3.7.2.1
 (mesh attributes), 3.9 (materials).
+
+A bake with KTX2 mip chains (``BakedScene.mip_chains``, surfmaps.bake.textures) gives the surface
+texture a ``KHR_texture_basisu`` source (its KTX2) beside the PNG ``source`` (the fallback), and
+the material a ``metallicRoughnessTexture`` that carries the roughness chain the same way
+(roughnessFactor 1: the texture's G is the roughness). The extension is listed in
+``extensionsUsed`` only: a viewer without it shows the PNGs, the same material at level 0.
 """
 
 from __future__ import annotations
@@ -30,7 +36,13 @@ from surfmaps import __version__
 from surfmaps.files import formats
 from surfmaps.files.atomic import atomic_path
 from surfmaps.files.formats import PNG
-from surfmaps.gltf.document import CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR, REPEAT
+from surfmaps.gltf.document import (
+    BASISU_EXTENSION,
+    CLAMP_TO_EDGE,
+    LINEAR,
+    LINEAR_MIPMAP_LINEAR,
+    REPEAT,
+)
 from surfmaps.maps.pyramid import ATLAS_LAYOUT
 from surfmaps.material.parameters import EXTENSION, gltf_uv_bounds, parallax_extension
 from surfmaps.material.records import PARALLAX_METHODS, Material
@@ -133,7 +145,19 @@ def build(baked, *, binary: bool, bin_name: str | None = None) -> tuple[g.GLTF2,
     samplers: dict[str, int] = {}
     file_texture: dict[str, int] = {}
 
-    def texture(relative: str, edges: str) -> int:
+    def image(relative: str) -> int:
+        name = os.path.splitext(os.path.basename(relative))[0]
+        mime_type = formats.for_path(relative).mime_type
+        if binary:
+            with open(os.path.join(baked.out_dir, relative), "rb") as handle:
+                entry = g.Image(name=name, mimeType=mime_type, bufferView=view(handle.read()))
+        else:  # a file beside the .gltf: its suffix says what it is; KTX2 says it too
+            entry = g.Image(name=name, uri=relative,
+                            mimeType=mime_type if mime_type == "image/ktx2" else None)
+        doc.images.append(entry)
+        return len(doc.images) - 1
+
+    def texture(relative: str, edges: str, ktx2_relative: str | None = None) -> int:
         if relative in file_texture:
             return file_texture[relative]
         if edges not in samplers:
@@ -141,28 +165,29 @@ def build(baked, *, binary: bool, bin_name: str | None = None) -> tuple[g.GLTF2,
             doc.samplers.append(g.Sampler(magFilter=LINEAR, minFilter=LINEAR_MIPMAP_LINEAR,
                                           wrapS=wrap, wrapT=wrap))
             samplers[edges] = len(doc.samplers) - 1
-        name = os.path.splitext(os.path.basename(relative))[0]
-        if binary:
-            with open(os.path.join(baked.out_dir, relative), "rb") as handle:
-                image = g.Image(name=name, mimeType=formats.for_path(relative).mime_type,
-                                bufferView=view(handle.read()))
-        else:
-            image = g.Image(name=name, uri=relative)
-        doc.images.append(image)
-        doc.textures.append(g.Texture(sampler=samplers[edges], source=len(doc.images) - 1,
-                                      name=name))
+        entry = g.Texture(sampler=samplers[edges], source=image(relative),
+                          name=os.path.splitext(os.path.basename(relative))[0])
+        if ktx2_relative is not None:
+            entry.extensions = {BASISU_EXTENSION: {"source": image(ktx2_relative)}}
+        doc.textures.append(entry)
         file_texture[relative] = len(doc.textures) - 1
         return file_texture[relative]
 
     # Materials.
     material_index: dict[str, int] = {}
-    uses_extension = False
+    uses_extension = uses_basisu = False
     for name, plan in scene_plan.plans.items():
         material = scene.materials[name]
         files = baked.texture_files.get(name, {})
+        chains = baked.mip_chains.get(name) if "u_surface_map" in files else None
         pbr = g.PbrMetallicRoughness(baseColorFactor=[*map(float, material.diffuse), 1.0],
                                      metallicFactor=0.0,
                                      roughnessFactor=roughness_from_shininess(material.shininess))
+        if chains is not None:
+            pbr.roughnessFactor = 1.0
+            pbr.metallicRoughnessTexture = g.TextureInfo(index=texture(
+                chains.roughness_fallback, material.edges, chains.roughness))
+            uses_basisu = True
         if "u_base_color_map" in files:
             pbr.baseColorTexture = g.TextureInfo(index=texture(files["u_base_color_map"],
                                                                material.edges))
@@ -175,7 +200,8 @@ def build(baked, *, binary: bool, bin_name: str | None = None) -> tuple[g.GLTF2,
                                "defines": {key: True if value is None else value
                                            for key, value in plan.defines.items()}}}
         if "u_surface_map" in files:
-            surface = texture(files["u_surface_map"], material.edges)
+            surface = texture(files["u_surface_map"], material.edges,
+                              chains.normal if chains is not None else None)
             entry.normalTexture = g.NormalMaterialTexture(index=surface, texCoord=0, scale=1.0)
             if material.method in PARALLAX_METHODS:
                 ext = parallax_extension(material, plan, surface)
@@ -242,8 +268,7 @@ def build(baked, *, binary: bool, bin_name: str | None = None) -> tuple[g.GLTF2,
                                     float(light.quadratic_attenuation)]}
                    for light in scene.lights]}}
     doc.scene = 0
-    if uses_extension:
-        doc.extensionsUsed = [EXTENSION]
+    doc.extensionsUsed = [EXTENSION] * uses_extension + [BASISU_EXTENSION] * uses_basisu
     blob = buffer.blob()
     doc.buffers.append(g.Buffer(byteLength=len(blob), uri=None if binary else bin_name))
     return doc, blob

@@ -86,6 +86,9 @@ class BakedScene:
     meshes: list[BakedMesh]
     texture_files: dict[str, dict[str, str]]  # material -> texture name -> relative path
     out_dir: str
+    #: material -> its KTX2 mip chains (surfmaps.bake.textures.MipChainTextures), when the
+    #: bake's texture format is "ktx2"
+    mip_chains: dict[str, textures.MipChainTextures] = field(default_factory=dict)
 
 
 @dataclass
@@ -240,7 +243,7 @@ def _resolve_used(scene: Scene, pending, resolve, result: BakeResult | None, wha
 
 def bake_scene(scene: Scene, out_dir: str | os.PathLike,
                formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True,
-               previews: bool = True, policy=None) -> BakeResult:
+               previews: bool = True, policy=None, texture_format: str = "png") -> BakeResult:
     """Bake ``scene`` into ``out_dir`` in each of ``formats`` (see FORMATS).
 
     Textures are written once under ``out_dir/textures/`` and shared by every format (a .glb
@@ -254,6 +257,9 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     ``error_budget`` (``resolve_auto``; the choice is in ``BakeResult.auto``).
     policy: the surfmaps.files.resources.ResourcePolicy mesh files' buffers must satisfy (the one
     the scene was loaded with; default: each mesh file's own).
+    texture_format: one of surfmaps.bake.textures.BAKE_TEXTURE_FORMATS; "ktx2" adds each
+    surface texture's fitted mip chains as KTX2 to the glTF outputs (surfmaps.bake.textures,
+    docs/mips.md), the PNGs kept as their fallback; it needs a glb or gltf format.
     Returns a BakeResult; raises SurfmapsError subclasses before writing anything when an input
     is bad, OutputError before any computation when ``out_dir`` cannot be
     written. The outputs are written all or none: a failure while writing leaves ``out_dir``
@@ -263,6 +269,12 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     for fmt in formats:
         if fmt not in FORMATS:
             raise UsageError(f"unknown format {fmt!r} (one of {', '.join(FORMATS)})")
+    if texture_format not in textures.BAKE_TEXTURE_FORMATS:
+        raise UsageError(f"unknown texture format {texture_format!r} (one of "
+                         f"{', '.join(textures.BAKE_TEXTURE_FORMATS)})")
+    if texture_format == "ktx2" and not any(FORMATS[f].target == "gltf" for f in formats):
+        raise UsageError("KTX2 textures go into glTF (KHR_texture_basisu): bake a glb or "
+                         "gltf too")
     out_dir = os.fspath(out_dir)
     outputs.check_output_folder(out_dir)  # before minutes of auto, maps and validation
     result = BakeResult()
@@ -297,6 +309,19 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
                          any_plan.material_textures.get(name, {}).values()]}
     pixels = {source: texture_pixels(source) for source in sources}
     seconds["maps"] = time.perf_counter() - start
+    chains, chain_files = {}, {}
+    if texture_format == "ktx2":
+        start = time.perf_counter()
+        gltf_plan = result.plans["gltf"]
+        surfaces = {name: (by_name["u_surface_map"], gltf_writer.roughness_from_shininess(
+                        scene.materials[name].shininess))
+                    for name, by_name in gltf_plan.material_textures.items()
+                    if "u_surface_map" in by_name}
+        chains, chain_files = textures.mip_chain_textures(surfaces, pixels, names)
+        for name, chain in chains.items():
+            result.materials[name]["textures"] += [chain.normal, chain.roughness,
+                                                   chain.roughness_fallback]
+        seconds["mip_chains"] = time.perf_counter() - start
     start = time.perf_counter()
     for source in sources:
         costs = textures.encoding_report(source)
@@ -312,7 +337,8 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
     try:
         with outputs.StagedFolder(out_dir, prefix=".bake-") as staged:
             _write_outputs(staged, scene, formats, meshes, pixels, names,
-                           reports if validate else [], validate and previews, result)
+                           reports if validate else [], validate and previews, result,
+                           chains, chain_files)
             staged.commit()
     except OSError as error:  # a full disk or a folder made read-only meanwhile
         raise OutputError(f"cannot write ({error.strerror or error}); nothing was "
@@ -323,13 +349,16 @@ def bake_scene(scene: Scene, out_dir: str | os.PathLike,
 
 
 def _write_outputs(staged: outputs.StagedFolder, scene: Scene, formats, meshes, pixels: dict,
-                   names: dict, reports: list, previews: bool, result: BakeResult) -> None:
+                   names: dict, reports: list, previews: bool, result: BakeResult,
+                   chains: dict, chain_files: dict) -> None:
     """Write every output of the bake into ``staged``'s staging folder; ``result`` lists the
-    final paths (what ``staged.commit`` moves them to)."""
+    final paths (what ``staged.commit`` moves them to). chains / chain_files: the KTX2 mip
+    chains (``textures.mip_chain_textures``), empty for a PNG bake."""
     stage = staged.stage
     seconds = result.seconds
     start = time.perf_counter()
     result.textures = [staged.final(p) for p in textures.write_textures(pixels, names, stage)]
+    result.textures += [staged.final(p) for p in textures.write_mip_chains(chain_files, stage)]
     for source, name in names.items():
         if name in result.encodings:
             result.encodings[name]["file_bytes"] = os.path.getsize(os.path.join(stage, name))
@@ -354,7 +383,8 @@ def _write_outputs(staged: outputs.StagedFolder, scene: Scene, formats, meshes, 
         texture_files = {material: {name: names[source] for name, source in by_name.items()}
                          for material, by_name in scene_plan.material_textures.items()}
         baked = BakedScene(scene=scene, plan=scene_plan, meshes=meshes,
-                           texture_files=texture_files, out_dir=stage)
+                           texture_files=texture_files, out_dir=stage,
+                           mip_chains=chains if target == "gltf" else {})
         start = time.perf_counter()
         path = staged.path(f"{stem}.{fmt}")
         result.outputs.extend(staged.final(p) for p in FORMATS[fmt].write(baked, path))
@@ -397,20 +427,24 @@ def _validate_materials(scene: Scene, scene_plan, pixels: dict, result: BakeResu
 
 def bake_with_models(scene: Scene, out_dir: str | os.PathLike,
                      formats: tuple[str, ...] = DEFAULT_FORMATS, *, validate: bool = True,
-                     previews: bool = True, policy=None) -> BakeResult:
+                     previews: bool = True, policy=None, texture_format: str = "png"
+                     ) -> BakeResult:
     """``bake_scene`` for a scene that may also name ``[[models]]``: every model is loaded,
     checked, applied and validated first, then the scene's meshes are baked (when it has any)
     and each model is written as ``out_dir/<model stem>.<glb|gltf>`` for each glTF format
     (``<stem>_model`` when that is the scene's own name); an .osgt is never made from a user's
     model (listed in ``left_out``). policy: the surfmaps.files.resources.ResourcePolicy of every file
-    the scene and its models refer to. Returns the BakeResult with the models' files,
-    validation and warnings added."""
+    the scene and its models refer to. texture_format: ``bake_scene``'s, for the scene's
+    meshes; a model's textures stay as ``apply`` writes them (``left_out`` says so; ``surfmaps
+    mips`` turns a written model's textures into KTX2). Returns the BakeResult with the
+    models' files, validation and warnings added."""
     prepared = [(model, apply_materials.prepare(model.source,
                                 {gltf: scene.materials[name] for gltf, name in
                                  model.apply.items()}, validate=validate, policy=policy))
                 for model in scene.models]
     result = bake_scene(scene, out_dir, formats, validate=validate, previews=previews,
-                        policy=policy) if scene.meshes else BakeResult()
+                        policy=policy, texture_format=texture_format) \
+        if scene.meshes else BakeResult()
     out_dir = os.fspath(out_dir)
     os.makedirs(out_dir, exist_ok=True)
     scene_stem = os.path.splitext(os.path.basename(scene.path or "scene"))[0]
@@ -423,6 +457,10 @@ def bake_with_models(scene: Scene, out_dir: str | os.PathLike,
                 result.left_out.append(("osgt", f"model {model.source}",
                                         "a user's glTF model is written as glTF only"))
                 continue
+            if texture_format == "ktx2":
+                result.left_out.append((fmt, f"model {model.source}: KTX2 textures",
+                                        "a model's textures are written as apply writes them "
+                                        "(PNG); run surfmaps mips on the written model"))
             apply_materials.write(ready, os.path.join(out_dir, f"{stem}.{fmt}"))
         result.outputs.extend(ready.result.outputs)
         result.warnings.extend(f"{model.source}: {w}" for w in ready.result.warnings)

@@ -18,7 +18,7 @@ from typing import Callable
 
 import numpy as np
 
-from surfmaps.files import oiio, png
+from surfmaps.files import ktx2, oiio, png
 
 
 @dataclass(frozen=True)
@@ -41,6 +41,7 @@ class TextureFormat:
     signatures: tuple[tuple[tuple[int, bytes], ...], ...]
     sample_types: tuple[str, ...] = ()
     encode: Callable[[str, np.ndarray, str, int, bool], None] | None = None
+    encode_chain: Callable[[list, str], bytes] | None = None
     decoder: str | None = "OpenImageIO"
     #: What a person calls a file of it ("a PNG image"), for messages.
     description: str = ""
@@ -67,13 +68,19 @@ def _encode_oiio(path: str, data: np.ndarray, sample_type: str, _level: int,
         oiio.write(path, data, sample_type, srgb)
 
 
+def _encode_ktx2_chain(levels: list, what: str) -> bytes:
+    return ktx2.encode_levels_bytes(levels, what=what, name=what)
+
+
 def _starts(magic: bytes) -> tuple[tuple[int, bytes], ...]:
     return ((0, magic),)
 
 
 #: Every format, by name. JPEG is read (heights, base colours) and copied byte for byte into
-#: bakes, never re-encoded; TGA is read only (it has no signature); KTX2 and WebP images of a
-#: user's glTF are kept as they are.
+#: bakes, never re-encoded; TGA is read only (it has no signature); WebP images of a user's glTF
+#: are kept as they are. KTX2 holds a whole mip chain (UASTC, surfmaps.files.ktx2): it is
+#: written from a chain (``surfmaps mips``, ``bake --texture-format ktx2``), never from one
+#: image, and read by the transcoder, not OpenImageIO.
 TEXTURE_FORMATS = {f.name: f for f in (
     TextureFormat("png", (".png",), "image/png", (_starts(png.SIGNATURE),),
                   ("uint8", "uint16"), _encode_png, description="a PNG image"),
@@ -87,7 +94,8 @@ TEXTURE_FORMATS = {f.name: f for f in (
                   description="a JPEG image"),
     TextureFormat("tga", (".tga",), "image/x-tga", (), description="a TGA image"),
     TextureFormat("ktx2", (".ktx2",), "image/ktx2", (_starts(b"\xabKTX 20\xbb"),),
-                  decoder=None, description="a KTX2 texture"),
+                  ("uint8",), encode_chain=_encode_ktx2_chain, decoder=None,
+                  description="a KTX2 texture"),
     TextureFormat("webp", (".webp",), "image/webp", (((0, b"RIFF"), (8, b"WEBP")),),
                   decoder=None, description="a WebP image"),
 )}

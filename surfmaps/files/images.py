@@ -363,6 +363,11 @@ def quantize(values: np.ndarray, bits: int) -> np.ndarray:
 
 def _sample_type_for(path: str, bits: int | str) -> str:
     ext = Path(path).suffix.lower()
+    chain_format = formats.for_path(path)
+    if ext not in WRITE_FORMATS and chain_format is not None and chain_format.encode_chain:
+        raise UsageError(f"{path}: {chain_format.description} holds a whole mip chain, not one "
+                         "image: the mips command writes one (and a bake can: its texture "
+                         f"format {chain_format.name})")
     if ext not in WRITE_FORMATS:
         raise UsageError(
             f"{path}: cannot write '{ext}' files (supported: {', '.join(WRITE_FORMATS)})"

@@ -36,7 +36,7 @@ from surfmaps.errors import (
     ImageReadError,
     ImageWriteError,
 )
-from surfmaps.files import images, outputs
+from surfmaps.files import outputs, png
 from surfmaps.files.atomic import atomic_path
 
 BASISU_VERSION = "1.16.3"
@@ -239,10 +239,12 @@ def assemble(singles: list[bytes], *, writer: str) -> bytes:
     return bytes(out)
 
 
-def _encode_one(basisu: str, png: str, out: str, uastc_level: int) -> bytes:
+def _encode_one(basisu: str, level_png: str, out: str, uastc_level: int, alpha: bool) -> bytes:
+    # -force_alpha / -no_alpha: every level gets the same channel layout (basisu would
+    # otherwise drop an alpha that happens to be 255 everywhere on one level).
     command = [basisu, "-ktx2", "-uastc", "-uastc_level", str(uastc_level), "-linear",
-               "-ktx2_zstandard_level", str(ZSTD_LEVEL), "-no_alpha", "-file", png,
-               "-output_file", out]
+               "-ktx2_zstandard_level", str(ZSTD_LEVEL), "-force_alpha" if alpha else "-no_alpha",
+               "-file", level_png, "-output_file", out]
     done = subprocess.run(command, capture_output=True, text=True)
     if done.returncode != 0 or not os.path.isfile(out):
         tail = (done.stdout + done.stderr).strip().splitlines()[-1:] or ["no output"]
@@ -265,8 +267,9 @@ def encode_levels_bytes(levels: list, *, uastc_level: int = 2, what: str = "text
                         name: str = "KTX2 output") -> bytes:
     """The bytes of a KTX2 file (UASTC, linear transfer, zstd) holding exactly ``levels``.
 
-    levels: level 0 first, each (h, w, 3) uint8 codes (or float in [0, 1], quantised; (h, w)
-    is repeated into gray RGB), sized ``max(1, H >> i) × max(1, W >> i)`` down to 1 × 1
+    levels: level 0 first, each (h, w, 3) uint8 codes, or (h, w, 4) for RGBA data (a packed
+    normal + height map: the file's channels are then RGBA on every level); (h, w) is
+    repeated into gray RGB; sized ``max(1, H >> i) × max(1, W >> i)`` down to 1 × 1
     (``mip_chains.level_sizes``). Linear data: basisu runs with -linear (no sRGB metrics,
     transfer function linear in the DFD, checked after encoding). uastc_level: basisu's 0–4
     (2 is its default). ImageFormatError (naming ``name``) when the base size is not a multiple
@@ -277,18 +280,21 @@ def encode_levels_bytes(levels: list, *, uastc_level: int = 2, what: str = "text
     height, width = levels[0].shape[:2]
     check_size(width, height, what=what, name=name)
     basisu = find_basisu()
+    alpha = np.asarray(levels[0]).ndim == 3 and np.asarray(levels[0]).shape[2] == 4
     singles = []
     with tempfile.TemporaryDirectory(prefix="surfmaps-ktx2-") as work:
         for i, level in enumerate(levels):
             pixels = np.asarray(level)
             if pixels.ndim == 2:
                 pixels = np.repeat(pixels[..., None], 3, axis=2)
-            if pixels.dtype != np.uint8:
-                pixels = images.quantize(np.clip(pixels, 0.0, 1.0), 8)
-            png = os.path.join(work, f"level{i}.png")
-            images.write_image(png, np.ascontiguousarray(pixels[..., :3]), bits=8)
-            singles.append(_encode_one(basisu, png, os.path.join(work, f"level{i}.ktx2"),
-                                       uastc_level))
+            if pixels.dtype != np.uint8 or pixels.shape[2] != (4 if alpha else 3):
+                raise ImageFormatError(f"{what}: level {i} is {pixels.dtype} with "
+                                       f"{pixels.shape[2]} channels; every level must be "
+                                       f"uint8 with {4 if alpha else 3}, as level 0", path=name)
+            level_png = os.path.join(work, f"level{i}.png")
+            png.write_png(level_png, np.ascontiguousarray(pixels), level=1)
+            singles.append(_encode_one(basisu, level_png, os.path.join(work, f"level{i}.ktx2"),
+                                       uastc_level, alpha))
     data = assemble(singles, writer=f"surfmaps (basisu {BASISU_VERSION}, one level at a time)")
     header = parse_header(data, name=name)
     if header.transfer != TRANSFER_LINEAR or header.color_model != MODEL_UASTC:
@@ -465,6 +471,6 @@ def unpack_levels(path: str | os.PathLike, folder: str | os.PathLike) -> list[st
     with outputs.StagedFolder(folder) as staged:
         for i in range(len(header.levels)):
             rgba = transcode(data, i, "rgba8", name=path)
-            images.write_image(staged.path(f"{name}_L{i}.png"), np.ascontiguousarray(rgba[..., :keep]),
-                           bits=8)
+            png.write_png(staged.path(f"{name}_L{i}.png"),
+                          np.ascontiguousarray(rgba[..., :keep]))
         return staged.commit()

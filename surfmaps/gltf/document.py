@@ -75,6 +75,9 @@ _JSON_CHUNK, _BIN_CHUNK = 0x4E4F534A, 0x004E4942
 
 #: glTF sampler values (glTF 2.0 spec 5.26: the OpenGL enums).
 REPEAT, CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR = 10497, 33071, 9729, 9987
+#: The Khronos extension that gives a texture a KTX2 (Basis Universal) source beside or
+#: instead of its PNG/JPEG ``source``.
+BASISU_EXTENSION = "KHR_texture_basisu"
 
 
 # ------------------------------------------------------------------------------------------

@@ -27,8 +27,6 @@ from surfmaps.files import images, ktx2, outputs
 from surfmaps.gltf import document as gltf_document
 from surfmaps.maps import mip_chains, normals
 
-BASISU_EXTENSION = "KHR_texture_basisu"
-
 
 @dataclass
 class TextureChain:
@@ -192,7 +190,8 @@ def _ktx2_bytes(levels: list, what: str, uastc_level: int) -> bytes:
 
 def _attach(doc, texture_index: int, image_index: int, fallback: bool) -> None:
     texture = doc.json["textures"][texture_index]
-    gltf_document.set_extension(doc, texture, BASISU_EXTENSION, {"source": image_index},
+    gltf_document.set_extension(doc, texture, gltf_document.BASISU_EXTENSION,
+                                {"source": image_index},
                                 required=not fallback)
     if not fallback:
         texture.pop("source", None)

@@ -3,6 +3,7 @@
 import click
 
 from surfmaps.bake import scene as bake
+from surfmaps.bake.textures import BAKE_TEXTURE_FORMATS
 from surfmaps.cli.options import INPUT_FILE, resource_options
 from surfmaps.cli.output import emit, json_option, log, quiet_option, reports_errors
 from surfmaps.errors import UsageError
@@ -24,6 +25,12 @@ _FORMAT_CHOICES = (*bake.FORMATS, "all")
 @click.option("--format", "formats", multiple=True, type=click.Choice(_FORMAT_CHOICES),
               help=f"Output format, repeatable; all = {', '.join(bake.FORMATS)}. "
                    f"[default: {', '.join(bake.DEFAULT_FORMATS)}]")
+@click.option("--texture-format", default="png", show_default=True,
+              type=click.Choice(BAKE_TEXTURE_FORMATS),
+              help="ktx2: also give each glTF surface texture its mip chain as KTX2 (UASTC, "
+                   "KHR_texture_basisu, the PNG kept as fallback): normals and a roughness "
+                   "chain fitted so far-away levels reflect what the detail reflects, a packed "
+                   "map's height by plain average (docs/mips.md). Sizes must be multiples of 4.")
 @click.option("--mesh", default=None,
               help="With a material file: the mesh to bake it on (a mesh file, or quad, cube, "
                    "cylinder, sphere).")
@@ -40,7 +47,7 @@ _FORMAT_CHOICES = (*bake.FORMATS, "all")
 @json_option
 @quiet_option
 @reports_errors
-def command(source, output, formats, mesh, no_validate, previews, verbose, root,
+def command(source, output, formats, texture_format, mesh, no_validate, previews, verbose, root,
             allow_outside_root, as_json, quiet):
     formats = tuple(bake.FORMATS) if "all" in formats else (tuple(formats) or bake.DEFAULT_FORMATS)
     is_scene = inputs.toml_is_scene(source)  # the library's rule; the flags are ours to name
@@ -52,7 +59,8 @@ def command(source, output, formats, mesh, no_validate, previews, verbose, root,
     policy = resources.policy_for(source, root, allow_outside_root)
     scene = inputs.load_bake_input(source, mesh, policy)
     result = bake.bake_with_models(scene, output, formats, validate=not no_validate,
-                                    previews=previews, policy=policy)
+                                    previews=previews, policy=policy,
+                                    texture_format=texture_format)
     quiet = quiet or as_json
     for warning in result.warnings:
         log(f"warning: {warning}", quiet=quiet)
