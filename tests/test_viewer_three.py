@@ -64,9 +64,15 @@ def test_bundle_holds_the_generated_glsl():
 
 @needs_esbuild
 def test_bundle_rebuilds_from_the_lockfile(tmp_path):
+    """Every file the build writes (the bundle, the Basis Universal transcoder, the licences,
+    the version) is the committed one, byte for byte."""
     subprocess.run(["node", "scripts/build.mjs", str(tmp_path)], cwd=PACKAGE, check=True,
                    timeout=300)
-    assert (tmp_path / "viewer.js").read_bytes() == (BUNDLE / "viewer.js").read_bytes()
+    written = sorted(path.name for path in tmp_path.iterdir())
+    assert {"viewer.js", "basis_transcoder.js", "basis_transcoder.wasm",
+            "LICENSE-basis_transcoder.txt"} <= set(written)
+    for name in written:
+        assert (tmp_path / name).read_bytes() == (BUNDLE / name).read_bytes(), name
 
 
 def test_sections_are_the_method_code():
@@ -116,6 +122,8 @@ def test_three_version_and_licence_are_named_once_each_place():
     assert f"three.js {version}" in (BUNDLE / "viewer.js").read_text()[:300]
     assert "MIT License" in (BUNDLE / "LICENSE-three.txt").read_text()
     assert "MIT License" in (BUNDLE / "LICENSE-mikktspace.txt").read_text()
+    basis = (BUNDLE / "LICENSE-basis_transcoder.txt").read_text()
+    assert "Apache License" in basis and "Binomial LLC" in basis
     assert lock["packages"]["node_modules/mikktspace"]["version"] == \
         package["devDependencies"]["mikktspace"]
     assert (BUNDLE / "viewer.js").stat().st_size < 2 << 20

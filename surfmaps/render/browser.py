@@ -1,8 +1,8 @@
 """The three.js viewer page on 127.0.0.1, and headless Chromium to run it.
 
 ``PageServer`` serves the bundled page (``surfmaps/render/three/``: index.html and viewer.js,
-the SURFMAPS_parallax plugin with three.js, built by viewers/three/scripts/build.mjs), the
-asset's folder under ``/asset/`` and a ``job.json`` saying what the page does (view, preview
+the SURFMAPS_parallax plugin with three.js, and KTX2Loader's Basis Universal transcoder
+basis_transcoder.js/.wasm, all built by viewers/three/scripts/build.mjs), the asset's folder under ``/asset/`` and a ``job.json`` saying what the page does (view, preview
 or validate; viewers/three/src/app.js). The page posts back console warnings and errors
 (``/log``), raw result bytes (``/data/NAME``) and a summary (``/done``). Nothing else is served:
 only files inside the asset's folder, by their path relative to it.
@@ -43,7 +43,11 @@ MAX_POST_BYTES = 1 << 27
 _TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript; charset=utf-8",
           ".json": "application/json", ".glb": "model/gltf-binary",
           ".gltf": "model/gltf+json", ".bin": "application/octet-stream", ".png": "image/png",
-          ".jpg": "image/jpeg", ".jpeg": "image/jpeg", ".txt": "text/plain; charset=utf-8"}
+          ".jpg": "image/jpeg", ".jpeg": "image/jpeg", ".txt": "text/plain; charset=utf-8",
+          ".wasm": "application/wasm", ".ktx2": "image/ktx2"}
+#: The page's own files, served from its folder by name (the transcoder: KTX2Loader's
+#: setTranscoderPath is the page's folder; its worker gets both from the page, not by URL).
+PAGE_FILES = ("index.html", "viewer.js", "basis_transcoder.js", "basis_transcoder.wasm")
 
 
 def page_folder() -> str:
@@ -115,10 +119,10 @@ class PageServer:
 
     def _file(self, path: str) -> str | None:
         """The file a GET path names, or None (outside the served folders, or missing)."""
-        if path in ("/", "/index.html"):
+        if path == "/":
             return os.path.join(self.page, "index.html")
-        if path == "/viewer.js":
-            return os.path.join(self.page, "viewer.js")
+        if path[1:] in PAGE_FILES:
+            return os.path.join(self.page, path[1:])
         if path.startswith("/asset/"):
             wanted = os.path.realpath(os.path.join(self.asset_folder, path[len("/asset/"):]))
             inside = os.path.commonpath([wanted, os.path.realpath(self.asset_folder)])

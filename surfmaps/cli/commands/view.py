@@ -45,9 +45,10 @@ def command(input_path, port, no_browser, view_angles, quiet, root, allow_outsid
         elif kind == "done" and not payload.get("ok"):
             log(f"{input_path}: page failed: {payload.get('error')}")
         elif kind == "done":
+            ktx2 = payload.get("texture_images", {}).get("image/ktx2", 0)
             log(f"{input_path}: page ready (three.js r{payload.get('three')}, "
-                f"{len(payload.get('materials', []))} material(s) with the plugin)",
-                quiet=quiet)
+                f"{len(payload.get('materials', []))} material(s) with the plugin"
+                + (f", {ktx2} KTX2 texture(s)" if ktx2 else "") + ")", quiet=quiet)
 
     with browser.PageServer(input_path, job, port=port, on_post=report) as server:
         click.echo(server.url)

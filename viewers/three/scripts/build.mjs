@@ -1,6 +1,7 @@
-// Bundle the viewer page (src/app.js: the plugin, GLTFLoader, OrbitControls, three.js and npm
-// mikktspace from package-lock.json) into surfmaps/render/three/viewer.js, the package data `surfmaps view`,
-// `preview --viewer three` and `validate --viewer three` serve. Run: npm ci && npm run build
+// Bundle the viewer page (src/app.js: the plugin, GLTFLoader, KTX2Loader, OrbitControls, three.js
+// and npm mikktspace from package-lock.json) into surfmaps/render/three/viewer.js, the package
+// data `surfmaps view`, `preview --viewer three` and `validate --viewer three` serve, with the
+// Basis Universal transcoder beside it. Run: npm ci && npm run build
 // (node scripts/build.mjs DIR writes into DIR instead: tests/test_viewer_three.py rebuilds the
 // bundle there and compares it with the committed one).
 import { build } from 'esbuild';
@@ -55,10 +56,15 @@ await build( {
 	target: 'es2020',
 	legalComments: 'none',
 	plugins: [ wasmModules ],
-	banner: { js: `// surfmaps three.js viewer: the SURFMAPS_parallax plugin with three.js ${three.version} (MIT, LICENSE-three.txt) and npm mikktspace (MIT, LICENSE-mikktspace.txt). Built by viewers/three/scripts/build.mjs.` },
+	banner: { js: `// surfmaps three.js viewer: the SURFMAPS_parallax plugin with three.js ${three.version} (MIT, LICENSE-three.txt) and npm mikktspace (MIT, LICENSE-mikktspace.txt); basis_transcoder.js/.wasm beside it are Basis Universal's (Apache-2.0, LICENSE-basis_transcoder.txt). Built by viewers/three/scripts/build.mjs.` },
 	outfile: temporary,
 } );
 renameSync( temporary, join( out, 'viewer.js' ) );
 copyFileSync( join( here, '..', 'node_modules', 'three', 'LICENSE' ), join( out, 'LICENSE-three.txt' ) );
 copyFileSync( join( here, '..', 'node_modules', 'mikktspace', 'LICENSE' ), join( out, 'LICENSE-mikktspace.txt' ) );
 writeFileSync( join( out, 'three-version.txt' ), three.version + '\n' );
+// KTX2Loader's Basis Universal transcoder as three.js ships it (Apache-2.0: its licence text,
+// from basis_universal, is committed in licenses/), loaded by the page from beside viewer.js.
+const basis = join( here, '..', 'node_modules', 'three', 'examples', 'jsm', 'libs', 'basis' );
+for ( const name of [ 'basis_transcoder.js', 'basis_transcoder.wasm' ] ) copyFileSync( join( basis, name ), join( out, name ) );
+copyFileSync( join( here, '..', 'licenses', 'LICENSE-basis_universal.txt' ), join( out, 'LICENSE-basis_transcoder.txt' ) );

@@ -1,12 +1,15 @@
 // The page `surfmaps view`, `surfmaps preview --viewer three` and `surfmaps validate --viewer
 // three` load (surfmaps/render/browser.py serves it on 127.0.0.1 with job.json beside it).
 //
-// job.json: { mode: "view" | "preview" | "validate", asset: URL, size: [w, h],
+// job.json: { mode: "view" | "preview" | "validate" | "textures", asset: URL, size: [w, h],
 //   world: 4x4 row-major matrix from glTF's frame into surfmaps' z-up preview world,
 //   cameras: [{ position, target, up, fov_deg }], lights: [{ position, diffuse, ambient }],
-//   frames: frames timed per picture, plugin: false to load without the plugin }
+//   frames: frames timed per picture, plugin: false to load without the plugin,
+//   assets: [URL] (textures mode: the glTF/.ktx2 files to read, default [asset]) }
 // Results go back by POST: /log (console messages), /data/NAME (raw bytes), /done (a JSON
 // summary). Float outputs are Float32Array rows bottom first, as WebGL reads them.
+// KTX2 textures (KHR_texture_basisu, or a bare .ktx2 in textures mode) go through KTX2Loader,
+// its Basis Universal transcoder (basis_transcoder.js/.wasm) loaded from beside this file.
 
 import {
 	AmbientLight,
@@ -16,6 +19,8 @@ import {
 	Group,
 	Matrix4,
 	Mesh,
+	NearestFilter,
+	NearestMipmapNearestFilter,
 	NoToneMapping,
 	OrthographicCamera,
 	PerspectiveCamera,
@@ -25,6 +30,7 @@ import {
 	Scene,
 	ShaderMaterial,
 	SRGBColorSpace,
+	UnsignedByteType,
 	Vector2,
 	Vector3,
 	WebGLRenderer,
@@ -32,6 +38,7 @@ import {
 	REVISION,
 } from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { KTX2Loader } from 'three/examples/jsm/loaders/KTX2Loader.js';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import * as mikktspace from 'mikktspace';
 import { DEBUG_ENTRY, DEBUG_MAP, DEBUG_OFF, DEBUG_TRACE, DEBUG_VIEW, SurfmapsParallaxExtension } from './index.js';
@@ -89,9 +96,13 @@ function addLights( scene, lights ) {
 
 }
 
+// One KTX2Loader for the page (main makes it once the renderer exists: detectSupport picks the
+// transcode target from the context's compressed-texture extensions).
+let ktx2Loader = null;
+
 async function loadAsset( job, options ) {
 
-	const loader = new GLTFLoader();
+	const loader = new GLTFLoader().setKTX2Loader( ktx2Loader );
 	let plugin = null;
 	if ( job.plugin !== false ) loader.register( ( parser ) => ( plugin = new SurfmapsParallaxExtension( parser, { mikktspace, ...options } ) ) );
 	const gltf = await loader.loadAsync( job.asset );
@@ -100,6 +111,33 @@ async function loadAsset( job, options ) {
 	root.matrix.copy( new Matrix4().fromArray( job.world ).transpose() );
 	root.add( gltf.scene );
 	return { gltf, root, plugin };
+
+}
+
+// How many of the scene's material textures three.js made from each kind of image, by the glTF
+// image's MIME type ("image/ktx2" where it used KHR_texture_basisu's source; a texture and its
+// clones count once).
+function textureImages( root ) {
+
+	const seen = new Set();
+	const counts = {};
+	root.traverse( ( object ) => {
+
+		for ( const material of [].concat( object.material || [] ) ) {
+
+			for ( const value of Object.values( material ) ) {
+
+				if ( ! value || ! value.isTexture || seen.has( value.source ) ) continue;
+				seen.add( value.source );
+				const kind = value.userData.mimeType || 'unknown';
+				counts[ kind ] = ( counts[ kind ] || 0 ) + 1;
+
+			}
+
+		}
+
+	} );
+	return counts;
 
 }
 
@@ -217,7 +255,8 @@ async function preview( job, renderer ) {
 	gl.readPixels( 0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels );
 	await post( '/data/colour', pixels, 'application/octet-stream' );
 	const records = plugin ? plugin.records : [];
-	return { frame_ms: frameMs, materials: records.map( ( r ) => ( { name: r.name, method: r.method } ) ) };
+	return { frame_ms: frameMs, materials: records.map( ( r ) => ( { name: r.name, method: r.method } ) ),
+		texture_images: textureImages( root ) };
 
 }
 
@@ -314,7 +353,118 @@ async function view( job, renderer ) {
 		renderer.render( scene, camera );
 
 	} );
-	return { materials: plugin.records.map( ( r ) => ( { name: r.name, method: r.method } ) ) };
+	return { materials: plugin.records.map( ( r ) => ( { name: r.name, method: r.method } ) ),
+		texture_images: textureImages( root ) };
+
+}
+
+// --- textures: every level of every texture, as the GPU holds it ---------------------------
+
+const FORMAT_NAMES = Object.fromEntries( Object.entries( KTX2Loader.EngineFormat ).map( ( [ name, value ] ) => [ value, name ] ) );
+const TYPE_NAMES = Object.fromEntries( Object.entries( KTX2Loader.EngineType ).map( ( [ name, value ] ) => [ value, name ] ) );
+
+// [{ index, texture }] of an asset: a bare .ktx2 through KTX2Loader, else every texture of the
+// glTF as GLTFLoader (with the KTX2Loader) makes it (null where it made none).
+async function assetTextures( url ) {
+
+	if ( url.toLowerCase().endsWith( '.ktx2' ) ) {
+
+		const texture = await ktx2Loader.loadAsync( url );
+		texture.userData.mimeType = 'image/ktx2';
+		return [ { index: 0, texture } ];
+
+	}
+
+	const gltf = await new GLTFLoader().setKTX2Loader( ktx2Loader ).loadAsync( url );
+	const count = ( gltf.parser.json.textures || [] ).length;
+	return Promise.all( Array.from( { length: count }, async ( _, index ) =>
+		( { index, texture: await gltf.parser.getDependency( 'texture', index ) } ) ) );
+
+}
+
+// [width, height] of each mip level: a compressed (or data) texture's own mipmaps, else the
+// full chain WebGL generates for an image.
+function textureLevels( texture ) {
+
+	if ( texture.mipmaps && texture.mipmaps.length ) return texture.mipmaps.map( ( m ) => [ m.width, m.height ] );
+	const { width, height } = texture.image;
+	const count = texture.generateMipmaps ? Math.floor( Math.log2( Math.max( width, height ) ) ) + 1 : 1;
+	return Array.from( { length: count }, ( _, i ) => [ Math.max( 1, width >> i ), Math.max( 1, height >> i ) ] );
+
+}
+
+// Level `level` of `texture` as the GPU samples it: a quad into an RGBA8 target of the level's
+// size, textureLod at texel centres with NEAREST filtering, read back (row 0 = the texture's
+// first row, the image's top as glTF and KTX2 store it: three.js does not flip either).
+function sampleLevel( renderer, sampler, texture, level, width, height ) {
+
+	const target = new WebGLRenderTarget( width, height, { type: UnsignedByteType, format: RGBAFormat, depthBuffer: false } );
+	sampler.material.uniforms.source.value = texture;
+	sampler.material.uniforms.level.value = level;
+	sampler.material.uniforms.size.value.set( width, height );
+	renderer.setRenderTarget( target );
+	renderer.render( sampler.scene, sampler.camera );
+	const pixels = new Uint8Array( width * height * 4 );
+	renderer.readRenderTargetPixels( target, 0, 0, width, height, pixels );
+	renderer.setRenderTarget( null );
+	target.dispose();
+	return pixels;
+
+}
+
+async function textures( job, renderer ) {
+
+	const material = new ShaderMaterial( {
+		glslVersion: GLSL3,
+		uniforms: { source: { value: null }, level: { value: 0 }, size: { value: new Vector2() } },
+		vertexShader: 'void main() { gl_Position = vec4( position.xy * 2.0, 0.0, 1.0 ); }',
+		fragmentShader: 'uniform sampler2D source; uniform float level; uniform vec2 size; out vec4 colour;\n'
+			+ 'void main() { colour = textureLod( source, gl_FragCoord.xy / size, level ); }',
+	} );
+	const quad = new Mesh( new PlaneGeometry( 1, 1 ), material );
+	quad.frustumCulled = false;
+	const sampler = { material, scene: new Scene().add( quad ), camera: new OrthographicCamera() };
+	const assets = [];
+	for ( const [ a, url ] of ( job.assets || [ job.asset ] ).entries() ) {
+
+		const records = [];
+		for ( const { index, texture } of await assetTextures( url ) ) {
+
+			if ( ! texture ) {
+
+				records.push( { index, loaded: false } );
+				continue;
+
+			}
+
+			const levels = textureLevels( texture );
+			texture.minFilter = NearestMipmapNearestFilter;
+			texture.magFilter = NearestFilter;
+			texture.needsUpdate = true;
+			for ( const [ level, [ width, height ] ] of levels.entries() ) {
+
+				const pixels = sampleLevel( renderer, sampler, texture, level, width, height );
+				await post( `/data/a${a}_t${index}_l${level}`, pixels, 'application/octet-stream' );
+
+			}
+
+			records.push( { index, loaded: true, compressed: !! texture.isCompressedTexture,
+				format: FORMAT_NAMES[ texture.format ] ?? String( texture.format ),
+				type: TYPE_NAMES[ texture.type ] ?? String( texture.type ),
+				colorSpace: texture.colorSpace, mimeType: texture.userData.mimeType ?? null,
+				name: texture.name, levels } );
+			texture.dispose();
+
+		}
+
+		assets.push( { url, textures: records } );
+
+	}
+
+	material.dispose();
+	const gl = renderer.getContext();
+	return { assets, ktx2_support: ktx2Loader.workerConfig,
+		compressed_extensions: gl.getSupportedExtensions().filter( ( name ) => /compressed|bptc|rgtc/i.test( name ) ) };
 
 }
 
@@ -329,7 +479,9 @@ async function main() {
 	renderer.toneMapping = NoToneMapping;
 	renderer.outputColorSpace = SRGBColorSpace;
 	document.body.append( renderer.domElement );
-	const run = { view, preview, validate }[ job.mode ];
+	// Two workers at most: each compiles the transcoder's wasm (the page's textures are few).
+	ktx2Loader = new KTX2Loader().setTranscoderPath( './' ).setWorkerLimit( 2 ).detectSupport( renderer );
+	const run = { view, preview, validate, textures }[ job.mode ];
 	const summary = await run( job, renderer );
 	await Promise.all( pendingLogs );
 	await post( '/done', JSON.stringify( { ok: true, three: REVISION, renderer: rendererName( renderer ), ...summary } ) );
