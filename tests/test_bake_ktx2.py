@@ -21,9 +21,11 @@ from surfmaps.files import images, ktx2
 from surfmaps.gltf.document import BASISU_EXTENSION
 from surfmaps.maps import mip_chains, normals, packing
 from surfmaps.material.records import Material, PointLight, Scene, SceneMesh
+from surfmaps.render import browser, three_textures
 
 from conftest import REPO
 from test_bake import make_height
+from test_three_textures import MEAN_TOLERANCE, TOLERANCE, _differences
 
 try:
     ktx2.find_basisu()
@@ -224,3 +226,29 @@ def test_cli_without_an_encoder_exits_3_and_writes_nothing(tmp_path, monkeypatch
     assert run.exit_code == 3, run.output
     assert len(run.output.strip().splitlines()) == 1 and "basisu" in run.output
     assert not (tmp_path / "out").exists() or not os.listdir(tmp_path / "out")
+
+
+@needs_basisu
+@pytest.mark.slow
+@pytest.mark.skipif(browser.find_chromium() is None, reason="needs headless chromium "
+                    "(.ci/install.d/40-browser.sh)")
+def test_three_js_loads_every_level_of_the_baked_ktx2_textures(baked):
+    """The baked .glb in three.js (GLTFLoader + KTX2Loader in headless Chromium): every
+    surface and roughness texture is the KTX2 source, with every level, and each level as the
+    GPU samples it is opengl-basisu's decode of that level within the target's tolerance
+    (tests/test_three_textures.py: the same bounds, the packed maps' alpha included)."""
+    pytest.importorskip("opengl_basisu", reason="opengl-basisu transcoder")
+    out, _, doc = baked
+    loaded = three_textures.three_texture_levels(os.path.join(out, "ktx.glb"))
+    assert len(loaded) == len(doc["textures"]) == 4
+    for texture, entry in zip(loaded, doc["textures"]):
+        chain = doc["images"][entry["extensions"][BASISU_EXTENSION]["source"]]["uri"]
+        data = open(os.path.join(out, chain), "rb").read()
+        header = ktx2.parse_header(data)
+        assert texture.compressed and texture.from_ktx2 and texture.color_space == "srgb-linear"
+        assert texture.sizes == [header.level_size(i) for i in range(len(header.levels))]
+        assert len(texture.levels) == 6
+        differences = _differences(texture, data)
+        assert max(d[0] for d in differences) <= TOLERANCE[texture.format], differences
+        if texture.format != "RGBAFormat":
+            assert max(d[1] for d in differences) <= MEAN_TOLERANCE, differences
