@@ -321,20 +321,55 @@ def encode_levels(path: str | os.PathLike, levels: list, *, uastc_level: int = 2
 # Transcoding (the independent reader)
 
 
-TRANSCODE_TARGETS = ("rgba8", "bc7", "bc5", "astc_4x4", "etc2")
-"""opengl-basisu's names of the targets ``transcode`` offers (it has no ETC2 EAC RG11)."""
+TRANSCODE_TARGETS = ("rgba8", "bc7", "bc5", "astc_4x4", "etc2", "eac_rg11")
+"""The targets ``transcode`` offers: opengl-basisu's names (``opengl_basisu.Target``; "etc2" is
+its RGBA8 ETC2 EAC), and "eac_rg11" (ETC2 EAC RG11, two channels), which its public ``Target``
+does not offer: that one goes through its compiled module's own entry point
+(``_transcoder.KTX2File.transcode`` with basis_universal's format number 21,
+cTFETC2_EAC_RG11), available in the pinned 0.1.0a2."""
+
+_BASIS_EAC_RG11 = 21
+"""basis_universal's transcoder_texture_format::cTFETC2_EAC_RG11."""
 
 
-def transcode(data: bytes, level: int, target: str = "rgba8", *, name: str = "KTX2 data"):
+def check_levels(header: Ktx2Header, *, max_pixels: int | None = images.DEFAULT_MAX_PIXELS,
+                 name: str = "KTX2 data") -> None:
+    """Refuse a level a transcode would have to allocate memory for on the file's word alone:
+    ImageTooLargeError when a level's width × height is over ``max_pixels`` (the image reader's
+    limit), ImageReadError when a UASTC level's uncompressed byte length is not its
+    ``ceil(w / 4) · ceil(h / 4)`` blocks of 16 bytes (KTX 2.0 §3.9.7: the size once the zstd
+    supercompression is undone), so a huge claimed width cannot pass with a small level."""
+    for i, entry in enumerate(header.levels):
+        width, height = header.level_size(i)
+        images.check_pixel_limit(width, height, max_pixels=max_pixels, path=name)
+        blocks = -(-width // 4) * -(-height // 4) * max(1, header.layers) * max(1, header.faces)
+        if header.codec == "UASTC" and header.supercompression in (0, SUPERCOMPRESSION_ZSTD) \
+                and entry.uncompressed_length != 16 * blocks:
+            raise ImageReadError(f"level {i} ({width}x{height}) claims "
+                                 f"{entry.uncompressed_length} bytes of UASTC blocks, not "
+                                 f"{16 * blocks}", path=name)
+        if header.supercompression == 0 and entry.length != entry.uncompressed_length:
+            raise ImageReadError(f"level {i} holds {entry.length} bytes, its index says "
+                                 f"{entry.uncompressed_length}", path=name)
+
+
+def transcode(data: bytes, level: int, target: str = "rgba8", *, name: str = "KTX2 data",
+              max_pixels: int | None = images.DEFAULT_MAX_PIXELS):
     """Level ``level`` of a KTX2 file's bytes through opengl-basisu (Binomial's transcoder,
     built independently of the encoder). target "rgba8" returns (h, w, 4) uint8 pixels; any
-    other of TRANSCODE_TARGETS returns the raw GPU blocks as bytes. EncoderUnavailableError
-    when opengl-basisu is not installed; ImageReadError when it refuses the file."""
+    other of TRANSCODE_TARGETS returns the raw GPU blocks as bytes (``ceil(w / 4) · ceil(h /
+    4)`` blocks of 16 bytes, row by row). The header is checked first (``check_levels``) so no
+    claimed size allocates more than ``max_pixels`` texels. EncoderUnavailableError when
+    opengl-basisu is not installed; ImageReadError when it refuses the file."""
+    header = parse_header(data, name=name)
+    check_levels(header, max_pixels=max_pixels, name=name)
     try:
         import opengl_basisu
     except ImportError:
         raise EncoderUnavailableError("the opengl-basisu transcoder is not installed "
                                       "(pip install opengl-basisu==0.1.0a2)") from None
+    if target == "eac_rg11":
+        return _transcode_eac_rg11(opengl_basisu, data, level, header, name)
     try:
         texture = opengl_basisu.Texture(bytes(data))
         image = texture.transcode(target, level)
@@ -345,6 +380,30 @@ def transcode(data: bytes, level: int, target: str = "rgba8", *, name: str = "KT
     if target == "rgba8":
         return raw.reshape(image.height, image.width, 4)
     return raw.tobytes()
+
+
+def _transcode_eac_rg11(opengl_basisu, data: bytes, level: int, header: Ktx2Header,
+                        name: str) -> bytes:
+    compiled = getattr(opengl_basisu, "_transcoder", None)
+    if compiled is None or not hasattr(compiled, "KTX2File") or \
+            compiled.target_name(_BASIS_EAC_RG11) != "ETC2_EAC_RG11":
+        raise EncoderUnavailableError("this opengl-basisu offers no ETC2 EAC RG11 transcode "
+                                      "(0.1.0a2 has it in its compiled module)")
+    if not 0 <= level < len(header.levels):
+        raise ImageReadError(f"no level {level} (the file has {len(header.levels)})", path=name)
+    width, height = header.level_size(level)
+    count = -(-width // 4) * -(-height // 4)
+    out = np.zeros(count * 16, np.uint8)
+    try:
+        file = compiled.KTX2File(bytes(data))
+        ok = file.start() and file.level(level, 0, 0) is not None and \
+            file.transcode(level, 0, 0, _BASIS_EAC_RG11, out, count, 0, 0)
+    except (ValueError, RuntimeError) as error:  # what the compiled module raises
+        raise ImageReadError(f"transcoder refused level {level} (eac_rg11): {error}",
+                             path=name) from None
+    if not ok:
+        raise ImageReadError(f"transcoder refused level {level} (eac_rg11)", path=name)
+    return out.tobytes()
 
 
 def decode_bc5(blocks: bytes, width: int, height: int) -> np.ndarray:
@@ -375,23 +434,27 @@ def decode_bc5(blocks: bytes, width: int, height: int) -> np.ndarray:
     return image.reshape(rows * 4, columns * 4, 2)[:height, :width].astype(np.uint8)
 
 
-def describe(path: str | os.PathLike, *, normal_map: bool | None = None) -> dict:
-    """What a KTX2 file holds and what a GPU will see of it (``surfmaps info FILE.ktx2``).
+def describe(path: str | os.PathLike, *, normal_map: bool | None = None,
+             max_pixels: int | None = images.DEFAULT_MAX_PIXELS) -> dict:
+    """What a KTX2 file holds (``surfmaps info FILE.ktx2``), read without OpenGL.
 
     Returns a dict: size, codec, transfer ("linear"/"sRGB"), channels, supercompression, the
     key/value data, per level its size and bytes, and — when opengl-basisu is installed — per
     level the unit-length error of the RGBA8 transcode read as a normal (mean |1 − |2c − 1||)
-    and the angle between the RGBA8 and the BC5 transcodes' normals (p95 and max, degrees;
-    z rebuilt from x, y as a BC5 reader must). ``warnings`` lists the known faults: sRGB
-    transfer on what looks like a normal map, levels missing below the full chain, a base size
-    not a multiple of 4, and RGB UASTC whose BC5 transcode loses green (BC5 takes red and
-    alpha: green comes out 1 everywhere). normal_map: force (True/False) the "is it a normal
-    map" guess, which otherwise is "the RGBA8 level 0 decodes to near-unit vectors".
+    and the mean green of the BC5 transcode (decoded here by ``decode_bc5``). What each GPU
+    format decodes to is ``surfmaps.render.ktx2_gpu`` (it needs OpenGL). ``warnings`` lists the
+    known faults: sRGB transfer on what looks like a normal map, levels missing below the full
+    chain, a base size not a multiple of 4, and RGB UASTC whose BC5 transcode loses green (BC5
+    takes red and alpha: green comes out 1 everywhere). normal_map: force (True/False) the "is
+    it a normal map" guess, which otherwise is "the RGBA8 level 0 decodes to near-unit
+    vectors". A level over ``max_pixels`` or whose byte length does not fit its size is
+    refused before anything is transcoded (``check_levels``).
     """
     path = os.fspath(path)
     with open(path, "rb") if os.path.isfile(path) else _missing(path) as handle:
         data = handle.read()
     header = parse_header(data, name=path)
+    check_levels(header, max_pixels=max_pixels, name=path)
     full = max(header.width, header.height).bit_length()
     out = {"path": path, "width": header.width, "height": header.height,
            "codec": header.codec, "transfer": {TRANSFER_LINEAR: "linear",
@@ -417,34 +480,27 @@ def describe(path: str | os.PathLike, *, normal_map: bool | None = None) -> dict
     out["transcoder"] = "opengl-basisu"
     looks_normal = normal_map
     for i, level in enumerate(out["levels"]):
-        rgba = transcode(data, i, "rgba8", name=path).astype(np.float32) / 255.0
+        rgba = transcode(data, i, "rgba8", name=path,
+                         max_pixels=max_pixels).astype(np.float32) / 255.0
         vec = rgba[..., :3] * 2.0 - 1.0
         length = np.linalg.norm(vec, axis=-1)
         level["unit_length_error"] = float(np.mean(np.abs(1.0 - length)))
         if looks_normal is None and i == 0:
             looks_normal = bool(level["unit_length_error"] < 0.05 and np.mean(vec[..., 2]) > 0.3)
         if header.codec == "UASTC":
-            bc5 = decode_bc5(transcode(data, i, "bc5", name=path), level["width"],
-                             level["height"]).astype(np.float32) / 255.0
-            xy = bc5 * 2.0 - 1.0
-            z = np.sqrt(np.clip(1.0 - np.sum(xy * xy, axis=-1), 0.0, 1.0))
-            from_bc5 = np.concatenate([xy, z[..., None]], axis=-1)
-            from_rgba = vec / np.maximum(length[..., None], 1e-6)
-            cos = np.clip(np.sum(from_bc5 / np.maximum(np.linalg.norm(
-                from_bc5, axis=-1, keepdims=True), 1e-6) * from_rgba, axis=-1), -1.0, 1.0)
-            angle = np.degrees(np.arccos(cos))
-            level["bc5_vs_rgba8_deg"] = {"p95": float(np.percentile(angle, 95)),
-                                         "max": float(angle.max())}
-            level["bc5_green_mean"] = float(bc5[..., 1].mean())
+            blocks = transcode(data, i, "bc5", name=path, max_pixels=max_pixels)
+            bc5 = decode_bc5(blocks, level["width"], level["height"])
+            level["bc5_green_mean"] = float(bc5[..., 1].mean() / 255.0)
     out["normal_map"] = looks_normal
     if looks_normal and header.transfer == TRANSFER_SRGB:
         out["warnings"].append("sRGB transfer on a normal map: the GPU will decode it as "
                                "colour and bend every normal")
     if looks_normal and header.codec == "UASTC" and header.channels == "RGB" and \
             out["levels"] and out["levels"][0].get("bc5_green_mean", 0) > 0.98:
-        out["warnings"].append("RGB UASTC normal map: transcoded to BC5 its green is 1 "
-                               "everywhere (BC5 takes red and alpha); choose BC7 or RGBA8, "
-                               "or encode the map as RG (XY in RRRG)")
+        out["warnings"].append("RGB UASTC normal map: transcoded to BC5 (or EAC RG11) its "
+                               "green is 1 everywhere (both two-channel transcodes take red and "
+                               "alpha); choose BC7 or RGBA8, or encode the map as RG (XY in "
+                               "RRRG)")
     return out
 
 

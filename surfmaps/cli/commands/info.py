@@ -1,12 +1,16 @@
 """surfmaps info FILE: size, channels, bit depth, value range, whether it tiles; with --normal,
-the settings that reproduce a supplied normal map from FILE."""
+the settings that reproduce a supplied normal map from FILE. For FILE.ktx2: its levels,
+transfer, warnings, and per level what each GPU format decodes to (the OpenGL driver's decode,
+surfmaps.render.ktx2_gpu)."""
 
 import click
 
 from surfmaps.cli.options import INPUT_FILE, max_pixels_option
 from surfmaps.cli.output import emit, json_option, reports_errors
+from surfmaps.errors import EncoderUnavailableError, RenderUnavailableError
 from surfmaps.files import images, ktx2
 from surfmaps.maps import info, normal_fit, normals
+from surfmaps.render import ktx2_gpu
 
 
 def _values(values) -> str:
@@ -28,7 +32,8 @@ def _values(values) -> str:
 @reports_errors
 def command(file, normal_map, fit_filters, max_pixels, as_json):
     if str(file).lower().endswith(".ktx2"):
-        description = ktx2.describe(file)
+        description = ktx2.describe(file, max_pixels=max_pixels)
+        description["gpu"] = _gpu_view(file, description, max_pixels)
         emit(description, as_json=as_json, human="\n".join(_ktx2_lines(description)))
         return
     description = info.describe(images.read_image(file, nonfinite="keep", max_pixels=max_pixels))
@@ -77,19 +82,57 @@ def _fit_lines(normal_map, fit, edges):
     return lines
 
 
+def _gpu_view(file, description, max_pixels):
+    """ktx2_gpu.gpu_view, or {"decoder": None, "reason": why} without OpenGL/opengl-basisu."""
+    if description.get("transcoder") is None:
+        return {"decoder": None, "reason": "opengl-basisu is not installed"}
+    try:
+        return ktx2_gpu.gpu_view(file, description, max_pixels=max_pixels)
+    except (RenderUnavailableError, EncoderUnavailableError) as error:
+        return {"decoder": None, "reason": str(error)}
+
+
 def _ktx2_lines(d):
     lines = [f"{d['path']}: KTX2 {d['width']}x{d['height']}, {d['codec']} {d['channels']}, "
              f"{d['transfer']} transfer, {d['supercompression']} supercompression, "
              f"{len(d['levels'])} level(s)"]
-    for level in d["levels"]:
-        text = f"  level {level['level']}: {level['width']}x{level['height']}, {level['bytes']} B"
-        if "unit_length_error" in level:
-            text += f", RGBA8 |n| error {level['unit_length_error']:.4f}"
-        if "bc5_vs_rgba8_deg" in level:
-            text += (f", BC5 vs RGBA8 p95 {level['bc5_vs_rgba8_deg']['p95']:.1f}° "
-                     f"max {level['bc5_vs_rgba8_deg']['max']:.1f}°")
-        lines.append(text)
+    gpu = d.get("gpu") or {}
+    rows = gpu.get("levels")
+    angles = d.get("normal_map") is not False
+    unit = "angle to RGBA8 p95/max °" if angles else "|code - RGBA8| mean/max"
+    if rows:
+        lines.append(f"  decoded by the OpenGL driver ({gpu['decoder']}); {unit}:")
+        names = ktx2_gpu.TARGETS
+        lines.append("  " + "  ".join([f"{'level':>5}", f"{'size':>11}", f"{'bytes':>8}",
+                                       f"{'RGBA8 |n|-1':>11}"]
+                                      + [f"{ktx2_gpu.LABELS[n]:>11}" for n in names]))
+    for i, level in enumerate(d["levels"]):
+        if not rows:
+            text = (f"  level {level['level']}: {level['width']}x{level['height']}, "
+                    f"{level['bytes']} B")
+            if "unit_length_error" in level:
+                text += f", RGBA8 |n| error {level['unit_length_error']:.4f}"
+            lines.append(text)
+            continue
+        cells = [f"{level['level']:>5}", f"{level['width']}x{level['height']:<0}".rjust(11),
+                 f"{level['bytes']:>8}", f"{level.get('unit_length_error', 0):>11.4f}"]
+        for name in ktx2_gpu.TARGETS:
+            cell = rows[i][name]
+            if cell is None:
+                cells.append(f"{'-':>11}")
+            elif angles:
+                cells.append(f"{cell['p95_deg']:.1f}/{cell['max_deg']:.1f}".rjust(11))
+            else:
+                cells.append(f"{cell['code_mean']:.1f}/{cell['code_max']}".rjust(11))
+        lines.append("  " + "  ".join(cells))
     if d.get("transcoder") is None:
         lines.append("  (install opengl-basisu to see what each GPU format decodes to)")
+    elif not rows:
+        lines.append(f"  (what each GPU format decodes to needs OpenGL: {gpu.get('reason')})")
+    else:
+        lacking = [f"{ktx2_gpu.LABELS[n]}: {why}" for n, why in gpu["targets"].items() if why]
+        lines += [f"  ({text})" for text in lacking]
+        lines.append("  (ETC2 RGBA is RGBA8 ETC2 EAC; EAC RG11 and BC5 hold R, G only: z is "
+                     "rebuilt from them)")
     lines += [f"  warning: {w}" for w in d["warnings"]]
     return lines
