@@ -14,7 +14,7 @@ import pytest
 from click.testing import CliRunner
 
 from surfmaps.cli.main import cli
-from surfmaps.errors import EncoderUnavailableError
+from surfmaps.errors import EncoderUnavailableError, RenderUnavailableError
 from surfmaps.files import ktx2
 from surfmaps.maps import mip_chains, normals
 from surfmaps.render import context, gpu_blocks, ktx2_gpu
@@ -105,6 +105,15 @@ def test_gl_bc5_of_a_hand_block_and_state_restored():
     assert np.all(image[..., 2] == 0) and np.all(image[..., 3] == 255)  # RG reads as (r, g, 0, 1)
     with pytest.raises(ValueError, match="needs 16 bytes"):
         gpu_blocks.decode(red, 4, 4, "bc5")
+
+
+@needs_gl
+def test_a_format_the_driver_lacks_is_refused(monkeypatch):
+    lacking = gpu_blocks.BlockFormat("bc5", 0x8DBD, 16, "rg", ("GL_NO_such_extension",), None)
+    monkeypatch.setitem(gpu_blocks.FORMATS, "bc5", lacking)
+    assert not gpu_blocks.supported("bc5")
+    with pytest.raises(RenderUnavailableError, match="does not decode bc5"):
+        gpu_blocks.decode(bytes(16), 4, 4, "bc5")
 
 
 @needs_gl
@@ -210,12 +219,12 @@ def test_info_warns_about_srgb_transfer(files, tmp_path):
     assert not any("sRGB" in w for w in ktx2.describe(files["smooth"][0])["warnings"])
 
 
-def _fake(width, height, *, offset=None, length=64, raw=None):
+def _fake(width, height, *, offset=None, length=64, raw=None, kvd=(0, 0)):
     """A one-level UASTC + zstd KTX2 header claiming ``width`` x ``height``."""
     dfd = bytearray(44)
     dfd[12], dfd[14] = ktx2.MODEL_UASTC, ktx2.TRANSFER_LINEAR
     head = ktx2.IDENTIFIER + struct.pack("<9I", 0, 1, width, height, 0, 0, 1, 1, 2)
-    head += struct.pack("<4I2Q", 104, len(dfd), 0, 0, 0, 0)
+    head += struct.pack("<4I2Q", 104, len(dfd), *kvd, 0, 0)
     blocks = -(-width // 4) * -(-height // 4) * 16
     head += struct.pack("<3Q", 148 if offset is None else offset, length,
                         blocks if raw is None else raw)
@@ -226,7 +235,8 @@ def _fake(width, height, *, offset=None, length=64, raw=None):
     (_fake(1 << 20, 1 << 20), "over the limit"),            # 2^40 texels claimed
     (_fake(16384, 16384, raw=256), "claims 256 bytes"),     # within the limit, tiny level
     (_fake(64, 64, offset=1 << 40), "past the end"),        # the level index points away
-], ids=["huge", "small-level", "past-end"])
+    (_fake(64, 64, kvd=(1 << 20, 8)), "key/value"),         # so does the key/value block
+], ids=["huge", "small-level", "past-end", "kvd-past-end"])
 def test_info_on_hostile_ktx2_is_one_line(tmp_path, data, message):
     path = tmp_path / "bad.ktx2"
     path.write_bytes(data)

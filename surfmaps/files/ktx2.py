@@ -162,6 +162,8 @@ def parse_header(data: bytes, *, name: str = "KTX2 data") -> Ktx2Header:
         channel_id = dfd[28 + 3] & 0x0F
         channels = UASTC_CHANNELS.get(channel_id, str(channel_id)) \
             if color_model == MODEL_UASTC else str(channel_id)
+    if kvd_offset + kvd_length > len(data):
+        raise ImageReadError("truncated key/value data", path=name)
     key_values = {}
     at, end = kvd_offset, kvd_offset + kvd_length
     while kvd_length and at + 4 <= end:

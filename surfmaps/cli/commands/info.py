@@ -21,7 +21,9 @@ def _values(values) -> str:
                     "samples; NaN and Inf samples are counted) and whether it tiles "
                     "seamlessly. With --normal, fit the scale, invert flag and green "
                     "convention that best reproduce a normal map shipped with this height or "
-                    "depth map.")
+                    "depth map. For a .ktx2 file: its levels, transfer and known faults, and per "
+                    "level the normal angle each GPU format (BC7, BC5, ASTC 4x4, ETC2, EAC RG11) "
+                    "decodes to, as the OpenGL driver decodes it.")
 @click.argument("file", type=INPUT_FILE)
 @click.option("--normal", "normal_map", type=INPUT_FILE,
               help="A normal map shipped with FILE: print the settings that reproduce it.")
