@@ -1,5 +1,5 @@
-"""What each GPU format makes of level 0 of the benchmark maps (docs/mips.md, "KTX2: what
-encodes and why"): the angle between the normal a target decodes to and the RGBA8 transcode's.
+"""What each GPU format makes of level 0 of the benchmark maps
+(docs/mips.md, "KTX2: what encodes and why"): the angle between the normal a target decodes to and the RGBA8 transcode's.
 
     python3 benchmarks/ktx2_targets.py [--size 512] [--json out.json]
 

@@ -24,7 +24,7 @@ from hypothesis.extra import numpy as hnp
 
 from surfmaps.cli.main import cli
 from surfmaps.errors import ImageTooLargeError, ImageWriteError, InputError
-from surfmaps.files import atomic, images, oiio
+from surfmaps.files import atomic, images, limits, oiio
 from surfmaps.maps import convert, info, normals, packing
 
 from conftest import SAMPLES
@@ -286,9 +286,9 @@ def test_the_pixel_limit_is_checked_from_the_header(tmp_path, bomb_bytes):
     assert images.read_header_bytes(bomb_bytes, suffix=".png", name="x",
                                 max_pixels=17000 ** 2).pixels == 17000 ** 2
     with pytest.raises(ImageTooLargeError, match="x.png: 16385x16384"):
-        images.check_pixel_limit(16385, 16384, path="x.png")
-    images.check_pixel_limit(16384, 16384)
-    images.check_pixel_limit(10 ** 6, 10 ** 6, max_pixels=None)
+        limits.check_pixel_limit(16385, 16384, path="x.png")
+    limits.check_pixel_limit(16384, 16384)
+    limits.check_pixel_limit(10 ** 6, 10 ** 6, max_pixels=None)
 
 
 # ---- the CLI: one line, the right exit code, nothing written -------------------------------------

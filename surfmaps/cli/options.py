@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from surfmaps.files import images
+from surfmaps.files import images, limits
 from surfmaps.maps import normals
 
 #: The type of every input-file argument: click checks nothing, so a folder, a missing or an
@@ -38,7 +38,7 @@ class PixelCount(click.ParamType):
 def max_pixels_option(function):
     """--max-pixels: the largest input image (width x height) decoded, checked from its header."""
     return click.option(
-        "--max-pixels", type=PixelCount(), default=str(images.DEFAULT_MAX_PIXELS),
+        "--max-pixels", type=PixelCount(), default=str(limits.DEFAULT_MAX_PIXELS),
         show_default="268435456 = 16384x16384",
         help="Refuse input images with more pixels than this (N, WxH or 'none'), checked from "
              "the file's header before decoding, so a small file that decodes to gigabytes "

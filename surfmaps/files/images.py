@@ -25,7 +25,6 @@ import numpy as np
 from surfmaps.errors import (
     ImageFormatError,
     ImageReadError,
-    ImageTooLargeError,
     ImageWriteError,
     NonFiniteError,
     UsageError,
@@ -37,6 +36,7 @@ from surfmaps.files.atomic import (
     atomic_path,
 )
 from surfmaps.files.formats import WRITE_FORMATS
+from surfmaps.files.limits import DEFAULT_MAX_PIXELS, check_pixel_limit
 
 _NONFINITE_POLICIES = ("reject", "clean", "keep")
 
@@ -78,11 +78,6 @@ class Image:
         return self.sample_type in ("half", "float")
 
 
-#: The default pixel limit (width x height) of every image surfmaps reads: 2^28 = 16384^2. A fixed
-#: number, not one derived from free memory, so a file that converts on one machine converts on
-#: every machine with the same settings; it is checked from the file's header before any pixel is
-#: decoded. At the limit a height map is 1 GiB of float32 and its float normal map 3 GiB.
-DEFAULT_MAX_PIXELS = 1 << 28
 
 
 @dataclass(frozen=True)
@@ -102,19 +97,6 @@ class ImageHeader:
     @property
     def pixels(self) -> int:
         return self.width * self.height
-
-
-def check_pixel_limit(width: int, height: int, *, max_pixels: int | None = DEFAULT_MAX_PIXELS,
-                      path: str | os.PathLike | None = None) -> None:
-    """Raise ImageTooLargeError when width x height exceeds max_pixels (None: no limit).
-
-    The message names the file, its size and the limit. Callers check a header with this before
-    allocating or decoding anything.
-    """
-    if max_pixels is not None and int(width) * int(height) > int(max_pixels):
-        raise ImageTooLargeError(
-            f"{width}x{height} = {int(width) * int(height)} pixels is over the limit of "
-            f"{int(max_pixels)} pixels (raise the pixel limit to read it)", path=path)
 
 
 def _header_of(image_input, path: str, max_pixels: int | None) -> ImageHeader:

@@ -36,7 +36,7 @@ from surfmaps.errors import (
     ImageReadError,
     ImageWriteError,
 )
-from surfmaps.files import outputs, png
+from surfmaps.files import limits, outputs, png
 from surfmaps.files.atomic import atomic_path
 
 BASISU_VERSION = "1.16.3"
@@ -340,7 +340,7 @@ _BASIS_EAC_RG11 = 21
 """basis_universal's transcoder_texture_format::cTFETC2_EAC_RG11."""
 
 
-def check_levels(header: Ktx2Header, *, max_pixels: int | None = images.DEFAULT_MAX_PIXELS,
+def check_levels(header: Ktx2Header, *, max_pixels: int | None = limits.DEFAULT_MAX_PIXELS,
                  name: str = "KTX2 data") -> None:
     """Refuse a level a transcode would have to allocate memory for on the file's word alone:
     ImageTooLargeError when a level's width × height is over ``max_pixels`` (the image reader's
@@ -349,7 +349,7 @@ def check_levels(header: Ktx2Header, *, max_pixels: int | None = images.DEFAULT_
     supercompression is undone), so a huge claimed width cannot pass with a small level."""
     for i, entry in enumerate(header.levels):
         width, height = header.level_size(i)
-        images.check_pixel_limit(width, height, max_pixels=max_pixels, path=name)
+        limits.check_pixel_limit(width, height, max_pixels=max_pixels, path=name)
         blocks = -(-width // 4) * -(-height // 4) * max(1, header.layers) * max(1, header.faces)
         if header.codec == "UASTC" and header.supercompression in (0, SUPERCOMPRESSION_ZSTD) \
                 and entry.uncompressed_length != 16 * blocks:
@@ -362,7 +362,7 @@ def check_levels(header: Ktx2Header, *, max_pixels: int | None = images.DEFAULT_
 
 
 def transcode(data: bytes, level: int, target: str = "rgba8", *, name: str = "KTX2 data",
-              max_pixels: int | None = images.DEFAULT_MAX_PIXELS):
+              max_pixels: int | None = limits.DEFAULT_MAX_PIXELS):
     """Level ``level`` of a KTX2 file's bytes through opengl-basisu (Binomial's transcoder,
     built independently of the encoder). target "rgba8" returns (h, w, 4) uint8 pixels; any
     other of TRANSCODE_TARGETS returns the raw GPU blocks as bytes (``ceil(w / 4) · ceil(h /
@@ -443,7 +443,7 @@ def decode_bc5(blocks: bytes, width: int, height: int) -> np.ndarray:
 
 
 def describe(path: str | os.PathLike, *, normal_map: bool | None = None,
-             max_pixels: int | None = images.DEFAULT_MAX_PIXELS) -> dict:
+             max_pixels: int | None = limits.DEFAULT_MAX_PIXELS) -> dict:
     """What a KTX2 file holds (``surfmaps info FILE.ktx2``), read without OpenGL.
 
     Returns a dict: size, codec, transfer ("linear"/"sRGB"), channels, supercompression, the

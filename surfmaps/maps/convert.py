@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from surfmaps.errors import ImageFormatError, ImageWriteError, InputError, UsageError
-from surfmaps.files import atomic, formats, images, outputs
+from surfmaps.files import atomic, formats, images, limits, outputs
 from surfmaps.maps import normals, packing, seams, streaming
 
 
@@ -47,7 +47,7 @@ def height_to_maps(
     existing_normal_path: str | os.PathLike | None = None,
     nonfinite: str = "reject",
     measure_error: bool = False,
-    max_pixels: int | None = images.DEFAULT_MAX_PIXELS,
+    max_pixels: int | None = limits.DEFAULT_MAX_PIXELS,
     invert: bool = False,
     png_compression: int = images.PNG_DEFAULT_LEVEL,
     stream: bool | None = None,
@@ -233,7 +233,7 @@ def _check_unit_normals(rgb: np.ndarray, bits: int | str, path: str) -> None:
 
 
 def packed_to_maps(packed_path: str | os.PathLike, folder: str | os.PathLike, *,
-                   max_pixels: int | None = images.DEFAULT_MAX_PIXELS,
+                   max_pixels: int | None = limits.DEFAULT_MAX_PIXELS,
                    png_compression: int = images.PNG_DEFAULT_LEVEL) -> list[str]:
     """Split a packed RGBA file into ``FOLDER/STEM_normal.EXT`` (RGB) and ``STEM_height.EXT`` (A).
 

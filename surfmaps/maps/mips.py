@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from surfmaps.errors import ImageFormatError, InputError, UsageError
-from surfmaps.files import images, ktx2, outputs
+from surfmaps.files import images, ktx2, limits, outputs
 from surfmaps.gltf import document as gltf_document
 from surfmaps.maps import mip_chains, normals
 
@@ -45,7 +45,7 @@ def _read(path: str, max_pixels) -> np.ndarray:
 
 
 def texture_chain(texture: str, roughness="0.5", *, rule: str = "surfmaps", fast: bool = False,
-                  max_pixels=images.DEFAULT_MAX_PIXELS) -> TextureChain:
+                  max_pixels=limits.DEFAULT_MAX_PIXELS) -> TextureChain:
     """Read a normal map and a roughness and build its chain.
 
     texture: a normal map file (RGB codes, or a packed RGBA map whose RGB is the normal).

@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from surfmaps.errors import ImageWriteError
-from surfmaps.files import images, png
+from surfmaps.files import images, limits, png
 from surfmaps.maps import normals, packing, seams
 
 #: Maps smaller than this (width x height) take the staged path: their stages take a fraction
@@ -126,7 +126,7 @@ class Streamed:
 def height_to_pngs(path: str, *, normal_path: str | None, packed_path: str | None,
                    options: normals.NormalOptions, bits: int, invert: bool = False,
                    png_compression: int = images.PNG_DEFAULT_LEVEL,
-                   max_pixels: int | None = images.DEFAULT_MAX_PIXELS) -> Streamed:
+                   max_pixels: int | None = limits.DEFAULT_MAX_PIXELS) -> Streamed:
     """Convert a height file to an RGB normal PNG and/or an RGBA packed PNG, stages overlapped.
 
     The same codes as ``packing.height_to_packed(images.read_height(path)[0], options, bits)``

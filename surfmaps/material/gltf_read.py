@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from surfmaps.errors import ImageReadError, ImageTooLargeError, InputError
-from surfmaps.files import images, resources
+from surfmaps.files import images, limits, resources
 from surfmaps.files.formats import PNG, TEXTURE_FORMATS
 from surfmaps.gltf import document as gltf_document
 from surfmaps.material.parameters import EXTENSION, RANGES, read_gltf_fields
@@ -34,7 +34,7 @@ from surfmaps.material.records import METHODS, PARALLAX_METHODS, Material
 #: The most pixels an image of an asset may declare in its header: the image reader's own limit
 #: (2^28 = 16384²). Checked from the PNG/JPEG header in the asset's bytes before anything is
 #: decoded, so a small PNG that inflates to gigabytes fails at once.
-MAX_IMAGE_PIXELS = images.DEFAULT_MAX_PIXELS
+MAX_IMAGE_PIXELS = limits.DEFAULT_MAX_PIXELS
 #: JPEG start-of-frame markers (baseline, progressive, lossless …; not DHT/JPG/DAC).
 _JPEG_SOF = frozenset(range(0xC0, 0xD0)) - {0xC4, 0xC8, 0xCC}
 

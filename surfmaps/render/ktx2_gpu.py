@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from surfmaps.files import images, ktx2
+from surfmaps.files import ktx2, limits
 from surfmaps.render import gpu_blocks
 from surfmaps.render.context import get_context, renderer_name
 
@@ -53,7 +53,7 @@ def compare(decoded: np.ndarray, reference: np.ndarray, two_channel: bool) -> di
 
 
 def gpu_view(path, description: dict, *,
-             max_pixels: int | None = images.DEFAULT_MAX_PIXELS) -> dict:
+             max_pixels: int | None = limits.DEFAULT_MAX_PIXELS) -> dict:
     """Per level and per target of TARGETS, ``compare`` of the driver's decode with the RGBA8
     transcode, for the KTX2 file at ``path`` that ``ktx2.describe`` gave ``description``.
 
