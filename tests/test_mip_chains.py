@@ -215,8 +215,12 @@ def test_inputs_texture_codes_orm_and_errors():
     orm = np.zeros((4, 4, 3), np.float32)
     orm[..., 1] = 0.6
     np.testing.assert_allclose(mc.roughness_map(orm, (4, 4)), 0.6)
+    # A map of another size is resampled (``resample``, tested by hand below), not refused.
+    np.testing.assert_allclose(mc.roughness_map(np.full((3, 4), 0.4), (4, 4)), 0.4, rtol=1e-6)
     with pytest.raises(ImageFormatError):
-        mc.roughness_map(np.zeros((3, 4)), (4, 4))
+        mc.roughness_map(np.zeros((0, 4)), (4, 4))
+    with pytest.raises(ImageFormatError):
+        mc.roughness_map(np.full((3, 4), np.inf), (4, 4))
     with pytest.raises(UsageError):
         mc.roughness_map(1.5, (4, 4))
     with pytest.raises(ImageFormatError):
@@ -238,3 +242,109 @@ def test_fast_keeps_level1_mean_normal_and_is_no_worse_than_renormalize():
     assert (mc.level_error(fast.levels[1].normal, fast.levels[1].roughness, truth, lights, views)
             <= mc.level_error(plain.levels[1].normal, plain.levels[1].roughness, truth, lights,
                               views))
+
+
+def test_resample_enlarge_2x2_to_4x4_by_hand():
+    v = np.array([[0.0, 1.0], [2.0, 3.0]])
+    # Output centres at input coordinates −¼, ¼, ¾, 1¼ along each axis.
+    clamp_1d = np.array([[1, 0], [0.75, 0.25], [0.25, 0.75], [0, 1]])  # weights on v0, v1
+    wrap_1d = np.array([[0.75, 0.25], [0.75, 0.25], [0.25, 0.75], [0.25, 0.75]])
+    # wrap: −¼ blends v0 (¾) with v[−1] = v1 (¼); 1¼ blends v1 (¾) with v[2] = v0 (¼).
+    np.testing.assert_allclose(mc.resample(v, (4, 4)), clamp_1d @ v @ clamp_1d.T, atol=1e-15)
+    np.testing.assert_allclose(mc.resample(v, (4, 4), ("wrap", "wrap")), wrap_1d @ v @ wrap_1d.T,
+                               atol=1e-15)
+    np.testing.assert_allclose(mc.resample(v, (4, 4), ("clamp", "wrap")),
+                               clamp_1d @ v @ wrap_1d.T, atol=1e-15)
+    assert mc.resample(v, (4, 4))[1, 1] == pytest.approx(0.75 * 0.75 * 0 + 0.75 * 0.25 * 1
+                                                         + 0.25 * 0.75 * 2 + 0.25 * 0.25 * 3)
+
+
+def test_resample_shrink_block_means_and_odd_ratios_by_hand():
+    v = np.arange(16.0).reshape(4, 4)
+    want = np.array([[(0 + 1 + 4 + 5) / 4, (2 + 3 + 6 + 7) / 4],
+                     [(8 + 9 + 12 + 13) / 4, (10 + 11 + 14 + 15) / 4]])
+    np.testing.assert_allclose(mc.resample(v, (2, 2)), want, rtol=1e-15)
+    np.testing.assert_allclose(mc.resample(v, (2, 2), ("wrap", "wrap")), want, rtol=1e-15)
+    # 3 -> 4 (enlarge, non-integer): centres at −⅛, ⅝, 1⅜, 2⅛; 3 -> 2 (shrink): [0, 1.5), [1.5, 3).
+    row = np.array([[1.0, 4.0, 10.0]])
+    np.testing.assert_allclose(mc.resample(row, (1, 4))[0],
+                               [1.0, 0.375 * 1 + 0.625 * 4, 0.625 * 4 + 0.375 * 10, 10.0])
+    np.testing.assert_allclose(mc.resample(row, (1, 2))[0], [(1 + 2) / 1.5, (2 + 10) / 1.5])
+    # Mixed: rows shrink 4 -> 2 while columns grow 1 -> 2 (clamp: one column copies).
+    col = np.array([[1.0], [3.0], [5.0], [7.0]])
+    np.testing.assert_allclose(mc.resample(col, (2, 2)), [[2.0, 2.0], [6.0, 6.0]])
+    with pytest.raises(UsageError):
+        mc.resample(v, (2, 2), ("mirror", "clamp"))
+
+
+def _anchor_errors(level, truth):
+    return {rule: mc.level_error(level.normal, mc.anchor_roughness(rule, level), truth)
+            for rule in mc.ANCHOR_RULES}
+
+
+@pytest.fixture(scope="module")
+def random_chains():
+    """Small random maps (rough bumps, facets, a mix of roughness), their surfmaps chains and
+    their truths on the scoring pairs."""
+    rng = np.random.default_rng(21)
+    out = []
+    for shape, spread in (((12, 10), 0.5), ((9, 16), 0.15), ((8, 8), 1.2), ((16, 5), 0.35)):
+        normal = ggx_fit._normalize(rng.normal(0, spread, shape + (3,)).astype(np.float32)
+                                    + [0, 0, 1])
+        normal[..., 2] = np.abs(normal[..., 2]) + 0.05
+        normal = ggx_fit._normalize(normal)
+        rough = rng.uniform(0.05, 0.8, shape).astype(np.float32)
+        base = mc.roughness_map(rough, shape)
+        levels = mc.footprint_levels(normal, base)
+        truths = mc.ground_truth(normal, base, [lv.size for lv in levels[1:]])
+        chain = mc.build_chain(normal, rough)
+        out.append((levels, truths, chain))
+    return out
+
+
+def test_guard_level_error_at_most_every_anchor_on_random_maps(random_chains):
+    # Property (docs/mips.md, "The rules"): per texel the guard keeps the least of candidates
+    # that include every anchor's lobe, so each level's summed error is at most each anchor's.
+    # 1e-12 relative: float64 sums of the same per-texel terms in another order.
+    for levels, truths, chain in random_chains:
+        for i, truth in enumerate(truths, 1):
+            ours = mc.level_error(chain.levels[i].normal, chain.levels[i].roughness, truth)
+            for rule, theirs in _anchor_errors(levels[i], truth).items():
+                assert ours <= theirs * (1 + 1e-12) + 1e-15, (levels[0].size, i, rule)
+            np.testing.assert_allclose(np.linalg.norm(chain.levels[i].normal, axis=-1), 1.0,
+                                       atol=1e-6)
+
+
+def test_guard_at_most_its_roughness_candidate_and_per_texel_errors_sum_to_level_error(
+        random_chains):
+    levels, truths, chain = random_chains[0]
+    level, truth = levels[1], truths[0]
+    ours = chain.levels[1]
+    per_texel = ggx_fit.lobe_errors(ours.normal, ours.roughness, truth)
+    assert float(per_texel.sum() / truth.sum(dtype=np.float64)) == pytest.approx(
+        mc.level_error(ours.normal, ours.roughness, truth), rel=1e-12)
+    # Guarding a deliberately bad lobe (flat, roughness 1): every texel ends no worse than the
+    # mean normal's best roughness on these pairs, nor any anchor, texel by texel.
+    bad_n = np.zeros(level.size + (3,), np.float32)
+    bad_n[..., 2] = 1
+    bad_r = np.ones(level.size, np.float32)
+    n, r, choice = mc.guard_lobes(level, bad_n, bad_r, truth)
+    got = ggx_fit.lobe_errors(n, r, truth)
+    r_best = ggx_fit.fit_roughness(level.normal, truth, bad_r, *ggx_fit.light_view_pairs(),
+                                   grid=32)
+    e_best = ggx_fit.lobe_errors(level.normal, r_best, truth)
+    assert got.sum() <= mc.GUARD_SLACK * e_best.sum() * (1 + 1e-12)
+    # slack 1: every texel at most the mean-normal candidate's error.
+    strict = ggx_fit.lobe_errors(*mc.guard_lobes(level, bad_n, bad_r, truth, slack=1.0)[:2],
+                                 truth)
+    assert np.all(strict <= e_best)
+    for rule in mc.ANCHOR_RULES:
+        assert np.all(got <= ggx_fit.lobe_errors(level.normal, mc.anchor_roughness(rule, level),
+                                                 truth))
+    assert np.any(choice != 0)
+    # A lobe that is the truth itself is kept everywhere (error 0 beats every candidate or ties).
+    one = mc.footprint_levels(np.broadcast_to(level.normal[:1, :1], (4, 4, 3)).copy(),
+                              np.full((4, 4), 0.3, np.float32))
+    t1 = mc.ground_truth(one[0].normal, one[0].roughness, [one[1].size])[0]
+    _, _, choice1 = mc.guard_lobes(one[1], one[1].normal, one[1].roughness, t1)
+    assert np.all(choice1 == 0)

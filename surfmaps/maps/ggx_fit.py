@@ -356,6 +356,27 @@ def fit_lobes(normal: np.ndarray, truth: np.ndarray, start: np.ndarray | None = 
             np.clip(out_r, MIN_ROUGHNESS, 1.0).reshape(shape))
 
 
+def lobe_errors(normal: np.ndarray, roughness: np.ndarray, truth: np.ndarray, lights=None,
+                views=None, *, block: int = 65536) -> np.ndarray:
+    """Per texel L1 error of a lobe against its truth: ``Σ_k |S_k − T_k|`` as float64 (h, w),
+    S = ``ggx_specular(normal, roughness)`` in float32 exactly as ``level_error`` evaluates it
+    (the same elementwise arithmetic whatever the block), so summing this over texels and
+    dividing by ``Σ T`` gives ``level_error``. normal (h, w, 3), roughness (h, w), truth
+    (h, w, K); ``block`` texels at a time (memory)."""
+    pairs = _Pairs.of(lights, views)
+    shape = truth.shape[:2]
+    flat_n = normal.reshape(-1, 3).astype(np.float32)
+    flat_r = np.broadcast_to(np.asarray(roughness, np.float32), shape).reshape(-1)
+    flat_t = truth.reshape(flat_n.shape[0], -1)
+    out = np.empty(flat_n.shape[0], np.float64)
+    for first in range(0, flat_n.shape[0], block):
+        part = slice(first, first + block)
+        spec = _specular(flat_n[part], flat_r[part], pairs).astype(np.float64)
+        spec -= flat_t[part]
+        out[part] = np.sum(np.abs(spec), axis=1, dtype=np.float64)
+    return out.reshape(shape)
+
+
 def fit_roughness(normal: np.ndarray, truth: np.ndarray, start: np.ndarray | None = None,
                   lights=None, views=None, *, grid: int = 10, iterations: int = 10) -> np.ndarray:
     """The roughness half of ``fit_lobes`` with the normal kept: (h, w) float32 perceptual

@@ -69,7 +69,10 @@ from surfmaps.maps.ggx_fit import (
     _specular,
     fit_lobes,
     fit_pairs,
+    fit_roughness,
     ggx_specular,
+    light_view_pairs,
+    lobe_errors,
 )
 
 RULES = ("surfmaps", "renormalize", "filament_source", "filament_released", "hdrp", "godot")
@@ -173,11 +176,59 @@ def unit_normals(normal: np.ndarray, *, encoded: bool = False,
     return _normalize(rgb)
 
 
-def roughness_map(roughness, shape: tuple[int, int], *, what: str = "roughness") -> np.ndarray:
-    """(H, W) float32 perceptual roughness in [MIN_ROUGHNESS, 1] from a constant, an (H, W) map
-    or an (H, W, C ≥ 2) texture whose G channel holds it (glTF's metallicRoughness / ORM).
-    UsageError for a constant outside [0, 1]; ImageFormatError for a map of another size or
-    non-finite values."""
+EDGE_MODES = ("clamp", "wrap")
+
+
+def _bilinear_axis(values: np.ndarray, n_out: int, edge: str) -> np.ndarray:
+    """Enlarge axis 0 of ``values`` (length n ≤ n_out) to n_out by linear interpolation at the
+    output texel centres: output j sits at input coordinate u = (j + ½)·n/n_out − ½ and takes
+    (1 − t)·v[⌊u⌋] + t·v[⌊u⌋ + 1], t = u − ⌊u⌋, an index outside [0, n) clamped to the edge
+    texel or wrapped around (``edge``). float64."""
+    n = values.shape[0]
+    u = (np.arange(n_out, dtype=np.float64) + 0.5) * (n / n_out) - 0.5
+    low = np.floor(u)
+    t = (u - low).reshape((-1,) + (1,) * (values.ndim - 1))
+    low = low.astype(np.int64)
+    if edge == "wrap":
+        i0, i1 = low % n, (low + 1) % n
+    else:
+        i0, i1 = np.clip(low, 0, n - 1), np.clip(low + 1, 0, n - 1)
+    v = values.astype(np.float64)
+    return (1.0 - t) * v[i0] + t * v[i1]
+
+
+def resample(values: np.ndarray, shape: tuple[int, int], edge=("clamp", "clamp")) -> np.ndarray:
+    """A map brought to another size, axis by axis: (H, W[, C]) any real dtype -> float64
+    (h, w[, C]). An axis that shrinks takes the area-weighted footprint means (module doc,
+    "Level sizes and footprints": output j is the mean over ``[j·n/m, (j+1)·n/m)``, every
+    footprint inside the map, so no edge mode enters); an axis that grows takes linear
+    interpolation at the output texel centres (``_bilinear_axis``), where the half texel beyond
+    the first and last centres is read by ``edge``: (rows, columns) modes, each "clamp" or
+    "wrap" (glTF's CLAMP_TO_EDGE and REPEAT; MIRRORED_REPEAT reads like clamp there, since a
+    half texel beyond the edge mirrors onto the edge texel itself). An axis of the same length
+    is copied. A constant stays that constant (the weights sum to 1)."""
+    if len(edge) != 2 or any(mode not in EDGE_MODES for mode in edge):
+        raise UsageError(f"edge modes must be two of {', '.join(EDGE_MODES)} (got {edge!r})")
+    out = np.asarray(values)
+    for axis, (n_out, mode) in enumerate(zip(shape, edge)):
+        moved = np.moveaxis(out, axis, 0)
+        n = moved.shape[0]
+        if n_out < n:
+            moved = _gather(_integral(moved, 0), moved, n_out)
+        elif n_out > n:
+            moved = _bilinear_axis(moved, n_out, mode)
+        out = np.moveaxis(moved.astype(np.float64), 0, axis)
+    return out
+
+
+def roughness_map(roughness, shape: tuple[int, int], *, what: str = "roughness",
+                  edge=("clamp", "clamp")) -> np.ndarray:
+    """(H, W) float32 perceptual roughness in [MIN_ROUGHNESS, 1] from a constant, a map or a
+    texture (C ≥ 2 channels) whose G channel holds it (glTF's metallicRoughness / ORM). A map of
+    another size than ``shape`` is resampled to it (``resample``: area means where it shrinks,
+    linear at texel centres where it grows, ``edge`` = the texture's (rows, columns) edge
+    modes where known, clamp otherwise). UsageError for a constant outside [0, 1];
+    ImageFormatError for an empty map or non-finite values."""
     if np.ndim(roughness) == 0:
         value = float(roughness)
         if not (0.0 <= value <= 1.0):
@@ -189,13 +240,13 @@ def roughness_map(roughness, shape: tuple[int, int], *, what: str = "roughness")
             array = array[..., 0]
         else:
             array = array[..., 1]
-    if array.shape != tuple(shape):
-        raise ImageFormatError(f"{what} map is {array.shape[1]} x {array.shape[0]}, the normal "
-                               f"map {shape[1]} x {shape[0]}: they must match")
-    array = array.astype(np.float32)
+    if array.ndim != 2 or array.size == 0:
+        raise ImageFormatError(f"{what} map must be (H, W) or (H, W, C), got {array.shape}")
     if not np.all(np.isfinite(array)):
         raise ImageFormatError(f"{what} map holds NaN or Inf")
-    return np.clip(array, MIN_ROUGHNESS, 1.0)
+    if array.shape != tuple(shape):
+        array = resample(array, shape, edge)
+    return np.clip(array.astype(np.float32), MIN_ROUGHNESS, 1.0)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -284,43 +335,116 @@ def ground_truth(normal: np.ndarray, roughness: np.ndarray, sizes, lights=None, 
     return truths
 
 
+GUARD_SLACK = 1.10
+"""How far above the mean-normal roughness candidate (summed over a level) ``guard_lobes``
+lets the fitted lobes stay: 1.10, under the issue's 15 % with room for that candidate's
+search (grid + golden section) to sit above an exhaustive one."""
+
+
+def guard_lobes(level: Level, normal: np.ndarray, roughness: np.ndarray, truth: np.ndarray,
+                lights=None, views=None, *, grid: int = 32, slack: float = GUARD_SLACK):
+    """The last step of the ``surfmaps`` rule: per texel, a choice among several lobes on the
+    scoring pairs, so a level's error there is at most every anchor's, for any map.
+
+    level: the footprint facts (``footprint_levels``); normal (h, w, 3), roughness (h, w): the
+    fitted lobes; truth (h, w, K) on lights / views (default ``light_view_pairs``, the pairs
+    ``level_error`` scores on). Candidates per texel: the fitted lobe; each anchor rule's lobe
+    (``level.normal`` + ``anchor_roughness``); and the best roughness at the mean normal on these
+    pairs (``fit_roughness``: ``grid`` values plus the fitted roughness, then golden section).
+    Each candidate's per-texel error e = Σ_k |S_k − T_k| (``lobe_errors``). (1) Where the
+    fitted lobe's e exceeds any anchor's, the texel takes the candidate of least e. (2) If the
+    level's sum of e is then above ``slack`` × the sum of the mean-normal candidate's, the
+    texels with the largest gain (fitted e − least e) take their least-e candidate, as few as
+    bring the sum to that bound. Elsewhere the fitted lobe stays (it was fitted to 104 pairs,
+    which carries over to other directions better than a choice made on these 24).
+
+    Why the level is then ≤ every anchor: ``level_error`` is Σ_texels e / Σ T with one
+    denominator for every rule, and after (1) the chosen e is ≤ each anchor's e texel by texel
+    (the least-e candidate is ≤ every candidate), so the sum is ≤ each anchor's sum; (2) only
+    lowers texels' e. After (2) the sum is ≤ ``slack`` × the mean-normal candidate's (at worst
+    every texel takes its least e, which is ≤ that candidate's). Returns (normal (h, w, 3)
+    float32 unit, roughness (h, w) float32, choice (h, w) int8: 0 fitted, 1..5 ANCHOR_RULES,
+    6 the mean-normal roughness).
+    """
+    if lights is None or views is None:
+        lights, views = light_view_pairs()
+    mean_n = level.normal
+    r_best = fit_roughness(mean_n, truth, roughness, lights, views, grid=grid)
+    candidates = ([(normal, roughness)]
+                  + [(mean_n, anchor_roughness(rule, level)) for rule in ANCHOR_RULES]
+                  + [(mean_n, r_best)])
+    errors = np.stack([lobe_errors(n, r, truth, lights, views) for n, r in candidates])
+    least = np.argmin(errors, axis=0).astype(np.int8)  # ties: the first, the fitted lobe
+    least_e = errors.min(axis=0)
+    switch = errors[0] > errors[1:-1].min(axis=0)
+    chosen = np.where(switch, least_e, errors[0])
+    budget = max(slack, 1.0) * float(errors[-1].sum())
+    excess = float(chosen.sum()) - budget
+    if excess > 0:
+        gain = (chosen - least_e).ravel()
+        order = np.argsort(-gain, kind="stable")
+        count = int(np.searchsorted(np.cumsum(gain[order]), excess)) + 1
+        extra = np.zeros(gain.size, bool)
+        extra[order[:count]] = True
+        switch |= extra.reshape(switch.shape)
+    choice = np.where(switch, least, 0).astype(np.int8)
+    out_n = normal.copy()
+    out_r = roughness.copy()
+    for index, (n, r) in enumerate(candidates[1:], 1):
+        pick = choice == index
+        out_n[pick] = n[pick]
+        out_r[pick] = r[pick]
+    return out_n, out_r, choice
+
 
 @dataclass
 class Chain:
-    """A built chain: ``levels`` (Level, level 0 first) and the rule that set their roughness."""
+    """A built chain: ``levels`` (Level, level 0 first) and the rule that set their roughness;
+    ``choices`` (``surfmaps`` with the guard) the per-level ``guard_lobes`` choice maps."""
 
     rule: str
     levels: list
+    choices: list | None = None
 
 
 def build_chain(normal: np.ndarray, roughness=0.5, *, rule: str = "surfmaps", lights=None,
                 views=None, levels: list | None = None, truths: list | None = None,
-                fit_normal: bool = True, fast: bool = False) -> Chain:
+                fit_normal: bool = True, fast: bool = False, guard: bool = True,
+                score_truths: list | None = None,
+                edge=("clamp", "clamp")) -> Chain:
     """Every level of the normal and roughness chains of a map, by one rule (module doc).
 
     normal: (H, W, 3) unit vectors (``unit_normals`` decodes a texture, RGB or packed RGBA).
-    roughness: constant, (H, W) map or an (H, W, C) texture's G channel (``roughness_map``).
-    rule: one of RULES. lights / views: the pairs the ``surfmaps`` rule fits to (default
-    ``fit_pairs``); levels / truths: precomputed ``footprint_levels`` / ``ground_truth`` with
-    those pairs (to build several rules from one pass). fit_normal: whether the ``surfmaps``
-    rule also fits the normal (``fit_lobes``); fast: not on level 1, which holds three
-    quarters of the texels (level 1 fits about 4x faster, the chain about 1.8x; level 1's
-    error then sits between the full fit's and the best anchor's, docs/mips.md, "Results").
-    Level 0 is the input itself; level i ≥ 1 holds
-    the renormalised footprint-mean normal (anchors) or the fitted lobe (``surfmaps``) and the
-    rule's roughness. Never NaN; every normal written is unit length.
+    roughness: constant, (H, W) map or an (H, W, C) texture's G channel, or a map of another
+    size resampled to the normal's (``roughness_map``, ``edge``: its edge modes, rows then
+    columns). rule: one of RULES. lights / views: the pairs the ``surfmaps`` rule fits to
+    (default ``fit_pairs``); levels / truths: precomputed ``footprint_levels`` / ``ground_truth``
+    with those pairs (to build several rules from one pass). fit_normal: whether the
+    ``surfmaps`` rule also fits the normal (``fit_lobes``); fast: not on level 1, which holds
+    three quarters of the texels (level 1 fits about 4x faster; level 1's error then sits
+    between the full fit's and the best anchor's, docs/mips.md, "Results"). guard: the last per-texel choice on
+    the scoring pairs (``guard_lobes``: each level ≥ 1 at most every anchor's error there);
+    score_truths: precomputed ``ground_truth`` on ``light_view_pairs``. Level 0 is the input
+    itself; level i ≥ 1 holds the renormalised footprint-mean normal (anchors) or the fitted,
+    guarded lobe (``surfmaps``) and the rule's roughness. Never NaN; every normal written is
+    unit length.
     """
     if rule not in RULES:
         raise UsageError(f"unknown mip rule {rule!r} (one of {', '.join(RULES)})")
     normal = unit_normals(normal)
-    base = roughness_map(roughness, normal.shape[:2])
+    base = roughness_map(roughness, normal.shape[:2], edge=edge)
     if levels is None:
         levels = footprint_levels(normal, base)
     out = [levels[0]]
-    if rule == "surfmaps" and len(levels) > 1 and truths is None:
-        if lights is None or views is None:
-            lights, views = fit_pairs()
-        truths = ground_truth(normal, base, [lv.size for lv in levels[1:]], lights, views)
+    fitting = rule == "surfmaps" and len(levels) > 1
+    sizes = [lv.size for lv in levels[1:]]
+    if fitting and (lights is None or views is None):
+        lights, views = fit_pairs()
+    if fitting and truths is None:
+        truths = ground_truth(normal, base, sizes, lights, views)
+    if fitting and guard and score_truths is None:
+        score_truths = ground_truth(normal, base, sizes)
+    choices = [] if fitting and guard else None
     for i, level in enumerate(levels[1:]):
         n = level.normal
         if rule == "surfmaps":
@@ -328,14 +452,17 @@ def build_chain(normal: np.ndarray, roughness=0.5, *, rule: str = "surfmaps", li
             # Level 1 (three quarters of the texels): a coarse roughness grid and a short
             # normal search; the small levels can afford a fine grid (the L1 objective can
             # have a second dip a coarse grid steps over).
+            grid = 8 if i == 0 else 32
             n, r = fit_lobes(level.normal, truths[i], start, lights, views,
-                             fit_normal=fit_normal and not (fast and i == 0),
-                             grid=8 if i == 0 else 32,
+                             fit_normal=fit_normal and not (fast and i == 0), grid=grid,
                              normal_steps=NORMAL_STEPS_LEVEL1 if i == 0 else NORMAL_STEPS)
+            if guard:
+                n, r, choice = guard_lobes(level, n, r, score_truths[i], grid=grid)
+                choices.append(choice)
         else:
             r = anchor_roughness(rule, level)
         out.append(Level(n, r, level.mean_length, level.mean_roughness, level.mean_alpha))
-    return Chain(rule, out)
+    return Chain(rule, out, choices)
 
 
 def level_error(level_normal: np.ndarray, level_roughness: np.ndarray, truth: np.ndarray,

@@ -11,7 +11,9 @@ as 16-bit PNG (``NAME_normal_L<i>.png``, ``NAME_roughness_L<i>.png``), all or no
 metallicRoughness texture get KTX2 versions holding the fitted chains through
 KHR_texture_basisu, the original image kept as the fallback ``source`` unless told otherwise;
 the metallicRoughness chain keeps its other channels (occlusion in R, metallic in B: level 0
-as stored, lower levels their plain footprint means). Everything else in the document stays as
+as stored, lower levels their plain footprint means) and its own size, which may differ from
+the normal texture's (its roughness is resampled to the normal's size for the fit, and the
+fitted roughness back to each of its levels). Everything else in the document stays as
 it was (``gltf_save.save`` writes it).
 """
 
@@ -52,7 +54,8 @@ def texture_chain(texture: str, roughness="0.5", *, rule: str = "surfmaps", fast
 
     texture: a normal map file (RGB codes, or a packed RGBA map whose RGB is the normal).
     roughness: a number in [0, 1] (as text or float) or a file: one channel, or the G channel
-    of an RGB(A) file (glTF metallicRoughness / ORM), the normal map's size. rule: one of
+    of an RGB(A) file (glTF metallicRoughness / ORM); a file of another size than the normal
+    map is resampled to it (``mip_chains.roughness_map``, edges clamped). rule: one of
     ``mip_chains.RULES``; fast: ``mip_chains.build_chain``'s (no normal fit on level 1).
     """
     pixels = _read(texture, max_pixels)
@@ -198,6 +201,44 @@ def _attach(doc, texture_index: int, image_index: int, fallback: bool) -> None:
         texture.pop("source", None)
 
 
+def _edge_modes(doc, texture_index: int) -> tuple[str, str]:
+    """(rows, columns) edge modes of a texture for ``mip_chains.resample``: its sampler's wrapT
+    and wrapS (default REPEAT, glTF 2.0 §5.26); CLAMP_TO_EDGE and MIRRORED_REPEAT read as
+    "clamp" (at half a texel beyond the edge a mirror reads the edge texel itself)."""
+    texture = doc.items("textures")[texture_index]
+    samplers = doc.items("samplers")
+    index = texture.get("sampler")
+    sampler = samplers[index] if isinstance(index, int) and 0 <= index < len(samplers) else {}
+    return tuple("wrap" if sampler.get(key, gltf_document.REPEAT) == gltf_document.REPEAT
+                 else "clamp" for key in ("wrapT", "wrapS"))
+
+
+def _metallic_roughness_levels(mr_pixels: np.ndarray, chain, factor: float, edge) -> list:
+    """The metallicRoughness chain at the texture's own size, as 8-bit (h, w, 3) codes per
+    level: level 0 as stored; below, R and B (occlusion, metallic) the footprint means of the
+    stored texture and G the fitted roughness ÷ ``factor``, taken from the normal chain's level
+    of the same size, or else from its coarsest level at least as large in both axes, brought
+    to this size by ``mip_chains.resample`` (footprint means). A level at least as large as
+    the normal map in both axes keeps the footprint mean of the stored G (no normal detail lies
+    inside its texels)."""
+    rgb0 = mr_pixels[..., :3] if mr_pixels.shape[2] >= 3 else np.repeat(mr_pixels[..., :1], 3,
+                                                                         axis=2)
+    rgb0 = rgb0.astype(np.float32)
+    sizes = mip_chains.level_sizes(*rgb0.shape[:2])
+    normal_sizes = [level.size for level in chain.levels]
+    out = [images.quantize(np.clip(rgb0, 0.0, 1.0), 8)]
+    for size, means in zip(sizes[1:], mip_chains.footprint_means(rgb0, sizes[1:])):
+        rgb = means.astype(np.float32)
+        base_h, base_w = normal_sizes[0]
+        if not (size[0] >= base_h and size[1] >= base_w):
+            fits = [i for i, (h, w) in enumerate(normal_sizes) if h >= size[0] and w >= size[1]]
+            source = chain.levels[max(fits) if fits else 0].roughness
+            rough = mip_chains.resample(source, size, edge)
+            rgb[..., 1] = np.clip(rough / max(factor, 1e-6), 0.0, 1.0)
+        out.append(images.quantize(np.clip(rgb, 0.0, 1.0), 8))
+    return out
+
+
 def add_ktx2_mips(doc, *, fallback: bool = True, rule: str = "surfmaps", fast: bool = False,
                   uastc_level: int = 2) -> list[MaterialResult]:
     """Give every material's normal texture and metallicRoughness texture a KTX2 (UASTC)
@@ -208,8 +249,11 @@ def add_ktx2_mips(doc, *, fallback: bool = True, rule: str = "surfmaps", fast: b
     factor (clipped to 1), so the shader's product gives the fitted roughness. A material
     without a metallicRoughness texture keeps its constant roughness and gets only its normal
     chain (notes say so). Normal texture ``scale`` is applied before fitting and undone in the
-    stored codes. A texture whose size is not a multiple of 4, or whose two maps differ in size,
-    is left as it was (status "skipped", with the reason). Each texture is converted once, for
+    stored codes. A metallicRoughness texture of another size than the normal texture is
+    resampled to the normal's size for the fit (``mip_chains.roughness_map``, edge modes from its
+    sampler, ``_edge_modes``) and gets its chain at its own size
+    (``_metallic_roughness_levels``). A material with a texture whose size is not a multiple of
+    4 is left as it was (status "skipped", with the reason). Each texture is converted once, for
     the first material that uses it (a note names the others). fallback: keep the PNG/JPEG as
     the texture's ``source``; without it the source is removed and the extension required.
     fast: ``mip_chains.build_chain``'s (no normal fit on level 1).
@@ -244,23 +288,28 @@ def add_ktx2_mips(doc, *, fallback: bool = True, rule: str = "surfmaps", fast: b
         codes[..., :2] *= scale
         normal = mip_chains.unit_normals(codes)
         mr_pixels = None
+        edge = ("clamp", "clamp")
         if t_mr is not None and t_mr in done:
             result.notes.append(f"metallicRoughness texture {t_mr} already converted: its "
                                 "roughness chain is not refitted")
             t_mr = None
         if t_mr is not None:
             mr_pixels, _ = _texture_pixels(doc, t_mr, f"materials[{index}].metallicRoughness")
-            if mr_pixels.shape[:2] != (height, width):
-                result.notes.append("metallicRoughness texture is "
-                                    f"{mr_pixels.shape[1]} x {mr_pixels.shape[0]}, the normal "
-                                    f"texture {width} x {height}: left as they were")
+            mr_height, mr_width = mr_pixels.shape[:2]
+            if mr_width % 4 or mr_height % 4:
+                result.notes.append(f"metallicRoughness texture is {mr_width} x {mr_height}, "
+                                    "not a multiple of 4 (KHR_texture_basisu)")
                 continue
             green = mr_pixels[..., 1] if mr_pixels.shape[2] > 1 else mr_pixels[..., 0]
-            base = mip_chains.roughness_map(np.clip(green * factor, 0.0, 1.0), (height, width))
+            edge = _edge_modes(doc, t_mr)
+            if (mr_height, mr_width) != (height, width):
+                result.notes.append(f"metallicRoughness texture is {mr_width} x {mr_height}, "
+                                    f"the normal texture {width} x {height}: its roughness "
+                                    f"resampled to the normal's size (edges: {edge[1]} in S, "
+                                    f"{edge[0]} in T) for the fit")
+            base = mip_chains.roughness_map(np.clip(green * factor, 0.0, 1.0), (height, width),
+                                            edge=edge)
         else:
-            base = mip_chains.roughness_map(min(max(factor, 0.0), 1.0), (height, width))
-            result.notes.append("no metallicRoughness texture: the constant roughness "
-                                f"{factor:g} is what the normal chain was fitted to")
         chain = mip_chains.build_chain(normal, base, rule=rule, fast=fast)
         stored = []
         for level in chain.levels:
@@ -276,19 +325,7 @@ def add_ktx2_mips(doc, *, fallback: bool = True, rule: str = "surfmaps", fast: b
         done[t_normal] = index
         result.textures.append(t_normal)
         if mr_pixels is not None:
-            channels = mr_pixels.shape[2]
-            levels = []
-            for i, level in enumerate(chain.levels):
-                if i == 0:
-                    rgb = mr_pixels[..., :3] if channels >= 3 else np.repeat(
-                        mr_pixels[..., :1], 3, axis=2)
-                    rgb = rgb.astype(np.float32).copy()
-                else:
-                    rgb = mip_chains.footprint_mean(
-                        mr_pixels[..., :3] if channels >= 3 else np.repeat(
-                            mr_pixels[..., :1], 3, axis=2), level.size).astype(np.float32)
-                    rgb[..., 1] = np.clip(level.roughness / max(factor, 1e-6), 0.0, 1.0)
-                levels.append(images.quantize(np.clip(rgb, 0.0, 1.0), 8))
+            levels = _metallic_roughness_levels(mr_pixels, chain, factor, edge)
             image = gltf_document.add_image(
                 doc, _ktx2_bytes(levels, f"{label} metallicRoughness texture", uastc_level),
                 "image/ktx2", name=f"{name or index}_metallicRoughness_mips")
