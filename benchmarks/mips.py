@@ -47,6 +47,12 @@ PEER = next((p for p in (os.path.join(os.path.dirname(REPO), "shared", "peer-dat
 BEVY = os.path.join(PEER, "bevy", "parallax_cube", "cube_normal.png")
 LANTERN = os.path.join(PEER, "khronos", "Lantern", "Lantern_normal.png")
 MAPS = ("bricks", "cobblestones", "rock", "wood_planks", "bump_chart")
+NTT = os.path.join(PEER, "khronos", "NormalTangentTest", "NormalTangentTest.glb")
+# Held-out maps: real normal maps no rule was tuned on, run once after the rule was final.
+# The NormalTangentTest normal texture (NormalTangentMirrorTest holds the same image) around
+# two of its hemispheres, and two Lantern crops disjoint from the tuned centre crop.
+HELD_OUT_CROPS = {"ntt_bumps": (NTT, 100, 150), "lantern_top_left": (LANTERN, 0, 0),
+                  "lantern_bottom_left": (LANTERN, 1536, 0)}
 
 
 def _scale(name: str) -> float:
@@ -75,6 +81,27 @@ def maps(size: int, quick: bool) -> dict:
         top, left = (h - size) // 2, (w - size) // 2
         out["lantern"] = mc.unit_normals(pixels[top:top + size, left:left + size],
                                          encoded=True)
+    return out
+
+
+def _glb_normal_pixels(path: str) -> np.ndarray:
+    from surfmaps.gltf import document as gd
+
+    doc = gd.load(path)
+    texture = doc.items("textures")[doc.items("materials")[0]["normalTexture"]["index"]]
+    return images.read_image_bytes(gd.image_bytes(doc, texture["source"]), suffix=".png",
+                                   name=path).pixels
+
+
+def held_out_maps(size: int) -> dict:
+    """The held-out maps (HELD_OUT_CROPS): size² crops at (top, left), unit normals."""
+    out = {}
+    for name, (path, top, left) in HELD_OUT_CROPS.items():
+        if not os.path.isfile(path):
+            continue
+        pixels = (_glb_normal_pixels(path) if path.endswith(".glb")
+                  else images.read_image(path).pixels)
+        out[name] = mc.unit_normals(pixels[top:top + size, left:left + size], encoded=True)
     return out
 
 
@@ -128,6 +155,11 @@ def time_cli(size: int, folder: str) -> dict:
         out[f"{rule}_ktx2_bytes"] = os.path.getsize(target)
         out[f"{rule}_roughness_ktx2_bytes"] = os.path.getsize(target.replace(".ktx2",
                                                                             "_roughness.ktx2"))
+    # The fit alone in this process, with and without the guard (its cost).
+    for guard in (False, True):
+        start = time.perf_counter()
+        mc.build_chain(big, 0.3, guard=guard)
+        out[f"fit_guard_{guard}_seconds"] = time.perf_counter() - start
     return out
 
 
@@ -223,6 +255,9 @@ def main() -> None:
         args.time_size = min(args.time_size, 1024)
     results = {name: measure_map(normal, args.roughness)
                for name, normal in maps(args.size, args.quick).items()}
+    held_maps = {} if args.quick else {
+        name: measure_map(normal, args.roughness) for name, normal in
+        held_out_maps(args.size).items()}
     with tempfile.TemporaryDirectory() as folder:
         timing = time_cli(args.time_size, folder)
         uastc = {name: uastc_level0_error(normal, folder)
@@ -232,36 +267,47 @@ def main() -> None:
                                               "best lobe (r only)", "held-out: best anchor",
                                               "held-out: surfmaps", "held-out ratio"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    ratios, held_ratios, wins, total, lobe_ok = [], [], 0, 0, 0
-    for name, rows in results.items():
-        for row in rows:
-            best = min(row["score"][r] for r in rules)
-            held_best = min(row["held"][r] for r in rules)
-            ours, held_ours = row["score"]["surfmaps"], row["held"]["surfmaps"]
-            ratios.append(best / max(ours, 1e-12))
-            held_ratios.append(held_best / max(held_ours, 1e-12))
-            total += 1
-            wins += ours < best and held_ours < held_best
-            lobe_ok += ours <= 1.15 * row["best_lobe"]
-            h, w = row["size"]
-            lines.append("| " + " | ".join(
-                [name, str(row["level"]), f"{w}x{h}"] + [f"{row['score'][r]:.3f}" for r in rules]
-                + [f"{best:.3f}", f"**{ours:.3f}**", f"{best / max(ours, 1e-12):.2f}x",
-                   f"{row['best_lobe']:.3f}", f"{held_best:.3f}", f"{held_ours:.3f}",
-                   f"{held_best / max(held_ours, 1e-12):.2f}x"]) + " |")
     blank = [""] * (len(head) - 3)
-    lines.append("| **all** | median | | " + " | ".join(
-        [""] * len(rules) + ["", "", f"**{statistics.median(ratios):.2f}x**", "", "", "",
-                             f"**{statistics.median(held_ratios):.2f}x**"]) + " |")
-    lines.append(f"| **all** | below every anchor (both pair sets) | {wins}/{total} | "
-                 + " | ".join(blank) + " |")
-    lines.append(f"| **all** | within 15 % of best r-only lobe | {lobe_ok}/{total} | "
-                 + " | ".join(blank) + " |")
+    for group, label in ((results, "all"), (held_maps, "held-out maps")):
+        if not group:
+            continue
+        ratios, held_ratios, wins, score_wins, total, lobe_ok = [], [], 0, 0, 0, 0
+        for name, rows in group.items():
+            for row in rows:
+                best = min(row["score"][r] for r in rules)
+                held_best = min(row["held"][r] for r in rules)
+                ours, held_ours = row["score"]["surfmaps"], row["held"]["surfmaps"]
+                ratios.append(best / max(ours, 1e-12))
+                held_ratios.append(held_best / max(held_ours, 1e-12))
+                total += 1
+                score_wins += ours <= best
+                wins += ours <= best and held_ours <= held_best
+                lobe_ok += ours <= 1.15 * row["best_lobe"]
+                h, w = row["size"]
+                lines.append("| " + " | ".join(
+                    [name, str(row["level"]), f"{w}x{h}"]
+                    + [f"{row['score'][r]:.3f}" for r in rules]
+                    + [f"{best:.3f}", f"**{ours:.3f}**", f"{best / max(ours, 1e-12):.2f}x",
+                       f"{row['best_lobe']:.3f}", f"{held_best:.3f}", f"{held_ours:.3f}",
+                       f"{held_best / max(held_ours, 1e-12):.2f}x"]) + " |")
+        lines.append(f"| **{label}** | median | | " + " | ".join(
+            [""] * len(rules) + ["", "", f"**{statistics.median(ratios):.2f}x**", "", "", "",
+                                 f"**{statistics.median(held_ratios):.2f}x**"]) + " |")
+        lines.append(f"| **{label}** | ≤ every anchor (scoring pairs) | {score_wins}/{total} | "
+                     + " | ".join(blank) + " |")
+        lines.append(f"| **{label}** | ≤ every anchor (both pair sets) | {wins}/{total} | "
+                     + " | ".join(blank) + " |")
+        lines.append(f"| **{label}** | within 15 % of best r-only lobe | {lobe_ok}/{total} | "
+                     + " | ".join(blank) + " |")
     t = timing
     lines.append(f"| time {t['size']}² | renormalize (baseline) | {t['renormalize_seconds']:.1f} s"
                  " | " + " | ".join(blank) + " |")
     lines.append(f"| time {t['size']}² | surfmaps | {t['surfmaps_seconds']:.1f} s "
                  f"({t['surfmaps_seconds'] / t['renormalize_seconds']:.1f}x) | "
+                 + " | ".join(blank) + " |")
+    lines.append(f"| time {t['size']}² | fit in process, no guard / guard | "
+                 f"{t['fit_guard_False_seconds']:.1f} / {t['fit_guard_True_seconds']:.1f} s "
+                 f"({t['fit_guard_True_seconds'] / t['fit_guard_False_seconds']:.2f}x) | "
                  + " | ".join(blank) + " |")
     lines.append(f"| size {t['size']}² | normal KTX2 / PNG 8-bit / PNG 16-bit | "
                  f"{t['surfmaps_ktx2_bytes'] / 1e6:.2f} / {t['png8_bytes'] / 1e6:.2f} / "
@@ -278,7 +324,7 @@ def main() -> None:
     print("\n".join(lines))
     if args.json:
         with open(args.json, "w") as handle:
-            json.dump({"maps": results, "timing": timing, "uastc": uastc,
+            json.dump({"maps": results, "held_out_maps": held_maps, "timing": timing, "uastc": uastc,
                        "roughness": args.roughness,
                        "size": args.size}, handle, indent=1)
     if args.svg:

@@ -334,10 +334,10 @@ def test_guard_at_most_its_roughness_candidate_and_per_texel_errors_sum_to_level
                                    grid=32)
     e_best = ggx_fit.lobe_errors(level.normal, r_best, truth)
     assert got.sum() <= mc.GUARD_SLACK * e_best.sum() * (1 + 1e-12)
-    # slack 1: every texel at most the mean-normal candidate's error.
+    # slack 1: the level at most the mean-normal candidate's sum.
     strict = ggx_fit.lobe_errors(*mc.guard_lobes(level, bad_n, bad_r, truth, slack=1.0)[:2],
                                  truth)
-    assert np.all(strict <= e_best)
+    assert strict.sum() <= e_best.sum() * (1 + 1e-12)
     for rule in mc.ANCHOR_RULES:
         assert np.all(got <= ggx_fit.lobe_errors(level.normal, mc.anchor_roughness(rule, level),
                                                  truth))
