@@ -18,6 +18,7 @@ from surfmaps.files import images, ktx2
 from surfmaps.gltf import accessors
 from surfmaps.gltf import document as gd
 from surfmaps.maps import ggx_fit, mip_chains, normals
+from surfmaps.maps import mips as mips_files
 
 import gltf_fixtures as gf
 from conftest import REPO
@@ -242,3 +243,63 @@ def test_info_and_unpack_ktx2(tmp_path):
     assert sorted(p.name for p in (tmp_path / "u").iterdir()) == [f"n_L{i}.png" for i in range(5)]
     level = images.read_image(tmp_path / "u" / "n_L1.png")
     assert level.pixels.shape == (4, 8, 3)
+
+
+def _model_sizes(tmp_path, orm, sampler):
+    positions, normals_, uvs, indices = gf.grid(2)
+    normal = normals.encode(_bumpy(64, 64, seed=6), 8)
+    materials = [{"name": "mixed", "normalTexture": {"index": 0},
+                  "pbrMetallicRoughness": {"metallicRoughnessTexture": {"index": 1},
+                                           "roughnessFactor": 0.8}}]
+    extra = {"textures": [{"source": 0}, {"source": 1}],
+             "images": [{"uri": _png_data_uri(normal, tmp_path, "n.png")},
+                        {"uri": _png_data_uri(orm, tmp_path, "orm.png")}]}
+    if sampler is not None:
+        extra["samplers"] = [sampler]
+        extra["textures"][1]["sampler"] = 0
+    doc, blob = gf.build([{"attributes": {"POSITION": positions, "NORMAL": normals_,
+                                          "TEXCOORD_0": uvs},
+                           "indices": indices, "material": 0}], materials=materials,
+                         extra=extra)
+    return gf.write_glb(tmp_path / "model.glb", doc, blob)
+
+
+@pytest.mark.parametrize("wrap", [gd.REPEAT, gd.CLAMP_TO_EDGE])
+def test_gltf_roughness_texture_of_another_size(tmp_path, monkeypatch, wrap):
+    # A 64² normal texture with a 32² ORM: the ORM's G is resampled to 64² for the fit
+    # (bilinear at texel centres, the sampler's edge mode) and its chain keeps 32² .. 1².
+    rng = np.random.default_rng(3)
+    orm = np.zeros((32, 32, 3), np.uint8)
+    orm[..., 0], orm[..., 2] = 180, 40
+    orm[..., 1] = rng.integers(40, 230, (32, 32))
+    model = _model_sizes(tmp_path, orm, {"wrapS": wrap, "wrapT": wrap})
+    captured = []
+    monkeypatch.setattr(mips_files, "_ktx2_bytes",
+                        lambda levels, what, uastc_level: captured.append(levels) or b"KTX2")
+    doc = gd.load(str(model))
+    results = mips_files.add_ktx2_mips(doc, rule="renormalize")
+    assert results[0].status == "converted" and "resampled" in " ".join(results[0].notes)
+    normal_levels, mr_levels = captured
+    assert [lv.shape[:2] for lv in normal_levels] == mip_chains.level_sizes(64, 64)
+    assert [lv.shape[:2] for lv in mr_levels] == mip_chains.level_sizes(32, 32)
+    np.testing.assert_array_equal(mr_levels[0], orm)  # level 0 as stored
+    # Independent answer: 2x bilinear by hand (out[2i] = ¼v[i−1] + ¾v[i], out[2i+1] =
+    # ¾v[i] + ¼v[i+1], neighbours wrapped or clamped), times the factor; renormalize's level
+    # k + 1 roughness is its 2^(k+1) block mean, divided back by the factor in the ORM's G.
+    g = orm[..., 1].astype(np.float64) / 255.0 * 0.8
+    pad = np.pad(g, 1, mode="wrap" if wrap == gd.REPEAT else "edge")  # (34, 34)
+
+    def up2(a, axis):  # a padded by one texel along axis
+        a = np.moveaxis(a, axis, 0)
+        prev, mid, nxt = a[:-2], a[1:-1], a[2:]
+        out = np.empty((2 * mid.shape[0],) + mid.shape[1:])
+        out[0::2], out[1::2] = 0.25 * prev + 0.75 * mid, 0.75 * mid + 0.25 * nxt
+        return np.moveaxis(out, 0, axis)
+
+    base64_ = up2(up2(pad, 0), 1)
+    assert base64_.shape == (64, 64)
+    for k, level in enumerate(mr_levels[1:], 1):
+        block = 2 ** (k + 1)
+        want = base64_.reshape(64 // block, block, 64 // block, block).mean(axis=(1, 3)) / 0.8
+        assert np.abs(level[..., 1].astype(int) - np.round(want * 255)).max() <= 1, k
+        assert np.all(level[..., 0] == 180) and np.all(level[..., 2] == 40)

@@ -310,6 +310,9 @@ def add_ktx2_mips(doc, *, fallback: bool = True, rule: str = "surfmaps", fast: b
             base = mip_chains.roughness_map(np.clip(green * factor, 0.0, 1.0), (height, width),
                                             edge=edge)
         else:
+            base = mip_chains.roughness_map(min(max(factor, 0.0), 1.0), (height, width))
+            result.notes.append("no metallicRoughness texture: the constant roughness "
+                                f"{factor:g} is what the normal chain was fitted to")
         chain = mip_chains.build_chain(normal, base, rule=rule, fast=fast)
         stored = []
         for level in chain.levels:
