@@ -50,7 +50,11 @@ base roughness:
   on), found offline (``fit_lobes``): a roughness grid that includes the vMF (Filament source)
   value, golden-section search inside the best grid bracket, then a compass search of the
   normal from the footprint mean, each tilt kept only where it helps the even and the odd
-  pairs alike.
+  pairs alike; then a guard on the 24 scoring pairs (``guard_lobes``) that swaps in an
+  anchor's lobe or the mean normal's best roughness where needed, so every level ≥ 1 is at
+  most every anchor's error there, for any map (the proof is in ``guard_lobes``).
+
+A roughness map of another size than the normal map is resampled to it (``resample``).
 """
 
 from __future__ import annotations
