@@ -134,9 +134,10 @@ def measure_map(normal: np.ndarray, roughness: float) -> list[dict]:
     return rows
 
 
-def time_cli(size: int, folder: str) -> dict:
+def time_cli(size: int, folder: str, guard_size: int = 1024) -> dict:
     """Wall seconds of `surfmaps mips` on a size² tiled map for the surfmaps rule and the
-    renormalise-only baseline, and the file sizes."""
+    renormalise-only baseline (with the 1-minute load average after each), the file sizes, and
+    the fit alone with and without the guard on a guard_size² crop."""
     tile = sample_normal("cobblestones", 512)
     reps = -(-size // 512)
     big = np.tile(tile, (reps, reps, 1))[:size, :size]
@@ -152,13 +153,15 @@ def time_cli(size: int, folder: str) -> dict:
         subprocess.run([sys.executable, "-m", "surfmaps.cli.main", "mips", png8, "-o", target,
                         "--rule", rule, "--roughness", "0.3", "-q"], check=True)
         out[f"{rule}_seconds"] = time.perf_counter() - start
+        out[f"{rule}_load"] = os.getloadavg()[0]
         out[f"{rule}_ktx2_bytes"] = os.path.getsize(target)
         out[f"{rule}_roughness_ktx2_bytes"] = os.path.getsize(target.replace(".ktx2",
                                                                             "_roughness.ktx2"))
     # The fit alone in this process, with and without the guard (its cost).
+    out["guard_size"] = guard_size
     for guard in (False, True):
         start = time.perf_counter()
-        mc.build_chain(big, 0.3, guard=guard)
+        mc.build_chain(big[:guard_size, :guard_size], 0.3, guard=guard)
         out[f"fit_guard_{guard}_seconds"] = time.perf_counter() - start
     return out
 
@@ -247,6 +250,8 @@ def main() -> None:
     parser.add_argument("--size", type=int, default=512, help="crop of each map (texels)")
     parser.add_argument("--roughness", type=float, default=0.3)
     parser.add_argument("--time-size", type=int, default=4096)
+    parser.add_argument("--guard-size", type=int, default=1024,
+                        help="crop the guard's cost is timed on")
     parser.add_argument("--json", help="write every number here")
     parser.add_argument("--svg", help="write the error-per-level plot here")
     parser.add_argument("--quick", action="store_true", help="three maps, 1024² timing")
@@ -259,7 +264,7 @@ def main() -> None:
         name: measure_map(normal, args.roughness) for name, normal in
         held_out_maps(args.size).items()}
     with tempfile.TemporaryDirectory() as folder:
-        timing = time_cli(args.time_size, folder)
+        timing = time_cli(args.time_size, folder, min(args.guard_size, args.time_size))
         uastc = {name: uastc_level0_error(normal, folder)
                  for name, normal in maps(args.size, args.quick).items()}
     rules = list(mc.ANCHOR_RULES)
@@ -301,11 +306,11 @@ def main() -> None:
                      + " | ".join(blank) + " |")
     t = timing
     lines.append(f"| time {t['size']}² | renormalize (baseline) | {t['renormalize_seconds']:.1f} s"
-                 " | " + " | ".join(blank) + " |")
+                 f" (load {t['renormalize_load']:.1f}) | " + " | ".join(blank) + " |")
     lines.append(f"| time {t['size']}² | surfmaps | {t['surfmaps_seconds']:.1f} s "
-                 f"({t['surfmaps_seconds'] / t['renormalize_seconds']:.1f}x) | "
-                 + " | ".join(blank) + " |")
-    lines.append(f"| time {t['size']}² | fit in process, no guard / guard | "
+                 f"({t['surfmaps_seconds'] / t['renormalize_seconds']:.1f}x, load "
+                 f"{t['surfmaps_load']:.1f}) | " + " | ".join(blank) + " |")
+    lines.append(f"| time {t['guard_size']}² | fit in process, no guard / guard | "
                  f"{t['fit_guard_False_seconds']:.1f} / {t['fit_guard_True_seconds']:.1f} s "
                  f"({t['fit_guard_True_seconds'] / t['fit_guard_False_seconds']:.2f}x) | "
                  + " | ".join(blank) + " |")

@@ -59,6 +59,8 @@ A roughness map of another size than the normal map is resampled to it (``resamp
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -322,20 +324,37 @@ def anchor_roughness(rule: str, level: Level) -> np.ndarray:
     return np.clip(out, MIN_ROUGHNESS, 1.0).astype(np.float32)
 
 
+TRUTH_MEMORY = 3 << 30
+"""Bytes ``ground_truth``'s pair blocks may hold at once (two blocks of a 4096² map)."""
+
+
 def ground_truth(normal: np.ndarray, roughness: np.ndarray, sizes, lights=None, views=None,
-                 *, pair_block: int = 4) -> list[np.ndarray]:
+                 *, pair_block: int = 4, threads: int | None = None) -> list[np.ndarray]:
     """The truth of each level in ``sizes``: (h, w, K) float32 footprint means of the base
     texels' ``ggx_specular`` (their own normal and base roughness). Works through the pairs
-    ``pair_block`` at a time, so memory stays at about H·W·pair_block·8 bytes."""
+    ``pair_block`` at a time on ``threads`` threads (default: every core, as many as keep the
+    blocks in flight within TRUTH_MEMORY; each block writes its own pairs' slice), each block
+    holding about H·W·pair_block·16 bytes (the specular and its running integral). The result
+    does not depend on the threads: every pair is computed alone, the same way."""
     pairs = _Pairs.of(lights, views)
     k = pairs.light.shape[0]
     truths = [np.empty(size + (k,), np.float32) for size in sizes]
-    for first in range(0, k, pair_block):
+
+    def one(first: int) -> None:
         block = slice(first, first + pair_block)
         spec = _specular(normal, roughness, pairs.subset(block))
         for truth, mean in zip(truths, footprint_means(spec, sizes)):
             truth[..., block] = mean
-        del spec
+
+    starts = range(0, k, pair_block)
+    in_flight = max(1, TRUTH_MEMORY // max(1, normal.shape[0] * normal.shape[1] * pair_block * 16))
+    threads = min(threads or os.cpu_count() or 1, len(starts), in_flight)
+    if threads <= 1:
+        for first in starts:
+            one(first)
+    else:
+        with ThreadPoolExecutor(max_workers=threads) as pool:
+            list(pool.map(one, starts))
     return truths
 
 
