@@ -16,24 +16,17 @@ from surfmaps.bake import textures
 from surfmaps.bake.gltf import roughness_from_shininess
 from surfmaps.bake.scene import bake_scene
 from surfmaps.cli.main import cli
-from surfmaps.errors import EncoderUnavailableError, ImageFormatError, UsageError
+from surfmaps.errors import ImageFormatError, UsageError
 from surfmaps.files import images, ktx2
 from surfmaps.gltf.document import BASISU_EXTENSION
 from surfmaps.maps import mip_chains, normals, packing
 from surfmaps.material.records import Material, PointLight, Scene, SceneMesh
 from surfmaps.render import browser, three_textures
 
-from conftest import REPO
+from conftest import HAVE_BASISU, REPO, needs_basisu
 from test_bake import make_height
 from test_three_textures import MEAN_TOLERANCE, TOLERANCE, _differences
 
-try:
-    ktx2.find_basisu()
-    HAVE_BASISU = True
-except EncoderUnavailableError:
-    HAVE_BASISU = False
-needs_basisu = pytest.mark.skipif(not HAVE_BASISU, reason="no basisu encoder "
-                                  "(.ci/install.d/50-ktx2.sh installs npm basisu)")
 PEERS = REPO / "tests" / "peers"
 needs_validator = pytest.mark.skipif(
     shutil.which("node") is None or not (PEERS / "node_modules" / "gltf-validator").is_dir(),

@@ -9,34 +9,21 @@ from __future__ import annotations
 import base64
 import http.client
 import math
-import signal
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 from click.testing import CliRunner
 
 from surfmaps.cli.main import cli
-from surfmaps.errors import EncoderUnavailableError, MissingInputError, UsageError
+from surfmaps.errors import MissingInputError, UsageError
 from surfmaps.files import images, ktx2
 from surfmaps.gltf import document as gd
 from surfmaps.maps import ggx_fit, normals
 from surfmaps.render import browser, three_textures
 
 import gltf_fixtures as gf
-from conftest import REPO
-
-try:
-    ktx2.find_basisu()
-    HAVE_BASISU = True
-except EncoderUnavailableError:
-    HAVE_BASISU = False
-try:
-    import opengl_basisu  # noqa: F401
-    HAVE_TRANSCODER = True
-except ImportError:
-    HAVE_TRANSCODER = False
+from conftest import HAVE_BASISU, HAVE_TRANSCODER
+from test_viewer_three import view_in_chromium
 
 needs_all = pytest.mark.skipif(
     browser.find_chromium() is None or not HAVE_BASISU or not HAVE_TRANSCODER,
@@ -199,23 +186,8 @@ def test_the_transcode_target_is_one_of_the_contexts_formats(loaded):
 def test_view_shows_the_ktx2_textures(assets):
     """surfmaps view on a `surfmaps mips` glb: the page loads its four KTX2 textures (the
     transcoder from beside viewer.js) without a console warning or error."""
-    server = subprocess.Popen([sys.executable, "-m", "surfmaps.cli.main", "view",
-                               str(assets["fallback"]), "--no-browser"], cwd=REPO, text=True,
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    try:
-        url = server.stdout.readline().strip()
-        with browser.Chromium(url, "view test") as chromium:
-            ready = ""
-            while "page" not in ready:
-                ready = server.stderr.readline()
-                assert ready, "view exited"
-        assert "page ready" in ready and "4 KTX2 texture(s)" in ready, ready
-        assert chromium.console() == []
-    finally:
-        server.send_signal(signal.SIGINT)
-        _, rest = server.communicate(timeout=30)
-    assert server.returncode == 0, rest
-    assert "warn" not in rest and "error" not in rest
+    ready = view_in_chromium(assets["fallback"])
+    assert "4 KTX2 texture(s)" in ready, ready
 
 
 def _get(server, path, host=None):

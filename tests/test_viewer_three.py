@@ -332,8 +332,16 @@ def test_skinned_mesh(tmp_path):
 def test_view_serves_a_page_without_console_messages(every_method):
     """surfmaps view: 127.0.0.1, a free port, the URL on stdout; a headless browser loads the
     page with no console warning or error; Ctrl-C stops it with exit code 0."""
+    ready = view_in_chromium(every_method)
+    assert "7 material(s)" in ready, ready
+
+
+def view_in_chromium(asset) -> str:
+    """Run `surfmaps view ASSET --no-browser`, open its page in headless Chromium, and return
+    the command's "page ready" line once the page says so; asserts that the page logged no
+    console warning or error and that the command stopped cleanly on SIGINT."""
     server = subprocess.Popen([sys.executable, "-m", "surfmaps.cli.main", "view",
-                               str(every_method), "--no-browser"], cwd=ROOT, text=True,
+                               str(asset), "--no-browser"], cwd=ROOT, text=True,
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     try:
         url = server.stdout.readline().strip()
@@ -343,13 +351,14 @@ def test_view_serves_a_page_without_console_messages(every_method):
             while "page" not in ready:
                 ready = server.stderr.readline()
                 assert ready, "view exited"
-        assert "page ready" in ready and "7 material(s)" in ready, ready
+        assert "page ready" in ready, ready
         assert chromium.console() == []
     finally:
         server.send_signal(signal.SIGINT)
         _, rest = server.communicate(timeout=30)
     assert server.returncode == 0, rest
     assert "warn" not in rest and "error" not in rest
+    return ready
 
 
 def test_chromium_missing_is_exit_code_3(every_method, monkeypatch):

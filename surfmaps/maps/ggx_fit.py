@@ -309,6 +309,20 @@ def _fit_block(n, t, start, pairs, fit_normal, grid, iterations, normal_steps):
     return n, np.where(f_c < f, r_c, r)[:, 0]
 
 
+def run_blocks(run, starts, threads: int | None = None) -> None:
+    """Call ``run(start)`` for each of ``starts`` on ``threads`` threads (default: every core;
+    numpy releases the GIL in the work), in this thread when one suffices. Each call must write
+    only its own block of the outputs."""
+    starts = list(starts)
+    threads = min(threads or os.cpu_count() or 1, len(starts))
+    if threads <= 1:
+        for first in starts:
+            run(first)
+        return
+    with ThreadPoolExecutor(max_workers=threads) as pool:
+        list(pool.map(run, starts))
+
+
 def fit_lobes(normal: np.ndarray, truth: np.ndarray, start: np.ndarray | None = None,
               lights=None, views=None, *, fit_normal: bool = True, grid: int = 10,
               iterations: int = 10, normal_steps=NORMAL_STEPS,
@@ -344,14 +358,7 @@ def fit_lobes(normal: np.ndarray, truth: np.ndarray, start: np.ndarray | None = 
         out_n[part] = n
         out_r[part] = r
 
-    starts = range(0, flat_n.shape[0], _CHUNK)
-    threads = min(threads or os.cpu_count() or 1, len(starts))
-    if threads <= 1:
-        for first in starts:
-            run(first)
-    else:
-        with ThreadPoolExecutor(max_workers=threads) as pool:
-            list(pool.map(run, starts))
+    run_blocks(run, range(0, flat_n.shape[0], _CHUNK), threads)
     return (_normalize(out_n).reshape(shape + (3,)),
             np.clip(out_r, MIN_ROUGHNESS, 1.0).reshape(shape))
 

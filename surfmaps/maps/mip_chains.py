@@ -60,7 +60,6 @@ A roughness map of another size than the normal map is resampled to it (``resamp
 from __future__ import annotations
 
 import os
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -79,6 +78,7 @@ from surfmaps.maps.ggx_fit import (
     ggx_specular,
     light_view_pairs,
     lobe_errors,
+    run_blocks,
 )
 
 RULES = ("surfmaps", "renormalize", "filament_source", "filament_released", "hdrp", "godot")
@@ -346,15 +346,8 @@ def ground_truth(normal: np.ndarray, roughness: np.ndarray, sizes, lights=None, 
         for truth, mean in zip(truths, footprint_means(spec, sizes)):
             truth[..., block] = mean
 
-    starts = range(0, k, pair_block)
     in_flight = max(1, TRUTH_MEMORY // max(1, normal.shape[0] * normal.shape[1] * pair_block * 16))
-    threads = min(threads or os.cpu_count() or 1, len(starts), in_flight)
-    if threads <= 1:
-        for first in starts:
-            one(first)
-    else:
-        with ThreadPoolExecutor(max_workers=threads) as pool:
-            list(pool.map(one, starts))
+    run_blocks(one, range(0, k, pair_block), min(threads or os.cpu_count() or 1, in_flight))
     return truths
 
 
