@@ -33,7 +33,7 @@ import time
 
 import numpy as np
 
-from surfmaps.files import images
+from surfmaps.files import images, srgb
 from surfmaps.maps import ggx_fit, normals
 from surfmaps.maps import mip_chains as mc
 
@@ -189,7 +189,8 @@ def strip(normal: np.ndarray, roughness: float, level: int, path: str, *, scale:
     """A picture of one level as a distant view sees it, under one light/view pair (view 45°
     up, light at its mirror): truth (the footprint mean of the full-resolution highlight) |
     renormalise-only | surfmaps, side by side, each level texel drawn as scale × scale pixels,
-    tone-mapped x / (1 + x) on a shared exposure. 8-bit PNG."""
+    tone-mapped x / (1 + x) on a shared exposure, then sRGB-encoded: a picture for people
+    (8-bit PNG with an sRGB chunk)."""
     base = mc.roughness_map(roughness, normal.shape[:2])
     chain = mc.build_chain(normal, base, rule="surfmaps")
     levels = mc.footprint_levels(normal, base)
@@ -207,7 +208,8 @@ def strip(normal: np.ndarray, roughness: float, level: int, path: str, *, scale:
         mapped = (image * exposure) / (1.0 + image * exposure)
         panels.append(np.kron(mapped, np.ones((scale, scale), np.float32)))
         panels.append(np.ones((panels[-1].shape[0], 4), np.float32))
-    images.write_image(path, np.clip(np.concatenate(panels[:-1], axis=1), 0, 1), bits=8)
+    picture = srgb.from_linear(np.clip(np.concatenate(panels[:-1], axis=1), 0, 1))
+    images.write_image(path, picture, bits=8, srgb=True)
 
 
 def _svg(results: dict, path: str) -> None:

@@ -110,10 +110,11 @@ def chain_levels(texels: np.ndarray, roughness: float, what: str
     the material's perceptual GGX roughness. Returns (surface levels: (h, w, 3|4) uint8, the
     ``mip_chains.build_chain`` normals fitted to that roughness and, for RGBA, the footprint
     mean of the height; metallicRoughness levels: (h, w, 3) uint8, R 255, G the level's
-    roughness, B 0). ImageFormatError (naming ``what``) unless H and W are multiples of 4.
+    roughness, B 0). ImageFormatError (naming ``what``, the map it comes from) unless H and W
+    are multiples of 4.
     """
     height, width = texels.shape[:2]
-    ktx2.check_size(width, height, what=what, name=what)
+    ktx2.check_size(width, height, what="its surface texture", name=what)
     peak = float(np.iinfo(texels.dtype).max)
     values = texels.astype(np.float32) / np.float32(peak)
     normal = mip_chains.unit_normals(values, encoded=True, what=what)
@@ -166,8 +167,8 @@ def mip_chain_textures(surfaces: dict[str, tuple[TextureSource, float]],
             relative = {"normal": f"{stem}.ktx2", "roughness": f"{stem}_roughness.ktx2",
                         "fallback": f"{stem}_roughness.png"}
             taken.update(relative.values())
-            surface, metallic_roughness = chain_levels(pixels[source], roughness,
-                                                        names[source])
+            surface, metallic_roughness = chain_levels(
+                pixels[source], roughness, source.normal_map or source.height_map)
             files[relative["normal"]] = encode_chain(surface, f"{names[source]} (KTX2)")
             files[relative["roughness"]] = encode_chain(
                 metallic_roughness, f"{names[source]} roughness (KTX2)")
