@@ -437,9 +437,9 @@ def build_chain(normal: np.ndarray, roughness=0.5, *, rule: str = "surfmaps", li
     (default ``fit_pairs``); levels / truths: precomputed ``footprint_levels`` / ``ground_truth``
     with those pairs (to build several rules from one pass). fit_normal: whether the
     ``surfmaps`` rule also fits the normal (``fit_lobes``); fast: not on level 1, which holds
-    three quarters of the texels (level 1 fits about 4x faster; level 1's error then sits
-    between the full fit's and the best anchor's, docs/mips.md, "Results"). guard: the last per-texel choice on
-    the scoring pairs (``guard_lobes``: each level ≥ 1 at most every anchor's error there);
+    three quarters of the texels (the chain about 1.5x faster; level 1's error then sits
+    between the full fit's and the best anchor's, docs/mips.md, "Results"). guard: the last
+    per-texel choice on the scoring pairs (``guard_lobes``: each level ≥ 1 at most every anchor's error there);
     score_truths: precomputed ``ground_truth`` on ``light_view_pairs``. Level 0 is the input
     itself; level i ≥ 1 holds the renormalised footprint-mean normal (anchors) or the fitted,
     guarded lobe (``surfmaps``) and the rule's roughness. Never NaN; every normal written is

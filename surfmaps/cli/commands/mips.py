@@ -36,8 +36,8 @@ _GLTF = (".glb", ".gltf")
                    "engines' rules, for comparison (docs/mips.md).")
 @click.option("--fast", is_flag=True,
               help="Fit only the roughness (not the normal) on level 1, three quarters of the "
-                   "texels: that level about 4x faster, the whole fit about 1.8x, level 1 "
-                   "less exact (docs/mips.md).")
+                   "texels: the whole chain about 1.5x faster, level 1 less exact, still at "
+                   "or below every engine rule on the scoring light/view pairs (docs/mips.md).")
 @click.option("--no-fallback", is_flag=True,
               help="glTF: drop the PNG/JPEG source and require KHR_texture_basisu.")
 @click.option("--uastc-level", type=click.IntRange(0, 4), default=2, show_default=True,
