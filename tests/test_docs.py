@@ -53,6 +53,19 @@ def test_every_cited_document_exists():
     assert not missing, missing
 
 
+#: A test or benchmark file named in code or docs ("tests/test_ktx2_gpu.py").
+NAMED_FILE = re.compile(r"(?<![\w./-])((?:tests|benchmarks)/[\w/]+\.py)\b")
+
+
+def test_every_named_test_and_benchmark_file_exists():
+    assert NAMED_FILE.findall("checked by tests/test_io.py and benchmarks/mips.py.") == [
+        "tests/test_io.py", "benchmarks/mips.py"]
+    missing = sorted({(str(path.relative_to(REPO)), named) for path in SOURCES + DOCUMENTS
+                      for named in NAMED_FILE.findall(_text(path))
+                      if not (REPO / named).is_file()})
+    assert not missing, missing
+
+
 @pytest.mark.parametrize("document", ["docs/conventions.md", "docs/methods.md", "docs/peers.md",
                                       "docs/measurements.md", "ARCHITECTURE.md",
                                       "CONTRIBUTING.md"])

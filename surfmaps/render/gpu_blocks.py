@@ -8,7 +8,7 @@ moderngl cannot upload compressed data (its ``texture()`` checks an uncompressed
 GL entry points are called through ctypes (``eglGetProcAddress``) on the context
 ``surfmaps.render.context.get_context`` makes current.
 
-The formats (``FORMATS``) carry the Khronos gl.xml enums; ``tests/test_gpu_blocks.py`` checks
+The formats (``FORMATS``) carry the Khronos gl.xml enums; ``tests/test_ktx2_gpu.py`` checks
 them against opengl-basisu's own table (``Target(name).info``), the transcoder that writes the
 blocks. Every piece of GL state touched (the active unit's 2D texture binding, the pixel pack
 and unpack buffer bindings, the pack alignment, row length and skips) is restored and the
