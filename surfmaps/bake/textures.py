@@ -60,14 +60,20 @@ def texture_file_names(sources: list[TextureSource]) -> dict[TextureSource, str]
     JPEG) for each source."""
     names, taken = {}, set()
     for source in sources:
-        stem, index = source.stem, 2
         suffix = (TEXTURE_FORMATS["jpeg"] if copies_source_bytes(source) else PNG).suffix
-        name = f"{TEXTURE_FOLDER}/{stem}{suffix}"
-        while name in taken:
-            name, index = f"{TEXTURE_FOLDER}/{stem}_{index}{suffix}", index + 1
-        taken.add(name)
-        names[source] = name
+        stem = _free_stem(f"{TEXTURE_FOLDER}/{source.stem}", (suffix,), taken)
+        names[source] = f"{stem}{suffix}"
     return names
+
+
+def _free_stem(base: str, endings: tuple[str, ...], taken: set) -> str:
+    """The first of ``base``, ``base_2``, ``base_3`` … that no ``stem + ending`` of ``taken``
+    uses; those names are added to ``taken``."""
+    stem, index = base, 2
+    while any(stem + ending in taken for ending in endings):
+        stem, index = f"{base}_{index}", index + 1
+    taken.update(stem + ending for ending in endings)
+    return stem
 
 
 def write_textures(pixels: dict[TextureSource, np.ndarray], names: dict[TextureSource, str],
@@ -92,14 +98,11 @@ def write_textures(pixels: dict[TextureSource, np.ndarray], names: dict[TextureS
 class MipChainTextures:
     """The KTX2 textures of one material's surface texture (relative file names): ``normal``
     (the surface map's chain: RGB normal, A height for a packed map), ``roughness`` (a
-    metallicRoughness chain, G = roughness) and ``roughness_fallback`` (its level 0 as PNG);
-    ``levels`` how many levels each holds; ``roughness_value`` the level-0 roughness."""
+    metallicRoughness chain, G = roughness) and ``roughness_fallback`` (its level 0 as PNG)."""
 
     normal: str
     roughness: str
     roughness_fallback: str
-    levels: int
-    roughness_value: float
 
 
 def chain_levels(texels: np.ndarray, roughness: float, what: str
@@ -122,8 +125,7 @@ def chain_levels(texels: np.ndarray, roughness: float, what: str
     sizes = [level.size for level in chain.levels]
     heights = None
     if texels.shape[2] == 4:
-        heights = [values[..., 3]] + [mip_chains.footprint_mean(values[..., 3], size)
-                                      for size in sizes[1:]]
+        heights = [values[..., 3]] + mip_chains.footprint_means(values[..., 3], sizes[1:])
     surface, metallic_roughness = [], []
     for i, level in enumerate(chain.levels):
         codes = normals.encode(level.normal, 8)
@@ -160,13 +162,11 @@ def mip_chain_textures(surfaces: dict[str, tuple[TextureSource, float]],
         roughness = round(float(np.clip(roughness, mip_chains.MIN_ROUGHNESS, 1.0)), 6)
         key = (source, roughness)
         if key not in by_key:
-            stem, index = os.path.splitext(names[source])[0], 2
-            base = stem
-            while f"{stem}.ktx2" in taken or f"{stem}_roughness.ktx2" in taken:
-                stem, index = f"{base}_{index}", index + 1
-            relative = {"normal": f"{stem}.ktx2", "roughness": f"{stem}_roughness.ktx2",
-                        "fallback": f"{stem}_roughness.png"}
-            taken.update(relative.values())
+            endings = {"normal": ".ktx2", "roughness": "_roughness.ktx2",
+                       "fallback": "_roughness.png"}
+            stem = _free_stem(os.path.splitext(names[source])[0], tuple(endings.values()),
+                              taken)
+            relative = {part: stem + ending for part, ending in endings.items()}
             surface, metallic_roughness = chain_levels(
                 pixels[source], roughness, source.normal_map or source.height_map)
             files[relative["normal"]] = encode_chain(surface, f"{names[source]} (KTX2)")
@@ -174,7 +174,7 @@ def mip_chain_textures(surfaces: dict[str, tuple[TextureSource, float]],
                 metallic_roughness, f"{names[source]} roughness (KTX2)")
             files[relative["fallback"]] = metallic_roughness[0]
             by_key[key] = MipChainTextures(relative["normal"], relative["roughness"],
-                                           relative["fallback"], len(surface), roughness)
+                                           relative["fallback"])
         out[material] = by_key[key]
     return out, files
 
