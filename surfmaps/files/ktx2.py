@@ -36,7 +36,7 @@ from surfmaps.errors import (
     ImageReadError,
     ImageWriteError,
 )
-from surfmaps.files import limits, outputs, png
+from surfmaps.files import limits, outputs, png, resources
 from surfmaps.files.atomic import atomic_path
 
 BASISU_VERSION = "1.16.3"
@@ -177,15 +177,15 @@ def parse_header(data: bytes, *, name: str = "KTX2 data") -> Ktx2Header:
                       dfd, color_model, transfer, channels, key_values)
 
 
+def read_file(path: str | os.PathLike) -> bytes:
+    """A KTX2 file's bytes, read as every named input is (``resources.read_bytes``: a regular
+    file only, never blocking on a FIFO, size-capped); ResourceError naming it otherwise."""
+    return resources.read_bytes(path)
+
+
 def read_header(path: str | os.PathLike) -> Ktx2Header:
-    """``parse_header`` of a file; ImageReadError naming it when it cannot be read."""
-    path = os.fspath(path)
-    try:
-        with open(path, "rb") as handle:
-            data = handle.read()
-    except OSError as error:
-        raise ImageReadError(error.strerror or str(error), path=path) from None
-    return parse_header(data, name=path)
+    """``parse_header`` of a file (``read_file``)."""
+    return parse_header(read_file(path), name=os.fspath(path))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -459,8 +459,7 @@ def describe(path: str | os.PathLike, *, normal_map: bool | None = None,
     refused before anything is transcoded (``check_levels``).
     """
     path = os.fspath(path)
-    with open(path, "rb") if os.path.isfile(path) else _missing(path) as handle:
-        data = handle.read()
+    data = read_file(path)
     header = parse_header(data, name=path)
     check_levels(header, max_pixels=max_pixels, name=path)
     full = max(header.width, header.height).bit_length()
@@ -512,17 +511,12 @@ def describe(path: str | os.PathLike, *, normal_map: bool | None = None,
     return out
 
 
-def _missing(path: str):
-    raise ImageReadError("no such file", path=path)
-
-
 def unpack_levels(path: str | os.PathLike, folder: str | os.PathLike) -> list[str]:
     """Write every level of a KTX2 file, transcoded to RGBA8 by opengl-basisu, as an 8-bit PNG
     ``NAME_L<i>.png`` in ``folder`` (RGB for RGB data, RGBA when the file has alpha), all or
     none. Returns the paths written."""
     path = os.fspath(path)
-    with open(path, "rb") if os.path.isfile(path) else _missing(path) as handle:
-        data = handle.read()
+    data = read_file(path)
     header = parse_header(data, name=path)
     name = os.path.splitext(os.path.basename(path))[0]
     keep = 4 if "A" in header.channels or header.channels == "RRRG" else 3

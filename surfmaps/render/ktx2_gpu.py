@@ -62,8 +62,7 @@ def gpu_view(path, description: dict, *,
     is no OpenGL context; EncoderUnavailableError without opengl-basisu.
     """
     ctx = get_context()
-    with open(path, "rb") as handle:
-        data = handle.read()
+    data = ktx2.read_file(path)
     missing = {name: None if gpu_blocks.supported(name, ctx) else
                f"the driver lacks {' / '.join(gpu_blocks.FORMATS[name].extensions)}"
                for name in TARGETS}
