@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from surfmaps.errors import ImageFormatError, InputError, UsageError
-from surfmaps.files import images, ktx2, limits, outputs
+from surfmaps.files import formats, images, ktx2, limits, outputs
 from surfmaps.gltf import document as gltf_document
 from surfmaps.maps import mip_chains, normals
 
@@ -165,15 +165,6 @@ class MaterialResult:
         return f"{label}: skipped ({'; '.join(self.notes)})"
 
 
-def _suffix_for(doc, image_index: int) -> str:
-    image = doc.items("images")[image_index]
-    mime = image.get("mimeType") or ""
-    uri = image.get("uri") or ""
-    if "jpeg" in mime or uri.lower().endswith((".jpg", ".jpeg")):
-        return ".jpg"
-    return ".png"
-
-
 def _texture_pixels(doc, texture_index: int, what: str) -> tuple[np.ndarray, int]:
     textures = doc.items("textures")
     if not isinstance(texture_index, int) or not 0 <= texture_index < len(textures):
@@ -184,7 +175,10 @@ def _texture_pixels(doc, texture_index: int, what: str) -> tuple[np.ndarray, int
                                path=doc.path)
     data = gltf_document.image_bytes(doc, source)
     name = f"{doc.path} images[{source}]"
-    return images.read_image_bytes(data, suffix=_suffix_for(doc, source), name=name).pixels, source
+    # The format by the bytes' signature (the texture-format table), whatever the image claims.
+    texture_format = formats.of_bytes(data)
+    suffix = (texture_format if texture_format and texture_format.decoder else formats.PNG).suffix
+    return images.read_image_bytes(data, suffix=suffix, name=name).pixels, source
 
 
 def _ktx2_bytes(levels: list, what: str, uastc_level: int) -> bytes:
